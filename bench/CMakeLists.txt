@@ -1,0 +1,3 @@
+# Performance targets live here (Release build): bench_<module>.
+add_executable(bench_controller bench_controller.cpp)
+target_link_libraries(bench_controller PRIVATE passivearm::core benchmark::benchmark ${PASSIVEARM_WARNINGS})

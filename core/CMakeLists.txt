@@ -1,0 +1,32 @@
+# passivearm::core — physics and control laws. Depends on Eigen only: no YAML, HDF5 or CLI.
+add_library(passivearm_core
+  src/base_parameters.cpp
+  src/brake_engaged_controller.cpp
+  src/chain_description.cpp
+  src/controller.cpp
+  src/dynamics.cpp
+  src/error.cpp
+  src/feedback_options.cpp
+  src/joint_space_controller.cpp
+  src/link_states.cpp
+  src/model.cpp
+  src/operational_controller.cpp
+  src/operational_coordinates.cpp
+  src/parameters.cpp
+  src/pid.cpp
+  src/random.cpp
+  src/regressor.cpp
+  src/singularity_measure.cpp
+  src/trajectory.cpp
+)
+add_library(passivearm::core ALIAS passivearm_core)
+set_target_properties(passivearm_core PROPERTIES EXPORT_NAME core OUTPUT_NAME passivearm_core)
+target_include_directories(passivearm_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(passivearm_core PUBLIC Eigen3::Eigen PRIVATE ${PASSIVEARM_WARNINGS})
+
+install(TARGETS passivearm_core EXPORT passivearmTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/passivearm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

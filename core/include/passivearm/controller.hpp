@@ -1,0 +1,56 @@
+// What every control law in passivearm shares: the status of a step, its output, and the
+// Controller interface the digital loop (or a real arm's control thread) calls.
+#pragma once
+
+#include "passivearm/types.hpp"
+
+namespace passivearm {
+
+// A numerical outcome of a control step. Anything but kOk means the law did not divide: the
+// torque is zero and the caller decides what to do (brake, switch coordinates, stop).
+enum class ControlStatus {
+  kOk = 0,
+  kDynamicSingularity,    // normalised coupling measure below the threshold (det M2H1 ≈ 0)
+  kKinematicSingularity,  // J (or the braked chain's Jacobian) is singular
+  kInvalidMeasurement,    // non-finite q or q̇ (or wrong size)
+};
+
+const char* ToString(ControlStatus status);
+
+// Singularity diagnostics of one step. NaN where a quantity is undefined (e.g. det M2H1 while
+// the brakes are engaged).
+struct SingularityReport {
+  double det_coupling = 0.0;      // det(M2 H1) (eq. 13), or det M21 in joint space (eq. 5)
+  double det_jacobian = 0.0;      // det J
+  // Unit-free measures:
+  //   coupling = σ_min(D M2 H1 E), D scaling each row of M2 and E each column of H1 to unit
+  //              length. It does not change when a passive joint's torque or a compensating
+  //              coordinate is expressed in other units, stays bounded near kinematic
+  //              singularities (where det M2H1 grows like 1/sin ψ), and for n - r = 1 it is
+  //              |cos| of the angle between the row M2 and the column H1, in [0, 1].
+  //   jacobian = |det J| / Π_k ‖J_k‖ (Hadamard ratio of J's rows), in [0, 1].
+  double coupling_measure = 0.0;
+  double jacobian_measure = 0.0;
+};
+
+struct ControlOutput {
+  ControlStatus status = ControlStatus::kOk;
+  Vector tau;         // n joint torques; 0 on passive joints, and everywhere unless status is kOk
+  Vector command;     // r commanded accelerations of the controlled coordinates (eq. 15)
+  Vector error;       // r position errors y_d - y
+  Vector reference;   // r desired positions y_d
+  SingularityReport singularity;
+  bool saturated = false;  // a torque limit clipped the output this step
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // One control step at time t from measured joint angles q and velocities q̇ (size n). Never
+  // allocates, never returns NaN or Inf in tau. The reference is the one given at construction.
+  virtual const ControlOutput& Step(double t, const Vector& q, const Vector& qd) = 0;
+  // Forget the integrator state and the time of the last step.
+  virtual void Reset() = 0;
+};
+
+}  // namespace passivearm

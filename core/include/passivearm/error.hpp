@@ -1,0 +1,50 @@
+// The three kinds of error in passivearm.
+//
+// 1. Bad user input throws InvalidInput, whose message names the field and says
+//    "expected X, got Y".
+// 2. A broken internal invariant is caught by PASSIVEARM_CHECK, which is on in every build type.
+// 3. A numerical outcome (singularity, solver failure) is never an exception: it is a status
+//    value returned to the caller (see control_status.hpp).
+#pragma once
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace passivearm {
+
+class InvalidInput : public std::invalid_argument {
+ public:
+  InvalidInput(std::string field, const std::string& message)
+      : std::invalid_argument(field + ": " + message), field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+// Throws InvalidInput("field: expected <expected>, got <got>").
+template <typename T>
+[[noreturn]] void ThrowExpected(const std::string& field, const std::string& expected,
+                                const T& got) {
+  std::ostringstream os;
+  os.precision(12);
+  os << "expected " << expected << ", got " << got;
+  throw InvalidInput(field, os.str());
+}
+
+template <typename T>
+void Require(bool ok, const std::string& field, const std::string& expected, const T& got) {
+  if (!ok) ThrowExpected(field, expected, got);
+}
+
+[[noreturn]] void InvariantFailed(const char* condition, const char* file, int line);
+
+}  // namespace passivearm
+
+#define PASSIVEARM_CHECK(condition)                                     \
+  do {                                                                  \
+    if (!(condition)) {                                                 \
+      ::passivearm::InvariantFailed(#condition, __FILE__, __LINE__);    \
+    }                                                                   \
+  } while (false)

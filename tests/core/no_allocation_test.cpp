@@ -1,0 +1,75 @@
+// A control step, the dynamics and the regressor allocate nothing on the heap.
+#include <gtest/gtest.h>
+
+#include "alloc_counter.hpp"
+#include "passivearm/brake_engaged_controller.hpp"
+#include "passivearm/dynamics.hpp"
+#include "passivearm/joint_space_controller.hpp"
+#include "passivearm/operational_controller.hpp"
+#include "passivearm/regressor.hpp"
+
+namespace passivearm {
+namespace {
+
+std::shared_ptr<const Reference> StepReference(int r) {
+  std::vector<std::shared_ptr<const ScalarProfile>> p;
+  for (int k = 0; k < r; ++k) p.push_back(std::make_shared<StepProfile>(0.0, 0.05, 0.0));
+  return std::make_shared<Reference>(p);
+}
+
+TEST(NoAllocation, OperationalStepPaperArm) {
+  const Model model = Model::FromDescription(PaperArm());
+  OperationalController law(model, OperationalCoordinates::Cartesian(model), {}, StepReference(1));
+  Vector q(2), qd(2);
+  q << -0.6, 1.5;
+  qd << 0.1, 0.2;
+  law.Step(0.0, q, qd);
+  const std::size_t before = testing::AllocationCount();
+  for (int k = 1; k <= 100; ++k) law.Step(0.002 * k, q, qd);
+  EXPECT_EQ(testing::AllocationCount() - before, 0u);
+  // The counter is live: a vector allocates.
+  std::vector<int> v(3);
+  EXPECT_GT(testing::AllocationCount() - before, 0u);
+}
+
+TEST(NoAllocation, OperationalStepSevenJointsThreePassive) {
+  const Model model =
+      Model::FromDescription(UniformChain({true, false, true, false, true, false, true}));
+  OperationalController::Options o;
+  o.controlled = {"x", "y", "theta", "q1"};
+  OperationalController law(model, OperationalCoordinates::Cartesian(model), o, StepReference(4));
+  Vector q(7), qd(7);
+  q << 0.1, 0.5, -0.4, 0.7, 0.3, -0.6, 0.4;
+  qd.setConstant(0.1);
+  law.Step(0.0, q, qd);
+  const std::size_t before = testing::AllocationCount();
+  for (int k = 1; k <= 20; ++k) law.Step(0.002 * k, q, qd);
+  EXPECT_EQ(testing::AllocationCount() - before, 0u);
+}
+
+TEST(NoAllocation, JointSpaceBrakeEngagedDynamicsRegressor) {
+  const Model model = Model::FromDescription(PaperArm(0.5));
+  JointSpaceController js(model, {}, StepReference(1));
+  BrakeEngagedController be(model, OperationalCoordinates::JointAngles(model), {}, StepReference(1));
+  Vector q(2), qd(2), qdd(2), out;
+  q << -0.6, 1.5;
+  qd << 0.1, 0.2;
+  qdd << 1.0, -1.0;
+  RegressorMatrix Y;
+  Matrix M;
+  js.Step(0.0, q, qd);
+  be.Step(0.0, q, qd);
+  const std::size_t before = testing::AllocationCount();
+  js.Step(0.002, q, qd);
+  be.Step(0.002, q, qd);
+  InertiaMatrix(model, q, M);
+  InverseDynamics(model, q, qd, qdd, out);
+  ForwardDynamics(model, q, qd, qdd, 0b10, out);
+  Regressor(model, q, qd, qdd, Y);
+  const Model other = model.WithTheta(model.theta());
+  EXPECT_EQ(testing::AllocationCount() - before, 0u);
+  EXPECT_EQ(other.dof(), 2);
+}
+
+}  // namespace
+}  // namespace passivearm
