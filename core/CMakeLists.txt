@@ -17,6 +17,7 @@ add_library(passivearm_core
   src/random.cpp
   src/regressor.cpp
   src/singularity_measure.cpp
+  src/small_lu.cpp
   src/trajectory.cpp
 )
 add_library(passivearm::core ALIAS passivearm_core)

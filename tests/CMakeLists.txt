@@ -10,6 +10,7 @@ endfunction()
 passivearm_test(core_tests
   SOURCES core/controllers_test.cpp core/dynamics_test.cpp core/model_test.cpp
           core/operational_coordinates_test.cpp core/regressor_test.cpp
+          core/small_lu_test.cpp
   LIBS passivearm::core)
 passivearm_test(core_no_allocation_tests
   SOURCES core/no_allocation_test.cpp support/alloc_counter.cpp

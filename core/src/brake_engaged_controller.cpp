@@ -55,7 +55,6 @@ BrakeEngagedController::BrakeEngagedController(const Model& model,
   M_.setZero(n, n);
   J_.setZero(n, n);
   Jya_.setZero(r, r);
-  lu_ = Eigen::PartialPivLU<Matrix>(Matrix::Identity(r, r));
   out_.tau.setZero(n);
   out_.command.setZero(r);
   out_.error.setZero(r);
@@ -101,7 +100,7 @@ const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vect
   for (int a = 0; a < r; ++a) {
     for (int c = 0; c < r; ++c) Jya_(a, c) = J_(controlled_[a], model_.active_joints()[c]);
   }
-  lu_.compute(Jya_);
+  lu_.Compute(Jya_);
   const double det = lu_.determinant();
   out_.singularity.det_jacobian = det;
   out_.singularity.jacobian_measure = HadamardRatio(Jya_, det);
@@ -117,7 +116,8 @@ const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vect
   pid_.Command(out_.error, edot, ydd_desired, dt, out_.command);
   Vector rhs(r);
   for (int k = 0; k < r; ++k) rhs[k] = out_.command[k] - jdqd_[controlled_[k]];
-  const Vector qdd_active = lu_.solve(rhs);
+  Vector qdd_active;
+  lu_.Solve(rhs, qdd_active);
   qdd_.setZero(n);
   for (int k = 0; k < r; ++k) qdd_[model_.active_joints()[k]] = qdd_active[k];
   for (int k = 0; k < r; ++k) {

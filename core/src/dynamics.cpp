@@ -87,8 +87,9 @@ void FrictionTorques(const Model& model, const Eigen::Ref<const Vector>& qd, Vec
   const double vs = model.coulomb_smoothing_velocity();
   f.resize(n);
   for (int i = 0; i < n; ++i) {
+    const double c = model.theta()[StandardIndex(i, StandardParam::kCoulomb)];
     f[i] = model.theta()[StandardIndex(i, StandardParam::kViscous)] * qd[i] +
-           model.theta()[StandardIndex(i, StandardParam::kCoulomb)] * std::tanh(qd[i] / vs);
+           (c != 0.0 ? c * std::tanh(qd[i] / vs) : 0.0);  // tanh costs more than the rest
   }
 }
 

@@ -73,13 +73,9 @@ OperationalController::OperationalController(const Model& model,
   // Size the workspace once; Compute() only writes into it.
   M_.setZero(n, n);
   J_.setZero(n, n);
-  H_.setZero(n, n);
   H1_.setZero(n, n - r);
-  H2_.setZero(n, r);
   M2_.setZero(n - r, n);
   M2H1_.setZero(n - r, n - r);
-  lu_j_ = Eigen::PartialPivLU<Matrix>(Matrix::Identity(n, n));
-  lu_c_ = Eigen::PartialPivLU<Matrix>(Matrix::Identity(std::max(n - r, 1), std::max(n - r, 1)));
   out_.tau.setZero(n);
   out_.command.setZero(r);
   out_.error.setZero(r);
@@ -121,7 +117,7 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
   InertiaAndBias(model_, q, qd, links_, M_, b_);
   coords_.Evaluate(links_, q, &p_, &J_, &jdqd_);
 
-  lu_j_.compute(J_);
+  lu_j_.Compute(J_);
   const double det_j = lu_j_.determinant();
   out_.singularity.det_jacobian = det_j;
   out_.singularity.jacobian_measure = HadamardRatio(J_, det_j);
@@ -132,13 +128,17 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
     out_.status = ControlStatus::kKinematicSingularity;
     return out_;
   }
-  H_ = lu_j_.inverse();
-  for (int k = 0; k < m; ++k) H1_.col(k) = H_.col(compensating_[k]);
-  for (int k = 0; k < r; ++k) H2_.col(k) = H_.col(controlled_[k]);
+  // Only the columns H1 = J⁻¹ E_x are needed explicitly; H2 a - H J̇q̇ is one more solve.
+  for (int k = 0; k < m; ++k) {
+    unit_.setZero(n);
+    unit_[compensating_[k]] = 1.0;
+    lu_j_.Solve(unit_, column_);
+    H1_.col(k) = column_;
+  }
   for (int k = 0; k < m; ++k) M2_.row(k) = M_.row(model_.passive_joints()[k]);
-  M2H1_.noalias() = M2_ * H1_;
+  M2H1_.noalias() = M2_.lazyProduct(H1_);
   if (m > 0) {
-    lu_c_.compute(M2H1_);
+    lu_c_.Compute(M2H1_);
     out_.singularity.det_coupling = lu_c_.determinant();
   } else {
     out_.singularity.det_coupling = 1.0;
@@ -156,15 +156,16 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
   }
   pid_.Command(out_.error, edot, ydd_desired, dt, out_.command);
 
-  // Eq. 13-14.
-  w_.noalias() = H2_ * out_.command;
-  w_.noalias() -= H_ * jdqd_;
+  // Eq. 13-14: w = H2 a - H J̇q̇ = J⁻¹ (E_y a - J̇q̇).
+  unit_ = -jdqd_;
+  for (int k = 0; k < r; ++k) unit_[controlled_[k]] += out_.command[k];
+  lu_j_.Solve(unit_, w_);
   qdd_ = w_;
   if (m > 0) {
     Vector rhs(m);
     for (int k = 0; k < m; ++k) rhs[k] = -(M2_.row(k).dot(w_) + b_[model_.passive_joints()[k]]);
-    xdd_ = lu_c_.solve(rhs);
-    qdd_.noalias() += H1_ * xdd_;
+    lu_c_.Solve(rhs, xdd_);
+    qdd_.noalias() += H1_.lazyProduct(xdd_);
   }
   for (int k = 0; k < r; ++k) {
     const int i = model_.active_joints()[k];

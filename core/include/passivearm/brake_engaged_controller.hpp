@@ -12,11 +12,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/LU>
-
 #include "passivearm/controller.hpp"
 #include "passivearm/feedback_options.hpp"
 #include "passivearm/operational_coordinates.hpp"
+#include "passivearm/small_lu.hpp"
 #include "passivearm/trajectory.hpp"
 
 namespace passivearm {
@@ -58,7 +57,7 @@ class BrakeEngagedController final : public Controller {
   ControlOutput out_;
   Matrix M_, J_, Jya_;
   Vector b_, p_, jdqd_, qd_locked_, qdd_, yd_, ydv_, ydd_;
-  Eigen::PartialPivLU<Matrix> lu_;
+  SmallLu lu_;
   LinkStates links_;
 };
 

@@ -3,7 +3,7 @@
 // With M1, b1 the active rows and M2, b2 the passive rows of M q̈ + b = u, H = J⁻¹ split into
 // H1 (columns of the n - r compensating coordinates x) and H2 (columns of the r controlled
 // coordinates y), and a the PID command of eq. 15:
-//   w  = H2 a - H J̇q̇
+//   w  = H2 a - H J̇q̇  (computed as J⁻¹ (E_y a - J̇q̇), with H1 the only explicit columns of H)
 //   ẍ  = -(M2 H1)⁻¹ (M2 w + b2)                       (eq. 13 with ÿ_d = a)
 //   τ  = M1 (w + H1 ẍ) + b1                            (eq. 14, same value, fewer products)
 // The passive rows then hold by construction, and ÿ = a (eq. 16) when the model is exact.
@@ -15,13 +15,12 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/LU>
-
 #include "passivearm/controller.hpp"
 #include "passivearm/feedback_options.hpp"
 #include "passivearm/model.hpp"
 #include "passivearm/operational_coordinates.hpp"
 #include "passivearm/pid.hpp"
+#include "passivearm/small_lu.hpp"
 #include "passivearm/trajectory.hpp"
 
 namespace passivearm {
@@ -74,9 +73,9 @@ class OperationalController final : public Controller {
   double last_time_ = 0.0;
   ControlOutput out_;
   // Workspace, sized once.
-  Matrix M_, J_, H_, H1_, H2_, M2_, M2H1_;
-  Vector b_, p_, jdqd_, yd_, ydv_, ydd_, w_, xdd_, qdd_, full_;
-  Eigen::PartialPivLU<Matrix> lu_j_, lu_c_;
+  Matrix M_, J_, H1_, M2_, M2H1_;
+  Vector b_, p_, jdqd_, yd_, ydv_, ydd_, w_, xdd_, qdd_, unit_, column_;
+  SmallLu lu_j_, lu_c_;
   LinkStates links_;
 };
 
