@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(passivearm VERSION 0.1.0 LANGUAGES CXX)
+project(passivearm VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +17,17 @@ include(GNUInstallDirs)
 
 # Every dependency is a Debian 12 package (scripts/setup-debian.sh).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode arkode nvecserial sunmatrixdense
+             sunlinsoldense sunnonlinsolnewton sunnonlinsolfixedpoint)
+find_package(Ceres 2.1 REQUIRED)
+find_package(HDF5 1.10 REQUIRED COMPONENTS C CXX)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+if(TARGET yaml-cpp::yaml-cpp)
+  set(PASSIVEARM_YAML yaml-cpp::yaml-cpp)
+else()
+  set(PASSIVEARM_YAML yaml-cpp)
+endif()
 
 add_library(passivearm_warnings INTERFACE)
 target_compile_options(passivearm_warnings INTERFACE -Wall -Wextra)
@@ -24,6 +35,7 @@ target_compile_options(passivearm_warnings INTERFACE -Wall -Wextra)
 set(PASSIVEARM_WARNINGS $<BUILD_INTERFACE:passivearm_warnings>)
 
 add_subdirectory(core)
+add_subdirectory(experiments)
 
 if(PASSIVEARM_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,5 @@
-# passivearm::core — physics and control laws. Depends on Eigen only: no YAML, HDF5 or CLI.
+# passivearm::core — physics, control laws and the simulated plant. Depends on Eigen and
+# SUNDIALS (the plant's integrators) only: no YAML, HDF5 or CLI.
 add_library(passivearm_core
   src/base_parameters.cpp
   src/brake_engaged_controller.cpp
@@ -16,6 +17,13 @@ add_library(passivearm_core
   src/pid.cpp
   src/random.cpp
   src/regressor.cpp
+  src/sim/actuator.cpp
+  src/sim/brake_schedule.cpp
+  src/sim/digital_loop.cpp
+  src/sim/ode_integrator.cpp
+  src/sim/plant.cpp
+  src/sim/recording.cpp
+  src/sim/sensors.cpp
   src/singularity_measure.cpp
   src/small_lu.cpp
   src/trajectory.cpp
@@ -25,7 +33,10 @@ set_target_properties(passivearm_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pa
 target_include_directories(passivearm_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(passivearm_core PUBLIC Eigen3::Eigen PRIVATE ${PASSIVEARM_WARNINGS})
+target_link_libraries(passivearm_core PUBLIC Eigen3::Eigen
+  PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolnewton SUNDIALS::sunnonlinsolfixedpoint
+          ${PASSIVEARM_WARNINGS})
 
 install(TARGETS passivearm_core EXPORT passivearmTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,10 +1,10 @@
 #include "passivearm/dynamics.hpp"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "passivearm/link_states.hpp"
 #include "passivearm/parameters.hpp"
+#include "passivearm/small_lu.hpp"
 
 namespace passivearm {
 namespace {
@@ -137,32 +137,39 @@ void InertiaAndBias(const Model& model, const Eigen::Ref<const Vector>& q,
   b += f;
 }
 
+bool SolveFreeAccelerations(const Matrix& M, const Vector& b, const Eigen::Ref<const Vector>& u,
+                            JointMask locked, Vector& qdd) {
+  const int n = static_cast<int>(M.rows());
+  int free_joints[kMaxJoints];
+  int nf = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!(locked & (JointMask{1} << i))) free_joints[nf++] = i;
+  }
+  qdd.setZero(n);
+  if (nf == 0) return true;
+  Matrix Mff(nf, nf);
+  Vector rhs(nf), x;
+  for (int a = 0; a < nf; ++a) {
+    rhs[a] = u[free_joints[a]] - b[free_joints[a]];
+    for (int c = 0; c < nf; ++c) Mff(a, c) = M(free_joints[a], free_joints[c]);
+  }
+  SmallLu lu;
+  lu.Compute(Mff);
+  if (lu.determinant() == 0.0) return false;
+  lu.Solve(rhs, x);
+  for (int a = 0; a < nf; ++a) qdd[free_joints[a]] = x[a];
+  return true;
+}
+
 void ForwardDynamics(const Model& model, const Eigen::Ref<const Vector>& q,
                      const Eigen::Ref<const Vector>& qd, const Eigen::Ref<const Vector>& u,
                      JointMask locked, Vector& qdd, Vector* brake_torque) {
   const int n = model.dof();
   Matrix M;
   Vector b;
-  InertiaMatrix(model, q, M);
-  BiasForces(model, q, qd, b);
-  IndexList free_joints(n);
-  int nf = 0;
-  for (int i = 0; i < n; ++i) {
-    if (!(locked & (JointMask{1} << i))) free_joints[nf++] = i;
-  }
-  free_joints.conservativeResize(nf);
-  qdd.setZero(n);
-  if (nf > 0) {
-    Matrix Mff(nf, nf);
-    Vector rhs(nf);
-    for (int a = 0; a < nf; ++a) {
-      rhs[a] = u[free_joints[a]] - b[free_joints[a]];
-      for (int c = 0; c < nf; ++c) Mff(a, c) = M(free_joints[a], free_joints[c]);
-    }
-    Eigen::LLT<Matrix> llt(Mff);
-    const Vector x = llt.solve(rhs);
-    for (int a = 0; a < nf; ++a) qdd[free_joints[a]] = x[a];
-  }
+  LinkStates s;
+  InertiaAndBias(model, q, qd, s, M, b);
+  SolveFreeAccelerations(M, b, u, locked, qdd);
   if (brake_torque) {
     brake_torque->setZero(n);
     if (locked) {

@@ -41,7 +41,7 @@ class BrakeEngagedController final : public Controller {
   void Reset() override;
   const Model& model() const { return model_; }
   void SetParameters(const ParamVector& theta) { model_ = model_.WithTheta(theta); }
-  PidLaw& pid() { return pid_; }
+  PidLaw& pid() override { return pid_; }
   const IndexList& controlled() const { return controlled_; }
 
  private:

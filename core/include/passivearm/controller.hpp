@@ -2,6 +2,7 @@
 // Controller interface the digital loop (or a real arm's control thread) calls.
 #pragma once
 
+#include "passivearm/pid.hpp"
 #include "passivearm/types.hpp"
 
 namespace passivearm {
@@ -51,6 +52,8 @@ class Controller {
   virtual const ControlOutput& Step(double t, const Vector& q, const Vector& qd) = 0;
   // Forget the integrator state and the time of the last step.
   virtual void Reset() = 0;
+  // The PID on the controlled coordinates (for a bumpless hand-over between laws).
+  virtual PidLaw& pid() = 0;
 };
 
 }  // namespace passivearm

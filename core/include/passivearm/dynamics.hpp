@@ -51,6 +51,11 @@ void ForwardDynamics(const Model& model, const Eigen::Ref<const Vector>& q,
                      const Eigen::Ref<const Vector>& qd, const Eigen::Ref<const Vector>& u,
                      JointMask locked, Vector& qdd, Vector* brake_torque = nullptr);
 
+// The same solve from M and b already computed: q̈_F = M_FF⁻¹ (u - b)_F, q̈ = 0 on locked
+// joints. Returns false if M_FF is singular (q̈ is then zero).
+bool SolveFreeAccelerations(const Matrix& M, const Vector& b, const Eigen::Ref<const Vector>& u,
+                            JointMask locked, Vector& qdd);
+
 // ½ q̇ᵀ M(q) q̇.
 double KineticEnergy(const Model& model, const Eigen::Ref<const Vector>& q,
                      const Eigen::Ref<const Vector>& qd);

@@ -46,7 +46,7 @@ class JointSpaceController final : public Controller {
   void Reset() override { law_.Reset(); }
   const Model& model() const { return law_.model(); }
   void SetParameters(const ParamVector& theta) { law_.SetParameters(theta); }
-  PidLaw& pid() { return law_.pid(); }
+  PidLaw& pid() override { return law_.pid(); }
   // Joint indices of ψ (as indices into p = q).
   const IndexList& psi() const { return law_.controlled(); }
 

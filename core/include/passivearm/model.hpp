@@ -14,6 +14,8 @@ namespace passivearm {
 
 class Model {
  public:
+  // An empty placeholder (dof 0) to be assigned from FromDescription().
+  Model() = default;
   // Validates the description; throws InvalidInput naming the bad field.
   static Model FromDescription(const ChainDescription& description);
 
@@ -38,7 +40,6 @@ class Model {
   Model WithTheta(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
 
  private:
-  Model() = default;
 
   int dof_ = 0;
   Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxJoints, 1> active_mask_;

@@ -58,7 +58,7 @@ class OperationalController final : public Controller {
   // Indices into p of the controlled (y) and compensating (x) coordinates.
   const IndexList& controlled() const { return controlled_; }
   const IndexList& compensating() const { return compensating_; }
-  PidLaw& pid() { return pid_; }
+  PidLaw& pid() override { return pid_; }
   const Options& options() const { return options_; }
 
  private:

@@ -1,0 +1,77 @@
+// The digital control loop that joins plant, sensors, controller, actuator and recording.
+//
+// At every sample t_k = k T (k = 0..N-1, N = round(duration / T) + 1): timed plant events take
+// effect, the brake schedule is applied, the sensors sample the plant, the law for the current
+// brake phase computes a torque, the actuator shapes it (after an optional one-sample delay:
+// the torque computed at t_k then acts over [t_{k+1}, t_{k+2})), the sample is recorded, and the
+// plant is integrated to t_{k+1} with that torque held.
+//
+// While every passive joint is braked the brake-engaged law runs, otherwise the released law;
+// at a switch the new law starts from the old law's integral (bumpless hand-over).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "passivearm/controller.hpp"
+#include "passivearm/operational_coordinates.hpp"
+#include "passivearm/random.hpp"
+#include "passivearm/sim/actuator.hpp"
+#include "passivearm/sim/brake_schedule.hpp"
+#include "passivearm/sim/plant.hpp"
+#include "passivearm/sim/recording.hpp"
+#include "passivearm/sim/sensors.hpp"
+#include "passivearm/trajectory.hpp"
+
+namespace passivearm {
+
+struct LoopOptions {
+  double sample_time = 0.002;    // s
+  double duration = 3.0;         // s
+  bool delay_one_sample = false; // computation delay of one sample
+  std::uint64_t seed = 1;        // of sensor and actuator noise
+  void Validate() const;         // throws InvalidInput naming the field
+  int num_samples() const;
+};
+
+// A change of the plant's parameters at a given time (e.g. a payload attached).
+struct PlantEvent {
+  double time = 0.0;
+  Model model;
+  std::string description;
+};
+
+struct LoopResult {
+  std::string status = "ok";  // "ok", or why the run stopped
+  std::string message;
+  int samples = 0;
+};
+
+struct LoopParts {
+  Plant* plant = nullptr;
+  Sensors* sensors = nullptr;
+  Actuator* actuator = nullptr;
+  Controller* released = nullptr;  // the law while any passive joint is free
+  Controller* braked = nullptr;    // the law while all passive joints are braked (may be null)
+  const Reference* reference = nullptr;       // of the controlled coordinates (for the record)
+  const OperationalCoordinates* coordinates = nullptr;
+  IndexList controlled;                       // indices into p of the controlled coordinates
+  BrakeSchedule brakes;
+  std::vector<PlantEvent> events;             // increasing times
+};
+
+class DigitalLoop {
+ public:
+  DigitalLoop(const LoopOptions& options, LoopParts parts);
+  // Runs to the end or to the first refused control step / integrator failure; `progress`
+  // (may be empty) is called with the fraction done every 1% of samples.
+  LoopResult Run(Recording& recording, const std::function<void(double)>& progress = {});
+
+ private:
+  LoopOptions options_;
+  LoopParts parts_;
+};
+
+}  // namespace passivearm

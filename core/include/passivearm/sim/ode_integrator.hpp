@@ -1,0 +1,70 @@
+// The ODE integrators of the plant, all from SUNDIALS 6.4 (this file pair is the only place
+// that touches the SUNDIALS API; every handle is owned by an RAII type inside the .cpp).
+//
+// - kCvodeAdams: CVODE, Adams-Moulton with fixed-point iteration (the reference integrator).
+// - kCvodeBdf:   CVODE, BDF with Newton iteration and a dense linear solver (stiff plants).
+// - kArkodeErk:  ARKODE ERKStep, explicit Dormand-Prince 5(4), adaptive or with a fixed step.
+//
+// The right-hand side is an OdeRhs; its Evaluate() is called from C and must not throw (it is
+// noexcept, and returns a code: 0 ok, > 0 recoverable, < 0 fatal).
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace passivearm {
+
+class OdeRhs {
+ public:
+  virtual ~OdeRhs() = default;
+  virtual int Evaluate(double t, const double* y, double* ydot) noexcept = 0;
+};
+
+enum class IntegratorMethod { kCvodeAdams, kCvodeBdf, kArkodeErk };
+
+const char* ToString(IntegratorMethod method);
+// "cvode_adams", "cvode_bdf", "arkode_erk"; throws InvalidInput naming `field`.
+IntegratorMethod ParseIntegratorMethod(const std::string& name, const std::string& field);
+
+struct IntegratorOptions {
+  IntegratorMethod method = IntegratorMethod::kCvodeAdams;
+  double rtol = 1e-10;  // relative tolerance (adaptive methods)
+  double atol = 1e-12;  // absolute tolerance, rad and rad/s
+  // kArkodeErk only: a fixed step in s (0: adaptive with rtol/atol). A fixed step should divide
+  // the sample time; it is shortened at sample instants.
+  double fixed_step = 0.0;
+  long max_steps = 100000;  // per Advance()
+
+  void Validate() const;  // throws InvalidInput naming the field
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_evals = 0;
+  long reinits = 0;
+};
+
+class OdeIntegrator {
+ public:
+  // `rhs` must outlive the integrator.
+  OdeIntegrator(int size, OdeRhs* rhs, const IntegratorOptions& options);
+  ~OdeIntegrator();
+  OdeIntegrator(const OdeIntegrator&) = delete;
+  OdeIntegrator& operator=(const OdeIntegrator&) = delete;
+
+  // Restarts the method at (t, y): call after every discontinuity (new torque, brake switch).
+  // Returns false with error() set on failure.
+  bool Reset(double t, const double* y);
+  // Integrates to exactly t_out and writes the state to y. Returns false with error() set.
+  bool Advance(double t_out, double* y);
+
+  const std::string& error() const;
+  IntegratorStats stats() const;
+  const IntegratorOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace passivearm

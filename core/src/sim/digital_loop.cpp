@@ -1,0 +1,132 @@
+#include "passivearm/sim/digital_loop.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "passivearm/error.hpp"
+
+namespace passivearm {
+
+void LoopOptions::Validate() const {
+  Require(std::isfinite(sample_time) && sample_time > 0.0, "sample_time", "a time > 0 s",
+          sample_time);
+  Require(std::isfinite(duration) && duration >= sample_time, "duration",
+          "a time >= sample_time (" + std::to_string(sample_time) + " s)", duration);
+  Require(duration / sample_time <= 1e8, "duration", "at most 1e8 samples",
+          duration / sample_time);
+}
+
+int LoopOptions::num_samples() const {
+  return static_cast<int>(std::llround(duration / sample_time)) + 1;
+}
+
+DigitalLoop::DigitalLoop(const LoopOptions& options, LoopParts parts)
+    : options_(options), parts_(std::move(parts)) {
+  options_.Validate();
+  PASSIVEARM_CHECK(parts_.plant && parts_.sensors && parts_.actuator && parts_.released &&
+                   parts_.reference && parts_.coordinates);
+  PASSIVEARM_CHECK(parts_.controlled.size() == parts_.reference->size());
+}
+
+LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& progress) {
+  Plant& plant = *parts_.plant;
+  const Model& structure = plant.model();
+  const int n = structure.dof(), r = static_cast<int>(parts_.controlled.size());
+  const int N = options_.num_samples();
+  const double T = options_.sample_time;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  JointMask passive = 0, active = 0;
+  for (int k = 0; k < structure.num_passive(); ++k) passive |= JointMask{1} << structure.passive_joints()[k];
+  active = ((JointMask{1} << n) - 1) & ~passive;
+
+  rec.Allocate(N, n, r);
+  rec.coordinate_names = parts_.coordinates->Names();
+  Random rng(options_.seed);
+  LoopResult result;
+  Vector qm, qdm, applied, previous = Vector::Zero(n), p, ref_pos, ref_vel, ref_acc;
+  size_t next_event = 0;
+  Controller* current = nullptr;
+  const int progress_every = std::max(1, N / 100);
+
+  for (int k = 0; k < N; ++k) {
+    const double t = k * T;
+    while (next_event < parts_.events.size() && parts_.events[next_event].time <= t + 5e-10) {
+      plant.SetModel(parts_.events[next_event].model);
+      ++next_event;
+    }
+    const JointMask engaged = parts_.brakes.EngagedAt(t);
+    if (engaged != plant.engaged()) plant.SetBrakes(engaged);
+    const bool all_braked = passive != 0 && (engaged & passive) == passive && parts_.braked;
+    Controller* law = all_braked ? parts_.braked : parts_.released;
+    if (law != current) {
+      // Bumpless hand-over: the new law continues the integral of the old one.
+      Vector integral;
+      const bool carry = current && current->pid().size() == law->pid().size();
+      if (carry) integral = current->pid().integral();
+      law->Reset();
+      if (carry) law->pid().SetIntegral(integral);
+      current = law;
+    }
+
+    parts_.sensors->Measure(plant.q(), plant.qd(), rng, qm, qdm);
+    const ControlOutput& out = law->Step(t, qm, qdm);
+    const Vector& command = out.tau;
+    parts_.actuator->Apply(options_.delay_one_sample ? previous : command, active, rng, applied);
+
+    // Record sample k.
+    rec.time[k] = t;
+    rec.state_q.row(k) = plant.q().transpose();
+    rec.state_qd.row(k) = plant.qd().transpose();
+    rec.measured_q.row(k) = qm.transpose();
+    rec.measured_qd.row(k) = qdm.transpose();
+    rec.tau.row(k) = command.transpose();
+    rec.tau_applied.row(k) = applied.transpose();
+    for (int i = 0; i < n; ++i) rec.brake(k, i) = (plant.engaged() >> i) & 1u;
+    parts_.coordinates->Evaluate(plant.q(), plant.qd(), &p, nullptr, nullptr);
+    rec.p.row(k) = p.transpose();
+    parts_.coordinates->Evaluate(qm, qdm, &p, nullptr, nullptr);
+    rec.measured_p.row(k) = p.transpose();
+    parts_.reference->Evaluate(t, ref_pos, ref_vel, ref_acc);
+    rec.ref_p.row(k) = ref_pos.transpose();
+    rec.ref_pd.row(k) = ref_vel.transpose();
+    rec.ref_pdd.row(k) = ref_acc.transpose();
+    for (int c = 0; c < r; ++c) rec.ref_coordinate(k, c) = parts_.controlled[c];
+    if (all_braked) {
+      rec.singularity[k] = rec.det_m2h1[k] = rec.det_j[k] = nan;
+    } else {
+      rec.singularity[k] = out.singularity.coupling_measure;
+      rec.det_m2h1[k] = out.singularity.det_coupling;
+      rec.det_j[k] = out.singularity.det_jacobian;
+    }
+    rec.control_status[k] = static_cast<int>(out.status);
+    rec.kinetic_energy[k] = plant.KineticEnergy();
+    rec.work_in[k] = plant.work_in();
+    rec.work_loss[k] = plant.work_loss();
+    rec.lock_loss[k] = plant.lock_loss();
+    result.samples = k + 1;
+
+    if (out.status != ControlStatus::kOk) {
+      result.status = ToString(out.status);
+      result.message = std::string("the ") + (all_braked ? "brake-engaged" : "released") +
+                       " law refused at t = " + std::to_string(t) + " s (" +
+                       ToString(out.status) + ", normalised measure " +
+                       std::to_string(out.singularity.coupling_measure) + ")";
+      break;
+    }
+    if (progress && (k % progress_every == 0)) progress(static_cast<double>(k) / N);
+    if (k == N - 1) break;
+    plant.SetTorque(applied);
+    if (!plant.Advance((k + 1) * T)) {
+      result.status = "integrator failure";
+      result.message = plant.error();
+      break;
+    }
+    previous = command;
+  }
+  rec.integrator = plant.stats();
+  rec.Truncate(result.samples);
+  if (progress) progress(1.0);
+  return result;
+}
+
+}  // namespace passivearm

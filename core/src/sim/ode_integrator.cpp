@@ -1,0 +1,241 @@
+#include "passivearm/sim/ode_integrator.hpp"
+
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+#include <sunnonlinsol/sunnonlinsol_newton.h>
+
+#include <cmath>
+#include <string>
+
+#include "passivearm/error.hpp"
+
+namespace passivearm {
+namespace {
+
+// RAII owners of SUNDIALS handles.
+struct ContextDeleter {
+  void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
+};
+struct VectorDeleter {
+  void operator()(_generic_N_Vector* v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(_generic_SUNMatrix* m) const { SUNMatDestroy(m); }
+};
+struct LinearSolverDeleter {
+  void operator()(_generic_SUNLinearSolver* s) const { SUNLinSolFree(s); }
+};
+struct NonlinearSolverDeleter {
+  void operator()(_generic_SUNNonlinearSolver* s) const { SUNNonlinSolFree(s); }
+};
+struct CvodeDeleter {
+  void operator()(void* mem) const { CVodeFree(&mem); }
+};
+struct ErkDeleter {
+  void operator()(void* mem) const { ERKStepFree(&mem); }
+};
+
+using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+using VectorPtr = std::unique_ptr<_generic_N_Vector, VectorDeleter>;
+using MatrixPtr = std::unique_ptr<_generic_SUNMatrix, MatrixDeleter>;
+using LinearSolverPtr = std::unique_ptr<_generic_SUNLinearSolver, LinearSolverDeleter>;
+using NonlinearSolverPtr = std::unique_ptr<_generic_SUNNonlinearSolver, NonlinearSolverDeleter>;
+using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
+using ErkPtr = std::unique_ptr<void, ErkDeleter>;
+
+// The C callback: never lets anything escape into SUNDIALS.
+int RhsTrampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* rhs = static_cast<OdeRhs*>(user);
+  return rhs->Evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+}  // namespace
+
+const char* ToString(IntegratorMethod method) {
+  switch (method) {
+    case IntegratorMethod::kCvodeAdams:
+      return "cvode_adams";
+    case IntegratorMethod::kCvodeBdf:
+      return "cvode_bdf";
+    case IntegratorMethod::kArkodeErk:
+      return "arkode_erk";
+  }
+  return "?";
+}
+
+IntegratorMethod ParseIntegratorMethod(const std::string& name, const std::string& field) {
+  if (name == "cvode_adams") return IntegratorMethod::kCvodeAdams;
+  if (name == "cvode_bdf") return IntegratorMethod::kCvodeBdf;
+  if (name == "arkode_erk") return IntegratorMethod::kArkodeErk;
+  ThrowExpected(field, "one of cvode_adams, cvode_bdf, arkode_erk", "'" + name + "'");
+}
+
+void IntegratorOptions::Validate() const {
+  Require(std::isfinite(rtol) && rtol > 0.0 && rtol < 1.0, "rtol", "a tolerance in (0, 1)", rtol);
+  Require(std::isfinite(atol) && atol > 0.0, "atol", "a tolerance > 0", atol);
+  Require(std::isfinite(fixed_step) && fixed_step >= 0.0, "fixed_step", "a step >= 0 s",
+          fixed_step);
+  Require(fixed_step == 0.0 || method == IntegratorMethod::kArkodeErk, "fixed_step",
+          "0 unless the method is arkode_erk", fixed_step);
+  Require(max_steps > 0, "max_steps", "a count > 0", max_steps);
+}
+
+struct OdeIntegrator::Impl {
+  int size = 0;
+  OdeRhs* rhs = nullptr;
+  IntegratorOptions options;
+  ContextPtr context;
+  VectorPtr y;
+  MatrixPtr matrix;
+  LinearSolverPtr linear_solver;
+  NonlinearSolverPtr nonlinear_solver;
+  CvodePtr cvode;
+  ErkPtr erk;
+  bool initialised = false;
+  double t = 0.0;
+  std::string error;
+  IntegratorStats done;  // counters of the runs before the last re-initialisation
+
+  bool Fail(const std::string& what, int flag) {
+    error = what + " failed with flag " + std::to_string(flag);
+    return false;
+  }
+
+  IntegratorStats Current() const {
+    IntegratorStats s = done;
+    long steps = 0, rhs_evals = 0;
+    if (cvode) {
+      CVodeGetNumSteps(cvode.get(), &steps);
+      CVodeGetNumRhsEvals(cvode.get(), &rhs_evals);
+    } else if (erk) {
+      ERKStepGetNumSteps(erk.get(), &steps);
+      ERKStepGetNumRhsEvals(erk.get(), &rhs_evals);
+    }
+    s.steps += steps;
+    s.rhs_evals += rhs_evals;
+    return s;
+  }
+};
+
+OdeIntegrator::OdeIntegrator(int size, OdeRhs* rhs, const IntegratorOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  options.Validate();
+  Require(size > 0, "size", "a state size > 0", size);
+  PASSIVEARM_CHECK(rhs != nullptr);
+  impl_->size = size;
+  impl_->rhs = rhs;
+  impl_->options = options;
+  SUNContext ctx = nullptr;
+  PASSIVEARM_CHECK(SUNContext_Create(nullptr, &ctx) == 0);
+  impl_->context.reset(ctx);
+  impl_->y.reset(N_VNew_Serial(size, ctx));
+  PASSIVEARM_CHECK(impl_->y != nullptr);
+  N_VConst(0.0, impl_->y.get());
+}
+
+OdeIntegrator::~OdeIntegrator() {
+  // Solvers reference the context: free them first, the context last.
+  if (impl_) {
+    impl_->cvode.reset();
+    impl_->erk.reset();
+    impl_->nonlinear_solver.reset();
+    impl_->linear_solver.reset();
+    impl_->matrix.reset();
+    impl_->y.reset();
+    impl_->context.reset();
+  }
+}
+
+bool OdeIntegrator::Reset(double t, const double* y0) {
+  Impl& s = *impl_;
+  double* y = N_VGetArrayPointer(s.y.get());
+  for (int i = 0; i < s.size; ++i) y[i] = y0[i];
+  s.t = t;
+  const IntegratorOptions& o = s.options;
+  if (!s.initialised) {
+    SUNContext ctx = s.context.get();
+    if (o.method == IntegratorMethod::kArkodeErk) {
+      s.erk.reset(ERKStepCreate(RhsTrampoline, t, s.y.get(), ctx));
+      if (!s.erk) return s.Fail("ERKStepCreate", -1);
+      void* mem = s.erk.get();
+      int f = ERKStepSetUserData(mem, s.rhs);
+      if (f == 0) f = ERKStepSetTableNum(mem, ARKODE_DORMAND_PRINCE_7_4_5);
+      if (f == 0) f = ERKStepSStolerances(mem, o.rtol, o.atol);
+      if (f == 0) f = ERKStepSetMaxNumSteps(mem, o.max_steps);
+      if (f == 0 && o.fixed_step > 0.0) f = ERKStepSetFixedStep(mem, o.fixed_step);
+      if (f != 0) return s.Fail("ERKStep set-up", f);
+    } else {
+      const bool adams = o.method == IntegratorMethod::kCvodeAdams;
+      s.cvode.reset(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx));
+      if (!s.cvode) return s.Fail("CVodeCreate", -1);
+      void* mem = s.cvode.get();
+      int f = CVodeInit(mem, RhsTrampoline, t, s.y.get());
+      if (f == 0) f = CVodeSetUserData(mem, s.rhs);
+      if (f == 0) f = CVodeSStolerances(mem, o.rtol, o.atol);
+      if (f == 0) f = CVodeSetMaxNumSteps(mem, o.max_steps);
+      if (f != 0) return s.Fail("CVode set-up", f);
+      if (adams) {
+        // Adams needs the fixed-point solver set explicitly.
+        s.nonlinear_solver.reset(SUNNonlinSol_FixedPoint(s.y.get(), 0, ctx));
+        f = CVodeSetNonlinearSolver(mem, s.nonlinear_solver.get());
+      } else {
+        s.matrix.reset(SUNDenseMatrix(s.size, s.size, ctx));
+        s.linear_solver.reset(SUNLinSol_Dense(s.y.get(), s.matrix.get(), ctx));
+        f = CVodeSetLinearSolver(mem, s.linear_solver.get(), s.matrix.get());
+        if (f == 0) {
+          s.nonlinear_solver.reset(SUNNonlinSol_Newton(s.y.get(), ctx));
+          f = CVodeSetNonlinearSolver(mem, s.nonlinear_solver.get());
+        }
+      }
+      if (f != 0) return s.Fail("CVode solver set-up", f);
+    }
+    s.initialised = true;
+    return true;
+  }
+  s.done = s.Current();
+  s.done.reinits += 1;
+  int f;
+  if (s.erk) {
+    f = ERKStepReInit(s.erk.get(), RhsTrampoline, t, s.y.get());
+    if (f == 0 && o.fixed_step > 0.0) f = ERKStepSetFixedStep(s.erk.get(), o.fixed_step);
+  } else {
+    f = CVodeReInit(s.cvode.get(), t, s.y.get());
+  }
+  if (f != 0) return s.Fail("re-initialisation", f);
+  return true;
+}
+
+bool OdeIntegrator::Advance(double t_out, double* y_out) {
+  Impl& s = *impl_;
+  PASSIVEARM_CHECK(s.initialised);
+  if (!(t_out > s.t)) {
+    s.error = "Advance: t_out " + std::to_string(t_out) + " is not after t " + std::to_string(s.t);
+    return false;
+  }
+  double t_reached = s.t;
+  int f;
+  if (s.erk) {
+    // Re-set the stop time every call: re-initialisation keeps the old one.
+    f = ERKStepSetStopTime(s.erk.get(), t_out);
+    if (f == 0) f = ERKStepEvolve(s.erk.get(), t_out, s.y.get(), &t_reached, ARK_NORMAL);
+  } else {
+    f = CVodeSetStopTime(s.cvode.get(), t_out);
+    if (f == 0) f = CVode(s.cvode.get(), t_out, s.y.get(), &t_reached, CV_NORMAL);
+  }
+  if (f < 0) return s.Fail(s.erk ? "ERKStepEvolve" : "CVode", f);
+  s.t = t_out;
+  const double* y = N_VGetArrayPointer(s.y.get());
+  for (int i = 0; i < s.size; ++i) y_out[i] = y[i];
+  return true;
+}
+
+const std::string& OdeIntegrator::error() const { return impl_->error; }
+IntegratorStats OdeIntegrator::stats() const { return impl_->Current(); }
+const IntegratorOptions& OdeIntegrator::options() const { return impl_->options; }
+
+}  // namespace passivearm

@@ -1,0 +1,35 @@
+# passivearm::experiments — everything a user touches: YAML configs, HDF5 results, the runner,
+# metrics, the report, and the passivearm CLI. The only module that knows YAML, HDF5 and CLI11.
+add_library(passivearm_experiments
+  src/config_yaml.cpp
+  src/experiment.cpp
+  src/metrics.cpp
+  src/reproduce.cpp
+  src/result_file.cpp
+  src/runner.cpp
+  src/yaml_reader.cpp
+)
+add_library(passivearm::experiments ALIAS passivearm_experiments)
+set_target_properties(passivearm_experiments PROPERTIES EXPORT_NAME experiments)
+target_include_directories(passivearm_experiments PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(passivearm_experiments
+  PUBLIC passivearm::core ${PASSIVEARM_YAML}
+  PRIVATE hdf5::hdf5_cpp hdf5::hdf5 ${PASSIVEARM_WARNINGS})
+target_compile_definitions(passivearm_experiments PRIVATE
+  PASSIVEARM_VERSION="${PROJECT_VERSION}"
+  PASSIVEARM_SOURCE_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  PASSIVEARM_INSTALLED_CONFIGS="${CMAKE_INSTALL_FULL_DATADIR}/passivearm/configs"
+  PASSIVEARM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/python/plot_results.py")
+
+add_executable(passivearm cli/main.cpp)
+target_link_libraries(passivearm PRIVATE passivearm::experiments CLI11::CLI11 ${PASSIVEARM_WARNINGS})
+
+install(TARGETS passivearm_experiments EXPORT passivearmTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS passivearm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/passivearm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/configs)
+install(DIRECTORY python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/python)

@@ -1,0 +1,96 @@
+// passivearm: the command-line interface (CLI11 lives in this file only).
+//
+// Exit status: 0 success, 1 a run failed (its status is not "ok"), 2 bad input.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/reproduce.hpp"
+#include "passivearm/experiments/runner.hpp"
+#include "passivearm/experiments/yaml_reader.hpp"
+
+namespace {
+
+using namespace passivearm::experiments;
+
+void ProgressBar(const std::string& name, double fraction) {
+  if (!isatty(fileno(stderr))) return;
+  const int width = 30, filled = static_cast<int>(fraction * width);
+  std::fprintf(stderr, "\r  %-24s [%.*s%*s] %3d%%", name.c_str(), filled,
+               "##############################", width - filled, "", static_cast<int>(fraction * 100));
+  if (fraction >= 1.0) std::fprintf(stderr, "\r%*s\r", width + 40, "");
+  std::fflush(stderr);
+}
+
+int Run(const std::vector<std::string>& configs, const std::string& out, bool overwrite) {
+  // Load every config first: a bad one stops everything before anything runs.
+  std::vector<LoadedConfig> loaded;
+  for (const auto& path : configs) loaded.push_back(LoadExperimentFile(path));
+  int failures = 0;
+  for (const LoadedConfig& lc : loaded) {
+    RunOptions o;
+    o.output_dir = out;
+    o.overwrite = overwrite;
+    o.progress = [&](double f) { ProgressBar(lc.config.name, f); };
+    const RunReport r = RunExperiment(lc.config, lc.source, o);
+    std::printf("%s: %s (%d samples, %.3f s) -> %s\n", lc.config.name.c_str(), r.status.c_str(),
+                r.samples, r.wall_seconds, r.output_path.c_str());
+    if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
+    std::printf("%s", FormatMetrics(r.metrics).c_str());
+    if (r.status != "ok") ++failures;
+  }
+  return failures ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"passivearm: manipulators with passive joints (Arai & Tachi 1991 and beyond)"};
+  app.set_version_flag("--version", Version());
+  app.require_subcommand(1);
+
+  std::vector<std::string> configs;
+  std::string out = "out";
+  bool overwrite = false;
+  CLI::App* run = app.add_subcommand("run", "Run experiment configs; one HDF5 result per config");
+  run->add_option("CONFIG", configs, "Experiment YAML files")->required()->check(CLI::ExistingFile);
+  run->add_option("-o,--output", out, "Output folder")->capture_default_str();
+  run->add_flag("--overwrite", overwrite, "Replace existing result files");
+
+  std::string reproduce_out = "out/reproduce";
+  std::string configs_dir;
+  bool skip_plots = false;
+  CLI::App* reproduce = app.add_subcommand("reproduce", "Run the paper's experiments and write report.md");
+  reproduce->add_option("-o,--output", reproduce_out, "Output folder")->capture_default_str();
+  reproduce->add_option("--configs", configs_dir, "Folder of the paper's configs (default: the shipped ones)");
+  reproduce->add_flag("--no-plots", skip_plots, "Do not call the plotting script");
+  reproduce->add_flag("--overwrite", overwrite, "Replace existing results");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (*run) return Run(configs, out, overwrite);
+    if (*reproduce) {
+      ReproduceOptions o;
+      o.output_dir = reproduce_out;
+      o.configs_dir = configs_dir;
+      o.plots = !skip_plots;
+      o.overwrite = overwrite;
+      return Reproduce(o);
+    }
+  } catch (const passivearm::InvalidInput& e) {
+    std::fprintf(stderr, "passivearm: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "passivearm: failed: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

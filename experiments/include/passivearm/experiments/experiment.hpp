@@ -1,0 +1,53 @@
+// An experiment built from its config: the plant's and the controller's models, sensors,
+// actuator, the laws for each brake phase, the reference, and the digital loop that joins them.
+// Building is where the config meets core: core's InvalidInput is re-thrown as ConfigError
+// with the config key and line.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "passivearm/controller.hpp"
+#include "passivearm/experiments/config.hpp"
+#include "passivearm/experiments/yaml_reader.hpp"
+#include "passivearm/operational_coordinates.hpp"
+#include "passivearm/sim/digital_loop.hpp"
+
+namespace passivearm::experiments {
+
+// The chain of a robot section with the plant's perturbations applied.
+ChainDescription PlantChain(const ExperimentConfig& config, const SourceMap& source);
+
+// Joint angles of the initial state (from q, or from tip + elbow for a 2-link arm).
+Vector InitialJointAngles(const ExperimentConfig& config, const Model& model,
+                          const SourceMap& source);
+
+class Experiment {
+ public:
+  Experiment(const ExperimentConfig& config, const SourceMap& source);
+
+  // Runs the loop into `recording`.
+  LoopResult Run(Recording& recording, const std::function<void(double)>& progress = {});
+
+  const ExperimentConfig& config() const { return config_; }
+  const Model& plant_model() const { return plant_model_; }
+  const Model& controller_model() const { return controller_model_; }
+  const OperationalCoordinates& coordinates() const { return *coordinates_; }
+  const IndexList& controlled() const { return controlled_; }
+  const IndexList& compensating() const { return compensating_; }
+
+ private:
+  ExperimentConfig config_;
+  Model plant_model_, controller_model_;
+  std::unique_ptr<OperationalCoordinates> coordinates_;
+  IndexList controlled_, compensating_;
+  std::shared_ptr<const Reference> reference_, braked_reference_;
+  std::unique_ptr<Controller> released_, braked_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Sensors> sensors_;
+  std::unique_ptr<Actuator> actuator_;
+  std::unique_ptr<DigitalLoop> loop_;
+};
+
+}  // namespace passivearm::experiments

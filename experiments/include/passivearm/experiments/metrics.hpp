@@ -1,0 +1,39 @@
+// Summary metrics of a run (docs/results.md gives the definitions with their units).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "passivearm/sim/recording.hpp"
+#include "passivearm/types.hpp"
+
+namespace passivearm::experiments {
+
+struct Metrics {
+  double final_window = 0.5;   // s
+  double settling_band = 1e-3; // coordinate unit
+  std::vector<std::string> controlled, compensating, joints;
+  // Per controlled coordinate: mean |y_d - y| over the final window, from the measured and from
+  // the true coordinate.
+  Eigen::VectorXd steady_state_error_measured, steady_state_error_true;
+  // Per controlled coordinate: sqrt(mean (y_d - y_true)^2) over the whole run.
+  Eigen::VectorXd rms_tracking_error;
+  // Per controlled coordinate: first time after which |y_d - y_true| stays within the band;
+  // NaN if it never settles.
+  Eigen::VectorXd settling_time;
+  // Per joint: max |τ| commanded.
+  Eigen::VectorXd max_abs_torque;
+  // Per compensating coordinate: least-squares slope of the true coordinate over the final
+  // window (unit/s).
+  Eigen::VectorXd drift_velocity;
+};
+
+Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
+                       const IndexList& compensating, double final_window, double settling_band);
+
+// A short human-readable summary, one line per coordinate.
+std::string FormatMetrics(const Metrics& m);
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,27 @@
+// `passivearm reproduce`: the paper's experiment set, the figures and report.md with the paper's
+// reported values beside the simulated ones.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace passivearm::experiments {
+
+struct ReproduceOptions {
+  std::string output_dir = "out/reproduce";
+  std::string configs_dir;  // empty: the shipped experiments/configs
+  bool plots = true;        // call the plotting script (Debian's /usr/bin/python3)
+  bool overwrite = false;
+};
+
+// The config names of the paper set, in report order.
+const std::vector<std::string>& PaperSet();
+
+// Folder of the shipped configs (source tree, or the installed share folder).
+std::string DefaultConfigsDir();
+
+// Runs everything and writes <output_dir>/report.md; returns the exit status (0, or 1 if a run
+// failed). Bad input throws.
+int Reproduce(const ReproduceOptions& options);
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,38 @@
+// Runs one experiment config end to end: load, build, simulate, compute metrics, write HDF5.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "passivearm/experiments/config.hpp"
+#include "passivearm/experiments/metrics.hpp"
+#include "passivearm/experiments/yaml_reader.hpp"
+
+namespace passivearm::experiments {
+
+struct RunOptions {
+  std::string output_dir = "out";
+  bool overwrite = false;
+  std::function<void(double)> progress;  // fraction done, may be empty
+};
+
+struct RunReport {
+  std::string config_path;
+  std::string output_path;
+  std::string status;   // "ok" or why the run stopped
+  std::string message;
+  Metrics metrics;
+  double wall_seconds = 0.0;
+  int samples = 0;
+};
+
+// Version string of this build.
+const char* Version();
+
+// Bad input (config, or an existing output without overwrite) throws InvalidInput/ConfigError
+// before anything is written. A run that stops early still writes its file (status says why).
+RunReport RunExperimentFile(const std::string& config_path, const RunOptions& options);
+RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
+                        const RunOptions& options);
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,504 @@
+#include "passivearm/experiments/config_yaml.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace passivearm::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+void RequirePositive(YamlMap& m, const std::string& key, double v) {
+  if (!(v > 0.0) || !std::isfinite(v)) {
+    m.Fail(key, "expected a finite value > 0, got " + std::to_string(v));
+  }
+}
+
+void RequireNonNegative(YamlMap& m, const std::string& key, double v) {
+  if (!(v >= 0.0) || !std::isfinite(v)) {
+    m.Fail(key, "expected a finite value >= 0, got " + std::to_string(v));
+  }
+}
+
+void ReadChainFields(YamlMap& m, ChainDescription& chain) {
+  if (m.Has("links") || m.Has("joints")) {
+    std::vector<YamlMap> links = m.GetMapList("links");
+    std::vector<YamlMap> joints = m.GetMapList("joints");
+    if (links.empty()) m.Fail("links", "expected a list of links, got nothing");
+    if (joints.size() != links.size()) {
+      m.Fail("joints", "expected " + std::to_string(links.size()) + " joints (one per link), got " +
+                           std::to_string(joints.size()));
+    }
+    chain.links.clear();
+    chain.joints.clear();
+    for (auto& l : links) {
+      LinkDescription d;
+      d.mass = l.RequireDouble("mass");
+      RequireNonNegative(l, "mass", d.mass);
+      d.length = l.RequireDouble("length");
+      RequirePositive(l, "length", d.length);
+      if (l.Has("com_along")) d.com_along = l.GetDouble("com_along", 0.0);
+      d.com_across = l.GetDouble("com_across", 0.0);
+      if (l.Has("inertia_com")) {
+        d.inertia_com = l.GetDouble("inertia_com", 0.0);
+        RequireNonNegative(l, "inertia_com", *d.inertia_com);
+      }
+      l.Finish();
+      chain.links.push_back(d);
+    }
+    for (auto& j : joints) {
+      JointDescription d;
+      const std::string kind = j.GetChoice("type", "active", {"active", "passive"});
+      d.active = kind == "active";
+      d.rotor_inertia = j.GetDouble("rotor_inertia", 0.0);
+      RequireNonNegative(j, "rotor_inertia", d.rotor_inertia);
+      d.viscous = j.GetDouble("viscous", 0.0);
+      RequireNonNegative(j, "viscous", d.viscous);
+      d.coulomb = j.GetDouble("coulomb", 0.0);
+      RequireNonNegative(j, "coulomb", d.coulomb);
+      j.Finish();
+      chain.joints.push_back(d);
+    }
+  }
+  chain.tip_mass = m.GetDouble("tip_mass", chain.tip_mass);
+  RequireNonNegative(m, "tip_mass", chain.tip_mass);
+  const std::vector<double> g = m.GetDoubles("gravity", {chain.gravity.x(), chain.gravity.y()});
+  if (g.size() != 2) m.Fail("gravity", "expected [gx, gy], got " + std::to_string(g.size()) + " numbers");
+  chain.gravity = Vector2(g[0], g[1]);
+  chain.coulomb_smoothing_velocity =
+      m.GetDouble("coulomb_smoothing_velocity", chain.coulomb_smoothing_velocity);
+  RequirePositive(m, "coulomb_smoothing_velocity", chain.coulomb_smoothing_velocity);
+}
+
+std::string Resolve(const std::string& base_dir, const std::string& file) {
+  if (file.empty() || fs::path(file).is_absolute() || base_dir.empty()) return file;
+  return (fs::path(base_dir) / file).string();
+}
+
+ProfileConfig ReadProfile(YamlMap& m) {
+  ProfileConfig p;
+  p.type = m.GetChoice("type", "step", {"step", "trapezoidal", "piecewise_linear", "polynomial"});
+  auto start_value = [&](const std::string& key) -> std::optional<double> {
+    YAML::Node n = m.Node(key);
+    if (!n.IsDefined() || n.IsNull()) return std::nullopt;
+    if (n.IsScalar() && n.Scalar() == "start") return std::nullopt;
+    return ScalarToDouble(n, m.PathOf(key), *m.source());
+  };
+  if (p.type == "step") {
+    p.start = start_value("initial");
+    if (!m.Has("final")) m.Fail("final", "expected the step's final value, got nothing");
+    p.goal = m.GetDouble("final", 0.0);
+    p.time = m.GetDouble("time", 0.0);
+  } else if (p.type == "trapezoidal") {
+    p.start = start_value("start");
+    if (!m.Has("goal")) m.Fail("goal", "expected the goal value, got nothing");
+    p.goal = m.GetDouble("goal", 0.0);
+    p.time = m.GetDouble("time", 0.0);
+    p.max_velocity = m.GetDouble("max_velocity", p.max_velocity);
+    RequirePositive(m, "max_velocity", p.max_velocity);
+    p.max_acceleration = m.GetDouble("max_acceleration", p.max_acceleration);
+    RequirePositive(m, "max_acceleration", p.max_acceleration);
+  } else if (p.type == "polynomial") {
+    p.start = start_value("start");
+    if (!m.Has("goal")) m.Fail("goal", "expected the goal value, got nothing");
+    p.goal = m.GetDouble("goal", 0.0);
+    p.time = m.GetDouble("time", 0.0);
+    p.end_time = m.GetDouble("end_time", p.time + 1.0);
+    if (!(p.end_time > p.time)) {
+      m.Fail("end_time", "expected a time after time = " + std::to_string(p.time) + ", got " +
+                             std::to_string(p.end_time));
+    }
+  } else {
+    p.relative = m.GetBool("relative", false);
+    YAML::Node pts = m.Node("points");
+    if (!pts.IsSequence() || pts.size() == 0) {
+      m.Fail("points", "expected a list of [time, value] pairs, got nothing");
+    }
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const std::string path = m.PathOf("points") + "[" + std::to_string(k) + "]";
+      if (!pts[k].IsSequence() || pts[k].size() != 2) {
+        m.source()->Fail(path, "expected a [time, value] pair");
+      }
+      const double t = ScalarToDouble(pts[k][0], path + "[0]", *m.source());
+      const double v = ScalarToDouble(pts[k][1], path + "[1]", *m.source());
+      if (k > 0 && !(t > p.points.back().first)) {
+        m.source()->Fail(path, "expected a time after " + std::to_string(p.points.back().first) +
+                                   ", got " + std::to_string(t));
+      }
+      p.points.emplace_back(t, v);
+    }
+  }
+  m.Finish();
+  return p;
+}
+
+}  // namespace
+
+RobotConfig ReadRobot(YamlMap m, const std::string& base_dir) {
+  RobotConfig r;
+  if (m.Has("model_file")) {
+    r.model_file = Resolve(base_dir, m.GetString("model_file", ""));
+    m.Finish();
+    RobotConfig loaded = LoadRobotFile(r.model_file);
+    loaded.model_file = r.model_file;
+    return loaded;
+  }
+  const bool custom = m.Has("links") || m.Has("joints");
+  r.preset = m.GetChoice("preset", custom ? "custom" : "paper_arm", {"paper_arm", "custom"});
+  if (r.preset == "custom" && !custom) m.Fail("preset", "expected links and joints for custom, got none");
+  if (r.preset == "paper_arm" && custom) m.Fail("preset", "expected no links with preset paper_arm, got links");
+  r.chain = PaperArm();
+  ReadChainFields(m, r.chain);
+  m.Finish();
+  return r;
+}
+
+RobotConfig LoadRobotFile(const std::string& path) {
+  SourceMap source(path);
+  const YAML::Node root = LoadYamlFile(path);
+  YamlMap m(root, "", &source);
+  YamlMap robot = m.GetMap("model");
+  RobotConfig r = ReadRobot(robot, fs::path(path).parent_path().string());
+  m.GetString("parametrization", "");  // written by fit, informational
+  m.GetMap("identified");               // written by fit, informational
+  m.Finish();
+  return r;
+}
+
+LoadedConfig LoadExperimentText(const std::string& text, const std::string& file,
+                                const std::string& base_dir) {
+  LoadedConfig out{ExperimentConfig{}, SourceMap(file)};
+  const YAML::Node root = ParseYaml(text, file);
+  if (!root.IsMap()) {
+    throw ConfigError("config", file + ":1: config: expected a map of sections, got " +
+                                    (root.IsNull() ? std::string("an empty file") : std::string("something else")));
+  }
+  YamlMap m(root, "", &out.source);
+  ExperimentConfig& c = out.config;
+  c.name = m.RequireString("name");
+  if (c.name.empty() || c.name.find_first_of("/\\ ") != std::string::npos) {
+    m.Fail("name", "expected a file-name-safe name (no spaces or slashes), got '" + c.name + "'");
+  }
+  c.description = m.GetString("description", "");
+  c.robot = ReadRobot(m.GetMap("robot"), base_dir);
+
+  YamlMap plant = m.GetMap("plant");
+  c.plant.integrator = plant.GetChoice("integrator", c.plant.integrator, {"cvode_adams", "cvode_bdf", "arkode_erk"});
+  c.plant.rtol = plant.GetDouble("rtol", c.plant.rtol);
+  RequirePositive(plant, "rtol", c.plant.rtol);
+  c.plant.atol = plant.GetDouble("atol", c.plant.atol);
+  RequirePositive(plant, "atol", c.plant.atol);
+  c.plant.fixed_step = plant.GetDouble("fixed_step", 0.0);
+  RequireNonNegative(plant, "fixed_step", c.plant.fixed_step);
+  c.plant.brake_engage = plant.GetChoice("brake_engage", "lock", {"lock", "torque"});
+  c.plant.brake_torque = plant.GetDouble("brake_torque", c.plant.brake_torque);
+  RequirePositive(plant, "brake_torque", c.plant.brake_torque);
+  c.plant.tip_mass = plant.GetDouble("tip_mass", 0.0);
+  RequireNonNegative(plant, "tip_mass", c.plant.tip_mass);
+  {
+    YamlMap scale = plant.GetMap("scale");
+    YAML::Node sn = plant.Node("scale");
+    if (sn.IsMap()) {
+      for (const auto& kv : sn) {
+        const std::string key = kv.first.as<std::string>();
+        const double v = scale.GetDouble(key, 1.0);
+        RequireNonNegative(scale, key, v);
+        c.plant.scale[key] = v;
+      }
+    }
+    scale.Finish();
+  }
+  c.plant.coulomb = plant.GetDoubles("coulomb", {});
+  for (size_t i = 0; i < c.plant.coulomb.size(); ++i) {
+    if (!(c.plant.coulomb[i] >= 0.0)) {
+      plant.Fail("coulomb", "expected friction >= 0 N m, got " + std::to_string(c.plant.coulomb[i]));
+    }
+  }
+  plant.Finish();
+
+  YamlMap ctrl = m.GetMap("controller");
+  c.controller.type = ctrl.GetChoice("type", "operational", {"operational", "joint_space"});
+  if (ctrl.Has("model")) c.controller.model = ReadRobot(ctrl.GetMap("model"), base_dir);
+  c.controller.coordinates = ctrl.GetStrings("coordinates", {});
+  c.controller.controlled = ctrl.GetStrings(
+      "controlled", c.controller.type == "operational" ? std::vector<std::string>{"y"}
+                                                         : std::vector<std::string>{});
+  c.controller.feedback.pole = ctrl.GetDouble("pole", 10.0);
+  RequirePositive(ctrl, "pole", c.controller.feedback.pole);
+  c.controller.feedback.kp = ctrl.GetDoubles("kp", {});
+  c.controller.feedback.kv = ctrl.GetDoubles("kv", {});
+  c.controller.feedback.ki = ctrl.GetDoubles("ki", {});
+  c.controller.feedback.integral_limit = ctrl.GetDouble("integral_limit", 1e300);
+  RequirePositive(ctrl, "integral_limit", c.controller.feedback.integral_limit);
+  c.controller.feedback.torque_limit = ctrl.GetDoubles("torque_limit", {});
+  c.controller.singularity_threshold = ctrl.GetDouble("singularity_threshold", 1e-3);
+  c.controller.kinematic_threshold = ctrl.GetDouble("kinematic_threshold", 1e-6);
+  c.controller.braked_controlled = ctrl.GetStrings("braked_controlled", {});
+  ctrl.Finish();
+
+  YamlMap sens = m.GetMap("sensors");
+  c.sensors.encoder_counts = sens.GetDoubles("encoder_counts", {});
+  c.sensors.position_noise = sens.GetDoubles("position_noise", {});
+  c.sensors.velocity = sens.GetChoice("velocity", "ideal", {"ideal", "filtered_difference"});
+  c.sensors.velocity_cutoff = sens.GetDouble("velocity_cutoff", 50.0);
+  c.sensors.velocity_noise = sens.GetDoubles("velocity_noise", {});
+  sens.Finish();
+
+  YamlMap act = m.GetMap("actuator");
+  c.actuator.torque_limit = act.GetDoubles("torque_limit", {});
+  c.actuator.quantization = act.GetDouble("quantization", 0.0);
+  c.actuator.noise = act.GetDoubles("noise", {});
+  c.actuator.delay = act.GetBool("delay", false);
+  act.Finish();
+
+  for (auto& pm : m.GetMapList("reference")) c.reference.push_back(ReadProfile(pm));
+  if (c.reference.empty()) m.Fail("reference", "expected one profile per controlled coordinate, got none");
+
+  YamlMap init = m.GetMap("initial");
+  c.initial.q = init.GetDoubles("q", {});
+  c.initial.qd = init.GetDoubles("qd", {});
+  c.initial.tip = init.GetDoubles("tip", {});
+  c.initial.elbow = init.GetChoice("elbow", "positive", {"positive", "negative"});
+  if (c.initial.q.empty() == c.initial.tip.empty()) {
+    init.Fail("q", "expected either q (joint angles) or tip ([x, y]), got " +
+                       std::string(c.initial.q.empty() ? "neither" : "both"));
+  }
+  if (!c.initial.tip.empty() && c.initial.tip.size() != 2) {
+    init.Fail("tip", "expected [x, y], got " + std::to_string(c.initial.tip.size()) + " numbers");
+  }
+  init.Finish();
+
+  for (auto& b : m.GetMapList("brakes")) {
+    BrakePhaseConfig p;
+    p.time = b.GetDouble("time", 0.0);
+    RequireNonNegative(b, "time", p.time);
+    p.engaged = b.GetStrings("engaged", {});
+    b.Finish();
+    if (!c.brakes.empty() && !(p.time > c.brakes.back().time)) {
+      b.Fail("time", "expected a time after the previous phase's " + std::to_string(c.brakes.back().time) +
+                         ", got " + std::to_string(p.time));
+    }
+    c.brakes.push_back(p);
+  }
+  for (auto& e : m.GetMapList("events")) {
+    EventConfig ev;
+    ev.time = e.GetDouble("time", 0.0);
+    RequireNonNegative(e, "time", ev.time);
+    ev.type = e.GetChoice("type", "attach_payload", {"attach_payload"});
+    ev.mass = e.GetDouble("mass", 0.0);
+    RequireNonNegative(e, "mass", ev.mass);
+    e.Finish();
+    c.events.push_back(ev);
+  }
+  c.sample_time = m.GetDouble("sample_time", 0.002);
+  RequirePositive(m, "sample_time", c.sample_time);
+  c.duration = m.GetDouble("duration", 3.0);
+  RequirePositive(m, "duration", c.duration);
+  if (c.duration < c.sample_time) {
+    m.Fail("duration", "expected at least sample_time = " + std::to_string(c.sample_time) + " s, got " +
+                           std::to_string(c.duration));
+  }
+  c.seed = m.GetUint64("seed", 1);
+  YamlMap met = m.GetMap("metrics");
+  c.metrics.final_window = met.GetDouble("final_window", 0.5);
+  RequirePositive(met, "final_window", c.metrics.final_window);
+  c.metrics.settling_band = met.GetDouble("settling_band", 1e-3);
+  RequirePositive(met, "settling_band", c.metrics.settling_band);
+  met.Finish();
+  m.Finish();
+  return out;
+}
+
+LoadedConfig LoadExperimentFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("file", path + ": expected a readable config file, got none");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return LoadExperimentText(ss.str(), path, fs::path(path).parent_path().string());
+}
+
+namespace {
+
+void EmitDoubles(YAML::Emitter& e, const std::vector<double>& v) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (double x : v) e << x;
+  e << YAML::EndSeq;
+}
+
+void EmitRobotBody(YAML::Emitter& e, const RobotConfig& r) {
+  e << YAML::BeginMap;
+  if (!r.model_file.empty()) e << YAML::Comment("resolved from model_file " + r.model_file);
+  e << YAML::Key << "preset" << YAML::Value << "custom";
+  e << YAML::Key << "links" << YAML::Value << YAML::BeginSeq;
+  for (const LinkDescription& l : r.chain.links) {
+    e << YAML::Flow << YAML::BeginMap;
+    e << YAML::Key << "mass" << YAML::Value << l.mass;
+    e << YAML::Key << "length" << YAML::Value << l.length;
+    e << YAML::Key << "com_along" << YAML::Value << l.com_along.value_or(0.5 * l.length);
+    e << YAML::Key << "com_across" << YAML::Value << l.com_across;
+    e << YAML::Key << "inertia_com" << YAML::Value
+      << l.inertia_com.value_or(l.mass * l.length * l.length / 12.0);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
+  for (const JointDescription& j : r.chain.joints) {
+    e << YAML::Flow << YAML::BeginMap;
+    e << YAML::Key << "type" << YAML::Value << (j.active ? "active" : "passive");
+    e << YAML::Key << "rotor_inertia" << YAML::Value << j.rotor_inertia;
+    e << YAML::Key << "viscous" << YAML::Value << j.viscous;
+    e << YAML::Key << "coulomb" << YAML::Value << j.coulomb;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "tip_mass" << YAML::Value << r.chain.tip_mass;
+  e << YAML::Key << "gravity" << YAML::Value;
+  EmitDoubles(e, {r.chain.gravity.x(), r.chain.gravity.y()});
+  e << YAML::Key << "coulomb_smoothing_velocity" << YAML::Value << r.chain.coulomb_smoothing_velocity;
+  e << YAML::EndMap;
+}
+
+void EmitProfile(YAML::Emitter& e, const ProfileConfig& p) {
+  e << YAML::BeginMap << YAML::Key << "type" << YAML::Value << p.type;
+  auto start = [&](const char* key) {
+    e << YAML::Key << key << YAML::Value;
+    if (p.start) {
+      e << *p.start;
+    } else {
+      e << "start";
+    }
+  };
+  if (p.type == "step") {
+    start("initial");
+    e << YAML::Key << "final" << YAML::Value << p.goal << YAML::Key << "time" << YAML::Value << p.time;
+  } else if (p.type == "trapezoidal") {
+    start("start");
+    e << YAML::Key << "goal" << YAML::Value << p.goal << YAML::Key << "time" << YAML::Value << p.time;
+    e << YAML::Key << "max_velocity" << YAML::Value << p.max_velocity;
+    e << YAML::Key << "max_acceleration" << YAML::Value << p.max_acceleration;
+  } else if (p.type == "polynomial") {
+    start("start");
+    e << YAML::Key << "goal" << YAML::Value << p.goal << YAML::Key << "time" << YAML::Value << p.time;
+    e << YAML::Key << "end_time" << YAML::Value << p.end_time;
+  } else {
+    e << YAML::Key << "relative" << YAML::Value << p.relative;
+    e << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+    for (const auto& [t, v] : p.points) EmitDoubles(e, {t, v});
+    e << YAML::EndSeq;
+  }
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string EmitRobot(const RobotConfig& robot) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  EmitRobotBody(e, robot);
+  return e.c_str();
+}
+
+std::string EmitExperiment(const ExperimentConfig& c) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << c.name;
+  e << YAML::Key << "description" << YAML::Value << c.description;
+  e << YAML::Key << "robot" << YAML::Value;
+  EmitRobotBody(e, c.robot);
+  e << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "integrator" << YAML::Value << c.plant.integrator;
+  e << YAML::Key << "rtol" << YAML::Value << c.plant.rtol;
+  e << YAML::Key << "atol" << YAML::Value << c.plant.atol;
+  e << YAML::Key << "fixed_step" << YAML::Value << c.plant.fixed_step;
+  e << YAML::Key << "brake_engage" << YAML::Value << c.plant.brake_engage;
+  e << YAML::Key << "brake_torque" << YAML::Value << c.plant.brake_torque;
+  e << YAML::Key << "tip_mass" << YAML::Value << c.plant.tip_mass;
+  e << YAML::Key << "scale" << YAML::Value << YAML::BeginMap;
+  for (const auto& [k, v] : c.plant.scale) e << YAML::Key << k << YAML::Value << v;
+  e << YAML::EndMap;
+  e << YAML::Key << "coulomb" << YAML::Value;
+  EmitDoubles(e, c.plant.coulomb);
+  e << YAML::EndMap;
+  e << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "type" << YAML::Value << c.controller.type;
+  if (c.controller.model) {
+    e << YAML::Key << "model" << YAML::Value;
+    EmitRobotBody(e, *c.controller.model);
+  }
+  e << YAML::Key << "coordinates" << YAML::Value << YAML::Flow << c.controller.coordinates;
+  e << YAML::Key << "controlled" << YAML::Value << YAML::Flow << c.controller.controlled;
+  e << YAML::Key << "pole" << YAML::Value << c.controller.feedback.pole;
+  e << YAML::Key << "kp" << YAML::Value;
+  EmitDoubles(e, c.controller.feedback.kp);
+  e << YAML::Key << "kv" << YAML::Value;
+  EmitDoubles(e, c.controller.feedback.kv);
+  e << YAML::Key << "ki" << YAML::Value;
+  EmitDoubles(e, c.controller.feedback.ki);
+  e << YAML::Key << "integral_limit" << YAML::Value << c.controller.feedback.integral_limit;
+  e << YAML::Key << "torque_limit" << YAML::Value;
+  EmitDoubles(e, c.controller.feedback.torque_limit);
+  e << YAML::Key << "singularity_threshold" << YAML::Value << c.controller.singularity_threshold;
+  e << YAML::Key << "kinematic_threshold" << YAML::Value << c.controller.kinematic_threshold;
+  e << YAML::Key << "braked_controlled" << YAML::Value << YAML::Flow << c.controller.braked_controlled;
+  e << YAML::EndMap;
+  e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "encoder_counts" << YAML::Value;
+  EmitDoubles(e, c.sensors.encoder_counts);
+  e << YAML::Key << "position_noise" << YAML::Value;
+  EmitDoubles(e, c.sensors.position_noise);
+  e << YAML::Key << "velocity" << YAML::Value << c.sensors.velocity;
+  e << YAML::Key << "velocity_cutoff" << YAML::Value << c.sensors.velocity_cutoff;
+  e << YAML::Key << "velocity_noise" << YAML::Value;
+  EmitDoubles(e, c.sensors.velocity_noise);
+  e << YAML::EndMap;
+  e << YAML::Key << "actuator" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "torque_limit" << YAML::Value;
+  EmitDoubles(e, c.actuator.torque_limit);
+  e << YAML::Key << "quantization" << YAML::Value << c.actuator.quantization;
+  e << YAML::Key << "noise" << YAML::Value;
+  EmitDoubles(e, c.actuator.noise);
+  e << YAML::Key << "delay" << YAML::Value << c.actuator.delay;
+  e << YAML::EndMap;
+  e << YAML::Key << "reference" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : c.reference) EmitProfile(e, p);
+  e << YAML::EndSeq;
+  e << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
+  if (!c.initial.q.empty()) {
+    e << YAML::Key << "q" << YAML::Value;
+    EmitDoubles(e, c.initial.q);
+  } else {
+    e << YAML::Key << "tip" << YAML::Value;
+    EmitDoubles(e, c.initial.tip);
+    e << YAML::Key << "elbow" << YAML::Value << c.initial.elbow;
+  }
+  e << YAML::Key << "qd" << YAML::Value;
+  EmitDoubles(e, c.initial.qd);
+  e << YAML::EndMap;
+  e << YAML::Key << "brakes" << YAML::Value << YAML::BeginSeq;
+  for (const auto& b : c.brakes) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "time" << YAML::Value << b.time;
+    e << YAML::Key << "engaged" << YAML::Value << YAML::Flow << b.engaged << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "events" << YAML::Value << YAML::BeginSeq;
+  for (const auto& ev : c.events) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "time" << YAML::Value << ev.time;
+    e << YAML::Key << "type" << YAML::Value << ev.type;
+    e << YAML::Key << "mass" << YAML::Value << ev.mass << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "sample_time" << YAML::Value << c.sample_time;
+  e << YAML::Key << "duration" << YAML::Value << c.duration;
+  e << YAML::Key << "seed" << YAML::Value << c.seed;
+  e << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "final_window" << YAML::Value << c.metrics.final_window;
+  e << YAML::Key << "settling_band" << YAML::Value << c.metrics.settling_band;
+  e << YAML::EndMap;
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,339 @@
+#include "passivearm/experiments/experiment.hpp"
+
+#include <cmath>
+
+#include "passivearm/brake_engaged_controller.hpp"
+#include "passivearm/joint_space_controller.hpp"
+#include "passivearm/operational_controller.hpp"
+
+namespace passivearm::experiments {
+namespace {
+
+// Runs `build`, turning core's InvalidInput into a ConfigError at `section`.
+template <typename F>
+auto InSection(const SourceMap& source, const std::string& section, F&& build) -> decltype(build()) {
+  try {
+    return build();
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const InvalidInput& e) {
+    const std::string what = e.what();
+    const std::string message = what.substr(std::min(what.size(), e.field().size() + 2));
+    source.Fail(section.empty() ? e.field() : section + "." + e.field(), message);
+  }
+}
+
+std::vector<Coordinate> ParseCoordinates(const std::vector<std::string>& names,
+                                         const std::string& path, const SourceMap& source) {
+  std::vector<Coordinate> out;
+  for (size_t k = 0; k < names.size(); ++k) {
+    out.push_back(InSection(source, "", [&] {
+      return Coordinate::Parse(names[k], path + "[" + std::to_string(k) + "]");
+    }));
+  }
+  return out;
+}
+
+JointMask JointNames(const std::vector<std::string>& names, const Model& model,
+                     const std::string& path, const SourceMap& source) {
+  JointMask m = 0;
+  for (size_t k = 0; k < names.size(); ++k) {
+    const std::string p = path + "[" + std::to_string(k) + "]";
+    const Coordinate c = InSection(source, "", [&] { return Coordinate::Parse(names[k], p); });
+    if (c.kind != Coordinate::Kind::kJointAngle || c.joint >= model.dof() ||
+        model.is_active(c.joint)) {
+      source.Fail(p, "expected a passive joint's name, got '" + names[k] + "'");
+    }
+    m |= JointMask{1} << c.joint;
+  }
+  return m;
+}
+
+std::shared_ptr<const ScalarProfile> MakeProfile(const ProfileConfig& p, double start_value) {
+  const double start = p.start.value_or(start_value);
+  if (p.type == "step") return std::make_shared<StepProfile>(start, p.goal, p.time);
+  if (p.type == "trapezoidal") {
+    return std::make_shared<TrapezoidalProfile>(start, p.goal, p.time, p.max_velocity,
+                                                p.max_acceleration);
+  }
+  if (p.type == "polynomial") return std::make_shared<PolynomialProfile>(start, p.goal, p.time, p.end_time);
+  std::vector<double> times, values;
+  for (const auto& [t, v] : p.points) {
+    times.push_back(t);
+    values.push_back(p.relative ? start_value + v : v);
+  }
+  return std::make_shared<PiecewiseLinearProfile>(times, values);
+}
+
+void ApplyScale(ChainDescription& chain, const std::map<std::string, double>& scale,
+                const SourceMap& source) {
+  const int n = static_cast<int>(chain.links.size());
+  for (const auto& [key, factor] : scale) {
+    const auto digit = key.find_first_of("0123456789");
+    const std::string kind = key.substr(0, digit);
+    int index = -1;
+    if (digit != std::string::npos && key.find_first_not_of("0123456789", digit) == std::string::npos) {
+      index = std::stoi(key.substr(digit)) - 1;
+    }
+    const bool known = kind == "mass" || kind == "inertia" || kind == "rotor" || kind == "viscous" ||
+                       kind == "coulomb";
+    if (!known || index < 0 || index >= n) {
+      source.Fail("plant.scale." + key, "expected mass<i>, inertia<i>, rotor<i>, viscous<i> or coulomb<i> with i in 1.." +
+                                            std::to_string(n) + ", got '" + key + "'");
+    }
+    LinkDescription& l = chain.links[index];
+    JointDescription& j = chain.joints[index];
+    if (kind == "mass") {
+      const double ic = l.inertia_com.value_or(l.mass * l.length * l.length / 12.0);
+      l.mass *= factor;
+      if (!l.inertia_com) l.inertia_com = ic * factor;  // a uniform rod stays a uniform rod
+    } else if (kind == "inertia") {
+      l.inertia_com = l.inertia_com.value_or(l.mass * l.length * l.length / 12.0) * factor;
+    } else if (kind == "rotor") {
+      j.rotor_inertia *= factor;
+    } else if (kind == "viscous") {
+      j.viscous *= factor;
+    } else {
+      j.coulomb *= factor;
+    }
+  }
+}
+
+}  // namespace
+
+ChainDescription PlantChain(const ExperimentConfig& c, const SourceMap& source) {
+  ChainDescription chain = c.robot.chain;
+  ApplyScale(chain, c.plant.scale, source);
+  chain.tip_mass += c.plant.tip_mass;
+  const int n = static_cast<int>(chain.joints.size());
+  if (!c.plant.coulomb.empty()) {
+    if (static_cast<int>(c.plant.coulomb.size()) != n) {
+      source.Fail("plant.coulomb", "expected " + std::to_string(n) + " entries (one per joint), got " +
+                                       std::to_string(c.plant.coulomb.size()));
+    }
+    for (int i = 0; i < n; ++i) chain.joints[i].coulomb += c.plant.coulomb[i];
+  }
+  return chain;
+}
+
+Vector InitialJointAngles(const ExperimentConfig& c, const Model& model, const SourceMap& source) {
+  const int n = model.dof();
+  Vector q(n);
+  if (!c.initial.q.empty()) {
+    if (static_cast<int>(c.initial.q.size()) != n) {
+      source.Fail("initial.q", "expected " + std::to_string(n) + " joint angles, got " +
+                                   std::to_string(c.initial.q.size()));
+    }
+    for (int i = 0; i < n; ++i) q[i] = c.initial.q[i];
+    return q;
+  }
+  if (n != 2) source.Fail("initial.tip", "expected q for a " + std::to_string(n) + "-joint arm (tip works for 2 joints), got tip");
+  const double x = c.initial.tip[0], y = c.initial.tip[1], L1 = model.length(0), L2 = model.length(1);
+  const double cpsi = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2);
+  if (!(cpsi >= -1.0 && cpsi <= 1.0)) {
+    source.Fail("initial.tip", "expected a point within reach (|tip| between " + std::to_string(std::abs(L1 - L2)) +
+                                   " and " + std::to_string(L1 + L2) + " m), got distance " +
+                                   std::to_string(std::hypot(x, y)));
+  }
+  const double psi = (c.initial.elbow == "positive" ? 1.0 : -1.0) * std::acos(cpsi);
+  q[0] = std::atan2(y, x) - std::atan2(L2 * std::sin(psi), L1 + L2 * std::cos(psi));
+  q[1] = psi;
+  return q;
+}
+
+Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) : config_(config) {
+  const ExperimentConfig& c = config_;
+  plant_model_ = InSection(source, "robot", [&] { return Model::FromDescription(PlantChain(c, source)); });
+  const RobotConfig& model_cfg = c.controller.model ? *c.controller.model : c.robot;
+  controller_model_ = InSection(source, c.controller.model ? "controller.model" : "robot",
+                                [&] { return Model::FromDescription(model_cfg.chain); });
+  const int n = plant_model_.dof();
+  if (controller_model_.dof() != n) {
+    source.Fail("controller.model", "expected " + std::to_string(n) + " joints like the robot, got " +
+                                        std::to_string(controller_model_.dof()));
+  }
+  for (int i = 0; i < n; ++i) {
+    if (controller_model_.is_active(i) != plant_model_.is_active(i)) {
+      source.Fail("controller.model", "expected the robot's active/passive pattern, got a different one at joint " +
+                                          std::to_string(i + 1));
+    }
+  }
+  const bool joint_space = c.controller.type == "joint_space";
+  if (joint_space) {
+    coordinates_ = std::make_unique<OperationalCoordinates>(OperationalCoordinates::JointAngles(controller_model_));
+  } else if (c.controller.coordinates.empty()) {
+    coordinates_ = std::make_unique<OperationalCoordinates>(OperationalCoordinates::Cartesian(controller_model_));
+  } else {
+    const auto coords = ParseCoordinates(c.controller.coordinates, "controller.coordinates", source);
+    coordinates_ = InSection(source, "controller", [&] {
+      return std::make_unique<OperationalCoordinates>(controller_model_, coords);
+    });
+  }
+  const Vector q0 = InitialJointAngles(c, plant_model_, source);
+  Vector qd0 = Vector::Zero(n);
+  if (!c.initial.qd.empty()) {
+    if (static_cast<int>(c.initial.qd.size()) != n) {
+      source.Fail("initial.qd", "expected " + std::to_string(n) + " joint velocities, got " +
+                                    std::to_string(c.initial.qd.size()));
+    }
+    for (int i = 0; i < n; ++i) qd0[i] = c.initial.qd[i];
+  }
+  Vector p0;
+  coordinates_->Evaluate(q0, qd0, &p0, nullptr, nullptr);
+
+  // The released law.
+  std::vector<std::string> controlled_names = c.controller.controlled;
+  const int r = controller_model_.num_active();
+  auto FeedbackInto = [&](FeedbackOptions& f) {
+    f.pole = c.controller.feedback.pole;
+    f.kp = c.controller.feedback.kp;
+    f.kv = c.controller.feedback.kv;
+    f.ki = c.controller.feedback.ki;
+    f.integral_limit = c.controller.feedback.integral_limit;
+    f.torque_limit = c.controller.feedback.torque_limit;
+  };
+  if (joint_space) {
+    JointSpaceController::Options o;
+    FeedbackInto(o);
+    o.psi = controlled_names;
+    o.singularity_threshold = c.controller.singularity_threshold;
+    controlled_names = InSection(source, "controller", [&] { return o.ResolvedPsi(controller_model_); });
+  }
+  if (static_cast<int>(c.reference.size()) != r) {
+    source.Fail("reference", "expected " + std::to_string(r) + " profiles (one per controlled coordinate), got " +
+                                 std::to_string(c.reference.size()));
+  }
+  controlled_.resize(r);
+  for (int k = 0; k < r && k < static_cast<int>(controlled_names.size()); ++k) {
+    const Coordinate cc = InSection(source, "controller", [&] {
+      return Coordinate::Parse(controlled_names[k], "controlled[" + std::to_string(k) + "]");
+    });
+    controlled_[k] = coordinates_->IndexOf(cc);
+  }
+  std::vector<std::shared_ptr<const ScalarProfile>> profiles;
+  for (int k = 0; k < r; ++k) {
+    const double start = controlled_[k] >= 0 ? p0[controlled_[k]] : 0.0;
+    profiles.push_back(InSection(source, "reference[" + std::to_string(k) + "]",
+                                 [&] { return MakeProfile(c.reference[k], start); }));
+  }
+  reference_ = std::make_shared<Reference>(profiles);
+  if (joint_space) {
+    JointSpaceController::Options o;
+    FeedbackInto(o);
+    o.psi = controlled_names;
+    o.singularity_threshold = c.controller.singularity_threshold;
+    released_ = InSection(source, "controller", [&] {
+      return std::make_unique<JointSpaceController>(controller_model_, o, reference_);
+    });
+  } else {
+    OperationalController::Options o;
+    FeedbackInto(o);
+    o.controlled = controlled_names;
+    o.singularity_threshold = c.controller.singularity_threshold;
+    o.kinematic_threshold = c.controller.kinematic_threshold;
+    released_ = InSection(source, "controller", [&] {
+      return std::make_unique<OperationalController>(controller_model_, *coordinates_, o, reference_);
+    });
+  }
+  int m = 0;
+  compensating_.resize(n - r);
+  for (int k = 0; k < n; ++k) {
+    if (!(controlled_.array() == k).any()) compensating_[m++] = k;
+  }
+
+  // Brake schedule and the braked law.
+  std::vector<BrakePhase> phases;
+  for (size_t k = 0; k < c.brakes.size(); ++k) {
+    phases.push_back({c.brakes[k].time,
+                      JointNames(c.brakes[k].engaged, plant_model_, "brakes[" + std::to_string(k) + "].engaged", source)});
+  }
+  JointMask passive = 0;
+  for (int k = 0; k < plant_model_.num_passive(); ++k) passive |= JointMask{1} << plant_model_.passive_joints()[k];
+  BrakeSchedule schedule = InSection(source, "", [&] { return BrakeSchedule(phases, passive); });
+  bool any_braked_phase = false;
+  for (const auto& ph : phases) any_braked_phase = any_braked_phase || (passive && (ph.engaged & passive) == passive);
+  if (any_braked_phase) {
+    BrakeEngagedController::Options o;
+    FeedbackInto(o);
+    o.kinematic_threshold = c.controller.kinematic_threshold;
+    std::shared_ptr<const Reference> ref = reference_;
+    if (!c.controller.braked_controlled.empty()) {
+      o.controlled = c.controller.braked_controlled;
+    } else if (!joint_space) {
+      o.controlled = controlled_names;
+    } else {
+      // ψ contains locked joints: hold the active joints where they start.
+      std::vector<std::shared_ptr<const ScalarProfile>> hold;
+      for (int k = 0; k < r; ++k) {
+        const int j = controller_model_.active_joints()[k];
+        hold.push_back(std::make_shared<StepProfile>(q0[j], q0[j], 0.0));
+      }
+      ref = std::make_shared<Reference>(hold);
+    }
+    if (!o.controlled.empty() && !c.controller.braked_controlled.empty() && joint_space) {
+      source.Fail("controller.braked_controlled", "expected no braked_controlled for joint_space (the active joints hold), got a list");
+    }
+    braked_reference_ = ref;
+    braked_ = InSection(source, "controller", [&] {
+      return std::make_unique<BrakeEngagedController>(controller_model_, *coordinates_, o, ref);
+    });
+  }
+
+  // Plant, sensors, actuator.
+  PlantOptions po;
+  po.integrator.method = ParseIntegratorMethod(c.plant.integrator, "plant.integrator");
+  po.integrator.rtol = c.plant.rtol;
+  po.integrator.atol = c.plant.atol;
+  po.integrator.fixed_step = c.plant.fixed_step;
+  po.engage = c.plant.brake_engage == "lock" ? BrakeEngageMode::kInstantLock : BrakeEngageMode::kFiniteTorque;
+  po.brake_torque = c.plant.brake_torque;
+  const JointMask engaged0 = schedule.EngagedAt(0.0);
+  plant_ = InSection(source, "plant", [&] {
+    return std::make_unique<Plant>(plant_model_, po, 0.0, q0, qd0, engaged0);
+  });
+  SensorOptions so;
+  so.encoder_counts = c.sensors.encoder_counts;
+  so.position_noise = c.sensors.position_noise;
+  so.velocity = c.sensors.velocity == "ideal" ? SensorOptions::Velocity::kIdeal
+                                              : SensorOptions::Velocity::kFilteredDifference;
+  so.velocity_cutoff = c.sensors.velocity_cutoff;
+  so.velocity_noise = c.sensors.velocity_noise;
+  sensors_ = InSection(source, "sensors", [&] { return std::make_unique<Sensors>(n, so, c.sample_time); });
+  ActuatorOptions ao;
+  ao.torque_limit = c.actuator.torque_limit;
+  ao.quantization = c.actuator.quantization;
+  ao.noise = c.actuator.noise;
+  actuator_ = InSection(source, "actuator", [&] { return std::make_unique<Actuator>(n, ao); });
+
+  LoopOptions lo;
+  lo.sample_time = c.sample_time;
+  lo.duration = c.duration;
+  lo.delay_one_sample = c.actuator.delay;
+  lo.seed = c.seed;
+  LoopParts parts;
+  parts.plant = plant_.get();
+  parts.sensors = sensors_.get();
+  parts.actuator = actuator_.get();
+  parts.released = released_.get();
+  parts.braked = braked_.get();
+  parts.reference = reference_.get();
+  parts.coordinates = coordinates_.get();
+  parts.controlled = controlled_;
+  parts.brakes = schedule;
+  ChainDescription chain = PlantChain(c, source);
+  std::vector<EventConfig> events = c.events;
+  std::stable_sort(events.begin(), events.end(),
+                   [](const EventConfig& a, const EventConfig& b) { return a.time < b.time; });
+  for (const EventConfig& ev : events) {
+    chain.tip_mass += ev.mass;
+    parts.events.push_back({ev.time, Model::FromDescription(chain),
+                            "payload of " + std::to_string(ev.mass) + " kg attached"});
+  }
+  loop_ = InSection(source, "", [&] { return std::make_unique<DigitalLoop>(lo, std::move(parts)); });
+}
+
+LoopResult Experiment::Run(Recording& recording, const std::function<void(double)>& progress) {
+  return loop_->Run(recording, progress);
+}
+
+}  // namespace passivearm::experiments

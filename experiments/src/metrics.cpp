@@ -1,0 +1,86 @@
+#include "passivearm/experiments/metrics.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace passivearm::experiments {
+
+Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
+                       const IndexList& compensating, double final_window, double band) {
+  Metrics m;
+  m.final_window = final_window;
+  m.settling_band = band;
+  const int N = rec.size, r = static_cast<int>(controlled.size()),
+            c = static_cast<int>(compensating.size()), n = static_cast<int>(rec.state_q.cols());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int k = 0; k < r; ++k) m.controlled.push_back(rec.coordinate_names[controlled[k]]);
+  for (int k = 0; k < c; ++k) m.compensating.push_back(rec.coordinate_names[compensating[k]]);
+  for (int i = 0; i < n; ++i) m.joints.push_back("q" + std::to_string(i + 1));
+  m.steady_state_error_measured.setConstant(r, nan);
+  m.steady_state_error_true.setConstant(r, nan);
+  m.rms_tracking_error.setConstant(r, nan);
+  m.settling_time.setConstant(r, nan);
+  m.max_abs_torque.setConstant(n, nan);
+  m.drift_velocity.setConstant(c, nan);
+  if (N == 0) return m;
+  const double t_end = rec.time[N - 1];
+  int first = N - 1;
+  while (first > 0 && rec.time[first - 1] >= t_end - final_window - 1e-12) --first;
+  const int window = N - first;
+  for (int k = 0; k < r; ++k) {
+    const int j = controlled[k];
+    double sm = 0.0, st = 0.0, sq = 0.0;
+    for (int s = first; s < N; ++s) {
+      sm += std::abs(rec.ref_p(s, k) - rec.measured_p(s, j));
+      st += std::abs(rec.ref_p(s, k) - rec.p(s, j));
+    }
+    for (int s = 0; s < N; ++s) sq += std::pow(rec.ref_p(s, k) - rec.p(s, j), 2);
+    m.steady_state_error_measured[k] = sm / window;
+    m.steady_state_error_true[k] = st / window;
+    m.rms_tracking_error[k] = std::sqrt(sq / N);
+    int last_out = -1;
+    for (int s = 0; s < N; ++s) {
+      if (!(std::abs(rec.ref_p(s, k) - rec.p(s, j)) <= band)) last_out = s;
+    }
+    if (last_out < N - 1) m.settling_time[k] = last_out < 0 ? 0.0 : rec.time[last_out + 1];
+  }
+  for (int i = 0; i < n; ++i) m.max_abs_torque[i] = rec.tau.col(i).cwiseAbs().maxCoeff();
+  for (int k = 0; k < c; ++k) {
+    if (window < 2) break;
+    const int j = compensating[k];
+    double st = 0, sv = 0, stt = 0, stv = 0;
+    for (int s = first; s < N; ++s) {
+      const double t = rec.time[s], v = rec.p(s, j);
+      st += t, sv += v, stt += t * t, stv += t * v;
+    }
+    const double denom = window * stt - st * st;
+    m.drift_velocity[k] = denom > 0 ? (window * stv - st * sv) / denom : nan;
+  }
+  return m;
+}
+
+std::string FormatMetrics(const Metrics& m) {
+  std::string out;
+  char buf[256];
+  for (size_t k = 0; k < m.controlled.size(); ++k) {
+    std::snprintf(buf, sizeof(buf),
+                  "  %-6s steady-state error %.3g (measured) / %.3g (true), rms %.3g, settled at %.3g s\n",
+                  m.controlled[k].c_str(), m.steady_state_error_measured[k], m.steady_state_error_true[k],
+                  m.rms_tracking_error[k], m.settling_time[k]);
+    out += buf;
+  }
+  for (size_t k = 0; k < m.compensating.size(); ++k) {
+    std::snprintf(buf, sizeof(buf), "  %-6s drift %.3g /s over the final %.3g s\n",
+                  m.compensating[k].c_str(), m.drift_velocity[k], m.final_window);
+    out += buf;
+  }
+  std::string torques;
+  for (size_t i = 0; i < m.joints.size(); ++i) {
+    std::snprintf(buf, sizeof(buf), "%s%s %.3g", i ? ", " : "", m.joints[i].c_str(), m.max_abs_torque[i]);
+    torques += buf;
+  }
+  return out + "  max |tau| (N m): " + torques + "\n";
+}
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,342 @@
+#include "passivearm/experiments/result_file.hpp"
+
+#include <H5Cpp.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "passivearm/error.hpp"
+
+namespace passivearm::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Creation property lists with object time tracking off (byte-reproducible files).
+H5::DSetCreatPropList DatasetProps() {
+  H5::DSetCreatPropList p;
+  H5Pset_obj_track_times(p.getId(), false);
+  return p;
+}
+
+H5::Group MakeGroup(H5::H5File& file, const std::string& name) {
+  hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_obj_track_times(gcpl, false);
+  hid_t g = H5Gcreate2(file.getId(), name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
+  if (g < 0) throw std::runtime_error("HDF5: cannot create group " + name);
+  H5::Group group(g);
+  return group;
+}
+
+H5::StrType Utf8String() {
+  H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
+  t.setCset(H5T_CSET_UTF8);
+  return t;
+}
+
+template <typename Loc>
+void StringAttribute(Loc& loc, const std::string& name, const std::string& value) {
+  H5::StrType t = Utf8String();
+  H5::Attribute a = loc.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
+  a.write(t, value);
+}
+
+template <typename Loc>
+void StringListAttribute(Loc& loc, const std::string& name, const std::vector<std::string>& values) {
+  H5::StrType t = Utf8String();
+  hsize_t dims[1] = {values.size()};
+  H5::Attribute a = loc.createAttribute(name, t, H5::DataSpace(1, dims));
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  a.write(t, ptrs.data());
+}
+
+template <typename Loc>
+void NumberAttribute(Loc& loc, const std::string& name, double value) {
+  H5::Attribute a = loc.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+  a.write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+
+template <typename Loc>
+void IntAttribute(Loc& loc, const std::string& name, long long value) {
+  H5::Attribute a = loc.createAttribute(name, H5::PredType::NATIVE_LLONG, H5::DataSpace(H5S_SCALAR));
+  a.write(H5::PredType::NATIVE_LLONG, &value);
+}
+
+template <typename Loc>
+H5::DataSet Dataset(Loc& loc, const std::string& name, const H5::PredType& mem, const H5::PredType& file_type,
+                    const void* data, hsize_t rows, hsize_t cols, const std::string& units) {
+  hsize_t dims[2] = {rows, cols};
+  H5::DataSpace space(cols == 0 ? 1 : 2, dims);
+  H5::DataSet ds = loc.createDataSet(name, file_type, space, DatasetProps());
+  if (rows > 0) ds.write(data, mem);
+  StringAttribute(ds, "units", units);
+  return ds;
+}
+
+template <typename Loc>
+H5::DataSet Doubles(Loc& loc, const std::string& name, const RowMatrix& m, const std::string& units) {
+  return Dataset(loc, name, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE, m.data(), m.rows(), m.cols(), units);
+}
+
+template <typename Loc>
+H5::DataSet Vector1(Loc& loc, const std::string& name, const Eigen::VectorXd& v, const std::string& units) {
+  return Dataset(loc, name, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE, v.data(), v.size(), 0, units);
+}
+
+std::string JointUnits(int n, const char* unit) {
+  std::string s;
+  for (int i = 0; i < n; ++i) s += (i ? ", " : "") + std::string(unit);
+  return s;
+}
+
+std::string CoordinateUnit(const std::string& name, bool rate, bool accel) {
+  std::string base = (name == "x" || name == "y") ? "m" : "rad";
+  if (accel) return base + "/s^2";
+  if (rate) return base + "/s";
+  return base;
+}
+
+std::string CoordinateUnits(const std::vector<std::string>& names, bool rate = false, bool accel = false) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + CoordinateUnit(names[i], rate, accel);
+  return s;
+}
+
+void WriteMetrics(H5::H5File& file, const Metrics& m) {
+  H5::Group g = MakeGroup(file, "/metrics");
+  NumberAttribute(g, "final_window", m.final_window);
+  NumberAttribute(g, "settling_band", m.settling_band);
+  StringListAttribute(g, "controlled", m.controlled);
+  StringListAttribute(g, "compensating", m.compensating);
+  auto put = [&](const char* name, const Eigen::VectorXd& v, const std::string& units,
+                 const std::string& definition, const std::vector<std::string>& over) {
+    H5::DataSet ds = Vector1(g, name, v, units);
+    StringAttribute(ds, "definition", definition);
+    StringListAttribute(ds, "coordinates", over);
+  };
+  put("steady_state_error_measured", m.steady_state_error_measured, CoordinateUnits(m.controlled),
+      "mean |y_d - y_measured| over the final window", m.controlled);
+  put("steady_state_error_true", m.steady_state_error_true, CoordinateUnits(m.controlled),
+      "mean |y_d - y_true| over the final window", m.controlled);
+  put("rms_tracking_error", m.rms_tracking_error, CoordinateUnits(m.controlled),
+      "sqrt(mean((y_d - y_true)^2)) over the whole run", m.controlled);
+  put("settling_time", m.settling_time, "s",
+      "first time after which |y_d - y_true| <= settling_band to the end; NaN if never", m.controlled);
+  put("max_abs_torque", m.max_abs_torque, "N m", "max |tau| commanded, per joint", m.joints);
+  put("drift_velocity", m.drift_velocity, CoordinateUnits(m.compensating, true),
+      "least-squares slope of the true compensating coordinate over the final window", m.compensating);
+}
+
+}  // namespace
+
+void WriteResult(const std::string& path, const Recording& rec, const Metrics& metrics,
+                 const ResultAttributes& attr, bool overwrite) {
+  if (fs::exists(path) && !overwrite) {
+    throw InvalidInput("output", path + ": expected a new file (or --overwrite), got an existing result");
+  }
+  const fs::path target(path);
+  if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  try {
+    H5::Exception::dontPrint();
+    hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+    H5Pset_obj_track_times(fcpl, false);
+    H5::FileCreatPropList fcp(fcpl);
+    H5::H5File file(tmp, H5F_ACC_TRUNC, fcp);
+    H5::Group root = file.openGroup("/");
+    StringAttribute(root, "schema", kSchema);
+    StringAttribute(root, "config", attr.config);
+    StringAttribute(root, "version", attr.version);
+    IntAttribute(root, "seed", static_cast<long long>(attr.seed));
+    StringAttribute(root, "status", attr.status);
+    StringAttribute(root, "message", attr.message);
+
+    const int N = rec.size, n = static_cast<int>(rec.state_q.cols());
+    const int r = static_cast<int>(rec.ref_p.cols());
+    Vector1(root, "time", rec.time, "s");
+    H5::Group state = MakeGroup(file, "/state");
+    Doubles(state, "q", rec.state_q, JointUnits(n, "rad"));
+    Doubles(state, "qd", rec.state_qd, JointUnits(n, "rad/s"));
+    H5::Group meas = MakeGroup(file, "/measured");
+    Doubles(meas, "q", rec.measured_q, JointUnits(n, "rad"));
+    Doubles(meas, "qd", rec.measured_qd, JointUnits(n, "rad/s"));
+    H5::DataSet mp = Doubles(meas, "p", rec.measured_p, CoordinateUnits(rec.coordinate_names));
+    StringListAttribute(mp, "coordinates", rec.coordinate_names);
+    H5::Group ctrl = MakeGroup(file, "/control");
+    Doubles(ctrl, "tau", rec.tau, JointUnits(n, "N m"));
+    Doubles(ctrl, "tau_applied", rec.tau_applied, JointUnits(n, "N m"));
+    Dataset(ctrl, "brake", H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE, rec.brake.data(), N, n,
+            JointUnits(n, "1"));
+    H5::Group op = MakeGroup(file, "/operational");
+    H5::DataSet pds = Doubles(op, "p", rec.p, CoordinateUnits(rec.coordinate_names));
+    StringListAttribute(pds, "coordinates", rec.coordinate_names);
+    H5::Group ref = MakeGroup(file, "/reference");
+    std::vector<std::string> ref_names;
+    for (int k = 0; k < r; ++k) {
+      const int idx = N > 0 ? rec.ref_coordinate(0, k) : -1;
+      ref_names.push_back(idx >= 0 ? rec.coordinate_names[idx] : "?");
+    }
+    H5::DataSet rp = Doubles(ref, "p", rec.ref_p, CoordinateUnits(ref_names));
+    StringListAttribute(rp, "coordinates", ref_names);
+    Doubles(ref, "pd", rec.ref_pd, CoordinateUnits(ref_names, true));
+    Doubles(ref, "pdd", rec.ref_pdd, CoordinateUnits(ref_names, false, true));
+    Dataset(ref, "coordinate", H5::PredType::NATIVE_INT32, H5::PredType::STD_I32LE, rec.ref_coordinate.data(), N,
+            r, "index into /operational/p");
+    H5::Group diag = MakeGroup(file, "/diagnostics");
+    Vector1(diag, "singularity", rec.singularity, "1");
+    Vector1(diag, "det_m2h1", rec.det_m2h1, "SI (kg m for the paper's arm)");
+    Vector1(diag, "det_j", rec.det_j, "SI (m^2 for the paper's arm)");
+    Dataset(diag, "control_status", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE, rec.control_status.data(), N,
+            0, "0 ok, 1 dynamic singularity, 2 kinematic singularity, 3 invalid measurement");
+    Vector1(diag, "kinetic_energy", rec.kinetic_energy, "J");
+    Vector1(diag, "work_in", rec.work_in, "J");
+    Vector1(diag, "work_loss", rec.work_loss, "J");
+    Vector1(diag, "lock_loss", rec.lock_loss, "J");
+    StringAttribute(diag, "integrator", attr.integrator);
+    IntAttribute(diag, "integrator_steps", rec.integrator.steps);
+    IntAttribute(diag, "rhs_evals", rec.integrator.rhs_evals);
+    IntAttribute(diag, "reinits", rec.integrator.reinits);
+    WriteMetrics(file, metrics);
+    file.close();
+  } catch (const H5::Exception& e) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw std::runtime_error("HDF5: writing " + path + " failed: " + e.getDetailMsg());
+  }
+  fs::rename(tmp, path);
+}
+
+namespace {
+
+std::string ReadStringAttribute(const H5::H5Object& obj, const std::string& name) {
+  if (!obj.attrExists(name)) return "";
+  H5::Attribute a = obj.openAttribute(name);
+  std::string s;
+  a.read(a.getStrType(), s);
+  return s;
+}
+
+std::vector<hsize_t> Dims(const H5::DataSet& ds) {
+  H5::DataSpace sp = ds.getSpace();
+  std::vector<hsize_t> d(sp.getSimpleExtentNdims());
+  sp.getSimpleExtentDims(d.data());
+  return d;
+}
+
+RowMatrix ReadMatrix(H5::H5File& f, const std::string& name, const std::string& file) {
+  H5::DataSet ds = f.openDataSet(name);
+  const auto d = Dims(ds);
+  if (d.size() != 2) throw InvalidInput(name, file + ": " + name + ": expected an N x n dataset, got rank " + std::to_string(d.size()));
+  RowMatrix m(d[0], d[1]);
+  if (m.size()) ds.read(m.data(), H5::PredType::NATIVE_DOUBLE);
+  return m;
+}
+
+}  // namespace
+
+LogData ReadLog(const std::string& path) {
+  if (!fs::exists(path)) throw InvalidInput("log", path + ": expected an HDF5 log, got no such file");
+  LogData log;
+  H5::Exception::dontPrint();
+  try {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    H5::Group root = f.openGroup("/");
+    log.schema = ReadStringAttribute(root, "schema");
+    if (log.schema != kSchema) {
+      throw InvalidInput("schema", path + ": expected schema " + std::string(kSchema) + ", got '" + log.schema + "'");
+    }
+    log.config = ReadStringAttribute(root, "config");
+    log.status = ReadStringAttribute(root, "status");
+    log.message = ReadStringAttribute(root, "message");
+    for (const char* req : {"/time", "/measured/q", "/control/tau", "/control/brake"}) {
+      if (!f.nameExists(req) && !H5Lexists(f.getId(), req, H5P_DEFAULT)) {
+        throw InvalidInput(req, path + ": expected dataset " + std::string(req) + ", got none");
+      }
+    }
+    {
+      H5::DataSet ds = f.openDataSet("/time");
+      const auto d = Dims(ds);
+      if (d.size() != 1) throw InvalidInput("/time", path + ": /time: expected a vector, got rank " + std::to_string(d.size()));
+      log.time.resize(d[0]);
+      if (d[0]) ds.read(log.time.data(), H5::PredType::NATIVE_DOUBLE);
+    }
+    log.measured_q = ReadMatrix(f, "/measured/q", path);
+    log.tau = ReadMatrix(f, "/control/tau", path);
+    {
+      H5::DataSet ds = f.openDataSet("/control/brake");
+      const auto d = Dims(ds);
+      if (d.size() != 2) throw InvalidInput("/control/brake", path + ": /control/brake: expected N x n");
+      log.brake.resize(d[0], d[1]);
+      if (log.brake.size()) ds.read(log.brake.data(), H5::PredType::NATIVE_UINT8);
+    }
+    const Eigen::Index N = log.time.size();
+    auto check = [&](const char* name, Eigen::Index rows, Eigen::Index cols) {
+      if (rows != N) {
+        throw InvalidInput(name, path + ": " + name + ": expected " + std::to_string(N) + " samples like /time, got " + std::to_string(rows));
+      }
+      if (cols != log.measured_q.cols()) {
+        throw InvalidInput(name, path + ": " + name + ": expected " + std::to_string(log.measured_q.cols()) + " joints like /measured/q, got " + std::to_string(cols));
+      }
+    };
+    check("/measured/q", log.measured_q.rows(), log.measured_q.cols());
+    check("/control/tau", log.tau.rows(), log.tau.cols());
+    check("/control/brake", log.brake.rows(), log.brake.cols());
+    auto optional = [&](const char* name) -> std::optional<RowMatrix> {
+      if (!H5Lexists(f.getId(), name, H5P_DEFAULT)) return std::nullopt;
+      return ReadMatrix(f, name, path);
+    };
+    // Groups must exist for H5Lexists on nested paths.
+    auto group_exists = [&](const char* g) { return H5Lexists(f.getId(), g, H5P_DEFAULT) > 0; };
+    if (group_exists("/measured")) log.measured_qd = optional("/measured/qd");
+    if (group_exists("/state")) {
+      log.state_q = optional("/state/q");
+      log.state_qd = optional("/state/qd");
+    }
+    log.tau_applied = optional("/control/tau_applied");
+    if (group_exists("/operational") && H5Lexists(f.getId(), "/operational/p", H5P_DEFAULT) > 0) {
+      log.p = ReadMatrix(f, "/operational/p", path);
+      H5::DataSet ds = f.openDataSet("/operational/p");
+      if (ds.attrExists("coordinates")) {
+        H5::Attribute a = ds.openAttribute("coordinates");
+        const hssize_t count = a.getSpace().getSimpleExtentNpoints();
+        std::vector<char*> ptrs(count);
+        H5::StrType t = Utf8String();
+        a.read(t, ptrs.data());
+        for (char* p : ptrs) {
+          log.coordinate_names.emplace_back(p);
+          free(p);
+        }
+      }
+    }
+    if (group_exists("/metrics")) {
+      H5::Group g = f.openGroup("/metrics");
+      for (hsize_t i = 0; i < g.getNumObjs(); ++i) {
+        const std::string name = g.getObjnameByIdx(i);
+        H5::DataSet ds = g.openDataSet(name);
+        const auto d = Dims(ds);
+        Eigen::VectorXd v(d.empty() ? 1 : d[0]);
+        if (v.size()) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+        log.metrics[name] = v;
+      }
+    }
+  } catch (const H5::Exception& e) {
+    throw InvalidInput("log", path + ": expected a readable HDF5 log, got an error: " + e.getDetailMsg());
+  }
+  return log;
+}
+
+bool HasRootAttribute(const std::string& path, const std::string& name) {
+  if (!fs::exists(path)) return false;
+  H5::Exception::dontPrint();
+  try {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    return f.openGroup("/").attrExists(name);
+  } catch (const H5::Exception&) {
+    return false;
+  }
+}
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,53 @@
+#include "passivearm/experiments/runner.hpp"
+
+#include <chrono>
+#include <filesystem>
+
+#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/result_file.hpp"
+
+#ifndef PASSIVEARM_VERSION
+#define PASSIVEARM_VERSION "0.0.0"
+#endif
+
+namespace passivearm::experiments {
+
+const char* Version() { return PASSIVEARM_VERSION; }
+
+RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
+                        const RunOptions& options) {
+  RunReport report;
+  report.config_path = source.file();
+  report.output_path = (std::filesystem::path(options.output_dir) / (config.name + ".h5")).string();
+  if (std::filesystem::exists(report.output_path) && !options.overwrite) {
+    throw InvalidInput("output", report.output_path +
+                                     ": expected a new file (or --overwrite), got an existing result");
+  }
+  Experiment experiment(config, source);
+  Recording rec;
+  const auto start = std::chrono::steady_clock::now();
+  const LoopResult result = experiment.Run(rec, options.progress);
+  report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.status = result.status;
+  report.message = result.message;
+  report.samples = result.samples;
+  report.metrics = ComputeMetrics(rec, experiment.controlled(), experiment.compensating(),
+                                  config.metrics.final_window, config.metrics.settling_band);
+  ResultAttributes attr;
+  attr.config = EmitExperiment(config);
+  attr.version = Version();
+  attr.seed = config.seed;
+  attr.status = result.status;
+  attr.message = result.message;
+  attr.integrator = config.plant.integrator;
+  WriteResult(report.output_path, rec, report.metrics, attr, options.overwrite);
+  return report;
+}
+
+RunReport RunExperimentFile(const std::string& config_path, const RunOptions& options) {
+  const LoadedConfig loaded = LoadExperimentFile(config_path);
+  return RunExperiment(loaded.config, loaded.source, options);
+}
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,236 @@
+#include "passivearm/experiments/yaml_reader.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace passivearm::experiments {
+namespace {
+
+std::string Describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    default:
+      return "an undefined value";
+  }
+}
+
+}  // namespace
+
+int SourceMap::LineOf(const std::string& path) const {
+  std::string p = path;
+  while (true) {
+    auto it = lines_.find(p);
+    if (it != lines_.end()) return it->second;
+    const auto cut = p.find_last_of(".[");
+    if (cut == std::string::npos || cut == 0) return 0;
+    p = p.substr(0, cut);
+  }
+}
+
+std::string SourceMap::Where(const std::string& path) const {
+  const int line = LineOf(path);
+  std::string w = file_.empty() ? std::string("config") : file_;
+  if (line > 0) w += ":" + std::to_string(line);
+  return w + ": ";
+}
+
+void SourceMap::Fail(const std::string& path, const std::string& message) const {
+  throw ConfigError(path, Where(path).substr(0, Where(path).size() - 2) + ": " + path + ": " + message);
+}
+
+YamlMap::YamlMap(const YAML::Node& node, std::string path, SourceMap* source)
+    : node_(node), path_(std::move(path)), source_(source) {
+  line_ = node.IsDefined() && !node.IsNull() ? node.Mark().line + 1 : 0;
+  if (source_ && line_ > 0 && !path_.empty()) source_->Note(path_, line_);
+  if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
+    source_->Fail(path_.empty() ? "config" : path_, "expected a map of keys, got " + Describe(node));
+  }
+}
+
+std::string YamlMap::PathOf(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool YamlMap::Has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+YAML::Node YamlMap::Node(const std::string& key) const {
+  used_.insert(key);
+  if (!node_.IsMap()) return YAML::Node();
+  YAML::Node child = node_[key];
+  if (child.IsDefined() && source_) {
+    const int line = child.Mark().line + 1;
+    source_->Note(PathOf(key), line > 0 ? line : line_);
+  }
+  return child;
+}
+
+void YamlMap::Fail(const std::string& key, const std::string& message) const {
+  source_->Fail(PathOf(key), message);
+}
+
+double ScalarToDouble(const YAML::Node& node, const std::string& path, const SourceMap& source) {
+  if (!node.IsScalar()) source.Fail(path, "expected a number, got " + Describe(node));
+  const std::string& s = node.Scalar();
+  if (s == ".inf" || s == ".Inf" || s == "+.inf") return INFINITY;
+  if (s == "-.inf" || s == "-.Inf") return -INFINITY;
+  const char* begin = s.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  if (s.empty() || end == begin || *end != '\0' || std::isnan(v)) {
+    source.Fail(path, "expected a number, got '" + s + "'");
+  }
+  return v;
+}
+
+double YamlMap::GetDouble(const std::string& key, double fallback) {
+  YAML::Node n = Node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  return ScalarToDouble(n, PathOf(key), *source_);
+}
+
+double YamlMap::RequireDouble(const std::string& key) {
+  if (!Has(key)) Fail(key, "expected a number, got nothing (the key is required)");
+  return GetDouble(key, 0.0);
+}
+
+int YamlMap::GetInt(const std::string& key, int fallback) {
+  const double v = GetDouble(key, fallback);
+  if (v != std::floor(v) || std::abs(v) > 2e9) Fail(key, "expected an integer, got " + std::to_string(v));
+  return static_cast<int>(v);
+}
+
+std::uint64_t YamlMap::GetUint64(const std::string& key, std::uint64_t fallback) {
+  YAML::Node n = Node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  if (!n.IsScalar()) Fail(key, "expected a non-negative integer, got " + Describe(n));
+  const std::string& s = n.Scalar();
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 19) {
+    Fail(key, "expected a non-negative integer, got '" + s + "'");
+  }
+  return std::stoull(s);
+}
+
+bool YamlMap::GetBool(const std::string& key, bool fallback) {
+  YAML::Node n = Node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  if (n.IsScalar()) {
+    const std::string& s = n.Scalar();
+    if (s == "true") return true;
+    if (s == "false") return false;
+  }
+  Fail(key, "expected true or false, got " + Describe(n));
+}
+
+std::string YamlMap::GetString(const std::string& key, const std::string& fallback) {
+  YAML::Node n = Node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  if (!n.IsScalar()) Fail(key, "expected a string, got " + Describe(n));
+  return n.Scalar();
+}
+
+std::string YamlMap::RequireString(const std::string& key) {
+  if (!Has(key)) Fail(key, "expected a string, got nothing (the key is required)");
+  return GetString(key, "");
+}
+
+std::vector<double> YamlMap::GetDoubles(const std::string& key,
+                                        const std::vector<double>& fallback) {
+  YAML::Node n = Node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  if (n.IsScalar()) return {ScalarToDouble(n, PathOf(key), *source_)};
+  if (!n.IsSequence()) Fail(key, "expected a list of numbers, got " + Describe(n));
+  std::vector<double> out;
+  for (size_t i = 0; i < n.size(); ++i) {
+    out.push_back(ScalarToDouble(n[i], PathOf(key) + "[" + std::to_string(i) + "]", *source_));
+  }
+  return out;
+}
+
+std::vector<std::string> YamlMap::GetStrings(const std::string& key,
+                                             const std::vector<std::string>& fallback) {
+  YAML::Node n = Node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  if (n.IsScalar()) return {n.Scalar()};
+  if (!n.IsSequence()) Fail(key, "expected a list of names, got " + Describe(n));
+  std::vector<std::string> out;
+  for (size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) {
+      source_->Fail(PathOf(key) + "[" + std::to_string(i) + "]",
+                    "expected a name, got " + Describe(n[i]));
+    }
+    out.push_back(n[i].Scalar());
+  }
+  return out;
+}
+
+std::string YamlMap::GetChoice(const std::string& key, const std::string& fallback,
+                               const std::vector<std::string>& choices) {
+  const std::string v = GetString(key, fallback);
+  for (const auto& c : choices) {
+    if (c == v) return v;
+  }
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  Fail(key, "expected one of " + list + ", got '" + v + "'");
+}
+
+YamlMap YamlMap::GetMap(const std::string& key) {
+  YAML::Node n = Node(key);
+  if (n.IsDefined() && !n.IsNull() && !n.IsMap()) Fail(key, "expected a map, got " + Describe(n));
+  return YamlMap(n.IsDefined() ? n : YAML::Node(), PathOf(key), source_);
+}
+
+std::vector<YamlMap> YamlMap::GetMapList(const std::string& key) {
+  YAML::Node n = Node(key);
+  std::vector<YamlMap> out;
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) Fail(key, "expected a list, got " + Describe(n));
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string p = PathOf(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap()) source_->Fail(p, "expected a map, got " + Describe(n[i]));
+    out.emplace_back(n[i], p, source_);
+  }
+  return out;
+}
+
+void YamlMap::Finish() const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (used_.count(key)) continue;
+    std::string known;
+    for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
+    if (source_) source_->Note(PathOf(key), kv.first.Mark().line + 1);
+    source_->Fail(PathOf(key), "unknown key (expected one of: " + known + ")");
+  }
+}
+
+YAML::Node ParseYaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("yaml", file + ":" + std::to_string(e.mark.line + 1) +
+                                  ": not valid YAML: " + e.msg);
+  }
+}
+
+YAML::Node LoadYamlFile(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError("file", file + ": expected a readable file, got none");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseYaml(ss.str(), file);
+}
+
+}  // namespace passivearm::experiments
