@@ -68,7 +68,9 @@ YAML::Node YamlMap::Node(const std::string& key) const {
   used_.insert(key);
   if (!node_.IsMap()) return YAML::Node();
   YAML::Node child = node_[key];
-  if (child.IsDefined() && source_) {
+  // A missing key gives yaml-cpp's invalid node, on which most calls throw: use a null node.
+  if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Null);
+  if (source_) {
     const int line = child.Mark().line + 1;
     source_->Note(PathOf(key), line > 0 ? line : line_);
   }
