@@ -23,6 +23,7 @@ add_library(passivearm_core
   src/sim/ode_integrator.cpp
   src/sim/plant.cpp
   src/sim/recording.cpp
+  src/sim/runge_kutta.cpp
   src/sim/sensors.cpp
   src/singularity_measure.cpp
   src/small_lu.cpp

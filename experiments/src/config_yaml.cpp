@@ -185,16 +185,19 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   c.robot = ReadRobot(m.GetMap("robot"), base_dir);
 
   YamlMap plant = m.GetMap("plant");
-  c.plant.integrator = plant.GetChoice("integrator", c.plant.integrator, {"cvode_adams", "cvode_bdf", "arkode_erk"});
+  c.plant.integrator = plant.GetChoice("integrator", c.plant.integrator, {"cvode_adams", "cvode_bdf", "arkode_erk", "rk4"});
   c.plant.rtol = plant.GetDouble("rtol", c.plant.rtol);
   RequirePositive(plant, "rtol", c.plant.rtol);
   c.plant.atol = plant.GetDouble("atol", c.plant.atol);
   RequirePositive(plant, "atol", c.plant.atol);
   c.plant.fixed_step = plant.GetDouble("fixed_step", 0.0);
   RequireNonNegative(plant, "fixed_step", c.plant.fixed_step);
+  c.plant.initial_step = plant.GetDouble("initial_step", c.plant.initial_step);
+  RequireNonNegative(plant, "initial_step", c.plant.initial_step);
   c.plant.brake_engage = plant.GetChoice("brake_engage", "lock", {"lock", "torque"});
   c.plant.brake_torque = plant.GetDouble("brake_torque", c.plant.brake_torque);
   RequirePositive(plant, "brake_torque", c.plant.brake_torque);
+  c.plant.track_energy = plant.GetBool("track_energy", false);
   c.plant.tip_mass = plant.GetDouble("tip_mass", 0.0);
   RequireNonNegative(plant, "tip_mass", c.plant.tip_mass);
   {
@@ -413,8 +416,10 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   e << YAML::Key << "rtol" << YAML::Value << c.plant.rtol;
   e << YAML::Key << "atol" << YAML::Value << c.plant.atol;
   e << YAML::Key << "fixed_step" << YAML::Value << c.plant.fixed_step;
+  e << YAML::Key << "initial_step" << YAML::Value << c.plant.initial_step;
   e << YAML::Key << "brake_engage" << YAML::Value << c.plant.brake_engage;
   e << YAML::Key << "brake_torque" << YAML::Value << c.plant.brake_torque;
+  e << YAML::Key << "track_energy" << YAML::Value << c.plant.track_energy;
   e << YAML::Key << "tip_mass" << YAML::Value << c.plant.tip_mass;
   e << YAML::Key << "scale" << YAML::Value << YAML::BeginMap;
   for (const auto& [k, v] : c.plant.scale) e << YAML::Key << k << YAML::Value << v;

@@ -285,8 +285,10 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
   po.integrator.rtol = c.plant.rtol;
   po.integrator.atol = c.plant.atol;
   po.integrator.fixed_step = c.plant.fixed_step;
+  po.integrator.initial_step = c.plant.initial_step;
   po.engage = c.plant.brake_engage == "lock" ? BrakeEngageMode::kInstantLock : BrakeEngageMode::kFiniteTorque;
   po.brake_torque = c.plant.brake_torque;
+  po.track_energy = c.plant.track_energy;
   const JointMask engaged0 = schedule.EngagedAt(0.0);
   plant_ = InSection(source, "plant", [&] {
     return std::make_unique<Plant>(plant_model_, po, 0.0, q0, qd0, engaged0);

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "passivearm/error.hpp"
+#include "passivearm/sim/runge_kutta.hpp"
 
 namespace passivearm {
 namespace {
@@ -64,6 +65,8 @@ const char* ToString(IntegratorMethod method) {
       return "cvode_bdf";
     case IntegratorMethod::kArkodeErk:
       return "arkode_erk";
+    case IntegratorMethod::kRk4:
+      return "rk4";
   }
   return "?";
 }
@@ -72,7 +75,8 @@ IntegratorMethod ParseIntegratorMethod(const std::string& name, const std::strin
   if (name == "cvode_adams") return IntegratorMethod::kCvodeAdams;
   if (name == "cvode_bdf") return IntegratorMethod::kCvodeBdf;
   if (name == "arkode_erk") return IntegratorMethod::kArkodeErk;
-  ThrowExpected(field, "one of cvode_adams, cvode_bdf, arkode_erk", "'" + name + "'");
+  if (name == "rk4") return IntegratorMethod::kRk4;
+  ThrowExpected(field, "one of cvode_adams, cvode_bdf, arkode_erk, rk4", "'" + name + "'");
 }
 
 void IntegratorOptions::Validate() const {
@@ -80,9 +84,12 @@ void IntegratorOptions::Validate() const {
   Require(std::isfinite(atol) && atol > 0.0, "atol", "a tolerance > 0", atol);
   Require(std::isfinite(fixed_step) && fixed_step >= 0.0, "fixed_step", "a step >= 0 s",
           fixed_step);
-  Require(fixed_step == 0.0 || method == IntegratorMethod::kArkodeErk, "fixed_step",
-          "0 unless the method is arkode_erk", fixed_step);
+  Require(fixed_step == 0.0 || method == IntegratorMethod::kArkodeErk ||
+              method == IntegratorMethod::kRk4,
+          "fixed_step", "0 unless the method is arkode_erk or rk4", fixed_step);
   Require(max_steps > 0, "max_steps", "a count > 0", max_steps);
+  Require(std::isfinite(initial_step) && initial_step >= 0.0, "initial_step", "a step >= 0 s",
+          initial_step);
 }
 
 struct OdeIntegrator::Impl {
@@ -96,6 +103,8 @@ struct OdeIntegrator::Impl {
   NonlinearSolverPtr nonlinear_solver;
   CvodePtr cvode;
   ErkPtr erk;
+  std::unique_ptr<RungeKutta4> rk4;
+  long rk_steps = 0, rk_rhs = 0;
   bool initialised = false;
   double t = 0.0;
   std::string error;
@@ -115,6 +124,9 @@ struct OdeIntegrator::Impl {
     } else if (erk) {
       ERKStepGetNumSteps(erk.get(), &steps);
       ERKStepGetNumRhsEvals(erk.get(), &rhs_evals);
+    } else {
+      steps = rk_steps;
+      rhs_evals = rk_rhs;
     }
     s.steps += steps;
     s.rhs_evals += rhs_evals;
@@ -157,6 +169,15 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
   for (int i = 0; i < s.size; ++i) y[i] = y0[i];
   s.t = t;
   const IntegratorOptions& o = s.options;
+  if (o.method == IntegratorMethod::kRk4) {
+    if (!s.rk4) {
+      s.rk4 = std::make_unique<RungeKutta4>(s.size, s.rhs);
+      s.initialised = true;
+    } else {
+      s.done.reinits += 1;
+    }
+    return true;
+  }
   if (!s.initialised) {
     SUNContext ctx = s.context.get();
     if (o.method == IntegratorMethod::kArkodeErk) {
@@ -168,6 +189,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       if (f == 0) f = ERKStepSStolerances(mem, o.rtol, o.atol);
       if (f == 0) f = ERKStepSetMaxNumSteps(mem, o.max_steps);
       if (f == 0 && o.fixed_step > 0.0) f = ERKStepSetFixedStep(mem, o.fixed_step);
+      if (f == 0 && o.fixed_step == 0.0 && o.initial_step > 0.0) f = ERKStepSetInitStep(mem, o.initial_step);
       if (f != 0) return s.Fail("ERKStep set-up", f);
     } else {
       const bool adams = o.method == IntegratorMethod::kCvodeAdams;
@@ -178,6 +200,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       if (f == 0) f = CVodeSetUserData(mem, s.rhs);
       if (f == 0) f = CVodeSStolerances(mem, o.rtol, o.atol);
       if (f == 0) f = CVodeSetMaxNumSteps(mem, o.max_steps);
+      if (f == 0 && o.initial_step > 0.0) f = CVodeSetInitStep(mem, o.initial_step);
       if (f != 0) return s.Fail("CVode set-up", f);
       if (adams) {
         // Adams needs the fixed-point solver set explicitly.
@@ -203,8 +226,10 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
   if (s.erk) {
     f = ERKStepReInit(s.erk.get(), RhsTrampoline, t, s.y.get());
     if (f == 0 && o.fixed_step > 0.0) f = ERKStepSetFixedStep(s.erk.get(), o.fixed_step);
+    if (f == 0 && o.fixed_step == 0.0 && o.initial_step > 0.0) f = ERKStepSetInitStep(s.erk.get(), o.initial_step);
   } else {
     f = CVodeReInit(s.cvode.get(), t, s.y.get());
+    if (f == 0 && o.initial_step > 0.0) f = CVodeSetInitStep(s.cvode.get(), o.initial_step);
   }
   if (f != 0) return s.Fail("re-initialisation", f);
   return true;
@@ -219,7 +244,11 @@ bool OdeIntegrator::Advance(double t_out, double* y_out) {
   }
   double t_reached = s.t;
   int f;
-  if (s.erk) {
+  if (s.rk4) {
+    double* y = N_VGetArrayPointer(s.y.get());
+    f = s.rk4->Integrate(s.t, t_out, s.options.fixed_step, y, s.rk_steps, s.rk_rhs);
+    if (f != 0) return s.Fail("rk4 right-hand side", f);
+  } else if (s.erk) {
     // Re-set the stop time every call: re-initialisation keeps the old one.
     f = ERKStepSetStopTime(s.erk.get(), t_out);
     if (f == 0) f = ERKStepEvolve(s.erk.get(), t_out, s.y.get(), &t_reached, ARK_NORMAL);

@@ -1,6 +1,7 @@
 #include "passivearm/sim/plant.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "passivearm/error.hpp"
 #include "passivearm/small_lu.hpp"
@@ -22,8 +23,10 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
     : model_(model),
       options_(options),
       n_(model.dof()),
+      size_(2 * model.dof() + (options.track_energy ? 1 : 0)),
       t_(t0),
-      integrator_(2 * model.dof() + 2, this, (options.Validate(), options.integrator)) {
+      integrator_(size_, this, (options.Validate(), options.integrator)) {
+  if (!options.track_energy) work_loss_ = std::numeric_limits<double>::quiet_NaN();
   Require(q0.size() == n_, "initial.q", std::to_string(n_) + " joint angles", q0.size());
   Require(qd0.size() == n_, "initial.qd", std::to_string(n_) + " joint velocities", qd0.size());
   Require(q0.allFinite() && qd0.allFinite(), "initial", "finite q and qd", "a non-finite value");
@@ -132,8 +135,7 @@ void Plant::PackState(double* y) const {
     y[i] = q_[i];
     y[n_ + i] = qd_[i];
   }
-  y[2 * n_] = work_in_;
-  y[2 * n_ + 1] = work_loss_;
+  if (options_.track_energy) y[2 * n_] = work_loss_;
 }
 
 bool Plant::Advance(double t_next) {
@@ -162,11 +164,11 @@ bool Plant::Advance(double t_next) {
   }
   t_ = t_next;
   for (int i = 0; i < n_; ++i) {
+    work_in_ += u_[i] * (state_[i] - q_[i]);  // u is held, so ∫ q̇ᵀu dt = uᵀ Δq
     q_[i] = state_[i];
     qd_[i] = (locked_ & (JointMask{1} << i)) ? 0.0 : state_[n_ + i];
   }
-  work_in_ = state_[2 * n_];
-  work_loss_ = state_[2 * n_ + 1];
+  if (options_.track_energy) work_loss_ = state_[2 * n_];
   if (!q_.allFinite() || !qd_.allFinite()) {
     error_ = "the plant state became non-finite at t = " + std::to_string(t_next);
     return false;
@@ -182,7 +184,7 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
     if (locked_ & (JointMask{1} << i)) qd[i] = 0.0;
   }
   InertiaAndBias(model_, q, qd, links_, M_, b_);
-  FrictionTorques(model_, qd, f_);
+  if (options_.track_energy) FrictionTorques(model_, qd, f_);
   drive_ = u_;
   double brake_power = 0.0;
   const JointMask slipping = engaged_ & ~locked_;
@@ -196,16 +198,14 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
     }
   }
   if (!SolveFreeAccelerations(M_, b_, drive_, locked_, qdd_)) return -1;
-  double power_in = 0.0, power_loss = brake_power;
+  double power_loss = brake_power;
   for (int i = 0; i < n; ++i) {
     ydot[i] = qd[i];
     ydot[n + i] = qdd_[i];
-    power_in += qd[i] * u_[i];
-    power_loss += qd[i] * f_[i];
+    if (options_.track_energy) power_loss += qd[i] * f_[i];
   }
-  ydot[2 * n] = power_in;
-  ydot[2 * n + 1] = power_loss;
-  for (int i = 0; i < 2 * n + 2; ++i) {
+  if (options_.track_energy) ydot[2 * n] = power_loss;
+  for (int i = 0; i < size_; ++i) {
     if (!std::isfinite(ydot[i])) return 1;  // recoverable: the integrator retries smaller
   }
   return 0;

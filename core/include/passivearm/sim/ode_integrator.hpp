@@ -4,6 +4,8 @@
 // - kCvodeAdams: CVODE, Adams-Moulton with fixed-point iteration (the reference integrator).
 // - kCvodeBdf:   CVODE, BDF with Newton iteration and a dense linear solver (stiff plants).
 // - kArkodeErk:  ARKODE ERKStep, explicit Dormand-Prince 5(4), adaptive or with a fixed step.
+// - kRk4:        passivearm's own classical Runge-Kutta 4 with a fixed step (runge_kutta.hpp),
+//                the fastest path: no SUNDIALS overhead on a 4-state system.
 //
 // The right-hand side is an OdeRhs; its Evaluate() is called from C and must not throw (it is
 // noexcept, and returns a code: 0 ok, > 0 recoverable, < 0 fatal).
@@ -20,20 +22,24 @@ class OdeRhs {
   virtual int Evaluate(double t, const double* y, double* ydot) noexcept = 0;
 };
 
-enum class IntegratorMethod { kCvodeAdams, kCvodeBdf, kArkodeErk };
+enum class IntegratorMethod { kCvodeAdams, kCvodeBdf, kArkodeErk, kRk4 };
 
 const char* ToString(IntegratorMethod method);
-// "cvode_adams", "cvode_bdf", "arkode_erk"; throws InvalidInput naming `field`.
+// "cvode_adams", "cvode_bdf", "arkode_erk", "rk4"; throws InvalidInput naming `field`.
 IntegratorMethod ParseIntegratorMethod(const std::string& name, const std::string& field);
 
 struct IntegratorOptions {
   IntegratorMethod method = IntegratorMethod::kCvodeAdams;
-  double rtol = 1e-10;  // relative tolerance (adaptive methods)
+  double rtol = 1e-12;  // relative tolerance (adaptive methods)
   double atol = 1e-12;  // absolute tolerance, rad and rad/s
-  // kArkodeErk only: a fixed step in s (0: adaptive with rtol/atol). A fixed step should divide
-  // the sample time; it is shortened at sample instants.
+  // kArkodeErk: a fixed step in s (0: adaptive with rtol/atol); it is shortened at sample
+  // instants. kRk4: the longest step (0: one step per Advance()); each Advance() is split
+  // into equal steps.
   double fixed_step = 0.0;
   long max_steps = 100000;  // per Advance()
+  // First step after every restart, s (0: the integrator estimates it, at a few extra
+  // right-hand-side calls per restart).
+  double initial_step = 0.0;
 
   void Validate() const;  // throws InvalidInput naming the field
 };

@@ -1,7 +1,8 @@
 // The simulated arm: a Model integrated by SUNDIALS, with a holding brake on every passive joint.
 //
-// State: q, q̇ and two energy accounts, W_in = ∫ q̇ᵀ u dt (work of the applied torques) and
-// W_loss = ∫ q̇ᵀ f dt (friction, including a finite brake while it slips), so that
+// State: q and q̇, and with track_energy the friction loss W_loss = ∫ q̇ᵀ f dt (friction,
+// including a finite brake while it slips). The work of the torques, W_in = ∫ q̇ᵀ u dt, needs
+// no state: u is constant over each interval, so W_in grows by uᵀ Δq exactly. Then
 // T(t) - T(0) + V(t) - V(0) = W_in - W_loss - (kinetic energy lost in instantaneous locks).
 // The torque u is held between Advance() calls; every change of torque, brakes or model
 // restarts the integrator at the current sample (known discontinuity times).
@@ -31,6 +32,7 @@ struct PlantOptions {
   double brake_torque = 10.0;        // N m, kFiniteTorque
   double brake_smoothing = 1e-3;     // rad/s, tanh regularisation of the slipping brake
   double lock_velocity = 1e-3;       // rad/s, kFiniteTorque: slower than this locks
+  bool track_energy = false;         // integrate W_loss (one more state, a little slower)
   void Validate() const;             // throws InvalidInput naming the field
 };
 
@@ -57,7 +59,7 @@ class Plant final : public OdeRhs {
   bool Advance(double t_next);
 
   double work_in() const { return work_in_; }
-  double work_loss() const { return work_loss_; }
+  double work_loss() const { return work_loss_; }  // NaN without track_energy
   double lock_loss() const { return lock_loss_; }  // kinetic energy lost in instantaneous locks
   double KineticEnergy() const;
   double PotentialEnergy() const;
@@ -73,6 +75,7 @@ class Plant final : public OdeRhs {
   Model model_;
   PlantOptions options_;
   int n_;
+  int size_;  // ODE state: 2n, plus W_loss
   JointMask passive_mask_ = 0;
   JointMask engaged_ = 0;  // brake commanded on
   JointMask locked_ = 0;   // joint held (q̇ = 0)
@@ -82,7 +85,7 @@ class Plant final : public OdeRhs {
   bool restart_ = true;
   std::string error_;
   OdeIntegrator integrator_;
-  double state_[2 * kMaxJoints + 2] = {};
+  double state_[2 * kMaxJoints + 1] = {};
   // Right-hand-side workspace.
   LinkStates links_;
   Matrix M_;

@@ -25,12 +25,16 @@ struct RobotConfig {
 
 // plant: how the simulated arm differs from the robot description, and how it is integrated.
 struct PlantConfig {
-  std::string integrator = "cvode_adams";  // cvode_adams | cvode_bdf | arkode_erk
-  double rtol = 1e-10;
+  std::string integrator = "cvode_adams";  // cvode_adams | cvode_bdf | arkode_erk | rk4
+  // Defaults meet 1e-8 rad over a 10 s Fig. 5a run against rtol 1e-12, atol 1e-14 (CVODE
+  // restarts at order 1 every sample, so it needs tight tolerances).
+  double rtol = 1e-12;
   double atol = 1e-12;
   double fixed_step = 0.0;                 // arkode_erk only; 0 = adaptive
+  double initial_step = 0.0;               // s, first step after each restart; 0 = estimate
   std::string brake_engage = "lock";       // lock | torque
   double brake_torque = 10.0;              // N m, brake_engage: torque
+  bool track_energy = false;               // integrate the friction loss (energy balance)
   double tip_mass = 0.0;                   // kg of payload on the plant only
   // Scale factors on the robot's parameters, by name: mass<i>, inertia<i> (about the centre of
   // mass), rotor<i>, viscous<i>, coulomb<i> (joints and links from 1).

@@ -1,0 +1,49 @@
+// A 10 s fig5a_ideal run (5001 samples at 2 ms) through the digital loop, for each integrator
+// path at settings that meet the 1e-8 rad accuracy of the plant tests. Reports wall time per
+// run; the real-time factor is 10 s divided by it (also given as a counter).
+#include <benchmark/benchmark.h>
+
+#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/reproduce.hpp"
+
+namespace passivearm::experiments {
+namespace {
+
+void RunFig5a(benchmark::State& state, const char* integrator, double rtol, double atol,
+              double fixed_step) {
+  LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/fig5a_ideal.yaml");
+  lc.config.duration = 10.0;
+  lc.config.plant.integrator = integrator;
+  lc.config.plant.rtol = rtol;
+  lc.config.plant.atol = atol;
+  lc.config.plant.fixed_step = fixed_step;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Experiment experiment(lc.config, lc.source);
+    Recording rec;
+    state.ResumeTiming();
+    const LoopResult r = experiment.Run(rec);
+    if (r.status != "ok") state.SkipWithError(r.message.c_str());
+    benchmark::DoNotOptimize(rec.state_q.data());
+  }
+  state.counters["realtime_factor"] = benchmark::Counter(
+      10.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_Fig5a10s_CvodeAdams(benchmark::State& s) { RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0); }
+void BM_Fig5a10s_CvodeBdf(benchmark::State& s) { RunFig5a(s, "cvode_bdf", 1e-12, 1e-12, 0.0); }
+void BM_Fig5a10s_ArkodeErkFixed2ms(benchmark::State& s) { RunFig5a(s, "arkode_erk", 1e-6, 1e-8, 0.002); }
+void BM_Fig5a10s_Rk4(benchmark::State& s) { RunFig5a(s, "rk4", 1e-6, 1e-8, 0.001); }
+void BM_Fig5a10s_ArkodeErkAdaptive(benchmark::State& s) { RunFig5a(s, "arkode_erk", 1e-9, 1e-11, 0.0); }
+
+BENCHMARK(BM_Fig5a10s_CvodeAdams)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5a10s_CvodeBdf)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5a10s_ArkodeErkFixed2ms)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5a10s_ArkodeErkAdaptive)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5a10s_Rk4)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace passivearm::experiments
+
+BENCHMARK_MAIN();
