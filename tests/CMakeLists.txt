@@ -12,6 +12,14 @@ passivearm_test(core_tests
           core/operational_coordinates_test.cpp core/regressor_test.cpp
           core/small_lu_test.cpp
   LIBS passivearm::core)
+passivearm_test(core_sim_tests
+  SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp
+  LIBS passivearm::core)
+passivearm_test(experiments_tests
+  SOURCES experiments/config_test.cpp experiments/run_test.cpp
+  LIBS passivearm::experiments)
+target_compile_definitions(experiments_tests PRIVATE
+  PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments")
 passivearm_test(core_no_allocation_tests
   SOURCES core/no_allocation_test.cpp support/alloc_counter.cpp
   LIBS passivearm::core)

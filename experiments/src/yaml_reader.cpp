@@ -31,7 +31,12 @@ int SourceMap::LineOf(const std::string& path) const {
     auto it = lines_.find(p);
     if (it != lines_.end()) return it->second;
     const auto cut = p.find_last_of(".[");
-    if (cut == std::string::npos || cut == 0) return 0;
+    if (cut == std::string::npos || cut == 0) {
+      // A missing top-level key: point at the root map.
+      if (p.empty()) return 0;
+      p.clear();
+      continue;
+    }
     p = p.substr(0, cut);
   }
 }
@@ -50,7 +55,7 @@ void SourceMap::Fail(const std::string& path, const std::string& message) const 
 YamlMap::YamlMap(const YAML::Node& node, std::string path, SourceMap* source)
     : node_(node), path_(std::move(path)), source_(source) {
   line_ = node.IsDefined() && !node.IsNull() ? node.Mark().line + 1 : 0;
-  if (source_ && line_ > 0 && !path_.empty()) source_->Note(path_, line_);
+  if (source_ && line_ > 0 && !source_->Knows(path_)) source_->Note(path_, line_);
   if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
     source_->Fail(path_.empty() ? "config" : path_, "expected a map of keys, got " + Describe(node));
   }
@@ -71,7 +76,11 @@ YAML::Node YamlMap::Node(const std::string& key) const {
   // A missing key gives yaml-cpp's invalid node, on which most calls throw: use a null node.
   if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Null);
   if (source_) {
-    const int line = child.Mark().line + 1;
+    // The key's own line: a block value starts on the next one.
+    int line = child.Mark().line + 1;
+    for (const auto& kv : node_) {
+      if (kv.first.IsScalar() && kv.first.Scalar() == key) line = kv.first.Mark().line + 1;
+    }
     source_->Note(PathOf(key), line > 0 ? line : line_);
   }
   return child;

@@ -1,0 +1,15 @@
+# expect: sensors.velocity_cutoff
+name: bad
+robot:
+  preset: paper_arm
+controller:
+  controlled: [y]
+  pole: 10
+reference:
+  - {type: step, final: 0.05}
+initial:
+  tip: [0.4, 0.0]
+duration: 0.1
+sensors:
+  velocity: filtered_difference
+  velocity_cutoff: 400 #<<

@@ -1,0 +1,14 @@
+# expect: events[0].mass
+name: bad
+robot:
+  preset: paper_arm
+controller:
+  controlled: [y]
+  pole: 10
+reference:
+  - {type: step, final: 0.05}
+initial:
+  tip: [0.4, 0.0]
+duration: 0.1
+events:
+  - {time: 0.05, type: attach_payload, mass: -0.5} #<<

@@ -1,0 +1,13 @@
+# expect: initial.q
+name: bad
+robot:
+  preset: paper_arm
+controller:
+  controlled: [y]
+  pole: 10
+reference:
+  - {type: step, final: 0.05}
+initial:
+  tip: [0.4, 0.0]
+  q: [0.1, 1.0]
+duration: 0.1

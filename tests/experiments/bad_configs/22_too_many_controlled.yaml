@@ -1,0 +1,12 @@
+# expect: controller.controlled
+name: bad
+robot:
+  preset: paper_arm
+controller:
+  controlled: [x, y] #<<
+  pole: 10
+reference:
+  - {type: step, final: 0.05}
+initial:
+  tip: [0.4, 0.0]
+duration: 0.1

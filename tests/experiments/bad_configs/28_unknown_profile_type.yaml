@@ -1,0 +1,12 @@
+# expect: reference[0].type
+name: bad
+robot:
+  preset: paper_arm
+controller:
+  controlled: [y]
+  pole: 10
+reference:
+  - {type: spline, final: 0.05} #<<
+initial:
+  tip: [0.4, 0.0]
+duration: 0.1

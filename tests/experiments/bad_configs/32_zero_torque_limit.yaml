@@ -1,0 +1,13 @@
+# expect: controller.torque_limit[0]
+name: bad
+robot:
+  preset: paper_arm
+controller:
+  controlled: [y]
+  pole: 10
+  torque_limit: [0.0] #<<
+reference:
+  - {type: step, final: 0.05}
+initial:
+  tip: [0.4, 0.0]
+duration: 0.1

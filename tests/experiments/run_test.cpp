@@ -1,0 +1,185 @@
+// End-to-end runs of the shipped configs: convergence, brakes, events, determinism, accuracy of
+// every integrator path, and the HDF5 round trip through the C++ reader.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/reproduce.hpp"
+#include "passivearm/experiments/result_file.hpp"
+#include "passivearm/experiments/runner.hpp"
+
+namespace passivearm::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+LoadedConfig Shipped(const std::string& name) {
+  return LoadExperimentFile(DefaultConfigsDir() + "/" + name + ".yaml");
+}
+
+Recording Simulate(const LoadedConfig& lc, LoopResult* result = nullptr) {
+  Experiment e(lc.config, lc.source);
+  Recording rec;
+  const LoopResult r = e.Run(rec);
+  if (result) *result = r;
+  return rec;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("passivearm_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(EndToEnd, Fig5aIdealConverges) {
+  LoopResult r;
+  const Recording rec = Simulate(Shipped("fig5a_ideal"), &r);
+  ASSERT_EQ(r.status, "ok") << r.message;
+  ASSERT_EQ(rec.size, 1501);
+  EXPECT_DOUBLE_EQ(rec.time[rec.size - 1], 3.0);
+  EXPECT_LT(std::abs(rec.p(rec.size - 1, 1) - 0.05), 1e-6);  // y
+  // Internal motion: x keeps drifting (equations.md: about 6 mm/s).
+  const double drift = (rec.p(rec.size - 1, 0) - rec.p(rec.size - 251, 0)) / 0.5;
+  EXPECT_GT(std::abs(drift), 4e-3);
+  EXPECT_LT(std::abs(drift), 8e-3);
+}
+
+TEST(EndToEnd, Fig5aTipLoadConvergesWithTheNominalModel) {
+  LoopResult r;
+  const Recording rec = Simulate(Shipped("fig5a_tipload"), &r);
+  ASSERT_EQ(r.status, "ok") << r.message;
+  EXPECT_LT(std::abs(rec.p(rec.size - 1, 1) - 0.05), 1e-6);
+  // The load is really there: the transient differs from the nominal run.
+  const Recording nominal = Simulate(Shipped("fig5a_ideal"));
+  EXPECT_GT((rec.p - nominal.p).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(EndToEnd, BrakePhasesAreRespected) {
+  const Recording rec = Simulate(Shipped("fig6_ideal"));
+  int braked = 0;
+  for (int k = 0; k < rec.size; ++k) {
+    const bool expect = rec.time[k] < 0.3 - 1e-9;
+    EXPECT_EQ(rec.brake(k, 1), expect ? 1 : 0) << "t " << rec.time[k];
+    EXPECT_EQ(rec.brake(k, 0), 0);  // active joints never carry a brake flag
+    if (expect) {
+      ++braked;
+      EXPECT_EQ(rec.state_qd(k, 1), 0.0);
+      EXPECT_EQ(rec.state_q(k, 1), rec.state_q(0, 1));
+      EXPECT_TRUE(std::isnan(rec.det_m2h1[k]));
+    }
+    EXPECT_EQ(rec.tau(k, 1), 0.0);
+  }
+  EXPECT_EQ(braked, 150);
+  // After release the passive joint moves.
+  EXPECT_NE(rec.state_q(rec.size - 1, 1), rec.state_q(0, 1));
+}
+
+TEST(EndToEnd, PayloadAttachedMidRunChangesThePlantAtThatSample) {
+  LoadedConfig plain = Shipped("fig5a_ideal");
+  LoadedConfig loaded = plain;
+  loaded.config.events.push_back({1.0, "attach_payload", 0.5});
+  const Recording a = Simulate(plain), b = Simulate(loaded);
+  const int k_event = 500;  // t = 1.0 s
+  for (int k = 0; k <= k_event; ++k) {
+    ASSERT_EQ(a.state_q.row(k), b.state_q.row(k)) << "k " << k;
+  }
+  // The torque at t_k acts on the new plant over [t_k, t_k+1): the state differs at k + 1.
+  EXPECT_GT((a.state_qd.row(k_event + 1) - b.state_qd.row(k_event + 1)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_GT(std::abs(a.kinetic_energy[k_event] - b.kinetic_energy[k_event]), 0.0);
+}
+
+TEST(EndToEnd, DelayShiftsTheAppliedTorqueByOneSample) {
+  LoadedConfig lc = Shipped("fig5a_ideal");
+  lc.config.actuator.delay = true;
+  const Recording rec = Simulate(lc);
+  EXPECT_EQ(rec.tau_applied(0, 0), 0.0);
+  for (int k = 1; k < 50; ++k) EXPECT_EQ(rec.tau_applied(k, 0), rec.tau(k - 1, 0));
+}
+
+TEST(Determinism, SameConfigAndSeedGiveIdenticalFiles) {
+  const LoadedConfig lc = Shipped("fig5a_realistic");
+  const fs::path d1 = TempDir("det1"), d2 = TempDir("det2");
+  RunOptions o1, o2;
+  o1.output_dir = d1.string();
+  o2.output_dir = d2.string();
+  const RunReport r1 = RunExperiment(lc.config, lc.source, o1);
+  const RunReport r2 = RunExperiment(lc.config, lc.source, o2);
+  std::ifstream f1(r1.output_path, std::ios::binary), f2(r2.output_path, std::ios::binary);
+  const std::string b1((std::istreambuf_iterator<char>(f1)), {}), b2((std::istreambuf_iterator<char>(f2)), {});
+  EXPECT_GT(b1.size(), 1000u);
+  EXPECT_EQ(b1, b2);
+  // A different seed changes the measured data.
+  LoadedConfig other = lc;
+  other.config.seed = 2;
+  other.config.sensors.position_noise = {1e-4};
+  LoadedConfig same_noise = lc;
+  same_noise.config.sensors.position_noise = {1e-4};
+  EXPECT_NE(Simulate(other).measured_q, Simulate(same_noise).measured_q);
+}
+
+TEST(Result, RoundTripThroughTheCppReader) {
+  const LoadedConfig lc = Shipped("fig6_realistic");
+  const fs::path d = TempDir("roundtrip");
+  RunOptions o;
+  o.output_dir = d.string();
+  const RunReport report = RunExperiment(lc.config, lc.source, o);
+  const Recording rec = Simulate(lc);
+  const LogData log = ReadLog(report.output_path);
+  EXPECT_EQ(log.schema, "passivearm/1");
+  EXPECT_EQ(log.status, "ok");
+  EXPECT_EQ(log.time, rec.time);
+  EXPECT_EQ(log.measured_q, rec.measured_q);
+  EXPECT_EQ(log.tau, rec.tau);
+  EXPECT_EQ(log.brake, rec.brake);
+  ASSERT_TRUE(log.state_q.has_value());
+  EXPECT_EQ(*log.state_q, rec.state_q);
+  EXPECT_EQ(log.coordinate_names, (std::vector<std::string>{"x", "y"}));
+  EXPECT_EQ(log.metrics.at("steady_state_error_measured")[0], report.metrics.steady_state_error_measured[0]);
+  // The stored config reproduces the run on its own.
+  const LoadedConfig again = LoadExperimentText(log.config, "stored", "");
+  EXPECT_EQ(Simulate(again).state_q, rec.state_q);
+  // Never overwritten without permission.
+  EXPECT_THROW(RunExperiment(lc.config, lc.source, o), InvalidInput);
+}
+
+TEST(Result, ReaderRejectsAFileWithoutTheRequiredDatasets) {
+  EXPECT_THROW(ReadLog("/nonexistent/file.h5"), InvalidInput);
+}
+
+// Max |q - q_ref| over a 10 s Fig. 5a run.
+double StateError(const std::string& integrator, double rtol, double atol, double fixed_step,
+                  const RowMatrix& reference) {
+  LoadedConfig lc = Shipped("fig5a_ideal");
+  lc.config.duration = 10.0;
+  lc.config.plant.integrator = integrator;
+  lc.config.plant.rtol = rtol;
+  lc.config.plant.atol = atol;
+  lc.config.plant.fixed_step = fixed_step;
+  return (Simulate(lc).state_q - reference).cwiseAbs().maxCoeff();
+}
+
+TEST(PlantAccuracy, EveryPathWithin1e8RadOfTheTightReference) {
+  LoadedConfig lc = Shipped("fig5a_ideal");
+  lc.config.duration = 10.0;
+  lc.config.plant.rtol = 1e-12;
+  lc.config.plant.atol = 1e-14;
+  const RowMatrix reference = Simulate(lc).state_q;
+  const PlantConfig defaults;
+  EXPECT_LT(StateError(defaults.integrator, defaults.rtol, defaults.atol, 0.0, reference), 1e-8);
+  // The other paths at the settings bench_plant times.
+  EXPECT_LT(StateError("rk4", 1e-6, 1e-8, 0.001, reference), 1e-8);
+  EXPECT_LT(StateError("arkode_erk", 1e-6, 1e-8, 0.002, reference), 1e-8);
+  EXPECT_LT(StateError("cvode_bdf", 1e-12, 1e-14, 0.0, reference), 1e-8);
+  // An independent integrator agrees with the reference too.
+  EXPECT_LT(StateError("arkode_erk", 1e-12, 1e-14, 0.0, reference), 1e-8);
+  // And the comparison can fail: loose tolerances do not meet it.
+  EXPECT_GT(StateError("cvode_adams", 1e-6, 1e-8, 0.0, reference), 1e-8);
+}
+
+}  // namespace
+}  // namespace passivearm::experiments
