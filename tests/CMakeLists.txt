@@ -31,3 +31,34 @@ add_test(NAME install.consumer_project
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_work
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+
+# The Python (h5py) reader, with Debian's python3.
+add_test(NAME experiments.python_reader
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/python_reader_test.py
+          $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR}/experiments/configs/fig5a_ideal.yaml
+          ${PROJECT_SOURCE_DIR}/experiments/python ${CMAKE_CURRENT_BINARY_DIR}/python_reader_work)
+
+# CLI smoke tests: every subcommand answers --help, runs, and maps errors to exit status 2.
+set(PA $<TARGET_FILE:passivearm>)
+set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+foreach(sub run reproduce)
+  add_test(NAME cli.help_${sub} COMMAND ${PA} ${sub} --help)
+  set_tests_properties(cli.help_${sub} PROPERTIES PASS_REGULAR_EXPRESSION "Usage|OPTIONS")
+endforeach()
+add_test(NAME cli.version COMMAND ${PA} --version)
+add_test(NAME cli.run COMMAND ${PA} run ${PROJECT_SOURCE_DIR}/experiments/configs/fig5b_ideal.yaml
+                               -o ${CLI_WORK}/run --overwrite)
+set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "fig5b_ideal: ok")
+add_test(NAME cli.reproduce COMMAND ${PA} reproduce -o ${CLI_WORK}/reproduce --overwrite)
+set_tests_properties(cli.reproduce PROPERTIES PASS_REGULAR_EXPRESSION "report: ")
+add_test(NAME cli.bad_config_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|run|${CMAKE_CURRENT_SOURCE_DIR}/experiments/bad_configs/11_negative_pole.yaml|-o|${CLI_WORK}/bad
+  -DEXPECT=2 -DNO_FILE=${CLI_WORK}/bad/bad.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.existing_result_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|run|${PROJECT_SOURCE_DIR}/experiments/configs/fig5b_ideal.yaml|-o|${CLI_WORK}/run
+  -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.existing_result_exit_2 PROPERTIES DEPENDS cli.run)
+set_tests_properties(cli.bad_config_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "controller.pole")
+set_tests_properties(cli.existing_result_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "overwrite")
+add_test(NAME cli.unknown_option_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|run|--no-such-option -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -26,8 +26,10 @@ H5::Group MakeGroup(H5::H5File& file, const std::string& name) {
   hid_t g = H5Gcreate2(file.getId(), name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
   H5Pclose(gcpl);
   if (g < 0) throw std::runtime_error("HDF5: cannot create group " + name);
-  H5::Group group(g);
-  return group;
+  // Close the C handle and reopen through the C++ API, which then owns the only reference
+  // (wrapping the hid_t would add a reference and leave the file open).
+  H5Gclose(g);
+  return file.openGroup(name);
 }
 
 H5::StrType Utf8String() {
