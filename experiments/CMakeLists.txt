@@ -3,6 +3,7 @@
 add_library(passivearm_experiments
   src/config_yaml.cpp
   src/experiment.cpp
+  src/h5_writer.cpp
   src/metrics.cpp
   src/reproduce.cpp
   src/result_file.cpp

@@ -1,11 +1,11 @@
 #include "passivearm/experiments/result_file.hpp"
 
 #include <H5Cpp.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <stdexcept>
 
+#include "h5_writer.hpp"
 #include "passivearm/error.hpp"
 
 namespace passivearm::experiments {
@@ -13,79 +13,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Creation property lists with object time tracking off (byte-reproducible files).
-H5::DSetCreatPropList DatasetProps() {
-  H5::DSetCreatPropList p;
-  H5Pset_obj_track_times(p.getId(), false);
-  return p;
+using h5::IntAttribute;
+using h5::NumberAttribute;
+using h5::StringAttribute;
+using h5::StringListAttribute;
+using h5::Utf8String;
+
+H5::DataSet Dataset(H5::Group& loc, const std::string& name, const H5::PredType& mem,
+                    const H5::PredType& file_type, const void* data, hsize_t rows, hsize_t cols,
+                    const std::string& units) {
+  return h5::Write(loc, name, mem, file_type, data, rows, cols, units);
 }
 
-H5::Group MakeGroup(H5::H5File& file, const std::string& name) {
-  hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
-  H5Pset_obj_track_times(gcpl, false);
-  hid_t g = H5Gcreate2(file.getId(), name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
-  H5Pclose(gcpl);
-  if (g < 0) throw std::runtime_error("HDF5: cannot create group " + name);
-  // Close the C handle and reopen through the C++ API, which then owns the only reference
-  // (wrapping the hid_t would add a reference and leave the file open).
-  H5Gclose(g);
-  return file.openGroup(name);
+H5::DataSet Doubles(H5::Group& loc, const std::string& name, const RowMatrix& m, const std::string& units) {
+  return h5::WriteDoubles(loc, name, m.data(), m.rows(), m.cols(), units);
 }
 
-H5::StrType Utf8String() {
-  H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
-  t.setCset(H5T_CSET_UTF8);
-  return t;
-}
-
-template <typename Loc>
-void StringAttribute(Loc& loc, const std::string& name, const std::string& value) {
-  H5::StrType t = Utf8String();
-  H5::Attribute a = loc.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
-  a.write(t, value);
-}
-
-template <typename Loc>
-void StringListAttribute(Loc& loc, const std::string& name, const std::vector<std::string>& values) {
-  H5::StrType t = Utf8String();
-  hsize_t dims[1] = {values.size()};
-  H5::Attribute a = loc.createAttribute(name, t, H5::DataSpace(1, dims));
-  std::vector<const char*> ptrs;
-  for (const auto& v : values) ptrs.push_back(v.c_str());
-  a.write(t, ptrs.data());
-}
-
-template <typename Loc>
-void NumberAttribute(Loc& loc, const std::string& name, double value) {
-  H5::Attribute a = loc.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
-  a.write(H5::PredType::NATIVE_DOUBLE, &value);
-}
-
-template <typename Loc>
-void IntAttribute(Loc& loc, const std::string& name, long long value) {
-  H5::Attribute a = loc.createAttribute(name, H5::PredType::NATIVE_LLONG, H5::DataSpace(H5S_SCALAR));
-  a.write(H5::PredType::NATIVE_LLONG, &value);
-}
-
-template <typename Loc>
-H5::DataSet Dataset(Loc& loc, const std::string& name, const H5::PredType& mem, const H5::PredType& file_type,
-                    const void* data, hsize_t rows, hsize_t cols, const std::string& units) {
-  hsize_t dims[2] = {rows, cols};
-  H5::DataSpace space(cols == 0 ? 1 : 2, dims);
-  H5::DataSet ds = loc.createDataSet(name, file_type, space, DatasetProps());
-  if (rows > 0) ds.write(data, mem);
-  StringAttribute(ds, "units", units);
-  return ds;
-}
-
-template <typename Loc>
-H5::DataSet Doubles(Loc& loc, const std::string& name, const RowMatrix& m, const std::string& units) {
-  return Dataset(loc, name, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE, m.data(), m.rows(), m.cols(), units);
-}
-
-template <typename Loc>
-H5::DataSet Vector1(Loc& loc, const std::string& name, const Eigen::VectorXd& v, const std::string& units) {
-  return Dataset(loc, name, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE, v.data(), v.size(), 0, units);
+H5::DataSet Vector1(H5::Group& loc, const std::string& name, const Eigen::VectorXd& v, const std::string& units) {
+  return h5::WriteDoubles(loc, name, v.data(), v.size(), 0, units);
 }
 
 std::string JointUnits(int n, const char* unit) {
@@ -107,8 +52,8 @@ std::string CoordinateUnits(const std::vector<std::string>& names, bool rate = f
   return s;
 }
 
-void WriteMetrics(H5::H5File& file, const Metrics& m) {
-  H5::Group g = MakeGroup(file, "/metrics");
+void WriteMetrics(h5::AtomicFile& file, const Metrics& m) {
+  H5::Group g = file.MakeGroup("/metrics");
   NumberAttribute(g, "final_window", m.final_window);
   NumberAttribute(g, "settling_band", m.settling_band);
   StringListAttribute(g, "controlled", m.controlled);
@@ -136,19 +81,9 @@ void WriteMetrics(H5::H5File& file, const Metrics& m) {
 
 void WriteResult(const std::string& path, const Recording& rec, const Metrics& metrics,
                  const ResultAttributes& attr, bool overwrite) {
-  if (fs::exists(path) && !overwrite) {
-    throw InvalidInput("output", path + ": expected a new file (or --overwrite), got an existing result");
-  }
-  const fs::path target(path);
-  if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  h5::AtomicFile file(path, overwrite);
   try {
-    H5::Exception::dontPrint();
-    hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
-    H5Pset_obj_track_times(fcpl, false);
-    H5::FileCreatPropList fcp(fcpl);
-    H5::H5File file(tmp, H5F_ACC_TRUNC, fcp);
-    H5::Group root = file.openGroup("/");
+    H5::Group root = file.Root();
     StringAttribute(root, "schema", kSchema);
     StringAttribute(root, "config", attr.config);
     StringAttribute(root, "version", attr.version);
@@ -159,23 +94,23 @@ void WriteResult(const std::string& path, const Recording& rec, const Metrics& m
     const int N = rec.size, n = static_cast<int>(rec.state_q.cols());
     const int r = static_cast<int>(rec.ref_p.cols());
     Vector1(root, "time", rec.time, "s");
-    H5::Group state = MakeGroup(file, "/state");
+    H5::Group state = file.MakeGroup("/state");
     Doubles(state, "q", rec.state_q, JointUnits(n, "rad"));
     Doubles(state, "qd", rec.state_qd, JointUnits(n, "rad/s"));
-    H5::Group meas = MakeGroup(file, "/measured");
+    H5::Group meas = file.MakeGroup("/measured");
     Doubles(meas, "q", rec.measured_q, JointUnits(n, "rad"));
     Doubles(meas, "qd", rec.measured_qd, JointUnits(n, "rad/s"));
     H5::DataSet mp = Doubles(meas, "p", rec.measured_p, CoordinateUnits(rec.coordinate_names));
     StringListAttribute(mp, "coordinates", rec.coordinate_names);
-    H5::Group ctrl = MakeGroup(file, "/control");
+    H5::Group ctrl = file.MakeGroup("/control");
     Doubles(ctrl, "tau", rec.tau, JointUnits(n, "N m"));
     Doubles(ctrl, "tau_applied", rec.tau_applied, JointUnits(n, "N m"));
     Dataset(ctrl, "brake", H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE, rec.brake.data(), N, n,
             JointUnits(n, "1"));
-    H5::Group op = MakeGroup(file, "/operational");
+    H5::Group op = file.MakeGroup("/operational");
     H5::DataSet pds = Doubles(op, "p", rec.p, CoordinateUnits(rec.coordinate_names));
     StringListAttribute(pds, "coordinates", rec.coordinate_names);
-    H5::Group ref = MakeGroup(file, "/reference");
+    H5::Group ref = file.MakeGroup("/reference");
     std::vector<std::string> ref_names;
     for (int k = 0; k < r; ++k) {
       const int idx = N > 0 ? rec.ref_coordinate(0, k) : -1;
@@ -187,7 +122,7 @@ void WriteResult(const std::string& path, const Recording& rec, const Metrics& m
     Doubles(ref, "pdd", rec.ref_pdd, CoordinateUnits(ref_names, false, true));
     Dataset(ref, "coordinate", H5::PredType::NATIVE_INT32, H5::PredType::STD_I32LE, rec.ref_coordinate.data(), N,
             r, "index into /operational/p");
-    H5::Group diag = MakeGroup(file, "/diagnostics");
+    H5::Group diag = file.MakeGroup("/diagnostics");
     Vector1(diag, "singularity", rec.singularity, "1");
     Vector1(diag, "det_m2h1", rec.det_m2h1, "SI (kg m for the paper's arm)");
     Vector1(diag, "det_j", rec.det_j, "SI (m^2 for the paper's arm)");
@@ -202,13 +137,10 @@ void WriteResult(const std::string& path, const Recording& rec, const Metrics& m
     IntAttribute(diag, "rhs_evals", rec.integrator.rhs_evals);
     IntAttribute(diag, "reinits", rec.integrator.reinits);
     WriteMetrics(file, metrics);
-    file.close();
   } catch (const H5::Exception& e) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
     throw std::runtime_error("HDF5: writing " + path + " failed: " + e.getDetailMsg());
   }
-  fs::rename(tmp, path);
+  file.Commit();
 }
 
 namespace {

@@ -1,0 +1,107 @@
+#include "h5_writer.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "passivearm/error.hpp"
+
+namespace passivearm::experiments::h5 {
+
+namespace fs = std::filesystem;
+
+AtomicFile::AtomicFile(const std::string& path, bool overwrite) : path_(path) {
+  if (fs::exists(path) && !overwrite) {
+    throw InvalidInput("output", path + ": expected a new file (or --overwrite), got an existing one");
+  }
+  const fs::path target(path);
+  if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
+  tmp_ = path + ".tmp." + std::to_string(::getpid());
+  H5::Exception::dontPrint();
+  hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+  H5Pset_obj_track_times(fcpl, false);
+  H5::FileCreatPropList fcp(fcpl);
+  file_ = new H5::H5File(tmp_, H5F_ACC_TRUNC, fcp);
+}
+
+AtomicFile::~AtomicFile() {
+  delete file_;
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove(tmp_, ec);
+  }
+}
+
+H5::Group AtomicFile::MakeGroup(const std::string& name) {
+  hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_obj_track_times(gcpl, false);
+  hid_t g = H5Gcreate2(file_->getId(), name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
+  if (g < 0) throw std::runtime_error("HDF5: cannot create group " + name);
+  // Close the C handle and reopen through the C++ API, which then owns the only reference
+  // (wrapping the hid_t would add a reference and leave the file open).
+  H5Gclose(g);
+  return file_->openGroup(name);
+}
+
+void AtomicFile::Commit() {
+  file_->close();
+  delete file_;
+  file_ = nullptr;
+  fs::rename(tmp_, path_);
+  committed_ = true;
+}
+
+H5::StrType Utf8String() {
+  H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
+  t.setCset(H5T_CSET_UTF8);
+  return t;
+}
+
+void StringAttribute(H5::H5Object& loc, const std::string& name, const std::string& value) {
+  H5::StrType t = Utf8String();
+  H5::Attribute a = loc.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
+  a.write(t, value);
+}
+
+void StringListAttribute(H5::H5Object& loc, const std::string& name,
+                         const std::vector<std::string>& values) {
+  H5::StrType t = Utf8String();
+  hsize_t dims[1] = {values.size()};
+  H5::Attribute a = loc.createAttribute(name, t, H5::DataSpace(1, dims));
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  if (!ptrs.empty()) a.write(t, ptrs.data());
+}
+
+void NumberAttribute(H5::H5Object& loc, const std::string& name, double value) {
+  H5::Attribute a = loc.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+  a.write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+
+void IntAttribute(H5::H5Object& loc, const std::string& name, long long value) {
+  H5::Attribute a = loc.createAttribute(name, H5::PredType::NATIVE_LLONG, H5::DataSpace(H5S_SCALAR));
+  a.write(H5::PredType::NATIVE_LLONG, &value);
+}
+
+H5::DataSet Write(H5::Group& loc, const std::string& name, const H5::PredType& memory,
+                  const H5::PredType& file_type, const void* data, hsize_t rows, hsize_t cols,
+                  const std::string& units) {
+  hsize_t dims[2] = {rows, cols};
+  H5::DataSpace space(cols == 0 ? 1 : 2, dims);
+  H5::DSetCreatPropList props;
+  H5Pset_obj_track_times(props.getId(), false);
+  H5::DataSet ds = loc.createDataSet(name, file_type, space, props);
+  if (rows > 0 && (cols > 0 || space.getSimpleExtentNdims() == 1)) ds.write(data, memory);
+  StringAttribute(ds, "units", units);
+  return ds;
+}
+
+H5::DataSet WriteDoubles(H5::Group& loc, const std::string& name, const double* data,
+                         hsize_t rows, hsize_t cols, const std::string& units) {
+  return Write(loc, name, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE, data, rows, cols,
+               units);
+}
+
+}  // namespace passivearm::experiments::h5

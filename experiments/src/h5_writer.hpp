@@ -1,0 +1,43 @@
+// Internal: the HDF5 writing conventions shared by every file passivearm writes — atomic
+// creation (temporary file, then rename), object time tracking off, plain types, a `units`
+// attribute on every dataset, variable-length UTF-8 strings.
+#pragma once
+
+#include <H5Cpp.h>
+
+#include <string>
+#include <vector>
+
+namespace passivearm::experiments::h5 {
+
+// Creates `<path>.tmp.<pid>`; Commit() closes and renames it to `path`. Destroyed without
+// Commit(), it removes the temporary file. Throws InvalidInput if `path` exists and !overwrite.
+class AtomicFile {
+ public:
+  AtomicFile(const std::string& path, bool overwrite);
+  ~AtomicFile();
+  H5::H5File& file() { return *file_; }
+  H5::Group Root() { return file_->openGroup("/"); }
+  H5::Group MakeGroup(const std::string& name);
+  void Commit();
+
+ private:
+  std::string path_, tmp_;
+  H5::H5File* file_ = nullptr;
+  bool committed_ = false;
+};
+
+H5::StrType Utf8String();
+void StringAttribute(H5::H5Object& loc, const std::string& name, const std::string& value);
+void StringListAttribute(H5::H5Object& loc, const std::string& name,
+                         const std::vector<std::string>& values);
+void NumberAttribute(H5::H5Object& loc, const std::string& name, double value);
+void IntAttribute(H5::H5Object& loc, const std::string& name, long long value);
+// A rows x cols dataset (cols == 0: a vector of `rows`) in C order, with its units.
+H5::DataSet Write(H5::Group& loc, const std::string& name, const H5::PredType& memory,
+                  const H5::PredType& file_type, const void* data, hsize_t rows, hsize_t cols,
+                  const std::string& units);
+H5::DataSet WriteDoubles(H5::Group& loc, const std::string& name, const double* data,
+                         hsize_t rows, hsize_t cols, const std::string& units);
+
+}  // namespace passivearm::experiments::h5
