@@ -8,6 +8,7 @@ add_library(passivearm_experiments
   src/reproduce.cpp
   src/result_file.cpp
   src/runner.cpp
+  src/singularity_file.cpp
   src/yaml_reader.cpp
 )
 add_library(passivearm::experiments ALIAS passivearm_experiments)
@@ -22,7 +23,8 @@ target_compile_definitions(passivearm_experiments PRIVATE
   PASSIVEARM_VERSION="${PROJECT_VERSION}"
   PASSIVEARM_SOURCE_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PASSIVEARM_INSTALLED_CONFIGS="${CMAKE_INSTALL_FULL_DATADIR}/passivearm/configs"
-  PASSIVEARM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/python/plot_results.py")
+  PASSIVEARM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/python/plot_results.py"
+  PASSIVEARM_PYTHON_DIR="${CMAKE_CURRENT_SOURCE_DIR}/python")
 
 add_executable(passivearm cli/main.cpp)
 target_link_libraries(passivearm PRIVATE passivearm::experiments CLI11::CLI11 ${PASSIVEARM_WARNINGS})

@@ -10,7 +10,7 @@ endfunction()
 passivearm_test(core_tests
   SOURCES core/controllers_test.cpp core/dynamics_test.cpp core/model_test.cpp
           core/operational_coordinates_test.cpp core/regressor_test.cpp
-          core/small_lu_test.cpp
+          core/small_lu_test.cpp core/singularity_map_test.cpp
   LIBS passivearm::core)
 passivearm_test(core_sim_tests
   SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp
@@ -41,7 +41,7 @@ add_test(NAME experiments.python_reader
 # CLI smoke tests: every subcommand answers --help, runs, and maps errors to exit status 2.
 set(PA $<TARGET_FILE:passivearm>)
 set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-foreach(sub run reproduce)
+foreach(sub run reproduce singularity)
   add_test(NAME cli.help_${sub} COMMAND ${PA} ${sub} --help)
   set_tests_properties(cli.help_${sub} PROPERTIES PASS_REGULAR_EXPRESSION "Usage|OPTIONS")
 endforeach()
@@ -62,3 +62,5 @@ set_tests_properties(cli.bad_config_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "c
 set_tests_properties(cli.existing_result_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "overwrite")
 add_test(NAME cli.unknown_option_exit_2 COMMAND ${CMAKE_COMMAND}
   -DCMD=${PA}|run|--no-such-option -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.singularity COMMAND ${PA} singularity -o ${CLI_WORK}/sing/paper.h5 --overwrite --grid 61)
+set_tests_properties(cli.singularity PROPERTIES PASS_REGULAR_EXPRESSION "2 choices")

@@ -64,8 +64,9 @@ SingularityMap ComputeSingularityMap(const Model& model, const OperationalCoordi
     opt.singularity_threshold = 0.0;
     opt.kinematic_threshold = 1e-9;
     OperationalController law(model, coordinates, opt, nullptr);
-    auto eval = [&](const Vector& q, double& det, double& measure) {
+    auto eval = [&](const Vector& q, double& det, double& measure, double& det_j) {
       const ControlOutput& out = law.Compute(q, zero, none, none, none, 0.0);
+      det_j = out.singularity.det_jacobian;
       if (out.status == ControlStatus::kKinematicSingularity) {
         det = measure = nan;
       } else {
@@ -75,12 +76,13 @@ SingularityMap ComputeSingularityMap(const Model& model, const OperationalCoordi
     };
     c.det_joint.resize(o.joint_grid, o.joint_grid);
     c.measure_joint.resize(o.joint_grid, o.joint_grid);
+    c.det_j_joint.resize(o.joint_grid, o.joint_grid);
     Vector q = rest;
     for (int i = 0; i < o.joint_grid; ++i) {
       for (int j = 0; j < o.joint_grid; ++j) {
         q[o.joint_a] = map.axis_a[i];
         q[o.joint_b] = map.axis_b[j];
-        eval(q, c.det_joint(i, j), c.measure_joint(i, j));
+        eval(q, c.det_joint(i, j), c.measure_joint(i, j), c.det_j_joint(i, j));
       }
     }
     if (two_link) {
@@ -88,6 +90,7 @@ SingularityMap ComputeSingularityMap(const Model& model, const OperationalCoordi
       for (int e = 0; e < 2; ++e) {
         c.det_workspace[e].setConstant(o.workspace_grid, o.workspace_grid, nan);
         c.measure_workspace[e].setConstant(o.workspace_grid, o.workspace_grid, nan);
+        c.det_j_workspace[e].setConstant(o.workspace_grid, o.workspace_grid, nan);
         for (int i = 0; i < o.workspace_grid; ++i) {
           for (int j = 0; j < o.workspace_grid; ++j) {
             const double x = map.axis_x[i], y = map.axis_y[j];
@@ -96,7 +99,7 @@ SingularityMap ComputeSingularityMap(const Model& model, const OperationalCoordi
             const double psi = (e == 0 ? 1.0 : -1.0) * std::acos(cpsi);
             Vector qq(2);
             qq << std::atan2(y, x) - std::atan2(L2 * std::sin(psi), L1 + L2 * std::cos(psi)), psi;
-            eval(qq, c.det_workspace[e](i, j), c.measure_workspace[e](i, j));
+            eval(qq, c.det_workspace[e](i, j), c.measure_workspace[e](i, j), c.det_j_workspace[e](i, j));
           }
         }
       }

@@ -10,6 +10,7 @@
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
+#include "passivearm/experiments/singularity_file.hpp"
 #include "passivearm/experiments/yaml_reader.hpp"
 
 namespace {
@@ -69,6 +70,17 @@ int main(int argc, char** argv) {
   reproduce->add_flag("--no-plots", skip_plots, "Do not call the plotting script");
   reproduce->add_flag("--overwrite", overwrite, "Replace existing results");
 
+  SingularityCommand sing;
+  CLI::App* singularity = app.add_subcommand(
+      "singularity", "Dynamic-singularity maps (Fig. 8) for every choice of controlled coordinates");
+  singularity->add_option("CONFIG", sing.config, "Experiment config (default: the paper's arm)")
+      ->check(CLI::ExistingFile);
+  singularity->add_option("-o,--output", sing.output, "Output .h5 file")->required();
+  singularity->add_option("--grid", sing.grid, "Points per joint axis")->capture_default_str();
+  singularity->add_flag("--overwrite", sing.overwrite, "Replace an existing file");
+  bool no_plot = false;
+  singularity->add_flag("--no-plot", no_plot, "Do not call the plotting script");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -77,6 +89,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return Run(configs, out, overwrite);
+    if (*singularity) {
+      sing.plot = !no_plot;
+      return RunSingularityCommand(sing);
+    }
     if (*reproduce) {
       ReproduceOptions o;
       o.output_dir = reproduce_out;
