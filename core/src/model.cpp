@@ -27,7 +27,7 @@ void RequireNonNegative(double v, const std::string& field) {
 
 }  // namespace
 
-Model Model::FromDescription(const ChainDescription& d) {
+Model Model::FromDescription(const ChainDescription& d, bool sequential_release) {
   const int n = static_cast<int>(d.links.size());
   Require(n >= 2 && n <= kMaxJoints, "links",
           "between 2 and " + std::to_string(kMaxJoints) + " links", n);
@@ -57,10 +57,10 @@ Model Model::FromDescription(const ChainDescription& d) {
   for (const auto& j : d.joints) r += j.active ? 1 : 0;
   Require(r >= 1, "joints", "at least one active joint", "none");
   // The operational and joint-space laws need as many actuators as passive joints.
-  Require(r >= n - r, "joints",
+  Require(sequential_release || r >= n - r, "joints",
           "at least as many active as passive joints (r >= n - r), r = " + std::to_string(r) +
               ", n - r = " + std::to_string(n - r),
-          "r < n - r");
+          "r < n - r (allowed only for point-to-point control with sequential release)");
 
   Model m;
   m.dof_ = n;

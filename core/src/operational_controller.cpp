@@ -51,6 +51,10 @@ OperationalController::OperationalController(const Model& model,
     : model_(model), coords_(coordinates), options_(options), reference_(std::move(reference)) {
   Require(coordinates.size() == model.dof(), "coordinates",
           std::to_string(model.dof()) + " coordinates", coordinates.size());
+  Require(model.num_active() >= model.num_passive(), "joints",
+          "at least as many active as passive joints for operational control",
+          std::to_string(model.num_active()) + " active, " + std::to_string(model.num_passive()) +
+              " passive");
   options_.Validate(model, coordinates);
   const int n = model.dof(), r = model.num_active();
   if (reference_) {

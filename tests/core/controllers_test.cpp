@@ -221,6 +221,37 @@ TEST(JointSpaceController, Equation6GivesTheDesiredPassiveAcceleration) {
   EXPECT_GT(checked, 80);
 }
 
+TEST(JointSpaceController, SequentialReleaseMovesOnePassiveJointWithTheOthersLocked) {
+  // One actuator, two passive joints: only one may be free at a time.
+  Random rng(44);
+  const Model model =
+      Model::FromDescription(UniformChain({true, false, false}, 1.0, 0.3), /*sequential_release=*/true);
+  for (int free_joint : {1, 2}) {
+    JointSpaceController::Options o;
+    o.locked = JointMask{1} << (free_joint == 1 ? 2 : 1);
+    JointSpaceController law(model, o, nullptr);
+    ASSERT_EQ(law.psi()[0], free_joint);
+    for (int trial = 0; trial < 20; ++trial) {
+      const Vector q = RandomVector(rng, 3, M_PI);
+      Vector qd = RandomVector(rng, 3, 1.0);
+      qd[free_joint == 1 ? 2 : 1] = 0.0;
+      const Vector pd = RandomVector(rng, 1, 1.0), pdv = RandomVector(rng, 1, 1.0),
+                   pdd = RandomVector(rng, 1, 3.0);
+      const ControlOutput& out = law.Compute(q, qd, pd, pdv, pdd, 0.0);
+      if (out.status != ControlStatus::kOk) continue;
+      const Vector achieved = AchievedAcceleration(model, OperationalCoordinates::JointAngles(model), q, qd,
+                                                   out.tau, law.psi(), o.locked);
+      EXPECT_NEAR(achieved[0], out.command[0], 1e-9 * std::max(1.0, std::abs(out.command[0])));
+    }
+  }
+  // Both passive joints free at once is refused: one actuator cannot hold two.
+  JointSpaceController::Options both;
+  EXPECT_THROW(JointSpaceController(model, both, nullptr), InvalidInput);
+  // And the operational law needs r >= n - r.
+  EXPECT_THROW(OperationalController(model, OperationalCoordinates::Cartesian(model), {}, nullptr),
+               InvalidInput);
+}
+
 TEST(JointSpaceController, PaperArmDeterminantIsM21) {
   const Model model = Model::FromDescription(PaperArm());
   JointSpaceController law(model, {}, nullptr);
@@ -248,7 +279,7 @@ TEST(JointSpaceController, PsiMustHoldEveryPassiveJoint) {
     JointSpaceController law(model, o, nullptr);
     FAIL();
   } catch (const InvalidInput& e) {
-    EXPECT_EQ(e.field(), "psi");
+    EXPECT_EQ(e.field(), "psi[0]");
   }
 }
 

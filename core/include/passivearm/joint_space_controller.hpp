@@ -1,11 +1,13 @@
-// Joint-space control of a chain with passive joints (Arai & Tachi 1991, eq. 5-7).
+// Joint-space control of a chain with passive joints (Arai & Tachi 1991, eq. 5-7), optionally
+// with some passive joints held by their brakes (sequential release, paper §2.2).
 //
-// ψ: r joints, all passive joints plus 2r - n active ones, follow a desired trajectory;
-// φ: the remaining n - r active joints compensate. With rows split active/passive and columns
-// [φ, ψ], M21 = M2(:, φ) must be non-singular:
-//   φ̈ = -M21⁻¹ (M22 ψ̈'_d + b2)                 (eq. 5, ψ̈'_d the PID command of eq. 7)
-//   τ  = M1 q̈ + b1 = (M12 - M11 M21⁻¹ M22) ψ̈'_d + b1 - M11 M21⁻¹ b2   (eq. 6)
-// This is the operational law with p = q (H = I, so M2 H1 = M21), and is built on it.
+// Let F be the free joints (all but `locked`), P the free passive joints (m of them), and the
+// r active joints split into ψ_A (r - m of them, controlled) and φ (m, compensating); ψ = P ∪ ψ_A
+// follows a desired trajectory. With the rows of P and the columns of F, M21 = M(P, φ) must be
+// non-singular:
+//   φ̈ = -M21⁻¹ (M22 ψ̈'_d + b_P)                (eq. 5, M22 = M(P, ψ), ψ̈'_d from eq. 7)
+//   τ  = (M q̈ + b)_A = (M12 - M11 M21⁻¹ M22) ψ̈'_d + b1 - M11 M21⁻¹ b2   (eq. 6)
+// Locked joints have q̇ = q̈ = 0. With nothing locked this is the operational law for p = q.
 #pragma once
 
 #include <memory>
@@ -13,46 +15,60 @@
 #include <vector>
 
 #include "passivearm/controller.hpp"
+#include "passivearm/dynamics.hpp"
 #include "passivearm/feedback_options.hpp"
-#include "passivearm/operational_controller.hpp"
+#include "passivearm/link_states.hpp"
+#include "passivearm/small_lu.hpp"
+#include "passivearm/trajectory.hpp"
 
 namespace passivearm {
 
 class JointSpaceController final : public Controller {
  public:
   struct Options : FeedbackOptions {
-    // Names of the r joints in ψ ("q2", ...). Empty: all passive joints plus the first
-    // 2r - n active joints.
+    // Names of the joints in ψ ("q2", ...): every free passive joint plus r - m active joints.
+    // Empty: the free passive joints plus the first r - m active joints.
     std::vector<std::string> psi;
-    double singularity_threshold = 1e-3;  // on σ_min(M21) / (‖M2‖_F ‖I_φ‖_F)
+    // Passive joints held by their brakes while this law runs.
+    JointMask locked = 0;
+    double singularity_threshold = 1e-3;  // on σ_min(D M21) with D scaling the rows of M(P, F)
 
     void Validate(const Model& model) const;
     // ψ as resolved for `model` (the default filled in).
     std::vector<std::string> ResolvedPsi(const Model& model) const;
   };
 
-  // `reference` gives ψ_d(t), one profile per joint of ψ in the order of ResolvedPsi().
+  // `reference` gives ψ_d(t), one profile per joint of ψ in the order of ResolvedPsi(); it may
+  // be null if only Compute() is used.
   JointSpaceController(const Model& model, const Options& options,
                        std::shared_ptr<const Reference> reference);
 
-  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override {
-    return law_.Step(t, q, qd);
-  }
+  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& psi_desired,
                                const Vector& psid_desired, const Vector& psidd_desired,
-                               double dt) {
-    return law_.Compute(q, qd, psi_desired, psid_desired, psidd_desired, dt);
-  }
-  void Reset() override { law_.Reset(); }
-  const Model& model() const { return law_.model(); }
-  void SetParameters(const ParamVector& theta) { law_.SetParameters(theta); }
-  PidLaw& pid() override { return law_.pid(); }
-  // Joint indices of ψ (as indices into p = q).
-  const IndexList& psi() const { return law_.controlled(); }
+                               double dt);
+  void Reset() override;
+  const Model& model() const { return model_; }
+  void SetParameters(const ParamVector& theta) { model_ = model_.WithTheta(theta); }
+  PidLaw& pid() override { return pid_; }
+  // Joint indices of ψ and φ.
+  const IndexList& psi() const { return psi_; }
+  const IndexList& phi() const { return phi_; }
 
  private:
-  static OperationalController::Options ToOperational(const Model& model, const Options& o);
-  OperationalController law_;
+  Model model_;
+  Options options_;
+  std::shared_ptr<const Reference> reference_;
+  IndexList psi_, phi_, free_passive_;
+  Vector torque_limits_;
+  PidLaw pid_;
+  bool has_last_time_ = false;
+  double last_time_ = 0.0;
+  ControlOutput out_;
+  LinkStates links_;
+  Matrix M_, M2_, M21_;
+  Vector b_, qd_locked_, qdd_, yd_, ydv_, ydd_;
+  SmallLu lu_;
 };
 
 }  // namespace passivearm

@@ -16,8 +16,12 @@ class Model {
  public:
   // An empty placeholder (dof 0) to be assigned from FromDescription().
   Model() = default;
-  // Validates the description; throws InvalidInput naming the bad field.
-  static Model FromDescription(const ChainDescription& description);
+  // Validates the description; throws InvalidInput naming the bad field. The laws that move
+  // all passive joints at once need r >= n - r actuators; `sequential_release` admits more
+  // passive joints than actuators, for point-to-point control that releases the brakes one at
+  // a time (paper §2.2).
+  static Model FromDescription(const ChainDescription& description,
+                               bool sequential_release = false);
 
   int dof() const { return dof_; }
   int num_active() const { return static_cast<int>(active_joints_.size()); }
