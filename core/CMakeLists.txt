@@ -15,6 +15,7 @@ add_library(passivearm_core
   src/operational_coordinates.cpp
   src/parameters.cpp
   src/pid.cpp
+  src/point_to_point.cpp
   src/random.cpp
   src/regressor.cpp
   src/sim/actuator.cpp

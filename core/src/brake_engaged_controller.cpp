@@ -50,6 +50,7 @@ BrakeEngagedController::BrakeEngagedController(const Model& model,
   const std::vector<std::string> c = options_.ResolvedControlled(model);
   controlled_.resize(r);
   for (int k = 0; k < r; ++k) controlled_[k] = coords_.IndexOf(Coordinate::Parse(c[k], "controlled"));
+  out_.coordinate = controlled_;
   torque_limits_ = options_.TorqueLimits(model);
   pid_ = PidLaw(options_.Gains(r), options_.integral_limit);
   M_.setZero(n, n);
@@ -85,6 +86,8 @@ const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vect
   out_.tau.setZero(n);
   out_.saturated = false;
   out_.reference = y_desired;
+  out_.reference_velocity = yd_desired;
+  out_.reference_acceleration = ydd_desired;
   out_.singularity = SingularityReport{nan, nan, nan, nan};
   bool finite = q.size() == n && qd.size() == n;
   for (int i = 0; finite && i < n; ++i) finite = std::isfinite(q[i]) && std::isfinite(qd[i]);

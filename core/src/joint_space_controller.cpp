@@ -93,6 +93,7 @@ JointSpaceController::JointSpaceController(const Model& model, const Options& op
     if (!(psi_.array() == j).any()) phi_[f++] = j;
   }
   PASSIVEARM_CHECK(f == m);
+  out_.coordinate = psi_;
   torque_limits_ = options_.TorqueLimits(model);
   pid_ = PidLaw(options_.Gains(r), options_.integral_limit);
   M_.setZero(n, n);
@@ -128,6 +129,8 @@ const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector
   out_.tau.setZero(n);
   out_.saturated = false;
   out_.reference = psi_desired;
+  out_.reference_velocity = psid_desired;
+  out_.reference_acceleration = psidd_desired;
   out_.singularity = SingularityReport{nan, 1.0, nan, 1.0};
   bool finite = q.size() == n && qd.size() == n;
   for (int i = 0; finite && i < n; ++i) finite = std::isfinite(q[i]) && std::isfinite(qd[i]);

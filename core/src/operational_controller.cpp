@@ -72,6 +72,7 @@ OperationalController::OperationalController(const Model& model,
     for (int j = 0; j < r; ++j) is_controlled = is_controlled || controlled_[j] == k;
     if (!is_controlled) compensating_[m++] = k;
   }
+  out_.coordinate = controlled_;
   torque_limits_ = options_.TorqueLimits(model);
   pid_ = PidLaw(options_.Gains(r), options_.integral_limit);
   // Size the workspace once; Compute() only writes into it.
@@ -113,6 +114,8 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
   out_.tau.setZero(n);
   out_.saturated = false;
   out_.reference = y_desired;
+  out_.reference_velocity = yd_desired;
+  out_.reference_acceleration = ydd_desired;
   out_.singularity = SingularityReport{nan, nan, nan, nan};
   if (!AllFinite(q, n) || !AllFinite(qd, n)) {
     out_.status = ControlStatus::kInvalidMeasurement;

@@ -222,7 +222,9 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   plant.Finish();
 
   YamlMap ctrl = m.GetMap("controller");
-  c.controller.type = ctrl.GetChoice("type", "operational", {"operational", "joint_space"});
+  c.controller.type =
+      ctrl.GetChoice("type", "operational", {"operational", "joint_space", "point_to_point"});
+  const bool ptp = c.controller.type == "point_to_point";
   if (ctrl.Has("model")) c.controller.model = ReadRobot(ctrl.GetMap("model"), base_dir);
   c.controller.coordinates = ctrl.GetStrings("coordinates", {});
   c.controller.controlled = ctrl.GetStrings(
@@ -239,6 +241,32 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   c.controller.singularity_threshold = ctrl.GetDouble("singularity_threshold", 1e-3);
   c.controller.kinematic_threshold = ctrl.GetDouble("kinematic_threshold", 1e-6);
   c.controller.braked_controlled = ctrl.GetStrings("braked_controlled", {});
+  if (ptp) {
+    PointToPointConfig& p = c.controller.ptp;
+    p.goal = ctrl.GetDoubles("goal", {});
+    p.goal_tip = ctrl.GetDoubles("goal_tip", {});
+    p.goal_elbow = ctrl.GetChoice("goal_elbow", "positive", {"positive", "negative"});
+    if (p.goal.empty() == p.goal_tip.empty()) {
+      ctrl.Fail("goal", "expected either goal (joint angles) or goal_tip ([x, y]), got " +
+                            std::string(p.goal.empty() ? "neither" : "both"));
+    }
+    if (!p.goal_tip.empty() && p.goal_tip.size() != 2) {
+      ctrl.Fail("goal_tip", "expected [x, y], got " + std::to_string(p.goal_tip.size()) + " numbers");
+    }
+    p.accelerate_time = ctrl.GetDouble("accelerate_time", p.accelerate_time);
+    RequirePositive(ctrl, "accelerate_time", p.accelerate_time);
+    p.start_velocity = ctrl.GetDouble("start_velocity", p.start_velocity);
+    RequireNonNegative(ctrl, "start_velocity", p.start_velocity);
+    p.passive_time = ctrl.GetDouble("passive_time", p.passive_time);
+    RequirePositive(ctrl, "passive_time", p.passive_time);
+    p.active_time = ctrl.GetDouble("active_time", p.active_time);
+    RequirePositive(ctrl, "active_time", p.active_time);
+    p.sequential = ctrl.GetBool("sequential", false);
+    p.settle_fraction = ctrl.GetDouble("settle_fraction", p.settle_fraction);
+    if (!(p.settle_fraction >= 0.0 && p.settle_fraction < 1.0)) {
+      ctrl.Fail("settle_fraction", "expected a share in [0, 1), got " + std::to_string(p.settle_fraction));
+    }
+  }
   ctrl.Finish();
 
   YamlMap sens = m.GetMap("sensors");
@@ -257,7 +285,11 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   act.Finish();
 
   for (auto& pm : m.GetMapList("reference")) c.reference.push_back(ReadProfile(pm));
-  if (c.reference.empty()) m.Fail("reference", "expected one profile per controlled coordinate, got none");
+  if (ptp && !c.reference.empty()) {
+    m.Fail("reference", "expected no reference for point_to_point (the plan is the reference), got " +
+                            std::to_string(c.reference.size()) + " profiles");
+  }
+  if (!ptp && c.reference.empty()) m.Fail("reference", "expected one profile per controlled coordinate, got none");
 
   YamlMap init = m.GetMap("initial");
   c.initial.q = init.GetDoubles("q", {});
@@ -273,7 +305,11 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   }
   init.Finish();
 
-  for (auto& b : m.GetMapList("brakes")) {
+  std::vector<YamlMap> brake_list = m.GetMapList("brakes");
+  if (ptp && !brake_list.empty()) {
+    m.Fail("brakes", "expected no brakes for point_to_point (the plan sets them), got a schedule");
+  }
+  for (auto& b : brake_list) {
     BrakePhaseConfig p;
     p.time = b.GetDouble("time", 0.0);
     RequireNonNegative(b, "time", p.time);
@@ -448,6 +484,23 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   e << YAML::Key << "singularity_threshold" << YAML::Value << c.controller.singularity_threshold;
   e << YAML::Key << "kinematic_threshold" << YAML::Value << c.controller.kinematic_threshold;
   e << YAML::Key << "braked_controlled" << YAML::Value << YAML::Flow << c.controller.braked_controlled;
+  if (c.controller.type == "point_to_point") {
+    const PointToPointConfig& p = c.controller.ptp;
+    if (!p.goal.empty()) {
+      e << YAML::Key << "goal" << YAML::Value;
+      EmitDoubles(e, p.goal);
+    } else {
+      e << YAML::Key << "goal_tip" << YAML::Value;
+      EmitDoubles(e, p.goal_tip);
+      e << YAML::Key << "goal_elbow" << YAML::Value << p.goal_elbow;
+    }
+    e << YAML::Key << "accelerate_time" << YAML::Value << p.accelerate_time;
+    e << YAML::Key << "start_velocity" << YAML::Value << p.start_velocity;
+    e << YAML::Key << "passive_time" << YAML::Value << p.passive_time;
+    e << YAML::Key << "active_time" << YAML::Value << p.active_time;
+    e << YAML::Key << "sequential" << YAML::Value << p.sequential;
+    e << YAML::Key << "settle_fraction" << YAML::Value << p.settle_fraction;
+  }
   e << YAML::EndMap;
   e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "encoder_counts" << YAML::Value;

@@ -5,6 +5,7 @@
 #include "passivearm/brake_engaged_controller.hpp"
 #include "passivearm/joint_space_controller.hpp"
 #include "passivearm/operational_controller.hpp"
+#include "passivearm/point_to_point.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -143,10 +144,11 @@ Vector InitialJointAngles(const ExperimentConfig& c, const Model& model, const S
 
 Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) : config_(config) {
   const ExperimentConfig& c = config_;
-  plant_model_ = InSection(source, "robot", [&] { return Model::FromDescription(PlantChain(c, source)); });
+  const bool ptp = c.controller.type == "point_to_point";
+  plant_model_ = InSection(source, "robot", [&] { return Model::FromDescription(PlantChain(c, source), ptp); });
   const RobotConfig& model_cfg = c.controller.model ? *c.controller.model : c.robot;
   controller_model_ = InSection(source, c.controller.model ? "controller.model" : "robot",
-                                [&] { return Model::FromDescription(model_cfg.chain); });
+                                [&] { return Model::FromDescription(model_cfg.chain, ptp); });
   const int n = plant_model_.dof();
   if (controller_model_.dof() != n) {
     source.Fail("controller.model", "expected " + std::to_string(n) + " joints like the robot, got " +
@@ -158,7 +160,7 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
                                           std::to_string(i + 1));
     }
   }
-  const bool joint_space = c.controller.type == "joint_space";
+  const bool joint_space = c.controller.type == "joint_space" || ptp;
   if (joint_space) {
     coordinates_ = std::make_unique<OperationalCoordinates>(OperationalCoordinates::JointAngles(controller_model_));
   } else if (c.controller.coordinates.empty()) {
@@ -181,8 +183,6 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
   Vector p0;
   coordinates_->Evaluate(q0, qd0, &p0, nullptr, nullptr);
 
-  // The released law.
-  std::vector<std::string> controlled_names = c.controller.controlled;
   const int r = controller_model_.num_active();
   auto FeedbackInto = [&](FeedbackOptions& f) {
     f.pole = c.controller.feedback.pole;
@@ -192,6 +192,57 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
     f.integral_limit = c.controller.feedback.integral_limit;
     f.torque_limit = c.controller.feedback.torque_limit;
   };
+  JointMask passive = 0;
+  for (int k = 0; k < plant_model_.num_passive(); ++k) passive |= JointMask{1} << plant_model_.passive_joints()[k];
+  BrakeSchedule schedule;
+  if (ptp) {
+    PointToPointController::Options o;
+    FeedbackInto(o);
+    const PointToPointConfig& pc = c.controller.ptp;
+    if (!pc.goal_tip.empty()) {
+      ExperimentConfig goal_cfg = c;
+      goal_cfg.initial.q.clear();
+      goal_cfg.initial.tip = pc.goal_tip;
+      goal_cfg.initial.elbow = pc.goal_elbow;
+      SourceMap goal_source = source;
+      const Vector g = InitialJointAngles(goal_cfg, controller_model_, goal_source);
+      o.goal.assign(g.data(), g.data() + g.size());
+    } else {
+      o.goal = pc.goal;
+    }
+    o.accelerate_time = pc.accelerate_time;
+    o.start_velocity = pc.start_velocity;
+    o.passive_time = pc.passive_time;
+    o.active_time = pc.active_time;
+    o.sequential = pc.sequential;
+    o.settle_fraction = pc.settle_fraction;
+    o.singularity_threshold = c.controller.singularity_threshold;
+    auto law = InSection(source, "controller", [&] {
+      return std::make_unique<PointToPointController>(controller_model_, o, q0);
+    });
+    schedule = law->brake_schedule();
+    goal_.resize(n);
+    for (int i = 0; i < n; ++i) goal_[i] = o.goal[i];
+    released_ = std::move(law);
+    controlled_ = controller_model_.active_joints();
+  } else {
+    BuildLaws(c, source, q0, p0, FeedbackInto, passive, schedule);
+  }
+  int m = 0;
+  compensating_.resize(n - r);
+  for (int k = 0; k < n; ++k) {
+    if (!(controlled_.array() == k).any()) compensating_[m++] = k;
+  }
+  BuildPlant(c, source, q0, qd0, schedule);
+}
+
+void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,
+                           const Vector& p0, const std::function<void(FeedbackOptions&)>& FeedbackInto,
+                           JointMask passive, BrakeSchedule& schedule) {
+  const int r = controller_model_.num_active();
+  const bool joint_space = c.controller.type == "joint_space";
+  // The released law.
+  std::vector<std::string> controlled_names = c.controller.controlled;
   if (joint_space) {
     JointSpaceController::Options o;
     FeedbackInto(o);
@@ -235,11 +286,6 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
       return std::make_unique<OperationalController>(controller_model_, *coordinates_, o, reference_);
     });
   }
-  int m = 0;
-  compensating_.resize(n - r);
-  for (int k = 0; k < n; ++k) {
-    if (!(controlled_.array() == k).any()) compensating_[m++] = k;
-  }
 
   // Brake schedule and the braked law.
   std::vector<BrakePhase> phases;
@@ -247,9 +293,7 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
     phases.push_back({c.brakes[k].time,
                       JointNames(c.brakes[k].engaged, plant_model_, "brakes[" + std::to_string(k) + "].engaged", source)});
   }
-  JointMask passive = 0;
-  for (int k = 0; k < plant_model_.num_passive(); ++k) passive |= JointMask{1} << plant_model_.passive_joints()[k];
-  BrakeSchedule schedule = InSection(source, "", [&] { return BrakeSchedule(phases, passive); });
+  schedule = InSection(source, "", [&] { return BrakeSchedule(phases, passive); });
   bool any_braked_phase = false;
   for (const auto& ph : phases) any_braked_phase = any_braked_phase || (passive && (ph.engaged & passive) == passive);
   if (any_braked_phase) {
@@ -278,7 +322,11 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
       return std::make_unique<BrakeEngagedController>(controller_model_, *coordinates_, o, ref);
     });
   }
+}
 
+void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,
+                            const Vector& qd0, const BrakeSchedule& schedule) {
+  const int n = plant_model_.dof(), r = controller_model_.num_active();
   // Plant, sensors, actuator.
   PlantOptions po;
   po.integrator.method = ParseIntegratorMethod(c.plant.integrator, "plant.integrator");
@@ -318,9 +366,8 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
   parts.actuator = actuator_.get();
   parts.released = released_.get();
   parts.braked = braked_.get();
-  parts.reference = reference_.get();
   parts.coordinates = coordinates_.get();
-  parts.controlled = controlled_;
+  parts.num_controlled = r;
   parts.brakes = schedule;
   ChainDescription chain = PlantChain(c, source);
   std::vector<EventConfig> events = c.events;

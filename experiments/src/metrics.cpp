@@ -29,19 +29,20 @@ Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
   while (first > 0 && rec.time[first - 1] >= t_end - final_window - 1e-12) --first;
   const int window = N - first;
   for (int k = 0; k < r; ++k) {
-    const int j = controlled[k];
+    // The coordinate each reference column refers to may change (a switch of coordinate).
+    auto col = [&](int s) { return rec.ref_coordinate(s, k) >= 0 ? rec.ref_coordinate(s, k) : controlled[k]; };
     double sm = 0.0, st = 0.0, sq = 0.0;
     for (int s = first; s < N; ++s) {
-      sm += std::abs(rec.ref_p(s, k) - rec.measured_p(s, j));
-      st += std::abs(rec.ref_p(s, k) - rec.p(s, j));
+      sm += std::abs(rec.ref_p(s, k) - rec.measured_p(s, col(s)));
+      st += std::abs(rec.ref_p(s, k) - rec.p(s, col(s)));
     }
-    for (int s = 0; s < N; ++s) sq += std::pow(rec.ref_p(s, k) - rec.p(s, j), 2);
+    for (int s = 0; s < N; ++s) sq += std::pow(rec.ref_p(s, k) - rec.p(s, col(s)), 2);
     m.steady_state_error_measured[k] = sm / window;
     m.steady_state_error_true[k] = st / window;
     m.rms_tracking_error[k] = std::sqrt(sq / N);
     int last_out = -1;
     for (int s = 0; s < N; ++s) {
-      if (!(std::abs(rec.ref_p(s, k) - rec.p(s, j)) <= band)) last_out = s;
+      if (!(std::abs(rec.ref_p(s, k) - rec.p(s, col(s))) <= band)) last_out = s;
     }
     if (last_out < N - 1) m.settling_time[k] = last_out < 0 ? 0.0 : rec.time[last_out + 1];
   }

@@ -37,7 +37,8 @@ class BrakeEngagedController final : public Controller {
 
   const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
-                               const Vector& yd_desired, const Vector& ydd_desired, double dt);
+                               const Vector& yd_desired, const Vector& ydd_desired,
+                               double dt) override;
   void Reset() override;
   const Model& model() const { return model_; }
   void SetParameters(const ParamVector& theta) { model_ = model_.WithTheta(theta); }

@@ -40,6 +40,8 @@ struct ControlOutput {
   Vector command;     // r commanded accelerations of the controlled coordinates (eq. 15)
   Vector error;       // r position errors y_d - y
   Vector reference;   // r desired positions y_d
+  Vector reference_velocity, reference_acceleration;  // r: ẏ_d, ÿ_d
+  IndexList coordinate;  // r: index of each controlled coordinate in the law's coordinates
   SingularityReport singularity;
   bool saturated = false;  // a torque limit clipped the output this step
 };
@@ -50,6 +52,11 @@ class Controller {
   // One control step at time t from measured joint angles q and velocities q̇ (size n). Never
   // allocates, never returns NaN or Inf in tau. The reference is the one given at construction.
   virtual const ControlOutput& Step(double t, const Vector& q, const Vector& qd) = 0;
+  // One step with an explicit desired y_d, ẏ_d, ÿ_d of the controlled coordinates (size r)
+  // and integrator step dt, for callers that plan the reference themselves.
+  virtual const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
+                                       const Vector& yd_desired, const Vector& ydd_desired,
+                                       double dt) = 0;
   // Forget the integrator state and the time of the last step.
   virtual void Reset() = 0;
   // The PID on the controlled coordinates (for a bumpless hand-over between laws).

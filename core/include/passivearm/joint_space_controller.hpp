@@ -46,7 +46,7 @@ class JointSpaceController final : public Controller {
   const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& psi_desired,
                                const Vector& psid_desired, const Vector& psidd_desired,
-                               double dt);
+                               double dt) override;
   void Reset() override;
   const Model& model() const { return model_; }
   void SetParameters(const ParamVector& theta) { model_ = model_.WithTheta(theta); }

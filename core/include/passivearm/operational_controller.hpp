@@ -47,7 +47,8 @@ class OperationalController final : public Controller {
   const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
   // One step with an explicit desired y_d, ẏ_d, ÿ_d (size r) and integrator step dt.
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
-                               const Vector& yd_desired, const Vector& ydd_desired, double dt);
+                               const Vector& yd_desired, const Vector& ydd_desired,
+                               double dt) override;
   void Reset() override;
 
   // The model whose θ the law uses (eq. 14's M and b), and a way to swap θ (adaptive control).

@@ -24,14 +24,13 @@ DigitalLoop::DigitalLoop(const LoopOptions& options, LoopParts parts)
     : options_(options), parts_(std::move(parts)) {
   options_.Validate();
   PASSIVEARM_CHECK(parts_.plant && parts_.sensors && parts_.actuator && parts_.released &&
-                   parts_.reference && parts_.coordinates);
-  PASSIVEARM_CHECK(parts_.controlled.size() == parts_.reference->size());
+                   parts_.coordinates && parts_.num_controlled > 0);
 }
 
 LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& progress) {
   Plant& plant = *parts_.plant;
   const Model& structure = plant.model();
-  const int n = structure.dof(), r = static_cast<int>(parts_.controlled.size());
+  const int n = structure.dof(), r = parts_.num_controlled;
   const int N = options_.num_samples();
   const double T = options_.sample_time;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -43,7 +42,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
   rec.coordinate_names = parts_.coordinates->Names();
   Random rng(options_.seed);
   LoopResult result;
-  Vector qm, qdm, applied, previous = Vector::Zero(n), p, ref_pos, ref_vel, ref_acc;
+  Vector qm, qdm, applied, previous = Vector::Zero(n), p;
   size_t next_event = 0;
   Controller* current = nullptr;
   const int progress_every = std::max(1, N / 100);
@@ -86,11 +85,12 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     rec.p.row(k) = p.transpose();
     parts_.coordinates->Evaluate(qm, qdm, &p, nullptr, nullptr);
     rec.measured_p.row(k) = p.transpose();
-    parts_.reference->Evaluate(t, ref_pos, ref_vel, ref_acc);
-    rec.ref_p.row(k) = ref_pos.transpose();
-    rec.ref_pd.row(k) = ref_vel.transpose();
-    rec.ref_pdd.row(k) = ref_acc.transpose();
-    for (int c = 0; c < r; ++c) rec.ref_coordinate(k, c) = parts_.controlled[c];
+    for (int c = 0; c < r && c < out.reference.size(); ++c) {
+      rec.ref_p(k, c) = out.reference[c];
+      rec.ref_pd(k, c) = out.reference_velocity[c];
+      rec.ref_pdd(k, c) = out.reference_acceleration[c];
+      rec.ref_coordinate(k, c) = out.coordinate[c];
+    }
     if (all_braked) {
       rec.singularity[k] = rec.det_m2h1[k] = rec.det_j[k] = nan;
     } else {

@@ -55,9 +55,9 @@ struct LoopParts {
   Actuator* actuator = nullptr;
   Controller* released = nullptr;  // the law while any passive joint is free
   Controller* braked = nullptr;    // the law while all passive joints are braked (may be null)
-  const Reference* reference = nullptr;       // of the controlled coordinates (for the record)
+  // The coordinates p that are recorded; the laws' ControlOutput::coordinate index into them.
   const OperationalCoordinates* coordinates = nullptr;
-  IndexList controlled;                       // indices into p of the controlled coordinates
+  int num_controlled = 0;                     // r, the columns of the reference record
   BrakeSchedule brakes;
   std::vector<PlantEvent> events;             // increasing times
 };

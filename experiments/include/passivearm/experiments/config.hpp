@@ -49,8 +49,21 @@ struct FeedbackConfig {
   std::vector<double> torque_limit;
 };
 
+// controller.type: point_to_point (paper §2.2): the goal and the length of each period.
+struct PointToPointConfig {
+  std::vector<double> goal;        // joint angles; or goal_tip + goal_elbow (2-link arms)
+  std::vector<double> goal_tip;
+  std::string goal_elbow = "positive";
+  double accelerate_time = 0.2;    // s, period (i), brakes on
+  double start_velocity = 0.5;     // rad/s of the compensating active joints after period (i)
+  double passive_time = 1.0;       // s, period (ii) (per passive joint when sequential)
+  double active_time = 1.0;        // s, period (iii), brakes on
+  bool sequential = false;         // release the brakes one at a time
+  double settle_fraction = 0.3;    // share of periods ii and iii holding the goal before locking
+};
+
 struct ControllerConfig {
-  std::string type = "operational";  // operational | joint_space
+  std::string type = "operational";  // operational | joint_space | point_to_point
   std::optional<RobotConfig> model;  // the model of eq. 14; defaults to the robot
   std::vector<std::string> coordinates;  // p; empty: x, y (, theta, q1, ...)
   std::vector<std::string> controlled = {"y"};  // y (operational) or ψ (joint_space)
@@ -60,6 +73,7 @@ struct ControllerConfig {
   // The law while every brake is engaged: computed torque on these coordinates (default: the
   // same as `controlled`).
   std::vector<std::string> braked_controlled;
+  PointToPointConfig ptp;  // type: point_to_point only
 };
 
 struct SensorConfig {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "passivearm/controller.hpp"
+#include "passivearm/feedback_options.hpp"
 #include "passivearm/experiments/config.hpp"
 #include "passivearm/experiments/yaml_reader.hpp"
 #include "passivearm/operational_coordinates.hpp"
@@ -37,8 +38,18 @@ class Experiment {
   const IndexList& controlled() const { return controlled_; }
   const IndexList& compensating() const { return compensating_; }
 
+ // Goal joint angles of a point-to-point experiment (empty otherwise).
+  const Vector& goal() const { return goal_; }
+
  private:
+  void BuildLaws(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,
+                 const Vector& p0, const std::function<void(FeedbackOptions&)>& feedback,
+                 JointMask passive, BrakeSchedule& schedule);
+  void BuildPlant(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,
+                  const Vector& qd0, const BrakeSchedule& schedule);
+
   ExperimentConfig config_;
+  Vector goal_;
   Model plant_model_, controller_model_;
   std::unique_ptr<OperationalCoordinates> coordinates_;
   IndexList controlled_, compensating_;
