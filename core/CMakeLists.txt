@@ -26,6 +26,7 @@ add_library(passivearm_core
   src/sim/recording.cpp
   src/sim/runge_kutta.cpp
   src/sim/sensors.cpp
+  src/singularity_guard.cpp
   src/singularity_map.cpp
   src/singularity_measure.cpp
   src/small_lu.cpp

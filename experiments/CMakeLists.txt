@@ -5,6 +5,7 @@ add_library(passivearm_experiments
   src/experiment.cpp
   src/h5_writer.cpp
   src/metrics.cpp
+  src/prediction.cpp
   src/reproduce.cpp
   src/result_file.cpp
   src/runner.cpp

@@ -16,7 +16,7 @@ passivearm_test(core_sim_tests
   SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp
   LIBS passivearm::core)
 passivearm_test(experiments_tests
-  SOURCES experiments/config_test.cpp experiments/run_test.cpp
+  SOURCES experiments/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
   LIBS passivearm::experiments)
 target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments")

@@ -40,6 +40,7 @@ int Run(const std::vector<std::string>& configs, const std::string& out, bool ov
     std::printf("%s: %s (%d samples, %.3f s) -> %s\n", lc.config.name.c_str(), r.status.c_str(),
                 r.samples, r.wall_seconds, r.output_path.c_str());
     if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
+    for (const auto& w : r.warnings) std::fprintf(stderr, "  warning: %s\n", w.c_str());
     std::printf("%s", FormatMetrics(r.metrics).c_str());
     if (r.status != "ok") ++failures;
   }

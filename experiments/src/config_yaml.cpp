@@ -241,6 +241,16 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   c.controller.singularity_threshold = ctrl.GetDouble("singularity_threshold", 1e-3);
   c.controller.kinematic_threshold = ctrl.GetDouble("kinematic_threshold", 1e-6);
   c.controller.braked_controlled = ctrl.GetStrings("braked_controlled", {});
+  c.controller.singularity_policy = ctrl.GetChoice("singularity_policy", "stop", {"stop", "switch", "brake"});
+  c.controller.alternate = ctrl.GetStrings("alternate", {});
+  c.controller.act_threshold = ctrl.GetDouble("act_threshold", c.controller.act_threshold);
+  c.controller.return_threshold = ctrl.GetDouble("return_threshold", c.controller.return_threshold);
+  c.controller.replan_time = ctrl.GetDouble("replan_time", c.controller.replan_time);
+  RequirePositive(ctrl, "replan_time", c.controller.replan_time);
+  c.controller.predict = ctrl.GetBool("predict", true);
+  if (c.controller.singularity_policy != "stop" && c.controller.type != "operational") {
+    ctrl.Fail("singularity_policy", "expected stop for " + c.controller.type + " control (switch and brake act on operational control), got " + c.controller.singularity_policy);
+  }
   if (ptp) {
     PointToPointConfig& p = c.controller.ptp;
     p.goal = ctrl.GetDoubles("goal", {});
@@ -484,6 +494,12 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   e << YAML::Key << "singularity_threshold" << YAML::Value << c.controller.singularity_threshold;
   e << YAML::Key << "kinematic_threshold" << YAML::Value << c.controller.kinematic_threshold;
   e << YAML::Key << "braked_controlled" << YAML::Value << YAML::Flow << c.controller.braked_controlled;
+  e << YAML::Key << "singularity_policy" << YAML::Value << c.controller.singularity_policy;
+  e << YAML::Key << "alternate" << YAML::Value << YAML::Flow << c.controller.alternate;
+  e << YAML::Key << "act_threshold" << YAML::Value << c.controller.act_threshold;
+  e << YAML::Key << "return_threshold" << YAML::Value << c.controller.return_threshold;
+  e << YAML::Key << "replan_time" << YAML::Value << c.controller.replan_time;
+  e << YAML::Key << "predict" << YAML::Value << c.controller.predict;
   if (c.controller.type == "point_to_point") {
     const PointToPointConfig& p = c.controller.ptp;
     if (!p.goal.empty()) {

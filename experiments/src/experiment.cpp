@@ -6,6 +6,7 @@
 #include "passivearm/joint_space_controller.hpp"
 #include "passivearm/operational_controller.hpp"
 #include "passivearm/point_to_point.hpp"
+#include "passivearm/singularity_guard.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -282,9 +283,21 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
     o.controlled = controlled_names;
     o.singularity_threshold = c.controller.singularity_threshold;
     o.kinematic_threshold = c.controller.kinematic_threshold;
-    released_ = InSection(source, "controller", [&] {
-      return std::make_unique<OperationalController>(controller_model_, *coordinates_, o, reference_);
-    });
+    if (c.controller.singularity_policy == "stop") {
+      released_ = InSection(source, "controller", [&] {
+        return std::make_unique<OperationalController>(controller_model_, *coordinates_, o, reference_);
+      });
+    } else {
+      SingularityGuard::Options g;
+      g.policy = ParseSingularityPolicy(c.controller.singularity_policy, "singularity_policy");
+      g.alternate = c.controller.alternate;
+      g.act_threshold = c.controller.act_threshold;
+      g.return_threshold = c.controller.return_threshold;
+      g.replan_time = c.controller.replan_time;
+      released_ = InSection(source, "controller", [&] {
+        return std::make_unique<SingularityGuard>(controller_model_, *coordinates_, o, reference_, g);
+      });
+    }
   }
 
   // Brake schedule and the braked law.

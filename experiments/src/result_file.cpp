@@ -90,6 +90,7 @@ void WriteResult(const std::string& path, const Recording& rec, const Metrics& m
     IntAttribute(root, "seed", static_cast<long long>(attr.seed));
     StringAttribute(root, "status", attr.status);
     StringAttribute(root, "message", attr.message);
+    StringAttribute(root, "warnings", attr.warnings);
 
     const int N = rec.size, n = static_cast<int>(rec.state_q.cols());
     const int r = static_cast<int>(rec.ref_p.cols());

@@ -5,6 +5,7 @@
 
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/prediction.hpp"
 #include "passivearm/experiments/result_file.hpp"
 
 #ifndef PASSIVEARM_VERSION
@@ -25,6 +26,7 @@ RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
                                      ": expected a new file (or --overwrite), got an existing result");
   }
   Experiment experiment(config, source);
+  if (config.controller.predict) report.warnings = PredictRun(config).warnings;
   Recording rec;
   const auto start = std::chrono::steady_clock::now();
   const LoopResult result = experiment.Run(rec, options.progress);
@@ -41,6 +43,7 @@ RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
   attr.status = result.status;
   attr.message = result.message;
   attr.integrator = config.plant.integrator;
+  for (const auto& w : report.warnings) attr.warnings += (attr.warnings.empty() ? "" : "\n") + w;
   WriteResult(report.output_path, rec, report.metrics, attr, options.overwrite);
   return report;
 }

@@ -44,6 +44,7 @@ struct ControlOutput {
   IndexList coordinate;  // r: index of each controlled coordinate in the law's coordinates
   SingularityReport singularity;
   bool saturated = false;  // a torque limit clipped the output this step
+  bool request_brakes = false;  // the law asks for every brake to be engaged from now on
 };
 
 class Controller {

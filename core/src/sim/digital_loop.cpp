@@ -45,6 +45,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
   Vector qm, qdm, applied, previous = Vector::Zero(n), p;
   size_t next_event = 0;
   Controller* current = nullptr;
+  bool brakes_requested = false;  // latched: a law asked for every brake (singularity policy)
   const int progress_every = std::max(1, N / 100);
 
   for (int k = 0; k < N; ++k) {
@@ -53,10 +54,11 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
       plant.SetModel(parts_.events[next_event].model);
       ++next_event;
     }
-    const JointMask engaged = parts_.brakes.EngagedAt(t);
+    const JointMask engaged = brakes_requested ? passive : parts_.brakes.EngagedAt(t);
     if (engaged != plant.engaged()) plant.SetBrakes(engaged);
-    const bool all_braked = passive != 0 && (engaged & passive) == passive && parts_.braked;
-    Controller* law = all_braked ? parts_.braked : parts_.released;
+    const bool all_braked = passive != 0 && (engaged & passive) == passive && parts_.braked &&
+                            !brakes_requested;
+    Controller* law = brakes_requested ? current : (all_braked ? parts_.braked : parts_.released);
     if (law != current) {
       // Bumpless hand-over: the new law continues the integral of the old one.
       Vector integral;
@@ -69,6 +71,12 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
 
     parts_.sensors->Measure(plant.q(), plant.qd(), rng, qm, qdm);
     const ControlOutput& out = law->Step(t, qm, qdm);
+    if (out.request_brakes && !brakes_requested && passive) {
+      // Engage now, before the torque acts: the law computed it for the locked arm.
+      brakes_requested = true;
+      plant.SetBrakes(passive);
+      result.message = "every brake engaged at t = " + std::to_string(t) + " s by the law (singularity policy)";
+    }
     const Vector& command = out.tau;
     parts_.actuator->Apply(options_.delay_one_sample ? previous : command, active, rng, applied);
 

@@ -74,6 +74,13 @@ struct ControllerConfig {
   // same as `controlled`).
   std::vector<std::string> braked_controlled;
   PointToPointConfig ptp;  // type: point_to_point only
+  // Operational control near dynamic singularities (singularity_guard.hpp).
+  std::string singularity_policy = "stop";  // stop | switch | brake
+  std::vector<std::string> alternate;       // coordinates after a switch (default: the others)
+  double act_threshold = 0.05;              // measure below which the policy acts
+  double return_threshold = 0.15;           // measure above which a switch is undone
+  double replan_time = 0.5;                 // s
+  bool predict = true;                      // simulate the model first and warn
 };
 
 struct SensorConfig {

@@ -23,6 +23,7 @@ struct ResultAttributes {
   std::string status = "ok";
   std::string message;
   std::string integrator;
+  std::string warnings;  // newline-separated, from the prediction
 };
 
 // Throws InvalidInput("output", ...) if `path` exists and !overwrite; std::runtime_error if

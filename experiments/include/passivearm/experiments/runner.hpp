@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "passivearm/experiments/config.hpp"
 #include "passivearm/experiments/metrics.hpp"
@@ -24,6 +25,7 @@ struct RunReport {
   Metrics metrics;
   double wall_seconds = 0.0;
   int samples = 0;
+  std::vector<std::string> warnings;  // from the prediction before the run
 };
 
 // Version string of this build.
