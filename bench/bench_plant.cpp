@@ -33,9 +33,13 @@ void RunFig5a(benchmark::State& state, const char* integrator, double rtol, doub
 
 void BM_Fig5a10s_CvodeAdams(benchmark::State& s) { RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0); }
 void BM_Fig5a10s_CvodeBdf(benchmark::State& s) { RunFig5a(s, "cvode_bdf", 1e-12, 1e-14, 0.0); }
-void BM_Fig5a10s_ArkodeErkFixed2ms(benchmark::State& s) { RunFig5a(s, "arkode_erk", 1e-6, 1e-8, 0.002); }
+void BM_Fig5a10s_ArkodeErkFixed2ms(benchmark::State& s) {
+  RunFig5a(s, "arkode_erk", 1e-6, 1e-8, 0.002);
+}
 void BM_Fig5a10s_Rk4(benchmark::State& s) { RunFig5a(s, "rk4", 1e-6, 1e-8, 0.001); }
-void BM_Fig5a10s_ArkodeErkAdaptive(benchmark::State& s) { RunFig5a(s, "arkode_erk", 1e-9, 1e-11, 0.0); }
+void BM_Fig5a10s_ArkodeErkAdaptive(benchmark::State& s) {
+  RunFig5a(s, "arkode_erk", 1e-9, 1e-11, 0.0);
+}
 
 BENCHMARK(BM_Fig5a10s_CvodeAdams)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeBdf)->Unit(benchmark::kMillisecond);

@@ -71,8 +71,7 @@ BaseParameterReport ReduceRegressor(const Eigen::MatrixXd& W, const std::vector<
                                     const BaseParameterOptions& options) {
   options.Validate();
   const int p = static_cast<int>(W.cols());
-  Require(static_cast<int>(names.size()) == p, "names", std::to_string(p) + " names",
-          names.size());
+  Require(static_cast<int>(names.size()) == p, "names", std::to_string(p) + " names", names.size());
   BaseParameterReport rep;
   rep.parametrization = parametrization;
   rep.num_params = p;
@@ -97,7 +96,8 @@ BaseParameterReport ReduceRegressor(const Eigen::MatrixXd& W, const std::vector<
   qr.setThreshold(options.rank_tolerance);
   const int rank = nl == 0 ? 0 : static_cast<int>(qr.rank());
   rep.rank = rank;
-  const Eigen::MatrixXd R = qr.matrixR().topLeftCorner(std::min<Eigen::Index>(nl, W.rows()), nl)
+  const Eigen::MatrixXd R = qr.matrixR()
+                                .topLeftCorner(std::min<Eigen::Index>(nl, W.rows()), nl)
                                 .triangularView<Eigen::Upper>();
   const auto perm = qr.colsPermutation().indices();
   const Eigen::MatrixXd R11 = R.topLeftCorner(rank, rank).triangularView<Eigen::Upper>();

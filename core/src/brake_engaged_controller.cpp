@@ -49,7 +49,8 @@ BrakeEngagedController::BrakeEngagedController(const Model& model,
   }
   const std::vector<std::string> c = options_.ResolvedControlled(model);
   controlled_.resize(r);
-  for (int k = 0; k < r; ++k) controlled_[k] = coords_.IndexOf(Coordinate::Parse(c[k], "controlled"));
+  for (int k = 0; k < r; ++k)
+    controlled_[k] = coords_.IndexOf(Coordinate::Parse(c[k], "controlled"));
   out_.coordinate = controlled_;
   torque_limits_ = options_.TorqueLimits(model);
   pid_ = PidLaw(options_.Gains(r), options_.integral_limit);

@@ -53,7 +53,8 @@ void JointSpaceController::Options::Validate(const Model& model) const {
     Require(c.kind == Coordinate::Kind::kJointAngle && c.joint < n, field,
             "a joint name q1..q" + std::to_string(n), resolved[k]);
     Require(!Has(locked, c.joint), field, "a free joint", resolved[k] + " (locked)");
-    for (size_t j = 0; j < k; ++j) Require(resolved[j] != resolved[k], field, "each joint once", resolved[k]);
+    for (size_t j = 0; j < k; ++j)
+      Require(resolved[j] != resolved[k], field, "each joint once", resolved[k]);
   }
   for (int k = 0; k < model.num_passive(); ++k) {
     const int j = model.passive_joints()[k];

@@ -88,7 +88,8 @@ Model Model::WithTheta(const Eigen::Ref<const Eigen::VectorXd>& theta) const {
   Require(theta.size() == num_params(), "theta", std::to_string(num_params()) + " entries",
           theta.size());
   for (int k = 0; k < theta.size(); ++k) {
-    if (!std::isfinite(theta[k])) ThrowExpected("theta." + StandardParameterName(k), "a finite number", theta[k]);
+    if (!std::isfinite(theta[k]))
+      ThrowExpected("theta." + StandardParameterName(k), "a finite number", theta[k]);
   }
   Model copy = *this;
   copy.theta_ = theta;

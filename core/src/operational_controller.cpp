@@ -24,15 +24,14 @@ void OperationalController::Options::Validate(const Model& model,
                                               const OperationalCoordinates& coordinates) const {
   const int r = model.num_active();
   Require(static_cast<int>(controlled.size()) == r, "controlled",
-          std::to_string(r) + " controlled coordinates (one per active joint)",
-          controlled.size());
+          std::to_string(r) + " controlled coordinates (one per active joint)", controlled.size());
   for (size_t k = 0; k < controlled.size(); ++k) {
     const std::string field = "controlled[" + std::to_string(k) + "]";
     const Coordinate c = Coordinate::Parse(controlled[k], field);
     std::string known;
     for (const auto& name : coordinates.Names()) known += (known.empty() ? "" : ", ") + name;
-    Require(coordinates.IndexOf(c) >= 0, field, "one of the operational coordinates (" + known + ")",
-            controlled[k]);
+    Require(coordinates.IndexOf(c) >= 0, field,
+            "one of the operational coordinates (" + known + ")", controlled[k]);
     for (size_t j = 0; j < k; ++j) {
       Require(controlled[j] != controlled[k], field, "each coordinate once", controlled[k]);
     }

@@ -46,8 +46,8 @@ OperationalCoordinates::OperationalCoordinates(const Model& model,
     const Coordinate& c = coordinates[k];
     const std::string field = "coordinates[" + std::to_string(k) + "]";
     if (c.kind == Coordinate::Kind::kJointAngle) {
-      Require(c.joint >= 0 && c.joint < n, field,
-              "a joint between q1 and q" + std::to_string(n), "q" + std::to_string(c.joint + 1));
+      Require(c.joint >= 0 && c.joint < n, field, "a joint between q1 and q" + std::to_string(n),
+              "q" + std::to_string(c.joint + 1));
     }
     for (int j = 0; j < k; ++j) {
       Require(!(coords_[j].kind == c.kind && coords_[j].joint == c.joint), field,

@@ -88,10 +88,9 @@ Eigen::VectorXd RodParametersOf(const ChainDescription& d) {
   for (int i = 0; i < n; ++i) {
     const LinkDescription& l = d.links[i];
     const std::string field = "links[" + std::to_string(i) + "]";
-    const bool rod = (!l.com_along || std::abs(*l.com_along - 0.5 * l.length) < 1e-12) &&
-                     l.com_across == 0.0 &&
-                     (!l.inertia_com ||
-                      std::abs(*l.inertia_com - l.mass * l.length * l.length / 12.0) < 1e-12);
+    const bool rod =
+        (!l.com_along || std::abs(*l.com_along - 0.5 * l.length) < 1e-12) && l.com_across == 0.0 &&
+        (!l.inertia_com || std::abs(*l.inertia_com - l.mass * l.length * l.length / 12.0) < 1e-12);
     Require(rod, field, "a uniform rod (default com and inertia) for the rod-structured set",
             "a link with its own com or inertia");
     pi[i] = l.mass;

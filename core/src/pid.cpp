@@ -59,8 +59,8 @@ void PidLaw::Command(const Vector& e, const Vector& edot, const Vector& feedforw
   a.resize(r);
   for (int k = 0; k < r; ++k) {
     pending_[k] = std::clamp(integral_[k] + e[k] * dt, -integral_limit_, integral_limit_);
-    a[k] = feedforward[k] + gains_.kv[k] * edot[k] + gains_.kp[k] * e[k] +
-           gains_.ki[k] * pending_[k];
+    a[k] =
+        feedforward[k] + gains_.kv[k] * edot[k] + gains_.kp[k] * e[k] + gains_.ki[k] * pending_[k];
   }
 }
 

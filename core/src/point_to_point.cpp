@@ -60,7 +60,8 @@ PointToPointController::PointToPointController(const Model& model, const Options
   goal_.resize(n);
   for (int i = 0; i < n; ++i) goal_[i] = options_.goal[i];
   JointMask passive = 0;
-  for (int k = 0; k < model.num_passive(); ++k) passive |= JointMask{1} << model.passive_joints()[k];
+  for (int k = 0; k < model.num_passive(); ++k)
+    passive |= JointMask{1} << model.passive_joints()[k];
   const FeedbackOptions& fb = options_;
   const OperationalCoordinates joints = OperationalCoordinates::JointAngles(model);
 
@@ -184,9 +185,9 @@ const ControlOutput& PointToPointController::Step(double t, const Vector& q, con
 }
 
 const ControlOutput& PointToPointController::Compute(const Vector& q, const Vector& qd,
-                                                    const Vector& y_desired,
-                                                    const Vector& yd_desired,
-                                                    const Vector& ydd_desired, double dt) {
+                                                     const Vector& y_desired,
+                                                     const Vector& yd_desired,
+                                                     const Vector& ydd_desired, double dt) {
   if (current_ < 0) Enter(0, 0.0, q, qd);
   return stages_[current_].law->Compute(q, qd, y_desired, yd_desired, ydd_desired, dt);
 }

@@ -19,7 +19,8 @@ OperationalController::Options Alternate(const Model& model, const OperationalCo
   for (const std::string& name : coords.Names()) {
     bool used = false;
     for (const auto& p : primary.controlled) used = used || p == name;
-    if (!used && static_cast<int>(o.controlled.size()) < model.num_active()) o.controlled.push_back(name);
+    if (!used && static_cast<int>(o.controlled.size()) < model.num_active())
+      o.controlled.push_back(name);
   }
   return o;
 }
@@ -61,7 +62,8 @@ void SingularityGuard::Options::Validate() const {
           act_threshold);
   Require(return_threshold > act_threshold && return_threshold < 1.0, "return_threshold",
           "a value in (act_threshold, 1)", return_threshold);
-  Require(std::isfinite(replan_time) && replan_time > 0.0, "replan_time", "a time > 0 s", replan_time);
+  Require(std::isfinite(replan_time) && replan_time > 0.0, "replan_time", "a time > 0 s",
+          replan_time);
 }
 
 SingularityGuard::SingularityGuard(const Model& model, const OperationalCoordinates& coordinates,
@@ -72,19 +74,21 @@ SingularityGuard::SingularityGuard(const Model& model, const OperationalCoordina
       coords_(coordinates),
       reference_(std::move(reference)),
       primary_(model, coordinates, law, reference_),
-      alternate_(model, coordinates, Alternate(model, coordinates, law, options.alternate), nullptr),
+      alternate_(model, coordinates, Alternate(model, coordinates, law, options.alternate),
+                 nullptr),
       primary_probe_(model, coordinates, Probe(law), nullptr),
-      alternate_probe_(model, coordinates, Probe(Alternate(model, coordinates, law, options.alternate)),
-                       nullptr) {
-  Require(options_.act_threshold > law.singularity_threshold || options_.policy == Policy::kStop,
-          "act_threshold", "a value above the law's singularity_threshold " +
-                               std::to_string(law.singularity_threshold),
-          options_.act_threshold);
+      alternate_probe_(model, coordinates,
+                       Probe(Alternate(model, coordinates, law, options.alternate)), nullptr) {
+  Require(
+      options_.act_threshold > law.singularity_threshold || options_.policy == Policy::kStop,
+      "act_threshold",
+      "a value above the law's singularity_threshold " + std::to_string(law.singularity_threshold),
+      options_.act_threshold);
   const int r = model.num_active();
   BrakeEngagedController::Options h;
   static_cast<FeedbackOptions&>(h) = law;
-  hold_ = std::make_unique<BrakeEngagedController>(model, OperationalCoordinates::JointAngles(model), h,
-                                                   Hold(r));
+  hold_ = std::make_unique<BrakeEngagedController>(
+      model, OperationalCoordinates::JointAngles(model), h, Hold(r));
   replanned_.resize(r);
   yd_.setZero(r);
   ydv_.setZero(r);

@@ -11,7 +11,8 @@ namespace passivearm {
 namespace {
 
 // All r-element subsets of {0..n-1}, in lexicographic order.
-void Subsets(int n, int r, int start, std::vector<int>& current, std::vector<std::vector<int>>& out) {
+void Subsets(int n, int r, int start, std::vector<int>& current,
+             std::vector<std::vector<int>>& out) {
   if (static_cast<int>(current.size()) == r) {
     out.push_back(current);
     return;
@@ -26,9 +27,10 @@ void Subsets(int n, int r, int start, std::vector<int>& current, std::vector<std
 }  // namespace
 
 void SingularityMapOptions::Validate(const Model& model) const {
-  Require(joint_grid >= 3 && joint_grid <= 4001, "joint_grid", "between 3 and 4001 points", joint_grid);
-  Require(workspace_grid >= 3 && workspace_grid <= 4001, "workspace_grid", "between 3 and 4001 points",
-          workspace_grid);
+  Require(joint_grid >= 3 && joint_grid <= 4001, "joint_grid", "between 3 and 4001 points",
+          joint_grid);
+  Require(workspace_grid >= 3 && workspace_grid <= 4001, "workspace_grid",
+          "between 3 and 4001 points", workspace_grid);
   Require(joint_a >= 0 && joint_a < model.dof(), "joint_a", "a joint of the chain", joint_a);
   Require(joint_b >= 0 && joint_b < model.dof() && joint_b != joint_a, "joint_b",
           "another joint of the chain", joint_b);
@@ -99,7 +101,8 @@ SingularityMap ComputeSingularityMap(const Model& model, const OperationalCoordi
             const double psi = (e == 0 ? 1.0 : -1.0) * std::acos(cpsi);
             Vector qq(2);
             qq << std::atan2(y, x) - std::atan2(L2 * std::sin(psi), L1 + L2 * std::cos(psi)), psi;
-            eval(qq, c.det_workspace[e](i, j), c.measure_workspace[e](i, j), c.det_j_workspace[e](i, j));
+            eval(qq, c.det_workspace[e](i, j), c.measure_workspace[e](i, j),
+                 c.det_j_workspace[e](i, j));
           }
         }
       }

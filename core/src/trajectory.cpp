@@ -44,8 +44,8 @@ ReferenceSample PiecewiseLinearProfile::Evaluate(double t) const {
 TrapezoidalProfile::TrapezoidalProfile(double start, double goal, double t_start,
                                        double max_velocity, double max_acceleration)
     : start_(start), goal_(goal), t_start_(t_start) {
-  Require(max_velocity > 0.0 && std::isfinite(max_velocity), "max_velocity",
-          "a finite value > 0", max_velocity);
+  Require(max_velocity > 0.0 && std::isfinite(max_velocity), "max_velocity", "a finite value > 0",
+          max_velocity);
   Require(max_acceleration > 0.0 && std::isfinite(max_acceleration), "max_acceleration",
           "a finite value > 0", max_acceleration);
   const double distance = std::abs(goal - start);
@@ -95,13 +95,11 @@ Reference::Reference(std::vector<std::shared_ptr<const ScalarProfile>> profiles)
   Require(static_cast<int>(profiles_.size()) <= kMaxJoints, "reference",
           "at most " + std::to_string(kMaxJoints) + " profiles", profiles_.size());
   for (size_t k = 0; k < profiles_.size(); ++k) {
-    Require(profiles_[k] != nullptr, "reference[" + std::to_string(k) + "]", "a profile",
-            "null");
+    Require(profiles_[k] != nullptr, "reference[" + std::to_string(k) + "]", "a profile", "null");
   }
 }
 
-void Reference::Evaluate(double t, Vector& position, Vector& velocity,
-                         Vector& acceleration) const {
+void Reference::Evaluate(double t, Vector& position, Vector& velocity, Vector& acceleration) const {
   const int r = size();
   position.resize(r);
   velocity.resize(r);

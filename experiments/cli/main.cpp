@@ -1,11 +1,11 @@
 // passivearm: the command-line interface (CLI11 lives in this file only).
 //
 // Exit status: 0 success, 1 a run failed (its status is not "ok"), 2 bad input.
-#include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
 
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
@@ -21,7 +21,8 @@ void ProgressBar(const std::string& name, double fraction) {
   if (!isatty(fileno(stderr))) return;
   const int width = 30, filled = static_cast<int>(fraction * width);
   std::fprintf(stderr, "\r  %-24s [%.*s%*s] %3d%%", name.c_str(), filled,
-               "##############################", width - filled, "", static_cast<int>(fraction * 100));
+               "##############################", width - filled, "",
+               static_cast<int>(fraction * 100));
   if (fraction >= 1.0) std::fprintf(stderr, "\r%*s\r", width + 40, "");
   std::fflush(stderr);
 }
@@ -65,15 +66,18 @@ int main(int argc, char** argv) {
   std::string reproduce_out = "out/reproduce";
   std::string configs_dir;
   bool skip_plots = false;
-  CLI::App* reproduce = app.add_subcommand("reproduce", "Run the paper's experiments and write report.md");
+  CLI::App* reproduce =
+      app.add_subcommand("reproduce", "Run the paper's experiments and write report.md");
   reproduce->add_option("-o,--output", reproduce_out, "Output folder")->capture_default_str();
-  reproduce->add_option("--configs", configs_dir, "Folder of the paper's configs (default: the shipped ones)");
+  reproduce->add_option("--configs", configs_dir,
+                        "Folder of the paper's configs (default: the shipped ones)");
   reproduce->add_flag("--no-plots", skip_plots, "Do not call the plotting script");
   reproduce->add_flag("--overwrite", overwrite, "Replace existing results");
 
   SingularityCommand sing;
   CLI::App* singularity = app.add_subcommand(
-      "singularity", "Dynamic-singularity maps (Fig. 8) for every choice of controlled coordinates");
+      "singularity",
+      "Dynamic-singularity maps (Fig. 8) for every choice of controlled coordinates");
   singularity->add_option("CONFIG", sing.config, "Experiment config (default: the paper's arm)")
       ->check(CLI::ExistingFile);
   singularity->add_option("-o,--output", sing.output, "Output .h5 file")->required();

@@ -65,7 +65,8 @@ void ReadChainFields(YamlMap& m, ChainDescription& chain) {
   chain.tip_mass = m.GetDouble("tip_mass", chain.tip_mass);
   RequireNonNegative(m, "tip_mass", chain.tip_mass);
   const std::vector<double> g = m.GetDoubles("gravity", {chain.gravity.x(), chain.gravity.y()});
-  if (g.size() != 2) m.Fail("gravity", "expected [gx, gy], got " + std::to_string(g.size()) + " numbers");
+  if (g.size() != 2)
+    m.Fail("gravity", "expected [gx, gy], got " + std::to_string(g.size()) + " numbers");
   chain.gravity = Vector2(g[0], g[1]);
   chain.coulomb_smoothing_velocity =
       m.GetDouble("coulomb_smoothing_velocity", chain.coulomb_smoothing_velocity);
@@ -147,8 +148,10 @@ RobotConfig ReadRobot(YamlMap m, const std::string& base_dir) {
   }
   const bool custom = m.Has("links") || m.Has("joints");
   r.preset = m.GetChoice("preset", custom ? "custom" : "paper_arm", {"paper_arm", "custom"});
-  if (r.preset == "custom" && !custom) m.Fail("preset", "expected links and joints for custom, got none");
-  if (r.preset == "paper_arm" && custom) m.Fail("preset", "expected no links with preset paper_arm, got links");
+  if (r.preset == "custom" && !custom)
+    m.Fail("preset", "expected links and joints for custom, got none");
+  if (r.preset == "paper_arm" && custom)
+    m.Fail("preset", "expected no links with preset paper_arm, got links");
   r.chain = PaperArm();
   ReadChainFields(m, r.chain);
   m.Finish();
@@ -162,7 +165,7 @@ RobotConfig LoadRobotFile(const std::string& path) {
   YamlMap robot = m.GetMap("model");
   RobotConfig r = ReadRobot(robot, fs::path(path).parent_path().string());
   m.GetString("parametrization", "");  // written by fit, informational
-  m.GetMap("identified");               // written by fit, informational
+  m.GetMap("identified");              // written by fit, informational
   m.Finish();
   return r;
 }
@@ -173,7 +176,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   const YAML::Node root = ParseYaml(text, file);
   if (!root.IsMap()) {
     throw ConfigError("config", file + ":1: config: expected a map of sections, got " +
-                                    (root.IsNull() ? std::string("an empty file") : std::string("something else")));
+                                    (root.IsNull() ? std::string("an empty file")
+                                                   : std::string("something else")));
   }
   YamlMap m(root, "", &out.source);
   ExperimentConfig& c = out.config;
@@ -185,7 +189,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   c.robot = ReadRobot(m.GetMap("robot"), base_dir);
 
   YamlMap plant = m.GetMap("plant");
-  c.plant.integrator = plant.GetChoice("integrator", c.plant.integrator, {"cvode_adams", "cvode_bdf", "arkode_erk", "rk4"});
+  c.plant.integrator = plant.GetChoice("integrator", c.plant.integrator,
+                                       {"cvode_adams", "cvode_bdf", "arkode_erk", "rk4"});
   c.plant.rtol = plant.GetDouble("rtol", c.plant.rtol);
   RequirePositive(plant, "rtol", c.plant.rtol);
   c.plant.atol = plant.GetDouble("atol", c.plant.atol);
@@ -216,7 +221,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   c.plant.coulomb = plant.GetDoubles("coulomb", {});
   for (size_t i = 0; i < c.plant.coulomb.size(); ++i) {
     if (!(c.plant.coulomb[i] >= 0.0)) {
-      plant.Fail("coulomb", "expected friction >= 0 N m, got " + std::to_string(c.plant.coulomb[i]));
+      plant.Fail("coulomb",
+                 "expected friction >= 0 N m, got " + std::to_string(c.plant.coulomb[i]));
     }
   }
   plant.Finish();
@@ -227,9 +233,9 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   const bool ptp = c.controller.type == "point_to_point";
   if (ctrl.Has("model")) c.controller.model = ReadRobot(ctrl.GetMap("model"), base_dir);
   c.controller.coordinates = ctrl.GetStrings("coordinates", {});
-  c.controller.controlled = ctrl.GetStrings(
-      "controlled", c.controller.type == "operational" ? std::vector<std::string>{"y"}
-                                                         : std::vector<std::string>{});
+  c.controller.controlled = ctrl.GetStrings("controlled", c.controller.type == "operational"
+                                                              ? std::vector<std::string>{"y"}
+                                                              : std::vector<std::string>{});
   c.controller.feedback.pole = ctrl.GetDouble("pole", 10.0);
   RequirePositive(ctrl, "pole", c.controller.feedback.pole);
   c.controller.feedback.kp = ctrl.GetDoubles("kp", {});
@@ -241,7 +247,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   c.controller.singularity_threshold = ctrl.GetDouble("singularity_threshold", 1e-3);
   c.controller.kinematic_threshold = ctrl.GetDouble("kinematic_threshold", 1e-6);
   c.controller.braked_controlled = ctrl.GetStrings("braked_controlled", {});
-  c.controller.singularity_policy = ctrl.GetChoice("singularity_policy", "stop", {"stop", "switch", "brake"});
+  c.controller.singularity_policy =
+      ctrl.GetChoice("singularity_policy", "stop", {"stop", "switch", "brake"});
   c.controller.alternate = ctrl.GetStrings("alternate", {});
   c.controller.act_threshold = ctrl.GetDouble("act_threshold", c.controller.act_threshold);
   c.controller.return_threshold = ctrl.GetDouble("return_threshold", c.controller.return_threshold);
@@ -249,7 +256,10 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   RequirePositive(ctrl, "replan_time", c.controller.replan_time);
   c.controller.predict = ctrl.GetBool("predict", true);
   if (c.controller.singularity_policy != "stop" && c.controller.type != "operational") {
-    ctrl.Fail("singularity_policy", "expected stop for " + c.controller.type + " control (switch and brake act on operational control), got " + c.controller.singularity_policy);
+    ctrl.Fail("singularity_policy",
+              "expected stop for " + c.controller.type +
+                  " control (switch and brake act on operational control), got " +
+                  c.controller.singularity_policy);
   }
   if (ptp) {
     PointToPointConfig& p = c.controller.ptp;
@@ -261,7 +271,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
                             std::string(p.goal.empty() ? "neither" : "both"));
     }
     if (!p.goal_tip.empty() && p.goal_tip.size() != 2) {
-      ctrl.Fail("goal_tip", "expected [x, y], got " + std::to_string(p.goal_tip.size()) + " numbers");
+      ctrl.Fail("goal_tip",
+                "expected [x, y], got " + std::to_string(p.goal_tip.size()) + " numbers");
     }
     p.accelerate_time = ctrl.GetDouble("accelerate_time", p.accelerate_time);
     RequirePositive(ctrl, "accelerate_time", p.accelerate_time);
@@ -274,7 +285,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
     p.sequential = ctrl.GetBool("sequential", false);
     p.settle_fraction = ctrl.GetDouble("settle_fraction", p.settle_fraction);
     if (!(p.settle_fraction >= 0.0 && p.settle_fraction < 1.0)) {
-      ctrl.Fail("settle_fraction", "expected a share in [0, 1), got " + std::to_string(p.settle_fraction));
+      ctrl.Fail("settle_fraction",
+                "expected a share in [0, 1), got " + std::to_string(p.settle_fraction));
     }
   }
   ctrl.Finish();
@@ -296,10 +308,12 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
 
   for (auto& pm : m.GetMapList("reference")) c.reference.push_back(ReadProfile(pm));
   if (ptp && !c.reference.empty()) {
-    m.Fail("reference", "expected no reference for point_to_point (the plan is the reference), got " +
-                            std::to_string(c.reference.size()) + " profiles");
+    m.Fail("reference",
+           "expected no reference for point_to_point (the plan is the reference), got " +
+               std::to_string(c.reference.size()) + " profiles");
   }
-  if (!ptp && c.reference.empty()) m.Fail("reference", "expected one profile per controlled coordinate, got none");
+  if (!ptp && c.reference.empty())
+    m.Fail("reference", "expected one profile per controlled coordinate, got none");
 
   YamlMap init = m.GetMap("initial");
   c.initial.q = init.GetDoubles("q", {});
@@ -326,8 +340,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
     p.engaged = b.GetStrings("engaged", {});
     b.Finish();
     if (!c.brakes.empty() && !(p.time > c.brakes.back().time)) {
-      b.Fail("time", "expected a time after the previous phase's " + std::to_string(c.brakes.back().time) +
-                         ", got " + std::to_string(p.time));
+      b.Fail("time", "expected a time after the previous phase's " +
+                         std::to_string(c.brakes.back().time) + ", got " + std::to_string(p.time));
     }
     c.brakes.push_back(p);
   }
@@ -346,8 +360,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   c.duration = m.GetDouble("duration", 3.0);
   RequirePositive(m, "duration", c.duration);
   if (c.duration < c.sample_time) {
-    m.Fail("duration", "expected at least sample_time = " + std::to_string(c.sample_time) + " s, got " +
-                           std::to_string(c.duration));
+    m.Fail("duration", "expected at least sample_time = " + std::to_string(c.sample_time) +
+                           " s, got " + std::to_string(c.duration));
   }
   c.seed = m.GetUint64("seed", 1);
   YamlMap met = m.GetMap("metrics");
@@ -405,7 +419,8 @@ void EmitRobotBody(YAML::Emitter& e, const RobotConfig& r) {
   e << YAML::Key << "tip_mass" << YAML::Value << r.chain.tip_mass;
   e << YAML::Key << "gravity" << YAML::Value;
   EmitDoubles(e, {r.chain.gravity.x(), r.chain.gravity.y()});
-  e << YAML::Key << "coulomb_smoothing_velocity" << YAML::Value << r.chain.coulomb_smoothing_velocity;
+  e << YAML::Key << "coulomb_smoothing_velocity" << YAML::Value
+    << r.chain.coulomb_smoothing_velocity;
   e << YAML::EndMap;
 }
 
@@ -421,15 +436,18 @@ void EmitProfile(YAML::Emitter& e, const ProfileConfig& p) {
   };
   if (p.type == "step") {
     start("initial");
-    e << YAML::Key << "final" << YAML::Value << p.goal << YAML::Key << "time" << YAML::Value << p.time;
+    e << YAML::Key << "final" << YAML::Value << p.goal << YAML::Key << "time" << YAML::Value
+      << p.time;
   } else if (p.type == "trapezoidal") {
     start("start");
-    e << YAML::Key << "goal" << YAML::Value << p.goal << YAML::Key << "time" << YAML::Value << p.time;
+    e << YAML::Key << "goal" << YAML::Value << p.goal << YAML::Key << "time" << YAML::Value
+      << p.time;
     e << YAML::Key << "max_velocity" << YAML::Value << p.max_velocity;
     e << YAML::Key << "max_acceleration" << YAML::Value << p.max_acceleration;
   } else if (p.type == "polynomial") {
     start("start");
-    e << YAML::Key << "goal" << YAML::Value << p.goal << YAML::Key << "time" << YAML::Value << p.time;
+    e << YAML::Key << "goal" << YAML::Value << p.goal << YAML::Key << "time" << YAML::Value
+      << p.time;
     e << YAML::Key << "end_time" << YAML::Value << p.end_time;
   } else {
     e << YAML::Key << "relative" << YAML::Value << p.relative;
@@ -493,7 +511,8 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   EmitDoubles(e, c.controller.feedback.torque_limit);
   e << YAML::Key << "singularity_threshold" << YAML::Value << c.controller.singularity_threshold;
   e << YAML::Key << "kinematic_threshold" << YAML::Value << c.controller.kinematic_threshold;
-  e << YAML::Key << "braked_controlled" << YAML::Value << YAML::Flow << c.controller.braked_controlled;
+  e << YAML::Key << "braked_controlled" << YAML::Value << YAML::Flow
+    << c.controller.braked_controlled;
   e << YAML::Key << "singularity_policy" << YAML::Value << c.controller.singularity_policy;
   e << YAML::Key << "alternate" << YAML::Value << YAML::Flow << c.controller.alternate;
   e << YAML::Key << "act_threshold" << YAML::Value << c.controller.act_threshold;

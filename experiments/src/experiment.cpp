@@ -13,7 +13,8 @@ namespace {
 
 // Runs `build`, turning core's InvalidInput into a ConfigError at `section`.
 template <typename F>
-auto InSection(const SourceMap& source, const std::string& section, F&& build) -> decltype(build()) {
+auto InSection(const SourceMap& source, const std::string& section, F&& build)
+    -> decltype(build()) {
   try {
     return build();
   } catch (const ConfigError&) {
@@ -58,7 +59,8 @@ std::shared_ptr<const ScalarProfile> MakeProfile(const ProfileConfig& p, double 
     return std::make_shared<TrapezoidalProfile>(start, p.goal, p.time, p.max_velocity,
                                                 p.max_acceleration);
   }
-  if (p.type == "polynomial") return std::make_shared<PolynomialProfile>(start, p.goal, p.time, p.end_time);
+  if (p.type == "polynomial")
+    return std::make_shared<PolynomialProfile>(start, p.goal, p.time, p.end_time);
   std::vector<double> times, values;
   for (const auto& [t, v] : p.points) {
     times.push_back(t);
@@ -74,14 +76,16 @@ void ApplyScale(ChainDescription& chain, const std::map<std::string, double>& sc
     const auto digit = key.find_first_of("0123456789");
     const std::string kind = key.substr(0, digit);
     int index = -1;
-    if (digit != std::string::npos && key.find_first_not_of("0123456789", digit) == std::string::npos) {
+    if (digit != std::string::npos &&
+        key.find_first_not_of("0123456789", digit) == std::string::npos) {
       index = std::stoi(key.substr(digit)) - 1;
     }
-    const bool known = kind == "mass" || kind == "inertia" || kind == "rotor" || kind == "viscous" ||
-                       kind == "coulomb";
+    const bool known = kind == "mass" || kind == "inertia" || kind == "rotor" ||
+                       kind == "viscous" || kind == "coulomb";
     if (!known || index < 0 || index >= n) {
-      source.Fail("plant.scale." + key, "expected mass<i>, inertia<i>, rotor<i>, viscous<i> or coulomb<i> with i in 1.." +
-                                            std::to_string(n) + ", got '" + key + "'");
+      source.Fail("plant.scale." + key,
+                  "expected mass<i>, inertia<i>, rotor<i>, viscous<i> or coulomb<i> with i in 1.." +
+                      std::to_string(n) + ", got '" + key + "'");
     }
     LinkDescription& l = chain.links[index];
     JointDescription& j = chain.joints[index];
@@ -110,7 +114,8 @@ ChainDescription PlantChain(const ExperimentConfig& c, const SourceMap& source) 
   const int n = static_cast<int>(chain.joints.size());
   if (!c.plant.coulomb.empty()) {
     if (static_cast<int>(c.plant.coulomb.size()) != n) {
-      source.Fail("plant.coulomb", "expected " + std::to_string(n) + " entries (one per joint), got " +
+      source.Fail("plant.coulomb", "expected " + std::to_string(n) +
+                                       " entries (one per joint), got " +
                                        std::to_string(c.plant.coulomb.size()));
     }
     for (int i = 0; i < n; ++i) chain.joints[i].coulomb += c.plant.coulomb[i];
@@ -129,12 +134,16 @@ Vector InitialJointAngles(const ExperimentConfig& c, const Model& model, const S
     for (int i = 0; i < n; ++i) q[i] = c.initial.q[i];
     return q;
   }
-  if (n != 2) source.Fail("initial.tip", "expected q for a " + std::to_string(n) + "-joint arm (tip works for 2 joints), got tip");
-  const double x = c.initial.tip[0], y = c.initial.tip[1], L1 = model.length(0), L2 = model.length(1);
+  if (n != 2)
+    source.Fail("initial.tip", "expected q for a " + std::to_string(n) +
+                                   "-joint arm (tip works for 2 joints), got tip");
+  const double x = c.initial.tip[0], y = c.initial.tip[1], L1 = model.length(0),
+               L2 = model.length(1);
   const double cpsi = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2);
   if (!(cpsi >= -1.0 && cpsi <= 1.0)) {
-    source.Fail("initial.tip", "expected a point within reach (|tip| between " + std::to_string(std::abs(L1 - L2)) +
-                                   " and " + std::to_string(L1 + L2) + " m), got distance " +
+    source.Fail("initial.tip", "expected a point within reach (|tip| between " +
+                                   std::to_string(std::abs(L1 - L2)) + " and " +
+                                   std::to_string(L1 + L2) + " m), got distance " +
                                    std::to_string(std::hypot(x, y)));
   }
   const double psi = (c.initial.elbow == "positive" ? 1.0 : -1.0) * std::acos(cpsi);
@@ -146,28 +155,34 @@ Vector InitialJointAngles(const ExperimentConfig& c, const Model& model, const S
 Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) : config_(config) {
   const ExperimentConfig& c = config_;
   const bool ptp = c.controller.type == "point_to_point";
-  plant_model_ = InSection(source, "robot", [&] { return Model::FromDescription(PlantChain(c, source), ptp); });
+  plant_model_ = InSection(source, "robot",
+                           [&] { return Model::FromDescription(PlantChain(c, source), ptp); });
   const RobotConfig& model_cfg = c.controller.model ? *c.controller.model : c.robot;
   controller_model_ = InSection(source, c.controller.model ? "controller.model" : "robot",
                                 [&] { return Model::FromDescription(model_cfg.chain, ptp); });
   const int n = plant_model_.dof();
   if (controller_model_.dof() != n) {
-    source.Fail("controller.model", "expected " + std::to_string(n) + " joints like the robot, got " +
+    source.Fail("controller.model", "expected " + std::to_string(n) +
+                                        " joints like the robot, got " +
                                         std::to_string(controller_model_.dof()));
   }
   for (int i = 0; i < n; ++i) {
     if (controller_model_.is_active(i) != plant_model_.is_active(i)) {
-      source.Fail("controller.model", "expected the robot's active/passive pattern, got a different one at joint " +
-                                          std::to_string(i + 1));
+      source.Fail("controller.model",
+                  "expected the robot's active/passive pattern, got a different one at joint " +
+                      std::to_string(i + 1));
     }
   }
   const bool joint_space = c.controller.type == "joint_space" || ptp;
   if (joint_space) {
-    coordinates_ = std::make_unique<OperationalCoordinates>(OperationalCoordinates::JointAngles(controller_model_));
+    coordinates_ = std::make_unique<OperationalCoordinates>(
+        OperationalCoordinates::JointAngles(controller_model_));
   } else if (c.controller.coordinates.empty()) {
-    coordinates_ = std::make_unique<OperationalCoordinates>(OperationalCoordinates::Cartesian(controller_model_));
+    coordinates_ = std::make_unique<OperationalCoordinates>(
+        OperationalCoordinates::Cartesian(controller_model_));
   } else {
-    const auto coords = ParseCoordinates(c.controller.coordinates, "controller.coordinates", source);
+    const auto coords =
+        ParseCoordinates(c.controller.coordinates, "controller.coordinates", source);
     coordinates_ = InSection(source, "controller", [&] {
       return std::make_unique<OperationalCoordinates>(controller_model_, coords);
     });
@@ -194,7 +209,8 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
     f.torque_limit = c.controller.feedback.torque_limit;
   };
   JointMask passive = 0;
-  for (int k = 0; k < plant_model_.num_passive(); ++k) passive |= JointMask{1} << plant_model_.passive_joints()[k];
+  for (int k = 0; k < plant_model_.num_passive(); ++k)
+    passive |= JointMask{1} << plant_model_.passive_joints()[k];
   BrakeSchedule schedule;
   if (ptp) {
     PointToPointController::Options o;
@@ -238,7 +254,8 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
 }
 
 void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,
-                           const Vector& p0, const std::function<void(FeedbackOptions&)>& FeedbackInto,
+                           const Vector& p0,
+                           const std::function<void(FeedbackOptions&)>& FeedbackInto,
                            JointMask passive, BrakeSchedule& schedule) {
   const int r = controller_model_.num_active();
   const bool joint_space = c.controller.type == "joint_space";
@@ -249,10 +266,12 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
     FeedbackInto(o);
     o.psi = controlled_names;
     o.singularity_threshold = c.controller.singularity_threshold;
-    controlled_names = InSection(source, "controller", [&] { return o.ResolvedPsi(controller_model_); });
+    controlled_names =
+        InSection(source, "controller", [&] { return o.ResolvedPsi(controller_model_); });
   }
   if (static_cast<int>(c.reference.size()) != r) {
-    source.Fail("reference", "expected " + std::to_string(r) + " profiles (one per controlled coordinate), got " +
+    source.Fail("reference", "expected " + std::to_string(r) +
+                                 " profiles (one per controlled coordinate), got " +
                                  std::to_string(c.reference.size()));
   }
   controlled_.resize(r);
@@ -285,7 +304,8 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
     o.kinematic_threshold = c.controller.kinematic_threshold;
     if (c.controller.singularity_policy == "stop") {
       released_ = InSection(source, "controller", [&] {
-        return std::make_unique<OperationalController>(controller_model_, *coordinates_, o, reference_);
+        return std::make_unique<OperationalController>(controller_model_, *coordinates_, o,
+                                                       reference_);
       });
     } else {
       SingularityGuard::Options g;
@@ -295,7 +315,8 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
       g.return_threshold = c.controller.return_threshold;
       g.replan_time = c.controller.replan_time;
       released_ = InSection(source, "controller", [&] {
-        return std::make_unique<SingularityGuard>(controller_model_, *coordinates_, o, reference_, g);
+        return std::make_unique<SingularityGuard>(controller_model_, *coordinates_, o, reference_,
+                                                  g);
       });
     }
   }
@@ -303,12 +324,14 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
   // Brake schedule and the braked law.
   std::vector<BrakePhase> phases;
   for (size_t k = 0; k < c.brakes.size(); ++k) {
-    phases.push_back({c.brakes[k].time,
-                      JointNames(c.brakes[k].engaged, plant_model_, "brakes[" + std::to_string(k) + "].engaged", source)});
+    phases.push_back(
+        {c.brakes[k].time, JointNames(c.brakes[k].engaged, plant_model_,
+                                      "brakes[" + std::to_string(k) + "].engaged", source)});
   }
   schedule = InSection(source, "", [&] { return BrakeSchedule(phases, passive); });
   bool any_braked_phase = false;
-  for (const auto& ph : phases) any_braked_phase = any_braked_phase || (passive && (ph.engaged & passive) == passive);
+  for (const auto& ph : phases)
+    any_braked_phase = any_braked_phase || (passive && (ph.engaged & passive) == passive);
   if (any_braked_phase) {
     BrakeEngagedController::Options o;
     FeedbackInto(o);
@@ -328,7 +351,9 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
       ref = std::make_shared<Reference>(hold);
     }
     if (!o.controlled.empty() && !c.controller.braked_controlled.empty() && joint_space) {
-      source.Fail("controller.braked_controlled", "expected no braked_controlled for joint_space (the active joints hold), got a list");
+      source.Fail(
+          "controller.braked_controlled",
+          "expected no braked_controlled for joint_space (the active joints hold), got a list");
     }
     braked_reference_ = ref;
     braked_ = InSection(source, "controller", [&] {
@@ -347,7 +372,8 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
   po.integrator.atol = c.plant.atol;
   po.integrator.fixed_step = c.plant.fixed_step;
   po.integrator.initial_step = c.plant.initial_step;
-  po.engage = c.plant.brake_engage == "lock" ? BrakeEngageMode::kInstantLock : BrakeEngageMode::kFiniteTorque;
+  po.engage = c.plant.brake_engage == "lock" ? BrakeEngageMode::kInstantLock
+                                             : BrakeEngageMode::kFiniteTorque;
   po.brake_torque = c.plant.brake_torque;
   po.track_energy = c.plant.track_energy;
   const JointMask engaged0 = schedule.EngagedAt(0.0);
@@ -361,7 +387,8 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
                                               : SensorOptions::Velocity::kFilteredDifference;
   so.velocity_cutoff = c.sensors.velocity_cutoff;
   so.velocity_noise = c.sensors.velocity_noise;
-  sensors_ = InSection(source, "sensors", [&] { return std::make_unique<Sensors>(n, so, c.sample_time); });
+  sensors_ =
+      InSection(source, "sensors", [&] { return std::make_unique<Sensors>(n, so, c.sample_time); });
   ActuatorOptions ao;
   ao.torque_limit = c.actuator.torque_limit;
   ao.quantization = c.actuator.quantization;
@@ -391,7 +418,8 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
     parts.events.push_back({ev.time, Model::FromDescription(chain),
                             "payload of " + std::to_string(ev.mass) + " kg attached"});
   }
-  loop_ = InSection(source, "", [&] { return std::make_unique<DigitalLoop>(lo, std::move(parts)); });
+  loop_ =
+      InSection(source, "", [&] { return std::make_unique<DigitalLoop>(lo, std::move(parts)); });
 }
 
 LoopResult Experiment::Run(Recording& recording, const std::function<void(double)>& progress) {

@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 AtomicFile::AtomicFile(const std::string& path, bool overwrite) : path_(path) {
   if (fs::exists(path) && !overwrite) {
-    throw InvalidInput("output", path + ": expected a new file (or --overwrite), got an existing one");
+    throw InvalidInput("output",
+                       path + ": expected a new file (or --overwrite), got an existing one");
   }
   const fs::path target(path);
   if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
@@ -76,12 +77,14 @@ void StringListAttribute(H5::H5Object& loc, const std::string& name,
 }
 
 void NumberAttribute(H5::H5Object& loc, const std::string& name, double value) {
-  H5::Attribute a = loc.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+  H5::Attribute a =
+      loc.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
   a.write(H5::PredType::NATIVE_DOUBLE, &value);
 }
 
 void IntAttribute(H5::H5Object& loc, const std::string& name, long long value) {
-  H5::Attribute a = loc.createAttribute(name, H5::PredType::NATIVE_LLONG, H5::DataSpace(H5S_SCALAR));
+  H5::Attribute a =
+      loc.createAttribute(name, H5::PredType::NATIVE_LLONG, H5::DataSpace(H5S_SCALAR));
   a.write(H5::PredType::NATIVE_LLONG, &value);
 }
 
@@ -98,8 +101,8 @@ H5::DataSet Write(H5::Group& loc, const std::string& name, const H5::PredType& m
   return ds;
 }
 
-H5::DataSet WriteDoubles(H5::Group& loc, const std::string& name, const double* data,
-                         hsize_t rows, hsize_t cols, const std::string& units) {
+H5::DataSet WriteDoubles(H5::Group& loc, const std::string& name, const double* data, hsize_t rows,
+                         hsize_t cols, const std::string& units) {
   return Write(loc, name, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE, data, rows, cols,
                units);
 }

@@ -37,7 +37,7 @@ void IntAttribute(H5::H5Object& loc, const std::string& name, long long value);
 H5::DataSet Write(H5::Group& loc, const std::string& name, const H5::PredType& memory,
                   const H5::PredType& file_type, const void* data, hsize_t rows, hsize_t cols,
                   const std::string& units);
-H5::DataSet WriteDoubles(H5::Group& loc, const std::string& name, const double* data,
-                         hsize_t rows, hsize_t cols, const std::string& units);
+H5::DataSet WriteDoubles(H5::Group& loc, const std::string& name, const double* data, hsize_t rows,
+                         hsize_t cols, const std::string& units);
 
 }  // namespace passivearm::experiments::h5

@@ -30,7 +30,9 @@ Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
   const int window = N - first;
   for (int k = 0; k < r; ++k) {
     // The coordinate each reference column refers to may change (a switch of coordinate).
-    auto col = [&](int s) { return rec.ref_coordinate(s, k) >= 0 ? rec.ref_coordinate(s, k) : controlled[k]; };
+    auto col = [&](int s) {
+      return rec.ref_coordinate(s, k) >= 0 ? rec.ref_coordinate(s, k) : controlled[k];
+    };
     double sm = 0.0, st = 0.0, sq = 0.0;
     for (int s = first; s < N; ++s) {
       sm += std::abs(rec.ref_p(s, k) - rec.measured_p(s, col(s)));
@@ -65,10 +67,11 @@ std::string FormatMetrics(const Metrics& m) {
   std::string out;
   char buf[256];
   for (size_t k = 0; k < m.controlled.size(); ++k) {
-    std::snprintf(buf, sizeof(buf),
-                  "  %-6s steady-state error %.3g (measured) / %.3g (true), rms %.3g, settled at %.3g s\n",
-                  m.controlled[k].c_str(), m.steady_state_error_measured[k], m.steady_state_error_true[k],
-                  m.rms_tracking_error[k], m.settling_time[k]);
+    std::snprintf(
+        buf, sizeof(buf),
+        "  %-6s steady-state error %.3g (measured) / %.3g (true), rms %.3g, settled at %.3g s\n",
+        m.controlled[k].c_str(), m.steady_state_error_measured[k], m.steady_state_error_true[k],
+        m.rms_tracking_error[k], m.settling_time[k]);
     out += buf;
   }
   for (size_t k = 0; k < m.compensating.size(); ++k) {
@@ -78,7 +81,8 @@ std::string FormatMetrics(const Metrics& m) {
   }
   std::string torques;
   for (size_t i = 0; i < m.joints.size(); ++i) {
-    std::snprintf(buf, sizeof(buf), "%s%s %.3g", i ? ", " : "", m.joints[i].c_str(), m.max_abs_torque[i]);
+    std::snprintf(buf, sizeof(buf), "%s%s %.3g", i ? ", " : "", m.joints[i].c_str(),
+                  m.max_abs_torque[i]);
     torques += buf;
   }
   return out + "  max |tau| (N m): " + torques + "\n";

@@ -28,7 +28,8 @@ Prediction PredictRun(const ExperimentConfig& config) {
   Recording rec;
   const LoopResult r = e.Run(rec);
   char buf[256];
-  const double warn_level = std::max(config.controller.act_threshold, 10 * config.controller.singularity_threshold);
+  const double warn_level =
+      std::max(config.controller.act_threshold, 10 * config.controller.singularity_threshold);
   for (int k = 0; k < rec.size; ++k) {
     const double m = rec.singularity[k];
     if (std::isfinite(m) && m < pred.min_measure) {
@@ -40,7 +41,8 @@ Prediction PredictRun(const ExperimentConfig& config) {
     std::snprintf(buf, sizeof(buf),
                   "predicted: the normalised singularity measure falls to %.3g at t = %.3f s "
                   "(acts below %.3g, refuses below %.3g; policy %s)",
-                  pred.min_measure, pred.min_measure_time, warn_level, config.controller.singularity_threshold,
+                  pred.min_measure, pred.min_measure_time, warn_level,
+                  config.controller.singularity_threshold,
                   config.controller.singularity_policy.c_str());
     pred.warnings.push_back(buf);
   }
@@ -51,11 +53,13 @@ Prediction PredictRun(const ExperimentConfig& config) {
     for (int k = 0; k < rec.size; ++k) {
       bool over = false;
       for (int i = 0; i < static_cast<int>(rec.tau.cols()); ++i) {
-        const double lim = limits.size() == 1 ? limits[0] : limits[std::min<size_t>(i, limits.size() - 1)];
+        const double lim =
+            limits.size() == 1 ? limits[0] : limits[std::min<size_t>(i, limits.size() - 1)];
         if (std::abs(rec.tau(k, i)) > lim) over = true;
       }
       if (over) {
-        std::snprintf(buf, sizeof(buf), "predicted: a torque limit is exceeded first at t = %.3f s", rec.time[k]);
+        std::snprintf(buf, sizeof(buf), "predicted: a torque limit is exceeded first at t = %.3f s",
+                      rec.time[k]);
         pred.warnings.push_back(buf);
         break;
       }

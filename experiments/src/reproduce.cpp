@@ -45,8 +45,8 @@ std::string Num(double v, const char* unit) {
 
 const std::vector<std::string>& PaperSet() {
   static const std::vector<std::string> kSet = {
-      "fig5a_ideal", "fig5b_ideal", "fig6_ideal", "fig5a_realistic", "fig5b_realistic",
-      "fig6_realistic", "fig5a_tipload", "fig5b_tipload", "fig2_ptp_ideal", "fig2_ptp_realistic"};
+      "fig5a_ideal",    "fig5b_ideal",   "fig6_ideal",    "fig5a_realistic", "fig5b_realistic",
+      "fig6_realistic", "fig5a_tipload", "fig5b_tipload", "fig2_ptp_ideal",  "fig2_ptp_realistic"};
   return kSet;
 }
 
@@ -72,8 +72,8 @@ int Reproduce(const ReproduceOptions& options) {
     ro.output_dir = options.output_dir;
     ro.overwrite = options.overwrite;
     const RunReport r = RunExperiment(lc.config, lc.source, ro);
-    std::printf("%-18s %-6s %6.3f s  %s\n", lc.config.name.c_str(), r.status.c_str(), r.wall_seconds,
-                r.output_path.c_str());
+    std::printf("%-18s %-6s %6.3f s  %s\n", lc.config.name.c_str(), r.status.c_str(),
+                r.wall_seconds, r.output_path.c_str());
     if (r.status != "ok") ++failures;
     reports[lc.config.name] = r;
   }
@@ -98,7 +98,8 @@ int Reproduce(const ReproduceOptions& options) {
       const double final_angle = rec.state_q(rec.size - 1, j);
       passive_errors.push_back(final_angle - e.goal()[j]);
       char line[128];
-      std::snprintf(line, sizeof(line), "%d,%.10g,%.6g\n", seed, final_angle, passive_errors.back());
+      std::snprintf(line, sizeof(line), "%d,%.10g,%.6g\n", seed, final_angle,
+                    passive_errors.back());
       csv << line;
     }
   }
@@ -107,9 +108,11 @@ int Reproduce(const ReproduceOptions& options) {
     worst = std::max(worst, std::abs(e));
     mean += e / passive_errors.size();
   }
-  for (double e : passive_errors) var += (e - mean) * (e - mean) / std::max<size_t>(1, passive_errors.size() - 1);
+  for (double e : passive_errors)
+    var += (e - mean) * (e - mean) / std::max<size_t>(1, passive_errors.size() - 1);
   const double stddev = std::sqrt(var);
-  std::printf("repeatability: %zu runs, largest passive error %.3g rad, std %.3g rad\n", passive_errors.size(), worst, stddev);
+  std::printf("repeatability: %zu runs, largest passive error %.3g rad, std %.3g rad\n",
+              passive_errors.size(), worst, stddev);
 
   // Dynamic-singularity maps (Fig. 8) and their agreement with the analytic condition.
   const Model paper = Model::FromDescription(PaperArm());
@@ -126,14 +129,20 @@ int Reproduce(const ReproduceOptions& options) {
       const double psi = map.axis_b[j];
       if (std::abs(std::sin(psi)) < 0.2) continue;
       for (int i = 0; i + 1 < so.joint_grid; ++i) {
-        const double f0 = c.det_joint(i, j) * c.det_j_joint(i, j), f1 = c.det_joint(i + 1, j) * c.det_j_joint(i + 1, j);
+        const double f0 = c.det_joint(i, j) * c.det_j_joint(i, j),
+                     f1 = c.det_joint(i + 1, j) * c.det_j_joint(i + 1, j);
         if (!(f0 * f1 < 0.0)) continue;
         const double phi = map.axis_a[i] + (map.axis_a[i + 1] - map.axis_a[i]) * f0 / (f0 - f1);
         // Distance in φ to the analytic curve, by bisection of the analytic condition.
         double a = map.axis_a[i], b = map.axis_a[i + 1];
         for (int it = 0; it < 60; ++it) {
           const double mid = 0.5 * (a + b);
-          if (TwoLinkSingularityCondition(paper, a, psi, y) * TwoLinkSingularityCondition(paper, mid, psi, y) <= 0) b = mid; else a = mid;
+          if (TwoLinkSingularityCondition(paper, a, psi, y) *
+                  TwoLinkSingularityCondition(paper, mid, psi, y) <=
+              0)
+            b = mid;
+          else
+            a = mid;
         }
         worst_phi = std::max(worst_phi, std::abs(phi - 0.5 * (a + b)));
         ++crossings;
@@ -148,11 +157,14 @@ int Reproduce(const ReproduceOptions& options) {
     for (const auto& [name, r] : reports) cmd += " '" + r.output_path + "'";
     cmd += " > '" + options.output_dir + "/plots.log' 2>&1";
     plotted = fs::exists(PASSIVEARM_PLOT_SCRIPT) && std::system(cmd.c_str()) == 0;
-    const std::string sing = "/usr/bin/python3 '" + fs::path(PASSIVEARM_PLOT_SCRIPT).parent_path().string() +
-                             "/plot_singularity.py' '" + map_path + "' '" + options.output_dir +
-                             "/fig8_singularity.png' >> '" + options.output_dir + "/plots.log' 2>&1";
+    const std::string sing =
+        "/usr/bin/python3 '" + fs::path(PASSIVEARM_PLOT_SCRIPT).parent_path().string() +
+        "/plot_singularity.py' '" + map_path + "' '" + options.output_dir +
+        "/fig8_singularity.png' >> '" + options.output_dir + "/plots.log' 2>&1";
     plotted = plotted && std::system(sing.c_str()) == 0;
-    if (!plotted) std::fprintf(stderr, "passivearm: plots not made (see %s/plots.log)\n", options.output_dir.c_str());
+    if (!plotted)
+      std::fprintf(stderr, "passivearm: plots not made (see %s/plots.log)\n",
+                   options.output_dir.c_str());
   }
 
   auto sse = [&](const std::string& name) {
@@ -162,43 +174,54 @@ int Reproduce(const ReproduceOptions& options) {
     return reports.at(name).metrics.steady_state_error_true[0];
   };
   auto drift = [&](const std::string& name) {
-    return reports.at(name).metrics.drift_velocity.size() ? reports.at(name).metrics.drift_velocity[0] : NAN;
+    return reports.at(name).metrics.drift_velocity.size()
+               ? reports.at(name).metrics.drift_velocity[0]
+               : NAN;
   };
   std::ostringstream md;
   md << "# passivearm reproduce: Arai & Tachi (1991), simulated\n\n";
-  md << "Generated by `passivearm reproduce` (version " << Version() << "). Every number below comes "
+  md << "Generated by `passivearm reproduce` (version " << Version()
+     << "). Every number below comes "
      << "from the result files in this folder; the sensor model of each run is named. The paper's "
-     << "numbers come from real hardware (encoders, friction, noise); an ideal simulation converges "
+     << "numbers come from real hardware (encoders, friction, noise); an ideal simulation "
+        "converges "
      << "to zero error, so only the realistic and tip-load rows are comparable in kind.\n\n";
   md << "Sensor models: **ideal** = true joint angles and velocities; **realistic** = encoder "
      << "quantisation, velocity from a filtered difference, passive-joint friction and torque "
      << "quantisation (values and reasons in experiments/configs/README.md).\n\n";
   md << "## Results table\n\n";
   md << "| experiment | paper | simulated | sensor model | run |\n|---|---|---|---|---|\n";
-  md << "| step, y controlled (Fig. 5a): error after convergence | 0.14 mm | " << Mm(sse("fig5a_realistic"))
-     << " measured (" << Mm(sse_true("fig5a_realistic")) << " true) | realistic | fig5a_realistic |\n";
-  md << "| step, y controlled (Fig. 5a): error after convergence | 0.14 mm | " << Mm(sse("fig5a_ideal"))
-     << " | ideal | fig5a_ideal |\n";
-  md << "| step, x controlled (Fig. 5b): error after convergence | 0.08 mm | " << Mm(sse("fig5b_realistic"))
-     << " measured (" << Mm(sse_true("fig5b_realistic")) << " true) | realistic | fig5b_realistic |\n";
-  md << "| step, x controlled (Fig. 5b): error after convergence | 0.08 mm | " << Mm(sse("fig5b_ideal"))
-     << " | ideal | fig5b_ideal |\n";
-  md << "| robustness, 0.5 kg at the tip, nominal model, y step | 0.24 mm | " << Mm(sse("fig5a_tipload"))
-     << " | ideal | fig5a_tipload |\n";
-  md << "| robustness, 0.5 kg at the tip, nominal model, x step | 0.18 mm | " << Mm(sse("fig5b_tipload"))
-     << " | ideal | fig5b_tipload |\n";
+  md << "| step, y controlled (Fig. 5a): error after convergence | 0.14 mm | "
+     << Mm(sse("fig5a_realistic")) << " measured (" << Mm(sse_true("fig5a_realistic"))
+     << " true) | realistic | fig5a_realistic |\n";
+  md << "| step, y controlled (Fig. 5a): error after convergence | 0.14 mm | "
+     << Mm(sse("fig5a_ideal")) << " | ideal | fig5a_ideal |\n";
+  md << "| step, x controlled (Fig. 5b): error after convergence | 0.08 mm | "
+     << Mm(sse("fig5b_realistic")) << " measured (" << Mm(sse_true("fig5b_realistic"))
+     << " true) | realistic | fig5b_realistic |\n";
+  md << "| step, x controlled (Fig. 5b): error after convergence | 0.08 mm | "
+     << Mm(sse("fig5b_ideal")) << " | ideal | fig5b_ideal |\n";
+  md << "| robustness, 0.5 kg at the tip, nominal model, y step | 0.24 mm | "
+     << Mm(sse("fig5a_tipload")) << " | ideal | fig5a_tipload |\n";
+  md << "| robustness, 0.5 kg at the tip, nominal model, x step | 0.18 mm | "
+     << Mm(sse("fig5b_tipload")) << " | ideal | fig5b_tipload |\n";
   for (const char* name : {"fig6_ideal", "fig6_realistic"}) {
     const Metrics& m = reports.at(name).metrics;
-    md << "| tracking (Fig. 6, 7): rms error of y over the run | follows except just after velocity jumps | "
+    md << "| tracking (Fig. 6, 7): rms error of y over the run | follows except just after "
+          "velocity jumps | "
        << Mm(m.rms_tracking_error[0]) << " (max |tau| " << Num(m.max_abs_torque[0], "N m") << ") | "
-       << (std::string(name).find("ideal") != std::string::npos ? "ideal" : "realistic") << " | " << name << " |\n";
+       << (std::string(name).find("ideal") != std::string::npos ? "ideal" : "realistic") << " | "
+       << name << " |\n";
   }
   {
     char row[512];
-    std::snprintf(row, sizeof(row),
-                  "| point-to-point (Fig. 2): largest passive-joint positioning error over %zu runs | < 1.3e-3 rad | %.3g rad | realistic + position noise, seeds 1..%zu | fig2_ptp_realistic |\n"
-                  "| point-to-point (Fig. 2): std of the final passive angle over %zu runs | 1.7e-4 rad | %.3g rad | realistic + position noise | fig2_ptp_realistic |\n",
-                  passive_errors.size(), worst, passive_errors.size(), passive_errors.size(), stddev);
+    std::snprintf(
+        row, sizeof(row),
+        "| point-to-point (Fig. 2): largest passive-joint positioning error over %zu runs | < "
+        "1.3e-3 rad | %.3g rad | realistic + position noise, seeds 1..%zu | fig2_ptp_realistic |\n"
+        "| point-to-point (Fig. 2): std of the final passive angle over %zu runs | 1.7e-4 rad | "
+        "%.3g rad | realistic + position noise | fig2_ptp_realistic |\n",
+        passive_errors.size(), worst, passive_errors.size(), passive_errors.size(), stddev);
     md << row;
     for (const LoadedConfig& lc : loaded) {
       if (lc.config.name != "fig2_ptp_ideal") continue;
@@ -206,18 +229,24 @@ int Reproduce(const ReproduceOptions& options) {
       Recording rec;
       e.Run(rec);
       const int j = e.plant_model().passive_joints()[0];
-      std::snprintf(row, sizeof(row), "| point-to-point (Fig. 2): passive-joint positioning error | < 1.3e-3 rad | %.3g rad | ideal | fig2_ptp_ideal |\n",
+      std::snprintf(row, sizeof(row),
+                    "| point-to-point (Fig. 2): passive-joint positioning error | < 1.3e-3 rad | "
+                    "%.3g rad | ideal | fig2_ptp_ideal |\n",
                     std::abs(rec.state_q(rec.size - 1, j) - e.goal()[j]));
       md << row;
     }
     std::snprintf(row, sizeof(row),
-                  "| dynamic singularity (Fig. 8): det(M2H1) = 0 for y and for x controlled | the two sets alternate | %d zero crossings on a %d x %d grid, all within %.2g rad of the analytic curve (M21 - M22) L2 cos(phi+psi) = M22 L1 cos(phi) (sin for x); the sets alternate (fig8_singularity.png) | model | fig8_singularity.h5 |\n",
+                  "| dynamic singularity (Fig. 8): det(M2H1) = 0 for y and for x controlled | the "
+                  "two sets alternate | %d zero crossings on a %d x %d grid, all within %.2g rad "
+                  "of the analytic curve (M21 - M22) L2 cos(phi+psi) = M22 L1 cos(phi) (sin for "
+                  "x); the sets alternate (fig8_singularity.png) | model | fig8_singularity.h5 |\n",
                   crossings, so.joint_grid, so.joint_grid, worst_phi);
     md << row;
   }
   md << "\nrepeatability.csv lists the final passive angle of every point-to-point repetition.\n\n";
   md << "## Internal motion of the compensating coordinate\n\n";
-  md << "equations.md: with ideal sensors and a triple pole at -10 rad/s, x keeps drifting at about "
+  md << "equations.md: with ideal sensors and a triple pole at -10 rad/s, x keeps drifting at "
+        "about "
      << "6 mm/s after the Fig. 5a step and y at about 10 mm/s after Fig. 5b.\n\n";
   md << "| run | drift of the compensating coordinate over the final window |\n|---|---|\n";
   for (const char* name : {"fig5a_ideal", "fig5b_ideal", "fig5a_realistic", "fig5b_realistic"}) {
@@ -226,14 +255,16 @@ int Reproduce(const ReproduceOptions& options) {
   md << "\n## Runs\n\n| run | status | samples | wall time |\n|---|---|---|---|\n";
   for (const std::string& name : PaperSet()) {
     const RunReport& r = reports.at(name);
-    md << "| " << name << " | " << r.status << (r.message.empty() ? "" : " (" + r.message + ")") << " | "
-       << r.samples << " | " << Num(r.wall_seconds, "s") << " |\n";
+    md << "| " << name << " | " << r.status << (r.message.empty() ? "" : " (" + r.message + ")")
+       << " | " << r.samples << " | " << Num(r.wall_seconds, "s") << " |\n";
   }
   if (plotted) {
     md << "\n## Figures\n\n";
-    for (const char* fig : {"fig5_steps.png", "fig6_tracking.png", "fig7_stick.png", "stick_fig2_ptp_ideal.png",
-                            "stick_fig2_ptp_realistic.png", "fig8_singularity.png", "torque_singularity.png"}) {
-      if (fs::exists(fs::path(options.output_dir) / fig)) md << "![" << fig << "](" << fig << ")\n\n";
+    for (const char* fig :
+         {"fig5_steps.png", "fig6_tracking.png", "fig7_stick.png", "stick_fig2_ptp_ideal.png",
+          "stick_fig2_ptp_realistic.png", "fig8_singularity.png", "torque_singularity.png"}) {
+      if (fs::exists(fs::path(options.output_dir) / fig))
+        md << "![" << fig << "](" << fig << ")\n\n";
     }
   }
   std::ofstream(fs::path(options.output_dir) / "report.md") << md.str();

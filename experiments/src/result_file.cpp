@@ -25,11 +25,13 @@ H5::DataSet Dataset(H5::Group& loc, const std::string& name, const H5::PredType&
   return h5::Write(loc, name, mem, file_type, data, rows, cols, units);
 }
 
-H5::DataSet Doubles(H5::Group& loc, const std::string& name, const RowMatrix& m, const std::string& units) {
+H5::DataSet Doubles(H5::Group& loc, const std::string& name, const RowMatrix& m,
+                    const std::string& units) {
   return h5::WriteDoubles(loc, name, m.data(), m.rows(), m.cols(), units);
 }
 
-H5::DataSet Vector1(H5::Group& loc, const std::string& name, const Eigen::VectorXd& v, const std::string& units) {
+H5::DataSet Vector1(H5::Group& loc, const std::string& name, const Eigen::VectorXd& v,
+                    const std::string& units) {
   return h5::WriteDoubles(loc, name, v.data(), v.size(), 0, units);
 }
 
@@ -46,9 +48,11 @@ std::string CoordinateUnit(const std::string& name, bool rate, bool accel) {
   return base;
 }
 
-std::string CoordinateUnits(const std::vector<std::string>& names, bool rate = false, bool accel = false) {
+std::string CoordinateUnits(const std::vector<std::string>& names, bool rate = false,
+                            bool accel = false) {
   std::string s;
-  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + CoordinateUnit(names[i], rate, accel);
+  for (size_t i = 0; i < names.size(); ++i)
+    s += (i ? ", " : "") + CoordinateUnit(names[i], rate, accel);
   return s;
 }
 
@@ -71,10 +75,12 @@ void WriteMetrics(h5::AtomicFile& file, const Metrics& m) {
   put("rms_tracking_error", m.rms_tracking_error, CoordinateUnits(m.controlled),
       "sqrt(mean((y_d - y_true)^2)) over the whole run", m.controlled);
   put("settling_time", m.settling_time, "s",
-      "first time after which |y_d - y_true| <= settling_band to the end; NaN if never", m.controlled);
+      "first time after which |y_d - y_true| <= settling_band to the end; NaN if never",
+      m.controlled);
   put("max_abs_torque", m.max_abs_torque, "N m", "max |tau| commanded, per joint", m.joints);
   put("drift_velocity", m.drift_velocity, CoordinateUnits(m.compensating, true),
-      "least-squares slope of the true compensating coordinate over the final window", m.compensating);
+      "least-squares slope of the true compensating coordinate over the final window",
+      m.compensating);
 }
 
 }  // namespace
@@ -106,8 +112,8 @@ void WriteResult(const std::string& path, const Recording& rec, const Metrics& m
     H5::Group ctrl = file.MakeGroup("/control");
     Doubles(ctrl, "tau", rec.tau, JointUnits(n, "N m"));
     Doubles(ctrl, "tau_applied", rec.tau_applied, JointUnits(n, "N m"));
-    Dataset(ctrl, "brake", H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE, rec.brake.data(), N, n,
-            JointUnits(n, "1"));
+    Dataset(ctrl, "brake", H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE, rec.brake.data(), N,
+            n, JointUnits(n, "1"));
     H5::Group op = file.MakeGroup("/operational");
     H5::DataSet pds = Doubles(op, "p", rec.p, CoordinateUnits(rec.coordinate_names));
     StringListAttribute(pds, "coordinates", rec.coordinate_names);
@@ -121,14 +127,15 @@ void WriteResult(const std::string& path, const Recording& rec, const Metrics& m
     StringListAttribute(rp, "coordinates", ref_names);
     Doubles(ref, "pd", rec.ref_pd, CoordinateUnits(ref_names, true));
     Doubles(ref, "pdd", rec.ref_pdd, CoordinateUnits(ref_names, false, true));
-    Dataset(ref, "coordinate", H5::PredType::NATIVE_INT32, H5::PredType::STD_I32LE, rec.ref_coordinate.data(), N,
-            r, "index into /operational/p");
+    Dataset(ref, "coordinate", H5::PredType::NATIVE_INT32, H5::PredType::STD_I32LE,
+            rec.ref_coordinate.data(), N, r, "index into /operational/p");
     H5::Group diag = file.MakeGroup("/diagnostics");
     Vector1(diag, "singularity", rec.singularity, "1");
     Vector1(diag, "det_m2h1", rec.det_m2h1, "SI (kg m for the paper's arm)");
     Vector1(diag, "det_j", rec.det_j, "SI (m^2 for the paper's arm)");
-    Dataset(diag, "control_status", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE, rec.control_status.data(), N,
-            0, "0 ok, 1 dynamic singularity, 2 kinematic singularity, 3 invalid measurement");
+    Dataset(diag, "control_status", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE,
+            rec.control_status.data(), N, 0,
+            "0 ok, 1 dynamic singularity, 2 kinematic singularity, 3 invalid measurement");
     Vector1(diag, "kinetic_energy", rec.kinetic_energy, "J");
     Vector1(diag, "work_in", rec.work_in, "J");
     Vector1(diag, "work_loss", rec.work_loss, "J");
@@ -164,7 +171,9 @@ std::vector<hsize_t> Dims(const H5::DataSet& ds) {
 RowMatrix ReadMatrix(H5::H5File& f, const std::string& name, const std::string& file) {
   H5::DataSet ds = f.openDataSet(name);
   const auto d = Dims(ds);
-  if (d.size() != 2) throw InvalidInput(name, file + ": " + name + ": expected an N x n dataset, got rank " + std::to_string(d.size()));
+  if (d.size() != 2)
+    throw InvalidInput(name, file + ": " + name + ": expected an N x n dataset, got rank " +
+                                 std::to_string(d.size()));
   RowMatrix m(d[0], d[1]);
   if (m.size()) ds.read(m.data(), H5::PredType::NATIVE_DOUBLE);
   return m;
@@ -173,7 +182,8 @@ RowMatrix ReadMatrix(H5::H5File& f, const std::string& name, const std::string& 
 }  // namespace
 
 LogData ReadLog(const std::string& path) {
-  if (!fs::exists(path)) throw InvalidInput("log", path + ": expected an HDF5 log, got no such file");
+  if (!fs::exists(path))
+    throw InvalidInput("log", path + ": expected an HDF5 log, got no such file");
   LogData log;
   H5::Exception::dontPrint();
   try {
@@ -181,7 +191,8 @@ LogData ReadLog(const std::string& path) {
     H5::Group root = f.openGroup("/");
     log.schema = ReadStringAttribute(root, "schema");
     if (log.schema != kSchema) {
-      throw InvalidInput("schema", path + ": expected schema " + std::string(kSchema) + ", got '" + log.schema + "'");
+      throw InvalidInput("schema", path + ": expected schema " + std::string(kSchema) + ", got '" +
+                                       log.schema + "'");
     }
     log.config = ReadStringAttribute(root, "config");
     log.status = ReadStringAttribute(root, "status");
@@ -194,7 +205,9 @@ LogData ReadLog(const std::string& path) {
     {
       H5::DataSet ds = f.openDataSet("/time");
       const auto d = Dims(ds);
-      if (d.size() != 1) throw InvalidInput("/time", path + ": /time: expected a vector, got rank " + std::to_string(d.size()));
+      if (d.size() != 1)
+        throw InvalidInput(
+            "/time", path + ": /time: expected a vector, got rank " + std::to_string(d.size()));
       log.time.resize(d[0]);
       if (d[0]) ds.read(log.time.data(), H5::PredType::NATIVE_DOUBLE);
     }
@@ -203,17 +216,21 @@ LogData ReadLog(const std::string& path) {
     {
       H5::DataSet ds = f.openDataSet("/control/brake");
       const auto d = Dims(ds);
-      if (d.size() != 2) throw InvalidInput("/control/brake", path + ": /control/brake: expected N x n");
+      if (d.size() != 2)
+        throw InvalidInput("/control/brake", path + ": /control/brake: expected N x n");
       log.brake.resize(d[0], d[1]);
       if (log.brake.size()) ds.read(log.brake.data(), H5::PredType::NATIVE_UINT8);
     }
     const Eigen::Index N = log.time.size();
     auto check = [&](const char* name, Eigen::Index rows, Eigen::Index cols) {
       if (rows != N) {
-        throw InvalidInput(name, path + ": " + name + ": expected " + std::to_string(N) + " samples like /time, got " + std::to_string(rows));
+        throw InvalidInput(name, path + ": " + name + ": expected " + std::to_string(N) +
+                                     " samples like /time, got " + std::to_string(rows));
       }
       if (cols != log.measured_q.cols()) {
-        throw InvalidInput(name, path + ": " + name + ": expected " + std::to_string(log.measured_q.cols()) + " joints like /measured/q, got " + std::to_string(cols));
+        throw InvalidInput(name, path + ": " + name + ": expected " +
+                                     std::to_string(log.measured_q.cols()) +
+                                     " joints like /measured/q, got " + std::to_string(cols));
       }
     };
     check("/measured/q", log.measured_q.rows(), log.measured_q.cols());
@@ -258,7 +275,8 @@ LogData ReadLog(const std::string& path) {
       }
     }
   } catch (const H5::Exception& e) {
-    throw InvalidInput("log", path + ": expected a readable HDF5 log, got an error: " + e.getDetailMsg());
+    throw InvalidInput("log",
+                       path + ": expected a readable HDF5 log, got an error: " + e.getDetailMsg());
   }
   return log;
 }

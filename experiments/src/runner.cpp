@@ -22,15 +22,17 @@ RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
   report.config_path = source.file();
   report.output_path = (std::filesystem::path(options.output_dir) / (config.name + ".h5")).string();
   if (std::filesystem::exists(report.output_path) && !options.overwrite) {
-    throw InvalidInput("output", report.output_path +
-                                     ": expected a new file (or --overwrite), got an existing result");
+    throw InvalidInput(
+        "output",
+        report.output_path + ": expected a new file (or --overwrite), got an existing result");
   }
   Experiment experiment(config, source);
   if (config.controller.predict) report.warnings = PredictRun(config).warnings;
   Recording rec;
   const auto start = std::chrono::steady_clock::now();
   const LoopResult result = experiment.Run(rec, options.progress);
-  report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.status = result.status;
   report.message = result.message;
   report.samples = result.samples;

@@ -36,9 +36,11 @@ void WriteSingularityMap(const std::string& path, const SingularityMap& map,
     h5::StringListAttribute(g, "controlled", c.controlled);
     // Row-major copies: rows follow axis_a, columns axis_b.
     const RowMatrix det = c.det_joint, measure = c.measure_joint, det_j = c.det_j_joint;
-    h5::WriteDoubles(g, "det_m2h1", det.data(), det.rows(), det.cols(), "SI (kg m for the paper's arm)");
+    h5::WriteDoubles(g, "det_m2h1", det.data(), det.rows(), det.cols(),
+                     "SI (kg m for the paper's arm)");
     h5::WriteDoubles(g, "measure", measure.data(), measure.rows(), measure.cols(), "1");
-    h5::WriteDoubles(g, "det_j", det_j.data(), det_j.rows(), det_j.cols(), "SI (m^2 for the paper's arm)");
+    h5::WriteDoubles(g, "det_j", det_j.data(), det_j.rows(), det_j.cols(),
+                     "SI (m^2 for the paper's arm)");
   }
   if (map.axis_x.size()) {
     H5::Group ws = file.MakeGroup("/workspace");
@@ -91,8 +93,8 @@ int RunSingularityCommand(const SingularityCommand& cmd) {
   const Vector rest = InitialJointAngles(config, model, source);
   const SingularityMap map = ComputeSingularityMap(model, *coords, rest, o);
   WriteSingularityMap(cmd.output, map, EmitExperiment(config), cmd.overwrite);
-  std::printf("singularity maps (%zu choices of controlled coordinates) -> %s\n", map.choices.size(),
-              cmd.output.c_str());
+  std::printf("singularity maps (%zu choices of controlled coordinates) -> %s\n",
+              map.choices.size(), cmd.output.c_str());
   if (cmd.plot) {
     const std::string png = (fs::path(cmd.output).replace_extension(".png")).string();
     const std::string script = std::string(PASSIVEARM_PYTHON_DIR) + "/plot_singularity.py";

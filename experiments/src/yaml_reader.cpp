@@ -49,7 +49,8 @@ std::string SourceMap::Where(const std::string& path) const {
 }
 
 void SourceMap::Fail(const std::string& path, const std::string& message) const {
-  throw ConfigError(path, Where(path).substr(0, Where(path).size() - 2) + ": " + path + ": " + message);
+  throw ConfigError(path,
+                    Where(path).substr(0, Where(path).size() - 2) + ": " + path + ": " + message);
 }
 
 YamlMap::YamlMap(const YAML::Node& node, std::string path, SourceMap* source)
@@ -57,7 +58,8 @@ YamlMap::YamlMap(const YAML::Node& node, std::string path, SourceMap* source)
   line_ = node.IsDefined() && !node.IsNull() ? node.Mark().line + 1 : 0;
   if (source_ && line_ > 0 && !source_->Knows(path_)) source_->Note(path_, line_);
   if (node.IsDefined() && !node.IsNull() && !node.IsMap()) {
-    source_->Fail(path_.empty() ? "config" : path_, "expected a map of keys, got " + Describe(node));
+    source_->Fail(path_.empty() ? "config" : path_,
+                  "expected a map of keys, got " + Describe(node));
   }
 }
 
@@ -117,7 +119,8 @@ double YamlMap::RequireDouble(const std::string& key) {
 
 int YamlMap::GetInt(const std::string& key, int fallback) {
   const double v = GetDouble(key, fallback);
-  if (v != std::floor(v) || std::abs(v) > 2e9) Fail(key, "expected an integer, got " + std::to_string(v));
+  if (v != std::floor(v) || std::abs(v) > 2e9)
+    Fail(key, "expected an integer, got " + std::to_string(v));
   return static_cast<int>(v);
 }
 
@@ -231,8 +234,8 @@ YAML::Node ParseYaml(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError("yaml", file + ":" + std::to_string(e.mark.line + 1) +
-                                  ": not valid YAML: " + e.msg);
+    throw ConfigError("yaml",
+                      file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
 }
 

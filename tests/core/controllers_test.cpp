@@ -42,7 +42,8 @@ TEST(OperationalController, Equation14GivesTheCommandedAcceleration) {
       const OperationalCoordinates oc = OperationalCoordinates::Cartesian(model);
       // A random choice of r controlled coordinates.
       std::vector<std::string> names = oc.Names();
-      for (int k = n - 1; k > 0; --k) std::swap(names[k], names[static_cast<int>(rng.Uniform() * (k + 1))]);
+      for (int k = n - 1; k > 0; --k)
+        std::swap(names[k], names[static_cast<int>(rng.Uniform() * (k + 1))]);
       OperationalController::Options opt;
       opt.controlled.assign(names.begin(), names.begin() + r);
       OperationalController law(model, oc, opt, nullptr);
@@ -86,8 +87,8 @@ TEST(OperationalController, PidCommandIsEquation15WithTriplePoleGains) {
   ASSERT_EQ(out.status, ControlStatus::kOk);
   const double L = 0.3;
   const double y = L * std::sin(q[0]) + L * std::sin(q[0] + q[1]);
-  const double ydot = L * (std::cos(q[0]) + std::cos(q[0] + q[1])) * qd[0] +
-                      L * std::cos(q[0] + q[1]) * qd[1];
+  const double ydot =
+      L * (std::cos(q[0]) + std::cos(q[0] + q[1])) * qd[0] + L * std::cos(q[0] + q[1]) * qd[1];
   const double e = 0.05 - y;
   const double expected = 0.3 + 30.0 * (0.01 - ydot) + 300.0 * e + 1000.0 * e * dt;
   EXPECT_NEAR(out.command[0], expected, 1e-12);
@@ -224,8 +225,8 @@ TEST(JointSpaceController, Equation6GivesTheDesiredPassiveAcceleration) {
 TEST(JointSpaceController, SequentialReleaseMovesOnePassiveJointWithTheOthersLocked) {
   // One actuator, two passive joints: only one may be free at a time.
   Random rng(44);
-  const Model model =
-      Model::FromDescription(UniformChain({true, false, false}, 1.0, 0.3), /*sequential_release=*/true);
+  const Model model = Model::FromDescription(UniformChain({true, false, false}, 1.0, 0.3),
+                                             /*sequential_release=*/true);
   for (int free_joint : {1, 2}) {
     JointSpaceController::Options o;
     o.locked = JointMask{1} << (free_joint == 1 ? 2 : 1);
@@ -239,8 +240,8 @@ TEST(JointSpaceController, SequentialReleaseMovesOnePassiveJointWithTheOthersLoc
                    pdd = RandomVector(rng, 1, 3.0);
       const ControlOutput& out = law.Compute(q, qd, pd, pdv, pdd, 0.0);
       if (out.status != ControlStatus::kOk) continue;
-      const Vector achieved = AchievedAcceleration(model, OperationalCoordinates::JointAngles(model), q, qd,
-                                                   out.tau, law.psi(), o.locked);
+      const Vector achieved = AchievedAcceleration(
+          model, OperationalCoordinates::JointAngles(model), q, qd, out.tau, law.psi(), o.locked);
       EXPECT_NEAR(achieved[0], out.command[0], 1e-9 * std::max(1.0, std::abs(out.command[0])));
     }
   }
@@ -291,14 +292,16 @@ TEST(BrakeEngagedController, ComputedTorqueOnTheLockedChain) {
     const auto joints = OperationalCoordinates::JointAngles(model);
     BrakeEngagedController law(model, joints, {}, nullptr);
     JointMask locked = 0;
-    for (int k = 0; k < model.num_passive(); ++k) locked |= JointMask{1} << model.passive_joints()[k];
+    for (int k = 0; k < model.num_passive(); ++k)
+      locked |= JointMask{1} << model.passive_joints()[k];
     Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 1.0);
     for (int k = 0; k < model.num_passive(); ++k) qd[model.passive_joints()[k]] = 0.0;
     const Vector yd = RandomVector(rng, r, 1.0), ydv = RandomVector(rng, r, 1.0),
                  ydd = RandomVector(rng, r, 3.0);
     const ControlOutput& out = law.Compute(q, qd, yd, ydv, ydd, 0.0);
     ASSERT_EQ(out.status, ControlStatus::kOk);
-    const Vector achieved = AchievedAcceleration(model, joints, q, qd, out.tau, law.controlled(), locked);
+    const Vector achieved =
+        AchievedAcceleration(model, joints, q, qd, out.tau, law.controlled(), locked);
     EXPECT_LT((achieved - out.command).cwiseAbs().maxCoeff(), 1e-10);
   }
 }

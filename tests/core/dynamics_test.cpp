@@ -5,9 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 #include "passivearm/chain_description.hpp"
 #include "passivearm/model.hpp"
@@ -150,7 +149,8 @@ TEST(Dynamics, ForwardDynamicsInvertsInverseDynamicsWithBrakes) {
   for (int n = 2; n <= 6; ++n) {
     const Model model = Model::FromDescription(RandomChain(rng, n, true, n / 2));
     JointMask locked = 0;
-    for (int k = 0; k < model.num_passive(); ++k) locked |= JointMask{1} << model.passive_joints()[k];
+    for (int k = 0; k < model.num_passive(); ++k)
+      locked |= JointMask{1} << model.passive_joints()[k];
     const Vector q = RandomVector(rng, n, M_PI);
     Vector qd = RandomVector(rng, n, 2.0);
     for (int k = 0; k < model.num_passive(); ++k) qd[model.passive_joints()[k]] = 0.0;

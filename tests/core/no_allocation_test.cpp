@@ -50,7 +50,8 @@ TEST(NoAllocation, OperationalStepSevenJointsThreePassive) {
 TEST(NoAllocation, JointSpaceBrakeEngagedDynamicsRegressor) {
   const Model model = Model::FromDescription(PaperArm(0.5));
   JointSpaceController js(model, {}, StepReference(1));
-  BrakeEngagedController be(model, OperationalCoordinates::JointAngles(model), {}, StepReference(1));
+  BrakeEngagedController be(model, OperationalCoordinates::JointAngles(model), {},
+                            StepReference(1));
   Vector q(2), qd(2), qdd(2), out;
   q << -0.6, 1.5;
   qd << 0.1, 0.2;

@@ -3,9 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include <Eigen/LU>
+#include <cmath>
 
 #include "passivearm/error.hpp"
 #include "random_chain.hpp"

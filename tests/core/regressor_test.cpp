@@ -103,8 +103,8 @@ const BaseCombination* Containing(const BaseParameterReport& rep, const std::str
 
 TEST(BaseParameters, RodSetJoinsM1AndJMOnly) {
   const Model model = Model::FromDescription(PaperArm());
-  const Parametrization sub =
-      SelectParameters(RodStructuredSet(model), RodParametersOf(PaperArm()), {"m1", "m2", "D1", "JM1", "mt"});
+  const Parametrization sub = SelectParameters(RodStructuredSet(model), RodParametersOf(PaperArm()),
+                                               {"m1", "m2", "D1", "JM1", "mt"});
   const BaseParameterReport rep = ComputeBaseParameters(model, sub);
   EXPECT_EQ(rep.rank, 4);
   const BaseCombination* c = Containing(rep, "m1");

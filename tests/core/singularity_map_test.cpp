@@ -58,7 +58,9 @@ TEST(SingularityMap, TheTwoSetsAlternate) {
   for (int i = 0; i < 20000; ++i) {
     const double a = -M_PI + 2 * M_PI * i / 20000, b = -M_PI + 2 * M_PI * (i + 1) / 20000;
     for (bool y : {true, false}) {
-      if (TwoLinkSingularityCondition(model, a, psi, y) * TwoLinkSingularityCondition(model, b, psi, y) < 0) {
+      if (TwoLinkSingularityCondition(model, a, psi, y) *
+              TwoLinkSingularityCondition(model, b, psi, y) <
+          0) {
         zeros.emplace_back(a, y ? 'y' : 'x');
       }
     }

@@ -28,7 +28,8 @@ TEST(SmallLu, MatchesEigenDeterminantSolveAndInverse) {
       EXPECT_LT((A * x - b).cwiseAbs().maxCoeff(), 1e-9);
       Matrix inv;
       lu.Inverse(inv);
-      EXPECT_LT((Eigen::MatrixXd(inv) - Ad.inverse()).cwiseAbs().maxCoeff(), 1e-8 * (1 + Ad.inverse().norm()));
+      EXPECT_LT((Eigen::MatrixXd(inv) - Ad.inverse()).cwiseAbs().maxCoeff(),
+                1e-8 * (1 + Ad.inverse().norm()));
     }
   }
 }

@@ -37,7 +37,8 @@ TEST(BadConfigs, EachIsRejectedWithKeyAndLineAndNoOutput) {
       ++line;
       if (l.find("#<<") != std::string::npos) marked_line = line;
     }
-    const fs::path out = fs::temp_directory_path() / ("passivearm_bad_" + entry.path().stem().string());
+    const fs::path out =
+        fs::temp_directory_path() / ("passivearm_bad_" + entry.path().stem().string());
     fs::remove_all(out);
     RunOptions o;
     o.output_dir = out.string();

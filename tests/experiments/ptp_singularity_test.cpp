@@ -30,7 +30,9 @@ SimRun Simulate(const std::string& name) {
   return run;
 }
 
-int SampleAt(const Recording& rec, double t) { return static_cast<int>(std::lround(t / (rec.time[1] - rec.time[0]))); }
+int SampleAt(const Recording& rec, double t) {
+  return static_cast<int>(std::lround(t / (rec.time[1] - rec.time[0])));
+}
 
 TEST(PointToPoint, IdealPlantReachesTheGoalThroughThreePeriods) {
   const SimRun run = Simulate("fig2_ptp_ideal");
@@ -56,14 +58,16 @@ TEST(PointToPoint, ThreeLinksOneActuatorReleasesTheBrakesOneAtATime) {
   ASSERT_EQ(run.result.status, "ok") << run.result.message;
   const Recording& rec = run.rec;
   const int last = rec.size - 1;
-  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(rec.state_q(last, i) - run.goal[i]), 1e-4) << "q" << i + 1;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_LT(std::abs(rec.state_q(last, i) - run.goal[i]), 1e-4) << "q" << i + 1;
   // Stage of joint 2: joint 3 braked; stage of joint 3: joint 2 braked; never both free.
   const int s2 = SampleAt(rec, 0.2 + 0.6), s3 = SampleAt(rec, 0.2 + 1.2 + 0.6);
   EXPECT_EQ(rec.brake(s2, 1), 0);
   EXPECT_EQ(rec.brake(s2, 2), 1);
   EXPECT_EQ(rec.brake(s3, 1), 1);
   EXPECT_EQ(rec.brake(s3, 2), 0);
-  for (int k = 0; k < rec.size; ++k) EXPECT_GE(rec.brake(k, 1) + rec.brake(k, 2), 1) << "t " << rec.time[k];
+  for (int k = 0; k < rec.size; ++k)
+    EXPECT_GE(rec.brake(k, 1) + rec.brake(k, 2), 1) << "t " << rec.time[k];
 }
 
 TEST(ThreeLink, XAndYControlledWithTheOrientationCompensating) {

@@ -89,7 +89,8 @@ TEST(EndToEnd, PayloadAttachedMidRunChangesThePlantAtThatSample) {
     ASSERT_EQ(a.state_q.row(k), b.state_q.row(k)) << "k " << k;
   }
   // The torque at t_k acts on the new plant over [t_k, t_k+1): the state differs at k + 1.
-  EXPECT_GT((a.state_qd.row(k_event + 1) - b.state_qd.row(k_event + 1)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_GT((a.state_qd.row(k_event + 1) - b.state_qd.row(k_event + 1)).cwiseAbs().maxCoeff(),
+            1e-9);
   EXPECT_GT(std::abs(a.kinetic_energy[k_event] - b.kinetic_energy[k_event]), 0.0);
 }
 
@@ -110,7 +111,8 @@ TEST(Determinism, SameConfigAndSeedGiveIdenticalFiles) {
   const RunReport r1 = RunExperiment(lc.config, lc.source, o1);
   const RunReport r2 = RunExperiment(lc.config, lc.source, o2);
   std::ifstream f1(r1.output_path, std::ios::binary), f2(r2.output_path, std::ios::binary);
-  const std::string b1((std::istreambuf_iterator<char>(f1)), {}), b2((std::istreambuf_iterator<char>(f2)), {});
+  const std::string b1((std::istreambuf_iterator<char>(f1)), {}),
+      b2((std::istreambuf_iterator<char>(f2)), {});
   EXPECT_GT(b1.size(), 1000u);
   EXPECT_EQ(b1, b2);
   // A different seed changes the measured data.
@@ -139,7 +141,8 @@ TEST(Result, RoundTripThroughTheCppReader) {
   ASSERT_TRUE(log.state_q.has_value());
   EXPECT_EQ(*log.state_q, rec.state_q);
   EXPECT_EQ(log.coordinate_names, (std::vector<std::string>{"x", "y"}));
-  EXPECT_EQ(log.metrics.at("steady_state_error_measured")[0], report.metrics.steady_state_error_measured[0]);
+  EXPECT_EQ(log.metrics.at("steady_state_error_measured")[0],
+            report.metrics.steady_state_error_measured[0]);
   // The stored config reproduces the run on its own.
   const LoadedConfig again = LoadExperimentText(log.config, "stored", "");
   EXPECT_EQ(Simulate(again).state_q, rec.state_q);

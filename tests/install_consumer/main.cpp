@@ -1,6 +1,5 @@
 // A researcher's own program linking the installed passivearm::core.
 #include <cstdio>
-
 #include <passivearm/dynamics.hpp>
 #include <passivearm/model.hpp>
 

@@ -3,12 +3,11 @@
 // states (all rows, active and passive).
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "passivearm/model.hpp"
 #include "passivearm/parameters.hpp"
@@ -16,12 +15,12 @@
 namespace passivearm {
 
 struct BaseParameterOptions {
-  int samples = 60;                    // random states stacked
-  std::uint64_t seed = 1;              // of the random states
-  double max_velocity = 3.0;           // rad/s, |q̇| bound of the samples
-  double max_acceleration = 10.0;      // rad/s^2, |q̈| bound
-  double rank_tolerance = 1e-9;        // |R_kk| / |R_00| below this ends the rank
-  double coefficient_tolerance = 1e-9; // smaller coefficients are dropped from combinations
+  int samples = 60;                     // random states stacked
+  std::uint64_t seed = 1;               // of the random states
+  double max_velocity = 3.0;            // rad/s, |q̇| bound of the samples
+  double max_acceleration = 10.0;       // rad/s^2, |q̈| bound
+  double rank_tolerance = 1e-9;         // |R_kk| / |R_00| below this ends the rank
+  double coefficient_tolerance = 1e-9;  // smaller coefficients are dropped from combinations
   void Validate() const;
 };
 
@@ -35,14 +34,14 @@ struct BaseParameterReport {
   std::string parametrization;
   int num_params = 0;
   int rank = 0;
-  double condition_number = 0.0;           // of the column-scaled stacked regressor's base part
-  std::vector<BaseCombination> base;       // rank combinations, identifiable
-  std::vector<std::string> no_effect;      // entries whose regressor column is zero
-  std::vector<std::string> dependent;      // entries identifiable only inside a combination
-  Eigen::MatrixXd null_space;              // num_params x (num_params - rank), named by rows
-  std::vector<std::string> names;          // row names of null_space
-  Eigen::MatrixXd base_map;                // rank x num_params: β = base_map π
-  std::string ToString() const;            // the human-readable report
+  double condition_number = 0.0;       // of the column-scaled stacked regressor's base part
+  std::vector<BaseCombination> base;   // rank combinations, identifiable
+  std::vector<std::string> no_effect;  // entries whose regressor column is zero
+  std::vector<std::string> dependent;  // entries identifiable only inside a combination
+  Eigen::MatrixXd null_space;          // num_params x (num_params - rank), named by rows
+  std::vector<std::string> names;      // row names of null_space
+  Eigen::MatrixXd base_map;            // rank x num_params: β = base_map π
+  std::string ToString() const;        // the human-readable report
 };
 
 BaseParameterReport ComputeBaseParameters(const Model& model, const Parametrization& set,

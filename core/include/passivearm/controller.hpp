@@ -21,8 +21,8 @@ const char* ToString(ControlStatus status);
 // Singularity diagnostics of one step. NaN where a quantity is undefined (e.g. det M2H1 while
 // the brakes are engaged).
 struct SingularityReport {
-  double det_coupling = 0.0;      // det(M2 H1) (eq. 13), or det M21 in joint space (eq. 5)
-  double det_jacobian = 0.0;      // det J
+  double det_coupling = 0.0;  // det(M2 H1) (eq. 13), or det M21 in joint space (eq. 5)
+  double det_jacobian = 0.0;  // det J
   // Unit-free measures:
   //   coupling = σ_min(D M2 H1 E), D scaling each row of M2 and E each column of H1 to unit
   //              length. It does not change when a passive joint's torque or a compensating
@@ -36,14 +36,14 @@ struct SingularityReport {
 
 struct ControlOutput {
   ControlStatus status = ControlStatus::kOk;
-  Vector tau;         // n joint torques; 0 on passive joints, and everywhere unless status is kOk
-  Vector command;     // r commanded accelerations of the controlled coordinates (eq. 15)
-  Vector error;       // r position errors y_d - y
-  Vector reference;   // r desired positions y_d
+  Vector tau;        // n joint torques; 0 on passive joints, and everywhere unless status is kOk
+  Vector command;    // r commanded accelerations of the controlled coordinates (eq. 15)
+  Vector error;      // r position errors y_d - y
+  Vector reference;  // r desired positions y_d
   Vector reference_velocity, reference_acceleration;  // r: ẏ_d, ÿ_d
   IndexList coordinate;  // r: index of each controlled coordinate in the law's coordinates
   SingularityReport singularity;
-  bool saturated = false;  // a torque limit clipped the output this step
+  bool saturated = false;       // a torque limit clipped the output this step
   bool request_brakes = false;  // the law asks for every brake to be engaged from now on
 };
 

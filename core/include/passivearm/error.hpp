@@ -42,9 +42,9 @@ void Require(bool ok, const std::string& field, const std::string& expected, con
 
 }  // namespace passivearm
 
-#define PASSIVEARM_CHECK(condition)                                     \
-  do {                                                                  \
-    if (!(condition)) {                                                 \
-      ::passivearm::InvariantFailed(#condition, __FILE__, __LINE__);    \
-    }                                                                   \
+#define PASSIVEARM_CHECK(condition)                                  \
+  do {                                                               \
+    if (!(condition)) {                                              \
+      ::passivearm::InvariantFailed(#condition, __FILE__, __LINE__); \
+    }                                                                \
   } while (false)

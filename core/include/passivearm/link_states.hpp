@@ -8,9 +8,9 @@
 namespace passivearm {
 
 struct LinkStates {
-  Vector angle;         // θ_i = q_1 + ... + q_i
-  Vector rate;          // ω_i
-  Vector accel;         // α_i
+  Vector angle;  // θ_i = q_1 + ... + q_i
+  Vector rate;   // ω_i
+  Vector accel;  // α_i
   Vector cos_angle, sin_angle;
   // Joint origins o_i (o_0 = base) and their accelerations, one column per joint, plus the tip
   // as column n. Accelerations include the base-acceleration trick for gravity when asked.

@@ -44,7 +44,6 @@ class Model {
   Model WithTheta(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
 
  private:
-
   int dof_ = 0;
   Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxJoints, 1> active_mask_;
   IndexList active_joints_;

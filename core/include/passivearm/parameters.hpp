@@ -17,10 +17,9 @@
 // π = [m_1..m_n, JM_1..JM_n, D_1..D_n, C_1..C_n, m_t].
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "passivearm/chain_description.hpp"
 #include "passivearm/model.hpp"
@@ -42,9 +41,9 @@ Eigen::VectorXd StandardParametersOf(const ChainDescription& description);
 // θ = offset + to_standard * π.
 struct Parametrization {
   std::string name;
-  std::vector<std::string> names;   // one per entry of π
-  Eigen::MatrixXd to_standard;      // (7n) x size(π)
-  Eigen::VectorXd offset;           // 7n
+  std::vector<std::string> names;  // one per entry of π
+  Eigen::MatrixXd to_standard;     // (7n) x size(π)
+  Eigen::VectorXd offset;          // 7n
 
   int size() const { return static_cast<int>(names.size()); }
   Eigen::VectorXd ToStandard(const Eigen::VectorXd& pi) const { return offset + to_standard * pi; }

@@ -40,12 +40,12 @@ class Quintic {
 class PointToPointController final : public Controller {
  public:
   struct Options : FeedbackOptions {
-    std::vector<double> goal;          // joint angles, rad (size n)
-    double accelerate_time = 0.2;      // s, period (i)
-    double start_velocity = 0.5;       // rad/s reached by φ at the end of period (i)
-    double passive_time = 1.0;         // s, period (ii), per stage
-    double active_time = 1.0;          // s, period (iii)
-    bool sequential = false;           // one passive joint per stage even if r >= n - r
+    std::vector<double> goal;      // joint angles, rad (size n)
+    double accelerate_time = 0.2;  // s, period (i)
+    double start_velocity = 0.5;   // rad/s reached by φ at the end of period (i)
+    double passive_time = 1.0;     // s, period (ii), per stage
+    double active_time = 1.0;      // s, period (iii)
+    bool sequential = false;       // one passive joint per stage even if r >= n - r
     // Share of periods (ii) and (iii) spent holding the goal after the quintic arrives, so that
     // the PID settles before the brakes lock.
     double settle_fraction = 0.3;

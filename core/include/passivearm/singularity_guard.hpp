@@ -40,8 +40,8 @@ class SingularityGuard final : public Controller {
   };
 
   SingularityGuard(const Model& model, const OperationalCoordinates& coordinates,
-                   const OperationalController::Options& law, std::shared_ptr<const Reference> reference,
-                   const Options& options);
+                   const OperationalController::Options& law,
+                   std::shared_ptr<const Reference> reference, const Options& options);
 
   const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,

@@ -3,10 +3,9 @@
 // choice of controlled coordinates.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "passivearm/model.hpp"
 #include "passivearm/operational_coordinates.hpp"
@@ -14,8 +13,8 @@
 namespace passivearm {
 
 struct SingularityMapOptions {
-  int joint_grid = 241;       // points per joint axis over [-π, π]
-  int workspace_grid = 201;   // points per workspace axis over [-reach, reach]
+  int joint_grid = 241;          // points per joint axis over [-π, π]
+  int workspace_grid = 201;      // points per workspace axis over [-reach, reach]
   int joint_a = 0, joint_b = 1;  // the two joints varied (0-based); others stay at `rest`
   void Validate(const Model& model) const;  // throws InvalidInput naming the field
 };
@@ -32,8 +31,8 @@ struct CoordinateChoiceMap {
 };
 
 struct SingularityMap {
-  Eigen::VectorXd axis_a, axis_b;    // joint angles, rad
-  Eigen::VectorXd axis_x, axis_y;    // m (empty unless 2 links)
+  Eigen::VectorXd axis_a, axis_b;  // joint angles, rad
+  Eigen::VectorXd axis_x, axis_y;  // m (empty unless 2 links)
   std::vector<std::string> coordinates;
   std::vector<CoordinateChoiceMap> choices;
 };

@@ -9,7 +9,8 @@
 namespace passivearm {
 
 void ActuatorOptions::Validate(int n) const {
-  Require(torque_limit.empty() || torque_limit.size() == 1 || static_cast<int>(torque_limit.size()) == n,
+  Require(torque_limit.empty() || torque_limit.size() == 1 ||
+              static_cast<int>(torque_limit.size()) == n,
           "torque_limit", "0, 1 or " + std::to_string(n) + " entries", torque_limit.size());
   for (size_t i = 0; i < torque_limit.size(); ++i) {
     Require(torque_limit[i] > 0.0, "torque_limit[" + std::to_string(i) + "]", "a limit > 0 N m",
@@ -25,15 +26,20 @@ void ActuatorOptions::Validate(int n) const {
   }
 }
 
-Actuator::Actuator(int n, const ActuatorOptions& options) : n_(n), quantization_(options.quantization) {
+Actuator::Actuator(int n, const ActuatorOptions& options)
+    : n_(n), quantization_(options.quantization) {
   options.Validate(n);
   limit_ = Vector::Constant(n, std::numeric_limits<double>::infinity());
   noise_ = Vector::Zero(n);
   for (int i = 0; i < n; ++i) {
-    if (options.torque_limit.size() == 1) limit_[i] = options.torque_limit[0];
-    else if (static_cast<int>(options.torque_limit.size()) == n) limit_[i] = options.torque_limit[i];
-    if (options.noise.size() == 1) noise_[i] = options.noise[0];
-    else if (static_cast<int>(options.noise.size()) == n) noise_[i] = options.noise[i];
+    if (options.torque_limit.size() == 1)
+      limit_[i] = options.torque_limit[0];
+    else if (static_cast<int>(options.torque_limit.size()) == n)
+      limit_[i] = options.torque_limit[i];
+    if (options.noise.size() == 1)
+      noise_[i] = options.noise[0];
+    else if (static_cast<int>(options.noise.size()) == n)
+      noise_[i] = options.noise[i];
   }
 }
 

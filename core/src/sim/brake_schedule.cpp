@@ -18,8 +18,8 @@ BrakeSchedule::BrakeSchedule(std::vector<BrakePhase> phases, JointMask passive)
               "a time after the previous phase's " + std::to_string(phases_[k - 1].start),
               phases_[k].start);
     }
-    Require((phases_[k].engaged & ~passive) == 0, field + ".engaged",
-            "passive joints only", "an active joint");
+    Require((phases_[k].engaged & ~passive) == 0, field + ".engaged", "passive joints only",
+            "an active joint");
   }
 }
 

@@ -12,8 +12,7 @@ void LoopOptions::Validate() const {
           sample_time);
   Require(std::isfinite(duration) && duration >= sample_time, "duration",
           "a time >= sample_time (" + std::to_string(sample_time) + " s)", duration);
-  Require(duration / sample_time <= 1e8, "duration", "at most 1e8 samples",
-          duration / sample_time);
+  Require(duration / sample_time <= 1e8, "duration", "at most 1e8 samples", duration / sample_time);
 }
 
 int LoopOptions::num_samples() const {
@@ -35,7 +34,8 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
   const double T = options_.sample_time;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   JointMask passive = 0, active = 0;
-  for (int k = 0; k < structure.num_passive(); ++k) passive |= JointMask{1} << structure.passive_joints()[k];
+  for (int k = 0; k < structure.num_passive(); ++k)
+    passive |= JointMask{1} << structure.passive_joints()[k];
   active = ((JointMask{1} << n) - 1) & ~passive;
 
   rec.Allocate(N, n, r);
@@ -56,8 +56,8 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     }
     const JointMask engaged = brakes_requested ? passive : parts_.brakes.EngagedAt(t);
     if (engaged != plant.engaged()) plant.SetBrakes(engaged);
-    const bool all_braked = passive != 0 && (engaged & passive) == passive && parts_.braked &&
-                            !brakes_requested;
+    const bool all_braked =
+        passive != 0 && (engaged & passive) == passive && parts_.braked && !brakes_requested;
     Controller* law = brakes_requested ? current : (all_braked ? parts_.braked : parts_.released);
     if (law != current) {
       // Bumpless hand-over: the new law continues the integral of the old one.
@@ -75,7 +75,8 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
       // Engage now, before the torque acts: the law computed it for the locked arm.
       brakes_requested = true;
       plant.SetBrakes(passive);
-      result.message = "every brake engaged at t = " + std::to_string(t) + " s by the law (singularity policy)";
+      result.message =
+          "every brake engaged at t = " + std::to_string(t) + " s by the law (singularity policy)";
     }
     const Vector& command = out.tau;
     parts_.actuator->Apply(options_.delay_one_sample ? previous : command, active, rng, applied);
@@ -116,9 +117,9 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     if (out.status != ControlStatus::kOk) {
       result.status = ToString(out.status);
       result.message = std::string("the ") + (all_braked ? "brake-engaged" : "released") +
-                       " law refused at t = " + std::to_string(t) + " s (" +
-                       ToString(out.status) + ", normalised measure " +
-                       std::to_string(out.singularity.coupling_measure) + ")";
+                       " law refused at t = " + std::to_string(t) + " s (" + ToString(out.status) +
+                       ", normalised measure " + std::to_string(out.singularity.coupling_measure) +
+                       ")";
       break;
     }
     if (progress && (k % progress_every == 0)) progress(static_cast<double>(k) / N);

@@ -189,7 +189,8 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       if (f == 0) f = ERKStepSStolerances(mem, o.rtol, o.atol);
       if (f == 0) f = ERKStepSetMaxNumSteps(mem, o.max_steps);
       if (f == 0 && o.fixed_step > 0.0) f = ERKStepSetFixedStep(mem, o.fixed_step);
-      if (f == 0 && o.fixed_step == 0.0 && o.initial_step > 0.0) f = ERKStepSetInitStep(mem, o.initial_step);
+      if (f == 0 && o.fixed_step == 0.0 && o.initial_step > 0.0)
+        f = ERKStepSetInitStep(mem, o.initial_step);
       if (f != 0) return s.Fail("ERKStep set-up", f);
     } else {
       const bool adams = o.method == IntegratorMethod::kCvodeAdams;
@@ -226,7 +227,8 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
   if (s.erk) {
     f = ERKStepReInit(s.erk.get(), RhsTrampoline, t, s.y.get());
     if (f == 0 && o.fixed_step > 0.0) f = ERKStepSetFixedStep(s.erk.get(), o.fixed_step);
-    if (f == 0 && o.fixed_step == 0.0 && o.initial_step > 0.0) f = ERKStepSetInitStep(s.erk.get(), o.initial_step);
+    if (f == 0 && o.fixed_step == 0.0 && o.initial_step > 0.0)
+      f = ERKStepSetInitStep(s.erk.get(), o.initial_step);
   } else {
     f = CVodeReInit(s.cvode.get(), t, s.y.get());
     if (f == 0 && o.initial_step > 0.0) f = CVodeSetInitStep(s.cvode.get(), o.initial_step);

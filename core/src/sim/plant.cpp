@@ -30,7 +30,8 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
   Require(q0.size() == n_, "initial.q", std::to_string(n_) + " joint angles", q0.size());
   Require(qd0.size() == n_, "initial.qd", std::to_string(n_) + " joint velocities", qd0.size());
   Require(q0.allFinite() && qd0.allFinite(), "initial", "finite q and qd", "a non-finite value");
-  for (int k = 0; k < model.num_passive(); ++k) passive_mask_ |= JointMask{1} << model.passive_joints()[k];
+  for (int k = 0; k < model.num_passive(); ++k)
+    passive_mask_ |= JointMask{1} << model.passive_joints()[k];
   Require((engaged & ~passive_mask_) == 0, "brakes", "brakes on passive joints only",
           "a brake on an active joint");
   q_ = q0;

@@ -8,15 +8,15 @@ void Recording::Allocate(int samples, int n, int r) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   size = 0;
   time.setConstant(samples, nan);
-  for (RowMatrix* m : {&state_q, &state_qd, &measured_q, &measured_qd, &tau, &tau_applied, &p,
-                       &measured_p}) {
+  for (RowMatrix* m :
+       {&state_q, &state_qd, &measured_q, &measured_qd, &tau, &tau_applied, &p, &measured_p}) {
     m->setConstant(samples, n, nan);
   }
   brake.setZero(samples, n);
   for (RowMatrix* m : {&ref_p, &ref_pd, &ref_pdd}) m->setConstant(samples, r, nan);
   ref_coordinate.setConstant(samples, r, -1);
-  for (Eigen::VectorXd* v : {&singularity, &det_m2h1, &det_j, &kinetic_energy, &work_in,
-                             &work_loss, &lock_loss}) {
+  for (Eigen::VectorXd* v :
+       {&singularity, &det_m2h1, &det_j, &kinetic_energy, &work_in, &work_loss, &lock_loss}) {
     v->setConstant(samples, nan);
   }
   control_status.setZero(samples);
@@ -41,8 +41,8 @@ void Recording::Truncate(int samples) {
   }
   KeepRows(brake, samples);
   KeepRows(ref_coordinate, samples);
-  for (Eigen::VectorXd* v : {&singularity, &det_m2h1, &det_j, &kinetic_energy, &work_in,
-                             &work_loss, &lock_loss}) {
+  for (Eigen::VectorXd* v :
+       {&singularity, &det_m2h1, &det_j, &kinetic_energy, &work_in, &work_loss, &lock_loss}) {
     KeepRows(*v, samples);
   }
   KeepRows(control_status, samples);

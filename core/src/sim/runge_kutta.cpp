@@ -13,7 +13,8 @@ RungeKutta4::RungeKutta4(int size, OdeRhs* rhs) : size_(size), rhs_(rhs) {
 int RungeKutta4::Integrate(double t, double t_out, double max_step, double* y, long& steps,
                            long& rhs_evals) {
   const double span = t_out - t;
-  const long count = max_step > 0.0 ? std::max(1L, static_cast<long>(std::ceil(span / max_step - 1e-9))) : 1L;
+  const long count =
+      max_step > 0.0 ? std::max(1L, static_cast<long>(std::ceil(span / max_step - 1e-9))) : 1L;
   const double h = span / static_cast<double>(count);
   const int n = size_;
   for (long s = 0; s < count; ++s) {

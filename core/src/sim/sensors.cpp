@@ -20,8 +20,10 @@ void CheckPerJoint(const std::vector<double>& v, int n, const char* field, bool 
 Vector PerJoint(const std::vector<double>& v, int n) {
   Vector out = Vector::Zero(n);
   for (int i = 0; i < n; ++i) {
-    if (v.size() == 1) out[i] = v[0];
-    else if (static_cast<int>(v.size()) == n) out[i] = v[i];
+    if (v.size() == 1)
+      out[i] = v[0];
+    else if (static_cast<int>(v.size()) == n)
+      out[i] = v[i];
   }
   return out;
 }

@@ -26,7 +26,8 @@ TEST(Plant, EnergyBalanceWithFrictionGravityAndBrakes) {
   for (int n = 2; n <= 4; ++n) {
     const Model model = Model::FromDescription(RandomChain(rng, n, true, 1));
     const JointMask passive = JointMask{1} << model.passive_joints()[0];
-    Plant plant(model, EnergyOptions(), 0.0, RandomVector(rng, n, 1.0), RandomVector(rng, n, 0.5), 0);
+    Plant plant(model, EnergyOptions(), 0.0, RandomVector(rng, n, 1.0), RandomVector(rng, n, 0.5),
+                0);
     const double e0 = plant.KineticEnergy() + plant.PotentialEnergy();
     for (int k = 0; k < 400; ++k) {
       plant.SetTorque(RandomVector(rng, n, 2.0));

@@ -9,8 +9,8 @@
 namespace passivearm {
 
 struct BrakePhase {
-  double start = 0.0;      // s
-  JointMask engaged = 0;   // bit i: joint i's brake is on
+  double start = 0.0;     // s
+  JointMask engaged = 0;  // bit i: joint i's brake is on
 };
 
 class BrakeSchedule {

@@ -28,11 +28,11 @@
 namespace passivearm {
 
 struct LoopOptions {
-  double sample_time = 0.002;    // s
-  double duration = 3.0;         // s
-  bool delay_one_sample = false; // computation delay of one sample
-  std::uint64_t seed = 1;        // of sensor and actuator noise
-  void Validate() const;         // throws InvalidInput naming the field
+  double sample_time = 0.002;     // s
+  double duration = 3.0;          // s
+  bool delay_one_sample = false;  // computation delay of one sample
+  std::uint64_t seed = 1;         // of sensor and actuator noise
+  void Validate() const;          // throws InvalidInput naming the field
   int num_samples() const;
 };
 
@@ -57,9 +57,9 @@ struct LoopParts {
   Controller* braked = nullptr;    // the law while all passive joints are braked (may be null)
   // The coordinates p that are recorded; the laws' ControlOutput::coordinate index into them.
   const OperationalCoordinates* coordinates = nullptr;
-  int num_controlled = 0;                     // r, the columns of the reference record
+  int num_controlled = 0;  // r, the columns of the reference record
   BrakeSchedule brakes;
-  std::vector<PlantEvent> events;             // increasing times
+  std::vector<PlantEvent> events;  // increasing times
 };
 
 class DigitalLoop {

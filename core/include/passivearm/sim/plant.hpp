@@ -29,11 +29,11 @@ enum class BrakeEngageMode {
 struct PlantOptions {
   IntegratorOptions integrator;
   BrakeEngageMode engage = BrakeEngageMode::kInstantLock;
-  double brake_torque = 10.0;        // N m, kFiniteTorque
-  double brake_smoothing = 1e-3;     // rad/s, tanh regularisation of the slipping brake
-  double lock_velocity = 1e-3;       // rad/s, kFiniteTorque: slower than this locks
-  bool track_energy = false;         // integrate W_loss (one more state, a little slower)
-  void Validate() const;             // throws InvalidInput naming the field
+  double brake_torque = 10.0;     // N m, kFiniteTorque
+  double brake_smoothing = 1e-3;  // rad/s, tanh regularisation of the slipping brake
+  double lock_velocity = 1e-3;    // rad/s, kFiniteTorque: slower than this locks
+  bool track_energy = false;      // integrate W_loss (one more state, a little slower)
+  void Validate() const;          // throws InvalidInput naming the field
 };
 
 class Plant final : public OdeRhs {

@@ -2,11 +2,10 @@
 // Matrices are N x (n or r), row-major, so that they map onto HDF5 datasets directly.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "passivearm/sim/ode_integrator.hpp"
 
@@ -19,16 +18,16 @@ using RowMatrixI = Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic, E
 struct Recording {
   int size = 0;  // samples filled
   Eigen::VectorXd time;
-  RowMatrix state_q, state_qd;              // true plant
-  RowMatrix measured_q, measured_qd;        // what the controller saw
-  RowMatrix tau;                            // commanded at t_k, 0 on passive joints
-  RowMatrix tau_applied;                    // acted on the plant over [t_k, t_{k+1})
-  RowMatrixU8 brake;                        // 1 = engaged
-  RowMatrix p, measured_p;                  // operational coordinates, true and measured
-  RowMatrix ref_p, ref_pd, ref_pdd;         // reference of the controlled coordinates
-  RowMatrixI ref_coordinate;                // index into p of each controlled coordinate
+  RowMatrix state_q, state_qd;        // true plant
+  RowMatrix measured_q, measured_qd;  // what the controller saw
+  RowMatrix tau;                      // commanded at t_k, 0 on passive joints
+  RowMatrix tau_applied;              // acted on the plant over [t_k, t_{k+1})
+  RowMatrixU8 brake;                  // 1 = engaged
+  RowMatrix p, measured_p;            // operational coordinates, true and measured
+  RowMatrix ref_p, ref_pd, ref_pdd;   // reference of the controlled coordinates
+  RowMatrixI ref_coordinate;          // index into p of each controlled coordinate
   Eigen::VectorXd singularity, det_m2h1, det_j;
-  Eigen::VectorXi control_status;           // ControlStatus of the law at each sample
+  Eigen::VectorXi control_status;  // ControlStatus of the law at each sample
   Eigen::VectorXd kinetic_energy, work_in, work_loss, lock_loss;
   std::vector<std::string> coordinate_names;
   IntegratorStats integrator;

@@ -30,16 +30,16 @@ struct PlantConfig {
   // restarts at order 1 every sample, so it needs tight tolerances).
   double rtol = 1e-12;
   double atol = 1e-12;
-  double fixed_step = 0.0;                 // arkode_erk only; 0 = adaptive
-  double initial_step = 0.0;               // s, first step after each restart; 0 = estimate
-  std::string brake_engage = "lock";       // lock | torque
-  double brake_torque = 10.0;              // N m, brake_engage: torque
-  bool track_energy = false;               // integrate the friction loss (energy balance)
-  double tip_mass = 0.0;                   // kg of payload on the plant only
+  double fixed_step = 0.0;            // arkode_erk only; 0 = adaptive
+  double initial_step = 0.0;          // s, first step after each restart; 0 = estimate
+  std::string brake_engage = "lock";  // lock | torque
+  double brake_torque = 10.0;         // N m, brake_engage: torque
+  bool track_energy = false;          // integrate the friction loss (energy balance)
+  double tip_mass = 0.0;              // kg of payload on the plant only
   // Scale factors on the robot's parameters, by name: mass<i>, inertia<i> (about the centre of
   // mass), rotor<i>, viscous<i>, coulomb<i> (joints and links from 1).
   std::map<std::string, double> scale;
-  std::vector<double> coulomb;             // N m of unmodelled Coulomb friction per joint
+  std::vector<double> coulomb;  // N m of unmodelled Coulomb friction per joint
 };
 
 struct FeedbackConfig {
@@ -51,21 +51,21 @@ struct FeedbackConfig {
 
 // controller.type: point_to_point (paper §2.2): the goal and the length of each period.
 struct PointToPointConfig {
-  std::vector<double> goal;        // joint angles; or goal_tip + goal_elbow (2-link arms)
+  std::vector<double> goal;  // joint angles; or goal_tip + goal_elbow (2-link arms)
   std::vector<double> goal_tip;
   std::string goal_elbow = "positive";
-  double accelerate_time = 0.2;    // s, period (i), brakes on
-  double start_velocity = 0.5;     // rad/s of the compensating active joints after period (i)
-  double passive_time = 1.0;       // s, period (ii) (per passive joint when sequential)
-  double active_time = 1.0;        // s, period (iii), brakes on
-  bool sequential = false;         // release the brakes one at a time
-  double settle_fraction = 0.3;    // share of periods ii and iii holding the goal before locking
+  double accelerate_time = 0.2;  // s, period (i), brakes on
+  double start_velocity = 0.5;   // rad/s of the compensating active joints after period (i)
+  double passive_time = 1.0;     // s, period (ii) (per passive joint when sequential)
+  double active_time = 1.0;      // s, period (iii), brakes on
+  bool sequential = false;       // release the brakes one at a time
+  double settle_fraction = 0.3;  // share of periods ii and iii holding the goal before locking
 };
 
 struct ControllerConfig {
-  std::string type = "operational";  // operational | joint_space | point_to_point
-  std::optional<RobotConfig> model;  // the model of eq. 14; defaults to the robot
-  std::vector<std::string> coordinates;  // p; empty: x, y (, theta, q1, ...)
+  std::string type = "operational";             // operational | joint_space | point_to_point
+  std::optional<RobotConfig> model;             // the model of eq. 14; defaults to the robot
+  std::vector<std::string> coordinates;         // p; empty: x, y (, theta, q1, ...)
   std::vector<std::string> controlled = {"y"};  // y (operational) or ψ (joint_space)
   FeedbackConfig feedback;
   double singularity_threshold = 1e-3;
@@ -84,11 +84,11 @@ struct ControllerConfig {
 };
 
 struct SensorConfig {
-  std::vector<double> encoder_counts;   // counts/rev per joint, 0 = ideal
-  std::vector<double> position_noise;   // rad
-  std::string velocity = "ideal";       // ideal | filtered_difference
-  double velocity_cutoff = 50.0;        // Hz
-  std::vector<double> velocity_noise;   // rad/s (ideal velocity only)
+  std::vector<double> encoder_counts;  // counts/rev per joint, 0 = ideal
+  std::vector<double> position_noise;  // rad
+  std::string velocity = "ideal";      // ideal | filtered_difference
+  double velocity_cutoff = 50.0;       // Hz
+  std::vector<double> velocity_noise;  // rad/s (ideal velocity only)
 };
 
 struct ActuatorConfig {
@@ -101,21 +101,21 @@ struct ActuatorConfig {
 // One profile per controlled coordinate. A value given as the string "start" is the
 // coordinate's value in the initial state.
 struct ProfileConfig {
-  std::string type = "step";  // step | trapezoidal | piecewise_linear | polynomial
-  std::optional<double> start;   // none = the initial value ("start")
-  double goal = 0.0;             // step: final value
-  double time = 0.0;             // step time / start of motion, s
-  double end_time = 1.0;         // polynomial
-  double max_velocity = 0.1;     // trapezoidal
-  double max_acceleration = 1.0; // trapezoidal
+  std::string type = "step";      // step | trapezoidal | piecewise_linear | polynomial
+  std::optional<double> start;    // none = the initial value ("start")
+  double goal = 0.0;              // step: final value
+  double time = 0.0;              // step time / start of motion, s
+  double end_time = 1.0;          // polynomial
+  double max_velocity = 0.1;      // trapezoidal
+  double max_acceleration = 1.0;  // trapezoidal
   std::vector<std::pair<double, double>> points;  // piecewise_linear: (t, value)
-  bool relative = false;         // piecewise_linear: values are offsets from the start value
+  bool relative = false;  // piecewise_linear: values are offsets from the start value
 };
 
 struct InitialConfig {
-  std::vector<double> q;   // joint angles; or tip + elbow
-  std::vector<double> qd;  // default zeros
-  std::vector<double> tip; // [x, y] for a 2-link arm
+  std::vector<double> q;           // joint angles; or tip + elbow
+  std::vector<double> qd;          // default zeros
+  std::vector<double> tip;         // [x, y] for a 2-link arm
   std::string elbow = "positive";  // sign of ψ for tip
 };
 
@@ -131,8 +131,8 @@ struct EventConfig {
 };
 
 struct MetricsConfig {
-  double final_window = 0.5;     // s, window of the steady-state error and drift
-  double settling_band = 1e-3;   // |y_d - y| band of the settling time (coordinate unit)
+  double final_window = 0.5;    // s, window of the steady-state error and drift
+  double settling_band = 1e-3;  // |y_d - y| band of the settling time (coordinate unit)
 };
 
 struct ExperimentConfig {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "passivearm/controller.hpp"
-#include "passivearm/feedback_options.hpp"
 #include "passivearm/experiments/config.hpp"
 #include "passivearm/experiments/yaml_reader.hpp"
+#include "passivearm/feedback_options.hpp"
 #include "passivearm/operational_coordinates.hpp"
 #include "passivearm/sim/digital_loop.hpp"
 
@@ -38,7 +38,7 @@ class Experiment {
   const IndexList& controlled() const { return controlled_; }
   const IndexList& compensating() const { return compensating_; }
 
- // Goal joint angles of a point-to-point experiment (empty otherwise).
+  // Goal joint angles of a point-to-point experiment (empty otherwise).
   const Vector& goal() const { return goal_; }
 
  private:

@@ -1,10 +1,9 @@
 // Summary metrics of a run (docs/results.md gives the definitions with their units).
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "passivearm/sim/recording.hpp"
 #include "passivearm/types.hpp"
@@ -12,8 +11,8 @@
 namespace passivearm::experiments {
 
 struct Metrics {
-  double final_window = 0.5;   // s
-  double settling_band = 1e-3; // coordinate unit
+  double final_window = 0.5;    // s
+  double settling_band = 1e-3;  // coordinate unit
   std::vector<std::string> controlled, compensating, joints;
   // Per controlled coordinate: mean |y_d - y| over the final window, from the measured and from
   // the true coordinate.

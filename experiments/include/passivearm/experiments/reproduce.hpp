@@ -12,7 +12,7 @@ struct ReproduceOptions {
   std::string configs_dir;  // empty: the shipped experiments/configs
   bool plots = true;        // call the plotting script (Debian's /usr/bin/python3)
   bool overwrite = false;
-  int repetitions = 100;    // point-to-point repeatability runs
+  int repetitions = 100;  // point-to-point repeatability runs
 };
 
 // The config names of the paper set, in report order.

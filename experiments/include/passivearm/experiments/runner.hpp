@@ -20,7 +20,7 @@ struct RunOptions {
 struct RunReport {
   std::string config_path;
   std::string output_path;
-  std::string status;   // "ok" or why the run stopped
+  std::string status;  // "ok" or why the run stopped
   std::string message;
   Metrics metrics;
   double wall_seconds = 0.0;

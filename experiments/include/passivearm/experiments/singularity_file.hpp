@@ -9,11 +9,12 @@
 namespace passivearm::experiments {
 
 struct SingularityCommand {
-  std::string config;     // experiment config (robot, controller.model, coordinates, initial); empty: the paper's arm
-  std::string output;     // .h5 file
-  int grid = 241;         // joint-space points per axis (workspace: 201)
+  std::string config;  // experiment config (robot, controller.model, coordinates, initial); empty:
+                       // the paper's arm
+  std::string output;  // .h5 file
+  int grid = 241;      // joint-space points per axis (workspace: 201)
   bool overwrite = false;
-  bool plot = true;       // also <output without .h5>.png via the plotting script
+  bool plot = true;  // also <output without .h5>.png via the plotting script
 };
 
 // Computes and writes the maps; returns 0. Bad input throws.

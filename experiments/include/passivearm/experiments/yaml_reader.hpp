@@ -2,13 +2,13 @@
 // and every error names the file, the line and the key path ("controller.pole").
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "passivearm/error.hpp"
 
@@ -17,8 +17,7 @@ namespace passivearm::experiments {
 // A bad config: the message is "FILE:LINE: PATH: expected X, got Y".
 class ConfigError : public InvalidInput {
  public:
-  ConfigError(const std::string& path, const std::string& message)
-      : InvalidInput(path, message) {}
+  ConfigError(const std::string& path, const std::string& message) : InvalidInput(path, message) {}
 };
 
 // Line numbers of every key read, by path, so that errors found later (when core objects are
