@@ -80,16 +80,18 @@ void Sensors::Measure(const Vector& q_true, const Vector& qd_true, Random& rng, 
       qd[i] = qd_true[i] + (vnoise_[i] > 0.0 ? vnoise_[i] * rng.Normal() : 0.0);
     }
   } else {
-    if (!started_) {
-      last_q_ = q;
-      velocity_.setZero(n_);
-    }
+    // Element by element: whole-vector copies of these bounded vectors trip a false
+    // -Wstringop-overflow in GCC 12.
     for (int i = 0; i < n_; ++i) {
+      if (!started_) {
+        last_q_[i] = q[i];
+        velocity_[i] = 0.0;
+      }
       const double raw = (q[i] - last_q_[i]) / sample_time_;
       velocity_[i] += alpha_ * (raw - velocity_[i]);
+      last_q_[i] = q[i];
+      qd[i] = velocity_[i];
     }
-    last_q_ = q;
-    qd = velocity_;
   }
   started_ = true;
 }
