@@ -17,15 +17,17 @@ void CheckPerJoint(const std::vector<double>& v, int n, const char* field, bool 
   }
 }
 
-Vector PerJoint(const std::vector<double>& v, int n) {
-  Vector out = Vector::Zero(n);
+// Fills `out` (size n) in place: returning a bounded vector by value trips a false
+// -Wstringop-overflow in GCC 12.
+void PerJoint(const std::vector<double>& v, int n, Vector& out) {
+  out.setZero(n);
   for (int i = 0; i < n; ++i) {
-    if (v.size() == 1)
+    if (v.size() == 1) {
       out[i] = v[0];
-    else if (static_cast<int>(v.size()) == n)
+    } else if (static_cast<int>(v.size()) == n) {
       out[i] = v[i];
+    }
   }
-  return out;
 }
 
 }  // namespace
@@ -56,11 +58,12 @@ Sensors::Sensors(int n, const SensorOptions& options, double sample_time)
     : n_(n), options_(options), sample_time_(sample_time) {
   options.Validate(n, sample_time);
   alpha_ = 1.0 - std::exp(-2.0 * M_PI * options.velocity_cutoff * sample_time);
-  const Vector counts = PerJoint(options.encoder_counts, n);
+  Vector counts;
+  PerJoint(options.encoder_counts, n, counts);
   step_.resize(n);
   for (int i = 0; i < n; ++i) step_[i] = counts[i] > 0.0 ? 2.0 * M_PI / counts[i] : 0.0;
-  noise_ = PerJoint(options.position_noise, n);
-  vnoise_ = PerJoint(options.velocity_noise, n);
+  PerJoint(options.position_noise, n, noise_);
+  PerJoint(options.velocity_noise, n, vnoise_);
   last_q_.setZero(n);
   velocity_.setZero(n);
 }
