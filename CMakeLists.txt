@@ -35,6 +35,7 @@ target_compile_options(passivearm_warnings INTERFACE -Wall -Wextra)
 set(PASSIVEARM_WARNINGS $<BUILD_INTERFACE:passivearm_warnings>)
 
 add_subdirectory(core)
+add_subdirectory(identification)
 add_subdirectory(experiments)
 
 if(PASSIVEARM_BUILD_TESTS)

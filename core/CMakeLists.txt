@@ -7,6 +7,7 @@ add_library(passivearm_core
   src/controller.cpp
   src/dynamics.cpp
   src/error.cpp
+  src/excitation.cpp
   src/feedback_options.cpp
   src/joint_space_controller.cpp
   src/link_states.cpp

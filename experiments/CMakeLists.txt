@@ -3,6 +3,7 @@
 add_library(passivearm_experiments
   src/config_yaml.cpp
   src/experiment.cpp
+  src/fit_command.cpp
   src/h5_writer.cpp
   src/metrics.cpp
   src/prediction.cpp
@@ -18,7 +19,7 @@ target_include_directories(passivearm_experiments PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(passivearm_experiments
-  PUBLIC passivearm::core ${PASSIVEARM_YAML}
+  PUBLIC passivearm::core passivearm::identification ${PASSIVEARM_YAML}
   PRIVATE hdf5::hdf5_cpp hdf5::hdf5 ${PASSIVEARM_WARNINGS})
 target_compile_definitions(passivearm_experiments PRIVATE
   PASSIVEARM_VERSION="${PROJECT_VERSION}"
@@ -28,7 +29,7 @@ target_compile_definitions(passivearm_experiments PRIVATE
   PASSIVEARM_PYTHON_DIR="${CMAKE_CURRENT_SOURCE_DIR}/python")
 
 add_executable(passivearm cli/main.cpp)
-target_link_libraries(passivearm PRIVATE passivearm::experiments CLI11::CLI11 ${PASSIVEARM_WARNINGS})
+target_link_libraries(passivearm PRIVATE passivearm::experiments CLI11::CLI11 hdf5::hdf5_cpp hdf5::hdf5 ${PASSIVEARM_WARNINGS})
 
 install(TARGETS passivearm_experiments EXPORT passivearmTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -20,6 +20,9 @@ passivearm_test(experiments_tests
   LIBS passivearm::experiments)
 target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments")
+passivearm_test(identification_tests
+  SOURCES identification/equation_error_test.cpp
+  LIBS passivearm::identification passivearm::experiments)
 passivearm_test(core_no_allocation_tests
   SOURCES core/no_allocation_test.cpp support/alloc_counter.cpp
   LIBS passivearm::core)
@@ -41,7 +44,7 @@ add_test(NAME experiments.python_reader
 # CLI smoke tests: every subcommand answers --help, runs, and maps errors to exit status 2.
 set(PA $<TARGET_FILE:passivearm>)
 set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-foreach(sub run reproduce singularity)
+foreach(sub run reproduce singularity fit)
   add_test(NAME cli.help_${sub} COMMAND ${PA} ${sub} --help)
   set_tests_properties(cli.help_${sub} PROPERTIES PASS_REGULAR_EXPRESSION "Usage|OPTIONS")
 endforeach()
@@ -64,3 +67,17 @@ add_test(NAME cli.unknown_option_exit_2 COMMAND ${CMAKE_COMMAND}
   -DCMD=${PA}|run|--no-such-option -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.singularity COMMAND ${PA} singularity -o ${CLI_WORK}/sing/paper.h5 --overwrite --grid 61)
 set_tests_properties(cli.singularity PROPERTIES PASS_REGULAR_EXPRESSION "2 choices")
+add_test(NAME cli.fit_log COMMAND ${PA} run ${PROJECT_SOURCE_DIR}/experiments/configs/excite_ideal.yaml
+                                   -o ${CLI_WORK}/fit --overwrite)
+add_test(NAME cli.fit COMMAND ${PA} fit ${CLI_WORK}/fit/excite_ideal.h5
+                               --model ${PROJECT_SOURCE_DIR}/experiments/configs/excite_ideal.yaml
+                               --params m2,D1,JM --cutoff 30 -o ${CLI_WORK}/fit/identified --overwrite)
+set_tests_properties(cli.fit PROPERTIES DEPENDS cli.fit_log PASS_REGULAR_EXPRESSION "model -> ")
+add_test(NAME cli.fit_not_identifiable_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|fit|${CLI_WORK}/fit/excite_ideal.h5|--model|${PROJECT_SOURCE_DIR}/experiments/configs/excite_ideal.yaml|--params|m1,m2,D1,JM|-o|${CLI_WORK}/fit/split
+  -DEXPECT=2 -DNO_FILE=${CLI_WORK}/fit/split.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.fit_not_identifiable_exit_2 PROPERTIES DEPENDS cli.fit_log PASS_REGULAR_EXPRESSION "not separately identifiable")
+add_test(NAME cli.fit_missing_dataset_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|fit|${CLI_WORK}/sing/paper.h5|--model|${PROJECT_SOURCE_DIR}/experiments/configs/excite_ideal.yaml
+  -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.fit_missing_dataset_exit_2 PROPERTIES DEPENDS cli.singularity PASS_REGULAR_EXPRESSION "schema")

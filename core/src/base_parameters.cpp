@@ -92,9 +92,15 @@ BaseParameterReport ReduceRegressor(const Eigen::MatrixXd& W, const std::vector<
   Eigen::MatrixXd Ws(W.rows(), nl);
   for (int k = 0; k < nl; ++k) Ws.col(k) = W.col(live[k]) / scale[live[k]];
 
+  if (nl == 0) {
+    // Nothing has an effect: no combination is identifiable.
+    rep.base_map = Eigen::MatrixXd::Zero(0, p);
+    rep.null_space = Eigen::MatrixXd::Identity(p, p);
+    return rep;
+  }
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Ws);
   qr.setThreshold(options.rank_tolerance);
-  const int rank = nl == 0 ? 0 : static_cast<int>(qr.rank());
+  const int rank = static_cast<int>(qr.rank());
   rep.rank = rank;
   const Eigen::MatrixXd R = qr.matrixR()
                                 .topLeftCorner(std::min<Eigen::Index>(nl, W.rows()), nl)

@@ -4,10 +4,12 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <H5Cpp.h>
 #include <cstdio>
 #include <iostream>
 
 #include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/fit_command.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
@@ -86,6 +88,22 @@ int main(int argc, char** argv) {
   bool no_plot = false;
   singularity->add_flag("--no-plot", no_plot, "Do not call the plotting script");
 
+  FitCommand fit;
+  CLI::App* fit_cmd = app.add_subcommand("fit", "Identify dynamic parameters from logs (equation error, Ceres)");
+  fit_cmd->add_option("LOG", fit.logs, "HDF5 logs (passivearm/1)")->required()->check(CLI::ExistingFile);
+  fit_cmd->add_option("--model", fit.model, "Experiment config or model YAML: geometry and fixed values")
+      ->required()
+      ->check(CLI::ExistingFile);
+  fit_cmd->add_option("--params", fit.params, "Rod-set parameters to fit (m1,m2,D1,JM,mt,...) or 'base'")
+      ->capture_default_str();
+  fit_cmd->add_option("--fix", fit.fix, "NAME=VALUE: hold a parameter at a value");
+  fit_cmd->add_option("--prior", fit.prior, "NAME=MEAN+-STD: a Gaussian prior");
+  fit_cmd->add_option("-o,--output", fit.output, "Output path without extension (.h5 and .yaml)")
+      ->capture_default_str();
+  fit_cmd->add_option("--cutoff", fit.cutoff, "Hz, zero-phase low-pass before differentiation")
+      ->capture_default_str();
+  fit_cmd->add_flag("--overwrite", fit.overwrite, "Replace existing outputs");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -94,6 +112,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return Run(configs, out, overwrite);
+    if (*fit_cmd) return RunFitCommand(fit);
     if (*singularity) {
       sing.plot = !no_plot;
       return RunSingularityCommand(sing);
@@ -111,6 +130,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "passivearm: failed: %s\n", e.what());
+    return 1;
+  } catch (const H5::Exception& e) {
+    std::fprintf(stderr, "passivearm: HDF5 failed: %s\n", e.getDetailMsg().c_str());
     return 1;
   }
   return 0;

@@ -229,8 +229,13 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
 
   YamlMap ctrl = m.GetMap("controller");
   c.controller.type =
-      ctrl.GetChoice("type", "operational", {"operational", "joint_space", "point_to_point"});
+      ctrl.GetChoice("type", "operational", {"operational", "joint_space", "point_to_point", "excitation"});
   const bool ptp = c.controller.type == "point_to_point";
+  const bool excitation = c.controller.type == "excitation";
+  if (excitation) {
+    c.controller.excitation_amplitude = ctrl.GetDoubles("excitation_amplitude", c.controller.excitation_amplitude);
+    c.controller.excitation_frequencies = ctrl.GetDoubles("excitation_frequencies", c.controller.excitation_frequencies);
+  }
   if (ctrl.Has("model")) c.controller.model = ReadRobot(ctrl.GetMap("model"), base_dir);
   c.controller.coordinates = ctrl.GetStrings("coordinates", {});
   c.controller.controlled = ctrl.GetStrings("controlled", c.controller.type == "operational"
@@ -307,12 +312,12 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   act.Finish();
 
   for (auto& pm : m.GetMapList("reference")) c.reference.push_back(ReadProfile(pm));
-  if (ptp && !c.reference.empty()) {
+  if ((ptp || excitation) && !c.reference.empty()) {
     m.Fail("reference",
-           "expected no reference for point_to_point (the plan is the reference), got " +
+           "expected no reference for " + c.controller.type + " control, got " +
                std::to_string(c.reference.size()) + " profiles");
   }
-  if (!ptp && c.reference.empty())
+  if (!ptp && !excitation && c.reference.empty())
     m.Fail("reference", "expected one profile per controlled coordinate, got none");
 
   YamlMap init = m.GetMap("initial");
@@ -519,6 +524,12 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   e << YAML::Key << "return_threshold" << YAML::Value << c.controller.return_threshold;
   e << YAML::Key << "replan_time" << YAML::Value << c.controller.replan_time;
   e << YAML::Key << "predict" << YAML::Value << c.controller.predict;
+  if (c.controller.type == "excitation") {
+    e << YAML::Key << "excitation_amplitude" << YAML::Value;
+    EmitDoubles(e, c.controller.excitation_amplitude);
+    e << YAML::Key << "excitation_frequencies" << YAML::Value;
+    EmitDoubles(e, c.controller.excitation_frequencies);
+  }
   if (c.controller.type == "point_to_point") {
     const PointToPointConfig& p = c.controller.ptp;
     if (!p.goal.empty()) {

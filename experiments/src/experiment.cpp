@@ -5,6 +5,7 @@
 #include "passivearm/brake_engaged_controller.hpp"
 #include "passivearm/joint_space_controller.hpp"
 #include "passivearm/operational_controller.hpp"
+#include "passivearm/excitation.hpp"
 #include "passivearm/point_to_point.hpp"
 #include "passivearm/singularity_guard.hpp"
 
@@ -173,7 +174,7 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
                       std::to_string(i + 1));
     }
   }
-  const bool joint_space = c.controller.type == "joint_space" || ptp;
+  const bool joint_space = c.controller.type == "joint_space" || ptp || c.controller.type == "excitation";
   if (joint_space) {
     coordinates_ = std::make_unique<OperationalCoordinates>(
         OperationalCoordinates::JointAngles(controller_model_));
@@ -242,6 +243,20 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
     for (int i = 0; i < n; ++i) goal_[i] = o.goal[i];
     released_ = std::move(law);
     controlled_ = controller_model_.active_joints();
+  } else if (c.controller.type == "excitation") {
+    ExcitationController::Options o;
+    o.amplitude = c.controller.excitation_amplitude;
+    o.frequencies = c.controller.excitation_frequencies;
+    released_ = InSection(source, "controller", [&] {
+      return std::make_unique<ExcitationController>(controller_model_, o);
+    });
+    controlled_ = controller_model_.active_joints();
+    std::vector<BrakePhase> phases;
+    for (size_t k = 0; k < c.brakes.size(); ++k) {
+      phases.push_back({c.brakes[k].time, JointNames(c.brakes[k].engaged, plant_model_,
+                                                     "brakes[" + std::to_string(k) + "].engaged", source)});
+    }
+    schedule = InSection(source, "", [&] { return BrakeSchedule(phases, passive); });
   } else {
     BuildLaws(c, source, q0, p0, FeedbackInto, passive, schedule);
   }

@@ -101,6 +101,18 @@ H5::DataSet Write(H5::Group& loc, const std::string& name, const H5::PredType& m
   return ds;
 }
 
+H5::DataSet WriteMatrix(H5::Group& loc, const std::string& name, const double* data, hsize_t rows,
+                        hsize_t cols, const std::string& units) {
+  hsize_t dims[2] = {rows, cols};
+  H5::DataSpace space(2, dims);
+  H5::DSetCreatPropList props;
+  H5Pset_obj_track_times(props.getId(), false);
+  H5::DataSet ds = loc.createDataSet(name, H5::PredType::IEEE_F64LE, space, props);
+  if (rows * cols > 0) ds.write(data, H5::PredType::NATIVE_DOUBLE);
+  StringAttribute(ds, "units", units);
+  return ds;
+}
+
 H5::DataSet WriteDoubles(H5::Group& loc, const std::string& name, const double* data, hsize_t rows,
                          hsize_t cols, const std::string& units) {
   return Write(loc, name, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE, data, rows, cols,

@@ -63,7 +63,8 @@ struct PointToPointConfig {
 };
 
 struct ControllerConfig {
-  std::string type = "operational";             // operational | joint_space | point_to_point
+  // operational | joint_space | point_to_point | excitation
+  std::string type = "operational";
   std::optional<RobotConfig> model;             // the model of eq. 14; defaults to the robot
   std::vector<std::string> coordinates;         // p; empty: x, y (, theta, q1, ...)
   std::vector<std::string> controlled = {"y"};  // y (operational) or ψ (joint_space)
@@ -81,6 +82,9 @@ struct ControllerConfig {
   double return_threshold = 0.15;           // measure above which a switch is undone
   double replan_time = 0.5;                 // s
   bool predict = true;                      // simulate the model first and warn
+  // type: excitation (identification logs): open-loop multi-sine torque.
+  std::vector<double> excitation_amplitude = {1.0};
+  std::vector<double> excitation_frequencies = {0.3, 0.7, 1.3, 2.1, 3.4};
 };
 
 struct SensorConfig {

@@ -1,0 +1,26 @@
+// `passivearm fit`: equation-error identification from logs (identification/equation_error.hpp),
+// with its HDF5 result and a model YAML that an experiment config can name as
+// controller.model: {model_file: ...}.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace passivearm::experiments {
+
+struct FitCommand {
+  std::vector<std::string> logs;   // HDF5 logs (passivearm/1 layout)
+  std::string model;               // experiment config or model YAML: geometry and fixed values
+  std::string params = "m1,m2,D1,JM";  // rod-set names, or "base" (standard set, base combinations)
+  std::vector<std::string> fix;    // NAME=VALUE
+  std::vector<std::string> prior;  // NAME=MEAN+-STD
+  std::string output = "out/fit";  // writes OUTPUT.h5 and OUTPUT.yaml
+  double cutoff = 8.0;             // Hz, zero-phase low-pass
+  bool overwrite = false;
+};
+
+// Returns the exit status: 0 fitted; 2 bad input, or parameters that the data cannot separate
+// (the report says which combinations can be identified and asks for --fix or --prior).
+int RunFitCommand(const FitCommand& command);
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,183 @@
+#include "passivearm/experiments/fit_command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "h5_writer.hpp"
+#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/result_file.hpp"
+#include "passivearm/experiments/runner.hpp"
+#include "passivearm/identification/equation_error.hpp"
+
+namespace passivearm::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+using identification::FitResult;
+
+std::vector<std::string> Split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, sep);) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+// The paper writes J_M for joint 1's rotor: accept JM for JM1, D for D1.
+std::string Canonical(const std::string& name) {
+  if (name == "JM") return "JM1";
+  if (name == "D") return "D1";
+  return name;
+}
+
+double ParseNumber(const std::string& text, const std::string& field) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) ThrowExpected(field, "a number", "'" + text + "'");
+  return v;
+}
+
+RobotConfig LoadModel(const std::string& path) {
+  const YAML::Node root = LoadYamlFile(path);
+  if (root.IsMap() && root["model"]) return LoadRobotFile(path);
+  const LoadedConfig lc = LoadExperimentFile(path);
+  return lc.config.controller.model ? *lc.config.controller.model : lc.config.robot;
+}
+
+identification::IdentificationLog ToLog(const std::string& path) {
+  const LogData d = ReadLog(path);
+  identification::IdentificationLog log;
+  log.name = path;
+  log.time = d.time;
+  log.q = d.measured_q;
+  log.tau = d.tau;
+  log.brake = d.brake;
+  return log;
+}
+
+void WriteFit(const std::string& path, const FitResult& r, const std::string& set_name,
+              const std::vector<std::string>& logs, bool overwrite) {
+  h5::AtomicFile file(path, overwrite);
+  H5::Group root = file.Root();
+  h5::StringAttribute(root, "schema", "passivearm-fit/1");
+  h5::StringAttribute(root, "version", Version());
+  h5::StringAttribute(root, "status", identification::ToString(r.status));
+  h5::StringAttribute(root, "message", r.message);
+  h5::StringAttribute(root, "parametrization", set_name);
+  h5::StringAttribute(root, "report", r.Report());
+  h5::StringListAttribute(root, "logs", logs);
+  h5::StringListAttribute(root, "names", r.names);
+  H5::Group g = file.MakeGroup("/estimates");
+  h5::WriteDoubles(g, "value", r.estimate.data(), r.estimate.size(), 0, "SI, per name");
+  h5::WriteDoubles(g, "std", r.stddev.data(), r.stddev.size(), 0, "SI, per name");
+  const RowMatrix cov = r.covariance, corr = r.correlation;
+  h5::WriteMatrix(g, "covariance", cov.data(), cov.rows(), cov.cols(), "SI");
+  h5::WriteMatrix(g, "correlation", corr.data(), corr.rows(), corr.cols(), "1");
+  H5::Group id = file.MakeGroup("/identifiability");
+  h5::IntAttribute(id, "rank", r.identifiability.rank);
+  h5::NumberAttribute(id, "condition_number", r.identifiability.condition_number);
+  std::vector<std::string> combos;
+  for (const auto& c : r.identifiability.base) combos.push_back(c.ToString());
+  h5::StringListAttribute(id, "combinations", combos);
+  h5::WriteDoubles(id, "combination_value", r.combination_value.data(), r.combination_value.size(), 0, "SI");
+  h5::WriteDoubles(id, "combination_std", r.combination_std.data(), r.combination_std.size(), 0, "SI");
+  const RowMatrix ns = r.identifiability.null_space;
+  h5::WriteMatrix(id, "null_space", ns.data(), ns.rows(), ns.cols(), "1 (rows: names)");
+  H5::Group res = file.MakeGroup("/residuals");
+  h5::WriteDoubles(res, "weighted", r.residuals.data(), r.residuals.size(), 0, "1");
+  for (const auto& [k, v] : r.residual_rms) h5::NumberAttribute(res, "rms_" + k, v);
+  h5::NumberAttribute(res, "variance_inflation", r.inflation);
+  file.Commit();
+}
+
+}  // namespace
+
+int RunFitCommand(const FitCommand& cmd) {
+  if (cmd.logs.empty()) throw InvalidInput("LOG", "expected at least one log, got none");
+  const RobotConfig robot = LoadModel(cmd.model);
+  const Model model = Model::FromDescription(robot.chain);
+  std::vector<identification::IdentificationLog> logs;
+  for (const auto& path : cmd.logs) logs.push_back(ToLog(path));
+  const bool base = cmd.params == "base";
+  const Parametrization set = base ? StandardSet(model.dof()) : RodStructuredSet(model);
+  Eigen::VectorXd values = base ? Eigen::VectorXd(model.theta()) : RodParametersOf(robot.chain);
+  identification::EquationErrorOptions o;
+  o.filter.cutoff = cmd.cutoff;
+  o.free = base ? set.names : std::vector<std::string>{};
+  if (!base) {
+    for (const auto& name : Split(cmd.params, ',')) o.free.push_back(Canonical(name));
+  }
+  for (const std::string& f : cmd.fix) {
+    const auto eq = f.find('=');
+    if (eq == std::string::npos) ThrowExpected("--fix", "NAME=VALUE", "'" + f + "'");
+    const std::string name = Canonical(f.substr(0, eq));
+    const int k = set.IndexOf(name);
+    if (k < 0) ThrowExpected("--fix", "a parameter name of the " + set.name + " set", "'" + name + "'");
+    values[k] = ParseNumber(f.substr(eq + 1), "--fix " + name);
+    o.free.erase(std::remove(o.free.begin(), o.free.end(), name), o.free.end());
+  }
+  for (const std::string& p : cmd.prior) {
+    const auto eq = p.find('='), pm = p.find("+-");
+    if (eq == std::string::npos || pm == std::string::npos || pm < eq) {
+      ThrowExpected("--prior", "NAME=MEAN+-STD", "'" + p + "'");
+    }
+    const std::string name = Canonical(p.substr(0, eq));
+    o.priors[name] = {ParseNumber(p.substr(eq + 1, pm - eq - 1), "--prior " + name),
+                      ParseNumber(p.substr(pm + 2), "--prior " + name)};
+  }
+  const FitResult r = identification::FitEquationError(model, set, values, logs, o);
+  std::printf("%s", r.Report().c_str());
+  if (r.status == identification::FitStatus::kSolverFailure) {
+    std::fprintf(stderr, "passivearm: fit failed: %s\n", r.message.c_str());
+    return 1;
+  }
+  if (r.status == identification::FitStatus::kNotIdentifiable && !base) {
+    std::fprintf(stderr, "passivearm: %s\n", r.message.c_str());
+    return 2;
+  }
+  WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, cmd.overwrite);
+  std::printf("fit -> %s.h5\n", cmd.output.c_str());
+  if (!base) {
+    RobotConfig fitted = robot;
+    const int n = model.dof();
+    for (int i = 0; i < n; ++i) {
+      const double ic = fitted.chain.links[i].inertia_com.value_or(
+          fitted.chain.links[i].mass * fitted.chain.links[i].length * fitted.chain.links[i].length / 12.0);
+      const double scale = fitted.chain.links[i].mass > 0 ? r.full[i] / fitted.chain.links[i].mass : 1.0;
+      fitted.chain.links[i].mass = r.full[i];
+      fitted.chain.links[i].inertia_com = fitted.chain.links[i].inertia_com ? ic * scale : fitted.chain.links[i].inertia_com;
+      fitted.chain.joints[i].rotor_inertia = r.full[n + i];
+      fitted.chain.joints[i].viscous = r.full[2 * n + i];
+      fitted.chain.joints[i].coulomb = r.full[3 * n + i];
+    }
+    fitted.chain.tip_mass = r.full[4 * n];
+    fitted.model_file.clear();
+    const std::string yaml_path = cmd.output + ".yaml";
+    if (fs::exists(yaml_path) && !cmd.overwrite) {
+      throw InvalidInput("output", yaml_path + ": expected a new file (or --overwrite), got an existing one");
+    }
+    std::ostringstream os;
+    os << "# Identified by passivearm fit (equation error, " << set.name << " set) from:\n";
+    for (const auto& l : cmd.logs) os << "#   " << l << "\n";
+    os << "# Use it with:  controller: {model: {model_file: " << fs::path(yaml_path).filename().string() << "}}\n";
+    os << "parametrization: " << set.name << "\n";
+    os << "identified:\n";
+    for (size_t k = 0; k < r.names.size(); ++k) {
+      os << "  " << r.names[k] << ": {value: " << r.estimate[k] << ", std: " << r.stddev[k] << "}\n";
+    }
+    YAML::Emitter e;
+    e.SetDoublePrecision(15);
+    e << YAML::BeginMap << YAML::Key << "model" << YAML::Value << YAML::Load(EmitRobot(fitted)) << YAML::EndMap;
+    os << e.c_str() << "\n";
+    const std::string tmp = yaml_path + ".tmp";
+    std::ofstream(tmp) << os.str();
+    fs::rename(tmp, yaml_path);
+    std::printf("model -> %s\n", yaml_path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,17 @@
+# passivearm::identification — offline fits of θ from logs (Ceres). Uses core only.
+add_library(passivearm_identification
+  src/equation_error.cpp
+  src/log.cpp
+  src/regression_rows.cpp
+)
+add_library(passivearm::identification ALIAS passivearm_identification)
+set_target_properties(passivearm_identification PROPERTIES EXPORT_NAME identification)
+target_include_directories(passivearm_identification PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(passivearm_identification PUBLIC passivearm::core
+  PRIVATE Ceres::ceres ${PASSIVEARM_WARNINGS})
+install(TARGETS passivearm_identification EXPORT passivearmTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/passivearm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,131 @@
+// Equation-error identification on simulated logs with known parameters.
+#include "passivearm/identification/equation_error.hpp"
+
+#include <gtest/gtest.h>
+
+#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/reproduce.hpp"
+
+namespace passivearm::identification {
+namespace {
+
+using experiments::DefaultConfigsDir;
+using experiments::LoadedConfig;
+using experiments::LoadExperimentFile;
+
+IdentificationLog Simulated(const std::string& name) {
+  const LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/" + name + ".yaml");
+  experiments::Experiment e(lc.config, lc.source);
+  Recording rec;
+  EXPECT_EQ(e.Run(rec).status, "ok");
+  IdentificationLog log;
+  log.name = name;
+  log.time = rec.time;
+  log.q = rec.measured_q;
+  log.tau = rec.tau;
+  log.brake = rec.brake.cast<std::uint8_t>();
+  return log;
+}
+
+struct PaperSet {
+  Model model = Model::FromDescription(PaperArm());
+  Parametrization set = RodStructuredSet(model);
+  Eigen::VectorXd values = RodParametersOf(PaperArm());
+};
+
+TEST(EquationError, NoiseFreeLogRecoversTheRodParameters) {
+  const PaperSet s;
+  EquationErrorOptions o;
+  o.free = {"m2", "D1", "JM1"};
+  o.filter.cutoff = 30.0;
+  Eigen::VectorXd start = s.values;
+  start[s.set.IndexOf("m2")] = 1.4;  // the fit must not depend on the values it starts from
+  start[s.set.IndexOf("D1")] = 1.0;
+  const FitResult r = FitEquationError(s.model, s.set, start, {Simulated("excite_ideal")}, o);
+  ASSERT_EQ(r.status, FitStatus::kOk) << r.message;
+  EXPECT_NEAR(r.estimate[0], 1.0, 5e-3);   // m2
+  EXPECT_NEAR(r.estimate[1], 2.2, 2.2e-3); // D1
+  EXPECT_NEAR(r.estimate[2], 0.24, 1.2e-3);  // JM1
+  EXPECT_EQ(r.identifiability.rank, 3);
+  EXPECT_GT(r.stddev.minCoeff(), 0.0);
+}
+
+TEST(EquationError, M1AndJMAreNotSeparatedWithoutAPrior) {
+  const PaperSet s;
+  EquationErrorOptions o;
+  o.free = {"m1", "m2", "D1", "JM1"};
+  o.filter.cutoff = 30.0;
+  const std::vector<IdentificationLog> logs = {Simulated("excite_ideal")};
+  const FitResult r = FitEquationError(s.model, s.set, s.values, logs, o);
+  EXPECT_EQ(r.status, FitStatus::kNotIdentifiable);
+  EXPECT_NE(r.message.find("--fix"), std::string::npos);
+  EXPECT_EQ(r.identifiability.rank, 3);
+  // The combination J_M + m1 L²/3 (in whichever normalisation) has the true value.
+  bool found = false;
+  for (size_t k = 0; k < r.identifiability.base.size(); ++k) {
+    const auto& terms = r.identifiability.base[k].terms;
+    if (terms.size() != 2) continue;
+    found = true;
+    double m1_coef = 0, jm_coef = 0;
+    for (const auto& [name, c] : terms) (name == "m1" ? m1_coef : jm_coef) = c;
+    EXPECT_NEAR(m1_coef / jm_coef, 0.03, 1e-9);
+    EXPECT_NEAR(r.combination_value[k] / (jm_coef * 0.24 + m1_coef * 2.0), 1.0, 5e-3);
+    EXPECT_GT(r.combination_std[k], 0.0);
+  }
+  EXPECT_TRUE(found);
+  // The report never prints estimates of the split.
+  EXPECT_EQ(r.Report().find("estimates"), std::string::npos);
+  // A prior on J_M resolves it.
+  o.priors["JM1"] = {0.24, 0.001};
+  const FitResult p = FitEquationError(s.model, s.set, s.values, logs, o);
+  ASSERT_EQ(p.status, FitStatus::kOk) << p.message;
+  EXPECT_NEAR(p.estimate[0], 2.0, 0.1);  // m1, through the combination
+}
+
+TEST(EquationError, TipPayloadInTheRodSet) {
+  const PaperSet s;
+  EquationErrorOptions o;
+  o.free = {"mt", "m2", "D1", "JM1"};
+  o.filter.cutoff = 30.0;
+  const FitResult r = FitEquationError(s.model, s.set, s.values, {Simulated("excite_tipload")}, o);
+  ASSERT_EQ(r.status, FitStatus::kOk) << r.message;
+  EXPECT_NEAR(r.estimate[0], 0.5, 0.025);  // within 5%
+}
+
+TEST(EquationError, BadLogsAreRejectedWithAMessage) {
+  const PaperSet s;
+  EquationErrorOptions o;
+  o.free = {"m2"};
+  IdentificationLog good = Simulated("excite_ideal");
+  IdentificationLog nan = good;
+  nan.q(100, 1) = std::nan("");
+  EXPECT_THROW(FitEquationError(s.model, s.set, s.values, {nan}, o), InvalidInput);
+  IdentificationLog short_tau = good;
+  short_tau.tau.conservativeResize(good.tau.rows() - 5, Eigen::NoChange);
+  EXPECT_THROW(FitEquationError(s.model, s.set, s.values, {short_tau}, o), InvalidInput);
+  IdentificationLog backwards = good;
+  backwards.time[50] = backwards.time[49];
+  EXPECT_THROW(FitEquationError(s.model, s.set, s.values, {backwards}, o), InvalidInput);
+  // No excitation at all: the arm at rest says nothing about m2.
+  IdentificationLog still = good;
+  for (Eigen::Index k = 0; k < still.q.rows(); ++k) still.q.row(k) = good.q.row(0);
+  still.tau.setZero();
+  const FitResult r = FitEquationError(s.model, s.set, s.values, {still}, o);
+  EXPECT_EQ(r.status, FitStatus::kNotIdentifiable);
+  EXPECT_THROW(FitEquationError(s.model, s.set, s.values, {good}, EquationErrorOptions{}), InvalidInput);
+}
+
+TEST(ZeroPhaseLowPass, PassesSlowSignalsWithoutLag) {
+  const int N = 2000;
+  const double T = 0.002;
+  Eigen::VectorXd x(N);
+  for (int k = 0; k < N; ++k) x[k] = std::sin(2 * M_PI * 1.0 * k * T);
+  const Eigen::VectorXd y = ZeroPhaseLowPass(x, 30.0, T);
+  EXPECT_LT((y - x).segment(100, N - 200).cwiseAbs().maxCoeff(), 1e-4);  // no phase lag
+  for (int k = 0; k < N; ++k) x[k] = std::sin(2 * M_PI * 120.0 * k * T);
+  EXPECT_LT(ZeroPhaseLowPass(x, 10.0, T).segment(100, N - 200).cwiseAbs().maxCoeff(), 1e-3);
+}
+
+}  // namespace
+}  // namespace passivearm::identification
