@@ -2,6 +2,7 @@
 add_library(passivearm_identification
   src/equation_error.cpp
   src/log.cpp
+  src/output_error.cpp
   src/regression_rows.cpp
 )
 add_library(passivearm::identification ALIAS passivearm_identification)

@@ -102,6 +102,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   fit_cmd->add_option("--cutoff", fit.cutoff, "Hz, zero-phase low-pass before differentiation")
       ->capture_default_str();
+  fit_cmd->add_option("--method", fit.method, "equation, or output (multiple shooting, from equation)")
+      ->capture_default_str();
   fit_cmd->add_flag("--overwrite", fit.overwrite, "Replace existing outputs");
 
   try {

@@ -10,6 +10,7 @@
 #include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/identification/equation_error.hpp"
+#include "passivearm/identification/output_error.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -128,7 +129,20 @@ int RunFitCommand(const FitCommand& cmd) {
     o.priors[name] = {ParseNumber(p.substr(eq + 1, pm - eq - 1), "--prior " + name),
                       ParseNumber(p.substr(pm + 2), "--prior " + name)};
   }
-  const FitResult r = identification::FitEquationError(model, set, values, logs, o);
+  if (cmd.method != "equation" && cmd.method != "output") {
+    ThrowExpected("--method", "equation or output", "'" + cmd.method + "'");
+  }
+  FitResult r = identification::FitEquationError(model, set, values, logs, o);
+  if (cmd.method == "output" && r.status == identification::FitStatus::kOk && !base) {
+    std::printf("%s", r.Report().c_str());
+    const FitResult oe = identification::FitOutputError(model, set, r.full, logs, o, {});
+    std::printf("output error (multiple shooting) from the equation-error estimate: %s\n", oe.message.c_str());
+    FitResult merged = oe;
+    merged.identifiability = r.identifiability;
+    merged.combination_value = r.combination_value;
+    merged.combination_std = r.combination_std;
+    r = merged;
+  }
   std::printf("%s", r.Report().c_str());
   if (r.status == identification::FitStatus::kSolverFailure) {
     std::fprintf(stderr, "passivearm: fit failed: %s\n", r.message.c_str());
@@ -160,7 +174,7 @@ int RunFitCommand(const FitCommand& cmd) {
       throw InvalidInput("output", yaml_path + ": expected a new file (or --overwrite), got an existing one");
     }
     std::ostringstream os;
-    os << "# Identified by passivearm fit (equation error, " << set.name << " set) from:\n";
+    os << "# Identified by passivearm fit (" << cmd.method << " error, " << set.name << " set) from:\n";
     for (const auto& l : cmd.logs) os << "#   " << l << "\n";
     os << "# Use it with:  controller: {model: {model_file: " << fs::path(yaml_path).filename().string() << "}}\n";
     os << "parametrization: " << set.name << "\n";

@@ -281,7 +281,7 @@ std::string FitResult::Report() const {
   } else {
     os << message << "\n";
   }
-  os << "residual rms per row (N m):";
+  os << "residual rms (torque rows N m, angles rad):";
   for (const auto& [k, v] : residual_rms) {
     std::snprintf(buf, sizeof(buf), " %s %.3g", k.c_str(), v);
     os << buf;

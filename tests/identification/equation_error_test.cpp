@@ -129,3 +129,26 @@ TEST(ZeroPhaseLowPass, PassesSlowSignalsWithoutLag) {
 
 }  // namespace
 }  // namespace passivearm::identification
+
+#include "passivearm/identification/output_error.hpp"
+
+namespace passivearm::identification {
+namespace {
+
+TEST(OutputError, NoiseFreeLogToHighAccuracyFromTheEquationErrorStart) {
+  const PaperSet s;
+  EquationErrorOptions o;
+  o.free = {"m2", "D1", "JM1"};
+  o.filter.cutoff = 30.0;
+  const std::vector<IdentificationLog> logs = {Simulated("excite_ideal")};
+  const FitResult ee = FitEquationError(s.model, s.set, s.values, logs, o);
+  ASSERT_EQ(ee.status, FitStatus::kOk);
+  const FitResult oe = FitOutputError(s.model, s.set, ee.full, logs, o, OutputErrorOptions{});
+  ASSERT_EQ(oe.status, FitStatus::kOk) << oe.message;
+  EXPECT_NEAR(oe.estimate[0] / 1.0, 1.0, 1e-6);
+  EXPECT_NEAR(oe.estimate[1] / 2.2, 1.0, 1e-6);
+  EXPECT_NEAR(oe.estimate[2] / 0.24, 1.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace passivearm::identification

@@ -15,6 +15,7 @@ struct FitCommand {
   std::vector<std::string> fix;    // NAME=VALUE
   std::vector<std::string> prior;  // NAME=MEAN+-STD
   std::string output = "out/fit";  // writes OUTPUT.h5 and OUTPUT.yaml
+  std::string method = "equation";  // equation | output (output error, started from equation)
   double cutoff = 8.0;             // Hz, zero-phase low-pass
   bool overwrite = false;
 };

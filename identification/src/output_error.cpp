@@ -1,0 +1,229 @@
+#include "passivearm/identification/output_error.hpp"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+#include <memory>
+
+#include "passivearm/dynamics.hpp"
+#include "passivearm/error.hpp"
+
+namespace passivearm::identification {
+namespace {
+
+struct Window {
+  const IdentificationLog* log;
+  int begin, end;      // samples [begin, end]
+  JointMask locked;
+};
+
+// Residuals of one window: simulated minus measured angles at every sample after the first.
+class WindowResiduals final : public ceres::CostFunction {
+ public:
+  WindowResiduals(const Model& model, const Parametrization& set, const Window& w, double substep)
+      : model_(model), set_(set), w_(w), substep_(substep) {
+    n_ = model.dof();
+    set_num_residuals((w.end - w.begin) * n_);
+    mutable_parameter_block_sizes()->push_back(set.size());
+    mutable_parameter_block_sizes()->push_back(2 * n_);
+  }
+
+  bool Simulate(const double* pi, const double* x0, double* residuals) const {
+    Eigen::Map<const Eigen::VectorXd> p(pi, set_.size());
+    const Eigen::VectorXd theta = set_.ToStandard(p);
+    for (int k = 0; k < theta.size(); ++k) {
+      if (!std::isfinite(theta[k])) return false;
+    }
+    const Model m = model_.WithTheta(theta);
+    Vector q(n_), qd(n_), u(n_), k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v, qq, vv;
+    for (int i = 0; i < n_; ++i) {
+      q[i] = x0[i];
+      qd[i] = ((w_.locked >> i) & 1u) ? 0.0 : x0[n_ + i];
+    }
+    auto acc = [&](const Vector& a, const Vector& b, Vector& out) { ForwardDynamics(m, a, b, u, w_.locked, out); };
+    for (int s = w_.begin; s < w_.end; ++s) {
+      for (int i = 0; i < n_; ++i) u[i] = model_.is_active(i) ? w_.log->tau(s, i) : 0.0;
+      const double T = w_.log->time[s + 1] - w_.log->time[s];
+      const int steps = std::max(1, static_cast<int>(std::ceil(T / substep_ - 1e-9)));
+      const double h = T / steps;
+      for (int k = 0; k < steps; ++k) {
+        acc(q, qd, k1v);
+        k1q = qd;
+        qq = q + 0.5 * h * k1q, vv = qd + 0.5 * h * k1v;
+        acc(qq, vv, k2v);
+        k2q = vv;
+        qq = q + 0.5 * h * k2q, vv = qd + 0.5 * h * k2v;
+        acc(qq, vv, k3v);
+        k3q = vv;
+        qq = q + h * k3q, vv = qd + h * k3v;
+        acc(qq, vv, k4v);
+        k4q = vv;
+        q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+        qd += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+      }
+      if (!q.allFinite() || !qd.allFinite()) return false;
+      for (int i = 0; i < n_; ++i) residuals[(s - w_.begin) * n_ + i] = q[i] - w_.log->q(s + 1, i);
+    }
+    return true;
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    if (!Simulate(parameters[0], parameters[1], residuals)) return false;
+    if (!jacobians) return true;
+    // Central differences, block by block.
+    const int R = num_residuals();
+    std::vector<double> plus(R), minus(R);
+    for (int b = 0; b < 2; ++b) {
+      if (!jacobians[b]) continue;
+      const int size = b == 0 ? set_.size() : 2 * n_;
+      std::vector<double> x(parameters[b], parameters[b] + size);
+      for (int j = 0; j < size; ++j) {
+        const double step = 1e-6 * std::max(1.0, std::abs(x[j]));
+        const double keep = x[j];
+        x[j] = keep + step;
+        const bool ok1 = b == 0 ? Simulate(x.data(), parameters[1], plus.data()) : Simulate(parameters[0], x.data(), plus.data());
+        x[j] = keep - step;
+        const bool ok2 = b == 0 ? Simulate(x.data(), parameters[1], minus.data()) : Simulate(parameters[0], x.data(), minus.data());
+        x[j] = keep;
+        if (!ok1 || !ok2) return false;
+        for (int r = 0; r < R; ++r) jacobians[b][r * size + j] = (plus[r] - minus[r]) / (2 * step);
+      }
+    }
+    return true;
+  }
+
+ private:
+  const Model& model_;
+  const Parametrization& set_;
+  Window w_;
+  double substep_;
+  int n_;
+};
+
+// Angle noise (rad) against which a prior is weighed in the output-error cost.
+constexpr double kPriorScale = 1e-4;
+
+class PriorResidual final : public ceres::CostFunction {
+ public:
+  PriorResidual(int index, int size, double mean, double std) : index_(index), mean_(mean), std_(std) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->push_back(size);
+  }
+  bool Evaluate(double const* const* x, double* r, double** jacobians) const override {
+    r[0] = kPriorScale * (x[0][index_] - mean_) / std_;
+    if (jacobians && jacobians[0]) {
+      for (int j = 0; j < parameter_block_sizes()[0]; ++j) jacobians[0][j] = j == index_ ? kPriorScale / std_ : 0.0;
+    }
+    return true;
+  }
+
+ private:
+  int index_;
+  double mean_, std_;
+};
+
+}  // namespace
+
+void OutputErrorOptions::Validate() const {
+  Require(std::isfinite(window) && window > 0.0, "window", "a time > 0 s", window);
+  Require(std::isfinite(substep) && substep > 0.0, "substep", "a step > 0 s", substep);
+  Require(max_iterations >= 1, "max_iterations", "at least 1", max_iterations);
+}
+
+FitResult FitOutputError(const Model& model, const Parametrization& base_set, const Eigen::VectorXd& start,
+                         const std::vector<IdentificationLog>& logs, const EquationErrorOptions& ee,
+                         const OutputErrorOptions& options) {
+  options.Validate();
+  ee.Validate();
+  const Parametrization set = SelectParameters(base_set, start, ee.free);
+  const int n = model.dof(), p = set.size();
+  // Windows inside brake segments.
+  std::vector<Window> windows;
+  for (const IdentificationLog& log : logs) {
+    log.Validate(n);
+    const int N = static_cast<int>(log.time.size());
+    int s = 0;
+    while (s < N - 1) {
+      int e = s;
+      while (e + 1 < N && log.brake.row(e + 1) == log.brake.row(s)) ++e;
+      JointMask locked = 0;
+      for (int i = 0; i < n; ++i) {
+        if (log.brake(s, i) && !model.is_active(i)) locked |= JointMask{1} << i;
+      }
+      for (int b = s; b < e;) {
+        int end = b;
+        while (end < e && log.time[end] - log.time[b] < options.window) ++end;
+        if (end - b >= 3) windows.push_back({&log, b, end, locked});
+        b = end;
+      }
+      s = e + 1;
+    }
+  }
+  Require(!windows.empty(), "log", "brake segments long enough for a shooting window", "none");
+  Eigen::VectorXd pi(p);
+  for (int k = 0; k < p; ++k) pi[k] = start[base_set.IndexOf(set.names[k])];
+  // Initial states from the measurements (central differences).
+  std::vector<std::vector<double>> states;
+  for (const Window& w : windows) {
+    std::vector<double> x(2 * n);
+    const int b = w.begin;
+    for (int i = 0; i < n; ++i) {
+      x[i] = w.log->q(b, i);
+      const int a = std::max(0, b - 1), c = b + 1;
+      x[n + i] = ((w.locked >> i) & 1u) ? 0.0 : (w.log->q(c, i) - w.log->q(a, i)) / (w.log->time[c] - w.log->time[a]);
+    }
+    states.push_back(x);
+  }
+  ceres::Problem problem;
+  for (size_t k = 0; k < windows.size(); ++k) {
+    problem.AddResidualBlock(new WindowResiduals(model, set, windows[k], options.substep), nullptr, pi.data(),
+                             states[k].data());
+  }
+  for (int k = 0; k < p; ++k) problem.SetParameterLowerBound(pi.data(), k, 0.0);
+  for (const auto& [name, prior] : ee.priors) {
+    const int k = set.IndexOf(name);
+    Require(k >= 0, "prior." + name, "a prior on a fitted parameter", name);
+    // (π_k - mean) / std in units of the angle residuals, taking their noise as kPriorScale.
+    auto* cost = new PriorResidual(k, p, prior.first, prior.second);
+    problem.AddResidualBlock(cost, nullptr, pi.data());
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = 1e-15;
+  so.parameter_tolerance = 1e-14;
+  so.gradient_tolerance = 1e-16;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  FitResult res;
+  res.names = set.names;
+  res.estimate = pi;
+  res.full = start;
+  for (int k = 0; k < p; ++k) res.full[base_set.IndexOf(set.names[k])] = pi[k];
+  res.rows = summary.num_residuals;
+  if (!summary.IsSolutionUsable()) {
+    res.status = FitStatus::kSolverFailure;
+    res.message = summary.message;
+    return res;
+  }
+  // Covariance of π (states marginalised), scaled by the residual variance.
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.null_space_rank = -1;
+  ceres::Covariance covariance(co);
+  res.covariance.setConstant(p, p, NAN);
+  std::vector<std::pair<const double*, const double*>> blocks = {{pi.data(), pi.data()}};
+  if (covariance.Compute(blocks, &problem)) covariance.GetCovarianceBlock(pi.data(), pi.data(), res.covariance.data());
+  const double sigma2 = 2.0 * summary.final_cost / std::max(1, summary.num_residuals - summary.num_effective_parameters);
+  res.covariance *= sigma2;
+  res.stddev = res.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  res.correlation = res.covariance;
+  for (int i = 0; i < p; ++i) {
+    for (int j = 0; j < p; ++j) res.correlation(i, j) = res.covariance(i, j) / (res.stddev[i] * res.stddev[j]);
+  }
+  res.residual_rms["angle"] = std::sqrt(2.0 * summary.final_cost / std::max(1, summary.num_residuals));
+  res.message = summary.BriefReport();
+  return res;
+}
+
+}  // namespace passivearm::identification
