@@ -12,6 +12,7 @@
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
+#include "passivearm/identification/equation_error.hpp"
 #include "passivearm/singularity_map.hpp"
 
 #ifndef PASSIVEARM_SOURCE_CONFIGS
@@ -150,6 +151,61 @@ int Reproduce(const ReproduceOptions& options) {
     }
   }
 
+  // Identification: fit a simulated tip-load excitation log, then the Fig. 5 steps with it.
+  std::string ident_md;
+  {
+    const LoadedConfig ex = LoadExperimentFile((fs::path(dir) / "excite_tipload.yaml").string());
+    Experiment e(ex.config, ex.source);
+    Recording rec;
+    e.Run(rec);
+    identification::IdentificationLog log;
+    log.name = "excite_tipload";
+    log.time = rec.time;
+    log.q = rec.measured_q;
+    log.tau = rec.tau;
+    log.brake = rec.brake.cast<std::uint8_t>();
+    const Model nominal = Model::FromDescription(ex.config.robot.chain);
+    identification::EquationErrorOptions o;
+    o.free = {"mt", "m2", "D1", "JM1"};
+    o.filter.cutoff = 30.0;
+    const Parametrization set = RodStructuredSet(nominal);
+    const identification::FitResult fit =
+        identification::FitEquationError(nominal, set, RodParametersOf(ex.config.robot.chain), {log}, o);
+    RobotConfig identified = ex.config.robot;
+    const int n = nominal.dof();
+    identified.chain.tip_mass = fit.full[4 * n];
+    for (int i = 0; i < n; ++i) {
+      identified.chain.links[i].mass = fit.full[i];
+      identified.chain.joints[i].rotor_inertia = fit.full[n + i];
+      identified.chain.joints[i].viscous = fit.full[2 * n + i];
+    }
+    char row[400];
+    ident_md += "## Identification (equation error) and the Fig. 5 steps with the identified model\n\n";
+    ident_md += "excite_tipload: multi-sine torque with brake segments, 0.5 kg at the tip of the plant, ideal sensors.\n\n";
+    ident_md += "| parameter | true | identified | std |\n|---|---|---|---|\n";
+    const double truth[] = {0.5, 1.0, 2.2, 0.24};
+    for (size_t k = 0; k < fit.names.size(); ++k) {
+      std::snprintf(row, sizeof(row), "| %s | %.4g | %.6g | %.2g |\n", fit.names[k].c_str(), truth[k], fit.estimate[k],
+                    fit.stddev[k]);
+      ident_md += row;
+    }
+    ident_md += "\n| run | controller model | rms error of the controlled coordinate | steady-state error |\n|---|---|---|---|\n";
+    for (const char* name : {"fig5a_tipload", "fig5b_tipload"}) {
+      LoadedConfig lc = LoadExperimentFile((fs::path(dir) / (std::string(name) + ".yaml")).string());
+      for (int variant = 0; variant < 2; ++variant) {
+        if (variant == 1) lc.config.controller.model = identified;
+        Experiment run(lc.config, lc.source);
+        Recording r2;
+        run.Run(r2);
+        const Metrics m = ComputeMetrics(r2, run.controlled(), run.compensating(), lc.config.metrics.final_window,
+                                         lc.config.metrics.settling_band);
+        std::snprintf(row, sizeof(row), "| %s | %s | %.4g mm | %.3g mm |\n", name, variant ? "identified" : "nominal",
+                      m.rms_tracking_error[0] * 1e3, m.steady_state_error_true[0] * 1e3);
+        ident_md += row;
+      }
+    }
+  }
+
   bool plotted = false;
   if (options.plots) {
     std::string cmd = "/usr/bin/python3 '" + std::string(PASSIVEARM_PLOT_SCRIPT) + "' --out '" +
@@ -252,6 +308,7 @@ int Reproduce(const ReproduceOptions& options) {
   for (const char* name : {"fig5a_ideal", "fig5b_ideal", "fig5a_realistic", "fig5b_realistic"}) {
     md << "| " << name << " | " << Num(drift(name) * 1e3, "mm/s") << " |\n";
   }
+  md << "\n" << ident_md;
   md << "\n## Runs\n\n| run | status | samples | wall time |\n|---|---|---|---|\n";
   for (const std::string& name : PaperSet()) {
     const RunReport& r = reports.at(name);
