@@ -40,13 +40,12 @@ BrakeEngagedController::BrakeEngagedController(const Model& model,
                                                const OperationalCoordinates& coordinates,
                                                const Options& options,
                                                std::shared_ptr<const Reference> reference)
-    : model_(model), coords_(coordinates), options_(options), reference_(std::move(reference)) {
+    : TrackingController(std::move(reference), model.num_active()),
+      model_(model),
+      coords_(coordinates),
+      options_(options) {
   options_.Validate(model, coordinates);
   const int n = model.dof(), r = model.num_active();
-  if (reference_) {
-    Require(reference_->size() == r, "reference", std::to_string(r) + " profiles",
-            reference_->size());
-  }
   const std::vector<std::string> c = options_.ResolvedControlled(model);
   controlled_.resize(r);
   for (int k = 0; k < r; ++k)
@@ -61,21 +60,6 @@ BrakeEngagedController::BrakeEngagedController(const Model& model,
   out_.command.setZero(r);
   out_.error.setZero(r);
   out_.reference.setZero(r);
-}
-
-void BrakeEngagedController::Reset() {
-  pid_.Reset();
-  has_last_time_ = false;
-}
-
-const ControlOutput& BrakeEngagedController::Step(double t, const Vector& q, const Vector& qd) {
-  PASSIVEARM_CHECK(reference_ != nullptr);
-  reference_->Evaluate(t, yd_, ydv_, ydd_);
-  double dt = has_last_time_ ? t - last_time_ : 0.0;
-  if (!(dt > 0.0)) dt = 0.0;
-  has_last_time_ = true;
-  last_time_ = t;
-  return Compute(q, qd, yd_, ydv_, ydd_, dt);
 }
 
 const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vector& qd,

@@ -1,6 +1,32 @@
 #include "passivearm/controller.hpp"
 
+#include <string>
+
+#include "passivearm/error.hpp"
+
 namespace passivearm {
+
+TrackingController::TrackingController(std::shared_ptr<const Reference> reference, int r)
+    : reference_(std::move(reference)) {
+  if (reference_) {
+    Require(reference_->size() == r, "reference",
+            std::to_string(r) + " profiles (one per controlled coordinate)", reference_->size());
+  }
+  yd_.setZero(r);
+  ydv_.setZero(r);
+  ydd_.setZero(r);
+}
+
+const ControlOutput& TrackingController::Step(double t, const Vector& q, const Vector& qd) {
+  PASSIVEARM_CHECK(reference_ != nullptr);
+  reference_->Evaluate(t, yd_, ydv_, ydd_);
+  return Compute(q, qd, yd_, ydv_, ydd_, clock_.Advance(t));
+}
+
+void TrackingController::Reset() {
+  pid().Reset();
+  clock_.Reset();
+}
 
 const char* ToString(ControlStatus status) {
   switch (status) {

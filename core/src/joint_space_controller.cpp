@@ -70,13 +70,11 @@ void JointSpaceController::Options::Validate(const Model& model) const {
 
 JointSpaceController::JointSpaceController(const Model& model, const Options& options,
                                            std::shared_ptr<const Reference> reference)
-    : model_(model), options_(options), reference_(std::move(reference)) {
+    : TrackingController(std::move(reference), model.num_active()),
+      model_(model),
+      options_(options) {
   options_.Validate(model);
   const int n = model.dof(), r = model.num_active();
-  if (reference_) {
-    Require(reference_->size() == r, "reference",
-            std::to_string(r) + " profiles (one per joint of psi)", reference_->size());
-  }
   const std::vector<std::string> names = options_.ResolvedPsi(model);
   psi_.resize(r);
   for (int k = 0; k < r; ++k) psi_[k] = Coordinate::Parse(names[k], "psi").joint;
@@ -104,21 +102,6 @@ JointSpaceController::JointSpaceController(const Model& model, const Options& op
   out_.command.setZero(r);
   out_.error.setZero(r);
   out_.reference.setZero(r);
-}
-
-void JointSpaceController::Reset() {
-  pid_.Reset();
-  has_last_time_ = false;
-}
-
-const ControlOutput& JointSpaceController::Step(double t, const Vector& q, const Vector& qd) {
-  PASSIVEARM_CHECK(reference_ != nullptr);
-  reference_->Evaluate(t, yd_, ydv_, ydd_);
-  double dt = has_last_time_ ? t - last_time_ : 0.0;
-  if (!(dt > 0.0)) dt = 0.0;
-  has_last_time_ = true;
-  last_time_ = t;
-  return Compute(q, qd, yd_, ydv_, ydd_, dt);
 }
 
 const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector& qd,

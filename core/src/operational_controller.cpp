@@ -47,7 +47,10 @@ OperationalController::OperationalController(const Model& model,
                                              const OperationalCoordinates& coordinates,
                                              const Options& options,
                                              std::shared_ptr<const Reference> reference)
-    : model_(model), coords_(coordinates), options_(options), reference_(std::move(reference)) {
+    : TrackingController(std::move(reference), model.num_active()),
+      model_(model),
+      coords_(coordinates),
+      options_(options) {
   Require(coordinates.size() == model.dof(), "coordinates",
           std::to_string(model.dof()) + " coordinates", coordinates.size());
   Require(model.num_active() >= model.num_passive(), "joints",
@@ -56,10 +59,6 @@ OperationalController::OperationalController(const Model& model,
               " passive");
   options_.Validate(model, coordinates);
   const int n = model.dof(), r = model.num_active();
-  if (reference_) {
-    Require(reference_->size() == r, "reference",
-            std::to_string(r) + " profiles (one per controlled coordinate)", reference_->size());
-  }
   controlled_.resize(r);
   compensating_.resize(n - r);
   for (int k = 0; k < r; ++k) {
@@ -84,24 +83,6 @@ OperationalController::OperationalController(const Model& model,
   out_.command.setZero(r);
   out_.error.setZero(r);
   out_.reference.setZero(r);
-  yd_.setZero(r);
-  ydv_.setZero(r);
-  ydd_.setZero(r);
-}
-
-void OperationalController::Reset() {
-  pid_.Reset();
-  has_last_time_ = false;
-}
-
-const ControlOutput& OperationalController::Step(double t, const Vector& q, const Vector& qd) {
-  PASSIVEARM_CHECK(reference_ != nullptr);
-  reference_->Evaluate(t, yd_, ydv_, ydd_);
-  double dt = has_last_time_ ? t - last_time_ : 0.0;
-  if (!(dt > 0.0)) dt = 0.0;
-  has_last_time_ = true;
-  last_time_ = t;
-  return Compute(q, qd, yd_, ydv_, ydd_, dt);
 }
 
 const ControlOutput& OperationalController::Compute(const Vector& q, const Vector& qd,

@@ -127,7 +127,7 @@ int PointToPointController::PeriodAt(double t) const {
 
 void PointToPointController::Reset() {
   current_ = -1;
-  has_last_time_ = false;
+  clock_.Reset();
   for (Stage& s : stages_) s.law->Reset();
 }
 
@@ -169,10 +169,7 @@ const ControlOutput& PointToPointController::Step(double t, const Vector& q, con
     }
   }
   if (index != current_) Enter(index, t, q, qd);
-  double dt = has_last_time_ ? t - last_time_ : 0.0;
-  if (!(dt > 0.0)) dt = 0.0;
-  has_last_time_ = true;
-  last_time_ = t;
+  const double dt = clock_.Advance(t);
   Stage& s = stages_[index];
   const int r = model_.num_active();
   for (int k = 0; k < r; ++k) {

@@ -100,7 +100,7 @@ void SingularityGuard::Reset() {
   alternate_.Reset();
   hold_->Reset();
   mode_ = Mode::kPrimary;
-  has_last_time_ = false;
+  clock_.Reset();
 }
 
 double SingularityGuard::Measure(OperationalController& probe, const Vector& q, const Vector& qd) {
@@ -110,10 +110,7 @@ double SingularityGuard::Measure(OperationalController& probe, const Vector& q, 
 }
 
 const ControlOutput& SingularityGuard::Step(double t, const Vector& q, const Vector& qd) {
-  double dt = has_last_time_ ? t - last_time_ : 0.0;
-  if (!(dt > 0.0)) dt = 0.0;
-  has_last_time_ = true;
-  last_time_ = t;
+  const double dt = clock_.Advance(t);
   const int r = static_cast<int>(yd_.size());
   auto replan = [&](const IndexList& idx, double t1, bool rejoin) {
     coords_.Evaluate(q, qd, &p_, &J_, &jdqd_);

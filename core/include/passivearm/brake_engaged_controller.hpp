@@ -20,7 +20,7 @@
 
 namespace passivearm {
 
-class BrakeEngagedController final : public Controller {
+class BrakeEngagedController final : public TrackingController {
  public:
   struct Options : FeedbackOptions {
     // r controlled coordinates among `coordinates`. Empty: the active joint angles (the
@@ -35,11 +35,9 @@ class BrakeEngagedController final : public Controller {
   BrakeEngagedController(const Model& model, const OperationalCoordinates& coordinates,
                          const Options& options, std::shared_ptr<const Reference> reference);
 
-  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
                                const Vector& yd_desired, const Vector& ydd_desired,
                                double dt) override;
-  void Reset() override;
   const Model& model() const { return model_; }
   void SetParameters(const ParamVector& theta) { model_ = model_.WithTheta(theta); }
   PidLaw& pid() override { return pid_; }
@@ -49,15 +47,12 @@ class BrakeEngagedController final : public Controller {
   Model model_;
   OperationalCoordinates coords_;
   Options options_;
-  std::shared_ptr<const Reference> reference_;
   IndexList controlled_;
   Vector torque_limits_;
   PidLaw pid_;
-  bool has_last_time_ = false;
-  double last_time_ = 0.0;
   ControlOutput out_;
   Matrix M_, J_, Jya_;
-  Vector b_, p_, jdqd_, qd_locked_, qdd_, yd_, ydv_, ydd_;
+  Vector b_, p_, jdqd_, qd_locked_, qdd_;
   SmallLu lu_;
   LinkStates links_;
 };

@@ -2,7 +2,10 @@
 // Controller interface the digital loop (or a real arm's control thread) calls.
 #pragma once
 
+#include <memory>
+
 #include "passivearm/pid.hpp"
+#include "passivearm/trajectory.hpp"
 #include "passivearm/types.hpp"
 
 namespace passivearm {
@@ -62,6 +65,41 @@ class Controller {
   virtual void Reset() = 0;
   // The PID on the controlled coordinates (for a bumpless hand-over between laws).
   virtual PidLaw& pid() = 0;
+};
+
+// The time step of a law's integrator from successive sample times (0 on the first sample, and
+// whenever time does not advance).
+class SampleClock {
+ public:
+  double Advance(double t) {
+    double dt = started_ ? t - last_ : 0.0;
+    if (!(dt > 0.0)) dt = 0.0;
+    started_ = true;
+    last_ = t;
+    return dt;
+  }
+  void Reset() { started_ = false; }
+
+ private:
+  bool started_ = false;
+  double last_ = 0.0;
+};
+
+// A law that follows a Reference on its r controlled coordinates: Step() evaluates the reference
+// at t and calls Compute(); Reset() clears the PID and the clock.
+class TrackingController : public Controller {
+ public:
+  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) final;
+  void Reset() override;
+
+ protected:
+  // `reference` may be null when only Compute() is used; otherwise it must have r profiles.
+  TrackingController(std::shared_ptr<const Reference> reference, int r);
+
+ private:
+  std::shared_ptr<const Reference> reference_;
+  SampleClock clock_;
+  Vector yd_, ydv_, ydd_;
 };
 
 }  // namespace passivearm

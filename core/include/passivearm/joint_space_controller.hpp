@@ -23,7 +23,7 @@
 
 namespace passivearm {
 
-class JointSpaceController final : public Controller {
+class JointSpaceController final : public TrackingController {
  public:
   struct Options : FeedbackOptions {
     // Names of the joints in ψ ("q2", ...): every free passive joint plus r - m active joints.
@@ -43,11 +43,9 @@ class JointSpaceController final : public Controller {
   JointSpaceController(const Model& model, const Options& options,
                        std::shared_ptr<const Reference> reference);
 
-  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& psi_desired,
                                const Vector& psid_desired, const Vector& psidd_desired,
                                double dt) override;
-  void Reset() override;
   const Model& model() const { return model_; }
   void SetParameters(const ParamVector& theta) { model_ = model_.WithTheta(theta); }
   PidLaw& pid() override { return pid_; }
@@ -58,16 +56,13 @@ class JointSpaceController final : public Controller {
  private:
   Model model_;
   Options options_;
-  std::shared_ptr<const Reference> reference_;
   IndexList psi_, phi_, free_passive_;
   Vector torque_limits_;
   PidLaw pid_;
-  bool has_last_time_ = false;
-  double last_time_ = 0.0;
   ControlOutput out_;
   LinkStates links_;
   Matrix M_, M2_, M21_;
-  Vector b_, qd_locked_, qdd_, yd_, ydv_, ydd_;
+  Vector b_, qd_locked_, qdd_;
   SmallLu lu_;
 };
 

@@ -25,7 +25,7 @@
 
 namespace passivearm {
 
-class OperationalController final : public Controller {
+class OperationalController final : public TrackingController {
  public:
   struct Options : FeedbackOptions {
     // Names of the r controlled coordinates among the operational coordinates (e.g. {"y"}).
@@ -44,13 +44,10 @@ class OperationalController final : public Controller {
   OperationalController(const Model& model, const OperationalCoordinates& coordinates,
                         const Options& options, std::shared_ptr<const Reference> reference);
 
-  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
   // One step with an explicit desired y_d, ẏ_d, ÿ_d (size r) and integrator step dt.
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
                                const Vector& yd_desired, const Vector& ydd_desired,
                                double dt) override;
-  void Reset() override;
-
   // The model whose θ the law uses (eq. 14's M and b), and a way to swap θ (adaptive control).
   const Model& model() const { return model_; }
   void SetParameters(const ParamVector& theta) { model_ = model_.WithTheta(theta); }
@@ -66,16 +63,13 @@ class OperationalController final : public Controller {
   Model model_;
   OperationalCoordinates coords_;
   Options options_;
-  std::shared_ptr<const Reference> reference_;
   IndexList controlled_, compensating_;
   Vector torque_limits_;
   PidLaw pid_;
-  bool has_last_time_ = false;
-  double last_time_ = 0.0;
   ControlOutput out_;
   // Workspace, sized once.
   Matrix M_, J_, H1_, M2_, M2H1_;
-  Vector b_, p_, jdqd_, yd_, ydv_, ydd_, w_, xdd_, qdd_, unit_, column_;
+  Vector b_, p_, jdqd_, w_, xdd_, qdd_, unit_, column_;
   SmallLu lu_j_, lu_c_;
   LinkStates links_;
 };

@@ -89,8 +89,7 @@ class PointToPointController final : public Controller {
   std::vector<Stage> stages_;
   BrakeSchedule schedule_;
   int current_ = -1;
-  bool has_last_time_ = false;
-  double last_time_ = 0.0;
+  SampleClock clock_;
   Vector yd_, ydv_, ydd_;
   ControlOutput hold_;
 };

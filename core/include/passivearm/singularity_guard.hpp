@@ -67,8 +67,7 @@ class SingularityGuard final : public Controller {
   Mode mode_ = Mode::kPrimary;
   double mode_since_ = 0.0;
   int switches_ = 0;
-  bool has_last_time_ = false;
-  double last_time_ = 0.0;
+  SampleClock clock_;
   std::vector<Quintic> replanned_;
   Vector hold_q_, hold_p_, yd_, ydv_, ydd_, p_, pd_, jdqd_;
   Matrix J_;
