@@ -1,13 +1,13 @@
-# An identification log: multi-sine torque on joint 1 (open loop, within 1.5 N m), with the
+# An identification log with the realistic encoders (see README.md in this folder): multi-sine torque on joint 1 (open loop, within 4 N m), with the
 # brake engaged in three segments so that the locked arm is seen at several psi, and released
 # in between so that the passive row and the coupling are excited. Ideal sensors.
 name: excite_realistic
-description: "Excitation for identification: multi-sine torque, brake ON/OFF segments, encoder quantisation and torque noise"
+description: "Excitation for identification: multi-sine torque (4 N m), brake ON/OFF segments, encoder quantisation"
 robot:
   preset: paper_arm
 controller:
   type: excitation
-  excitation_amplitude: [1.5]
+  excitation_amplitude: [4.0]
   excitation_frequencies: [0.2, 0.45, 0.8, 1.3, 2.1, 3.3]
 initial:
   q: [0.0, 1.0]
@@ -19,6 +19,4 @@ brakes:
   - {time: 8.0, engaged: [q2]}
 sensors:
   encoder_counts: [400000, 10000]
-actuator:
-  noise: [0.05]               # N m, applied torque differs from the logged command
 duration: 10.0
