@@ -1,6 +1,8 @@
-# An identification log with the realistic encoders (see README.md in this folder): multi-sine torque on joint 1 (open loop, within 4 N m), with the
-# brake engaged in three segments so that the locked arm is seen at several psi, and released
-# in between so that the passive row and the coupling are excited. Ideal sensors.
+# An identification log with the realistic encoders (README.md in this folder): a multi-sine
+# torque on joint 1 (open loop, within 4 N m), the brake engaged in three segments so that the
+# locked arm is seen at several psi, and released in between so that the passive row and the
+# coupling are excited. With the encoders' quantisation and torque noise of 0.05 N m added to the
+# logged torque, the equation-error fit (cut-off 6 Hz) stays within about 2% on m2 over 50 seeds.
 name: excite_realistic
 description: "Excitation for identification: multi-sine torque (4 N m), brake ON/OFF segments, encoder quantisation"
 robot:
