@@ -2,6 +2,8 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/QR>
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -217,6 +219,16 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
     tau_int = total > 0 ? weighted / total : 1.0;
   }
   res.inflation = tau_int;
+  {
+    const Eigen::MatrixXd Aw = w.asDiagonal() * A;
+    const Eigen::MatrixXd info = Aw.transpose() * Aw;
+    const Eigen::MatrixXd inv = info.completeOrthogonalDecomposition().pseudoInverse();
+    res.excitation.resize(p);
+    for (int k = 0; k < p; ++k) {
+      const double d = inv(k, k) * info(k, k);
+      res.excitation[k] = d > 0 ? std::min(1.0, 1.0 / d) : 0.0;
+    }
+  }
   res.covariance = cov * sigma2 * tau_int;
   res.estimate = x;
   res.stddev = res.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
@@ -259,6 +271,14 @@ std::string FitResult::Report() const {
     std::snprintf(buf, sizeof(buf), "  %-28s = %.6g +- %.3g\n", identifiability.base[k].ToString().c_str(),
                   combination_value[k], combination_std[k]);
     os << buf;
+  }
+  if (excitation.size() == static_cast<Eigen::Index>(names.size())) {
+    os << "excitation (share of each column the others do not explain):";
+    for (size_t k = 0; k < names.size(); ++k) {
+      std::snprintf(buf, sizeof(buf), " %s %.3g", names[k].c_str(), excitation[k]);
+      os << buf;
+    }
+    os << "\n";
   }
   if (status == FitStatus::kOk) {
     os << "estimates (std, relative std):\n";

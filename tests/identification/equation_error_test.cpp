@@ -6,6 +6,7 @@
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/reproduce.hpp"
+#include "passivearm/random.hpp"
 
 namespace passivearm::identification {
 namespace {
@@ -49,6 +50,10 @@ TEST(EquationError, NoiseFreeLogRecoversTheRodParameters) {
   EXPECT_NEAR(r.estimate[2], 0.24, 1.2e-3);  // JM1
   EXPECT_EQ(r.identifiability.rank, 3);
   EXPECT_GT(r.stddev.minCoeff(), 0.0);
+  // m2 and J_M are correlated (both inertias), D1 nearly independent of them.
+  EXPECT_GT(r.excitation[1], 0.9);
+  EXPECT_LT(r.excitation[0], r.excitation[1]);
+  EXPECT_GT(r.excitation.minCoeff(), 0.0);
 }
 
 TEST(EquationError, M1AndJMAreNotSeparatedWithoutAPrior) {
@@ -113,6 +118,7 @@ TEST(EquationError, BadLogsAreRejectedWithAMessage) {
   still.tau.setZero();
   const FitResult r = FitEquationError(s.model, s.set, s.values, {still}, o);
   EXPECT_EQ(r.status, FitStatus::kNotIdentifiable);
+  EXPECT_EQ(r.excitation[0], 0.0);
   EXPECT_THROW(FitEquationError(s.model, s.set, s.values, {good}, EquationErrorOptions{}), InvalidInput);
 }
 
@@ -148,6 +154,40 @@ TEST(OutputError, NoiseFreeLogToHighAccuracyFromTheEquationErrorStart) {
   EXPECT_NEAR(oe.estimate[0] / 1.0, 1.0, 1e-6);
   EXPECT_NEAR(oe.estimate[1] / 2.2, 1.0, 1e-6);
   EXPECT_NEAR(oe.estimate[2] / 0.24, 1.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace passivearm::identification
+
+namespace passivearm::identification {
+namespace {
+
+TEST(EquationError, RealisticEncodersAndLoggedTorqueNoise) {
+  // The realistic encoders (quantisation), 0.05 N m of noise on the logged torque, 5 seeds.
+  const PaperSet s;
+  for (int seed = 1; seed <= 5; ++seed) {
+    LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/excite_realistic.yaml");
+    lc.config.seed = seed;
+    experiments::Experiment e(lc.config, lc.source);
+    Recording rec;
+    ASSERT_EQ(e.Run(rec).status, "ok");
+    IdentificationLog log;
+    log.name = "excite_realistic";
+    log.time = rec.time;
+    log.q = rec.measured_q;
+    log.tau = rec.tau;
+    log.brake = rec.brake.cast<std::uint8_t>();
+    Random rng(100 + seed);
+    for (Eigen::Index k = 0; k < log.tau.rows(); ++k) log.tau(k, 0) += 0.05 * rng.Normal();
+    EquationErrorOptions o;
+    o.free = {"m2", "D1", "JM1"};
+    o.filter.cutoff = 6.0;
+    const FitResult r = FitEquationError(s.model, s.set, s.values, {log}, o);
+    ASSERT_EQ(r.status, FitStatus::kOk);
+    EXPECT_NEAR(r.estimate[0], 1.0, 0.035) << "seed " << seed;
+    EXPECT_NEAR(r.estimate[1], 2.2, 0.011) << "seed " << seed;
+    EXPECT_NEAR(r.estimate[2], 0.24, 0.005) << "seed " << seed;
+  }
 }
 
 }  // namespace
