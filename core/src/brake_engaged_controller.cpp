@@ -56,10 +56,7 @@ BrakeEngagedController::BrakeEngagedController(const Model& model,
   M_.setZero(n, n);
   J_.setZero(n, n);
   Jya_.setZero(r, r);
-  out_.tau.setZero(n);
-  out_.command.setZero(r);
-  out_.error.setZero(r);
-  out_.reference.setZero(r);
+  out_.Resize(n, r);
 }
 
 const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vector& qd,
@@ -70,9 +67,7 @@ const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vect
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out_.tau.setZero(n);
   out_.saturated = false;
-  out_.reference = y_desired;
-  out_.reference_velocity = yd_desired;
-  out_.reference_acceleration = ydd_desired;
+  out_.SetReference(y_desired, yd_desired, ydd_desired);
   out_.singularity = SingularityReport{nan, nan, nan, nan};
   bool finite = q.size() == n && qd.size() == n;
   for (int i = 0; finite && i < n; ++i) finite = std::isfinite(q[i]) && std::isfinite(qd[i]);

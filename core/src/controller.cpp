@@ -6,6 +6,15 @@
 
 namespace passivearm {
 
+void ControlOutput::Resize(int n, int r) {
+  tau.setZero(n);
+  command.setZero(r);
+  error.setZero(r);
+  reference.setZero(r);
+  reference_velocity.setZero(r);
+  reference_acceleration.setZero(r);
+}
+
 TrackingController::TrackingController(std::shared_ptr<const Reference> reference, int r)
     : reference_(std::move(reference)) {
   if (reference_) {

@@ -17,7 +17,8 @@ void ExcitationController::Options::Validate(const Model& model) const {
   Require(!frequencies.empty(), "excitation_frequencies", "at least one frequency", 0);
   for (size_t k = 0; k < frequencies.size(); ++k) {
     Require(std::isfinite(frequencies[k]) && frequencies[k] > 0.0,
-            "excitation_frequencies[" + std::to_string(k) + "]", "a frequency > 0 Hz", frequencies[k]);
+            "excitation_frequencies[" + std::to_string(k) + "]", "a frequency > 0 Hz",
+            frequencies[k]);
   }
 }
 
@@ -26,14 +27,10 @@ ExcitationController::ExcitationController(const Model& model, const Options& op
   options_.Validate(model);
   const int r = model.num_active();
   amplitude_.resize(r);
-  for (int k = 0; k < r; ++k) amplitude_[k] = options_.amplitude.size() == 1 ? options_.amplitude[0] : options_.amplitude[k];
+  for (int k = 0; k < r; ++k)
+    amplitude_[k] = options_.amplitude.size() == 1 ? options_.amplitude[0] : options_.amplitude[k];
   pid_ = PidLaw(PidGains::TriplePole(1.0, r), 1.0);
-  out_.tau.setZero(model.dof());
-  out_.command.setZero(r);
-  out_.error.setZero(r);
-  out_.reference.setZero(r);
-  out_.reference_velocity.setZero(r);
-  out_.reference_acceleration.setZero(r);
+  out_.Resize(model.dof(), r);
   out_.coordinate = model.active_joints();
   out_.singularity = SingularityReport{NAN, NAN, NAN, NAN};
 }

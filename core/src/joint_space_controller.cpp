@@ -98,10 +98,7 @@ JointSpaceController::JointSpaceController(const Model& model, const Options& op
   M_.setZero(n, n);
   M2_.setZero(m, n);
   M21_.setZero(m, m);
-  out_.tau.setZero(n);
-  out_.command.setZero(r);
-  out_.error.setZero(r);
-  out_.reference.setZero(r);
+  out_.Resize(n, r);
 }
 
 const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector& qd,
@@ -112,9 +109,7 @@ const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out_.tau.setZero(n);
   out_.saturated = false;
-  out_.reference = psi_desired;
-  out_.reference_velocity = psid_desired;
-  out_.reference_acceleration = psidd_desired;
+  out_.SetReference(psi_desired, psid_desired, psidd_desired);
   out_.singularity = SingularityReport{nan, 1.0, nan, 1.0};
   bool finite = q.size() == n && qd.size() == n;
   for (int i = 0; finite && i < n; ++i) finite = std::isfinite(q[i]) && std::isfinite(qd[i]);

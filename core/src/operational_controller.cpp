@@ -79,10 +79,7 @@ OperationalController::OperationalController(const Model& model,
   H1_.setZero(n, n - r);
   M2_.setZero(n - r, n);
   M2H1_.setZero(n - r, n - r);
-  out_.tau.setZero(n);
-  out_.command.setZero(r);
-  out_.error.setZero(r);
-  out_.reference.setZero(r);
+  out_.Resize(n, r);
 }
 
 const ControlOutput& OperationalController::Compute(const Vector& q, const Vector& qd,
@@ -93,9 +90,7 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out_.tau.setZero(n);
   out_.saturated = false;
-  out_.reference = y_desired;
-  out_.reference_velocity = yd_desired;
-  out_.reference_acceleration = ydd_desired;
+  out_.SetReference(y_desired, yd_desired, ydd_desired);
   out_.singularity = SingularityReport{nan, nan, nan, nan};
   if (!AllFinite(q, n) || !AllFinite(qd, n)) {
     out_.status = ControlStatus::kInvalidMeasurement;

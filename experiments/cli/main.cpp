@@ -1,10 +1,10 @@
 // passivearm: the command-line interface (CLI11 lives in this file only).
 //
 // Exit status: 0 success, 1 a run failed (its status is not "ok"), 2 bad input.
+#include <H5Cpp.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <H5Cpp.h>
 #include <cstdio>
 #include <iostream>
 
@@ -89,12 +89,19 @@ int main(int argc, char** argv) {
   singularity->add_flag("--no-plot", no_plot, "Do not call the plotting script");
 
   FitCommand fit;
-  CLI::App* fit_cmd = app.add_subcommand("fit", "Identify dynamic parameters from logs (equation error, Ceres)");
-  fit_cmd->add_option("LOG", fit.logs, "HDF5 logs (passivearm/1)")->required()->check(CLI::ExistingFile);
-  fit_cmd->add_option("--model", fit.model, "Experiment config or model YAML: geometry and fixed values")
+  CLI::App* fit_cmd =
+      app.add_subcommand("fit", "Identify dynamic parameters from logs (equation error, Ceres)");
+  fit_cmd->add_option("LOG", fit.logs, "HDF5 logs (passivearm/1)")
       ->required()
       ->check(CLI::ExistingFile);
-  fit_cmd->add_option("--params", fit.params, "Rod-set parameters to fit (m1,m2,D1,JM,mt,...) or 'base'")
+  fit_cmd
+      ->add_option("--model", fit.model,
+                   "Experiment config or model YAML: geometry and fixed values")
+      ->required()
+      ->check(CLI::ExistingFile);
+  fit_cmd
+      ->add_option("--params", fit.params,
+                   "Rod-set parameters to fit (m1,m2,D1,JM,mt,...) or 'base'")
       ->capture_default_str();
   fit_cmd->add_option("--fix", fit.fix, "NAME=VALUE: hold a parameter at a value");
   fit_cmd->add_option("--prior", fit.prior, "NAME=MEAN+-STD: a Gaussian prior");
@@ -102,7 +109,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   fit_cmd->add_option("--cutoff", fit.cutoff, "Hz, zero-phase low-pass before differentiation")
       ->capture_default_str();
-  fit_cmd->add_option("--method", fit.method, "equation, or output (multiple shooting, from equation)")
+  fit_cmd
+      ->add_option("--method", fit.method, "equation, or output (multiple shooting, from equation)")
       ->capture_default_str();
   fit_cmd->add_flag("--overwrite", fit.overwrite, "Replace existing outputs");
 

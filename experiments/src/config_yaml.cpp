@@ -228,13 +228,15 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   plant.Finish();
 
   YamlMap ctrl = m.GetMap("controller");
-  c.controller.type =
-      ctrl.GetChoice("type", "operational", {"operational", "joint_space", "point_to_point", "excitation"});
+  c.controller.type = ctrl.GetChoice(
+      "type", "operational", {"operational", "joint_space", "point_to_point", "excitation"});
   const bool ptp = c.controller.type == "point_to_point";
   const bool excitation = c.controller.type == "excitation";
   if (excitation) {
-    c.controller.excitation_amplitude = ctrl.GetDoubles("excitation_amplitude", c.controller.excitation_amplitude);
-    c.controller.excitation_frequencies = ctrl.GetDoubles("excitation_frequencies", c.controller.excitation_frequencies);
+    c.controller.excitation_amplitude =
+        ctrl.GetDoubles("excitation_amplitude", c.controller.excitation_amplitude);
+    c.controller.excitation_frequencies =
+        ctrl.GetDoubles("excitation_frequencies", c.controller.excitation_frequencies);
   }
   if (ctrl.Has("model")) c.controller.model = ReadRobot(ctrl.GetMap("model"), base_dir);
   c.controller.coordinates = ctrl.GetStrings("coordinates", {});
@@ -313,9 +315,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
 
   for (auto& pm : m.GetMapList("reference")) c.reference.push_back(ReadProfile(pm));
   if ((ptp || excitation) && !c.reference.empty()) {
-    m.Fail("reference",
-           "expected no reference for " + c.controller.type + " control, got " +
-               std::to_string(c.reference.size()) + " profiles");
+    m.Fail("reference", "expected no reference for " + c.controller.type + " control, got " +
+                            std::to_string(c.reference.size()) + " profiles");
   }
   if (!ptp && !excitation && c.reference.empty())
     m.Fail("reference", "expected one profile per controlled coordinate, got none");

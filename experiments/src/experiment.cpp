@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "passivearm/brake_engaged_controller.hpp"
+#include "passivearm/excitation.hpp"
 #include "passivearm/joint_space_controller.hpp"
 #include "passivearm/operational_controller.hpp"
-#include "passivearm/excitation.hpp"
 #include "passivearm/point_to_point.hpp"
 #include "passivearm/singularity_guard.hpp"
 
@@ -174,7 +174,8 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
                       std::to_string(i + 1));
     }
   }
-  const bool joint_space = c.controller.type == "joint_space" || ptp || c.controller.type == "excitation";
+  const bool joint_space =
+      c.controller.type == "joint_space" || ptp || c.controller.type == "excitation";
   if (joint_space) {
     coordinates_ = std::make_unique<OperationalCoordinates>(
         OperationalCoordinates::JointAngles(controller_model_));
@@ -253,8 +254,9 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
     controlled_ = controller_model_.active_joints();
     std::vector<BrakePhase> phases;
     for (size_t k = 0; k < c.brakes.size(); ++k) {
-      phases.push_back({c.brakes[k].time, JointNames(c.brakes[k].engaged, plant_model_,
-                                                     "brakes[" + std::to_string(k) + "].engaged", source)});
+      phases.push_back(
+          {c.brakes[k].time, JointNames(c.brakes[k].engaged, plant_model_,
+                                        "brakes[" + std::to_string(k) + "].engaged", source)});
     }
     schedule = InSection(source, "", [&] { return BrakeSchedule(phases, passive); });
   } else {

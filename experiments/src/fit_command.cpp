@@ -37,7 +37,8 @@ std::string Canonical(const std::string& name) {
 double ParseNumber(const std::string& text, const std::string& field) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) ThrowExpected(field, "a number", "'" + text + "'");
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    ThrowExpected(field, "a number", "'" + text + "'");
   return v;
 }
 
@@ -83,8 +84,10 @@ void WriteFit(const std::string& path, const FitResult& r, const std::string& se
   std::vector<std::string> combos;
   for (const auto& c : r.identifiability.base) combos.push_back(c.ToString());
   h5::StringListAttribute(id, "combinations", combos);
-  h5::WriteDoubles(id, "combination_value", r.combination_value.data(), r.combination_value.size(), 0, "SI");
-  h5::WriteDoubles(id, "combination_std", r.combination_std.data(), r.combination_std.size(), 0, "SI");
+  h5::WriteDoubles(id, "combination_value", r.combination_value.data(), r.combination_value.size(),
+                   0, "SI");
+  h5::WriteDoubles(id, "combination_std", r.combination_std.data(), r.combination_std.size(), 0,
+                   "SI");
   const RowMatrix ns = r.identifiability.null_space;
   h5::WriteMatrix(id, "null_space", ns.data(), ns.rows(), ns.cols(), "1 (rows: names)");
   H5::Group res = file.MakeGroup("/residuals");
@@ -116,7 +119,8 @@ int RunFitCommand(const FitCommand& cmd) {
     if (eq == std::string::npos) ThrowExpected("--fix", "NAME=VALUE", "'" + f + "'");
     const std::string name = Canonical(f.substr(0, eq));
     const int k = set.IndexOf(name);
-    if (k < 0) ThrowExpected("--fix", "a parameter name of the " + set.name + " set", "'" + name + "'");
+    if (k < 0)
+      ThrowExpected("--fix", "a parameter name of the " + set.name + " set", "'" + name + "'");
     values[k] = ParseNumber(f.substr(eq + 1), "--fix " + name);
     o.free.erase(std::remove(o.free.begin(), o.free.end(), name), o.free.end());
   }
@@ -136,7 +140,8 @@ int RunFitCommand(const FitCommand& cmd) {
   if (cmd.method == "output" && r.status == identification::FitStatus::kOk && !base) {
     std::printf("%s", r.Report().c_str());
     const FitResult oe = identification::FitOutputError(model, set, r.full, logs, o, {});
-    std::printf("output error (multiple shooting) from the equation-error estimate: %s\n", oe.message.c_str());
+    std::printf("output error (multiple shooting) from the equation-error estimate: %s\n",
+                oe.message.c_str());
     FitResult merged = oe;
     merged.identifiability = r.identifiability;
     merged.combination_value = r.combination_value;
@@ -159,10 +164,13 @@ int RunFitCommand(const FitCommand& cmd) {
     const int n = model.dof();
     for (int i = 0; i < n; ++i) {
       const double ic = fitted.chain.links[i].inertia_com.value_or(
-          fitted.chain.links[i].mass * fitted.chain.links[i].length * fitted.chain.links[i].length / 12.0);
-      const double scale = fitted.chain.links[i].mass > 0 ? r.full[i] / fitted.chain.links[i].mass : 1.0;
+          fitted.chain.links[i].mass * fitted.chain.links[i].length * fitted.chain.links[i].length /
+          12.0);
+      const double scale =
+          fitted.chain.links[i].mass > 0 ? r.full[i] / fitted.chain.links[i].mass : 1.0;
       fitted.chain.links[i].mass = r.full[i];
-      fitted.chain.links[i].inertia_com = fitted.chain.links[i].inertia_com ? ic * scale : fitted.chain.links[i].inertia_com;
+      fitted.chain.links[i].inertia_com =
+          fitted.chain.links[i].inertia_com ? ic * scale : fitted.chain.links[i].inertia_com;
       fitted.chain.joints[i].rotor_inertia = r.full[n + i];
       fitted.chain.joints[i].viscous = r.full[2 * n + i];
       fitted.chain.joints[i].coulomb = r.full[3 * n + i];
@@ -171,20 +179,25 @@ int RunFitCommand(const FitCommand& cmd) {
     fitted.model_file.clear();
     const std::string yaml_path = cmd.output + ".yaml";
     if (fs::exists(yaml_path) && !cmd.overwrite) {
-      throw InvalidInput("output", yaml_path + ": expected a new file (or --overwrite), got an existing one");
+      throw InvalidInput("output",
+                         yaml_path + ": expected a new file (or --overwrite), got an existing one");
     }
     std::ostringstream os;
-    os << "# Identified by passivearm fit (" << cmd.method << " error, " << set.name << " set) from:\n";
+    os << "# Identified by passivearm fit (" << cmd.method << " error, " << set.name
+       << " set) from:\n";
     for (const auto& l : cmd.logs) os << "#   " << l << "\n";
-    os << "# Use it with:  controller: {model: {model_file: " << fs::path(yaml_path).filename().string() << "}}\n";
+    os << "# Use it with:  controller: {model: {model_file: "
+       << fs::path(yaml_path).filename().string() << "}}\n";
     os << "parametrization: " << set.name << "\n";
     os << "identified:\n";
     for (size_t k = 0; k < r.names.size(); ++k) {
-      os << "  " << r.names[k] << ": {value: " << r.estimate[k] << ", std: " << r.stddev[k] << "}\n";
+      os << "  " << r.names[k] << ": {value: " << r.estimate[k] << ", std: " << r.stddev[k]
+         << "}\n";
     }
     YAML::Emitter e;
     e.SetDoublePrecision(15);
-    e << YAML::BeginMap << YAML::Key << "model" << YAML::Value << YAML::Load(EmitRobot(fitted)) << YAML::EndMap;
+    e << YAML::BeginMap << YAML::Key << "model" << YAML::Value << YAML::Load(EmitRobot(fitted))
+      << YAML::EndMap;
     os << e.c_str() << "\n";
     const std::string tmp = yaml_path + ".tmp";
     std::ofstream(tmp) << os.str();

@@ -10,7 +10,8 @@ namespace passivearm::experiments {
 
 Prediction PredictRun(const ExperimentConfig& config) {
   Prediction pred;
-  if (config.controller.type == "point_to_point" || config.controller.type == "excitation") return pred;
+  if (config.controller.type == "point_to_point" || config.controller.type == "excitation")
+    return pred;
   ExperimentConfig c = config;
   // The world as the controller believes it is.
   c.robot = config.controller.model ? *config.controller.model : config.robot;

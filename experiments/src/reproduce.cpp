@@ -169,8 +169,8 @@ int Reproduce(const ReproduceOptions& options) {
     o.free = {"mt", "m2", "D1", "JM1"};
     o.filter.cutoff = 30.0;
     const Parametrization set = RodStructuredSet(nominal);
-    const identification::FitResult fit =
-        identification::FitEquationError(nominal, set, RodParametersOf(ex.config.robot.chain), {log}, o);
+    const identification::FitResult fit = identification::FitEquationError(
+        nominal, set, RodParametersOf(ex.config.robot.chain), {log}, o);
     RobotConfig identified = ex.config.robot;
     const int n = nominal.dof();
     identified.chain.tip_mass = fit.full[4 * n];
@@ -180,27 +180,35 @@ int Reproduce(const ReproduceOptions& options) {
       identified.chain.joints[i].viscous = fit.full[2 * n + i];
     }
     char row[400];
-    ident_md += "## Identification (equation error) and the Fig. 5 steps with the identified model\n\n";
-    ident_md += "excite_tipload: multi-sine torque with brake segments, 0.5 kg at the tip of the plant, ideal sensors.\n\n";
+    ident_md +=
+        "## Identification (equation error) and the Fig. 5 steps with the identified model\n\n";
+    ident_md +=
+        "excite_tipload: multi-sine torque with brake segments, 0.5 kg at the tip of the plant, "
+        "ideal sensors.\n\n";
     ident_md += "| parameter | true | identified | std |\n|---|---|---|---|\n";
     const double truth[] = {0.5, 1.0, 2.2, 0.24};
     for (size_t k = 0; k < fit.names.size(); ++k) {
-      std::snprintf(row, sizeof(row), "| %s | %.4g | %.6g | %.2g |\n", fit.names[k].c_str(), truth[k], fit.estimate[k],
-                    fit.stddev[k]);
+      std::snprintf(row, sizeof(row), "| %s | %.4g | %.6g | %.2g |\n", fit.names[k].c_str(),
+                    truth[k], fit.estimate[k], fit.stddev[k]);
       ident_md += row;
     }
-    ident_md += "\n| run | controller model | rms error of the controlled coordinate | steady-state error |\n|---|---|---|---|\n";
+    ident_md +=
+        "\n| run | controller model | rms error of the controlled coordinate | steady-state error "
+        "|\n|---|---|---|---|\n";
     for (const char* name : {"fig5a_tipload", "fig5b_tipload"}) {
-      LoadedConfig lc = LoadExperimentFile((fs::path(dir) / (std::string(name) + ".yaml")).string());
+      LoadedConfig lc =
+          LoadExperimentFile((fs::path(dir) / (std::string(name) + ".yaml")).string());
       for (int variant = 0; variant < 2; ++variant) {
         if (variant == 1) lc.config.controller.model = identified;
         Experiment run(lc.config, lc.source);
         Recording r2;
         run.Run(r2);
-        const Metrics m = ComputeMetrics(r2, run.controlled(), run.compensating(), lc.config.metrics.final_window,
-                                         lc.config.metrics.settling_band);
-        std::snprintf(row, sizeof(row), "| %s | %s | %.4g mm | %.3g mm |\n", name, variant ? "identified" : "nominal",
-                      m.rms_tracking_error[0] * 1e3, m.steady_state_error_true[0] * 1e3);
+        const Metrics m =
+            ComputeMetrics(r2, run.controlled(), run.compensating(), lc.config.metrics.final_window,
+                           lc.config.metrics.settling_band);
+        std::snprintf(row, sizeof(row), "| %s | %s | %.4g mm | %.3g mm |\n", name,
+                      variant ? "identified" : "nominal", m.rms_tracking_error[0] * 1e3,
+                      m.steady_state_error_true[0] * 1e3);
         ident_md += row;
       }
     }

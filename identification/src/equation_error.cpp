@@ -3,7 +3,6 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/QR>
-
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -21,7 +20,8 @@ class LinearResiduals final : public ceres::CostFunction {
     set_num_residuals(static_cast<int>(A.rows()));
     mutable_parameter_block_sizes()->push_back(static_cast<int>(A.cols()));
   }
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
     Eigen::Map<const Eigen::VectorXd> x(parameters[0], A_.cols());
     Eigen::Map<Eigen::VectorXd>(residuals, A_.rows()) = A_ * x - b_;
     if (jacobians && jacobians[0]) {
@@ -54,13 +54,15 @@ void EquationErrorOptions::Validate() const {
   Require(!free.empty(), "params", "at least one parameter to fit", "none");
   for (const auto& [name, prior] : priors) {
     Require(std::isfinite(prior.first) && prior.second > 0.0, "prior." + name,
-            "MEAN+-STD with STD > 0", std::to_string(prior.first) + "+-" + std::to_string(prior.second));
+            "MEAN+-STD with STD > 0",
+            std::to_string(prior.first) + "+-" + std::to_string(prior.second));
   }
   Require(max_lag >= 0, "max_lag", "a lag >= 0", max_lag);
 }
 
 FitResult FitEquationError(const Model& model, const Parametrization& base_set,
-                           const Eigen::VectorXd& values, const std::vector<IdentificationLog>& logs,
+                           const Eigen::VectorXd& values,
+                           const std::vector<IdentificationLog>& logs,
                            const EquationErrorOptions& options) {
   options.Validate();
   const Parametrization set = SelectParameters(base_set, values, options.free);
@@ -108,8 +110,10 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   // Identifiability on this data (priors add information: only entries without one matter).
   res.identifiability = ReduceRegressor(A, set.names, set.name);
   bool unresolved = false;
-  for (const std::string& d : res.identifiability.dependent) unresolved = unresolved || !options.priors.count(d);
-  for (const std::string& d : res.identifiability.no_effect) unresolved = unresolved || !options.priors.count(d);
+  for (const std::string& d : res.identifiability.dependent)
+    unresolved = unresolved || !options.priors.count(d);
+  for (const std::string& d : res.identifiability.no_effect)
+    unresolved = unresolved || !options.priors.count(d);
 
   auto solve = [&](const Eigen::VectorXd& w, Eigen::VectorXd& x, Eigen::MatrixXd* cov) -> bool {
     Eigen::MatrixXd Aw = w.asDiagonal() * A;
@@ -253,9 +257,10 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
     std::string which;
     for (const auto& d : res.identifiability.dependent) which += (which.empty() ? "" : ", ") + d;
     for (const auto& d : res.identifiability.no_effect) which += (which.empty() ? "" : ", ") + d;
-    res.message = "not separately identifiable from this data: " + which +
-                  ". Only the combinations above are; give --fix NAME=VALUE or --prior NAME=MEAN+-STD "
-                  "for the others";
+    res.message =
+        "not separately identifiable from this data: " + which +
+        ". Only the combinations above are; give --fix NAME=VALUE or --prior NAME=MEAN+-STD "
+        "for the others";
   }
   return res;
 }
@@ -268,8 +273,9 @@ std::string FitResult::Report() const {
      << ", condition number " << identifiability.condition_number << "\n";
   os << "identifiable combinations:\n";
   for (size_t k = 0; k < identifiability.base.size(); ++k) {
-    std::snprintf(buf, sizeof(buf), "  %-28s = %.6g +- %.3g\n", identifiability.base[k].ToString().c_str(),
-                  combination_value[k], combination_std[k]);
+    std::snprintf(buf, sizeof(buf), "  %-28s = %.6g +- %.3g\n",
+                  identifiability.base[k].ToString().c_str(), combination_value[k],
+                  combination_std[k]);
     os << buf;
   }
   if (excitation.size() == static_cast<Eigen::Index>(names.size())) {
@@ -283,7 +289,8 @@ std::string FitResult::Report() const {
   if (status == FitStatus::kOk) {
     os << "estimates (std, relative std):\n";
     for (size_t k = 0; k < names.size(); ++k) {
-      std::snprintf(buf, sizeof(buf), "  %-6s = %.6g +- %.3g (%.2f%%)\n", names[k].c_str(), estimate[k], stddev[k],
+      std::snprintf(buf, sizeof(buf), "  %-6s = %.6g +- %.3g (%.2f%%)\n", names[k].c_str(),
+                    estimate[k], stddev[k],
                     estimate[k] != 0 ? 100.0 * stddev[k] / std::abs(estimate[k]) : NAN);
       os << buf;
     }
@@ -306,7 +313,8 @@ std::string FitResult::Report() const {
     std::snprintf(buf, sizeof(buf), " %s %.3g", k.c_str(), v);
     os << buf;
   }
-  std::snprintf(buf, sizeof(buf), "\nstd inflated by %.2f for residual correlation\n", std::sqrt(inflation));
+  std::snprintf(buf, sizeof(buf), "\nstd inflated by %.2f for residual correlation\n",
+                std::sqrt(inflation));
   os << buf;
   return os.str();
 }

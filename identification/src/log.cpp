@@ -12,19 +12,23 @@ void IdentificationLog::Validate(int n) const {
   auto fail = [&](const std::string& what) { throw InvalidInput("log", name + ": " + what); };
   if (N < 10) fail("expected at least 10 samples, got " + std::to_string(N));
   if (q.rows() != N || tau.rows() != N || brake.rows() != N) {
-    fail("expected " + std::to_string(N) + " samples in /measured/q, /control/tau and /control/brake like /time, got " +
-         std::to_string(q.rows()) + ", " + std::to_string(tau.rows()) + ", " + std::to_string(brake.rows()));
+    fail("expected " + std::to_string(N) +
+         " samples in /measured/q, /control/tau and /control/brake like /time, got " +
+         std::to_string(q.rows()) + ", " + std::to_string(tau.rows()) + ", " +
+         std::to_string(brake.rows()));
   }
   if (q.cols() != n || tau.cols() != n || brake.cols() != n) {
-    fail("expected " + std::to_string(n) + " joints like the model, got " + std::to_string(q.cols()));
+    fail("expected " + std::to_string(n) + " joints like the model, got " +
+         std::to_string(q.cols()));
   }
   for (Eigen::Index k = 0; k < N; ++k) {
     if (!std::isfinite(time[k]) || !q.row(k).allFinite() || !tau.row(k).allFinite()) {
-      fail("expected finite samples, got NaN or Inf at sample " + std::to_string(k) + " (t = " +
-           std::to_string(time[k]) + " s)");
+      fail("expected finite samples, got NaN or Inf at sample " + std::to_string(k) +
+           " (t = " + std::to_string(time[k]) + " s)");
     }
     if (k > 0 && !(time[k] > time[k - 1])) {
-      fail("expected increasing time, got t = " + std::to_string(time[k]) + " s after " + std::to_string(time[k - 1]));
+      fail("expected increasing time, got t = " + std::to_string(time[k]) + " s after " +
+           std::to_string(time[k - 1]));
     }
   }
 }

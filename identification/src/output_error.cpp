@@ -13,7 +13,7 @@ namespace {
 
 struct Window {
   const IdentificationLog* log;
-  int begin, end;      // samples [begin, end]
+  int begin, end;  // samples [begin, end]
   JointMask locked;
 };
 
@@ -40,7 +40,9 @@ class WindowResiduals final : public ceres::CostFunction {
       q[i] = x0[i];
       qd[i] = ((w_.locked >> i) & 1u) ? 0.0 : x0[n_ + i];
     }
-    auto acc = [&](const Vector& a, const Vector& b, Vector& out) { ForwardDynamics(m, a, b, u, w_.locked, out); };
+    auto acc = [&](const Vector& a, const Vector& b, Vector& out) {
+      ForwardDynamics(m, a, b, u, w_.locked, out);
+    };
     for (int s = w_.begin; s < w_.end; ++s) {
       for (int i = 0; i < n_; ++i) u[i] = model_.is_active(i) ? w_.log->tau(s, i) : 0.0;
       const double T = w_.log->time[s + 1] - w_.log->time[s];
@@ -67,7 +69,8 @@ class WindowResiduals final : public ceres::CostFunction {
     return true;
   }
 
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
     if (!Simulate(parameters[0], parameters[1], residuals)) return false;
     if (!jacobians) return true;
     // Central differences, block by block.
@@ -81,9 +84,11 @@ class WindowResiduals final : public ceres::CostFunction {
         const double step = 1e-6 * std::max(1.0, std::abs(x[j]));
         const double keep = x[j];
         x[j] = keep + step;
-        const bool ok1 = b == 0 ? Simulate(x.data(), parameters[1], plus.data()) : Simulate(parameters[0], x.data(), plus.data());
+        const bool ok1 = b == 0 ? Simulate(x.data(), parameters[1], plus.data())
+                                : Simulate(parameters[0], x.data(), plus.data());
         x[j] = keep - step;
-        const bool ok2 = b == 0 ? Simulate(x.data(), parameters[1], minus.data()) : Simulate(parameters[0], x.data(), minus.data());
+        const bool ok2 = b == 0 ? Simulate(x.data(), parameters[1], minus.data())
+                                : Simulate(parameters[0], x.data(), minus.data());
         x[j] = keep;
         if (!ok1 || !ok2) return false;
         for (int r = 0; r < R; ++r) jacobians[b][r * size + j] = (plus[r] - minus[r]) / (2 * step);
@@ -105,14 +110,16 @@ constexpr double kPriorScale = 1e-4;
 
 class PriorResidual final : public ceres::CostFunction {
  public:
-  PriorResidual(int index, int size, double mean, double std) : index_(index), mean_(mean), std_(std) {
+  PriorResidual(int index, int size, double mean, double std)
+      : index_(index), mean_(mean), std_(std) {
     set_num_residuals(1);
     mutable_parameter_block_sizes()->push_back(size);
   }
   bool Evaluate(double const* const* x, double* r, double** jacobians) const override {
     r[0] = kPriorScale * (x[0][index_] - mean_) / std_;
     if (jacobians && jacobians[0]) {
-      for (int j = 0; j < parameter_block_sizes()[0]; ++j) jacobians[0][j] = j == index_ ? kPriorScale / std_ : 0.0;
+      for (int j = 0; j < parameter_block_sizes()[0]; ++j)
+        jacobians[0][j] = j == index_ ? kPriorScale / std_ : 0.0;
     }
     return true;
   }
@@ -130,9 +137,9 @@ void OutputErrorOptions::Validate() const {
   Require(max_iterations >= 1, "max_iterations", "at least 1", max_iterations);
 }
 
-FitResult FitOutputError(const Model& model, const Parametrization& base_set, const Eigen::VectorXd& start,
-                         const std::vector<IdentificationLog>& logs, const EquationErrorOptions& ee,
-                         const OutputErrorOptions& options) {
+FitResult FitOutputError(const Model& model, const Parametrization& base_set,
+                         const Eigen::VectorXd& start, const std::vector<IdentificationLog>& logs,
+                         const EquationErrorOptions& ee, const OutputErrorOptions& options) {
   options.Validate();
   ee.Validate();
   const Parametrization set = SelectParameters(base_set, start, ee.free);
@@ -170,14 +177,16 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set, co
     for (int i = 0; i < n; ++i) {
       x[i] = w.log->q(b, i);
       const int a = std::max(0, b - 1), c = b + 1;
-      x[n + i] = ((w.locked >> i) & 1u) ? 0.0 : (w.log->q(c, i) - w.log->q(a, i)) / (w.log->time[c] - w.log->time[a]);
+      x[n + i] = ((w.locked >> i) & 1u)
+                     ? 0.0
+                     : (w.log->q(c, i) - w.log->q(a, i)) / (w.log->time[c] - w.log->time[a]);
     }
     states.push_back(x);
   }
   ceres::Problem problem;
   for (size_t k = 0; k < windows.size(); ++k) {
-    problem.AddResidualBlock(new WindowResiduals(model, set, windows[k], options.substep), nullptr, pi.data(),
-                             states[k].data());
+    problem.AddResidualBlock(new WindowResiduals(model, set, windows[k], options.substep), nullptr,
+                             pi.data(), states[k].data());
   }
   for (int k = 0; k < p; ++k) problem.SetParameterLowerBound(pi.data(), k, 0.0);
   for (const auto& [name, prior] : ee.priors) {
@@ -213,15 +222,19 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set, co
   ceres::Covariance covariance(co);
   res.covariance.setConstant(p, p, NAN);
   std::vector<std::pair<const double*, const double*>> blocks = {{pi.data(), pi.data()}};
-  if (covariance.Compute(blocks, &problem)) covariance.GetCovarianceBlock(pi.data(), pi.data(), res.covariance.data());
-  const double sigma2 = 2.0 * summary.final_cost / std::max(1, summary.num_residuals - summary.num_effective_parameters);
+  if (covariance.Compute(blocks, &problem))
+    covariance.GetCovarianceBlock(pi.data(), pi.data(), res.covariance.data());
+  const double sigma2 = 2.0 * summary.final_cost /
+                        std::max(1, summary.num_residuals - summary.num_effective_parameters);
   res.covariance *= sigma2;
   res.stddev = res.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   res.correlation = res.covariance;
   for (int i = 0; i < p; ++i) {
-    for (int j = 0; j < p; ++j) res.correlation(i, j) = res.covariance(i, j) / (res.stddev[i] * res.stddev[j]);
+    for (int j = 0; j < p; ++j)
+      res.correlation(i, j) = res.covariance(i, j) / (res.stddev[i] * res.stddev[j]);
   }
-  res.residual_rms["angle"] = std::sqrt(2.0 * summary.final_cost / std::max(1, summary.num_residuals));
+  res.residual_rms["angle"] =
+      std::sqrt(2.0 * summary.final_cost / std::max(1, summary.num_residuals));
   res.message = summary.BriefReport();
   return res;
 }

@@ -36,10 +36,11 @@ Eigen::VectorXd Biquad(const Eigen::VectorXd& x, double cutoff, double T) {
 
 Eigen::VectorXd ZeroPhaseLowPass(const Eigen::VectorXd& x, double cutoff, double T) {
   const Eigen::Index N = x.size();
-  const Eigen::Index pad = std::min<Eigen::Index>(N - 1, static_cast<Eigen::Index>(std::ceil(3.0 / (2 * M_PI * cutoff * T))) * 3);
+  const Eigen::Index pad = std::min<Eigen::Index>(
+      N - 1, static_cast<Eigen::Index>(std::ceil(3.0 / (2 * M_PI * cutoff * T))) * 3);
   Eigen::VectorXd ext(N + 2 * pad);
   for (Eigen::Index k = 0; k < pad; ++k) {
-    ext[k] = 2 * x[0] - x[pad - k];          // odd reflection at the start
+    ext[k] = 2 * x[0] - x[pad - k];  // odd reflection at the start
     ext[N + pad + k] = 2 * x[N - 1] - x[N - 2 - k];
   }
   ext.segment(pad, N) = x;
@@ -61,8 +62,9 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
     const Eigen::Index N = log.time.size();
     const double T = (log.time[N - 1] - log.time[0]) / static_cast<double>(N - 1);
     options.Validate(T);
-    const int edge = options.edge >= 0 ? options.edge
-                                       : static_cast<int>(std::ceil(3.0 / (2 * M_PI * options.cutoff * T)));
+    const int edge = options.edge >= 0
+                         ? options.edge
+                         : static_cast<int>(std::ceil(3.0 / (2 * M_PI * options.cutoff * T)));
     // Segments of constant brake state.
     Eigen::Index start = 0;
     int kept = 0;
@@ -91,7 +93,8 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
             const bool lock = (locked >> i) & 1u;
             s.q[i] = 0.5 * (qf(k, i) + qf(k + 1, i));
             s.qd[i] = lock ? 0.0 : (qf(k + 1, i) - qf(k, i)) / T;
-            s.qdd[i] = lock ? 0.0 : (qf(k + 2, i) - qf(k + 1, i) - qf(k, i) + qf(k - 1, i)) / (2 * T * T);
+            s.qdd[i] =
+                lock ? 0.0 : (qf(k + 2, i) - qf(k + 1, i) - qf(k, i) + qf(k - 1, i)) / (2 * T * T);
             s.tau[i] = tf(k, i);
           }
           s.locked = locked;

@@ -45,8 +45,8 @@ TEST(EquationError, NoiseFreeLogRecoversTheRodParameters) {
   start[s.set.IndexOf("D1")] = 1.0;
   const FitResult r = FitEquationError(s.model, s.set, start, {Simulated("excite_ideal")}, o);
   ASSERT_EQ(r.status, FitStatus::kOk) << r.message;
-  EXPECT_NEAR(r.estimate[0], 1.0, 5e-3);   // m2
-  EXPECT_NEAR(r.estimate[1], 2.2, 2.2e-3); // D1
+  EXPECT_NEAR(r.estimate[0], 1.0, 5e-3);     // m2
+  EXPECT_NEAR(r.estimate[1], 2.2, 2.2e-3);   // D1
   EXPECT_NEAR(r.estimate[2], 0.24, 1.2e-3);  // JM1
   EXPECT_EQ(r.identifiability.rank, 3);
   EXPECT_GT(r.stddev.minCoeff(), 0.0);
@@ -119,7 +119,8 @@ TEST(EquationError, BadLogsAreRejectedWithAMessage) {
   const FitResult r = FitEquationError(s.model, s.set, s.values, {still}, o);
   EXPECT_EQ(r.status, FitStatus::kNotIdentifiable);
   EXPECT_EQ(r.excitation[0], 0.0);
-  EXPECT_THROW(FitEquationError(s.model, s.set, s.values, {good}, EquationErrorOptions{}), InvalidInput);
+  EXPECT_THROW(FitEquationError(s.model, s.set, s.values, {good}, EquationErrorOptions{}),
+               InvalidInput);
 }
 
 TEST(ZeroPhaseLowPass, PassesSlowSignalsWithoutLag) {

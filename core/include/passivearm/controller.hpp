@@ -48,6 +48,15 @@ struct ControlOutput {
   SingularityReport singularity;
   bool saturated = false;       // a torque limit clipped the output this step
   bool request_brakes = false;  // the law asks for every brake to be engaged from now on
+
+  // Sizes every vector once (n joints, r controlled coordinates), all zero.
+  void Resize(int n, int r);
+  // Records the reference a step was computed for.
+  void SetReference(const Vector& position, const Vector& velocity, const Vector& acceleration) {
+    reference = position;
+    reference_velocity = velocity;
+    reference_acceleration = acceleration;
+  }
 };
 
 class Controller {

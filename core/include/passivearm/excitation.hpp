@@ -14,7 +14,7 @@ namespace passivearm {
 class ExcitationController final : public Controller {
  public:
   struct Options {
-    std::vector<double> amplitude = {1.0};             // N m per active joint (or one for all)
+    std::vector<double> amplitude = {1.0};  // N m per active joint (or one for all)
     std::vector<double> frequencies = {0.3, 0.7, 1.3, 2.1, 3.4};  // Hz
     void Validate(const Model& model) const;  // throws InvalidInput naming the field
   };

@@ -9,14 +9,14 @@
 namespace passivearm::experiments {
 
 struct FitCommand {
-  std::vector<std::string> logs;   // HDF5 logs (passivearm/1 layout)
-  std::string model;               // experiment config or model YAML: geometry and fixed values
+  std::vector<std::string> logs;       // HDF5 logs (passivearm/1 layout)
+  std::string model;                   // experiment config or model YAML: geometry and fixed values
   std::string params = "m1,m2,D1,JM";  // rod-set names, or "base" (standard set, base combinations)
-  std::vector<std::string> fix;    // NAME=VALUE
-  std::vector<std::string> prior;  // NAME=MEAN+-STD
-  std::string output = "out/fit";  // writes OUTPUT.h5 and OUTPUT.yaml
-  std::string method = "equation";  // equation | output (output error, started from equation)
-  double cutoff = 8.0;             // Hz, zero-phase low-pass
+  std::vector<std::string> fix;        // NAME=VALUE
+  std::vector<std::string> prior;      // NAME=MEAN+-STD
+  std::string output = "out/fit";      // writes OUTPUT.h5 and OUTPUT.yaml
+  std::string method = "equation";     // equation | output (output error, started from equation)
+  double cutoff = 8.0;                 // Hz, zero-phase low-pass
   bool overwrite = false;
 };
 

@@ -10,12 +10,11 @@
 // standard deviations, status kNotIdentifiable, and no estimate of the split.
 #pragma once
 
+#include <Eigen/Core>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "passivearm/base_parameters.hpp"
 #include "passivearm/identification/regression_rows.hpp"
@@ -24,10 +23,10 @@
 namespace passivearm::identification {
 
 struct EquationErrorOptions {
-  std::vector<std::string> free;                      // entries of the parametrisation to fit
+  std::vector<std::string> free;                            // entries of the parametrisation to fit
   std::map<std::string, std::pair<double, double>> priors;  // name -> (mean, std)
-  bool weighted = true;                               // weighted least squares
-  bool passive_rows = true;                           // use the zero-torque rows
+  bool weighted = true;                                     // weighted least squares
+  bool passive_rows = true;                                 // use the zero-torque rows
   FilterOptions filter;
   int max_lag = 200;  // samples, for the residual autocorrelation behind the std inflation
   void Validate() const;
@@ -42,18 +41,18 @@ struct FitResult {
   std::vector<std::string> names;  // the free entries
   Eigen::VectorXd estimate, stddev;
   Eigen::MatrixXd covariance, correlation;
-  BaseParameterReport identifiability;      // of the free entries on this data
+  BaseParameterReport identifiability;                     // of the free entries on this data
   std::vector<double> combination_value, combination_std;  // one per identifiable combination
-  Eigen::VectorXd full;                     // the whole parametrisation vector after the fit
-  Eigen::VectorXd residuals;                // weighted, all rows
+  Eigen::VectorXd full;                        // the whole parametrisation vector after the fit
+  Eigen::VectorXd residuals;                   // weighted, all rows
   std::map<std::string, double> residual_rms;  // per row kind ("tau1", "passive2", ...), N m
-  double inflation = 1.0;                   // variance factor for filter-correlated residuals
+  double inflation = 1.0;                      // variance factor for filter-correlated residuals
   // How well the log excites each free entry: the share of its (weighted) regressor column that
   // the other columns do not explain, 1 / ((AᵀA)⁻¹_ii ‖a_i‖²), in (0, 1]: 1 = independent of the
   // others, near 0 = nearly collinear (poorly excited on its own).
   Eigen::VectorXd excitation;
   int rows = 0;
-  std::string Report() const;               // human-readable
+  std::string Report() const;  // human-readable
 };
 
 // `values`: the whole parametrisation vector with the values of every entry not fitted.

@@ -1,10 +1,9 @@
 // A recorded run in memory, as identification sees it: only what an arm records.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace passivearm::identification {
 

@@ -10,16 +10,16 @@
 namespace passivearm::identification {
 
 struct OutputErrorOptions {
-  double window = 0.4;       // s per shooting window
-  double substep = 0.001;    // s, RK4 step of the simulation
+  double window = 0.4;     // s per shooting window
+  double substep = 0.001;  // s, RK4 step of the simulation
   int max_iterations = 30;
   void Validate() const;
 };
 
 // `start`: the whole parametrisation vector to start from (e.g. FitResult::full of the
 // equation-error fit); fits the same free entries as `ee` (whose priors also apply).
-FitResult FitOutputError(const Model& model, const Parametrization& set, const Eigen::VectorXd& start,
-                         const std::vector<IdentificationLog>& logs, const EquationErrorOptions& ee,
-                         const OutputErrorOptions& options);
+FitResult FitOutputError(const Model& model, const Parametrization& set,
+                         const Eigen::VectorXd& start, const std::vector<IdentificationLog>& logs,
+                         const EquationErrorOptions& ee, const OutputErrorOptions& options);
 
 }  // namespace passivearm::identification

@@ -31,8 +31,8 @@ struct FilterOptions {
 struct RegressionSample {
   Vector q, qd, qdd, tau;
   JointMask locked = 0;
-  int log = 0;       // index of the log it came from
-  double time = 0;   // s, midpoint time
+  int log = 0;      // index of the log it came from
+  double time = 0;  // s, midpoint time
 };
 
 // Zero-phase filtering of one signal (a column) with the options' cut-off at sample time T.
