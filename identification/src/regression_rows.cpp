@@ -64,7 +64,7 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
     options.Validate(T);
     const int edge = options.edge >= 0
                          ? options.edge
-                         : static_cast<int>(std::ceil(3.0 / (2 * M_PI * options.cutoff * T)));
+                         : static_cast<int>(std::ceil(10.0 / (2 * M_PI * options.cutoff * T)));
     // Segments of constant brake state.
     Eigen::Index start = 0;
     int kept = 0;
@@ -95,7 +95,10 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
             s.qd[i] = lock ? 0.0 : (qf(k + 1, i) - qf(k, i)) / T;
             s.qdd[i] =
                 lock ? 0.0 : (qf(k + 2, i) - qf(k + 1, i) - qf(k, i) + qf(k - 1, i)) / (2 * T * T);
-            s.tau[i] = tf(k, i);
+            // With held torques the acceleration is piecewise constant, and the difference
+            // quotient above averages those of intervals k-1, k, k+1 with weights 1/4, 1/2,
+            // 1/4: pair it with the same average of the torque.
+            s.tau[i] = 0.25 * tf(k - 1, i) + 0.5 * tf(k, i) + 0.25 * tf(k + 1, i);
           }
           s.locked = locked;
           s.log = static_cast<int>(li);

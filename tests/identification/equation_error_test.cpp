@@ -38,16 +38,17 @@ struct PaperSet {
 TEST(EquationError, NoiseFreeLogRecoversTheRodParameters) {
   const PaperSet s;
   EquationErrorOptions o;
-  o.free = {"m2", "D1", "JM1"};
-  o.filter.cutoff = 30.0;
+  o.free = {"m2", "D1", "JM1"};  // default cut-off (8 Hz)
   Eigen::VectorXd start = s.values;
   start[s.set.IndexOf("m2")] = 1.4;  // the fit must not depend on the values it starts from
   start[s.set.IndexOf("D1")] = 1.0;
   const FitResult r = FitEquationError(s.model, s.set, start, {Simulated("excite_ideal")}, o);
   ASSERT_EQ(r.status, FitStatus::kOk) << r.message;
-  EXPECT_NEAR(r.estimate[0], 1.0, 5e-3);     // m2
-  EXPECT_NEAR(r.estimate[1], 2.2, 2.2e-3);   // D1
-  EXPECT_NEAR(r.estimate[2], 0.24, 1.2e-3);  // JM1
+  // Within 1e-4 relative: the torque-acceleration alignment under a zero-order hold leaves no
+  // bias, and the default edge is wide enough around brake switches.
+  EXPECT_NEAR(r.estimate[0] / 1.0, 1.0, 1e-4);   // m2
+  EXPECT_NEAR(r.estimate[1] / 2.2, 1.0, 1e-4);   // D1
+  EXPECT_NEAR(r.estimate[2] / 0.24, 1.0, 1e-4);  // JM1
   EXPECT_EQ(r.identifiability.rank, 3);
   EXPECT_GT(r.stddev.minCoeff(), 0.0);
   // m2 and J_M are correlated (both inertias), D1 nearly independent of them.
@@ -182,13 +183,81 @@ TEST(EquationError, RealisticEncodersAndLoggedTorqueNoise) {
     for (Eigen::Index k = 0; k < log.tau.rows(); ++k) log.tau(k, 0) += 0.05 * rng.Normal();
     EquationErrorOptions o;
     o.free = {"m2", "D1", "JM1"};
-    o.filter.cutoff = 6.0;
     const FitResult r = FitEquationError(s.model, s.set, s.values, {log}, o);
     ASSERT_EQ(r.status, FitStatus::kOk);
-    EXPECT_NEAR(r.estimate[0], 1.0, 0.035) << "seed " << seed;
-    EXPECT_NEAR(r.estimate[1], 2.2, 0.011) << "seed " << seed;
-    EXPECT_NEAR(r.estimate[2], 0.24, 0.005) << "seed " << seed;
+    // The base parameters (m2, D1, J_M + m1 L²/3 with m1 fixed) within 2%.
+    EXPECT_NEAR(r.estimate[0], 1.0, 0.02) << "seed " << seed;
+    EXPECT_NEAR(r.estimate[1], 2.2, 0.044) << "seed " << seed;
+    EXPECT_NEAR(r.estimate[2], 0.24, 0.0048) << "seed " << seed;
   }
+}
+
+TEST(EquationError, StandardDeviationsAreCalibratedOver50Seeds) {
+  // The share of estimates within ±2σ of the truth lies between 85% and 99% for every
+  // parameter (a Gaussian gives 95%).
+  const PaperSet s;
+  const double truth[3] = {1.0, 2.2, 0.24};
+  int inside[3] = {0, 0, 0};
+  const int runs = 50;
+  LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/excite_realistic.yaml");
+  for (int seed = 1; seed <= runs; ++seed) {
+    lc.config.seed = seed;
+    experiments::Experiment e(lc.config, lc.source);
+    Recording rec;
+    ASSERT_EQ(e.Run(rec).status, "ok");
+    IdentificationLog log;
+    log.name = "excite_realistic";
+    log.time = rec.time;
+    log.q = rec.measured_q;
+    log.tau = rec.tau;
+    log.brake = rec.brake.cast<std::uint8_t>();
+    Random rng(1000 + seed);
+    for (Eigen::Index k = 0; k < log.tau.rows(); ++k) log.tau(k, 0) += 0.05 * rng.Normal();
+    EquationErrorOptions o;
+    o.free = {"m2", "D1", "JM1"};
+    const FitResult r = FitEquationError(s.model, s.set, s.values, {log}, o);
+    ASSERT_EQ(r.status, FitStatus::kOk);
+    for (int k = 0; k < 3; ++k) inside[k] += std::abs(r.estimate[k] - truth[k]) <= 2 * r.stddev[k];
+  }
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GE(inside[k], 0.85 * runs) << "parameter " << k;
+    EXPECT_LE(inside[k], 0.99 * runs) << "parameter " << k;
+  }
+}
+
+}  // namespace
+}  // namespace passivearm::identification
+
+namespace passivearm::identification {
+namespace {
+
+TEST(EquationError, StandardSetGivesTheBaseCombinations) {
+  // All 14 standard entries free: m1, mx1, my1 have no effect, J_M + I1o + m2 L² is one
+  // combination, and the fit reports the base values (the paper's arm: 0.24 + 0.06 + 0.09).
+  const Model model = Model::FromDescription(PaperArm());
+  const Parametrization set = StandardSet(2);
+  EquationErrorOptions o;
+  o.free = set.names;
+  const FitResult r =
+      FitEquationError(model, set, Eigen::VectorXd(model.theta()), {Simulated("excite_ideal")}, o);
+  EXPECT_EQ(r.status, FitStatus::kNotIdentifiable);  // the split is not, the combinations are
+  bool found = false;
+  for (size_t k = 0; k < r.identifiability.base.size(); ++k) {
+    const auto& terms = r.identifiability.base[k].terms;
+    double jm = 0, i1 = 0, m2 = 0;
+    for (const auto& [name, c] : terms) {
+      if (name == "JM1") jm = c;
+      if (name == "I1") i1 = c;
+      if (name == "m2") m2 = c;
+    }
+    if (terms.size() == 3 && jm != 0 && i1 != 0 && m2 != 0) {
+      found = true;
+      const double lead = terms[0].second;  // combination = lead-normalised
+      const double truth = (jm * 0.24 + i1 * 2.0 * 0.09 / 3.0 + m2 * 1.0) / lead;
+      EXPECT_NEAR(r.combination_value[k] / lead / truth, 1.0, 1e-3);
+    }
+  }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace

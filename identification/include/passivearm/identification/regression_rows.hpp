@@ -6,11 +6,13 @@
 // filter, so the equation stays consistent. Alignment: τ_k is held over [t_k, t_{k+1}), so it is
 // paired with the state at the interval's midpoint, q_{k+½} = (q_k + q_{k+1}) / 2,
 // q̇_{k+½} = (q_{k+1} - q_k) / T, q̈_{k+½} = (q_{k+2} - q_{k+1} - q_k + q_{k-1}) / (2T²);
-// pairing τ_k with a central difference at t_k instead biases the fit by about 1%.
+// that quotient averages the (piecewise constant) accelerations of intervals k-1, k, k+1 with
+// weights ¼, ½, ¼, so the torque is averaged the same way, (τ_{k-1} + 2τ_k + τ_{k+1}) / 4.
+// Pairing τ_k with a central difference at t_k instead biases the fit by about 1%.
 // Segments are maximal runs of one brake state; `edge` samples at both ends of every segment
-// are dropped (the filter's transient). While a brake holds a joint, that joint's row is
-// unknown (the brake's torque): only the active rows are used there, with q̇ = q̈ = 0 on
-// locked joints.
+// are dropped (the filter's transient after the jump in velocity at a brake switch). While a brake
+// holds a joint, that joint's row is unknown (the brake's torque): only the active rows are used
+// there, with q̇ = q̈ = 0 on locked joints.
 #pragma once
 
 #include <vector>
@@ -23,7 +25,7 @@ namespace passivearm::identification {
 
 struct FilterOptions {
   double cutoff = 8.0;  // Hz, low-pass cut-off
-  int edge = -1;        // samples dropped at segment ends; -1: 3 / (2π cutoff T)
+  int edge = -1;        // samples dropped at segment ends; -1: 10 / (2π cutoff T)
   int decimate = 1;     // keep every k-th row (1: all)
   void Validate(double sample_time) const;
 };
