@@ -50,7 +50,7 @@ RobotConfig LoadModel(const std::string& path) {
 }
 
 identification::IdentificationLog ToLog(const std::string& path) {
-  const LogData d = ReadLog(path);
+  const LogData d = ReadLog(path, /*extras=*/false);
   identification::IdentificationLog log;
   log.name = path;
   log.time = d.time;

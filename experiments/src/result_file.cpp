@@ -181,7 +181,7 @@ RowMatrix ReadMatrix(H5::H5File& f, const std::string& name, const std::string& 
 
 }  // namespace
 
-LogData ReadLog(const std::string& path) {
+LogData ReadLog(const std::string& path, bool extras) {
   if (!fs::exists(path))
     throw InvalidInput("log", path + ": expected an HDF5 log, got no such file");
   LogData log;
@@ -236,6 +236,7 @@ LogData ReadLog(const std::string& path) {
     check("/measured/q", log.measured_q.rows(), log.measured_q.cols());
     check("/control/tau", log.tau.rows(), log.tau.cols());
     check("/control/brake", log.brake.rows(), log.brake.cols());
+    if (!extras) return log;
     auto optional = [&](const char* name) -> std::optional<RowMatrix> {
       if (!H5Lexists(f.getId(), name, H5P_DEFAULT)) return std::nullopt;
       return ReadMatrix(f, name, path);

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -224,13 +225,25 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   }
   res.inflation = tau_int;
   {
+    // 1 - R² of each column regressed on the others.
     const Eigen::MatrixXd Aw = w.asDiagonal() * A;
-    const Eigen::MatrixXd info = Aw.transpose() * Aw;
-    const Eigen::MatrixXd inv = info.completeOrthogonalDecomposition().pseudoInverse();
     res.excitation.resize(p);
     for (int k = 0; k < p; ++k) {
-      const double d = inv(k, k) * info(k, k);
-      res.excitation[k] = d > 0 ? std::min(1.0, 1.0 / d) : 0.0;
+      const double norm2 = Aw.col(k).squaredNorm();
+      if (!(norm2 > 0.0)) {
+        res.excitation[k] = 0.0;
+        continue;
+      }
+      if (p == 1) {
+        res.excitation[k] = 1.0;
+        continue;
+      }
+      Eigen::MatrixXd others(N, p - 1);
+      for (int j = 0, c = 0; j < p; ++j) {
+        if (j != k) others.col(c++) = Aw.col(j);
+      }
+      const Eigen::VectorXd coef = others.colPivHouseholderQr().solve(Aw.col(k));
+      res.excitation[k] = std::clamp((Aw.col(k) - others * coef).squaredNorm() / norm2, 0.0, 1.0);
     }
   }
   res.covariance = cov * sigma2 * tau_int;
@@ -277,6 +290,22 @@ std::string FitResult::Report() const {
                   identifiability.base[k].ToString().c_str(), combination_value[k],
                   combination_std[k]);
     os << buf;
+  }
+  if (identifiability.null_space.cols() > 0) {
+    os << "null space (directions the data cannot see):\n";
+    for (Eigen::Index c = 0; c < identifiability.null_space.cols(); ++c) {
+      os << "  ";
+      bool first = true;
+      for (Eigen::Index k = 0; k < identifiability.null_space.rows(); ++k) {
+        const double v = identifiability.null_space(k, c);
+        if (std::abs(v) < 1e-12) continue;
+        std::snprintf(buf, sizeof(buf), "%s%.6g %s", first ? "" : " + ", v,
+                      identifiability.names[k].c_str());
+        os << buf;
+        first = false;
+      }
+      os << "\n";
+    }
   }
   if (excitation.size() == static_cast<Eigen::Index>(names.size())) {
     os << "excitation (share of each column the others do not explain):";

@@ -44,7 +44,8 @@ struct LogData {
 
 // Reads a log; throws InvalidInput("<file>: ...") naming a missing dataset, a wrong shape,
 // mismatched lengths or a wrong schema.
-LogData ReadLog(const std::string& path);
+// With `extras` false only the required datasets are read (what `fit` may use).
+LogData ReadLog(const std::string& path, bool extras = true);
 
 // True if `path` is an HDF5 file whose root has the given attribute (e.g. a complete result).
 bool HasRootAttribute(const std::string& path, const std::string& name);
