@@ -5,6 +5,7 @@
 
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/identification/output_error.hpp"
 
@@ -17,13 +18,7 @@ std::vector<IdentificationLog> Log() {
   experiments::Experiment e(lc.config, lc.source);
   Recording rec;
   e.Run(rec);
-  IdentificationLog log;
-  log.name = "excite_ideal";
-  log.time = rec.time;
-  log.q = rec.measured_q;
-  log.tau = rec.tau;
-  log.brake = rec.brake.cast<std::uint8_t>();
-  return {log};
+  return {experiments::ToIdentificationLog(rec, "excite_ideal")};
 }
 
 void BM_EquationError10s(benchmark::State& state) {

@@ -5,6 +5,7 @@ add_library(passivearm_experiments
   src/experiment.cpp
   src/fit_command.cpp
   src/h5_writer.cpp
+  src/log_conversion.cpp
   src/metrics.cpp
   src/prediction.cpp
   src/reproduce.cpp

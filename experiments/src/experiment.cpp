@@ -106,6 +106,29 @@ void ApplyScale(ChainDescription& chain, const std::map<std::string, double>& sc
   }
 }
 
+// A per-joint list from the config as a vector, with its size checked.
+Vector JointList(const std::vector<double>& values, int n, const std::string& field,
+                 const char* what, const SourceMap& source) {
+  if (static_cast<int>(values.size()) != n) {
+    source.Fail(field, "expected " + std::to_string(n) + " " + what + ", got " +
+                           std::to_string(values.size()));
+  }
+  Vector v(n);
+  for (int i = 0; i < n; ++i) v[i] = values[i];
+  return v;
+}
+
+BrakeSchedule ParseBrakes(const ExperimentConfig& c, const Model& model, JointMask passive,
+                          const SourceMap& source) {
+  std::vector<BrakePhase> phases;
+  for (size_t k = 0; k < c.brakes.size(); ++k) {
+    phases.push_back(
+        {c.brakes[k].time, JointNames(c.brakes[k].engaged, model,
+                                      "brakes[" + std::to_string(k) + "].engaged", source)});
+  }
+  return InSection(source, "", [&] { return BrakeSchedule(phases, passive); });
+}
+
 }  // namespace
 
 ChainDescription PlantChain(const ExperimentConfig& c, const SourceMap& source) {
@@ -127,14 +150,7 @@ ChainDescription PlantChain(const ExperimentConfig& c, const SourceMap& source) 
 Vector InitialJointAngles(const ExperimentConfig& c, const Model& model, const SourceMap& source) {
   const int n = model.dof();
   Vector q(n);
-  if (!c.initial.q.empty()) {
-    if (static_cast<int>(c.initial.q.size()) != n) {
-      source.Fail("initial.q", "expected " + std::to_string(n) + " joint angles, got " +
-                                   std::to_string(c.initial.q.size()));
-    }
-    for (int i = 0; i < n; ++i) q[i] = c.initial.q[i];
-    return q;
-  }
+  if (!c.initial.q.empty()) return JointList(c.initial.q, n, "initial.q", "joint angles", source);
   if (n != 2)
     source.Fail("initial.tip", "expected q for a " + std::to_string(n) +
                                    "-joint arm (tip works for 2 joints), got tip");
@@ -190,14 +206,9 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
     });
   }
   const Vector q0 = InitialJointAngles(c, plant_model_, source);
-  Vector qd0 = Vector::Zero(n);
-  if (!c.initial.qd.empty()) {
-    if (static_cast<int>(c.initial.qd.size()) != n) {
-      source.Fail("initial.qd", "expected " + std::to_string(n) + " joint velocities, got " +
-                                    std::to_string(c.initial.qd.size()));
-    }
-    for (int i = 0; i < n; ++i) qd0[i] = c.initial.qd[i];
-  }
+  const Vector qd0 = c.initial.qd.empty()
+                         ? Vector(Vector::Zero(n))
+                         : JointList(c.initial.qd, n, "initial.qd", "joint velocities", source);
   Vector p0;
   coordinates_->Evaluate(q0, qd0, &p0, nullptr, nullptr);
 
@@ -252,13 +263,7 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
       return std::make_unique<ExcitationController>(controller_model_, o);
     });
     controlled_ = controller_model_.active_joints();
-    std::vector<BrakePhase> phases;
-    for (size_t k = 0; k < c.brakes.size(); ++k) {
-      phases.push_back(
-          {c.brakes[k].time, JointNames(c.brakes[k].engaged, plant_model_,
-                                        "brakes[" + std::to_string(k) + "].engaged", source)});
-    }
-    schedule = InSection(source, "", [&] { return BrakeSchedule(phases, passive); });
+    schedule = ParseBrakes(c, plant_model_, passive, source);
   } else {
     BuildLaws(c, source, q0, p0, FeedbackInto, passive, schedule);
   }
@@ -339,15 +344,9 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
   }
 
   // Brake schedule and the braked law.
-  std::vector<BrakePhase> phases;
-  for (size_t k = 0; k < c.brakes.size(); ++k) {
-    phases.push_back(
-        {c.brakes[k].time, JointNames(c.brakes[k].engaged, plant_model_,
-                                      "brakes[" + std::to_string(k) + "].engaged", source)});
-  }
-  schedule = InSection(source, "", [&] { return BrakeSchedule(phases, passive); });
+  schedule = ParseBrakes(c, plant_model_, passive, source);
   bool any_braked_phase = false;
-  for (const auto& ph : phases)
+  for (const auto& ph : schedule.phases())
     any_braked_phase = any_braked_phase || (passive && (ph.engaged & passive) == passive);
   if (any_braked_phase) {
     BrakeEngagedController::Options o;

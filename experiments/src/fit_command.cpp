@@ -7,6 +7,7 @@
 
 #include "h5_writer.hpp"
 #include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/identification/equation_error.hpp"
@@ -50,14 +51,7 @@ RobotConfig LoadModel(const std::string& path) {
 }
 
 identification::IdentificationLog ToLog(const std::string& path) {
-  const LogData d = ReadLog(path, /*extras=*/false);
-  identification::IdentificationLog log;
-  log.name = path;
-  log.time = d.time;
-  log.q = d.measured_q;
-  log.tau = d.tau;
-  log.brake = d.brake;
-  return log;
+  return ToIdentificationLog(ReadLog(path, /*extras=*/false), path);
 }
 
 void WriteFit(const std::string& path, const FitResult& r, const std::string& set_name,

@@ -10,6 +10,7 @@
 
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
 #include "passivearm/identification/equation_error.hpp"
@@ -158,12 +159,7 @@ int Reproduce(const ReproduceOptions& options) {
     Experiment e(ex.config, ex.source);
     Recording rec;
     e.Run(rec);
-    identification::IdentificationLog log;
-    log.name = "excite_tipload";
-    log.time = rec.time;
-    log.q = rec.measured_q;
-    log.tau = rec.tau;
-    log.brake = rec.brake.cast<std::uint8_t>();
+    const identification::IdentificationLog log = ToIdentificationLog(rec, "excite_tipload");
     const Model nominal = Model::FromDescription(ex.config.robot.chain);
     identification::EquationErrorOptions o;
     o.free = {"mt", "m2", "D1", "JM1"};

@@ -5,6 +5,7 @@
 
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/random.hpp"
 
@@ -20,13 +21,7 @@ IdentificationLog Simulated(const std::string& name) {
   experiments::Experiment e(lc.config, lc.source);
   Recording rec;
   EXPECT_EQ(e.Run(rec).status, "ok");
-  IdentificationLog log;
-  log.name = name;
-  log.time = rec.time;
-  log.q = rec.measured_q;
-  log.tau = rec.tau;
-  log.brake = rec.brake.cast<std::uint8_t>();
-  return log;
+  return experiments::ToIdentificationLog(rec, name);
 }
 
 struct PaperSet {
@@ -173,12 +168,7 @@ TEST(EquationError, RealisticEncodersAndLoggedTorqueNoise) {
     experiments::Experiment e(lc.config, lc.source);
     Recording rec;
     ASSERT_EQ(e.Run(rec).status, "ok");
-    IdentificationLog log;
-    log.name = "excite_realistic";
-    log.time = rec.time;
-    log.q = rec.measured_q;
-    log.tau = rec.tau;
-    log.brake = rec.brake.cast<std::uint8_t>();
+    IdentificationLog log = experiments::ToIdentificationLog(rec, "excite_realistic");
     Random rng(100 + seed);
     for (Eigen::Index k = 0; k < log.tau.rows(); ++k) log.tau(k, 0) += 0.05 * rng.Normal();
     EquationErrorOptions o;
@@ -205,12 +195,7 @@ TEST(EquationError, StandardDeviationsAreCalibratedOver50Seeds) {
     experiments::Experiment e(lc.config, lc.source);
     Recording rec;
     ASSERT_EQ(e.Run(rec).status, "ok");
-    IdentificationLog log;
-    log.name = "excite_realistic";
-    log.time = rec.time;
-    log.q = rec.measured_q;
-    log.tau = rec.tau;
-    log.brake = rec.brake.cast<std::uint8_t>();
+    IdentificationLog log = experiments::ToIdentificationLog(rec, "excite_realistic");
     Random rng(1000 + seed);
     for (Eigen::Index k = 0; k < log.tau.rows(); ++k) log.tau(k, 0) += 0.05 * rng.Normal();
     EquationErrorOptions o;
