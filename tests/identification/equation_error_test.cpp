@@ -159,21 +159,26 @@ TEST(OutputError, NoiseFreeLogToHighAccuracyFromTheEquationErrorStart) {
 namespace passivearm::identification {
 namespace {
 
-TEST(EquationError, RealisticEncodersAndLoggedTorqueNoise) {
-  // The realistic encoders (quantisation), 0.05 N m of noise on the logged torque, 5 seeds.
+// The m2, D1, J_M fit of an excite_realistic log (the realistic encoders' quantisation) with
+// 0.05 N m of Gaussian noise added to the logged torque.
+FitResult FitRealistic(std::uint64_t seed, std::uint64_t noise_seed) {
   const PaperSet s;
+  LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/excite_realistic.yaml");
+  lc.config.seed = seed;
+  experiments::Experiment e(lc.config, lc.source);
+  Recording rec;
+  EXPECT_EQ(e.Run(rec).status, "ok");
+  IdentificationLog log = experiments::ToIdentificationLog(rec, "excite_realistic");
+  Random rng(noise_seed);
+  for (Eigen::Index k = 0; k < log.tau.rows(); ++k) log.tau(k, 0) += 0.05 * rng.Normal();
+  EquationErrorOptions o;
+  o.free = {"m2", "D1", "JM1"};
+  return FitEquationError(s.model, s.set, s.values, {log}, o);
+}
+
+TEST(EquationError, RealisticEncodersAndLoggedTorqueNoise) {
   for (int seed = 1; seed <= 5; ++seed) {
-    LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/excite_realistic.yaml");
-    lc.config.seed = seed;
-    experiments::Experiment e(lc.config, lc.source);
-    Recording rec;
-    ASSERT_EQ(e.Run(rec).status, "ok");
-    IdentificationLog log = experiments::ToIdentificationLog(rec, "excite_realistic");
-    Random rng(100 + seed);
-    for (Eigen::Index k = 0; k < log.tau.rows(); ++k) log.tau(k, 0) += 0.05 * rng.Normal();
-    EquationErrorOptions o;
-    o.free = {"m2", "D1", "JM1"};
-    const FitResult r = FitEquationError(s.model, s.set, s.values, {log}, o);
+    const FitResult r = FitRealistic(seed, 100 + seed);
     ASSERT_EQ(r.status, FitStatus::kOk);
     // The base parameters (m2, D1, J_M + m1 L²/3 with m1 fixed) within 2%.
     EXPECT_NEAR(r.estimate[0], 1.0, 0.02) << "seed " << seed;
@@ -185,22 +190,11 @@ TEST(EquationError, RealisticEncodersAndLoggedTorqueNoise) {
 TEST(EquationError, StandardDeviationsAreCalibratedOver50Seeds) {
   // The share of estimates within ±2σ of the truth lies between 85% and 99% for every
   // parameter (a Gaussian gives 95%).
-  const PaperSet s;
   const double truth[3] = {1.0, 2.2, 0.24};
   int inside[3] = {0, 0, 0};
   const int runs = 50;
-  LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/excite_realistic.yaml");
   for (int seed = 1; seed <= runs; ++seed) {
-    lc.config.seed = seed;
-    experiments::Experiment e(lc.config, lc.source);
-    Recording rec;
-    ASSERT_EQ(e.Run(rec).status, "ok");
-    IdentificationLog log = experiments::ToIdentificationLog(rec, "excite_realistic");
-    Random rng(1000 + seed);
-    for (Eigen::Index k = 0; k < log.tau.rows(); ++k) log.tau(k, 0) += 0.05 * rng.Normal();
-    EquationErrorOptions o;
-    o.free = {"m2", "D1", "JM1"};
-    const FitResult r = FitEquationError(s.model, s.set, s.values, {log}, o);
+    const FitResult r = FitRealistic(seed, 1000 + seed);
     ASSERT_EQ(r.status, FitStatus::kOk);
     for (int k = 0; k < 3; ++k) inside[k] += std::abs(r.estimate[k] - truth[k]) <= 2 * r.stddev[k];
   }
