@@ -15,6 +15,7 @@ add_library(passivearm_core
   src/operational_controller.cpp
   src/operational_coordinates.cpp
   src/parameters.cpp
+  src/per_joint.cpp
   src/pid.cpp
   src/point_to_point.cpp
   src/random.cpp

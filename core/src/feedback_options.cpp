@@ -3,32 +3,19 @@
 #include <cmath>
 
 #include "passivearm/error.hpp"
+#include "passivearm/per_joint.hpp"
 
 namespace passivearm {
 
 void FeedbackOptions::ValidateFeedback(const Model& model, int r) const {
   Gains(r);  // validates pole, kp, kv, ki
   Require(integral_limit > 0.0, "integral_limit", "a bound > 0", integral_limit);
-  const int n = model.dof();
-  Require(torque_limit.empty() || torque_limit.size() == 1 ||
-              static_cast<int>(torque_limit.size()) == n,
-          "torque_limit", "0, 1 or " + std::to_string(n) + " entries", torque_limit.size());
-  for (size_t i = 0; i < torque_limit.size(); ++i) {
-    Require(torque_limit[i] > 0.0, "torque_limit[" + std::to_string(i) + "]", "a limit > 0 N m",
-            torque_limit[i]);
-  }
+  ValidatePerJoint(torque_limit, model.dof(), "torque_limit", 0.0, true, "a limit > 0 N m");
 }
 
 Vector FeedbackOptions::TorqueLimits(const Model& model) const {
-  const int n = model.dof();
-  Vector limits = Vector::Constant(n, std::numeric_limits<double>::infinity());
-  for (int i = 0; i < n; ++i) {
-    if (torque_limit.size() == 1) {
-      limits[i] = torque_limit[0];
-    } else if (static_cast<int>(torque_limit.size()) == n) {
-      limits[i] = torque_limit[i];
-    }
-  }
+  Vector limits;
+  ExpandPerJoint(torque_limit, model.dof(), std::numeric_limits<double>::infinity(), limits);
   return limits;
 }
 

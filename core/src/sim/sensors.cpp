@@ -3,39 +3,14 @@
 #include <cmath>
 
 #include "passivearm/error.hpp"
+#include "passivearm/per_joint.hpp"
 
 namespace passivearm {
-namespace {
-
-void CheckPerJoint(const std::vector<double>& v, int n, const char* field, bool positive_or_zero) {
-  Require(v.empty() || v.size() == 1 || static_cast<int>(v.size()) == n, field,
-          "0, 1 or " + std::to_string(n) + " entries", v.size());
-  for (size_t i = 0; i < v.size(); ++i) {
-    const std::string f = std::string(field) + "[" + std::to_string(i) + "]";
-    Require(std::isfinite(v[i]), f, "a finite number", v[i]);
-    if (positive_or_zero) Require(v[i] >= 0.0, f, "a value >= 0", v[i]);
-  }
-}
-
-// Fills `out` (size n) in place: returning a bounded vector by value trips a false
-// -Wstringop-overflow in GCC 12.
-void PerJoint(const std::vector<double>& v, int n, Vector& out) {
-  out.setZero(n);
-  for (int i = 0; i < n; ++i) {
-    if (v.size() == 1) {
-      out[i] = v[0];
-    } else if (static_cast<int>(v.size()) == n) {
-      out[i] = v[i];
-    }
-  }
-}
-
-}  // namespace
 
 void SensorOptions::Validate(int n, double sample_time) const {
-  CheckPerJoint(encoder_counts, n, "encoder_counts", true);
-  CheckPerJoint(position_noise, n, "position_noise", true);
-  CheckPerJoint(velocity_noise, n, "velocity_noise", true);
+  ValidatePerJoint(encoder_counts, n, "encoder_counts", 0.0, false, "a count >= 0");
+  ValidatePerJoint(position_noise, n, "position_noise", 0.0, false, "a standard deviation >= 0");
+  ValidatePerJoint(velocity_noise, n, "velocity_noise", 0.0, false, "a standard deviation >= 0");
   Require(std::isfinite(velocity_cutoff) && velocity_cutoff > 0.0, "velocity_cutoff",
           "a frequency > 0 Hz", velocity_cutoff);
   Require(velocity_cutoff < 0.5 / sample_time, "velocity_cutoff",
@@ -59,11 +34,11 @@ Sensors::Sensors(int n, const SensorOptions& options, double sample_time)
   options.Validate(n, sample_time);
   alpha_ = 1.0 - std::exp(-2.0 * M_PI * options.velocity_cutoff * sample_time);
   Vector counts;
-  PerJoint(options.encoder_counts, n, counts);
+  ExpandPerJoint(options.encoder_counts, n, 0.0, counts);
   step_.resize(n);
   for (int i = 0; i < n; ++i) step_[i] = counts[i] > 0.0 ? 2.0 * M_PI / counts[i] : 0.0;
-  PerJoint(options.position_noise, n, noise_);
-  PerJoint(options.velocity_noise, n, vnoise_);
+  ExpandPerJoint(options.position_noise, n, 0.0, noise_);
+  ExpandPerJoint(options.velocity_noise, n, 0.0, vnoise_);
   last_q_.setZero(n);
   velocity_.setZero(n);
 }
