@@ -363,6 +363,11 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   }
   c.sample_time = m.GetDouble("sample_time", 0.002);
   RequirePositive(m, "sample_time", c.sample_time);
+  c.sample_jitter = m.GetDouble("sample_jitter", 0.0);
+  if (!(c.sample_jitter >= 0.0 && c.sample_jitter < 0.5 * c.sample_time)) {
+    m.Fail("sample_jitter", "expected a time in [0, sample_time / 2) s, got " +
+                                std::to_string(c.sample_jitter));
+  }
   c.duration = m.GetDouble("duration", 3.0);
   RequirePositive(m, "duration", c.duration);
   if (c.duration < c.sample_time) {
@@ -596,6 +601,7 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   }
   e << YAML::EndSeq;
   e << YAML::Key << "sample_time" << YAML::Value << c.sample_time;
+  e << YAML::Key << "sample_jitter" << YAML::Value << c.sample_jitter;
   e << YAML::Key << "duration" << YAML::Value << c.duration;
   e << YAML::Key << "seed" << YAML::Value << c.seed;
   e << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;

@@ -413,6 +413,7 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
 
   LoopOptions lo;
   lo.sample_time = c.sample_time;
+  lo.jitter = c.sample_jitter;
   lo.duration = c.duration;
   lo.delay_one_sample = c.actuator.delay;
   lo.seed = c.seed;

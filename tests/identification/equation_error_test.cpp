@@ -8,6 +8,7 @@
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/random.hpp"
+#include "simulated_log.hpp"
 
 namespace passivearm::identification {
 namespace {
@@ -16,13 +17,7 @@ using experiments::DefaultConfigsDir;
 using experiments::LoadedConfig;
 using experiments::LoadExperimentFile;
 
-IdentificationLog Simulated(const std::string& name) {
-  const LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/" + name + ".yaml");
-  experiments::Experiment e(lc.config, lc.source);
-  Recording rec;
-  EXPECT_EQ(e.Run(rec).status, "ok");
-  return experiments::ToIdentificationLog(rec, name);
-}
+IdentificationLog Simulated(const std::string& name) { return testing::SimulatedLog(name); }
 
 struct PaperSet {
   Model model = Model::FromDescription(PaperArm());

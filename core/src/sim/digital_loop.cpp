@@ -12,6 +12,8 @@ void LoopOptions::Validate() const {
           sample_time);
   Require(std::isfinite(duration) && duration >= sample_time, "duration",
           "a time >= sample_time (" + std::to_string(sample_time) + " s)", duration);
+  Require(std::isfinite(jitter) && jitter >= 0.0 && jitter < 0.5 * sample_time, "sample_jitter",
+          "a time in [0, sample_time / 2) s", jitter);
   Require(duration / sample_time <= 1e8, "duration", "at most 1e8 samples", duration / sample_time);
 }
 
@@ -41,6 +43,11 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
   rec.Allocate(N, n, r);
   rec.coordinate_names = parts_.coordinates->Names();
   Random rng(options_.seed);
+  Random timing(options_.seed ^ 0x6a09e667f3bcc908ULL);
+  auto sample_time = [&](int k) {
+    return k == 0 ? 0.0 : k * T + (options_.jitter > 0 ? timing.Uniform(-1, 1) * options_.jitter : 0);
+  };
+  double t_next = 0.0;
   LoopResult result;
   Vector qm, qdm, applied, previous = Vector::Zero(n), p;
   size_t next_event = 0;
@@ -49,7 +56,8 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
   const int progress_every = std::max(1, N / 100);
 
   for (int k = 0; k < N; ++k) {
-    const double t = k * T;
+    const double t = t_next;
+    if (k + 1 < N) t_next = sample_time(k + 1);
     while (next_event < parts_.events.size() && parts_.events[next_event].time <= t + 5e-10) {
       plant.SetModel(parts_.events[next_event].model);
       ++next_event;
@@ -125,7 +133,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     if (progress && (k % progress_every == 0)) progress(static_cast<double>(k) / N);
     if (k == N - 1) break;
     plant.SetTorque(applied);
-    if (!plant.Advance((k + 1) * T)) {
+    if (!plant.Advance(t_next)) {
       result.status = "integrator failure";
       result.message = plant.error();
       break;

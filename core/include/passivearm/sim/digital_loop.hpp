@@ -1,6 +1,6 @@
 // The digital control loop that joins plant, sensors, controller, actuator and recording.
 //
-// At every sample t_k = k T (k = 0..N-1, N = round(duration / T) + 1): timed plant events take
+// At every sample t_k = k T (k = 0..N-1, N = round(duration / T) + 1; see `jitter`): timed plant events take
 // effect, the brake schedule is applied, the sensors sample the plant, the law for the current
 // brake phase computes a torque, the actuator shapes it (after an optional one-sample delay:
 // the torque computed at t_k then acts over [t_{k+1}, t_{k+2})), the sample is recorded, and the
@@ -31,6 +31,10 @@ struct LoopOptions {
   double sample_time = 0.002;     // s
   double duration = 3.0;          // s
   bool delay_one_sample = false;  // computation delay of one sample
+  // Timing jitter, s: sample k (k >= 1) falls at k T + U(-jitter, jitter), as on a controller
+  // that is not exactly periodic (the torque is held to the next actual sample). Below T / 2.
+  // Drawn from its own stream, so the noise of a run does not change when jitter is switched on.
+  double jitter = 0.0;
   std::uint64_t seed = 1;         // of sensor and actuator noise
   void Validate() const;          // throws InvalidInput naming the field
   int num_samples() const;

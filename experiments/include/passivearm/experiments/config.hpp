@@ -152,6 +152,7 @@ struct ExperimentConfig {
   std::vector<BrakePhaseConfig> brakes;
   std::vector<EventConfig> events;
   double sample_time = 0.002;
+  double sample_jitter = 0.0;  // s, controller timing jitter (LoopOptions::jitter)
   double duration = 3.0;
   std::uint64_t seed = 1;
   MetricsConfig metrics;

@@ -13,6 +13,20 @@
 // are dropped (the filter's transient after the jump in velocity at a brake switch). While a brake
 // holds a joint, that joint's row is unknown (the brake's torque): only the active rows are used
 // there, with q̇ = q̈ = 0 on locked joints.
+//
+// Uneven sampling. Real controllers are not exactly periodic: the recorded timestamps are kept,
+// and torque τ_k is held over [t_k, t_{k+1}) whatever its length. An interval longer than
+// `max_gap` times the log's median interval splits the log (the pieces are fitted jointly, not
+// bridged). A piece whose intervals differ is put on a uniform grid u_j of its median interval T:
+// positions by cubic (four-point Lagrange) interpolation, and the torque exactly, through its
+// double integral G (piecewise quadratic for a held signal): the acceleration quotient above is
+// the second difference of q, and the same second difference of G,
+// τ̄_j = (G(u_{j+2}) - G(u_{j+1}) - G(u_j) + G(u_{j-1})) / (2T²), is the torque averaged with the
+// quotient's own kernel. On a uniform log that is the ¼ ½ ¼ average, so both cases agree.
+//
+// Corrections (optional, e.g. estimated by the fit): a measurement delay d — the torque logged at
+// t acted at t + d, so τ(t) is replaced by τ(t - d) — and a constant encoder offset per joint,
+// q_true = q_logged - offset.
 #pragma once
 
 #include <vector>
@@ -27,7 +41,13 @@ struct FilterOptions {
   double cutoff = 8.0;  // Hz, low-pass cut-off
   int edge = -1;        // samples dropped at segment ends; -1: 10 / (2π cutoff T)
   int decimate = 1;     // keep every k-th row (1: all)
+  double max_gap = 3.0;  // an interval longer than this many median intervals splits the log
   void Validate(double sample_time) const;
+};
+
+struct SignalCorrections {
+  double delay = 0.0;              // s, torque-to-position delay d
+  Eigen::VectorXd encoder_offset;  // rad per joint (empty: none)
 };
 
 struct RegressionSample {
@@ -42,6 +62,11 @@ Eigen::VectorXd ZeroPhaseLowPass(const Eigen::VectorXd& x, double cutoff, double
 
 std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
                                                      const std::vector<IdentificationLog>& logs,
-                                                     const FilterOptions& options);
+                                                     const FilterOptions& options,
+                                                     const SignalCorrections& corrections = {});
+
+// The log's pieces between brake switches and gaps, as [first, last] sample indices.
+std::vector<std::pair<Eigen::Index, Eigen::Index>> LogSegments(const IdentificationLog& log,
+                                                               double max_gap);
 
 }  // namespace passivearm::identification
