@@ -21,7 +21,7 @@ passivearm_test(experiments_tests
 target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments")
 passivearm_test(identification_tests
-  SOURCES identification/equation_error_test.cpp identification/uneven_sampling_test.cpp
+  SOURCES identification/equation_error_test.cpp identification/uneven_sampling_test.cpp identification/general_arm_test.cpp
   LIBS passivearm::identification passivearm::experiments)
 passivearm_test(core_no_allocation_tests
   SOURCES core/no_allocation_test.cpp support/alloc_counter.cpp

@@ -59,57 +59,252 @@ void EquationErrorOptions::Validate() const {
             std::to_string(prior.first) + "+-" + std::to_string(prior.second));
   }
   Require(max_lag >= 0, "max_lag", "a lag >= 0", max_lag);
+  Require(std::isfinite(max_delay) && max_delay > 0.0, "max_delay", "a time > 0 s", max_delay);
 }
+
+namespace {
+
+// The stacked equation-error rows: A π = b, with kind k = joint index for torque rows and
+// n + joint for passive zero-torque rows. The columns: the set's entries, then one torque
+// offset per joint in `offset_joints`.
+struct RowSystem {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
+  std::vector<int> kind;
+};
+
+RowSystem BuildRows(const Model& model, const Parametrization& set,
+                    const std::vector<RegressionSample>& samples, bool passive_rows,
+                    const std::vector<int>& offset_joints) {
+  const int n = model.dof(), p = set.size(), cols = p + static_cast<int>(offset_joints.size());
+  // Joints with Coulomb friction (fitted or fixed non-zero): their rows near a velocity reversal
+  // are left out (regression_rows.hpp).
+  JointMask coulomb = 0;
+  for (int i = 0; i < n; ++i) {
+    const int c = StandardIndex(i, StandardParam::kCoulomb);
+    if (set.offset[c] != 0.0 || set.to_standard.row(c).cwiseAbs().maxCoeff() > 0.0)
+      coulomb |= JointMask{1} << i;
+  }
+  auto use = [&](const RegressionSample& s, int i) {
+    if ((s.near_reversal & coulomb) >> i & 1u) return false;
+    return model.is_active(i) || (!((s.locked >> i) & 1u) && passive_rows);
+  };
+  int count = 0;
+  for (const RegressionSample& s : samples) {
+    for (int i = 0; i < n; ++i) count += use(s, i);
+  }
+  RowSystem rs;
+  rs.A.setZero(count, cols);
+  rs.b.resize(count);
+  rs.kind.reserve(count);
+  RegressorMatrix Y;
+  Eigen::MatrixXd Yt;
+  Eigen::VectorXd known;
+  int r = 0;
+  for (const RegressionSample& s : samples) {
+    Regressor(model, s.q, s.qd, s.qdd, Y);
+    Yt.noalias() = Eigen::MatrixXd(Y) * set.to_standard;
+    known.noalias() = Eigen::MatrixXd(Y) * set.offset;
+    for (int i = 0; i < n; ++i) {
+      const bool active = model.is_active(i);
+      if (!use(s, i)) continue;
+      rs.A.row(r).head(p) = Yt.row(i);
+      for (size_t c = 0; c < offset_joints.size(); ++c) {
+        if (offset_joints[c] == i) rs.A(r, p + static_cast<int>(c)) = 1.0;
+      }
+      rs.b[r] = (active ? s.tau[i] : 0.0) - known[i];
+      rs.kind.push_back(active ? i : n + i);
+      ++r;
+    }
+  }
+  return rs;
+}
+
+std::vector<int> OffsetJoints(const Model& model, bool torque_offset) {
+  std::vector<int> out;
+  for (int i = 0; torque_offset && i < model.dof(); ++i) {
+    if (model.is_active(i)) out.push_back(i);
+  }
+  return out;
+}
+
+// First moments and torque offsets may have either sign; masses, inertias, friction may not.
+bool SignFree(const std::string& name) {
+  return name.rfind("mx", 0) == 0 || name.rfind("my", 0) == 0 || name.rfind("tau0_", 0) == 0;
+}
+
+// Priors as extra rows (x_i - mean) / std.
+void AppendPriors(const std::vector<std::pair<int, std::pair<double, double>>>& priors,
+                  Eigen::MatrixXd& A, Eigen::VectorXd& b) {
+  const Eigen::Index N = A.rows();
+  A.conservativeResize(N + priors.size(), Eigen::NoChange);
+  b.conservativeResize(N + priors.size());
+  for (size_t k = 0; k < priors.size(); ++k) {
+    A.row(N + k).setZero();
+    A(N + k, priors[k].first) = 1.0 / priors[k].second.second;
+    b[N + k] = priors[k].second.first / priors[k].second.second;
+  }
+}
+
+// The residual of the linear fit solved inside, as a function of the corrections
+// (variable projection).
+class ProjectedResidual {
+ public:
+  ProjectedResidual(const Model& model, const Parametrization& set,
+                    const std::vector<IdentificationLog>& logs, const EquationErrorOptions& o,
+                    const std::vector<int>& offset_joints,
+                    const std::vector<std::pair<int, std::pair<double, double>>>& priors,
+                    int rows)
+      : model_(model),
+        set_(set),
+        logs_(logs),
+        o_(o),
+        offset_joints_(offset_joints),
+        priors_(priors),
+        rows_(rows) {}
+
+  SignalCorrections Apply(const double* phi) const {
+    SignalCorrections c = o_.corrections;
+    int k = 0;
+    if (o_.estimate_delay) c.delay = phi[k++];
+    if (!o_.estimate_encoder_offset.empty() && c.encoder_offset.size() == 0)
+      c.encoder_offset = Eigen::VectorXd::Zero(model_.dof());
+    for (int j : o_.estimate_encoder_offset) c.encoder_offset[j] = phi[k++];
+    return c;
+  }
+
+  bool operator()(double const* const* parameters, double* residuals) const {
+    const SignalCorrections c = Apply(parameters[0]);
+    if (!std::isfinite(c.delay)) return false;
+    RowSystem rs =
+        BuildRows(model_, set_, BuildRegressionSamples(model_, logs_, o_.filter, c),
+                  o_.passive_rows, offset_joints_);
+    if (rs.A.rows() != rows_) return false;
+    AppendPriors(priors_, rs.A, rs.b);
+    const Eigen::VectorXd x = rs.A.colPivHouseholderQr().solve(rs.b);
+    Eigen::Map<Eigen::VectorXd>(residuals, rs.A.rows()) = rs.A * x - rs.b;
+    return true;
+  }
+
+ private:
+  const Model& model_;
+  const Parametrization& set_;
+  const std::vector<IdentificationLog>& logs_;
+  const EquationErrorOptions& o_;
+  const std::vector<int>& offset_joints_;
+  const std::vector<std::pair<int, std::pair<double, double>>>& priors_;
+  int rows_;
+};
+
+}  // namespace
 
 FitResult FitEquationError(const Model& model, const Parametrization& base_set,
                            const Eigen::VectorXd& values,
                            const std::vector<IdentificationLog>& logs,
                            const EquationErrorOptions& options) {
   options.Validate();
+  const int n = model.dof();
+  for (int j : options.estimate_encoder_offset) {
+    Require(j >= 0 && j < n, "estimate_encoder_offset", "joints 1.." + std::to_string(n), j + 1);
+  }
   const Parametrization set = SelectParameters(base_set, values, options.free);
+  const std::vector<int> offset_joints = OffsetJoints(model, options.torque_offset);
+  std::vector<std::string> names = set.names;
+  for (int j : offset_joints) names.push_back("tau0_" + std::to_string(j + 1));
   for (const auto& [name, prior] : options.priors) {
-    Require(set.IndexOf(name) >= 0, "prior." + name, "a prior on a fitted parameter", name);
+    Require(std::find(names.begin(), names.end(), name) != names.end(), "prior." + name,
+            "a prior on a fitted parameter", name);
   }
-  const int p = set.size(), n = model.dof();
-  const std::vector<RegressionSample> samples = BuildRegressionSamples(model, logs, options.filter);
-  if (samples.size() < static_cast<size_t>(p)) {
-    throw InvalidInput("log", "expected enough usable samples to fit " + std::to_string(p) +
-                                  " parameters, got " + std::to_string(samples.size()) +
-                                  " (too short, or every segment shorter than the filter edge)");
-  }
-  // Rows: kind k = joint index for active torque rows, n + joint for passive zero-torque rows.
-  std::vector<int> kind;
-  std::vector<Eigen::VectorXd> rows;
-  std::vector<double> target;
-  RegressorMatrix Y;
-  for (const RegressionSample& s : samples) {
-    Regressor(model, s.q, s.qd, s.qdd, Y);
-    const Eigen::MatrixXd Yt = Eigen::MatrixXd(Y) * set.to_standard;
-    const Eigen::VectorXd known = Eigen::MatrixXd(Y) * set.offset;
-    for (int i = 0; i < n; ++i) {
-      const bool active = model.is_active(i);
-      if (!active && (((s.locked >> i) & 1u) || !options.passive_rows)) continue;
-      rows.push_back(Yt.row(i).transpose());
-      target.push_back((active ? s.tau[i] : 0.0) - known[i]);
-      kind.push_back(active ? i : n + i);
-    }
-  }
-  const int N = static_cast<int>(rows.size());
-  Eigen::MatrixXd A(N, p);
-  Eigen::VectorXd b(N);
-  for (int r = 0; r < N; ++r) {
-    A.row(r) = rows[r].transpose();
-    b[r] = target[r];
-  }
+  const int p = static_cast<int>(names.size()), ps = set.size();
+  auto index_of = [&](const std::string& name) {
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  std::vector<std::pair<int, std::pair<double, double>>> priors;
+  for (const auto& [name, prior] : options.priors) priors.push_back({index_of(name), prior});
+
   FitResult res;
-  res.names = set.names;
+  res.names = names;
+  res.corrections = options.corrections;
+  RowSystem rs = BuildRows(
+      model, set, BuildRegressionSamples(model, logs, options.filter, options.corrections),
+      options.passive_rows, offset_joints);
+  if (rs.A.rows() < p) {
+    throw InvalidInput("log", "expected enough usable samples to fit " + std::to_string(p) +
+                                  " parameters, got " + std::to_string(rs.A.rows()) +
+                                  " rows (too short, or every segment shorter than the filter "
+                                  "edge)");
+  }
+
+  // Nonlinear corrections first (variable projection), then the linear fit with them.
+  const int nc = (options.estimate_delay ? 1 : 0) +
+                 static_cast<int>(options.estimate_encoder_offset.size());
+  if (nc > 0) {
+    const int rows = static_cast<int>(rs.A.rows());
+    const int residuals = rows + static_cast<int>(priors.size());
+    auto* functor = new ProjectedResidual(model, set, logs, options, offset_joints, priors, rows);
+    auto* cost = new ceres::DynamicNumericDiffCostFunction<ProjectedResidual, ceres::CENTRAL>(
+        functor, ceres::TAKE_OWNERSHIP);
+    cost->AddParameterBlock(nc);
+    cost->SetNumResiduals(residuals);
+    Eigen::VectorXd phi(nc);
+    int k = 0;
+    if (options.estimate_delay) phi[k++] = options.corrections.delay;
+    for (int j : options.estimate_encoder_offset) {
+      phi[k++] = options.corrections.encoder_offset.size() ? options.corrections.encoder_offset[j]
+                                                           : 0.0;
+    }
+    ceres::Problem problem;
+    problem.AddResidualBlock(cost, nullptr, phi.data());
+    if (options.estimate_delay) {
+      problem.SetParameterLowerBound(phi.data(), 0, -options.max_delay);
+      problem.SetParameterUpperBound(phi.data(), 0, options.max_delay);
+    }
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.max_num_iterations = 30;
+    so.function_tolerance = 1e-12;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    if (!summary.IsSolutionUsable()) {
+      res.status = FitStatus::kSolverFailure;
+      res.message = "estimating the corrections failed: " + summary.message;
+      return res;
+    }
+    res.corrections = functor->Apply(phi.data());
+    res.estimated.value = phi;
+    if (options.estimate_delay) res.estimated.names.push_back("delay");
+    for (int j : options.estimate_encoder_offset)
+      res.estimated.names.push_back("offset_q" + std::to_string(j + 1));
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = -1;
+    ceres::Covariance covariance(co);
+    std::vector<std::pair<const double*, const double*>> blocks = {{phi.data(), phi.data()}};
+    Eigen::MatrixXd cov(nc, nc);
+    if (covariance.Compute(blocks, &problem) &&
+        covariance.GetCovarianceBlock(phi.data(), phi.data(), cov.data())) {
+      const double sigma2 = 2.0 * summary.final_cost / std::max(1, residuals - nc - p);
+      res.estimated.stddev = (cov.diagonal() * sigma2).cwiseMax(0.0).cwiseSqrt();
+      // A rank-deficient Jacobian leaves zero rows in the pseudo-inverse.
+      for (int c = 0; c < nc; ++c) res.estimated.identifiable &= cov(c, c) > 0.0;
+    } else {
+      res.estimated.stddev = Eigen::VectorXd::Constant(nc, NAN);
+      res.estimated.identifiable = false;
+    }
+    rs = BuildRows(model, set, BuildRegressionSamples(model, logs, options.filter, res.corrections),
+                   options.passive_rows, offset_joints);
+  }
+  const Eigen::MatrixXd& A = rs.A;
+  const Eigen::VectorXd& b = rs.b;
+  const std::vector<int>& kind = rs.kind;
+  const int N = static_cast<int>(A.rows());
   res.rows = N;
   auto kind_name = [&](int k) {
     return k < n ? "tau" + std::to_string(k + 1) : "passive" + std::to_string(k - n + 1);
   };
 
   // Identifiability on this data (priors add information: only entries without one matter).
-  res.identifiability = ReduceRegressor(A, set.names, set.name);
+  res.identifiability = ReduceRegressor(A, names, set.name);
   bool unresolved = false;
   for (const std::string& d : res.identifiability.dependent)
     unresolved = unresolved || !options.priors.count(d);
@@ -117,25 +312,16 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
     unresolved = unresolved || !options.priors.count(d);
 
   auto solve = [&](const Eigen::VectorXd& w, Eigen::VectorXd& x, Eigen::MatrixXd* cov) -> bool {
-    Eigen::MatrixXd Aw = w.asDiagonal() * A;
-    Eigen::VectorXd bw = w.asDiagonal() * b;
-    // Priors as extra rows (x_i - mean) / std.
-    std::vector<std::pair<int, std::pair<double, double>>> pr;
-    for (const auto& [name, prior] : options.priors) pr.push_back({set.IndexOf(name), prior});
-    Eigen::MatrixXd Af(N + pr.size(), p);
-    Eigen::VectorXd bf(N + pr.size());
-    Af.topRows(N) = Aw;
-    bf.head(N) = bw;
-    for (size_t k = 0; k < pr.size(); ++k) {
-      Af.row(N + k).setZero();
-      Af(N + k, pr[k].first) = 1.0 / pr[k].second.second;
-      bf[N + k] = pr[k].second.first / pr[k].second.second;
-    }
+    Eigen::MatrixXd Af = w.asDiagonal() * A;
+    Eigen::VectorXd bf = w.asDiagonal() * b;
+    AppendPriors(priors, Af, bf);
     ceres::Problem problem;
-    x = set.to_standard.cols() ? Eigen::VectorXd(Eigen::VectorXd::Zero(p)) : x;
-    for (int k = 0; k < p; ++k) x[k] = values[base_set.IndexOf(set.names[k])];
+    x = Eigen::VectorXd::Zero(p);
+    for (int k = 0; k < ps; ++k) x[k] = values[base_set.IndexOf(set.names[k])];
     problem.AddResidualBlock(new LinearResiduals(Af, bf), nullptr, x.data());
-    for (int k = 0; k < p; ++k) problem.SetParameterLowerBound(x.data(), k, 0.0);
+    for (int k = 0; k < p; ++k) {
+      if (!SignFree(names[k])) problem.SetParameterLowerBound(x.data(), k, 0.0);
+    }
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_QR;
     so.max_num_iterations = 50;
@@ -162,7 +348,6 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
     }
     return true;
   };
-
   // Pass 1: ordinary least squares; its residuals set the weights of pass 2.
   Eigen::VectorXd w = Eigen::VectorXd::Ones(N), x(p);
   if (!solve(w, x, nullptr)) {
@@ -259,12 +444,14 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   // Values of the identifiable combinations (with the std from the same covariance).
   for (const BaseCombination& c : res.identifiability.base) {
     Eigen::VectorXd g = Eigen::VectorXd::Zero(p);
-    for (const auto& [name, coef] : c.terms) g[set.IndexOf(name)] = coef;
+    for (const auto& [name, coef] : c.terms) g[index_of(name)] = coef;
     res.combination_value.push_back(g.dot(x));
     res.combination_std.push_back(std::sqrt(std::max(0.0, g.dot(res.covariance * g))));
   }
   res.full = values;
-  for (int k = 0; k < p; ++k) res.full[base_set.IndexOf(set.names[k])] = x[k];
+  for (int k = 0; k < ps; ++k) res.full[base_set.IndexOf(set.names[k])] = x[k];
+  res.torque_offset = Eigen::VectorXd::Zero(n);
+  for (size_t c = 0; c < offset_joints.size(); ++c) res.torque_offset[offset_joints[c]] = x[ps + c];
   if (unresolved) {
     res.status = FitStatus::kNotIdentifiable;
     std::string which;
@@ -337,6 +524,16 @@ std::string FitResult::Report() const {
   } else {
     os << message << "\n";
   }
+  if (!estimated.names.empty()) {
+    os << "corrections (variable projection)"
+       << (estimated.identifiable ? "" : " -- NOT identifiable from this data and parametrisation")
+       << ":\n";
+    for (size_t k = 0; k < estimated.names.size(); ++k) {
+      std::snprintf(buf, sizeof(buf), "  %-10s = %.6g +- %.3g %s\n", estimated.names[k].c_str(),
+                    estimated.value[k], estimated.stddev[k], k == 0 && estimated.names[0] == "delay" ? "s" : "rad");
+      os << buf;
+    }
+  }
   os << "residual rms (torque rows N m, angles rad):";
   for (const auto& [k, v] : residual_rms) {
     std::snprintf(buf, sizeof(buf), " %s %.3g", k.c_str(), v);
@@ -346,6 +543,53 @@ std::string FitResult::Report() const {
                 std::sqrt(inflation));
   os << buf;
   return os.str();
+}
+
+TorquePrediction PredictTorque(const Model& model, const Parametrization& set,
+                               const Eigen::VectorXd& full, const Eigen::VectorXd& torque_offset,
+                               const std::vector<IdentificationLog>& logs,
+                               const FilterOptions& filter, const SignalCorrections& corrections) {
+  Require(full.size() == set.size(), "model", "a value for each of the set's " +
+                                                  std::to_string(set.size()) + " entries",
+          full.size());
+  const int n = model.dof();
+  const Eigen::VectorXd theta = set.ToStandard(full);
+  const std::vector<RegressionSample> samples =
+      BuildRegressionSamples(model, logs, filter, corrections);
+  TorquePrediction out;
+  std::vector<int> joints;
+  for (int i = 0; i < n; ++i) {
+    if (!model.is_active(i)) continue;
+    joints.push_back(i);
+    out.joints.push_back("tau" + std::to_string(i + 1));
+  }
+  const int m = static_cast<int>(joints.size());
+  Eigen::VectorXd se = Eigen::VectorXd::Zero(m), st = Eigen::VectorXd::Zero(m);
+  Eigen::VectorXi count = Eigen::VectorXi::Zero(m);
+  RegressorMatrix Y;
+  for (const RegressionSample& s : samples) {
+    Regressor(model, s.q, s.qd, s.qdd, Y);
+    const Eigen::VectorXd predicted = Eigen::MatrixXd(Y) * theta;
+    for (int c = 0; c < m; ++c) {
+      const int i = joints[c];
+      // As in the fit: rows of a joint with Coulomb friction skip its velocity reversals.
+      if (((s.near_reversal >> i) & 1u) && theta[StandardIndex(i, StandardParam::kCoulomb)] != 0)
+        continue;
+      ++count[c];
+      const double offset = torque_offset.size() ? torque_offset[i] : 0.0;
+      const double e = predicted[i] + offset - s.tau[i];
+      se[c] += e * e;
+      st[c] += s.tau[i] * s.tau[i];
+    }
+  }
+  out.samples = static_cast<int>(samples.size());
+  out.rms.resize(m);
+  out.nrms.resize(m);
+  for (int c = 0; c < m; ++c) {
+    out.rms[c] = count[c] ? std::sqrt(se[c] / count[c]) : NAN;
+    out.nrms[c] = st[c] > 0 ? std::sqrt(se[c] / st[c]) : NAN;
+  }
+  return out;
 }
 
 }  // namespace passivearm::identification

@@ -33,4 +33,20 @@ void IdentificationLog::Validate(int n) const {
   }
 }
 
+std::pair<IdentificationLog, IdentificationLog> SplitAtTime(const IdentificationLog& log,
+                                                            double t) {
+  Eigen::Index k = 0;
+  while (k < log.time.size() && log.time[k] < t) ++k;
+  auto part = [&](Eigen::Index from, Eigen::Index count, const std::string& tag) {
+    IdentificationLog p;
+    p.name = log.name + " [" + tag + " " + std::to_string(t) + " s]";
+    p.time = log.time.segment(from, count);
+    p.q = log.q.middleRows(from, count);
+    p.tau = log.tau.middleRows(from, count);
+    p.brake = log.brake.middleRows(from, count);
+    return p;
+  };
+  return {part(0, k, "before"), part(k, log.time.size() - k, "from")};
+}
+
 }  // namespace passivearm::identification

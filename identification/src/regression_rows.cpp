@@ -13,6 +13,8 @@ void FilterOptions::Validate(double sample_time) const {
           "a frequency in (0, " + std::to_string(0.5 / sample_time) + ") Hz", cutoff);
   Require(edge >= -1, "edge", "a sample count >= 0 (or -1 for the default)", edge);
   Require(decimate >= 1, "decimate", "a factor >= 1", decimate);
+  Require(reversal_guard >= -1, "reversal_guard", "a sample count >= 0 (or -1 for the default)",
+          reversal_guard);
 }
 
 namespace {
@@ -202,7 +204,25 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
         qf.col(i) = ZeroPhaseLowPass(qi, options.cutoff, T);
         tf.col(i) = ZeroPhaseLowPass(ti, options.cutoff, T);
       }
+      // Velocity reversals: sign changes of the interval velocity, per joint.
+      const int guard = options.reversal_guard >= 0
+                            ? options.reversal_guard
+                            : static_cast<int>(std::ceil(6.0 / (2 * M_PI * options.cutoff * T)));
+      std::vector<std::vector<Eigen::Index>> reversals(n);
+      for (int i = 0; i < n; ++i) {
+        for (Eigen::Index k = 1; k + 1 < len; ++k) {
+          const double a = qf(k, i) - qf(k - 1, i), b = qf(k + 1, i) - qf(k, i);
+          if ((a > 0 && b <= 0) || (a < 0 && b >= 0)) reversals[i].push_back(k);
+        }
+      }
+      std::vector<size_t> next(n, 0);
       for (Eigen::Index k = std::max<Eigen::Index>(edge, 1); k + 2 < len - edge; ++k) {
+        JointMask near = 0;
+        for (int i = 0; i < n; ++i) {
+          auto& r = reversals[i];
+          while (next[i] < r.size() && r[next[i]] < k - guard) ++next[i];
+          if (next[i] < r.size() && r[next[i]] <= k + guard) near |= JointMask{1} << i;
+        }
         if ((kept++) % options.decimate != 0) continue;
         RegressionSample s;
         s.q.resize(n);
@@ -218,6 +238,7 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
           s.tau[i] = tf(k, i);
         }
         s.locked = locked;
+        s.near_reversal = near & ~locked;
         s.log = static_cast<int>(li);
         s.time = u[k] + 0.5 * T;
         out.push_back(s);

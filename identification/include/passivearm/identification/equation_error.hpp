@@ -8,6 +8,16 @@
 // column pivoting (base_parameters.hpp). Where free entries are not separately identifiable and
 // no prior separates them, the fit reports the identifiable combinations with their values and
 // standard deviations, status kNotIdentifiable, and no estimate of the split.
+//
+// Beyond θ: a constant torque offset per active joint (extra unknowns "tau0_1", ... with a
+// column of ones on that joint's rows: a current sensor's or amplifier's bias), and, optionally,
+// the nonlinear corrections of regression_rows.hpp — a delay between torque and position and
+// constant encoder offsets — estimated by variable projection: Ceres minimises over the
+// corrections the residual of the linear fit solved inside (numeric central differences), then
+// the linear fit runs once more with the corrections found. An encoder offset is only
+// identifiable where the parametrisation fixes the direction of the first moments (the rod set):
+// in the standard set an offset of joint 1 or 2 is a rotation of (mx, my), and the fit reports
+// the corrections' Jacobian as rank deficient.
 #pragma once
 
 #include <Eigen/Core>
@@ -29,7 +39,20 @@ struct EquationErrorOptions {
   bool passive_rows = true;                                 // use the zero-torque rows
   FilterOptions filter;
   int max_lag = 200;  // samples, for the residual autocorrelation behind the std inflation
+  bool torque_offset = false;  // a constant torque offset per active joint ("tau0_<joint>")
+  // Known corrections; with the estimate_* options, the starting point of their estimate.
+  SignalCorrections corrections;
+  bool estimate_delay = false;               // estimate the torque-to-position delay
+  double max_delay = 0.02;                   // s, |delay| bound when estimated
+  std::vector<int> estimate_encoder_offset;  // joints (0-based) whose encoder offset is estimated
   void Validate() const;
+};
+
+// The corrections' names ("delay", "offset_q1", ...) and values after a fit.
+struct CorrectionEstimate {
+  std::vector<std::string> names;
+  Eigen::VectorXd value, stddev;  // s or rad
+  bool identifiable = true;       // the corrections' Jacobian has full rank
 };
 
 enum class FitStatus { kOk, kNotIdentifiable, kSolverFailure };
@@ -52,13 +75,38 @@ struct FitResult {
   // others, near 0 = nearly collinear (poorly excited on its own).
   Eigen::VectorXd excitation;
   int rows = 0;
-  std::string Report() const;  // human-readable
+  Eigen::VectorXd torque_offset;  // N m per joint (0 where not fitted)
+  SignalCorrections corrections;  // as used by the final linear fit
+  CorrectionEstimate estimated;   // the estimated corrections (empty if none)
+  std::string Report() const;     // human-readable
 };
 
 // `values`: the whole parametrisation vector with the values of every entry not fitted.
+// FitResult::names and estimate hold the free entries of the set, then the torque offsets.
 FitResult FitEquationError(const Model& model, const Parametrization& set,
                            const Eigen::VectorXd& values,
                            const std::vector<IdentificationLog>& logs,
                            const EquationErrorOptions& options);
+
+}  // namespace passivearm::identification
+
+namespace passivearm::identification {
+
+// How well a model predicts the torque of logs it was not fitted to: per active joint, the RMS of
+// predicted minus logged torque over the regression samples (same filtering and alignment as the
+// fit), and that RMS divided by the RMS of the logged torque (normalised RMS: 0 perfect, 1 no
+// better than predicting zero).
+struct TorquePrediction {
+  std::vector<std::string> joints;  // "tau1", ...
+  Eigen::VectorXd rms, nrms;        // N m, 1
+  int samples = 0;
+};
+
+// `full`: the whole parametrisation vector of the model to evaluate; `torque_offset` (N m per
+// joint, may be empty) is added to its prediction.
+TorquePrediction PredictTorque(const Model& model, const Parametrization& set,
+                               const Eigen::VectorXd& full, const Eigen::VectorXd& torque_offset,
+                               const std::vector<IdentificationLog>& logs,
+                               const FilterOptions& filter, const SignalCorrections& corrections);
 
 }  // namespace passivearm::identification

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace passivearm::identification {
 
@@ -18,5 +19,10 @@ struct IdentificationLog {
   // joint count other than n.
   void Validate(int n) const;
 };
+
+// The samples before and from time t (for holding back a log's final share for validation).
+// Both parts are named "<name> [before|from] t".
+std::pair<IdentificationLog, IdentificationLog> SplitAtTime(const IdentificationLog& log,
+                                                            double t);
 
 }  // namespace passivearm::identification

@@ -24,6 +24,8 @@
 // τ̄_j = (G(u_{j+2}) - G(u_{j+1}) - G(u_j) + G(u_{j-1})) / (2T²), is the torque averaged with the
 // quotient's own kernel. On a uniform log that is the ¼ ½ ¼ average, so both cases agree.
 //
+// Coulomb friction: see RegressionSample::near_reversal.
+//
 // Corrections (optional, e.g. estimated by the fit): a measurement delay d — the torque logged at
 // t acted at t + d, so τ(t) is replaced by τ(t - d) — and a constant encoder offset per joint,
 // q_true = q_logged - offset.
@@ -42,6 +44,9 @@ struct FilterOptions {
   int edge = -1;        // samples dropped at segment ends; -1: 10 / (2π cutoff T)
   int decimate = 1;     // keep every k-th row (1: all)
   double max_gap = 3.0;  // an interval longer than this many median intervals splits the log
+  // Samples within this many samples of a velocity reversal of a joint are marked (see
+  // RegressionSample::near_reversal); -1: 6 / (2π cutoff T), about the filter's smearing.
+  int reversal_guard = -1;
   void Validate(double sample_time) const;
 };
 
@@ -53,6 +58,10 @@ struct SignalCorrections {
 struct RegressionSample {
   Vector q, qd, qdd, tau;
   JointMask locked = 0;
+  // Joints whose velocity changes sign within reversal_guard samples. Coulomb friction jumps
+  // there, and the filter smears the jump in the torque but not in C sign(q̇) evaluated on the
+  // filtered velocity: a fit with Coulomb friction leaves those joints' rows out.
+  JointMask near_reversal = 0;
   int log = 0;      // index of the log it came from
   double time = 0;  // s, midpoint time
 };
