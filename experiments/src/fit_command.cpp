@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "h5_writer.hpp"
@@ -54,8 +55,28 @@ identification::IdentificationLog ToLog(const std::string& path) {
   return ToIdentificationLog(ReadLog(path, /*extras=*/false), path);
 }
 
+struct Validation {
+  std::vector<std::string> logs;
+  identification::TorquePrediction fitted, start;
+  std::string Report() const {
+    std::ostringstream os;
+    char buf[200];
+    os << "validation on held-back data (" << fitted.samples << " samples):\n";
+    for (const auto& l : logs) os << "  " << l << "\n";
+    os << "  joint   rms fitted   nrms fitted   rms start   nrms start\n";
+    for (size_t c = 0; c < fitted.joints.size(); ++c) {
+      std::snprintf(buf, sizeof(buf), "  %-6s %9.4g N m %10.4g %10.4g N m %10.4g\n",
+                    fitted.joints[c].c_str(), fitted.rms[c], fitted.nrms[c], start.rms[c],
+                    start.nrms[c]);
+      os << buf;
+    }
+    return os.str();
+  }
+};
+
 void WriteFit(const std::string& path, const FitResult& r, const std::string& set_name,
-              const std::vector<std::string>& logs, bool overwrite) {
+              const std::vector<std::string>& logs, const std::optional<Validation>& validation,
+              bool overwrite) {
   h5::AtomicFile file(path, overwrite);
   H5::Group root = file.Root();
   h5::StringAttribute(root, "schema", "passivearm-fit/1");
@@ -88,6 +109,31 @@ void WriteFit(const std::string& path, const FitResult& r, const std::string& se
   h5::WriteDoubles(res, "weighted", r.residuals.data(), r.residuals.size(), 0, "1");
   for (const auto& [k, v] : r.residual_rms) h5::NumberAttribute(res, "rms_" + k, v);
   h5::NumberAttribute(res, "variance_inflation", r.inflation);
+  H5::Group cg = file.MakeGroup("/corrections");
+  h5::NumberAttribute(cg, "delay", r.corrections.delay);
+  const Eigen::VectorXd offsets = r.corrections.encoder_offset.size()
+                                      ? r.corrections.encoder_offset
+                                      : Eigen::VectorXd::Zero(r.torque_offset.size());
+  h5::WriteDoubles(cg, "encoder_offset", offsets.data(), offsets.size(), 0, "rad, per joint");
+  h5::WriteDoubles(cg, "torque_offset", r.torque_offset.data(), r.torque_offset.size(), 0,
+                   "N m, per joint");
+  h5::StringListAttribute(cg, "estimated", r.estimated.names);
+  h5::WriteDoubles(cg, "estimated_value", r.estimated.value.data(), r.estimated.value.size(), 0,
+                   "s or rad, per estimated name");
+  h5::WriteDoubles(cg, "estimated_std", r.estimated.stddev.data(), r.estimated.stddev.size(), 0,
+                   "s or rad, per estimated name");
+  if (validation) {
+    H5::Group vg = file.MakeGroup("/validation");
+    h5::StringListAttribute(vg, "logs", validation->logs);
+    h5::StringListAttribute(vg, "joints", validation->fitted.joints);
+    h5::IntAttribute(vg, "samples", validation->fitted.samples);
+    const auto& f = validation->fitted;
+    const auto& s = validation->start;
+    h5::WriteDoubles(vg, "rms_fitted", f.rms.data(), f.rms.size(), 0, "N m, per joint");
+    h5::WriteDoubles(vg, "nrms_fitted", f.nrms.data(), f.nrms.size(), 0, "1, per joint");
+    h5::WriteDoubles(vg, "rms_start", s.rms.data(), s.rms.size(), 0, "N m, per joint");
+    h5::WriteDoubles(vg, "nrms_start", s.nrms.data(), s.nrms.size(), 0, "1, per joint");
+  }
   file.Commit();
 }
 
@@ -97,13 +143,50 @@ int RunFitCommand(const FitCommand& cmd) {
   if (cmd.logs.empty()) throw InvalidInput("LOG", "expected at least one log, got none");
   const RobotConfig robot = LoadModel(cmd.model);
   const Model model = Model::FromDescription(robot.chain);
-  std::vector<identification::IdentificationLog> logs;
-  for (const auto& path : cmd.logs) logs.push_back(ToLog(path));
+  std::vector<identification::IdentificationLog> logs, held_back;
+  std::vector<std::string> held_back_names;
+  if (!(cmd.holdout >= 0.0 && cmd.holdout < 1.0))
+    ThrowExpected("--holdout", "a share in [0, 1)", std::to_string(cmd.holdout));
+  for (const auto& path : cmd.logs) {
+    identification::IdentificationLog log = ToLog(path);
+    if (cmd.holdout > 0.0) {
+      log.Validate(model.dof());
+      const double t0 = log.time[0], t1 = log.time[log.time.size() - 1];
+      auto [train, test] = identification::SplitAtTime(log, t1 - cmd.holdout * (t1 - t0));
+      held_back_names.push_back(test.name);
+      held_back.push_back(std::move(test));
+      log = std::move(train);
+    }
+    logs.push_back(std::move(log));
+  }
+  for (const auto& path : cmd.validate) {
+    held_back.push_back(ToLog(path));
+    held_back_names.push_back(path);
+  }
+  if (!cmd.gear_ratio.empty() && static_cast<int>(cmd.gear_ratio.size()) != model.dof()) {
+    ThrowExpected("--gear-ratio", "one ratio per joint (" + std::to_string(model.dof()) + ")",
+                  std::to_string(cmd.gear_ratio.size()) + " values");
+  }
+  for (double g : cmd.gear_ratio) {
+    if (!(g > 0.0)) ThrowExpected("--gear-ratio", "ratios > 0", std::to_string(g));
+  }
   const bool base = cmd.params == "base";
   const Parametrization set = base ? StandardSet(model.dof()) : RodStructuredSet(model);
   Eigen::VectorXd values = base ? Eigen::VectorXd(model.theta()) : RodParametersOf(robot.chain);
   identification::EquationErrorOptions o;
   o.filter.cutoff = cmd.cutoff;
+  o.filter.max_gap = cmd.max_gap;
+  o.torque_offset = cmd.torque_offset;
+  o.estimate_delay = cmd.estimate_delay;
+  for (const auto& name : Split(cmd.encoder_offset, ',')) {
+    int j = -1;
+    if (name.size() >= 2 && name[0] == 'q') j = std::atoi(name.c_str() + 1) - 1;
+    if (j < 0 || j >= model.dof() || name != "q" + std::to_string(j + 1)) {
+      ThrowExpected("--encoder-offset", "joint names q1..q" + std::to_string(model.dof()),
+                    "'" + name + "'");
+    }
+    o.estimate_encoder_offset.push_back(j);
+  }
   o.free = base ? set.names : std::vector<std::string>{};
   if (!base) {
     for (const auto& name : Split(cmd.params, ',')) o.free.push_back(Canonical(name));
@@ -130,6 +213,12 @@ int RunFitCommand(const FitCommand& cmd) {
   if (cmd.method != "equation" && cmd.method != "output") {
     ThrowExpected("--method", "equation or output", "'" + cmd.method + "'");
   }
+  if (cmd.method == "output" &&
+      (o.torque_offset || o.estimate_delay || !o.estimate_encoder_offset.empty())) {
+    ThrowExpected("--method", "equation with --torque-offset, --estimate-delay or "
+                  "--encoder-offset (output error does not model them)", "output");
+  }
+  const Eigen::VectorXd start_values = values;
   FitResult r = identification::FitEquationError(model, set, values, logs, o);
   if (cmd.method == "output" && r.status == identification::FitStatus::kOk && !base) {
     std::printf("%s", r.Report().c_str());
@@ -143,6 +232,27 @@ int RunFitCommand(const FitCommand& cmd) {
     r = merged;
   }
   std::printf("%s", r.Report().c_str());
+  if (!cmd.gear_ratio.empty() && r.status == identification::FitStatus::kOk) {
+    std::printf("motor-side rotor inertia J_M / N^2:");
+    for (size_t k = 0; k < r.names.size(); ++k) {
+      if (r.names[k].rfind("JM", 0) != 0) continue;
+      const int j = std::atoi(r.names[k].c_str() + 2) - 1;
+      if (j >= 0 && j < static_cast<int>(cmd.gear_ratio.size()))
+        std::printf(" %s %.6g kg m^2 (N = %g)", r.names[k].c_str(),
+                    r.estimate[k] / (cmd.gear_ratio[j] * cmd.gear_ratio[j]), cmd.gear_ratio[j]);
+    }
+    std::printf("\n");
+  }
+  std::optional<Validation> validation;
+  if (!held_back.empty() && r.status == identification::FitStatus::kOk) {
+    validation.emplace();
+    validation->logs = held_back_names;
+    validation->fitted = identification::PredictTorque(model, set, r.full, r.torque_offset,
+                                                       held_back, o.filter, r.corrections);
+    validation->start = identification::PredictTorque(model, set, start_values, {}, held_back,
+                                                      o.filter, o.corrections);
+    std::printf("%s", validation->Report().c_str());
+  }
   if (r.status == identification::FitStatus::kSolverFailure) {
     std::fprintf(stderr, "passivearm: fit failed: %s\n", r.message.c_str());
     return 1;
@@ -151,7 +261,7 @@ int RunFitCommand(const FitCommand& cmd) {
     std::fprintf(stderr, "passivearm: %s\n", r.message.c_str());
     return 2;
   }
-  WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, cmd.overwrite);
+  WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, validation, cmd.overwrite);
   std::printf("fit -> %s.h5\n", cmd.output.c_str());
   if (!base) {
     RobotConfig fitted = robot;

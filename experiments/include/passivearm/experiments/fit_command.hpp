@@ -17,6 +17,13 @@ struct FitCommand {
   std::string output = "out/fit";      // writes OUTPUT.h5 and OUTPUT.yaml
   std::string method = "equation";     // equation | output (output error, started from equation)
   double cutoff = 8.0;                 // Hz, zero-phase low-pass
+  double max_gap = 3.0;                // an interval > max_gap median intervals splits a log
+  bool torque_offset = false;          // fit a constant torque offset per active joint
+  bool estimate_delay = false;         // estimate the torque-to-position delay
+  std::string encoder_offset;          // joints whose encoder offset is estimated ("q1,q2")
+  std::vector<double> gear_ratio;      // per joint: also report J_M / N² (motor-side rotor inertia)
+  std::vector<std::string> validate;   // held-back logs: torque prediction on them
+  double holdout = 0.0;                // hold back this final share of every fitted log
   bool overwrite = false;
 };
 
