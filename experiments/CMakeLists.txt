@@ -2,6 +2,7 @@
 # metrics, the report, and the passivearm CLI. The only module that knows YAML, HDF5 and CLI11.
 add_library(passivearm_experiments
   src/config_yaml.cpp
+  src/csv_log.cpp
   src/experiment.cpp
   src/fit_command.cpp
   src/h5_writer.cpp
@@ -11,6 +12,7 @@ add_library(passivearm_experiments
   src/reproduce.cpp
   src/result_file.cpp
   src/runner.cpp
+  src/sha256.cpp
   src/singularity_file.cpp
   src/yaml_reader.cpp
 )

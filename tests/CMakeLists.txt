@@ -17,9 +17,11 @@ passivearm_test(core_sim_tests
   LIBS passivearm::core)
 passivearm_test(experiments_tests
   SOURCES experiments/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
+          experiments/csv_log_test.cpp
   LIBS passivearm::experiments)
 target_compile_definitions(experiments_tests PRIVATE
-  PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments")
+  PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
+  PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 passivearm_test(identification_tests
   SOURCES identification/equation_error_test.cpp identification/uneven_sampling_test.cpp identification/general_arm_test.cpp
   LIBS passivearm::identification passivearm::experiments)
@@ -44,7 +46,7 @@ add_test(NAME experiments.python_reader
 # CLI smoke tests: every subcommand answers --help, runs, and maps errors to exit status 2.
 set(PA $<TARGET_FILE:passivearm>)
 set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-foreach(sub run reproduce singularity fit)
+foreach(sub run reproduce singularity fit import export)
   add_test(NAME cli.help_${sub} COMMAND ${PA} ${sub} --help)
   set_tests_properties(cli.help_${sub} PROPERTIES PASS_REGULAR_EXPRESSION "Usage|OPTIONS")
 endforeach()
@@ -81,3 +83,17 @@ add_test(NAME cli.fit_missing_dataset_exit_2 COMMAND ${CMAKE_COMMAND}
   -DCMD=${PA}|fit|${CLI_WORK}/sing/paper.h5|--model|${PROJECT_SOURCE_DIR}/experiments/configs/excite_ideal.yaml
   -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(cli.fit_missing_dataset_exit_2 PROPERTIES DEPENDS cli.singularity PASS_REGULAR_EXPRESSION "schema")
+
+# `passivearm import` and the data/ example.
+add_test(NAME data.walkthrough COMMAND ${CMAKE_COMMAND} -DPA=${PA}
+  -DDATA=${PROJECT_SOURCE_DIR}/data/lab_arm -DWORK=${CLI_WORK}/walkthrough
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/data_walkthrough.cmake)
+file(WRITE ${CLI_WORK}/bad_import.csv "t_ms,shoulder_deg,shoulder_current_A,elbow_deg,elbow_brake\n0,0,0,0,1\n2,0,x,0,1\n")
+add_test(NAME cli.import_bad_cell_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|import|${CLI_WORK}/bad_import.csv|--map|${PROJECT_SOURCE_DIR}/data/lab_arm/map.yaml|-o|${CLI_WORK}/bad_import.h5
+  -DEXPECT=2 -DNO_FILE=${CLI_WORK}/bad_import.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.import_bad_cell_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "bad_import.csv:3:3")
+add_test(NAME cli.fit_bad_encoder_offset_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|fit|${CLI_WORK}/fit/excite_ideal.h5|--model|${PROJECT_SOURCE_DIR}/experiments/configs/excite_ideal.yaml|--params|m2|--encoder-offset|q7|-o|${CLI_WORK}/fit/bad_offset
+  -DEXPECT=2 -DNO_FILE=${CLI_WORK}/fit/bad_offset.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.fit_bad_encoder_offset_exit_2 PROPERTIES DEPENDS cli.fit_log PASS_REGULAR_EXPRESSION "encoder-offset")

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/csv_log.hpp"
 #include "passivearm/experiments/fit_command.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
@@ -132,6 +133,28 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   fit_cmd->add_flag("--overwrite", fit.overwrite, "Replace existing outputs");
 
+  ImportCommand import;
+  CLI::App* import_cmd = app.add_subcommand(
+      "import", "Convert CSV recordings into a passivearm/1 log with a column map");
+  import_cmd->add_option("CSV", import.files, "CSV files, read in order as one recording")
+      ->required()
+      ->check(CLI::ExistingFile);
+  import_cmd->add_option("--map", import.map, "Map YAML: columns, units, signs, joints")
+      ->required()
+      ->check(CLI::ExistingFile);
+  import_cmd->add_option("-o,--output", import.output, "Output .h5 (default: first CSV's name)");
+  import_cmd->add_flag("--overwrite", import.overwrite, "Replace an existing file");
+
+  ExportCommand export_;
+  CLI::App* export_cmd =
+      app.add_subcommand("export", "Write a log as CSV the way a map describes (import's inverse)");
+  export_cmd->add_option("LOG", export_.log, "HDF5 log")->required()->check(CLI::ExistingFile);
+  export_cmd->add_option("--map", export_.map, "Map YAML")->required()->check(CLI::ExistingFile);
+  export_cmd->add_option("-o,--output", export_.output, "Output .csv")->required();
+  export_cmd->add_option("--digits", export_.digits, "Significant digits per value")
+      ->capture_default_str();
+  export_cmd->add_flag("--overwrite", export_.overwrite, "Replace an existing file");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -141,6 +164,8 @@ int main(int argc, char** argv) {
   try {
     if (*run) return Run(configs, out, overwrite);
     if (*fit_cmd) return RunFitCommand(fit);
+    if (*import_cmd) return RunImportCommand(import);
+    if (*export_cmd) return RunExportCommand(export_);
     if (*singularity) {
       sing.plot = !no_plot;
       return RunSingularityCommand(sing);

@@ -1,0 +1,406 @@
+#include "passivearm/experiments/csv_log.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "h5_writer.hpp"
+#include "passivearm/experiments/runner.hpp"
+#include "passivearm/experiments/yaml_reader.hpp"
+#include "sha256.hpp"
+
+namespace passivearm::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+// SI per unit, for each kind of column.
+const std::map<std::string, double>& Units(const std::string& kind) {
+  static const std::map<std::string, std::map<std::string, double>> units = {
+      {"time", {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}}},
+      {"position", {{"rad", 1.0}, {"deg", M_PI / 180.0}}},
+      {"velocity", {{"rad/s", 1.0}, {"deg/s", M_PI / 180.0}}},
+      {"torque", {{"N m", 1.0}, {"mN m", 1e-3}, {"A", 0.0}}},  // A: times torque_constant
+  };
+  return units.at(kind);
+}
+
+CsvColumn ReadColumn(YamlMap m, const std::string& kind, const std::string& default_unit) {
+  CsvColumn c;
+  c.column = m.RequireString("column");
+  if (c.column.empty()) m.Fail("column", "expected a column name, got an empty string");
+  std::vector<std::string> names;
+  for (const auto& [u, s] : Units(kind)) names.push_back(u);
+  c.unit = m.GetChoice("unit", default_unit, names);
+  c.scale = Units(kind).at(c.unit);
+  if (kind == "torque") {
+    const double kt = m.GetDouble("torque_constant", 0.0);
+    if (c.unit == "A") {
+      if (!(kt > 0.0) || !std::isfinite(kt))
+        m.Fail("torque_constant", "expected N m/A > 0 for a current column, got " +
+                                      std::to_string(kt));
+      c.scale = kt;
+    } else if (m.Has("torque_constant")) {
+      m.Fail("torque_constant", "expected it only with unit A, got unit " + c.unit);
+    }
+    const double gear = m.GetDouble("gear_ratio", 1.0);
+    if (!(gear > 0.0) || !std::isfinite(gear))
+      m.Fail("gear_ratio", "expected a ratio > 0, got " + std::to_string(gear));
+    c.scale *= gear;
+  }
+  c.sign = m.GetDouble("sign", 1.0);
+  if (c.sign != 1.0 && c.sign != -1.0)
+    m.Fail("sign", "expected 1 or -1, got " + std::to_string(c.sign));
+  c.offset = kind == "time" ? 0.0 : m.GetDouble("offset", 0.0);
+  if (!std::isfinite(c.offset)) m.Fail("offset", "expected a finite value");
+  m.Finish();
+  return c;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidInput("csv", path + ": expected a readable file, got none");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string Trim(const std::string& s) {
+  size_t a = 0, b = s.size();
+  while (a < b && (s[a] == ' ' || s[a] == '\t' || s[a] == '\r')) ++a;
+  while (b > a && (s[b - 1] == ' ' || s[b - 1] == '\t' || s[b - 1] == '\r')) --b;
+  std::string t = s.substr(a, b - a);
+  if (t.size() >= 2 && t.front() == '"' && t.back() == '"') t = t.substr(1, t.size() - 2);
+  return t;
+}
+
+std::vector<std::string> SplitFields(const std::string& line, char delimiter) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : line) {
+    if (ch == delimiter) {
+      out.push_back(Trim(cur));
+      cur.clear();
+    } else {
+      cur.push_back(ch);
+    }
+  }
+  out.push_back(Trim(cur));
+  return out;
+}
+
+// Every column the map reads, with what it is for (for messages).
+struct Wanted {
+  const CsvColumn* column;
+  std::string role;
+};
+
+}  // namespace
+
+CsvMap LoadCsvMap(const std::string& path) {
+  CsvMap map;
+  map.file = path;
+  map.text = ReadFile(path);
+  SourceMap source(path);
+  const YAML::Node root = ParseYaml(map.text, path);
+  YamlMap m(root, "", &source);
+  const std::string delimiter = m.GetString("delimiter", ",");
+  if (delimiter.size() != 1 || delimiter == "\"")
+    m.Fail("delimiter", "expected one character (e.g. \",\", \";\", \"\\t\"), got '" + delimiter +
+                            "'");
+  map.delimiter = delimiter[0];
+  map.comment = m.GetString("comment", "#");
+  map.time = ReadColumn(m.GetMap("time"), "time", "s");
+  std::vector<YamlMap> joints = m.GetMapList("joints");
+  if (joints.size() < 1 || joints.size() > static_cast<size_t>(kMaxJoints)) {
+    m.Fail("joints", "expected 1 to " + std::to_string(kMaxJoints) + " joints, got " +
+                         std::to_string(joints.size()));
+  }
+  for (size_t i = 0; i < joints.size(); ++i) {
+    YamlMap& j = joints[i];
+    CsvJoint cj;
+    cj.name = j.GetString("name", "q" + std::to_string(i + 1));
+    cj.active = j.GetChoice("type", "active", {"active", "passive"}) == "active";
+    cj.position = ReadColumn(j.GetMap("position"), "position", "rad");
+    if (j.Has("velocity")) cj.velocity = ReadColumn(j.GetMap("velocity"), "velocity", "rad/s");
+    if (j.Has("torque")) cj.torque = ReadColumn(j.GetMap("torque"), "torque", "N m");
+    if (j.Has("measured_torque"))
+      cj.measured_torque = ReadColumn(j.GetMap("measured_torque"), "torque", "N m");
+    if (cj.active && !cj.torque)
+      j.Fail("torque", "expected the commanded torque column of an active joint, got none");
+    if (!cj.active && cj.torque)
+      j.Fail("torque", "expected no commanded torque on a passive joint, got one");
+    if (j.Has("brake")) {
+      if (cj.active) j.Fail("brake", "expected brakes on passive joints only, got one here");
+      YamlMap b = j.GetMap("brake");
+      cj.brake_column = b.RequireString("column");
+      cj.brake_engaged_value = b.GetDouble("engaged", 1.0);
+      b.Finish();
+    }
+    j.Finish();
+    map.joints.push_back(cj);
+  }
+  m.Finish();
+  bool any_velocity = false, all_velocity = true, any_measured = false, all_measured = true;
+  for (const CsvJoint& j : map.joints) {
+    any_velocity |= j.velocity.has_value();
+    all_velocity &= j.velocity.has_value();
+    any_measured |= j.measured_torque.has_value();
+    all_measured &= j.measured_torque.has_value() || !j.active;
+  }
+  if (any_velocity && !all_velocity)
+    source.Fail("joints", "expected a velocity column on every joint or on none");
+  if (any_measured && !all_measured)
+    source.Fail("joints", "expected a measured_torque column on every active joint or on none");
+  return map;
+}
+
+ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) {
+  if (files.empty()) throw InvalidInput("CSV", "expected at least one CSV file, got none");
+  const int n = static_cast<int>(map.joints.size());
+  std::vector<Wanted> wanted = {{&map.time, "time"}};
+  for (int i = 0; i < n; ++i) {
+    const CsvJoint& j = map.joints[i];
+    const std::string p = "joints[" + std::to_string(i) + "].";
+    wanted.push_back({&j.position, p + "position"});
+    if (j.velocity) wanted.push_back({&*j.velocity, p + "velocity"});
+    if (j.torque) wanted.push_back({&*j.torque, p + "torque"});
+    if (j.measured_torque) wanted.push_back({&*j.measured_torque, p + "measured_torque"});
+  }
+  std::vector<double> time;
+  std::vector<std::vector<double>> q(n), qd(n), tau(n), mtau(n);
+  std::vector<std::vector<std::uint8_t>> brake(n);
+  ImportedLog out;
+  double last_time = -INFINITY;
+  std::string last_where;
+  for (const std::string& file : files) {
+    const std::string text = ReadFile(file);
+    out.files.push_back(fs::path(file).filename().string());
+    out.sha256.push_back(Sha256Hex(text));
+    std::istringstream in(text);
+    std::string line;
+    int line_no = 0;
+    std::vector<std::string> header;
+    std::vector<int> index(wanted.size(), -1);
+    std::vector<int> brake_index(n, -1);
+    auto fail = [&](int line, int column, const std::string& what) {
+      throw InvalidInput("csv", file + ":" + std::to_string(line) +
+                                    (column > 0 ? ":" + std::to_string(column) : "") + ": " +
+                                    what);
+    };
+    int rows = 0;
+    while (std::getline(in, line)) {
+      ++line_no;
+      const std::string trimmed = Trim(line);
+      if (trimmed.empty()) continue;
+      if (!map.comment.empty() && trimmed.rfind(map.comment, 0) == 0) continue;
+      std::vector<std::string> fields = SplitFields(line, map.delimiter);
+      if (header.empty()) {
+        header = fields;
+        auto find = [&](const std::string& name, const std::string& role) {
+          for (size_t c = 0; c < header.size(); ++c) {
+            if (header[c] == name) return static_cast<int>(c);
+          }
+          std::string names;
+          for (const auto& h : header) names += (names.empty() ? "" : ", ") + h;
+          fail(line_no, 0,
+               "expected a column '" + name + "' (" + role + " in " + map.file +
+                   "), got header: " + names);
+          return -1;
+        };
+        for (size_t w = 0; w < wanted.size(); ++w)
+          index[w] = find(wanted[w].column->column, wanted[w].role);
+        for (int i = 0; i < n; ++i) {
+          if (map.joints[i].brake_column)
+            brake_index[i] =
+                find(*map.joints[i].brake_column, "joints[" + std::to_string(i) + "].brake");
+        }
+        continue;
+      }
+      if (fields.size() != header.size()) {
+        fail(line_no, 0,
+             "expected " + std::to_string(header.size()) + " fields like the header, got " +
+                 std::to_string(fields.size()));
+      }
+      auto number = [&](int c, const std::string& role) {
+        const std::string& cell = fields[c];
+        char* end = nullptr;
+        const double v = std::strtod(cell.c_str(), &end);
+        if (cell.empty() || *end != '\0')
+          fail(line_no, c + 1,
+               "column '" + header[c] + "' (" + role + "): expected a number, got '" + cell + "'");
+        if (!std::isfinite(v))
+          fail(line_no, c + 1,
+               "column '" + header[c] + "' (" + role + "): expected a finite number, got '" +
+                   cell + "'");
+        return v;
+      };
+      std::vector<double> v(wanted.size());
+      for (size_t w = 0; w < wanted.size(); ++w)
+        v[w] = wanted[w].column->ToSI(number(index[w], wanted[w].role));
+      if (!(v[0] > last_time)) {
+        fail(line_no, index[0] + 1,
+             "column '" + header[index[0]] + "' (time): expected increasing time, got " +
+                 std::to_string(v[0]) + " s after " + std::to_string(last_time) + " s" +
+                 (rows == 0 && !last_where.empty() ? " (the end of " + last_where + ")" : ""));
+      }
+      last_time = v[0];
+      time.push_back(v[0]);
+      size_t w = 1;
+      for (int i = 0; i < n; ++i) {
+        const CsvJoint& j = map.joints[i];
+        q[i].push_back(v[w++]);
+        if (j.velocity) qd[i].push_back(v[w++]);
+        tau[i].push_back(j.torque ? v[w++] : 0.0);
+        if (j.measured_torque) mtau[i].push_back(v[w++]);
+        std::uint8_t b = 0;
+        if (brake_index[i] >= 0) {
+          b = number(brake_index[i], "joints[" + std::to_string(i) + "].brake") ==
+              j.brake_engaged_value;
+        }
+        brake[i].push_back(b);
+      }
+      ++rows;
+    }
+    if (header.empty()) fail(line_no, 0, "expected a header line and rows, got no header");
+    if (rows == 0) fail(line_no, 0, "expected rows after the header, got none");
+    last_where = file;
+  }
+  const Eigen::Index N = static_cast<Eigen::Index>(time.size());
+  LogData& log = out.log;
+  log.schema = kSchema;
+  log.time = Eigen::Map<Eigen::VectorXd>(time.data(), N);
+  log.measured_q.resize(N, n);
+  log.tau.resize(N, n);
+  log.brake.resize(N, n);
+  const bool has_qd = map.joints[0].velocity.has_value();
+  bool has_mtau = false;
+  for (const CsvJoint& j : map.joints) has_mtau |= j.measured_torque.has_value();
+  if (has_qd) log.measured_qd = RowMatrix(N, n);
+  if (has_mtau) out.measured_tau = RowMatrix::Zero(N, n);
+  for (int i = 0; i < n; ++i) {
+    for (Eigen::Index k = 0; k < N; ++k) {
+      log.measured_q(k, i) = q[i][k];
+      log.tau(k, i) = tau[i][k];
+      log.brake(k, i) = brake[i][k];
+      if (has_qd) (*log.measured_qd)(k, i) = qd[i][k];
+      if (map.joints[i].measured_torque) (*out.measured_tau)(k, i) = mtau[i][k];
+    }
+    out.joint_names.push_back(map.joints[i].name);
+    out.active.push_back(map.joints[i].active);
+  }
+  return out;
+}
+
+void WriteImported(const std::string& path, const ImportedLog& im, const CsvMap& map,
+                   bool overwrite) {
+  const LogData& log = im.log;
+  h5::AtomicFile file(path, overwrite);
+  H5::Group root = file.Root();
+  h5::StringAttribute(root, "schema", kSchema);
+  h5::StringAttribute(root, "config", "");
+  h5::StringAttribute(root, "version", Version());
+  h5::IntAttribute(root, "seed", 0);
+  h5::StringAttribute(root, "status", "ok");
+  h5::StringAttribute(root, "message", "imported by passivearm import");
+  h5::StringAttribute(root, "warnings", "");
+  h5::StringAttribute(root, "map", map.text);
+  h5::StringListAttribute(root, "source_files", im.files);
+  h5::StringListAttribute(root, "source_sha256", im.sha256);
+  h5::StringListAttribute(root, "joint_names", im.joint_names);
+  std::vector<std::string> types;
+  for (bool a : im.active) types.push_back(a ? "active" : "passive");
+  h5::StringListAttribute(root, "joint_types", types);
+  const hsize_t N = log.time.size(), n = log.measured_q.cols();
+  H5::Group top = file.Root();
+  h5::WriteDoubles(top, "time", log.time.data(), N, 0, "s");
+  H5::Group measured = file.MakeGroup("/measured");
+  h5::WriteDoubles(measured, "q", log.measured_q.data(), N, n, "rad");
+  if (log.measured_qd) h5::WriteDoubles(measured, "qd", log.measured_qd->data(), N, n, "rad/s");
+  if (im.measured_tau) h5::WriteDoubles(measured, "tau", im.measured_tau->data(), N, n, "N m");
+  H5::Group control = file.MakeGroup("/control");
+  h5::WriteDoubles(control, "tau", log.tau.data(), N, n, "N m");
+  h5::Write(control, "brake", H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE,
+            log.brake.data(), N, n, "1 = engaged");
+  file.Commit();
+}
+
+void ExportCsv(const LogData& log, const CsvMap& map, std::ostream& out, int digits) {
+  const int n = static_cast<int>(map.joints.size());
+  if (log.measured_q.cols() != n) {
+    ThrowExpected("map", std::to_string(log.measured_q.cols()) + " joints like the log",
+                  std::to_string(n));
+  }
+  const char d = map.delimiter;
+  out << map.time.column;
+  for (const CsvJoint& j : map.joints) {
+    out << d << j.position.column;
+    if (j.velocity && log.measured_qd) out << d << j.velocity->column;
+    if (j.torque) out << d << j.torque->column;
+    if (j.brake_column) out << d << *j.brake_column;
+  }
+  out << "\n";
+  char buf[64];
+  auto put = [&](double v, int prec) {
+    std::snprintf(buf, sizeof(buf), "%.*g", prec, v);
+    out << buf;
+  };
+  for (Eigen::Index k = 0; k < log.time.size(); ++k) {
+    put(map.time.FromSI(log.time[k]), digits + 3);
+    for (int i = 0; i < n; ++i) {
+      const CsvJoint& j = map.joints[i];
+      out << d;
+      put(j.position.FromSI(log.measured_q(k, i)), digits);
+      if (j.velocity && log.measured_qd) {
+        out << d;
+        put(j.velocity->FromSI((*log.measured_qd)(k, i)), digits);
+      }
+      if (j.torque) {
+        out << d;
+        put(j.torque->FromSI(log.tau(k, i)), digits);
+      }
+      if (j.brake_column) {
+        out << d;
+        put(log.brake(k, i) ? j.brake_engaged_value : (j.brake_engaged_value == 0 ? 1 : 0), 6);
+      }
+    }
+    out << "\n";
+  }
+}
+
+int RunImportCommand(const ImportCommand& cmd) {
+  const CsvMap map = LoadCsvMap(cmd.map);
+  const ImportedLog im = ImportCsv(cmd.files, map);
+  const std::string out = cmd.output.empty()
+                              ? fs::path(cmd.files[0]).replace_extension(".h5").string()
+                              : cmd.output;
+  WriteImported(out, im, map, cmd.overwrite);
+  std::printf("imported %zu file(s), %lld samples of %zu joints, %.3f s -> %s\n", cmd.files.size(),
+              static_cast<long long>(im.log.time.size()), map.joints.size(),
+              im.log.time[im.log.time.size() - 1] - im.log.time[0], out.c_str());
+  return 0;
+}
+
+int RunExportCommand(const ExportCommand& cmd) {
+  const CsvMap map = LoadCsvMap(cmd.map);
+  const LogData log = ReadLog(cmd.log);
+  if (fs::exists(cmd.output) && !cmd.overwrite) {
+    throw InvalidInput("output", cmd.output +
+                                     ": expected a new file (or --overwrite), got an existing one");
+  }
+  const std::string tmp = cmd.output + ".tmp";
+  {
+    std::ofstream os(tmp);
+    if (!os) throw InvalidInput("output", cmd.output + ": expected a writable path");
+    ExportCsv(log, map, os, cmd.digits);
+  }
+  fs::rename(tmp, cmd.output);
+  std::printf("exported %lld samples -> %s\n", static_cast<long long>(log.time.size()),
+              cmd.output.c_str());
+  return 0;
+}
+
+}  // namespace passivearm::experiments
