@@ -12,6 +12,7 @@ add_library(passivearm_core
   src/joint_space_controller.cpp
   src/link_states.cpp
   src/model.cpp
+  src/momentum_regressor.cpp
   src/operational_controller.cpp
   src/operational_coordinates.cpp
   src/parameters.cpp
