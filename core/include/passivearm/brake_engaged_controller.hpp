@@ -39,7 +39,10 @@ class BrakeEngagedController final : public TrackingController {
                                const Vector& yd_desired, const Vector& ydd_desired,
                                double dt) override;
   const Model& model() const { return model_; }
-  void SetParameters(const ParamVector& theta) { model_ = model_.WithTheta(theta); }
+  bool SetParameters(const ParamVector& theta) override {
+    model_ = model_.WithTheta(theta);
+    return true;
+  }
   PidLaw& pid() override { return pid_; }
   const IndexList& controlled() const { return controlled_; }
 

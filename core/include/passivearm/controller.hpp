@@ -74,6 +74,12 @@ class Controller {
   virtual void Reset() = 0;
   // The PID on the controlled coordinates (for a bumpless hand-over between laws).
   virtual PidLaw& pid() = 0;
+  // Replaces the θ of the law's model (adaptive control); false if the law has no model.
+  // Allocation-free; θ must be finite and of the model's size.
+  virtual bool SetParameters(const ParamVector& theta) {
+    (void)theta;
+    return false;
+  }
 };
 
 // The time step of a law's integrator from successive sample times (0 on the first sample, and

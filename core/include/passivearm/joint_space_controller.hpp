@@ -47,7 +47,10 @@ class JointSpaceController final : public TrackingController {
                                const Vector& psid_desired, const Vector& psidd_desired,
                                double dt) override;
   const Model& model() const { return model_; }
-  void SetParameters(const ParamVector& theta) { model_ = model_.WithTheta(theta); }
+  bool SetParameters(const ParamVector& theta) override {
+    model_ = model_.WithTheta(theta);
+    return true;
+  }
   PidLaw& pid() override { return pid_; }
   // Joint indices of ψ and φ.
   const IndexList& psi() const { return psi_; }

@@ -50,7 +50,10 @@ class OperationalController final : public TrackingController {
                                double dt) override;
   // The model whose θ the law uses (eq. 14's M and b), and a way to swap θ (adaptive control).
   const Model& model() const { return model_; }
-  void SetParameters(const ParamVector& theta) { model_ = model_.WithTheta(theta); }
+  bool SetParameters(const ParamVector& theta) override {
+    model_ = model_.WithTheta(theta);
+    return true;
+  }
 
   const OperationalCoordinates& coordinates() const { return coords_; }
   // Indices into p of the controlled (y) and compensating (x) coordinates.

@@ -51,6 +51,13 @@ class SingularityGuard final : public Controller {
   }
   void Reset() override;
   PidLaw& pid() override { return mode_ == Mode::kAlternate ? alternate_.pid() : primary_.pid(); }
+  // Every law and probe the guard holds uses the same θ.
+  bool SetParameters(const ParamVector& theta) override {
+    for (OperationalController* c : {&primary_, &alternate_, &primary_probe_, &alternate_probe_})
+      c->SetParameters(theta);
+    if (hold_) hold_->SetParameters(theta);
+    return true;
+  }
 
   int switches() const { return switches_; }
   bool holding() const { return mode_ == Mode::kHold; }
