@@ -11,7 +11,7 @@ passivearm_test(core_tests
   SOURCES core/controllers_test.cpp core/dynamics_test.cpp core/model_test.cpp
           core/operational_coordinates_test.cpp core/regressor_test.cpp
           core/small_lu_test.cpp core/singularity_map_test.cpp core/singularity_guard_test.cpp
-          core/momentum_regressor_test.cpp
+          core/momentum_regressor_test.cpp core/trajectory_test.cpp
   LIBS passivearm::core)
 passivearm_test(core_sim_tests
   SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp

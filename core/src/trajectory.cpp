@@ -90,6 +90,21 @@ ReferenceSample PolynomialProfile::Evaluate(double t) const {
   return {start_ + d * shape, d * dshape / T, d * ddshape / (T * T)};
 }
 
+SinusoidProfile::SinusoidProfile(double start, double amplitude, double frequency,
+                                 double t_start)
+    : start_(start), amplitude_(amplitude), omega_(2 * M_PI * frequency), t_start_(t_start) {
+  Require(std::isfinite(frequency) && frequency > 0.0, "frequency", "a frequency > 0 Hz",
+          frequency);
+  Require(std::isfinite(amplitude), "amplitude", "a finite amplitude", amplitude);
+}
+
+ReferenceSample SinusoidProfile::Evaluate(double t) const {
+  if (t <= t_start_) return {start_, 0.0, 0.0};
+  const double a = omega_ * (t - t_start_), h = 0.5 * amplitude_;
+  return {start_ + h * (1.0 - std::cos(a)), h * omega_ * std::sin(a),
+          h * omega_ * omega_ * std::cos(a)};
+}
+
 Reference::Reference(std::vector<std::shared_ptr<const ScalarProfile>> profiles)
     : profiles_(std::move(profiles)) {
   Require(static_cast<int>(profiles_.size()) <= kMaxJoints, "reference",

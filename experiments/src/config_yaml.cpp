@@ -80,7 +80,7 @@ std::string Resolve(const std::string& base_dir, const std::string& file) {
 
 ProfileConfig ReadProfile(YamlMap& m) {
   ProfileConfig p;
-  p.type = m.GetChoice("type", "step", {"step", "trapezoidal", "piecewise_linear", "polynomial"});
+  p.type = m.GetChoice("type", "step", {"step", "trapezoidal", "piecewise_linear", "polynomial", "sinusoid"});
   auto start_value = [&](const std::string& key) -> std::optional<double> {
     YAML::Node n = m.Node(key);
     if (!n.IsDefined() || n.IsNull()) return std::nullopt;
@@ -101,6 +101,13 @@ ProfileConfig ReadProfile(YamlMap& m) {
     RequirePositive(m, "max_velocity", p.max_velocity);
     p.max_acceleration = m.GetDouble("max_acceleration", p.max_acceleration);
     RequirePositive(m, "max_acceleration", p.max_acceleration);
+  } else if (p.type == "sinusoid") {
+    p.start = start_value("start");
+    if (!m.Has("amplitude")) m.Fail("amplitude", "expected the amplitude, got nothing");
+    p.amplitude = m.GetDouble("amplitude", 0.0);
+    p.frequency = m.GetDouble("frequency", p.frequency);
+    RequirePositive(m, "frequency", p.frequency);
+    p.time = m.GetDouble("time", 0.0);
   } else if (p.type == "polynomial") {
     p.start = start_value("start");
     if (!m.Has("goal")) m.Fail("goal", "expected the goal value, got nothing");
@@ -455,6 +462,10 @@ void EmitProfile(YAML::Emitter& e, const ProfileConfig& p) {
       << p.time;
     e << YAML::Key << "max_velocity" << YAML::Value << p.max_velocity;
     e << YAML::Key << "max_acceleration" << YAML::Value << p.max_acceleration;
+  } else if (p.type == "sinusoid") {
+    start("start");
+    e << YAML::Key << "amplitude" << YAML::Value << p.amplitude << YAML::Key << "frequency"
+      << YAML::Value << p.frequency << YAML::Key << "time" << YAML::Value << p.time;
   } else if (p.type == "polynomial") {
     start("start");
     e << YAML::Key << "goal" << YAML::Value << p.goal << YAML::Key << "time" << YAML::Value

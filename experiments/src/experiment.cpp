@@ -60,6 +60,8 @@ std::shared_ptr<const ScalarProfile> MakeProfile(const ProfileConfig& p, double 
     return std::make_shared<TrapezoidalProfile>(start, p.goal, p.time, p.max_velocity,
                                                 p.max_acceleration);
   }
+  if (p.type == "sinusoid")
+    return std::make_shared<SinusoidProfile>(start, p.amplitude, p.frequency, p.time);
   if (p.type == "polynomial")
     return std::make_shared<PolynomialProfile>(start, p.goal, p.time, p.end_time);
   std::vector<double> times, values;

@@ -70,6 +70,17 @@ class PolynomialProfile final : public ScalarProfile {
   double start_, goal_, t_start_, t_end_;
 };
 
+// A smooth oscillation for persistent excitation: start + A (1 - cos 2πf (t - t_start)) / 2 for
+// t > t_start (starts at rest, with zero velocity), start before.
+class SinusoidProfile final : public ScalarProfile {
+ public:
+  SinusoidProfile(double start, double amplitude, double frequency, double t_start);
+  ReferenceSample Evaluate(double t) const override;
+
+ private:
+  double start_, amplitude_, omega_, t_start_;
+};
+
 // One profile per controlled coordinate.
 class Reference {
  public:

@@ -105,7 +105,9 @@ struct ActuatorConfig {
 // One profile per controlled coordinate. A value given as the string "start" is the
 // coordinate's value in the initial state.
 struct ProfileConfig {
-  std::string type = "step";      // step | trapezoidal | piecewise_linear | polynomial
+  std::string type = "step";      // step | trapezoidal | piecewise_linear | polynomial | sinusoid
+  double amplitude = 0.0;         // sinusoid: peak-to-peak, from the start value
+  double frequency = 0.5;         // sinusoid, Hz
   std::optional<double> start;    // none = the initial value ("start")
   double goal = 0.0;              // step: final value
   double time = 0.0;              // step time / start of motion, s
