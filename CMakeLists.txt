@@ -36,6 +36,7 @@ set(PASSIVEARM_WARNINGS $<BUILD_INTERFACE:passivearm_warnings>)
 
 add_subdirectory(core)
 add_subdirectory(identification)
+add_subdirectory(adaptive)
 add_subdirectory(experiments)
 
 if(PASSIVEARM_BUILD_TESTS)

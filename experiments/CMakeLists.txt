@@ -22,7 +22,7 @@ target_include_directories(passivearm_experiments PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(passivearm_experiments
-  PUBLIC passivearm::core passivearm::identification ${PASSIVEARM_YAML}
+  PUBLIC passivearm::core passivearm::identification passivearm::adaptive ${PASSIVEARM_YAML}
   PRIVATE hdf5::hdf5_cpp hdf5::hdf5 ${PASSIVEARM_WARNINGS})
 target_compile_definitions(passivearm_experiments PRIVATE
   PASSIVEARM_VERSION="${PROJECT_VERSION}"

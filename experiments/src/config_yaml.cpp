@@ -269,6 +269,45 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   c.controller.replan_time = ctrl.GetDouble("replan_time", c.controller.replan_time);
   RequirePositive(ctrl, "replan_time", c.controller.replan_time);
   c.controller.predict = ctrl.GetBool("predict", true);
+  if (ctrl.Has("adaptation")) {
+    if (ptp) ctrl.Fail("adaptation", "expected no adaptation for point_to_point control");
+    YamlMap a = ctrl.GetMap("adaptation");
+    AdaptationConfig& ad = c.controller.adaptation;
+    ad.estimator = a.GetChoice("estimator", "rls", {"rls", "gradient", "off"});
+    ad.set = a.GetChoice("set", "rod", {"rod", "standard"});
+    ad.parameters = a.GetStrings("parameters", {});
+    if (ad.parameters.empty())
+      a.Fail("parameters", "expected the adapted entries (e.g. [m2, JM1, D1]), got none");
+    ad.filter_bandwidth = a.GetDouble("filter_bandwidth", ad.filter_bandwidth);
+    RequirePositive(a, "filter_bandwidth", ad.filter_bandwidth);
+    ad.settle = a.GetDouble("settle", ad.settle);
+    RequireNonNegative(a, "settle", ad.settle);
+    ad.forgetting = a.GetDouble("forgetting", ad.forgetting);
+    if (!(ad.forgetting > 0.0 && ad.forgetting <= 1.0))
+      a.Fail("forgetting", "expected a factor in (0, 1], got " + std::to_string(ad.forgetting));
+    ad.initial_covariance = a.GetDouble("initial_covariance", ad.initial_covariance);
+    RequirePositive(a, "initial_covariance", ad.initial_covariance);
+    ad.max_trace = a.GetDouble("max_trace", ad.max_trace);
+    RequireNonNegative(a, "max_trace", ad.max_trace);
+    ad.min_trace = a.GetDouble("min_trace", ad.min_trace);
+    RequireNonNegative(a, "min_trace", ad.min_trace);
+    ad.gain = a.GetDouble("gain", ad.gain);
+    RequirePositive(a, "gain", ad.gain);
+    ad.normalization = a.GetDouble("normalization", ad.normalization);
+    RequirePositive(a, "normalization", ad.normalization);
+    ad.excitation_threshold = a.GetDouble("excitation_threshold", ad.excitation_threshold);
+    RequireNonNegative(a, "excitation_threshold", ad.excitation_threshold);
+    ad.passive_rows = a.GetBool("passive_rows", true);
+    for (const char* which : {"lower", "upper"}) {
+      YamlMap b = a.GetMap(which);
+      auto& target = std::string(which) == "lower" ? ad.lower : ad.upper;
+      for (const std::string& name : ad.parameters) {
+        if (b.Has(name)) target[name] = b.GetDouble(name, 0.0);
+      }
+      b.Finish();
+    }
+    a.Finish();
+  }
   if (c.controller.singularity_policy != "stop" && c.controller.type != "operational") {
     ctrl.Fail("singularity_policy",
               "expected stop for " + c.controller.type +
@@ -541,6 +580,29 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   e << YAML::Key << "return_threshold" << YAML::Value << c.controller.return_threshold;
   e << YAML::Key << "replan_time" << YAML::Value << c.controller.replan_time;
   e << YAML::Key << "predict" << YAML::Value << c.controller.predict;
+  if (c.controller.adaptation.enabled()) {
+    const AdaptationConfig& a = c.controller.adaptation;
+    e << YAML::Key << "adaptation" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "estimator" << YAML::Value << a.estimator;
+    e << YAML::Key << "set" << YAML::Value << a.set;
+    e << YAML::Key << "parameters" << YAML::Value << YAML::Flow << a.parameters;
+    e << YAML::Key << "filter_bandwidth" << YAML::Value << a.filter_bandwidth;
+    e << YAML::Key << "settle" << YAML::Value << a.settle;
+    e << YAML::Key << "forgetting" << YAML::Value << a.forgetting;
+    e << YAML::Key << "initial_covariance" << YAML::Value << a.initial_covariance;
+    e << YAML::Key << "max_trace" << YAML::Value << a.max_trace;
+    e << YAML::Key << "min_trace" << YAML::Value << a.min_trace;
+    e << YAML::Key << "gain" << YAML::Value << a.gain;
+    e << YAML::Key << "normalization" << YAML::Value << a.normalization;
+    e << YAML::Key << "excitation_threshold" << YAML::Value << a.excitation_threshold;
+    e << YAML::Key << "passive_rows" << YAML::Value << a.passive_rows;
+    for (const auto& [key, bounds] : {std::pair{"lower", &a.lower}, std::pair{"upper", &a.upper}}) {
+      e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+      for (const auto& [name, v] : *bounds) e << YAML::Key << name << YAML::Value << v;
+      e << YAML::EndMap;
+    }
+    e << YAML::EndMap;
+  }
   if (c.controller.type == "excitation") {
     e << YAML::Key << "excitation_amplitude" << YAML::Value;
     EmitDoubles(e, c.controller.excitation_amplitude);

@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include "passivearm/adaptive/gradient_estimator.hpp"
+#include "passivearm/adaptive/recursive_least_squares.hpp"
 #include "passivearm/brake_engaged_controller.hpp"
+#include "passivearm/parameters.hpp"
 #include "passivearm/excitation.hpp"
 #include "passivearm/joint_space_controller.hpp"
 #include "passivearm/operational_controller.hpp"
@@ -269,12 +272,78 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
   } else {
     BuildLaws(c, source, q0, p0, FeedbackInto, passive, schedule);
   }
+  if (c.controller.adaptation.enabled()) WrapAdaptive(c, source, model_cfg.chain);
   int m = 0;
   compensating_.resize(n - r);
   for (int k = 0; k < n; ++k) {
     if (!(controlled_.array() == k).any()) compensating_[m++] = k;
   }
   BuildPlant(c, source, q0, qd0, schedule);
+}
+
+void Experiment::WrapAdaptive(const ExperimentConfig& c, const SourceMap& source,
+                              const ChainDescription& controller_chain) {
+  const AdaptationConfig& a = c.controller.adaptation;
+  const std::string section = "controller.adaptation";
+  const bool rod = a.set == "rod";
+  auto values_of = [&](const ChainDescription& chain, const Model& model) -> Eigen::VectorXd {
+    return rod ? RodParametersOf(chain) : Eigen::VectorXd(model.theta());
+  };
+  const Parametrization base =
+      rod ? RodStructuredSet(controller_model_) : StandardSet(controller_model_.dof());
+  const Eigen::VectorXd values =
+      InSection(source, section, [&] { return values_of(controller_chain, controller_model_); });
+  const Parametrization set = InSection(source, section + ".parameters", [&] {
+    return SelectParameters(base, values, a.parameters);
+  });
+  Eigen::VectorXd start(set.size());
+  for (int k = 0; k < set.size(); ++k) start[k] = values[base.IndexOf(set.names[k])];
+  adaptive::ParameterBounds bounds = adaptive::DefaultBounds(set, start, base.names, values);
+  for (int k = 0; k < set.size(); ++k) {
+    if (a.lower.count(set.names[k])) bounds.lower[k] = a.lower.at(set.names[k]);
+    if (a.upper.count(set.names[k])) bounds.upper[k] = a.upper.at(set.names[k]);
+  }
+  std::unique_ptr<adaptive::Estimator> estimator;
+  InSection(source, section, [&] {
+    if (a.estimator == "gradient") {
+      adaptive::GradientEstimator::Options o;
+      o.gain = a.gain;
+      o.normalization = a.normalization;
+      o.excitation_threshold = a.excitation_threshold;
+      estimator = std::make_unique<adaptive::GradientEstimator>(start, bounds, o, c.sample_time);
+    } else {
+      adaptive::RecursiveLeastSquares::Options o;
+      o.forgetting = a.forgetting;
+      o.initial_covariance = a.initial_covariance;
+      o.max_trace = a.max_trace;
+      o.min_trace = a.min_trace;
+      o.excitation_threshold = a.excitation_threshold;
+      estimator = std::make_unique<adaptive::RecursiveLeastSquares>(start, bounds, o);
+    }
+    return 0;
+  });
+  adaptive::FilteredRegression::Options fo;
+  fo.bandwidth = a.filter_bandwidth;
+  fo.settle = a.settle;
+  adaptive::AdaptiveController::Options ao;
+  ao.adapt = a.estimator != "off";
+  ao.passive_rows = a.passive_rows;
+  auto wrapper = InSection(source, section, [&] {
+    return std::make_unique<adaptive::AdaptiveController>(
+        controller_model_, set, start, std::move(released_), std::move(estimator), fo, ao);
+  });
+  adaptive_ = wrapper.get();
+  released_ = std::move(wrapper);
+  // The truth: the plant after every event (payloads attached).
+  ChainDescription plant = PlantChain(c, source);
+  for (const EventConfig& ev : c.events) {
+    plant.tip_mass += ev.mass;
+    adaptation_truth_from_ = std::max(adaptation_truth_from_, ev.time);
+  }
+  const Model plant_model = Model::FromDescription(plant);
+  const Eigen::VectorXd truth = InSection(source, "robot", [&] { return values_of(plant, plant_model); });
+  adaptation_truth_.resize(set.size());
+  for (int k = 0; k < set.size(); ++k) adaptation_truth_[k] = truth[base.IndexOf(set.names[k])];
 }
 
 void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,
@@ -437,11 +506,27 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
     parts.events.push_back({ev.time, Model::FromDescription(chain),
                             "payload of " + std::to_string(ev.mass) + " kg attached"});
   }
+  if (adaptive_) {
+    parts.on_sample = [this](int k, Recording& rec) {
+      rec.adaptation_estimate.row(k) = adaptive_->estimate().transpose();
+      rec.adaptation_trace[k] = adaptive_->covariance_trace();
+      rec.adaptation_excitation[k] = adaptive_->excitation();
+    };
+  }
+  num_samples_ = lo.num_samples();
   loop_ =
       InSection(source, "", [&] { return std::make_unique<DigitalLoop>(lo, std::move(parts)); });
 }
 
 LoopResult Experiment::Run(Recording& recording, const std::function<void(double)>& progress) {
+  if (adaptive_) {
+    recording.adaptation_names = adaptive_->names();
+    recording.adaptation_estimate.setConstant(num_samples_, adaptive_->names().size(), NAN);
+    recording.adaptation_trace.setConstant(num_samples_, NAN);
+    recording.adaptation_excitation.setConstant(num_samples_, NAN);
+    recording.adaptation_truth = adaptation_truth_;
+    recording.adaptation_truth_from = adaptation_truth_from_;
+  }
   return loop_->Run(recording, progress);
 }
 

@@ -60,6 +60,24 @@ Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
     const double denom = window * stt - st * st;
     m.drift_velocity[k] = denom > 0 ? (window * stv - st * sv) / denom : nan;
   }
+  const Eigen::Index p = rec.adaptation_truth.size();
+  if (p > 0 && rec.adaptation_estimate.rows() == N && N > 0) {
+    auto error = [&](int s) {
+      double e = 0.0;
+      for (Eigen::Index i = 0; i < p; ++i) {
+        const double truth = rec.adaptation_truth[i];
+        const double d = std::abs(rec.adaptation_estimate(s, i) - truth);
+        e = std::max(e, truth != 0.0 ? d / std::abs(truth) : d);
+      }
+      return e;
+    };
+    m.adaptation_final_error = error(N - 1);
+    int last_out = -1;
+    for (int s = 0; s < N; ++s) {
+      if (rec.time[s] < rec.adaptation_truth_from || !(error(s) <= 0.05)) last_out = s;
+    }
+    if (last_out < N - 1) m.adaptation_time_to_5_percent = rec.time[last_out + 1];
+  }
   return m;
 }
 
@@ -85,7 +103,14 @@ std::string FormatMetrics(const Metrics& m) {
                   m.max_abs_torque[i]);
     torques += buf;
   }
-  return out + "  max |tau| (N m): " + torques + "\n";
+  out += "  max |tau| (N m): " + torques + "\n";
+  if (!std::isnan(m.adaptation_final_error)) {
+    std::snprintf(buf, sizeof(buf),
+                  "  adaptation: largest error at the end %.3g%%, within 5%% from %.3g s\n",
+                  100 * m.adaptation_final_error, m.adaptation_time_to_5_percent);
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace passivearm::experiments

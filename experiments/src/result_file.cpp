@@ -81,6 +81,15 @@ void WriteMetrics(h5::AtomicFile& file, const Metrics& m) {
   put("drift_velocity", m.drift_velocity, CoordinateUnits(m.compensating, true),
       "least-squares slope of the true compensating coordinate over the final window",
       m.compensating);
+  if (!std::isnan(m.adaptation_final_error)) {
+    put("adaptation_time_to_5_percent", Eigen::VectorXd::Constant(1, m.adaptation_time_to_5_percent),
+        "s",
+        "first time (not before the plant's last event) after which every adapted entry stays "
+        "within 5% of the plant's value; NaN if never",
+        {"all"});
+    put("adaptation_final_error", Eigen::VectorXd::Constant(1, m.adaptation_final_error), "1",
+        "largest |estimate - truth| / |truth| of the adapted entries at the end", {"all"});
+  }
 }
 
 }  // namespace
@@ -144,6 +153,17 @@ void WriteResult(const std::string& path, const Recording& rec, const Metrics& m
     IntAttribute(diag, "integrator_steps", rec.integrator.steps);
     IntAttribute(diag, "rhs_evals", rec.integrator.rhs_evals);
     IntAttribute(diag, "reinits", rec.integrator.reinits);
+    if (!rec.adaptation_names.empty()) {
+      H5::Group ad = file.MakeGroup("/adaptation");
+      StringListAttribute(ad, "names", rec.adaptation_names);
+      H5::DataSet th = Doubles(ad, "theta", rec.adaptation_estimate, "SI, per name");
+      StringListAttribute(th, "names", rec.adaptation_names);
+      Vector1(ad, "p_trace", rec.adaptation_trace, "1 (normalised covariance or gain)");
+      Vector1(ad, "excitation", rec.adaptation_excitation, "N m");
+      h5::WriteDoubles(ad, "truth", rec.adaptation_truth.data(), rec.adaptation_truth.size(), 0,
+                       "SI, per name (the plant after its last event)");
+      NumberAttribute(ad, "truth_from", rec.adaptation_truth_from);
+    }
     WriteMetrics(file, metrics);
   } catch (const H5::Exception& e) {
     throw std::runtime_error("HDF5: writing " + path + " failed: " + e.getDetailMsg());

@@ -121,6 +121,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     rec.work_loss[k] = plant.work_loss();
     rec.lock_loss[k] = plant.lock_loss();
     result.samples = k + 1;
+    if (parts_.on_sample) parts_.on_sample(k, rec);
 
     if (out.status != ControlStatus::kOk) {
       result.status = ToString(out.status);

@@ -46,6 +46,11 @@ void Recording::Truncate(int samples) {
     KeepRows(*v, samples);
   }
   KeepRows(control_status, samples);
+  if (adaptation_estimate.rows() >= samples) {
+    KeepRows(adaptation_estimate, samples);
+    KeepRows(adaptation_trace, samples);
+    KeepRows(adaptation_excitation, samples);
+  }
 }
 
 }  // namespace passivearm

@@ -64,6 +64,8 @@ struct LoopParts {
   int num_controlled = 0;  // r, the columns of the reference record
   BrakeSchedule brakes;
   std::vector<PlantEvent> events;  // increasing times
+  // Called after sample k is recorded (e.g. to record an adaptive law's estimate); may be empty.
+  std::function<void(int, Recording&)> on_sample;
 };
 
 class DigitalLoop {

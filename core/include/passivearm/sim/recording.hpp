@@ -31,6 +31,13 @@ struct Recording {
   Eigen::VectorXd kinetic_energy, work_in, work_loss, lock_loss;
   std::vector<std::string> coordinate_names;
   IntegratorStats integrator;
+  // Online adaptation (empty without it), filled by the caller's per-sample hook
+  // (LoopParts::on_sample): the estimate per sample, the covariance trace, the excitation.
+  std::vector<std::string> adaptation_names;
+  RowMatrix adaptation_estimate;
+  Eigen::VectorXd adaptation_trace, adaptation_excitation;
+  Eigen::VectorXd adaptation_truth;   // the plant's values after its last event
+  double adaptation_truth_from = 0.0;  // s, that event's time
 
   void Allocate(int samples, int n, int r);
   void Truncate(int samples);  // keeps the first `samples`

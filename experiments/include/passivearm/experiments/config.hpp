@@ -62,6 +62,25 @@ struct PointToPointConfig {
   double settle_fraction = 0.3;  // share of periods ii and iii holding the goal before locking
 };
 
+// Online adaptation of the law's model (adaptive/): `controller.adaptation`.
+struct AdaptationConfig {
+  std::string estimator = "none";       // none (no section) | rls | gradient | off (update skipped)
+  std::string set = "rod";              // rod (the paper's physical set) | standard
+  std::vector<std::string> parameters;  // the adapted entries (required unless none)
+  double filter_bandwidth = 20.0;       // rad/s
+  double settle = 6.0;                  // rows valid from settle / bandwidth after a restart
+  double forgetting = 0.998;            // rls
+  double initial_covariance = 1e5;      // rls, normalised
+  double max_trace = 0.0;               // rls, 0: the initial trace
+  double min_trace = 1e-6;              // rls, per parameter
+  double gain = 20.0;                   // gradient, 1/s
+  double normalization = 1e-4;          // gradient, N m^2
+  double excitation_threshold = 0.01;   // N m
+  bool passive_rows = true;
+  std::map<std::string, double> lower, upper;  // bounds (defaults: 0 / none)
+  bool enabled() const { return estimator != "none"; }
+};
+
 struct ControllerConfig {
   // operational | joint_space | point_to_point | excitation
   std::string type = "operational";
@@ -85,6 +104,7 @@ struct ControllerConfig {
   // type: excitation (identification logs): open-loop multi-sine torque.
   std::vector<double> excitation_amplitude = {1.0};
   std::vector<double> excitation_frequencies = {0.3, 0.7, 1.3, 2.1, 3.4};
+  AdaptationConfig adaptation;
 };
 
 struct SensorConfig {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "passivearm/adaptive/adaptive_controller.hpp"
 #include "passivearm/controller.hpp"
 #include "passivearm/experiments/config.hpp"
 #include "passivearm/experiments/yaml_reader.hpp"
@@ -41,10 +42,19 @@ class Experiment {
   // Goal joint angles of a point-to-point experiment (empty otherwise).
   const Vector& goal() const { return goal_; }
 
+  // With controller.adaptation: the adaptive wrapper of the released law (else null), the
+  // plant's true values of the adapted entries after the last event, and that event's time
+  // (0 without events).
+  const adaptive::AdaptiveController* adaptive() const { return adaptive_; }
+  const Eigen::VectorXd& adaptation_truth() const { return adaptation_truth_; }
+  double adaptation_truth_from() const { return adaptation_truth_from_; }
+
  private:
   void BuildLaws(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,
                  const Vector& p0, const std::function<void(FeedbackOptions&)>& feedback,
                  JointMask passive, BrakeSchedule& schedule);
+  void WrapAdaptive(const ExperimentConfig& c, const SourceMap& source,
+                    const ChainDescription& controller_chain);
   void BuildPlant(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,
                   const Vector& qd0, const BrakeSchedule& schedule);
 
@@ -59,6 +69,10 @@ class Experiment {
   std::unique_ptr<Sensors> sensors_;
   std::unique_ptr<Actuator> actuator_;
   std::unique_ptr<DigitalLoop> loop_;
+  adaptive::AdaptiveController* adaptive_ = nullptr;  // owned by released_
+  Eigen::VectorXd adaptation_truth_;
+  double adaptation_truth_from_ = 0.0;
+  int num_samples_ = 0;
 };
 
 }  // namespace passivearm::experiments

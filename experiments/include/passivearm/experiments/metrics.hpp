@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,11 @@ struct Metrics {
   // Per compensating coordinate: least-squares slope of the true coordinate over the final
   // window (unit/s).
   Eigen::VectorXd drift_velocity;
+  // With online adaptation (else NaN): the first time, not before the plant's last event, after
+  // which every adapted entry stays within 5% of the plant's value to the end of the run; and
+  // the largest relative error of the entries at the end.
+  double adaptation_time_to_5_percent = NAN;
+  double adaptation_final_error = NAN;
 };
 
 Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,

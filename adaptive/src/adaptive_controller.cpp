@@ -1,0 +1,71 @@
+#include "passivearm/adaptive/adaptive_controller.hpp"
+
+#include "passivearm/error.hpp"
+
+namespace passivearm::adaptive {
+
+AdaptiveController::AdaptiveController(const Model& model, const Parametrization& set,
+                                       const Eigen::VectorXd& start,
+                                       std::unique_ptr<Controller> law,
+                                       std::unique_ptr<Estimator> estimator,
+                                       const FilteredRegression::Options& filter,
+                                       const Options& options)
+    : law_(std::move(law)),
+      estimator_(std::move(estimator)),
+      regression_(model, set, filter),
+      options_(options),
+      names_(set.names) {
+  PASSIVEARM_CHECK(law_ && estimator_);
+  Require(start.size() == set.size(), "parameters", "a start value per adapted parameter",
+          start.size());
+  to_standard_ = set.to_standard;
+  theta0_ = model.theta();
+  pi0_ = start;
+  theta_ = theta0_;
+  tau_previous_.setZero(model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    if (model.is_active(i) || options.passive_rows) rows_ |= JointMask{1} << i;
+  }
+}
+
+void AdaptiveController::Adapt(double t, const Vector& q, const Vector& qd) {
+  const double dt = started_ ? t - t_last_ : 0.0;
+  started_ = true;
+  t_last_ = t;
+  if (options_.adapt && q.allFinite() && qd.allFinite() &&
+      regression_.Update(t, q, qd, tau_previous_, estimator_->estimate())) {
+    estimator_->Update(regression_.phi(), regression_.y(), rows_, dt);
+  }
+  // θ̂ = θ0 + T (π̂ − π0): exactly θ0 while π̂ = π0.
+  theta_ = theta0_;
+  theta_.noalias() += to_standard_ * (estimator_->estimate() - pi0_);
+  law_->SetParameters(theta_);
+}
+
+const ControlOutput& AdaptiveController::Step(double t, const Vector& q, const Vector& qd) {
+  Adapt(t, q, qd);
+  const ControlOutput& out = law_->Step(t, q, qd);
+  tau_previous_ = out.tau;
+  return out;
+}
+
+const ControlOutput& AdaptiveController::Compute(const Vector& q, const Vector& qd,
+                                                 const Vector& y_desired,
+                                                 const Vector& yd_desired,
+                                                 const Vector& ydd_desired, double dt) {
+  Adapt(t_last_ + dt, q, qd);
+  const ControlOutput& out = law_->Compute(q, qd, y_desired, yd_desired, ydd_desired, dt);
+  tau_previous_ = out.tau;
+  return out;
+}
+
+void AdaptiveController::Reset() {
+  // The law forgets its integral; the estimate is kept (it is what was learnt), the filters
+  // restart.
+  law_->Reset();
+  regression_.Reset();
+  tau_previous_.setZero();
+  started_ = false;
+}
+
+}  // namespace passivearm::adaptive
