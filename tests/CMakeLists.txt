@@ -98,3 +98,6 @@ add_test(NAME cli.fit_bad_encoder_offset_exit_2 COMMAND ${CMAKE_COMMAND}
   -DCMD=${PA}|fit|${CLI_WORK}/fit/excite_ideal.h5|--model|${PROJECT_SOURCE_DIR}/experiments/configs/excite_ideal.yaml|--params|m2|--encoder-offset|q7|-o|${CLI_WORK}/fit/bad_offset
   -DEXPECT=2 -DNO_FILE=${CLI_WORK}/fit/bad_offset.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(cli.fit_bad_encoder_offset_exit_2 PROPERTIES DEPENDS cli.fit_log PASS_REGULAR_EXPRESSION "encoder-offset")
+passivearm_test(adaptive_tests
+  SOURCES adaptive/estimator_test.cpp adaptive/adaptive_control_test.cpp
+  LIBS passivearm::adaptive passivearm::experiments)

@@ -23,9 +23,21 @@ AdaptiveController::AdaptiveController(const Model& model, const Parametrization
   pi0_ = start;
   theta_ = theta0_;
   tau_previous_.setZero(model.dof());
+  released_at_.setConstant(-INFINITY);
+  settle_ = filter.settle / filter.bandwidth;
   for (int i = 0; i < model.dof(); ++i) {
     if (model.is_active(i) || options.passive_rows) rows_ |= JointMask{1} << i;
   }
+}
+
+void AdaptiveController::SetEngaged(JointMask engaged) {
+  for (int i = 0; i < static_cast<int>(tau_previous_.size()); ++i) {
+    const bool was = (engaged_ >> i) & 1u, is = (engaged >> i) & 1u;
+    if (is) released_at_[i] = INFINITY;
+    if (was && !is) released_at_[i] = t_last_;  // released from about now
+  }
+  engaged_ = engaged;
+  law_->SetEngaged(engaged);
 }
 
 void AdaptiveController::Adapt(double t, const Vector& q, const Vector& qd) {
@@ -34,7 +46,11 @@ void AdaptiveController::Adapt(double t, const Vector& q, const Vector& qd) {
   t_last_ = t;
   if (options_.adapt && q.allFinite() && qd.allFinite() &&
       regression_.Update(t, q, qd, tau_previous_, estimator_->estimate())) {
-    estimator_->Update(regression_.phi(), regression_.y(), rows_, dt);
+    JointMask rows = rows_;
+    for (int i = 0; i < static_cast<int>(tau_previous_.size()); ++i) {
+      if (!(t >= released_at_[i] + settle_)) rows &= ~(JointMask{1} << i);
+    }
+    estimator_->Update(regression_.phi(), regression_.y(), rows, dt);
   }
   // θ̂ = θ0 + T (π̂ − π0): exactly θ0 while π̂ = π0.
   theta_ = theta0_;

@@ -80,6 +80,9 @@ class Controller {
     (void)theta;
     return false;
   }
+  // The brakes engaged for the coming step (the digital loop calls it before every Step);
+  // laws that do not care ignore it.
+  virtual void SetEngaged(JointMask engaged) { (void)engaged; }
 };
 
 // The time step of a law's integrator from successive sample times (0 on the first sample, and

@@ -13,9 +13,6 @@
 
 namespace passivearm {
 
-// Bit i set: joint i is locked by its brake (q̇_i = 0 and q̈_i = 0).
-using JointMask = std::uint32_t;
-
 // τ = M(q) q̈ + b(q, q̇) by recursive Newton-Euler.
 void InverseDynamics(const Model& model, const Eigen::Ref<const Vector>& q,
                      const Eigen::Ref<const Vector>& qd, const Eigen::Ref<const Vector>& qdd,

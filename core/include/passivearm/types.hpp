@@ -6,10 +6,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 
 namespace passivearm {
 
 inline constexpr int kMaxJoints = 8;
+// A set of joints, bit i = joint i (e.g. the joints a brake holds: q̇_i = 0 and q̈_i = 0).
+using JointMask = std::uint32_t;
 inline constexpr int kParamsPerJoint = 7;  // m, mx, my, I (link) and JM, D, C (joint)
 inline constexpr int kMaxParams = kParamsPerJoint * kMaxJoints;
 

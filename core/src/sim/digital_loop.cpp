@@ -78,6 +78,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     }
 
     parts_.sensors->Measure(plant.q(), plant.qd(), rng, qm, qdm);
+    law->SetEngaged(plant.engaged());
     const ControlOutput& out = law->Step(t, qm, qdm);
     if (out.request_brakes && !brakes_requested && passive) {
       // Engage now, before the torque acts: the law computed it for the locked arm.

@@ -41,6 +41,10 @@ class AdaptiveController final : public Controller {
   void Reset() override;
   PidLaw& pid() override { return law_->pid(); }
   bool SetParameters(const ParamVector& theta) override { return law_->SetParameters(theta); }
+  // A passive joint's row is used only once its brake has been released for the filter's
+  // settling time (a held joint's torque is the brake's, unknown); active rows always (a lock
+  // keeps the active rows' momentum, so their filtered equation stays valid).
+  void SetEngaged(JointMask engaged) override;
 
   const std::vector<std::string>& names() const { return names_; }
   const ParamVector& estimate() const { return estimator_->estimate(); }
@@ -60,7 +64,9 @@ class AdaptiveController final : public Controller {
   ParamMatrix to_standard_;
   ParamVector theta0_, pi0_, theta_;
   Vector tau_previous_;
-  JointMask rows_ = 0;
+  JointMask rows_ = 0, engaged_ = 0;
+  Eigen::Matrix<double, kMaxJoints, 1> released_at_;  // s, per joint (-inf: from the start)
+  double settle_ = 0.0;                               // s
   double t_last_ = 0.0;
   bool started_ = false;
 };

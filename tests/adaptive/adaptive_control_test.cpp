@@ -1,0 +1,187 @@
+// The adaptive law in closed loop on the simulated arm.
+#include <gtest/gtest.h>
+
+#include "passivearm/adaptive/adaptive_controller.hpp"
+#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/reproduce.hpp"
+
+namespace passivearm::adaptive {
+namespace {
+
+using experiments::ExperimentConfig;
+
+ExperimentConfig Config(const std::string& name) {
+  return experiments::LoadExperimentFile(experiments::DefaultConfigsDir() + "/" + name + ".yaml")
+      .config;
+}
+
+Recording Simulate(const ExperimentConfig& c, std::string* status = nullptr) {
+  experiments::SourceMap source;
+  experiments::Experiment e(c, source);
+  Recording rec;
+  const LoopResult r = e.Run(rec);
+  if (status) {
+    *status = r.status;
+  } else {
+    EXPECT_EQ(r.status, "ok") << r.message;
+  }
+  return rec;
+}
+
+// Largest relative error of the estimate at sample k.
+double Error(const Recording& rec, int k) {
+  return (rec.adaptation_estimate.row(k).transpose() - rec.adaptation_truth)
+      .cwiseQuotient(rec.adaptation_truth)
+      .cwiseAbs()
+      .maxCoeff();
+}
+
+TEST(AdaptiveControl, PersistentExcitationReachesTheTruthWithin1PercentIn5Seconds) {
+  // Model 30% off in m2, J_M and D1 (the base parameters with m1 held), noise-free sensors.
+  for (const std::string estimator : {"rls", "gradient"}) {
+    ExperimentConfig c = Config("adaptive_param_error");
+    c.controller.adaptation.estimator = estimator;
+    if (estimator == "gradient") c.controller.adaptation.gain = 100.0;
+    const Recording rec = Simulate(c);
+    ASSERT_EQ(rec.adaptation_estimate.cols(), 3);
+    EXPECT_GT(Error(rec, 0), 0.29);
+    const int k5 = static_cast<int>(5.0 / c.sample_time);
+    if (estimator == "rls") {
+      EXPECT_LT(Error(rec, k5), 0.01) << estimator;
+    } else {
+      // The gradient law is far slower along the weakly excited m2 / J_M combination (it is not
+      // held to the 5 s target), but with exact rows its normalised error ‖(π̂ − π) / s‖ is a
+      // Lyapunov function: it never increases.
+      const Eigen::Vector3d scale(1.3, 0.168, 2.86);
+      double last = INFINITY, first = NAN;
+      for (int k = 0; k < rec.size; ++k) {
+        const double e = (rec.adaptation_estimate.row(k).transpose() - rec.adaptation_truth)
+                             .cwiseQuotient(scale)
+                             .norm();
+        ASSERT_LE(e, last + 1e-6) << "t = " << rec.time[k];
+        if (k == 0) first = e;
+        last = e;
+      }
+      EXPECT_LT(last, 0.9 * first);
+    }
+  }
+}
+
+TEST(AdaptiveControl, TipLoadFromTheStartIsLearnt) {
+  const Recording rec = Simulate(Config("adaptive_tipload_start"));
+  EXPECT_NEAR(rec.adaptation_truth[0], 0.5, 1e-15);
+  EXPECT_LT(Error(rec, static_cast<int>(2.0 / 0.002)), 0.01);
+}
+
+TEST(AdaptiveControl, PoorExcitationNeitherDriftsNorWindsUp) {
+  // The arm held at rest with quantised encoders and a filtered-difference velocity: the rows
+  // carry only count flicker, the gate keeps the estimator still, and the covariance does not
+  // grow. (Without the gate the flicker would move the estimates.)
+  for (const double threshold : {0.01, 0.0}) {
+    ExperimentConfig c = Config("adaptive_param_error");
+    c.reference[0] = experiments::ProfileConfig{};
+    c.reference[0].type = "step";
+    c.reference[0].goal = 0.0;  // y stays where it starts
+    c.sensors.encoder_counts = {400000, 10000};
+    c.sensors.position_noise = {2e-6, 2e-6};
+    c.sensors.velocity = "filtered_difference";
+    c.sensors.velocity_cutoff = 20;
+    c.controller.adaptation.excitation_threshold = threshold;
+    std::string status;
+    const Recording rec = Simulate(c, &status);
+    // Without the gate the wandering model may even drive the law into a dynamic singularity.
+    if (threshold > 0) EXPECT_EQ(status, "ok");
+    const int end = rec.size - 1;
+    const double moved = (rec.adaptation_estimate.row(end) - rec.adaptation_estimate.row(0))
+                             .cwiseQuotient(rec.adaptation_estimate.row(0))
+                             .cwiseAbs()
+                             .maxCoeff();
+    if (threshold > 0) {
+      EXPECT_LT(rec.adaptation_excitation.maxCoeff(), threshold);
+      EXPECT_EQ(moved, 0.0);
+      EXPECT_EQ(rec.adaptation_trace[end], rec.adaptation_trace[0]);
+    } else {
+      EXPECT_GT(moved, 1e-3);  // the gate is what holds them
+    }
+    EXPECT_LE(rec.adaptation_trace.maxCoeff(), 3 * c.controller.adaptation.initial_covariance);
+    for (int k = 0; k < rec.size; ++k) ASSERT_GE(rec.adaptation_estimate.row(k).minCoeff(), 0.0);
+  }
+}
+
+TEST(AdaptiveControl, NeverNaNAndTheTorqueLimitHolds) {
+  ExperimentConfig c = Config("adaptive_param_error");
+  c.controller.feedback.torque_limit = {0.5};
+  c.controller.adaptation.initial_covariance = 1e9;  // aggressive start
+  const Recording rec = Simulate(c);
+  EXPECT_TRUE(rec.tau.allFinite());
+  EXPECT_TRUE(rec.adaptation_estimate.allFinite());
+  EXPECT_LE(rec.tau.cwiseAbs().maxCoeff(), 0.5);
+}
+
+TEST(AdaptiveControl, SwitchedOffItEqualsTheFixedModelRunBitForBit) {
+  ExperimentConfig fixed = Config("adaptive_param_error");
+  fixed.controller.adaptation = experiments::AdaptationConfig{};  // no adaptation at all
+  ExperimentConfig off = Config("adaptive_param_error");
+  off.controller.adaptation.estimator = "off";
+  const Recording a = Simulate(fixed), b = Simulate(off);
+  ASSERT_EQ(a.size, b.size);
+  EXPECT_TRUE(b.adaptation_estimate.size() > 0);
+  for (const auto& [x, y] : {std::pair{&a.state_q, &b.state_q}, std::pair{&a.state_qd, &b.state_qd},
+                             std::pair{&a.measured_q, &b.measured_q},
+                             std::pair{&a.measured_qd, &b.measured_qd},
+                             std::pair{&a.tau, &b.tau}, std::pair{&a.tau_applied, &b.tau_applied}}) {
+    EXPECT_TRUE((*x).cwiseEqual(*y).all());
+  }
+  EXPECT_TRUE(a.brake.cwiseEqual(b.brake).all());
+  // And adapting does change the run (the comparison can fail).
+  const Recording adapted = Simulate(Config("adaptive_param_error"));
+  EXPECT_FALSE(adapted.tau.cwiseEqual(a.tau).all());
+}
+
+TEST(AdaptiveControl, BrakedPhasesLeaveThePassiveRowsOut) {
+  // Open-loop excitation with brake cycles on the passive joint (excite_ideal), adaptation of
+  // m2, J_M, D1 from a 30% error: the held joint's rows would be wrong (the brake's torque is
+  // unknown); with them left out the estimates still reach the truth.
+  ExperimentConfig c = Config("excite_ideal");
+  c.controller.model = c.robot;
+  auto& links = c.controller.model->chain.links;
+  links[1].mass = 1.3;
+  c.controller.model->chain.joints[0].rotor_inertia = 0.168;
+  c.controller.model->chain.joints[0].viscous = 2.86;
+  c.controller.adaptation.estimator = "rls";
+  c.controller.adaptation.parameters = {"m2", "JM1", "D1"};
+  const Recording rec = Simulate(c);
+  EXPECT_LT(Error(rec, rec.size - 1), 0.01);
+}
+
+TEST(AdaptiveControl, BadAdaptationConfigNamesTheKey) {
+  const std::string base = R"(name: bad
+robot: {preset: paper_arm}
+controller:
+  type: operational
+  adaptation: {estimator: rls, parameters: [m9]}
+reference: [{type: step, final: 0.05}]
+initial: {tip: [0.4, 0.0]}
+)";
+  const auto load = [](const std::string& text) {
+    const experiments::LoadedConfig lc = experiments::LoadExperimentText(text, "bad.yaml", ".");
+    experiments::Experiment e(lc.config, lc.source);
+  };
+  try {
+    load(base);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.adaptation.parameters"), std::string::npos)
+        << e.what();
+  }
+  std::string unknown = base;
+  unknown.replace(unknown.find("parameters: [m9]"), 16, "parameters: [m2], forgeting: 0.9");
+  EXPECT_THROW(load(unknown), InvalidInput);
+  std::string bound = base;
+  bound.replace(bound.find("parameters: [m9]"), 16, "parameters: [m2], lower: {m3: 0}");
+  EXPECT_THROW(load(bound), InvalidInput);
+}
+
+}  // namespace
+}  // namespace passivearm::adaptive
