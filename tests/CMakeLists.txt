@@ -101,3 +101,6 @@ set_tests_properties(cli.fit_bad_encoder_offset_exit_2 PROPERTIES DEPENDS cli.fi
 passivearm_test(adaptive_tests
   SOURCES adaptive/estimator_test.cpp adaptive/adaptive_control_test.cpp
   LIBS passivearm::adaptive passivearm::experiments)
+passivearm_test(adaptive_no_allocation_tests
+  SOURCES adaptive/no_allocation_test.cpp support/alloc_counter.cpp
+  LIBS passivearm::adaptive)
