@@ -1,6 +1,7 @@
 # passivearm::experiments — everything a user touches: YAML configs, HDF5 results, the runner,
 # metrics, the report, and the passivearm CLI. The only module that knows YAML, HDF5 and CLI11.
 add_library(passivearm_experiments
+  src/adaptive_study.cpp
   src/config_yaml.cpp
   src/csv_log.cpp
   src/experiment.cpp

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "passivearm/experiments/adaptive_study.hpp"
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
@@ -210,6 +211,12 @@ int Reproduce(const ReproduceOptions& options) {
     }
   }
 
+  // Adaptive control: fixed, adaptive and true models on the three adaptive experiments.
+  const std::vector<AdaptiveRow> adaptive_rows =
+      RunAdaptiveStudy(dir, options.output_dir, options.overwrite);
+  for (const AdaptiveRow& r : adaptive_rows) failures += r.status != "ok";
+  std::printf("adaptive: %zu runs\n", adaptive_rows.size());
+
   bool plotted = false;
   if (options.plots) {
     std::string cmd = "/usr/bin/python3 '" + std::string(PASSIVEARM_PLOT_SCRIPT) + "' --out '" +
@@ -313,6 +320,7 @@ int Reproduce(const ReproduceOptions& options) {
     md << "| " << name << " | " << Num(drift(name) * 1e3, "mm/s") << " |\n";
   }
   md << "\n" << ident_md;
+  md << "\n" << AdaptiveSection(adaptive_rows);
   md << "\n## Runs\n\n| run | status | samples | wall time |\n|---|---|---|---|\n";
   for (const std::string& name : PaperSet()) {
     const RunReport& r = reports.at(name);
