@@ -15,9 +15,24 @@ add_library(passivearm_experiments
   src/runner.cpp
   src/sha256.cpp
   src/singularity_file.cpp
+  src/sweep.cpp
+  src/table.cpp
   src/yaml_reader.cpp
 )
 add_library(passivearm::experiments ALIAS passivearm_experiments)
+# MPI for `passivearm sweep` across ranks: on when found (Debian's OpenMPI), off with
+# -DPASSIVEARM_WITH_MPI=OFF; the build works either way.
+find_package(MPI COMPONENTS C QUIET)
+option(PASSIVEARM_WITH_MPI "Build the MPI sweep" ${MPI_C_FOUND})
+if(PASSIVEARM_WITH_MPI)
+  find_package(MPI COMPONENTS C REQUIRED)
+  target_link_libraries(passivearm_experiments PRIVATE MPI::MPI_C)
+  # The C API only (OpenMPI's deprecated C++ bindings would need another library).
+  target_compile_definitions(passivearm_experiments PRIVATE PASSIVEARM_WITH_MPI=1
+                             OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(passivearm_experiments PRIVATE Threads::Threads)
 set_target_properties(passivearm_experiments PROPERTIES EXPORT_NAME experiments)
 target_include_directories(passivearm_experiments PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

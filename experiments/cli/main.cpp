@@ -14,6 +14,8 @@
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
+#include "passivearm/experiments/sweep.hpp"
+#include "passivearm/experiments/table.hpp"
 #include "passivearm/experiments/yaml_reader.hpp"
 
 namespace {
@@ -54,6 +56,11 @@ int Run(const std::vector<std::string>& configs, const std::string& out, bool ov
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under mpirun (2+ ranks) MPI is initialised for `sweep`; a plain start stays a plain process.
+  const bool mpi = MpiInit(&argc, &argv);
+  struct Finalize {
+    ~Finalize() { MpiFinalize(); }
+  } finalize;
   CLI::App app{"passivearm: manipulators with passive joints (Arai & Tachi 1991 and beyond)"};
   app.set_version_flag("--version", Version());
   app.require_subcommand(1);
@@ -155,6 +162,27 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   export_cmd->add_flag("--overwrite", export_.overwrite, "Replace an existing file");
 
+  SweepCommand sweep;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Parameter sweeps and Monte Carlo runs in parallel (also under mpirun)");
+  sweep_cmd->add_option("SWEEP", sweep.file, "Sweep YAML (base config + axes)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Worker threads (0: all cores)")
+      ->capture_default_str();
+  sweep_cmd->add_option("-o,--output", sweep.output, "Output folder (default: out/<sweep name>)");
+
+  TableCommand table;
+  CLI::App* table_cmd =
+      app.add_subcommand("table", "Robustness comparison table from sweep summaries");
+  table_cmd->add_option("RESULTS", table.inputs, "summary.csv files or sweep folders")->required();
+  table_cmd->add_option("--by", table.by, "Row axes, comma-separated (default: the first axis)");
+  table_cmd->add_option("--metrics", table.metrics,
+                        "Metric columns or prefixes, comma-separated (default: steady-state, rms, "
+                        "max torque, drift)");
+  table_cmd->add_option("--format", table.format, "md or csv")->capture_default_str();
+  table_cmd->add_option("-o,--output", table.output, "Write to a file instead of stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -165,6 +193,11 @@ int main(int argc, char** argv) {
     if (*run) return Run(configs, out, overwrite);
     if (*fit_cmd) return RunFitCommand(fit);
     if (*import_cmd) return RunImportCommand(import);
+    if (*table_cmd) return RunTableCommand(table);
+    if (*sweep_cmd) {
+      sweep.mpi = mpi;
+      return RunSweepCommand(sweep);
+    }
     if (*export_cmd) return RunExportCommand(export_);
     if (*singularity) {
       sing.plot = !no_plot;

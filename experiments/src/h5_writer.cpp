@@ -101,6 +101,21 @@ H5::DataSet Write(H5::Group& loc, const std::string& name, const H5::PredType& m
   return ds;
 }
 
+H5::DataSet WriteStrings(H5::Group& loc, const std::string& name,
+                         const std::vector<std::string>& values, const std::string& units) {
+  H5::StrType t = Utf8String();
+  hsize_t dims[1] = {values.size()};
+  H5::DataSpace space(1, dims);
+  H5::DSetCreatPropList props;
+  H5Pset_obj_track_times(props.getId(), false);
+  H5::DataSet ds = loc.createDataSet(name, t, space, props);
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  if (!ptrs.empty()) ds.write(ptrs.data(), t);
+  StringAttribute(ds, "units", units);
+  return ds;
+}
+
 H5::DataSet WriteMatrix(H5::Group& loc, const std::string& name, const double* data, hsize_t rows,
                         hsize_t cols, const std::string& units) {
   hsize_t dims[2] = {rows, cols};

@@ -39,6 +39,9 @@ H5::DataSet Write(H5::Group& loc, const std::string& name, const H5::PredType& m
                   const std::string& units);
 H5::DataSet WriteDoubles(H5::Group& loc, const std::string& name, const double* data, hsize_t rows,
                          hsize_t cols, const std::string& units);
+// A vector of variable-length UTF-8 strings.
+H5::DataSet WriteStrings(H5::Group& loc, const std::string& name,
+                         const std::vector<std::string>& values, const std::string& units);
 // Always rows x cols (2-D), also when cols is 0.
 H5::DataSet WriteMatrix(H5::Group& loc, const std::string& name, const double* data, hsize_t rows,
                         hsize_t cols, const std::string& units);

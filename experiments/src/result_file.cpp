@@ -106,6 +106,7 @@ void WriteResult(const std::string& path, const Recording& rec, const Metrics& m
     StringAttribute(root, "status", attr.status);
     StringAttribute(root, "message", attr.message);
     StringAttribute(root, "warnings", attr.warnings);
+    for (const auto& [k, v] : attr.extra) StringAttribute(root, k, v);
 
     const int N = rec.size, n = static_cast<int>(rec.state_q.cols());
     const int r = static_cast<int>(rec.ref_p.cols());
@@ -300,6 +301,17 @@ LogData ReadLog(const std::string& path, bool extras) {
                        path + ": expected a readable HDF5 log, got an error: " + e.getDetailMsg());
   }
   return log;
+}
+
+std::string ReadRootAttribute(const std::string& path, const std::string& name) {
+  if (!fs::exists(path)) return "";
+  H5::Exception::dontPrint();
+  try {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    return ReadStringAttribute(f.openGroup("/"), name);
+  } catch (const H5::Exception&) {
+    return "";
+  }
 }
 
 bool HasRootAttribute(const std::string& path, const std::string& name) {

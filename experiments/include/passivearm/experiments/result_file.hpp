@@ -24,7 +24,11 @@ struct ResultAttributes {
   std::string message;
   std::string integrator;
   std::string warnings;  // newline-separated, from the prediction
+  std::map<std::string, std::string> extra;  // further root attributes (e.g. a sweep's config_hash)
 };
+
+// The string root attribute `name` of an HDF5 file ("" if absent or unreadable).
+std::string ReadRootAttribute(const std::string& path, const std::string& name);
 
 // Throws InvalidInput("output", ...) if `path` exists and !overwrite; std::runtime_error if
 // HDF5 fails (the temporary file is removed and nothing is left under `path`).

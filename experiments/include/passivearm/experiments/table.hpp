@@ -1,0 +1,46 @@
+// `passivearm table`: the robustness comparison table from sweep summaries (docs/sweeps.md).
+//
+// Rows are scenarios: the combinations of the `by` axes' labels. Columns are controller variants
+// × metrics: the combinations of the other grid axes' labels, each with every selected metric.
+// A cell is mean ± sample standard deviation over the runs that share the row and the column (the
+// Monte Carlo draws and seeds), over runs with status ok; failed runs are counted beside it.
+// Where the sweep attached the paper's reported value to a row's runs, it is shown beside the
+// row.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace passivearm::experiments {
+
+// A sweep's summary.csv: a header and rows of cells.
+struct SummaryCsv {
+  std::string file;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int Column(const std::string& name) const;  // -1 if absent
+};
+
+// Reads summary.csv (or DIR/summary.csv); throws InvalidInput "FILE:LINE: ..." on a malformed one.
+SummaryCsv ReadSummaryCsv(const std::string& path);
+
+struct TableOptions {
+  std::vector<std::string> by;       // row axes (default: the first grid axis)
+  std::vector<std::string> metrics;  // metric columns or prefixes (default below)
+  std::string format = "md";         // md | csv
+};
+
+// Default metrics: steady_state_error_true, rms_tracking_error, max_abs_torque, drift_velocity
+// (every coordinate / joint of each).
+std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const TableOptions& options);
+
+struct TableCommand {
+  std::vector<std::string> inputs;
+  std::string by, metrics;  // comma-separated
+  std::string format = "md";
+  std::string output;  // file (default: standard output)
+};
+int RunTableCommand(const TableCommand& command);
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,280 @@
+#include "passivearm/experiments/table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "passivearm/error.hpp"
+
+namespace passivearm::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> SplitCsvLine(const std::string& line, bool& ok) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  ok = true;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  ok = !quoted;
+  return out;
+}
+
+std::vector<std::string> SplitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+std::string Format(double mean, double sd, int n, const std::string& format) {
+  char buf[96];
+  if (n == 0) return "";
+  if (n == 1 || format == "csv")
+    std::snprintf(buf, sizeof(buf), n == 1 ? "%.3g" : "%.4g +- %.2g", mean, sd);
+  else
+    std::snprintf(buf, sizeof(buf), "%.3g ± %.2g", mean, sd);
+  return buf;
+}
+
+}  // namespace
+
+int SummaryCsv::Column(const std::string& name) const {
+  for (size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+SummaryCsv ReadSummaryCsv(const std::string& input) {
+  SummaryCsv s;
+  s.file = fs::is_directory(input) ? (fs::path(input) / "summary.csv").string() : input;
+  std::ifstream in(s.file);
+  if (!in) throw InvalidInput("RESULTS", s.file + ": expected a sweep summary.csv, got no such file");
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    bool ok = true;
+    std::vector<std::string> cells = SplitCsvLine(line, ok);
+    if (!ok) throw InvalidInput("RESULTS", s.file + ":" + std::to_string(line_no) + ": expected closed quotes");
+    if (s.header.empty()) {
+      s.header = cells;
+      if (s.Column("status") < 0 || s.Column("name") < 0)
+        throw InvalidInput("RESULTS", s.file + ":1: expected a sweep summary header (name, status, ...)");
+      continue;
+    }
+    if (cells.size() != s.header.size()) {
+      throw InvalidInput("RESULTS", s.file + ":" + std::to_string(line_no) + ": expected " +
+                                        std::to_string(s.header.size()) + " fields like the header, got " +
+                                        std::to_string(cells.size()));
+    }
+    s.rows.push_back(std::move(cells));
+  }
+  if (s.header.empty()) throw InvalidInput("RESULTS", s.file + ": expected a header, got an empty file");
+  return s;
+}
+
+std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const TableOptions& o) {
+  Require(o.format == "md" || o.format == "csv", "--format", "md or csv", o.format);
+  // Grid axes (in the first summary's order) and metric columns present anywhere.
+  std::vector<std::string> grid;
+  std::set<std::string> metric_set;
+  for (const SummaryCsv& s : summaries) {
+    for (const std::string& h : s.header) {
+      if (h.rfind("axis:", 0) == 0) {
+        const std::string a = h.substr(5);
+        if (std::find(grid.begin(), grid.end(), a) == grid.end()) grid.push_back(a);
+      } else if (h.find('[') != std::string::npos || h.rfind("adaptation_", 0) == 0) {
+        metric_set.insert(h);
+      }
+    }
+  }
+  std::vector<std::string> by = o.by;
+  if (by.empty() && !grid.empty()) by = {grid[0]};
+  for (const std::string& b : by) {
+    if (std::find(grid.begin(), grid.end(), b) == grid.end()) {
+      std::string names;
+      for (const auto& g : grid) names += (names.empty() ? "" : ", ") + g;
+      ThrowExpected("--by", "a grid axis of the sweep (" + names + ")", "'" + b + "'");
+    }
+  }
+  std::vector<std::string> variant_axes;
+  for (const std::string& g : grid) {
+    if (std::find(by.begin(), by.end(), g) == by.end()) variant_axes.push_back(g);
+  }
+  const std::vector<std::string> prefixes =
+      o.metrics.empty() ? std::vector<std::string>{"steady_state_error_true", "rms_tracking_error",
+                                                   "max_abs_torque", "drift_velocity"}
+                        : o.metrics;
+  std::vector<std::string> metrics;
+  for (const std::string& p : prefixes) {
+    bool any = false;
+    for (const std::string& m : metric_set) {
+      if (m == p || m.rfind(p + "[", 0) == 0) {
+        metrics.push_back(m);
+        any = true;
+      }
+    }
+    if (!any) {
+      std::string names;
+      for (const auto& m : metric_set) names += (names.empty() ? "" : ", ") + m;
+      ThrowExpected("--metrics", "metrics of the summary (" + names + ")", "'" + p + "'");
+    }
+  }
+  // Cells: (row key, column key, metric) -> values.
+  struct Cell {
+    std::vector<double> v;
+    int failed = 0;
+  };
+  std::vector<std::string> row_keys, col_keys;
+  std::map<std::string, std::map<std::string, std::string>> paper;  // row -> metric -> value
+  std::map<std::tuple<std::string, std::string, std::string>, Cell> cells;
+  auto key_of = [](const SummaryCsv& s, const std::vector<std::string>& row,
+                   const std::vector<std::string>& axes) {
+    std::string k;
+    for (const std::string& a : axes) {
+      const int c = s.Column("axis:" + a);
+      k += (k.empty() ? "" : " / ") + (c >= 0 ? row[c] : std::string("-"));
+    }
+    return k.empty() ? std::string("all") : k;
+  };
+  for (const SummaryCsv& s : summaries) {
+    const int status = s.Column("status");
+    for (const auto& row : s.rows) {
+      const std::string rk = key_of(s, row, by), ck = key_of(s, row, variant_axes);
+      if (std::find(row_keys.begin(), row_keys.end(), rk) == row_keys.end()) row_keys.push_back(rk);
+      if (std::find(col_keys.begin(), col_keys.end(), ck) == col_keys.end()) col_keys.push_back(ck);
+      for (size_t c = 0; c < s.header.size(); ++c) {
+        if (s.header[c].rfind("paper:", 0) == 0 && !row[c].empty())
+          paper[rk][s.header[c].substr(6)] = row[c];
+      }
+      const bool ok = row[status] == "ok";
+      for (const std::string& m : metrics) {
+        Cell& cell = cells[{rk, ck, m}];
+        const int c = s.Column(m);
+        if (!ok) {
+          ++cell.failed;
+          continue;
+        }
+        if (c >= 0 && !row[c].empty()) cell.v.push_back(std::strtod(row[c].c_str(), nullptr));
+      }
+    }
+  }
+  const bool md = o.format == "md";
+  std::ostringstream os;
+  std::string by_name;
+  for (const auto& b : by) by_name += (by_name.empty() ? "" : " / ") + b;
+  const bool has_paper = !paper.empty();
+  std::vector<std::string> header = {by_name.empty() ? "scenario" : by_name};
+  if (has_paper) header.push_back("paper");
+  for (const std::string& ck : col_keys) {
+    for (const std::string& m : metrics) header.push_back((col_keys.size() > 1 || ck != "all" ? ck + ": " : "") + m);
+  }
+  header.push_back("runs");
+  auto emit = [&](const std::vector<std::string>& cells_out) {
+    if (md) {
+      os << "|";
+      for (const auto& c : cells_out) os << " " << c << " |";
+      os << "\n";
+    } else {
+      for (size_t i = 0; i < cells_out.size(); ++i) {
+        std::string c = cells_out[i];
+        if (c.find_first_of(",\"") != std::string::npos) {
+          std::string q = "\"";
+          for (char ch : c) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+          c = q + "\"";
+        }
+        os << (i ? "," : "") << c;
+      }
+      os << "\n";
+    }
+  };
+  emit(header);
+  if (md) {
+    os << "|";
+    for (size_t i = 0; i < header.size(); ++i) os << "---|";
+    os << "\n";
+  }
+  for (const std::string& rk : row_keys) {
+    std::vector<std::string> out = {rk};
+    if (has_paper) {
+      std::string p;
+      for (const auto& [m, v] : paper[rk]) p += (p.empty() ? "" : "; ") + m + " " + v;
+      out.push_back(p.empty() ? "-" : p);
+    }
+    int runs = 0, failed = 0;
+    for (const std::string& ck : col_keys) {
+      for (size_t mi = 0; mi < metrics.size(); ++mi) {
+        const auto it = cells.find({rk, ck, metrics[mi]});
+        if (it == cells.end()) {
+          out.push_back("");
+          continue;
+        }
+        const Cell& c = it->second;
+        double mean = 0, var = 0;
+        for (double v : c.v) mean += v / c.v.size();
+        for (double v : c.v) var += (v - mean) * (v - mean) / std::max<size_t>(1, c.v.size() - 1);
+        std::string text = Format(mean, std::sqrt(var), static_cast<int>(c.v.size()), o.format);
+        if (c.failed) text += " (" + std::to_string(c.failed) + " failed)";
+        out.push_back(text);
+        if (mi == 0) {
+          runs += static_cast<int>(c.v.size()) + c.failed;
+          failed += c.failed;
+        }
+      }
+    }
+    out.push_back(std::to_string(runs) + (failed ? " (" + std::to_string(failed) + " failed)" : ""));
+    emit(out);
+  }
+  return os.str();
+}
+
+int RunTableCommand(const TableCommand& cmd) {
+  if (cmd.inputs.empty()) throw InvalidInput("RESULTS", "expected at least one summary, got none");
+  std::vector<SummaryCsv> s;
+  for (const auto& in : cmd.inputs) s.push_back(ReadSummaryCsv(in));
+  TableOptions o;
+  o.by = SplitList(cmd.by);
+  o.metrics = SplitList(cmd.metrics);
+  o.format = cmd.format;
+  const std::string table = RobustnessTable(s, o);
+  if (cmd.output.empty()) {
+    std::printf("%s", table.c_str());
+  } else {
+    std::ofstream(cmd.output) << table;
+    std::printf("table -> %s\n", cmd.output.c_str());
+  }
+  return 0;
+}
+
+}  // namespace passivearm::experiments
