@@ -18,7 +18,7 @@ passivearm_test(core_sim_tests
   LIBS passivearm::core)
 passivearm_test(experiments_tests
   SOURCES experiments/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
-          experiments/csv_log_test.cpp
+          experiments/csv_log_test.cpp experiments/sweep_test.cpp
   LIBS passivearm::experiments)
 target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
@@ -47,7 +47,7 @@ add_test(NAME experiments.python_reader
 # CLI smoke tests: every subcommand answers --help, runs, and maps errors to exit status 2.
 set(PA $<TARGET_FILE:passivearm>)
 set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-foreach(sub run reproduce singularity fit import export)
+foreach(sub run reproduce singularity fit import export sweep table)
   add_test(NAME cli.help_${sub} COMMAND ${PA} ${sub} --help)
   set_tests_properties(cli.help_${sub} PROPERTIES PASS_REGULAR_EXPRESSION "Usage|OPTIONS")
 endforeach()
@@ -104,3 +104,21 @@ passivearm_test(adaptive_tests
 passivearm_test(adaptive_no_allocation_tests
   SOURCES adaptive/no_allocation_test.cpp support/alloc_counter.cpp
   LIBS passivearm::adaptive)
+
+# `passivearm sweep` and `table` from the command line; the MPI sweep when built with MPI.
+add_test(NAME cli.sweep COMMAND ${PA} sweep ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml
+                               -j 2 -o ${CLI_WORK}/sweep)
+set_tests_properties(cli.sweep PROPERTIES PASS_REGULAR_EXPRESSION "8 runs")
+add_test(NAME cli.table COMMAND ${PA} table ${CLI_WORK}/sweep --by plant.tip_mass)
+set_tests_properties(cli.table PROPERTIES DEPENDS cli.sweep
+                     PASS_REGULAR_EXPRESSION "\\| nominal \\|.*\\| tipload \\|")
+add_test(NAME cli.table_bad_by_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|table|${CLI_WORK}/sweep|--by|nope -DEXPECT=2
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.table_bad_by_exit_2 PROPERTIES DEPENDS cli.sweep PASS_REGULAR_EXPRESSION "--by")
+if(PASSIVEARM_WITH_MPI)
+  find_program(PASSIVEARM_MPIRUN NAMES mpirun mpiexec REQUIRED)
+  add_test(NAME cli.sweep_mpi_2_ranks COMMAND ${CMAKE_COMMAND} -DPA=${PA}
+    -DMPIRUN=${PASSIVEARM_MPIRUN} -DSWEEP=${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml
+    -DWORK=${CLI_WORK}/sweep_mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.cmake)
+endif()

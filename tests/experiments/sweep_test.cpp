@@ -1,0 +1,229 @@
+// Sweeps: expansion, reproducible draws, resume, parallel = serial, failures recorded; tables.
+#include "passivearm/experiments/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "passivearm/error.hpp"
+#include "passivearm/experiments/reproduce.hpp"
+#include "passivearm/experiments/result_file.hpp"
+#include "passivearm/experiments/table.hpp"
+
+namespace passivearm::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Work(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / "passivearm_sweep_test" / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string WriteSweep(const fs::path& dir, const std::string& body) {
+  const std::string path = (dir / "sweep.yaml").string();
+  std::ofstream(path) << "base: " << DefaultConfigsDir() << "/fig5a_ideal.yaml\n" << body;
+  return path;
+}
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// summary.csv without the wall-time and resumed columns (which differ between equal runs).
+std::string Comparable(const fs::path& csv) {
+  std::istringstream in(Read(csv));
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (i != 5 && i != 6) out += cells[i] + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+const char* kGrid = R"(name: grid
+axes:
+  - {key: plant.tip_mass, values: [0.0, 0.25, 0.5], labels: [none, quarter, half]}
+  - {key: controller.pole, values: [8, 12]}
+  - name: sensors
+    options:
+      - {label: ideal}
+      - {label: coarse, set: {sensors.encoder_counts: [4000, 4000], sensors.velocity: filtered_difference}}
+  - {key: duration, values: [0.3]}
+)";
+
+TEST(Sweep, GridExpansionCrossesEveryAxis) {
+  const fs::path dir = Work("grid");
+  const SweepSpec spec = LoadSweepFile(WriteSweep(dir, kGrid));
+  const std::vector<SweepRun> runs = ExpandSweep(spec);
+  ASSERT_EQ(runs.size(), 3u * 2u * 2u);
+  // The first axis varies slowest.
+  EXPECT_EQ(runs[0].labels, (std::vector<std::string>{"none", "8", "ideal", "0.3"}));
+  EXPECT_EQ(runs[1].labels, (std::vector<std::string>{"none", "8", "coarse", "0.3"}));
+  EXPECT_EQ(runs[11].labels, (std::vector<std::string>{"half", "12", "coarse", "0.3"}));
+  EXPECT_EQ(runs[11].values[0], 0.5);
+  EXPECT_EQ(runs[11].name, "grid_11");
+  EXPECT_NE(runs[1].config.find("filtered_difference"), std::string::npos);
+  EXPECT_NE(runs[11].config.find("tip_mass: 0.5"), std::string::npos);
+}
+
+TEST(Sweep, RandomDrawsAreReproducibleAndSeeded) {
+  const fs::path dir = Work("random");
+  const std::string body = R"(name: mc
+samples: 50
+seed: 3
+axes:
+  - {key: plant.scale.mass2, uniform: [0.8, 1.2]}
+  - {key: plant.tip_mass, normal: [0.5, 0.1]}
+  - {key: "sensors.encoder_counts[1]", choice: [1000, 10000]}
+)";
+  const SweepSpec spec = LoadSweepFile(WriteSweep(dir, body));
+  const std::vector<SweepRun> a = ExpandSweep(spec), b = ExpandSweep(spec);
+  ASSERT_EQ(a.size(), 50u);
+  double lo = 1e9, hi = -1e9, mean = 0;
+  int coarse = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].config, b[i].config);  // same spec, same runs
+    lo = std::min(lo, a[i].values[0]);
+    hi = std::max(hi, a[i].values[0]);
+    mean += a[i].values[1] / a.size();
+    coarse += a[i].values[2] == 1000;
+    // Each sample runs with its own seed.
+    EXPECT_NE(a[i].config.find("seed: " + std::to_string(1 + i)), std::string::npos);
+  }
+  EXPECT_GE(lo, 0.8);
+  EXPECT_LE(hi, 1.2);
+  EXPECT_GT(hi - lo, 0.2);
+  EXPECT_NEAR(mean, 0.5, 0.05);
+  EXPECT_GT(coarse, 10);
+  EXPECT_LT(coarse, 40);
+  // Another seed, other draws.
+  std::string other = body;
+  other.replace(other.find("seed: 3"), 7, "seed: 4");
+  const std::vector<SweepRun> c = ExpandSweep(LoadSweepFile(WriteSweep(dir, other)));
+  EXPECT_NE(c[0].values[0], a[0].values[0]);
+}
+
+TEST(Sweep, ParallelEqualsSerialAndResumeSkipsCurrentFiles) {
+  const fs::path dir = Work("parallel");
+  const SweepSpec spec = LoadSweepFile(WriteSweep(dir, kGrid));
+  const std::vector<SweepRun> runs = ExpandSweep(spec);
+  SweepOptions serial, parallel;
+  serial.jobs = 1;
+  serial.output_dir = (dir / "serial").string();
+  serial.progress = false;
+  parallel = serial;
+  parallel.jobs = 2;
+  parallel.output_dir = (dir / "parallel").string();
+  const SweepSummary s1 = RunSweep(spec, runs, serial);
+  const SweepSummary s2 = RunSweep(spec, runs, parallel);
+  EXPECT_EQ(s1.failures, 0);
+  EXPECT_EQ(Comparable(dir / "serial" / "summary.csv"), Comparable(dir / "parallel" / "summary.csv"));
+  for (const SweepRun& r : runs) {
+    EXPECT_EQ(Read(dir / "serial" / (r.name + ".h5")), Read(dir / "parallel" / (r.name + ".h5")))
+        << r.name;  // byte for byte
+  }
+  // Resume: everything current is skipped.
+  const SweepSummary again = RunSweep(spec, runs, parallel);
+  EXPECT_EQ(again.skipped, static_cast<int>(runs.size()));
+  EXPECT_EQ(Comparable(dir / "parallel" / "summary.csv"), Comparable(dir / "serial" / "summary.csv"));
+  // A stale file (another run's result under this name: its config hash differs) is run again,
+  // the rest skipped.
+  fs::copy_file(dir / "parallel" / (runs[0].name + ".h5"), dir / "parallel" / (runs[3].name + ".h5"),
+                fs::copy_options::overwrite_existing);
+  const SweepSummary stale = RunSweep(spec, runs, parallel);
+  EXPECT_EQ(stale.skipped, static_cast<int>(runs.size()) - 1);
+  EXPECT_FALSE(stale.rows[3].skipped);
+  EXPECT_EQ(Read(dir / "parallel" / (runs[3].name + ".h5")), Read(dir / "serial" / (runs[3].name + ".h5")));
+}
+
+TEST(Sweep, AFailedRunIsRecordedAndTheOthersRun) {
+  const fs::path dir = Work("failures");
+  const SweepSpec spec = LoadSweepFile(WriteSweep(dir, R"(name: fails
+axes:
+  - {key: controller.pole, values: [10, -1, 12]}
+  - {key: duration, values: [0.2]}
+)"));
+  SweepOptions o;
+  o.output_dir = (dir / "out").string();
+  o.progress = false;
+  const SweepSummary s = RunSweep(spec, ExpandSweep(spec), o);
+  ASSERT_EQ(s.rows.size(), 3u);
+  EXPECT_EQ(s.failures, 1);
+  EXPECT_EQ(s.rows[1].status, "invalid config");
+  EXPECT_NE(s.rows[1].message.find("controller.pole"), std::string::npos) << s.rows[1].message;
+  EXPECT_EQ(s.rows[0].status, "ok");
+  EXPECT_EQ(s.rows[2].status, "ok");
+  EXPECT_FALSE(fs::exists(dir / "out" / "fails_1.h5"));
+  EXPECT_NE(Read(dir / "out" / "summary.csv").find("invalid config"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "out" / "summary.h5"));
+}
+
+TEST(Sweep, BadSweepFilesNameTheKey) {
+  const fs::path dir = Work("bad");
+  auto expect = [&](const std::string& body, const std::string& what) {
+    try {
+      LoadSweepFile(WriteSweep(dir, body));
+      FAIL() << body;
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect("name: x\naxes:\n  - {key: a.b, uniform: [2, 1]}\n", "uniform");
+  expect("name: x\naxes:\n  - {key: a, values: [1], labels: [p, q]}\n", "labels");
+  expect("name: x\naxes:\n  - {values: [1]}\n", "key");
+  expect("name: x\nsamples: 0\n", "samples");
+  expect("name: 'a b'\n", "name");
+  expect("name: x\naxes:\n  - {key: a, values: [1], extra: 2}\n", "extra");
+}
+
+TEST(Table, AggregatesKnownInputs) {
+  // Two scenarios x two variants, three Monte Carlo runs each, with known values; one failure.
+  const fs::path dir = Work("table");
+  std::ofstream(dir / "summary.csv")
+      << "index,name,status,message,sample,skipped,wall_seconds,axis:scenario,axis:model,"
+         "draw:noise,value:scenario,value:model,value:noise,paper:rms_tracking_error[y],"
+         "rms_tracking_error[y]\n"
+      << "0,r0,ok,,0,0,1,nominal,fixed,0.1,0,0,0.1,0.14,1\n"
+      << "1,r1,ok,,1,0,1,nominal,fixed,0.2,0,0,0.2,0.14,2\n"
+      << "2,r2,ok,,2,0,1,nominal,fixed,0.3,0,0,0.3,0.14,3\n"
+      << "3,r3,ok,,0,0,1,nominal,adaptive,0.1,0,1,0.1,0.14,10\n"
+      << "4,r4,ok,,1,0,1,nominal,adaptive,0.2,0,1,0.2,0.14,10\n"
+      << "5,r5,dynamic singularity,\"stopped, at 1 s\",2,0,1,nominal,adaptive,0.3,0,1,0.3,0.14,\n"
+      << "6,r6,ok,,0,0,1,load,fixed,0.1,1,0,0.1,,4\n"
+      << "7,r7,ok,,0,0,1,load,adaptive,0.1,1,1,0.1,,5\n";
+  TableOptions o;
+  o.by = {"scenario"};
+  o.metrics = {"rms_tracking_error"};
+  const std::string md = RobustnessTable({ReadSummaryCsv(dir.string())}, o);
+  // nominal/fixed: mean 2, sample std 1; nominal/adaptive: 10 ± 0 with one failure.
+  EXPECT_NE(md.find("| nominal | rms_tracking_error[y] 0.14 | 2 ± 1 | 10 ± 0 (1 failed) | 6 (1 failed) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| load | - | 4 | 5 | 2 |"), std::string::npos) << md;
+  o.format = "csv";
+  const std::string csv = RobustnessTable({ReadSummaryCsv((dir / "summary.csv").string())}, o);
+  EXPECT_NE(csv.find("nominal,rms_tracking_error[y] 0.14,2 +- 1,10 +- 0 (1 failed),6 (1 failed)"),
+            std::string::npos)
+      << csv;
+  o.by = {"nope"};
+  EXPECT_THROW(RobustnessTable({ReadSummaryCsv(dir.string())}, o), InvalidInput);
+  o.by = {"scenario"};
+  o.metrics = {"nope"};
+  EXPECT_THROW(RobustnessTable({ReadSummaryCsv(dir.string())}, o), InvalidInput);
+}
+
+}  // namespace
+}  // namespace passivearm::experiments
