@@ -12,6 +12,7 @@ add_library(passivearm_experiments
   src/prediction.cpp
   src/reproduce.cpp
   src/result_file.cpp
+  src/robustness_study.cpp
   src/runner.cpp
   src/sha256.cpp
   src/singularity_file.cpp

@@ -139,6 +139,31 @@ void WriteFit(const std::string& path, const FitResult& r, const std::string& se
 
 }  // namespace
 
+RobotConfig WithRodParameters(const RobotConfig& robot, const Eigen::VectorXd& full) {
+  RobotConfig fitted = robot;
+  const int n = static_cast<int>(robot.chain.links.size());
+  for (int i = 0; i < n; ++i) {
+    LinkDescription& link = fitted.chain.links[i];
+    const double scale = link.mass > 0 ? full[i] / link.mass : 1.0;
+    if (link.inertia_com) link.inertia_com = *link.inertia_com * scale;
+    link.mass = full[i];
+    fitted.chain.joints[i].rotor_inertia = full[n + i];
+    fitted.chain.joints[i].viscous = full[2 * n + i];
+    fitted.chain.joints[i].coulomb = full[3 * n + i];
+  }
+  fitted.chain.tip_mass = full[4 * n];
+  fitted.model_file.clear();
+  return fitted;
+}
+
+std::string ModelFileText(const RobotConfig& robot, const std::string& header) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(15);
+  e << YAML::BeginMap << YAML::Key << "model" << YAML::Value << YAML::Load(EmitRobot(robot))
+    << YAML::EndMap;
+  return header + e.c_str() + "\n";
+}
+
 int RunFitCommand(const FitCommand& cmd) {
   if (cmd.logs.empty()) throw InvalidInput("LOG", "expected at least one log, got none");
   const RobotConfig robot = LoadModel(cmd.model);
@@ -264,22 +289,7 @@ int RunFitCommand(const FitCommand& cmd) {
   WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, validation, cmd.overwrite);
   std::printf("fit -> %s.h5\n", cmd.output.c_str());
   if (!base) {
-    RobotConfig fitted = robot;
-    const int n = model.dof();
-    for (int i = 0; i < n; ++i) {
-      const double ic = fitted.chain.links[i].inertia_com.value_or(
-          fitted.chain.links[i].mass * fitted.chain.links[i].length * fitted.chain.links[i].length /
-          12.0);
-      const double scale =
-          fitted.chain.links[i].mass > 0 ? r.full[i] / fitted.chain.links[i].mass : 1.0;
-      fitted.chain.links[i].mass = r.full[i];
-      fitted.chain.links[i].inertia_com =
-          fitted.chain.links[i].inertia_com ? ic * scale : fitted.chain.links[i].inertia_com;
-      fitted.chain.joints[i].rotor_inertia = r.full[n + i];
-      fitted.chain.joints[i].viscous = r.full[2 * n + i];
-      fitted.chain.joints[i].coulomb = r.full[3 * n + i];
-    }
-    fitted.chain.tip_mass = r.full[4 * n];
+    RobotConfig fitted = WithRodParameters(robot, r.full);
     fitted.model_file.clear();
     const std::string yaml_path = cmd.output + ".yaml";
     if (fs::exists(yaml_path) && !cmd.overwrite) {
@@ -298,11 +308,7 @@ int RunFitCommand(const FitCommand& cmd) {
       os << "  " << r.names[k] << ": {value: " << r.estimate[k] << ", std: " << r.stddev[k]
          << "}\n";
     }
-    YAML::Emitter e;
-    e.SetDoublePrecision(15);
-    e << YAML::BeginMap << YAML::Key << "model" << YAML::Value << YAML::Load(EmitRobot(fitted))
-      << YAML::EndMap;
-    os << e.c_str() << "\n";
+    os << ModelFileText(fitted, "");
     const std::string tmp = yaml_path + ".tmp";
     std::ofstream(tmp) << os.str();
     fs::rename(tmp, yaml_path);

@@ -11,6 +11,8 @@
 #include "passivearm/experiments/adaptive_study.hpp"
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/fit_command.hpp"
+#include "passivearm/experiments/robustness_study.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
@@ -168,14 +170,7 @@ int Reproduce(const ReproduceOptions& options) {
     const Parametrization set = RodStructuredSet(nominal);
     const identification::FitResult fit = identification::FitEquationError(
         nominal, set, RodParametersOf(ex.config.robot.chain), {log}, o);
-    RobotConfig identified = ex.config.robot;
-    const int n = nominal.dof();
-    identified.chain.tip_mass = fit.full[4 * n];
-    for (int i = 0; i < n; ++i) {
-      identified.chain.links[i].mass = fit.full[i];
-      identified.chain.joints[i].rotor_inertia = fit.full[n + i];
-      identified.chain.joints[i].viscous = fit.full[2 * n + i];
-    }
+    const RobotConfig identified = WithRodParameters(ex.config.robot, fit.full);
     char row[400];
     ident_md +=
         "## Identification (equation error) and the Fig. 5 steps with the identified model\n\n";
@@ -216,6 +211,12 @@ int Reproduce(const ReproduceOptions& options) {
       RunAdaptiveStudy(dir, options.output_dir, options.overwrite);
   for (const AdaptiveRow& r : adaptive_rows) failures += r.status != "ok";
   std::printf("adaptive: %zu runs\n", adaptive_rows.size());
+  // The robustness table, extended: a Monte Carlo sweep of the Fig. 5 steps.
+  const RobustnessStudy robustness =
+      RunRobustnessStudy(dir, options.output_dir, options.robustness_samples, 0);
+  failures += robustness.failures;
+  std::printf("robustness: %d runs, %d failed, %.1f s\n", robustness.runs, robustness.failures,
+              robustness.wall_seconds);
 
   bool plotted = false;
   if (options.plots) {
@@ -321,6 +322,17 @@ int Reproduce(const ReproduceOptions& options) {
   }
   md << "\n" << ident_md;
   md << "\n" << AdaptiveSection(adaptive_rows);
+  md << "\n## Robustness table (Monte Carlo, Fig. 5 steps)\n\n"
+     << "The paper's robustness test (0.5 kg at the tip, nominal model), extended: the Fig. 5a "
+        "(y) and 5b (x) steps with realistic sensors, on the nominal arm and with 0.5 kg at the "
+        "tip, each with the nominal model, a model identified from an excitation run on the same "
+        "plant (mt, m2, D1, J_M by equation error), and the adaptive law (RLS on mt). "
+     << options.robustness_samples
+     << " runs per cell, the second link's mass drawn within ±5% in each; mean ± std in SI (m). "
+        "The paper's values are from hardware and are the measured steady-state error. Produced by "
+        "the sweep files in robustness/ (rerun one with `passivearm sweep robustness/<file>.yaml`) "
+        "and `passivearm table robustness/nominal robustness/tipload --by step,scenario`.\n\n"
+     << robustness.table;
   md << "\n## Runs\n\n| run | status | samples | wall time |\n|---|---|---|---|\n";
   for (const std::string& name : PaperSet()) {
     const RunReport& r = reports.at(name);

@@ -136,22 +136,41 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
       o.metrics.empty() ? std::vector<std::string>{"steady_state_error_true", "rms_tracking_error",
                                                    "max_abs_torque", "drift_velocity"}
                         : o.metrics;
-  std::vector<std::string> metrics;
+  // Each selected metric is a column; a prefix whose runs each have at most one coordinate
+  // (e.g. y in one step and x in another) is one merged column, otherwise one per coordinate.
+  struct MetricColumn {
+    std::string name;
+    std::vector<std::string> sources;  // summary columns, first non-empty wins
+  };
+  std::vector<MetricColumn> metrics;
   for (const std::string& p : prefixes) {
-    bool any = false;
+    std::vector<std::string> matching;
     for (const std::string& m : metric_set) {
-      if (m == p || m.rfind(p + "[", 0) == 0) {
-        metrics.push_back(m);
-        any = true;
-      }
+      if (m == p || m.rfind(p + "[", 0) == 0) matching.push_back(m);
     }
-    if (!any) {
+    if (matching.empty()) {
       std::string names;
       for (const auto& m : metric_set) names += (names.empty() ? "" : ", ") + m;
       ThrowExpected("--metrics", "metrics of the summary (" + names + ")", "'" + p + "'");
     }
+    bool single = true;
+    for (const SummaryCsv& s : summaries) {
+      for (const auto& row : s.rows) {
+        int present = 0;
+        for (const std::string& m : matching) {
+          const int c = s.Column(m);
+          present += c >= 0 && !row[c].empty();
+        }
+        single = single && present <= 1;
+      }
+    }
+    if (single && matching.size() > 1) {
+      metrics.push_back({p, matching});
+    } else {
+      for (const std::string& m : matching) metrics.push_back({m, {m}});
+    }
   }
-  // Cells: (row key, column key, metric) -> values.
+  // Cells: (row key, column key, metric) -> values; runs per (row key, column key).
   struct Cell {
     std::vector<double> v;
     int failed = 0;
@@ -159,6 +178,7 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
   std::vector<std::string> row_keys, col_keys;
   std::map<std::string, std::map<std::string, std::string>> paper;  // row -> metric -> value
   std::map<std::tuple<std::string, std::string, std::string>, Cell> cells;
+  std::map<std::string, std::pair<int, int>> runs_of_row;  // runs, failed
   auto key_of = [](const SummaryCsv& s, const std::vector<std::string>& row,
                    const std::vector<std::string>& axes) {
     std::string k;
@@ -179,14 +199,21 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
           paper[rk][s.header[c].substr(6)] = row[c];
       }
       const bool ok = row[status] == "ok";
-      for (const std::string& m : metrics) {
-        Cell& cell = cells[{rk, ck, m}];
-        const int c = s.Column(m);
+      runs_of_row[rk].first += 1;
+      runs_of_row[rk].second += !ok;
+      for (const MetricColumn& m : metrics) {
+        Cell& cell = cells[{rk, ck, m.name}];
         if (!ok) {
           ++cell.failed;
           continue;
         }
-        if (c >= 0 && !row[c].empty()) cell.v.push_back(std::strtod(row[c].c_str(), nullptr));
+        for (const std::string& src : m.sources) {
+          const int c = s.Column(src);
+          if (c >= 0 && !row[c].empty()) {
+            cell.v.push_back(std::strtod(row[c].c_str(), nullptr));
+            break;
+          }
+        }
       }
     }
   }
@@ -198,7 +225,8 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
   std::vector<std::string> header = {by_name.empty() ? "scenario" : by_name};
   if (has_paper) header.push_back("paper");
   for (const std::string& ck : col_keys) {
-    for (const std::string& m : metrics) header.push_back((col_keys.size() > 1 || ck != "all" ? ck + ": " : "") + m);
+    for (const MetricColumn& m : metrics)
+      header.push_back((col_keys.size() > 1 || ck != "all" ? ck + ": " : "") + m.name);
   }
   header.push_back("runs");
   auto emit = [&](const std::vector<std::string>& cells_out) {
@@ -232,10 +260,9 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
       for (const auto& [m, v] : paper[rk]) p += (p.empty() ? "" : "; ") + m + " " + v;
       out.push_back(p.empty() ? "-" : p);
     }
-    int runs = 0, failed = 0;
     for (const std::string& ck : col_keys) {
       for (size_t mi = 0; mi < metrics.size(); ++mi) {
-        const auto it = cells.find({rk, ck, metrics[mi]});
+        const auto it = cells.find({rk, ck, metrics[mi].name});
         if (it == cells.end()) {
           out.push_back("");
           continue;
@@ -247,12 +274,9 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
         std::string text = Format(mean, std::sqrt(var), static_cast<int>(c.v.size()), o.format);
         if (c.failed) text += " (" + std::to_string(c.failed) + " failed)";
         out.push_back(text);
-        if (mi == 0) {
-          runs += static_cast<int>(c.v.size()) + c.failed;
-          failed += c.failed;
-        }
       }
     }
+    const auto [runs, failed] = runs_of_row[rk];
     out.push_back(std::to_string(runs) + (failed ? " (" + std::to_string(failed) + " failed)" : ""));
     emit(out);
   }

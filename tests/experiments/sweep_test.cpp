@@ -220,6 +220,18 @@ TEST(Table, AggregatesKnownInputs) {
       << csv;
   o.by = {"nope"};
   EXPECT_THROW(RobustnessTable({ReadSummaryCsv(dir.string())}, o), InvalidInput);
+  // Steps with different controlled coordinates (y in one, x in the other) merge into one
+  // column per metric prefix.
+  std::ofstream(dir / "steps.csv") << "index,name,status,message,sample,skipped,wall_seconds,"
+                                      "axis:step,rms_tracking_error[x],rms_tracking_error[y]\n"
+                                   << "0,a,ok,,0,0,1,5a,,1\n1,b,ok,,0,0,1,5a,,3\n"
+                                   << "2,c,ok,,0,0,1,5b,7,\n";
+  TableOptions merged;
+  merged.metrics = {"rms_tracking_error"};
+  const std::string steps = RobustnessTable({ReadSummaryCsv((dir / "steps.csv").string())}, merged);
+  EXPECT_NE(steps.find("| step | rms_tracking_error | runs |"), std::string::npos) << steps;
+  EXPECT_NE(steps.find("| 5a | 2 ± 1.4 | 2 |"), std::string::npos) << steps;
+  EXPECT_NE(steps.find("| 5b | 7 | 1 |"), std::string::npos) << steps;
   o.by = {"scenario"};
   o.metrics = {"nope"};
   EXPECT_THROW(RobustnessTable({ReadSummaryCsv(dir.string())}, o), InvalidInput);

@@ -3,8 +3,11 @@
 // controller.model: {model_file: ...}.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include "passivearm/experiments/config.hpp"
 
 namespace passivearm::experiments {
 
@@ -26,6 +29,14 @@ struct FitCommand {
   double holdout = 0.0;                // hold back this final share of every fitted log
   bool overwrite = false;
 };
+
+// The robot with the values of a rod-set vector π (masses, rotor inertias, viscous and Coulomb
+// friction, tip mass); inertias given explicitly scale with their link's mass.
+RobotConfig WithRodParameters(const RobotConfig& robot, const Eigen::VectorXd& full);
+
+// A model file (`model:` plus a comment header), as `fit` writes it, usable as
+// controller.model: {model_file: ...}.
+std::string ModelFileText(const RobotConfig& robot, const std::string& header);
 
 // Returns the exit status: 0 fitted; 2 bad input, or parameters that the data cannot separate
 // (the report says which combinations can be identified and asks for --fix or --prior).

@@ -13,6 +13,7 @@ struct ReproduceOptions {
   bool plots = true;        // call the plotting script (Debian's /usr/bin/python3)
   bool overwrite = false;
   int repetitions = 100;  // point-to-point repeatability runs
+  int robustness_samples = 10;  // Monte Carlo runs per cell of the robustness table
 };
 
 // The config names of the paper set, in report order.
