@@ -78,10 +78,10 @@ void BM_AdaptiveControlStepPaperArm(benchmark::State& state) {
   auto law = std::make_unique<OperationalController>(
       s.model, OperationalCoordinates::Cartesian(s.model), OperationalController::Options{}, ref);
   Eigen::VectorXd start = s.start;
-  AdaptiveController c(s.model, s.set, start, std::move(law),
-                       std::make_unique<RecursiveLeastSquares>(s.start, s.bounds,
-                                                               RecursiveLeastSquares::Options{}),
-                       FilteredRegression::Options{}, AdaptiveController::Options{});
+  AdaptiveController c(
+      s.model, s.set, start, std::move(law),
+      std::make_unique<RecursiveLeastSquares>(s.start, s.bounds, RecursiveLeastSquares::Options{}),
+      FilteredRegression::Options{}, AdaptiveController::Options{});
   int k = 0;
   double t = 0.0;
   for (auto _ : state) {

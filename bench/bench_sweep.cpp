@@ -36,7 +36,11 @@ void BM_Sweep1000RunsFig5a(benchmark::State& state) {
   state.counters["runs"] = static_cast<double>(runs.size());
 }
 
-BENCHMARK(BM_Sweep1000RunsFig5a)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)
+BENCHMARK(BM_Sweep1000RunsFig5a)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
 }  // namespace

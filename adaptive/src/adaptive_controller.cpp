@@ -66,8 +66,7 @@ const ControlOutput& AdaptiveController::Step(double t, const Vector& q, const V
 }
 
 const ControlOutput& AdaptiveController::Compute(const Vector& q, const Vector& qd,
-                                                 const Vector& y_desired,
-                                                 const Vector& yd_desired,
+                                                 const Vector& y_desired, const Vector& yd_desired,
                                                  const Vector& ydd_desired, double dt) {
   Adapt(t_last_ + dt, q, qd);
   const ControlOutput& out = law_->Compute(q, qd, y_desired, yd_desired, ydd_desired, dt);

@@ -44,7 +44,10 @@ ParameterBounds DefaultBounds(const Parametrization& set, const Eigen::VectorXd&
 
 Estimator::Estimator(const ParamVector& start, const ParameterBounds& bounds,
                      double excitation_threshold)
-    : start_(start), estimate_(start), bounds_(bounds), threshold_(excitation_threshold),
+    : start_(start),
+      estimate_(start),
+      bounds_(bounds),
+      threshold_(excitation_threshold),
       p_(static_cast<int>(start.size())) {
   Require(p_ >= 1 && bounds.lower.size() == p_ && bounds.upper.size() == p_ &&
               bounds.scale.size() == p_,

@@ -30,8 +30,7 @@ FilteredRegression::FilteredRegression(const Model& model, const Parametrization
     m->setZero(n, p_);
   Yp_.setZero(n, model.num_params());
   Yw_.setZero(n, model.num_params());
-  for (Vector* v : {&kp_, &kw_, &kp_last_, &kw_last_, &kp_f_, &kw_f_, &tau_f_, &y_})
-    v->setZero(n);
+  for (Vector* v : {&kp_, &kw_, &kp_last_, &kw_last_, &kp_f_, &kw_f_, &tau_f_, &y_}) v->setZero(n);
 }
 
 bool FilteredRegression::Update(double t, const Vector& q, const Vector& qd,

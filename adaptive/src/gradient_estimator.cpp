@@ -22,8 +22,8 @@ GradientEstimator::GradientEstimator(const ParamVector& start, const ParameterBo
 void GradientEstimator::Step(int m, double dt) {
   const auto Phi = phi_n_.topRows(m);
   const double norm2 = Phi.squaredNorm();
-  xi_.noalias() += (dt * options_.gain / (options_.normalization + norm2)) *
-                   (Phi.transpose() * e_.head(m));
+  xi_.noalias() +=
+      (dt * options_.gain / (options_.normalization + norm2)) * (Phi.transpose() * e_.head(m));
 }
 
 }  // namespace passivearm::adaptive

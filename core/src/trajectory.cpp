@@ -90,8 +90,7 @@ ReferenceSample PolynomialProfile::Evaluate(double t) const {
   return {start_ + d * shape, d * dshape / T, d * ddshape / (T * T)};
 }
 
-SinusoidProfile::SinusoidProfile(double start, double amplitude, double frequency,
-                                 double t_start)
+SinusoidProfile::SinusoidProfile(double start, double amplitude, double frequency, double t_start)
     : start_(start), amplitude_(amplitude), omega_(2 * M_PI * frequency), t_start_(t_start) {
   Require(std::isfinite(frequency) && frequency > 0.0, "frequency", "a frequency > 0 Hz",
           frequency);

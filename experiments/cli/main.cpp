@@ -120,8 +120,9 @@ int main(int argc, char** argv) {
   fit_cmd
       ->add_option("--method", fit.method, "equation, or output (multiple shooting, from equation)")
       ->capture_default_str();
-  fit_cmd->add_option("--max-gap", fit.max_gap,
-                      "An interval longer than this many median intervals splits a log")
+  fit_cmd
+      ->add_option("--max-gap", fit.max_gap,
+                   "An interval longer than this many median intervals splits a log")
       ->capture_default_str();
   fit_cmd->add_flag("--torque-offset", fit.torque_offset,
                     "Also fit a constant torque offset per active joint (tau0_1, ...)");
@@ -129,14 +130,17 @@ int main(int argc, char** argv) {
                     "Also estimate the delay between logged torque and position");
   fit_cmd->add_option("--encoder-offset", fit.encoder_offset,
                       "Joints whose constant encoder offset is estimated, e.g. q1,q2");
-  fit_cmd->add_option("--gear-ratio", fit.gear_ratio,
-                      "Gear ratio per joint: also report the motor-side rotor inertia J_M / N^2")
+  fit_cmd
+      ->add_option("--gear-ratio", fit.gear_ratio,
+                   "Gear ratio per joint: also report the motor-side rotor inertia J_M / N^2")
       ->delimiter(',');
-  fit_cmd->add_option("--validate", fit.validate,
-                      "Held-back logs: report torque-prediction RMS on them")
+  fit_cmd
+      ->add_option("--validate", fit.validate,
+                   "Held-back logs: report torque-prediction RMS on them")
       ->check(CLI::ExistingFile);
-  fit_cmd->add_option("--holdout", fit.holdout,
-                      "Hold back this final share (0..1) of every fitted log for validation")
+  fit_cmd
+      ->add_option("--holdout", fit.holdout,
+                   "Hold back this final share (0..1) of every fitted log for validation")
       ->capture_default_str();
   fit_cmd->add_flag("--overwrite", fit.overwrite, "Replace existing outputs");
 

@@ -80,7 +80,8 @@ std::string Resolve(const std::string& base_dir, const std::string& file) {
 
 ProfileConfig ReadProfile(YamlMap& m) {
   ProfileConfig p;
-  p.type = m.GetChoice("type", "step", {"step", "trapezoidal", "piecewise_linear", "polynomial", "sinusoid"});
+  p.type = m.GetChoice("type", "step",
+                       {"step", "trapezoidal", "piecewise_linear", "polynomial", "sinusoid"});
   auto start_value = [&](const std::string& key) -> std::optional<double> {
     YAML::Node n = m.Node(key);
     if (!n.IsDefined() || n.IsNull()) return std::nullopt;
@@ -411,8 +412,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   RequirePositive(m, "sample_time", c.sample_time);
   c.sample_jitter = m.GetDouble("sample_jitter", 0.0);
   if (!(c.sample_jitter >= 0.0 && c.sample_jitter < 0.5 * c.sample_time)) {
-    m.Fail("sample_jitter", "expected a time in [0, sample_time / 2) s, got " +
-                                std::to_string(c.sample_jitter));
+    m.Fail("sample_jitter",
+           "expected a time in [0, sample_time / 2) s, got " + std::to_string(c.sample_jitter));
   }
   c.duration = m.GetDouble("duration", 3.0);
   RequirePositive(m, "duration", c.duration);

@@ -40,8 +40,8 @@ CsvColumn ReadColumn(YamlMap m, const std::string& kind, const std::string& defa
     const double kt = m.GetDouble("torque_constant", 0.0);
     if (c.unit == "A") {
       if (!(kt > 0.0) || !std::isfinite(kt))
-        m.Fail("torque_constant", "expected N m/A > 0 for a current column, got " +
-                                      std::to_string(kt));
+        m.Fail("torque_constant",
+               "expected N m/A > 0 for a current column, got " + std::to_string(kt));
       c.scale = kt;
     } else if (m.Has("torque_constant")) {
       m.Fail("torque_constant", "expected it only with unit A, got unit " + c.unit);
@@ -109,8 +109,8 @@ CsvMap LoadCsvMap(const std::string& path) {
   YamlMap m(root, "", &source);
   const std::string delimiter = m.GetString("delimiter", ",");
   if (delimiter.size() != 1 || delimiter == "\"")
-    m.Fail("delimiter", "expected one character (e.g. \",\", \";\", \"\\t\"), got '" + delimiter +
-                            "'");
+    m.Fail("delimiter",
+           "expected one character (e.g. \",\", \";\", \"\\t\"), got '" + delimiter + "'");
   map.delimiter = delimiter[0];
   map.comment = m.GetString("comment", "#");
   map.time = ReadColumn(m.GetMap("time"), "time", "s");
@@ -188,8 +188,7 @@ ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) 
     std::vector<int> brake_index(n, -1);
     auto fail = [&](int line, int column, const std::string& what) {
       throw InvalidInput("csv", file + ":" + std::to_string(line) +
-                                    (column > 0 ? ":" + std::to_string(column) : "") + ": " +
-                                    what);
+                                    (column > 0 ? ":" + std::to_string(column) : "") + ": " + what);
     };
     int rows = 0;
     while (std::getline(in, line)) {
@@ -234,8 +233,8 @@ ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) 
                "column '" + header[c] + "' (" + role + "): expected a number, got '" + cell + "'");
         if (!std::isfinite(v))
           fail(line_no, c + 1,
-               "column '" + header[c] + "' (" + role + "): expected a finite number, got '" +
-                   cell + "'");
+               "column '" + header[c] + "' (" + role + "): expected a finite number, got '" + cell +
+                   "'");
         return v;
       };
       std::vector<double> v(wanted.size());
@@ -323,8 +322,8 @@ void WriteImported(const std::string& path, const ImportedLog& im, const CsvMap&
   if (im.measured_tau) h5::WriteDoubles(measured, "tau", im.measured_tau->data(), N, n, "N m");
   H5::Group control = file.MakeGroup("/control");
   h5::WriteDoubles(control, "tau", log.tau.data(), N, n, "N m");
-  h5::Write(control, "brake", H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE,
-            log.brake.data(), N, n, "1 = engaged");
+  h5::Write(control, "brake", H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE, log.brake.data(),
+            N, n, "1 = engaged");
   file.Commit();
 }
 
@@ -374,9 +373,8 @@ void ExportCsv(const LogData& log, const CsvMap& map, std::ostream& out, int dig
 int RunImportCommand(const ImportCommand& cmd) {
   const CsvMap map = LoadCsvMap(cmd.map);
   const ImportedLog im = ImportCsv(cmd.files, map);
-  const std::string out = cmd.output.empty()
-                              ? fs::path(cmd.files[0]).replace_extension(".h5").string()
-                              : cmd.output;
+  const std::string out =
+      cmd.output.empty() ? fs::path(cmd.files[0]).replace_extension(".h5").string() : cmd.output;
   WriteImported(out, im, map, cmd.overwrite);
   std::printf("imported %zu file(s), %lld samples of %zu joints, %.3f s -> %s\n", cmd.files.size(),
               static_cast<long long>(im.log.time.size()), map.joints.size(),
@@ -388,8 +386,8 @@ int RunExportCommand(const ExportCommand& cmd) {
   const CsvMap map = LoadCsvMap(cmd.map);
   const LogData log = ReadLog(cmd.log);
   if (fs::exists(cmd.output) && !cmd.overwrite) {
-    throw InvalidInput("output", cmd.output +
-                                     ": expected a new file (or --overwrite), got an existing one");
+    throw InvalidInput("output",
+                       cmd.output + ": expected a new file (or --overwrite), got an existing one");
   }
   const std::string tmp = cmd.output + ".tmp";
   {

@@ -5,10 +5,10 @@
 #include "passivearm/adaptive/gradient_estimator.hpp"
 #include "passivearm/adaptive/recursive_least_squares.hpp"
 #include "passivearm/brake_engaged_controller.hpp"
-#include "passivearm/parameters.hpp"
 #include "passivearm/excitation.hpp"
 #include "passivearm/joint_space_controller.hpp"
 #include "passivearm/operational_controller.hpp"
+#include "passivearm/parameters.hpp"
 #include "passivearm/point_to_point.hpp"
 #include "passivearm/singularity_guard.hpp"
 
@@ -341,7 +341,8 @@ void Experiment::WrapAdaptive(const ExperimentConfig& c, const SourceMap& source
     adaptation_truth_from_ = std::max(adaptation_truth_from_, ev.time);
   }
   const Model plant_model = Model::FromDescription(plant);
-  const Eigen::VectorXd truth = InSection(source, "robot", [&] { return values_of(plant, plant_model); });
+  const Eigen::VectorXd truth =
+      InSection(source, "robot", [&] { return values_of(plant, plant_model); });
   adaptation_truth_.resize(set.size());
   for (int k = 0; k < set.size(); ++k) adaptation_truth_[k] = truth[base.IndexOf(set.names[k])];
 }

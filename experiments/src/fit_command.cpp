@@ -240,8 +240,10 @@ int RunFitCommand(const FitCommand& cmd) {
   }
   if (cmd.method == "output" &&
       (o.torque_offset || o.estimate_delay || !o.estimate_encoder_offset.empty())) {
-    ThrowExpected("--method", "equation with --torque-offset, --estimate-delay or "
-                  "--encoder-offset (output error does not model them)", "output");
+    ThrowExpected("--method",
+                  "equation with --torque-offset, --estimate-delay or "
+                  "--encoder-offset (output error does not model them)",
+                  "output");
   }
   const Eigen::VectorXd start_values = values;
   FitResult r = identification::FitEquationError(model, set, values, logs, o);

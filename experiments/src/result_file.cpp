@@ -82,8 +82,8 @@ void WriteMetrics(h5::AtomicFile& file, const Metrics& m) {
       "least-squares slope of the true compensating coordinate over the final window",
       m.compensating);
   if (!std::isnan(m.adaptation_final_error)) {
-    put("adaptation_time_to_5_percent", Eigen::VectorXd::Constant(1, m.adaptation_time_to_5_percent),
-        "s",
+    put("adaptation_time_to_5_percent",
+        Eigen::VectorXd::Constant(1, m.adaptation_time_to_5_percent), "s",
         "first time (not before the plant's last event) after which every adapted entry stays "
         "within 5% of the plant's value; NaN if never",
         {"all"});

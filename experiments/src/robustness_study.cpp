@@ -18,8 +18,7 @@ namespace {
 
 // Fits mt, m2, D1, J_M (m1 held) from excite_realistic run on a plant with `tip_mass`, and
 // writes the model file.
-std::string IdentifiedModel(const std::string& configs_dir, double tip_mass,
-                            const fs::path& path) {
+std::string IdentifiedModel(const std::string& configs_dir, double tip_mass, const fs::path& path) {
   LoadedConfig ex = LoadExperimentFile((fs::path(configs_dir) / "excite_realistic.yaml").string());
   ex.config.plant.tip_mass = tip_mass;
   Experiment e(ex.config, ex.source);
@@ -49,8 +48,8 @@ RobustnessStudy RunRobustnessStudy(const std::string& configs_dir, const std::st
   const std::string base = fs::absolute(fs::path(configs_dir) / "fig5a_realistic.yaml").string();
   std::vector<SummaryCsv> summaries;
   for (const auto& [scenario, mass] : {std::pair{"nominal", 0.0}, std::pair{"tipload", 0.5}}) {
-    const std::string model =
-        IdentifiedModel(configs_dir, mass, fs::absolute(dir / ("identified_" + std::string(scenario) + ".yaml")));
+    const std::string model = IdentifiedModel(
+        configs_dir, mass, fs::absolute(dir / ("identified_" + std::string(scenario) + ".yaml")));
     const fs::path sweep = dir / (std::string(scenario) + ".yaml");
     {
       std::ofstream os(sweep);
@@ -72,11 +71,11 @@ RobustnessStudy RunRobustnessStudy(const std::string& configs_dir, const std::st
          << "paper:\n";
       const bool nominal = mass == 0.0;
       os << "  - {where: {step: 5a, scenario: " << scenario
-         << "}, metric: \"steady_state_error_measured[y]\", value: " << (nominal ? 0.14e-3 : 0.24e-3)
-         << "}\n"
+         << "}, metric: \"steady_state_error_measured[y]\", value: "
+         << (nominal ? 0.14e-3 : 0.24e-3) << "}\n"
          << "  - {where: {step: 5b, scenario: " << scenario
-         << "}, metric: \"steady_state_error_measured[x]\", value: " << (nominal ? 0.08e-3 : 0.18e-3)
-         << "}\n";
+         << "}, metric: \"steady_state_error_measured[x]\", value: "
+         << (nominal ? 0.08e-3 : 0.18e-3) << "}\n";
     }
     const SweepSpec spec = LoadSweepFile(sweep.string());
     SweepOptions o;

@@ -145,7 +145,8 @@ std::map<std::string, double> DecodeMetrics(const std::string& text) {
   std::stringstream ss(text);
   for (std::string line; std::getline(ss, line);) {
     const auto eq = line.find('=');
-    if (eq != std::string::npos) out[line.substr(0, eq)] = std::strtod(line.c_str() + eq + 1, nullptr);
+    if (eq != std::string::npos)
+      out[line.substr(0, eq)] = std::strtod(line.c_str() + eq + 1, nullptr);
   }
   return out;
 }
@@ -221,7 +222,9 @@ void WriteFinished(Finished& f) {
 class Progress {
  public:
   Progress(std::string name, size_t total, bool show)
-      : name_(std::move(name)), total_(total), show_(show && isatty(fileno(stderr))),
+      : name_(std::move(name)),
+        total_(total),
+        show_(show && isatty(fileno(stderr))),
         start_(Clock::now()) {}
   void Update(size_t done, int failures) {
     if (!show_) return;
@@ -283,7 +286,8 @@ SweepSpec LoadSweepFile(const std::string& path) {
   spec.base_dir = base_path.parent_path().string();
   LoadExperimentFile(base_path.string());  // the base itself must be valid
   spec.samples = m.GetInt("samples", 1);
-  if (spec.samples < 1) m.Fail("samples", "expected at least 1, got " + std::to_string(spec.samples));
+  if (spec.samples < 1)
+    m.Fail("samples", "expected at least 1, got " + std::to_string(spec.samples));
   spec.seed = m.GetUint64("seed", 1);
   for (YamlMap& a : m.GetMapList("axes")) {
     SweepAxis axis;
@@ -294,8 +298,7 @@ SweepSpec LoadSweepFile(const std::string& path) {
       ParsePath(axis.key, source, a.PathOf("key"));
       axis.name = axis.key;
       int kinds = a.Has("values") + a.Has("uniform") + a.Has("normal") + a.Has("choice");
-      if (kinds != 1)
-        a.Fail("values", "expected exactly one of values, uniform, normal or choice");
+      if (kinds != 1) a.Fail("values", "expected exactly one of values, uniform, normal or choice");
       if (a.Has("values")) {
         const YAML::Node v = a.Node("values");
         if (!v.IsSequence() || v.size() == 0) a.Fail("values", "expected a non-empty list");
@@ -346,7 +349,8 @@ SweepSpec LoadSweepFile(const std::string& path) {
     }
     a.Finish();
     for (const SweepAxis& other : spec.axes) {
-      if (other.name == axis.name) a.Fail("name", "expected axis names to differ, got '" + axis.name + "' twice");
+      if (other.name == axis.name)
+        a.Fail("name", "expected axis names to differ, got '" + axis.name + "' twice");
     }
     spec.axes.push_back(axis);
   }
@@ -415,7 +419,7 @@ std::vector<SweepRun> ExpandSweep(const SweepSpec& spec) {
           v = axis.choices[k];
         } else {
           const double x = axis.distribution == "uniform" ? rng.Uniform(axis.a, axis.b)
-                                                           : rng.Normal(axis.a, axis.b);
+                                                          : rng.Normal(axis.a, axis.b);
           char buf[40];
           std::snprintf(buf, sizeof(buf), "%.17g", x);
           v = YAML::Node(std::string(buf));
@@ -453,8 +457,9 @@ SweepSummary RunSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
                       const SweepOptions& options) {
   options.Validate();
   fs::create_directories(options.output_dir);
-  const int jobs = options.jobs > 0 ? options.jobs
-                                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   SweepSummary summary;
   for (const SweepAxis& a : spec.axes) {
     summary.axis_names.push_back(a.name);
@@ -518,14 +523,16 @@ void WriteSweepSummary(const std::string& dir, const SweepSummary& summary) {
     std::ofstream os(csv_path.string() + ".tmp");
     os << "index,name,status,message,sample,skipped,wall_seconds";
     for (size_t a = 0; a < summary.axis_names.size(); ++a)
-      os << "," << Csv((a < summary.axis_random.size() && summary.axis_random[a] ? "draw:" : "axis:") + summary.axis_names[a]);
+      os << ","
+         << Csv((a < summary.axis_random.size() && summary.axis_random[a] ? "draw:" : "axis:") +
+                summary.axis_names[a]);
     for (const auto& a : summary.axis_names) os << "," << Csv("value:" + a);
     for (const auto& p : paper_names) os << "," << Csv("paper:" + p);
     for (const auto& m : metric_names) os << "," << Csv(m);
     os << "\n";
     for (const SweepRowResult& r : summary.rows) {
-      os << r.run.index << "," << r.run.name << "," << Csv(r.status) << "," << Csv(r.message)
-         << "," << r.run.sample << "," << (r.skipped ? 1 : 0) << "," << Number(r.wall_seconds);
+      os << r.run.index << "," << r.run.name << "," << Csv(r.status) << "," << Csv(r.message) << ","
+         << r.run.sample << "," << (r.skipped ? 1 : 0) << "," << Number(r.wall_seconds);
       for (size_t a = 0; a < summary.axis_names.size(); ++a)
         os << "," << Csv(a < r.run.labels.size() ? r.run.labels[a] : "");
       for (size_t a = 0; a < summary.axis_names.size(); ++a)
@@ -611,8 +618,12 @@ std::string EncodeRow(long slot, const SweepRowResult& r) {
   std::ostringstream os;
   char wall[40];
   std::snprintf(wall, sizeof(wall), "%.17g", r.wall_seconds);
-  os << slot << "\n" << (r.skipped ? 1 : 0) << "\n" << wall << "\n" << Flat(r.status) << "\n"
-     << Flat(r.message) << "\n" << EncodeMetrics(r.metrics);
+  os << slot << "\n"
+     << (r.skipped ? 1 : 0) << "\n"
+     << wall << "\n"
+     << Flat(r.status) << "\n"
+     << Flat(r.message) << "\n"
+     << EncodeMetrics(r.metrics);
   return os.str();
 }
 
@@ -749,7 +760,8 @@ int RunSweepCommand(const SweepCommand& cmd) {
               spec.name.c_str(), s.rows.size(), s.skipped, s.failures, s.wall_seconds,
               o.output_dir.c_str());
   for (const SweepRowResult& r : s.rows) {
-    if (r.status != "ok") std::printf("  %s: %s %s\n", r.run.name.c_str(), r.status.c_str(), r.message.c_str());
+    if (r.status != "ok")
+      std::printf("  %s: %s %s\n", r.run.name.c_str(), r.status.c_str(), r.message.c_str());
   }
   return s.failures ? 1 : 0;
 }

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "passivearm/error.hpp"
 
@@ -78,7 +78,8 @@ SummaryCsv ReadSummaryCsv(const std::string& input) {
   SummaryCsv s;
   s.file = fs::is_directory(input) ? (fs::path(input) / "summary.csv").string() : input;
   std::ifstream in(s.file);
-  if (!in) throw InvalidInput("RESULTS", s.file + ": expected a sweep summary.csv, got no such file");
+  if (!in)
+    throw InvalidInput("RESULTS", s.file + ": expected a sweep summary.csv, got no such file");
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
@@ -86,21 +87,26 @@ SummaryCsv ReadSummaryCsv(const std::string& input) {
     if (line.empty()) continue;
     bool ok = true;
     std::vector<std::string> cells = SplitCsvLine(line, ok);
-    if (!ok) throw InvalidInput("RESULTS", s.file + ":" + std::to_string(line_no) + ": expected closed quotes");
+    if (!ok)
+      throw InvalidInput("RESULTS",
+                         s.file + ":" + std::to_string(line_no) + ": expected closed quotes");
     if (s.header.empty()) {
       s.header = cells;
       if (s.Column("status") < 0 || s.Column("name") < 0)
-        throw InvalidInput("RESULTS", s.file + ":1: expected a sweep summary header (name, status, ...)");
+        throw InvalidInput("RESULTS",
+                           s.file + ":1: expected a sweep summary header (name, status, ...)");
       continue;
     }
     if (cells.size() != s.header.size()) {
       throw InvalidInput("RESULTS", s.file + ":" + std::to_string(line_no) + ": expected " +
-                                        std::to_string(s.header.size()) + " fields like the header, got " +
+                                        std::to_string(s.header.size()) +
+                                        " fields like the header, got " +
                                         std::to_string(cells.size()));
     }
     s.rows.push_back(std::move(cells));
   }
-  if (s.header.empty()) throw InvalidInput("RESULTS", s.file + ": expected a header, got an empty file");
+  if (s.header.empty())
+    throw InvalidInput("RESULTS", s.file + ": expected a header, got an empty file");
   return s;
 }
 
@@ -277,7 +283,8 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
       }
     }
     const auto [runs, failed] = runs_of_row[rk];
-    out.push_back(std::to_string(runs) + (failed ? " (" + std::to_string(failed) + " failed)" : ""));
+    out.push_back(std::to_string(runs) +
+                  (failed ? " (" + std::to_string(failed) + " failed)" : ""));
     emit(out);
   }
   return os.str();

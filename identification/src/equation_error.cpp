@@ -153,8 +153,7 @@ class ProjectedResidual {
   ProjectedResidual(const Model& model, const Parametrization& set,
                     const std::vector<IdentificationLog>& logs, const EquationErrorOptions& o,
                     const std::vector<int>& offset_joints,
-                    const std::vector<std::pair<int, std::pair<double, double>>>& priors,
-                    int rows)
+                    const std::vector<std::pair<int, std::pair<double, double>>>& priors, int rows)
       : model_(model),
         set_(set),
         logs_(logs),
@@ -176,9 +175,8 @@ class ProjectedResidual {
   bool operator()(double const* const* parameters, double* residuals) const {
     const SignalCorrections c = Apply(parameters[0]);
     if (!std::isfinite(c.delay)) return false;
-    RowSystem rs =
-        BuildRows(model_, set_, BuildRegressionSamples(model_, logs_, o_.filter, c),
-                  o_.passive_rows, offset_joints_);
+    RowSystem rs = BuildRows(model_, set_, BuildRegressionSamples(model_, logs_, o_.filter, c),
+                             o_.passive_rows, offset_joints_);
     if (rs.A.rows() != rows_) return false;
     AppendPriors(priors_, rs.A, rs.b);
     const Eigen::VectorXd x = rs.A.colPivHouseholderQr().solve(rs.b);
@@ -225,9 +223,9 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   FitResult res;
   res.names = names;
   res.corrections = options.corrections;
-  RowSystem rs = BuildRows(
-      model, set, BuildRegressionSamples(model, logs, options.filter, options.corrections),
-      options.passive_rows, offset_joints);
+  RowSystem rs = BuildRows(model, set,
+                           BuildRegressionSamples(model, logs, options.filter, options.corrections),
+                           options.passive_rows, offset_joints);
   if (rs.A.rows() < p) {
     throw InvalidInput("log", "expected enough usable samples to fit " + std::to_string(p) +
                                   " parameters, got " + std::to_string(rs.A.rows()) +
@@ -236,8 +234,8 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   }
 
   // Nonlinear corrections first (variable projection), then the linear fit with them.
-  const int nc = (options.estimate_delay ? 1 : 0) +
-                 static_cast<int>(options.estimate_encoder_offset.size());
+  const int nc =
+      (options.estimate_delay ? 1 : 0) + static_cast<int>(options.estimate_encoder_offset.size());
   if (nc > 0) {
     const int rows = static_cast<int>(rs.A.rows());
     const int residuals = rows + static_cast<int>(priors.size());
@@ -250,8 +248,8 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
     int k = 0;
     if (options.estimate_delay) phi[k++] = options.corrections.delay;
     for (int j : options.estimate_encoder_offset) {
-      phi[k++] = options.corrections.encoder_offset.size() ? options.corrections.encoder_offset[j]
-                                                           : 0.0;
+      phi[k++] =
+          options.corrections.encoder_offset.size() ? options.corrections.encoder_offset[j] : 0.0;
     }
     ceres::Problem problem;
     problem.AddResidualBlock(cost, nullptr, phi.data());
@@ -530,7 +528,8 @@ std::string FitResult::Report() const {
        << ":\n";
     for (size_t k = 0; k < estimated.names.size(); ++k) {
       std::snprintf(buf, sizeof(buf), "  %-10s = %.6g +- %.3g %s\n", estimated.names[k].c_str(),
-                    estimated.value[k], estimated.stddev[k], k == 0 && estimated.names[0] == "delay" ? "s" : "rad");
+                    estimated.value[k], estimated.stddev[k],
+                    k == 0 && estimated.names[0] == "delay" ? "s" : "rad");
       os << buf;
     }
   }
@@ -549,9 +548,8 @@ TorquePrediction PredictTorque(const Model& model, const Parametrization& set,
                                const Eigen::VectorXd& full, const Eigen::VectorXd& torque_offset,
                                const std::vector<IdentificationLog>& logs,
                                const FilterOptions& filter, const SignalCorrections& corrections) {
-  Require(full.size() == set.size(), "model", "a value for each of the set's " +
-                                                  std::to_string(set.size()) + " entries",
-          full.size());
+  Require(full.size() == set.size(), "model",
+          "a value for each of the set's " + std::to_string(set.size()) + " entries", full.size());
   const int n = model.dof();
   const Eigen::VectorXd theta = set.ToStandard(full);
   const std::vector<RegressionSample> samples =

@@ -91,7 +91,9 @@ TEST(AdaptiveControl, PoorExcitationNeitherDriftsNorWindsUp) {
     std::string status;
     const Recording rec = Simulate(c, &status);
     // Without the gate the wandering model may even drive the law into a dynamic singularity.
-    if (threshold > 0) EXPECT_EQ(status, "ok");
+    if (threshold > 0) {
+      EXPECT_EQ(status, "ok");
+    }
     const int end = rec.size - 1;
     const double moved = (rec.adaptation_estimate.row(end) - rec.adaptation_estimate.row(0))
                              .cwiseQuotient(rec.adaptation_estimate.row(0))
@@ -127,10 +129,10 @@ TEST(AdaptiveControl, SwitchedOffItEqualsTheFixedModelRunBitForBit) {
   const Recording a = Simulate(fixed), b = Simulate(off);
   ASSERT_EQ(a.size, b.size);
   EXPECT_TRUE(b.adaptation_estimate.size() > 0);
-  for (const auto& [x, y] : {std::pair{&a.state_q, &b.state_q}, std::pair{&a.state_qd, &b.state_qd},
-                             std::pair{&a.measured_q, &b.measured_q},
-                             std::pair{&a.measured_qd, &b.measured_qd},
-                             std::pair{&a.tau, &b.tau}, std::pair{&a.tau_applied, &b.tau_applied}}) {
+  for (const auto& [x, y] :
+       {std::pair{&a.state_q, &b.state_q}, std::pair{&a.state_qd, &b.state_qd},
+        std::pair{&a.measured_q, &b.measured_q}, std::pair{&a.measured_qd, &b.measured_qd},
+        std::pair{&a.tau, &b.tau}, std::pair{&a.tau_applied, &b.tau_applied}}) {
     EXPECT_TRUE((*x).cwiseEqual(*y).all());
   }
   EXPECT_TRUE(a.brake.cwiseEqual(b.brake).all());

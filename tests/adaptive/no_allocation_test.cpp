@@ -25,8 +25,8 @@ std::unique_ptr<AdaptiveController> PaperArmAdaptive(bool rls) {
   } else {
     est = std::make_unique<GradientEstimator>(start, b, GradientEstimator::Options{}, 0.002);
   }
-  auto ref = std::make_shared<Reference>(
-      std::vector<std::shared_ptr<const ScalarProfile>>{std::make_shared<SinusoidProfile>(0, 0.05, 0.5, 0)});
+  auto ref = std::make_shared<Reference>(std::vector<std::shared_ptr<const ScalarProfile>>{
+      std::make_shared<SinusoidProfile>(0, 0.05, 0.5, 0)});
   auto law = std::make_unique<OperationalController>(
       model, OperationalCoordinates::Cartesian(model), OperationalController::Options{}, ref);
   return std::make_unique<AdaptiveController>(model, set, start, std::move(law), std::move(est),

@@ -91,7 +91,8 @@ joints:
     torque: {column: i, unit: A, torque_constant: 0.1, gear_ratio: 50}
     measured_torque: {column: m, unit: mN m}
 )");
-  const std::string csv = Write("units.csv", "# logger v2\nt_ms;a;v;i;m\n0;90;180;2;1500\n2;45;-90;1;750\n");
+  const std::string csv =
+      Write("units.csv", "# logger v2\nt_ms;a;v;i;m\n0;90;180;2;1500\n2;45;-90;1;750\n");
   const ImportedLog im = ImportCsv({csv}, LoadCsvMap(map));
   EXPECT_DOUBLE_EQ(im.log.time[1], 0.002);
   EXPECT_NEAR(im.log.measured_q(0, 0), -M_PI / 2 + 0.5, 1e-15);
@@ -162,7 +163,8 @@ TEST(CsvImport, BadInputNamesFileLineAndColumn) {
   ExpectError(header + "0,0,1,0,1\n0.002,abc,1,0,1\n", "3:2", "expected a number, got 'abc'");
   ExpectError(header + "0,0,1,0,1\n0.002,0,nan,0,1\n", "3:3", "expected a finite number");
   ExpectError(header + "0,0,1,0,1\n0.002,0,1,0\n", "3", "expected 5 fields like the header, got 4");
-  ExpectError(header + "0,0,1,0,1\n0.004,0,1,0,1\n0.003,0,1,0,1\n", "4:1", "expected increasing time");
+  ExpectError(header + "0,0,1,0,1\n0.004,0,1,0,1\n0.003,0,1,0,1\n", "4:1",
+              "expected increasing time");
   ExpectError(header + "0,0,1,0,1\n0,0,1,0,1\n", "3:1", "expected increasing time");
   ExpectError(header + "0,0,1,,1\n", "2:4", "expected a number, got ''");
   ExpectError(header, "1", "expected rows after the header");
@@ -179,15 +181,18 @@ TEST(CsvImport, BadMapsNameTheLineAndKey) {
   };
   expect("time: {column: t}\njoints:\n  - {position: {column: q1}}\n",
          "bad_map.yaml:3: joints[0].torque: expected the commanded torque column");
-  expect("time: {column: t, unit: hours}\njoints:\n  - {position: {column: q}, torque: {column: u}}\n",
-         "time.unit");
+  expect(
+      "time: {column: t, unit: hours}\njoints:\n  - {position: {column: q}, torque: {column: u}}\n",
+      "time.unit");
   expect("time: {column: t}\njoints:\n  - {position: {column: q}, torque: {column: u, unit: A}}\n",
          "torque_constant");
   expect("time: {column: t}\njoints:\n  - {position: {column: q, sign: 2}, torque: {column: u}}\n",
          "sign");
   expect("time: {column: t}\njoint:\n  - {}\n", "joint");
-  expect("time: {column: t}\njoints:\n  - {type: passive, position: {column: q}, torque: {column: u}}\n",
-         "expected no commanded torque on a passive joint");
+  expect(
+      "time: {column: t}\njoints:\n  - {type: passive, position: {column: q}, torque: {column: "
+      "u}}\n",
+      "expected no commanded torque on a passive joint");
 }
 
 }  // namespace

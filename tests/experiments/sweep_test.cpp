@@ -130,7 +130,8 @@ TEST(Sweep, ParallelEqualsSerialAndResumeSkipsCurrentFiles) {
   const SweepSummary s1 = RunSweep(spec, runs, serial);
   const SweepSummary s2 = RunSweep(spec, runs, parallel);
   EXPECT_EQ(s1.failures, 0);
-  EXPECT_EQ(Comparable(dir / "serial" / "summary.csv"), Comparable(dir / "parallel" / "summary.csv"));
+  EXPECT_EQ(Comparable(dir / "serial" / "summary.csv"),
+            Comparable(dir / "parallel" / "summary.csv"));
   for (const SweepRun& r : runs) {
     EXPECT_EQ(Read(dir / "serial" / (r.name + ".h5")), Read(dir / "parallel" / (r.name + ".h5")))
         << r.name;  // byte for byte
@@ -138,15 +139,17 @@ TEST(Sweep, ParallelEqualsSerialAndResumeSkipsCurrentFiles) {
   // Resume: everything current is skipped.
   const SweepSummary again = RunSweep(spec, runs, parallel);
   EXPECT_EQ(again.skipped, static_cast<int>(runs.size()));
-  EXPECT_EQ(Comparable(dir / "parallel" / "summary.csv"), Comparable(dir / "serial" / "summary.csv"));
+  EXPECT_EQ(Comparable(dir / "parallel" / "summary.csv"),
+            Comparable(dir / "serial" / "summary.csv"));
   // A stale file (another run's result under this name: its config hash differs) is run again,
   // the rest skipped.
-  fs::copy_file(dir / "parallel" / (runs[0].name + ".h5"), dir / "parallel" / (runs[3].name + ".h5"),
-                fs::copy_options::overwrite_existing);
+  fs::copy_file(dir / "parallel" / (runs[0].name + ".h5"),
+                dir / "parallel" / (runs[3].name + ".h5"), fs::copy_options::overwrite_existing);
   const SweepSummary stale = RunSweep(spec, runs, parallel);
   EXPECT_EQ(stale.skipped, static_cast<int>(runs.size()) - 1);
   EXPECT_FALSE(stale.rows[3].skipped);
-  EXPECT_EQ(Read(dir / "parallel" / (runs[3].name + ".h5")), Read(dir / "serial" / (runs[3].name + ".h5")));
+  EXPECT_EQ(Read(dir / "parallel" / (runs[3].name + ".h5")),
+            Read(dir / "serial" / (runs[3].name + ".h5")));
 }
 
 TEST(Sweep, AFailedRunIsRecordedAndTheOthersRun) {
@@ -209,8 +212,10 @@ TEST(Table, AggregatesKnownInputs) {
   o.metrics = {"rms_tracking_error"};
   const std::string md = RobustnessTable({ReadSummaryCsv(dir.string())}, o);
   // nominal/fixed: mean 2, sample std 1; nominal/adaptive: 10 ± 0 with one failure.
-  EXPECT_NE(md.find("| nominal | rms_tracking_error[y] 0.14 | 2 ± 1 | 10 ± 0 (1 failed) | 6 (1 failed) |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find(
+          "| nominal | rms_tracking_error[y] 0.14 | 2 ± 1 | 10 ± 0 (1 failed) | 6 (1 failed) |"),
+      std::string::npos)
       << md;
   EXPECT_NE(md.find("| load | - | 4 | 5 | 2 |"), std::string::npos) << md;
   o.format = "csv";

@@ -22,8 +22,7 @@ ChainDescription VerticalArm() {
   return d;
 }
 
-const std::vector<std::string> kRodFree = {"m1",  "m2", "JM1", "JM2",
-                                           "D1", "D2", "C1",  "C2"};
+const std::vector<std::string> kRodFree = {"m1", "m2", "JM1", "JM2", "D1", "D2", "C1", "C2"};
 
 struct VerticalFit {
   ChainDescription truth = VerticalArm();
@@ -51,7 +50,8 @@ TEST(GeneralArm, VerticalFullyActuatedArmWithFrictionOnEveryJoint) {
   const VerticalFit v;
   EquationErrorOptions o;
   o.free = kRodFree;
-  const FitResult r = FitEquationError(v.model, v.rod, v.Start(), {SimulatedLog("excite_vertical")}, o);
+  const FitResult r =
+      FitEquationError(v.model, v.rod, v.Start(), {SimulatedLog("excite_vertical")}, o);
   EXPECT_EQ(r.identifiability.rank, 8);
   ExpectRodTruth(v, r, 5e-3);
 }

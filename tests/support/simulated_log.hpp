@@ -15,8 +15,7 @@ namespace passivearm::testing {
 
 // Runs a shipped config (after `edit`, if given) and returns its log as identification sees it.
 inline identification::IdentificationLog SimulatedLog(
-    const std::string& name,
-    const std::function<void(experiments::ExperimentConfig&)>& edit = {}) {
+    const std::string& name, const std::function<void(experiments::ExperimentConfig&)>& edit = {}) {
   experiments::LoadedConfig lc =
       experiments::LoadExperimentFile(experiments::DefaultConfigsDir() + "/" + name + ".yaml");
   if (edit) edit(lc.config);

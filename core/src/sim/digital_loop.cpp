@@ -45,7 +45,8 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
   Random rng(options_.seed);
   Random timing(options_.seed ^ 0x6a09e667f3bcc908ULL);
   auto sample_time = [&](int k) {
-    return k == 0 ? 0.0 : k * T + (options_.jitter > 0 ? timing.Uniform(-1, 1) * options_.jitter : 0);
+    return k == 0 ? 0.0
+                  : k * T + (options_.jitter > 0 ? timing.Uniform(-1, 1) * options_.jitter : 0);
   };
   double t_next = 0.0;
   LoopResult result;

@@ -4,12 +4,11 @@
 //
 // Normalisation: each entry has a scale s_i (its size |π0_i|; for an entry that starts at 0,
 // such as an unknown payload, the largest value of the same kind — masses, first moments,
-// inertias, viscous or Coulomb friction — in the whole parameter vector), and the estimators work on ξ = π / s with rows Φ̃ = Φ diag(s), so that gains and
-// covariances are unit-free.
-// Projection: after every update π is clipped into [lower, upper] (defaults: 0 for masses,
-// inertias and friction, unbounded for first moments mx, my; no upper bound), so the model stays
-// physically meaningful.
-// Excitation gate: the measure is ‖Φ̃‖_F of the sample's rows, in N m — the torque the
+// inertias, viscous or Coulomb friction — in the whole parameter vector), and the estimators work
+// on ξ = π / s with rows Φ̃ = Φ diag(s), so that gains and covariances are unit-free. Projection:
+// after every update π is clipped into [lower, upper] (defaults: 0 for masses, inertias and
+// friction, unbounded for first moments mx, my; no upper bound), so the model stays physically
+// meaningful. Excitation gate: the measure is ‖Φ̃‖_F of the sample's rows, in N m — the torque the
 // parameters at their scale explain in the filtered equation. Below `excitation_threshold`
 // (the arm at rest, or moving too little to tell) the update is skipped entirely: no forgetting,
 // no covariance growth, no drift.

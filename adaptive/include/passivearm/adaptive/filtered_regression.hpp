@@ -11,9 +11,9 @@
 // is held over the interval, so F[τ] advances exactly, z ← a z + (1 − a) τ_{k-1}; Y_p and Y_w
 // are taken linear between samples, z ← a z + b0 x_{k-1} + b1 x_k with
 // b0 = (1 − a − λh a) / (λh), b1 = 1 − a − b0 (the exact response to a linear input).
-// At the first sample, and after a pause longer than 2.5 times the last interval, the filters restart
-// at the current values (F[τ] at F[Y_w] θ̂, the estimate's static torque), and rows are not valid
-// for `settle` / λ seconds while that start-up transient decays.
+// At the first sample, and after a pause longer than 2.5 times the last interval, the filters
+// restart at the current values (F[τ] at F[Y_w] θ̂, the estimate's static torque), and rows are not
+// valid for `settle` / λ seconds while that start-up transient decays.
 #pragma once
 
 #include "passivearm/model.hpp"
@@ -22,7 +22,8 @@
 
 namespace passivearm::adaptive {
 
-using ParamMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxParams, kMaxParams>;
+using ParamMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxParams, kMaxParams>;
 
 class FilteredRegression {
  public:

@@ -16,8 +16,8 @@ class GradientEstimator final : public Estimator {
     double excitation_threshold = 0.01;  // N m, the gate
     void Validate(double sample_time) const;
   };
-  GradientEstimator(const ParamVector& start, const ParameterBounds& bounds,
-                    const Options& options, double sample_time);
+  GradientEstimator(const ParamVector& start, const ParameterBounds& bounds, const Options& options,
+                    double sample_time);
   double covariance_trace() const override { return options_.gain * p_; }
 
  private:

@@ -16,14 +16,14 @@ namespace passivearm::adaptive {
 class RecursiveLeastSquares final : public Estimator {
  public:
   struct Options {
-    double forgetting = 0.998;         // f per update: memory about T / (1 - f) = 1 s at 2 ms
+    double forgetting = 0.998;  // f per update: memory about T / (1 - f) = 1 s at 2 ms
     // P0 = this · I on the normalised entries: a weak prior (σ ≈ 300 scales), so that weakly
     // excited combinations are still learnt from exact data (a strong prior would hold them).
     double initial_covariance = 1e5;
-    double max_trace = 0.0;            // 0: the initial trace
-    double min_trace = 1e-6;           // per parameter, times p
+    double max_trace = 0.0;              // 0: the initial trace
+    double min_trace = 1e-6;             // per parameter, times p
     double excitation_threshold = 0.01;  // N m, the gate
-    void Validate() const;             // throws InvalidInput naming the field
+    void Validate() const;               // throws InvalidInput naming the field
   };
   RecursiveLeastSquares(const ParamVector& start, const ParameterBounds& bounds,
                         const Options& options);

@@ -1,10 +1,10 @@
 // The digital control loop that joins plant, sensors, controller, actuator and recording.
 //
-// At every sample t_k = k T (k = 0..N-1, N = round(duration / T) + 1; see `jitter`): timed plant events take
-// effect, the brake schedule is applied, the sensors sample the plant, the law for the current
-// brake phase computes a torque, the actuator shapes it (after an optional one-sample delay:
-// the torque computed at t_k then acts over [t_{k+1}, t_{k+2})), the sample is recorded, and the
-// plant is integrated to t_{k+1} with that torque held.
+// At every sample t_k = k T (k = 0..N-1, N = round(duration / T) + 1; see `jitter`): timed plant
+// events take effect, the brake schedule is applied, the sensors sample the plant, the law for the
+// current brake phase computes a torque, the actuator shapes it (after an optional one-sample
+// delay: the torque computed at t_k then acts over [t_{k+1}, t_{k+2})), the sample is recorded, and
+// the plant is integrated to t_{k+1} with that torque held.
 //
 // While every passive joint is braked the brake-engaged law runs, otherwise the released law;
 // at a switch the new law starts from the old law's integral (bumpless hand-over).
@@ -35,8 +35,8 @@ struct LoopOptions {
   // that is not exactly periodic (the torque is held to the next actual sample). Below T / 2.
   // Drawn from its own stream, so the noise of a run does not change when jitter is switched on.
   double jitter = 0.0;
-  std::uint64_t seed = 1;         // of sensor and actuator noise
-  void Validate() const;          // throws InvalidInput naming the field
+  std::uint64_t seed = 1;  // of sensor and actuator noise
+  void Validate() const;   // throws InvalidInput naming the field
   int num_samples() const;
 };
 

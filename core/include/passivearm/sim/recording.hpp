@@ -36,7 +36,7 @@ struct Recording {
   std::vector<std::string> adaptation_names;
   RowMatrix adaptation_estimate;
   Eigen::VectorXd adaptation_trace, adaptation_excitation;
-  Eigen::VectorXd adaptation_truth;   // the plant's values after its last event
+  Eigen::VectorXd adaptation_truth;    // the plant's values after its last event
   double adaptation_truth_from = 0.0;  // s, that event's time
 
   void Allocate(int samples, int n, int r);

@@ -19,10 +19,10 @@
 namespace passivearm::experiments {
 
 struct CsvColumn {
-  std::string column;  // header name in the CSV
-  std::string unit;    // as written in the map
-  double scale = 1.0;  // SI per CSV unit (including gear ratio and torque constant)
-  double sign = 1.0;   // +1 or -1
+  std::string column;   // header name in the CSV
+  std::string unit;     // as written in the map
+  double scale = 1.0;   // SI per CSV unit (including gear ratio and torque constant)
+  double sign = 1.0;    // +1 or -1
   double offset = 0.0;  // SI, added after scaling
   double ToSI(double v) const { return sign * v * scale + offset; }
   double FromSI(double si) const { return (si - offset) / (sign * scale); }
@@ -31,12 +31,12 @@ struct CsvColumn {
 struct CsvJoint {
   std::string name;  // label (default "q<i>")
   bool active = true;
-  CsvColumn position;                                  // required
-  std::optional<CsvColumn> velocity;                   // measured velocity
-  std::optional<CsvColumn> torque;                     // commanded (required on active joints)
-  std::optional<CsvColumn> measured_torque;            // e.g. from a torque sensor
-  std::optional<std::string> brake_column;             // passive joints; absent: released
-  double brake_engaged_value = 1.0;                    // cell value meaning "engaged"
+  CsvColumn position;                        // required
+  std::optional<CsvColumn> velocity;         // measured velocity
+  std::optional<CsvColumn> torque;           // commanded (required on active joints)
+  std::optional<CsvColumn> measured_torque;  // e.g. from a torque sensor
+  std::optional<std::string> brake_column;   // passive joints; absent: released
+  double brake_engaged_value = 1.0;          // cell value meaning "engaged"
 };
 
 struct CsvMap {

@@ -24,9 +24,9 @@ struct FitCommand {
   bool torque_offset = false;          // fit a constant torque offset per active joint
   bool estimate_delay = false;         // estimate the torque-to-position delay
   std::string encoder_offset;          // joints whose encoder offset is estimated ("q1,q2")
-  std::vector<double> gear_ratio;      // per joint: also report J_M / N² (motor-side rotor inertia)
-  std::vector<std::string> validate;   // held-back logs: torque prediction on them
-  double holdout = 0.0;                // hold back this final share of every fitted log
+  std::vector<double> gear_ratio;     // per joint: also report J_M / N² (motor-side rotor inertia)
+  std::vector<std::string> validate;  // held-back logs: torque prediction on them
+  double holdout = 0.0;               // hold back this final share of every fitted log
   bool overwrite = false;
 };
 

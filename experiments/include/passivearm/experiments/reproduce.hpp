@@ -12,7 +12,7 @@ struct ReproduceOptions {
   std::string configs_dir;  // empty: the shipped experiments/configs
   bool plots = true;        // call the plotting script (Debian's /usr/bin/python3)
   bool overwrite = false;
-  int repetitions = 100;  // point-to-point repeatability runs
+  int repetitions = 100;        // point-to-point repeatability runs
   int robustness_samples = 10;  // Monte Carlo runs per cell of the robustness table
 };
 

@@ -23,7 +23,7 @@ struct ResultAttributes {
   std::string status = "ok";
   std::string message;
   std::string integrator;
-  std::string warnings;  // newline-separated, from the prediction
+  std::string warnings;                      // newline-separated, from the prediction
   std::map<std::string, std::string> extra;  // further root attributes (e.g. a sweep's config_hash)
 };
 

@@ -46,7 +46,7 @@ struct SweepAxis {
 // A reported value of the paper for the runs whose labels match `where`.
 struct PaperValue {
   std::map<std::string, std::string> where;  // axis name -> label
-  std::string metric;                        // summary metric column, e.g. steady_state_error_measured[y]
+  std::string metric;  // summary metric column, e.g. steady_state_error_measured[y]
   double value = 0.0;
 };
 
@@ -56,8 +56,8 @@ struct SweepSpec {
   std::string base_dir;  // for relative paths in the base config
   YAML::Node base;       // the base experiment config
   std::vector<SweepAxis> axes;
-  int samples = 1;             // runs per grid point (Monte Carlo)
-  std::uint64_t seed = 1;      // of the random draws
+  int samples = 1;         // runs per grid point (Monte Carlo)
+  std::uint64_t seed = 1;  // of the random draws
   std::vector<PaperValue> paper;
 };
 
@@ -70,7 +70,7 @@ struct SweepRun {
   std::vector<std::string> labels;  // per axis: the option's label or the drawn value
   std::vector<double> values;       // per axis: the numeric value (NaN if not a number)
   int sample = 0;
-  std::string config;  // the run's config as YAML text (before validation)
+  std::string config;                   // the run's config as YAML text (before validation)
   std::map<std::string, double> paper;  // metric -> the paper's value, where one applies
 };
 
@@ -86,14 +86,14 @@ struct SweepRowResult {
   SweepRun run;
   std::string status = "not run", message;
   std::map<std::string, double> metrics;  // MetricColumns
-  bool skipped = false;  // resumed: the file was complete and current
+  bool skipped = false;                   // resumed: the file was complete and current
   double wall_seconds = 0.0;
 };
 
 struct SweepOptions {
-  int jobs = 0;               // worker threads (0: all cores)
+  int jobs = 0;  // worker threads (0: all cores)
   std::string output_dir = "out/sweep";
-  bool progress = true;       // a progress bar on stderr (when it is a terminal)
+  bool progress = true;  // a progress bar on stderr (when it is a terminal)
   void Validate() const;
 };
 

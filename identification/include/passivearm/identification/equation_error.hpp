@@ -38,7 +38,7 @@ struct EquationErrorOptions {
   bool weighted = true;                                     // weighted least squares
   bool passive_rows = true;                                 // use the zero-torque rows
   FilterOptions filter;
-  int max_lag = 200;  // samples, for the residual autocorrelation behind the std inflation
+  int max_lag = 200;           // samples, for the residual autocorrelation behind the std inflation
   bool torque_offset = false;  // a constant torque offset per active joint ("tau0_<joint>")
   // Known corrections; with the estimate_* options, the starting point of their estimate.
   SignalCorrections corrections;

@@ -22,7 +22,6 @@ struct IdentificationLog {
 
 // The samples before and from time t (for holding back a log's final share for validation).
 // Both parts are named "<name> [before|from] t".
-std::pair<IdentificationLog, IdentificationLog> SplitAtTime(const IdentificationLog& log,
-                                                            double t);
+std::pair<IdentificationLog, IdentificationLog> SplitAtTime(const IdentificationLog& log, double t);
 
 }  // namespace passivearm::identification

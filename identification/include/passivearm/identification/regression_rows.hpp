@@ -40,9 +40,9 @@
 namespace passivearm::identification {
 
 struct FilterOptions {
-  double cutoff = 8.0;  // Hz, low-pass cut-off
-  int edge = -1;        // samples dropped at segment ends; -1: 10 / (2π cutoff T)
-  int decimate = 1;     // keep every k-th row (1: all)
+  double cutoff = 8.0;   // Hz, low-pass cut-off
+  int edge = -1;         // samples dropped at segment ends; -1: 10 / (2π cutoff T)
+  int decimate = 1;      // keep every k-th row (1: all)
   double max_gap = 3.0;  // an interval longer than this many median intervals splits the log
   // Samples within this many samples of a velocity reversal of a joint are marked (see
   // RegressionSample::near_reversal); -1: 6 / (2π cutoff T), about the filter's smearing.
