@@ -52,14 +52,7 @@ std::vector<AdaptiveRow> RunAdaptiveStudy(const std::string& configs_dir,
       for (int k = 0; k < N; ++k)
         row.stray = std::max(row.stray, std::abs(rec.p(k, x) - reference_run.p(k, x)));
       if (v == "adaptive") {
-        ResultAttributes attr;
-        attr.config = EmitExperiment(c);
-        attr.version = Version();
-        attr.seed = c.seed;
-        attr.status = lr.status;
-        attr.message = lr.message;
-        attr.integrator = c.plant.integrator;
-        WriteResult((fs::path(output_dir) / (name + ".h5")).string(), rec, m, attr, overwrite);
+        WriteResult((fs::path(output_dir) / (name + ".h5")).string(), rec, m, ResultAttributesOf(c, lr), overwrite);
       }
       block.push_back(row);
     }

@@ -16,6 +16,17 @@ namespace passivearm::experiments {
 
 const char* Version() { return PASSIVEARM_VERSION; }
 
+ResultAttributes ResultAttributesOf(const ExperimentConfig& config, const LoopResult& result) {
+  ResultAttributes attr;
+  attr.config = EmitExperiment(config);
+  attr.version = Version();
+  attr.seed = config.seed;
+  attr.status = result.status;
+  attr.message = result.message;
+  attr.integrator = config.plant.integrator;
+  return attr;
+}
+
 RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
                         const RunOptions& options) {
   RunReport report;
@@ -38,13 +49,7 @@ RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
   report.samples = result.samples;
   report.metrics = ComputeMetrics(rec, experiment.controlled(), experiment.compensating(),
                                   config.metrics.final_window, config.metrics.settling_band);
-  ResultAttributes attr;
-  attr.config = EmitExperiment(config);
-  attr.version = Version();
-  attr.seed = config.seed;
-  attr.status = result.status;
-  attr.message = result.message;
-  attr.integrator = config.plant.integrator;
+  ResultAttributes attr = ResultAttributesOf(config, result);
   for (const auto& w : report.warnings) attr.warnings += (attr.warnings.empty() ? "" : "\n") + w;
   WriteResult(report.output_path, rec, report.metrics, attr, options.overwrite);
   return report;

@@ -159,6 +159,7 @@ struct Finished {
   Recording rec;
   Metrics metrics;
   ExperimentConfig cfg;
+  LoopResult loop;
   bool write = false;
 };
 
@@ -182,7 +183,8 @@ Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const
       return f;
     }
     Experiment e(lc.config, lc.source);
-    const LoopResult lr = e.Run(f.rec);
+    f.loop = e.Run(f.rec);
+    const LoopResult& lr = f.loop;
     f.metrics = ComputeMetrics(f.rec, e.controlled(), e.compensating(),
                                lc.config.metrics.final_window, lc.config.metrics.settling_band);
     f.row.status = lr.status;
@@ -202,13 +204,7 @@ Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const
 void WriteFinished(Finished& f) {
   if (!f.write) return;
   try {
-    ResultAttributes attr;
-    attr.config = f.config;
-    attr.version = Version();
-    attr.seed = f.cfg.seed;
-    attr.status = f.row.status;
-    attr.message = f.row.message;
-    attr.integrator = f.cfg.plant.integrator;
+    ResultAttributes attr = ResultAttributesOf(f.cfg, f.loop);
     attr.extra["config_hash"] = f.hash;
     attr.extra["sweep_metrics"] = EncodeMetrics(f.row.metrics);
     WriteResult(f.path, f.rec, f.metrics, attr, /*overwrite=*/true);
@@ -244,6 +240,16 @@ class Progress {
   bool show_;
   Clock::time_point start_;
 };
+
+SweepSummary EmptySummary(const SweepSpec& spec, size_t runs) {
+  SweepSummary summary;
+  for (const SweepAxis& a : spec.axes) {
+    summary.axis_names.push_back(a.name);
+    summary.axis_random.push_back(a.random);
+  }
+  summary.rows.resize(runs);
+  return summary;
+}
 
 }  // namespace
 
@@ -460,12 +466,7 @@ SweepSummary RunSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
   const int jobs = options.jobs > 0
                        ? options.jobs
                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  SweepSummary summary;
-  for (const SweepAxis& a : spec.axes) {
-    summary.axis_names.push_back(a.name);
-    summary.axis_random.push_back(a.random);
-  }
-  summary.rows.resize(runs.size());
+  SweepSummary summary = EmptySummary(spec, runs.size());
   const auto start = Clock::now();
   std::atomic<size_t> next{0};
   std::mutex mutex;
@@ -699,12 +700,7 @@ SweepSummary RunSweepMpi(const SweepSpec& spec, const std::vector<SweepRun>& run
     return {};
   }
   // Rank 0 hands out run indices in order and collects the rows.
-  SweepSummary summary;
-  for (const SweepAxis& a : spec.axes) {
-    summary.axis_names.push_back(a.name);
-    summary.axis_random.push_back(a.random);
-  }
-  summary.rows.resize(runs.size());
+  SweepSummary summary = EmptySummary(spec, runs.size());
   const auto start = Clock::now();
   Progress progress(spec.name, runs.size(), options.progress);
   long next = 0;

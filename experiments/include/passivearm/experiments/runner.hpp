@@ -7,7 +7,9 @@
 
 #include "passivearm/experiments/config.hpp"
 #include "passivearm/experiments/metrics.hpp"
+#include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/yaml_reader.hpp"
+#include "passivearm/sim/digital_loop.hpp"
 
 namespace passivearm::experiments {
 
@@ -34,6 +36,10 @@ const char* Version();
 // Bad input (config, or an existing output without overwrite) throws InvalidInput/ConfigError
 // before anything is written. A run that stops early still writes its file (status says why).
 RunReport RunExperimentFile(const std::string& config_path, const RunOptions& options);
+// The root attributes of a run's result file: its resolved config, version, seed, integrator
+// and the loop's status and message.
+ResultAttributes ResultAttributesOf(const ExperimentConfig& config, const LoopResult& result);
+
 RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
                         const RunOptions& options);
 
