@@ -52,7 +52,8 @@ std::vector<AdaptiveRow> RunAdaptiveStudy(const std::string& configs_dir,
       for (int k = 0; k < N; ++k)
         row.stray = std::max(row.stray, std::abs(rec.p(k, x) - reference_run.p(k, x)));
       if (v == "adaptive") {
-        WriteResult((fs::path(output_dir) / (name + ".h5")).string(), rec, m, ResultAttributesOf(c, lr), overwrite);
+        WriteResult((fs::path(output_dir) / (name + ".h5")).string(), rec, m,
+                    ResultAttributesOf(c, lr), overwrite);
       }
       block.push_back(row);
     }

@@ -129,8 +129,10 @@ CsvMap LoadCsvMap(const std::string& path) {
     if (j.Has("torque")) cj.torque = ReadColumn(j.GetMap("torque"), "torque", "N m");
     if (j.Has("measured_torque"))
       cj.measured_torque = ReadColumn(j.GetMap("measured_torque"), "torque", "N m");
-    if (cj.active && !cj.torque)
-      j.Fail("torque", "expected the commanded torque column of an active joint, got none");
+    if (cj.active && !cj.torque && !cj.measured_torque)
+      j.Fail("torque",
+             "expected the commanded torque (or a measured_torque) column of an active joint, "
+             "got neither");
     if (!cj.active && cj.torque)
       j.Fail("torque", "expected no commanded torque on a passive joint, got one");
     if (j.Has("brake")) {
@@ -253,8 +255,10 @@ ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) 
         const CsvJoint& j = map.joints[i];
         q[i].push_back(v[w++]);
         if (j.velocity) qd[i].push_back(v[w++]);
-        tau[i].push_back(j.torque ? v[w++] : 0.0);
+        const double commanded = j.torque ? v[w++] : NAN;
         if (j.measured_torque) mtau[i].push_back(v[w++]);
+        // Without a commanded column the measured torque stands in for it (what acted).
+        tau[i].push_back(j.torque ? commanded : (j.measured_torque ? mtau[i].back() : 0.0));
         std::uint8_t b = 0;
         if (brake_index[i] >= 0) {
           b = number(brake_index[i], "joints[" + std::to_string(i) + "].brake") ==

@@ -1,6 +1,8 @@
 // The adaptive law in closed loop on the simulated arm.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "passivearm/adaptive/adaptive_controller.hpp"
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
@@ -66,6 +68,27 @@ TEST(AdaptiveControl, PersistentExcitationReachesTheTruthWithin1PercentIn5Second
       EXPECT_LT(last, 0.9 * first);
     }
   }
+}
+
+TEST(AdaptiveControl, JointSpaceLawAdaptsToo) {
+  // The joint-space law (eq. 6) on ψ = q2 following a smooth oscillation, model 30% off.
+  ExperimentConfig c = Config("adaptive_param_error");
+  c.controller.type = "joint_space";
+  c.controller.controlled = {"q2"};
+  c.reference[0] = experiments::ProfileConfig{};
+  c.reference[0].type = "sinusoid";
+  c.reference[0].amplitude = 0.1;
+  c.reference[0].frequency = 0.5;
+  const Recording rec = Simulate(c);
+  EXPECT_LT(Error(rec, rec.size - 1), 0.01);
+  ExperimentConfig fixed = c;
+  fixed.controller.adaptation = experiments::AdaptationConfig{};
+  const Recording f = Simulate(fixed);
+  // The adaptive law tracks ψ better than the fixed wrong model.
+  auto rms = [](const Recording& r) {
+    return std::sqrt((r.ref_p.col(0) - r.p.col(1)).squaredNorm() / r.size);
+  };
+  EXPECT_LT(rms(rec), rms(f));
 }
 
 TEST(AdaptiveControl, TipLoadFromTheStartIsLearnt) {

@@ -99,6 +99,15 @@ joints:
   EXPECT_NEAR((*im.log.measured_qd)(1, 0), -M_PI / 2, 1e-15);
   EXPECT_NEAR(im.log.tau(0, 0), 2 * 0.1 * 50, 1e-12);
   EXPECT_NEAR((*im.measured_tau)(1, 0), 0.75, 1e-15);
+  // A logger with only a torque sensor: the measured torque stands in for the commanded one.
+  const std::string sensor_map = Write("sensor_map.yaml", R"(time: {column: t}
+joints:
+  - {position: {column: q}, measured_torque: {column: m, unit: mN m}}
+)");
+  const ImportedLog sensed =
+      ImportCsv({Write("sensor.csv", "t,q,m\n0,0,100\n1,0,200\n")}, LoadCsvMap(sensor_map));
+  EXPECT_NEAR(sensed.log.tau(1, 0), 0.2, 1e-15);
+  EXPECT_NEAR((*sensed.measured_tau)(1, 0), 0.2, 1e-15);
 }
 
 TEST(CsvImport, OutputRecordsSourcesChecksumsAndMapAndReadsAsALog) {
@@ -180,7 +189,7 @@ TEST(CsvImport, BadMapsNameTheLineAndKey) {
     }
   };
   expect("time: {column: t}\njoints:\n  - {position: {column: q1}}\n",
-         "bad_map.yaml:3: joints[0].torque: expected the commanded torque column");
+         "bad_map.yaml:3: joints[0].torque: expected the commanded torque (or a measured_torque)");
   expect(
       "time: {column: t, unit: hours}\njoints:\n  - {position: {column: q}, torque: {column: u}}\n",
       "time.unit");

@@ -31,9 +31,11 @@ struct CsvColumn {
 struct CsvJoint {
   std::string name;  // label (default "q<i>")
   bool active = true;
-  CsvColumn position;                        // required
-  std::optional<CsvColumn> velocity;         // measured velocity
-  std::optional<CsvColumn> torque;           // commanded (required on active joints)
+  CsvColumn position;                 // required
+  std::optional<CsvColumn> velocity;  // measured velocity
+  // Commanded torque; on an active joint this or measured_torque is required. With only a
+  // measured torque, it is also written as /control/tau (the torque that acted).
+  std::optional<CsvColumn> torque;
   std::optional<CsvColumn> measured_torque;  // e.g. from a torque sensor
   std::optional<std::string> brake_column;   // passive joints; absent: released
   double brake_engaged_value = 1.0;          // cell value meaning "engaged"
