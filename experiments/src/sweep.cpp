@@ -653,12 +653,21 @@ void SendText(const std::string& text, int dest, int tag) {
 
 }  // namespace
 
-bool MpiInit(int* argc, char*** argv) {
-#ifdef PASSIVEARM_WITH_MPI
-  // Only under a launcher (mpirun sets these); a plain start stays a plain process.
+namespace {
+
+// Ranks the launcher started (mpirun sets these), 1 without one.
+int LauncherRanks() {
   const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
   if (!size) size = std::getenv("PMI_SIZE");
-  if (!size || std::atoi(size) < 2) return false;
+  return size ? std::max(1, std::atoi(size)) : 1;
+}
+
+}  // namespace
+
+bool MpiInit(int* argc, char*** argv) {
+#ifdef PASSIVEARM_WITH_MPI
+  // Only under a launcher; a plain start stays a plain process.
+  if (LauncherRanks() < 2) return false;
   MPI_Init(argc, argv);
   return true;
 #else
@@ -744,6 +753,12 @@ SweepSummary RunSweepMpi(const SweepSpec& spec, const std::vector<SweepRun>& run
 }
 
 int RunSweepCommand(const SweepCommand& cmd) {
+  if (!cmd.mpi && LauncherRanks() >= 2) {
+    // Every rank would run the whole sweep into the same folder.
+    throw InvalidInput("mpirun",
+                       "expected a passivearm built with MPI (PASSIVEARM_WITH_MPI) under "
+                       "mpirun, got one without: run it without mpirun (-j N for threads)");
+  }
   const SweepSpec spec = LoadSweepFile(cmd.file);
   const std::vector<SweepRun> runs = ExpandSweep(spec);
   SweepOptions o;
