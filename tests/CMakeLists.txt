@@ -122,3 +122,9 @@ if(PASSIVEARM_WITH_MPI)
     -DMPIRUN=${PASSIVEARM_MPIRUN} -DSWEEP=${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml
     -DWORK=${CLI_WORK}/sweep_mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.cmake)
 endif()
+add_test(NAME cli.fit_validate COMMAND ${PA} fit ${CLI_WORK}/fit/excite_ideal.h5
+                                        --model ${PROJECT_SOURCE_DIR}/experiments/configs/excite_ideal.yaml
+                                        --params m2,D1,JM --validate ${CLI_WORK}/fit/excite_ideal.h5
+                                        -o ${CLI_WORK}/fit/validated --overwrite)
+set_tests_properties(cli.fit_validate PROPERTIES DEPENDS cli.fit_log
+                     PASS_REGULAR_EXPRESSION "validation on held-back data.*tau1")
