@@ -6,7 +6,9 @@ execute_process(COMMAND ${PA} sweep ${SWEEP} -j 1 -o ${WORK}/serial RESULT_VARIA
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "serial sweep failed (${rc}):\n${out}\n${err}")
 endif()
-# OpenMPI refuses root unless told; --oversubscribe allows 2 ranks on any core count.
+# OpenMPI refuses root unless told; --oversubscribe allows 2 ranks on any core count; in
+# containers the shared-memory transport's single-copy mechanism (CMA) is often not permitted.
+set(ENV{OMPI_MCA_btl_vader_single_copy_mechanism} none)
 execute_process(COMMAND ${MPIRUN} --allow-run-as-root --oversubscribe -np 2
                         ${PA} sweep ${SWEEP} -o ${WORK}/mpi
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
