@@ -22,6 +22,17 @@ void RequireNonNegative(YamlMap& m, const std::string& key, double v) {
   }
 }
 
+// Reads `key` into `field` (keeping it as the default) and checks its range.
+void ReadPositive(YamlMap& m, const std::string& key, double& field) {
+  field = m.GetDouble(key, field);
+  RequirePositive(m, key, field);
+}
+
+void ReadNonNegative(YamlMap& m, const std::string& key, double& field) {
+  field = m.GetDouble(key, field);
+  RequireNonNegative(m, key, field);
+}
+
 void ReadChainFields(YamlMap& m, ChainDescription& chain) {
   if (m.Has("links") || m.Has("joints")) {
     std::vector<YamlMap> links = m.GetMapList("links");
@@ -62,8 +73,7 @@ void ReadChainFields(YamlMap& m, ChainDescription& chain) {
       chain.joints.push_back(d);
     }
   }
-  chain.tip_mass = m.GetDouble("tip_mass", chain.tip_mass);
-  RequireNonNegative(m, "tip_mass", chain.tip_mass);
+  ReadNonNegative(m, "tip_mass", chain.tip_mass);
   const std::vector<double> g = m.GetDoubles("gravity", {chain.gravity.x(), chain.gravity.y()});
   if (g.size() != 2)
     m.Fail("gravity", "expected [gx, gy], got " + std::to_string(g.size()) + " numbers");
@@ -98,16 +108,13 @@ ProfileConfig ReadProfile(YamlMap& m) {
     if (!m.Has("goal")) m.Fail("goal", "expected the goal value, got nothing");
     p.goal = m.GetDouble("goal", 0.0);
     p.time = m.GetDouble("time", 0.0);
-    p.max_velocity = m.GetDouble("max_velocity", p.max_velocity);
-    RequirePositive(m, "max_velocity", p.max_velocity);
-    p.max_acceleration = m.GetDouble("max_acceleration", p.max_acceleration);
-    RequirePositive(m, "max_acceleration", p.max_acceleration);
+    ReadPositive(m, "max_velocity", p.max_velocity);
+    ReadPositive(m, "max_acceleration", p.max_acceleration);
   } else if (p.type == "sinusoid") {
     p.start = start_value("start");
     if (!m.Has("amplitude")) m.Fail("amplitude", "expected the amplitude, got nothing");
     p.amplitude = m.GetDouble("amplitude", 0.0);
-    p.frequency = m.GetDouble("frequency", p.frequency);
-    RequirePositive(m, "frequency", p.frequency);
+    ReadPositive(m, "frequency", p.frequency);
     p.time = m.GetDouble("time", 0.0);
   } else if (p.type == "polynomial") {
     p.start = start_value("start");
@@ -199,17 +206,13 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   YamlMap plant = m.GetMap("plant");
   c.plant.integrator = plant.GetChoice("integrator", c.plant.integrator,
                                        {"cvode_adams", "cvode_bdf", "arkode_erk", "rk4"});
-  c.plant.rtol = plant.GetDouble("rtol", c.plant.rtol);
-  RequirePositive(plant, "rtol", c.plant.rtol);
-  c.plant.atol = plant.GetDouble("atol", c.plant.atol);
-  RequirePositive(plant, "atol", c.plant.atol);
+  ReadPositive(plant, "rtol", c.plant.rtol);
+  ReadPositive(plant, "atol", c.plant.atol);
   c.plant.fixed_step = plant.GetDouble("fixed_step", 0.0);
   RequireNonNegative(plant, "fixed_step", c.plant.fixed_step);
-  c.plant.initial_step = plant.GetDouble("initial_step", c.plant.initial_step);
-  RequireNonNegative(plant, "initial_step", c.plant.initial_step);
+  ReadNonNegative(plant, "initial_step", c.plant.initial_step);
   c.plant.brake_engage = plant.GetChoice("brake_engage", "lock", {"lock", "torque"});
-  c.plant.brake_torque = plant.GetDouble("brake_torque", c.plant.brake_torque);
-  RequirePositive(plant, "brake_torque", c.plant.brake_torque);
+  ReadPositive(plant, "brake_torque", c.plant.brake_torque);
   c.plant.track_energy = plant.GetBool("track_energy", false);
   c.plant.tip_mass = plant.GetDouble("tip_mass", 0.0);
   RequireNonNegative(plant, "tip_mass", c.plant.tip_mass);
@@ -267,8 +270,7 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   c.controller.alternate = ctrl.GetStrings("alternate", {});
   c.controller.act_threshold = ctrl.GetDouble("act_threshold", c.controller.act_threshold);
   c.controller.return_threshold = ctrl.GetDouble("return_threshold", c.controller.return_threshold);
-  c.controller.replan_time = ctrl.GetDouble("replan_time", c.controller.replan_time);
-  RequirePositive(ctrl, "replan_time", c.controller.replan_time);
+  ReadPositive(ctrl, "replan_time", c.controller.replan_time);
   c.controller.predict = ctrl.GetBool("predict", true);
   if (ctrl.Has("adaptation")) {
     if (ptp) ctrl.Fail("adaptation", "expected no adaptation for point_to_point control");
@@ -279,25 +281,17 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
     ad.parameters = a.GetStrings("parameters", {});
     if (ad.parameters.empty())
       a.Fail("parameters", "expected the adapted entries (e.g. [m2, JM1, D1]), got none");
-    ad.filter_bandwidth = a.GetDouble("filter_bandwidth", ad.filter_bandwidth);
-    RequirePositive(a, "filter_bandwidth", ad.filter_bandwidth);
-    ad.settle = a.GetDouble("settle", ad.settle);
-    RequireNonNegative(a, "settle", ad.settle);
+    ReadPositive(a, "filter_bandwidth", ad.filter_bandwidth);
+    ReadNonNegative(a, "settle", ad.settle);
     ad.forgetting = a.GetDouble("forgetting", ad.forgetting);
     if (!(ad.forgetting > 0.0 && ad.forgetting <= 1.0))
       a.Fail("forgetting", "expected a factor in (0, 1], got " + std::to_string(ad.forgetting));
-    ad.initial_covariance = a.GetDouble("initial_covariance", ad.initial_covariance);
-    RequirePositive(a, "initial_covariance", ad.initial_covariance);
-    ad.max_trace = a.GetDouble("max_trace", ad.max_trace);
-    RequireNonNegative(a, "max_trace", ad.max_trace);
-    ad.min_trace = a.GetDouble("min_trace", ad.min_trace);
-    RequireNonNegative(a, "min_trace", ad.min_trace);
-    ad.gain = a.GetDouble("gain", ad.gain);
-    RequirePositive(a, "gain", ad.gain);
-    ad.normalization = a.GetDouble("normalization", ad.normalization);
-    RequirePositive(a, "normalization", ad.normalization);
-    ad.excitation_threshold = a.GetDouble("excitation_threshold", ad.excitation_threshold);
-    RequireNonNegative(a, "excitation_threshold", ad.excitation_threshold);
+    ReadPositive(a, "initial_covariance", ad.initial_covariance);
+    ReadNonNegative(a, "max_trace", ad.max_trace);
+    ReadNonNegative(a, "min_trace", ad.min_trace);
+    ReadPositive(a, "gain", ad.gain);
+    ReadPositive(a, "normalization", ad.normalization);
+    ReadNonNegative(a, "excitation_threshold", ad.excitation_threshold);
     ad.passive_rows = a.GetBool("passive_rows", true);
     for (const char* which : {"lower", "upper"}) {
       YamlMap b = a.GetMap(which);
@@ -328,14 +322,10 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
       ctrl.Fail("goal_tip",
                 "expected [x, y], got " + std::to_string(p.goal_tip.size()) + " numbers");
     }
-    p.accelerate_time = ctrl.GetDouble("accelerate_time", p.accelerate_time);
-    RequirePositive(ctrl, "accelerate_time", p.accelerate_time);
-    p.start_velocity = ctrl.GetDouble("start_velocity", p.start_velocity);
-    RequireNonNegative(ctrl, "start_velocity", p.start_velocity);
-    p.passive_time = ctrl.GetDouble("passive_time", p.passive_time);
-    RequirePositive(ctrl, "passive_time", p.passive_time);
-    p.active_time = ctrl.GetDouble("active_time", p.active_time);
-    RequirePositive(ctrl, "active_time", p.active_time);
+    ReadPositive(ctrl, "accelerate_time", p.accelerate_time);
+    ReadNonNegative(ctrl, "start_velocity", p.start_velocity);
+    ReadPositive(ctrl, "passive_time", p.passive_time);
+    ReadPositive(ctrl, "active_time", p.active_time);
     p.sequential = ctrl.GetBool("sequential", false);
     p.settle_fraction = ctrl.GetDouble("settle_fraction", p.settle_fraction);
     if (!(p.settle_fraction >= 0.0 && p.settle_fraction < 1.0)) {
