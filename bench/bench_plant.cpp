@@ -11,13 +11,14 @@ namespace passivearm::experiments {
 namespace {
 
 void RunFig5a(benchmark::State& state, const char* integrator, double rtol, double atol,
-              double fixed_step) {
+              double fixed_step, const char* restart = "continued") {
   LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/fig5a_ideal.yaml");
   lc.config.duration = 10.0;
   lc.config.plant.integrator = integrator;
   lc.config.plant.rtol = rtol;
   lc.config.plant.atol = atol;
   lc.config.plant.fixed_step = fixed_step;
+  lc.config.plant.restart = restart;
   for (auto _ : state) {
     state.PauseTiming();
     Experiment experiment(lc.config, lc.source);
@@ -32,6 +33,9 @@ void RunFig5a(benchmark::State& state, const char* integrator, double rtol, doub
 }
 
 void BM_Fig5a10s_CvodeAdams(benchmark::State& s) { RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0); }
+void BM_Fig5a10s_CvodeAdamsColdRestarts(benchmark::State& s) {
+  RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0, "cold");
+}
 void BM_Fig5a10s_CvodeBdf(benchmark::State& s) { RunFig5a(s, "cvode_bdf", 1e-12, 1e-14, 0.0); }
 void BM_Fig5a10s_ArkodeErkFixed2ms(benchmark::State& s) {
   RunFig5a(s, "arkode_erk", 1e-6, 1e-8, 0.002);
@@ -42,6 +46,7 @@ void BM_Fig5a10s_ArkodeErkAdaptive(benchmark::State& s) {
 }
 
 BENCHMARK(BM_Fig5a10s_CvodeAdams)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5a10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeBdf)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ArkodeErkFixed2ms)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ArkodeErkAdaptive)->Unit(benchmark::kMillisecond);

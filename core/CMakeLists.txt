@@ -23,11 +23,13 @@ add_library(passivearm_core
   src/regressor.cpp
   src/sim/actuator.cpp
   src/sim/brake_schedule.cpp
+  src/sim/deviation_rhs.cpp
   src/sim/digital_loop.cpp
   src/sim/ode_integrator.cpp
   src/sim/plant.cpp
   src/sim/recording.cpp
   src/sim/runge_kutta.cpp
+  src/sim/serial_vector_ops.cpp
   src/sim/sensors.cpp
   src/singularity_guard.cpp
   src/singularity_map.cpp

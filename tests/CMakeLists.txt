@@ -14,8 +14,11 @@ passivearm_test(core_tests
           core/momentum_regressor_test.cpp core/trajectory_test.cpp
   LIBS passivearm::core)
 passivearm_test(core_sim_tests
-  SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp
-  LIBS passivearm::core)
+  SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp core/sim/ode_integrator_test.cpp
+          core/sim/deviation_rhs_test.cpp core/sim/serial_vector_ops_test.cpp
+  LIBS passivearm::core SUNDIALS::nvecserial)
+# serial_vector_ops.hpp is private to core.
+target_include_directories(core_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src/sim)
 passivearm_test(experiments_tests
   SOURCES experiments/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
           experiments/csv_log_test.cpp experiments/sweep_test.cpp

@@ -211,6 +211,7 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   c.plant.fixed_step = plant.GetDouble("fixed_step", 0.0);
   RequireNonNegative(plant, "fixed_step", c.plant.fixed_step);
   ReadNonNegative(plant, "initial_step", c.plant.initial_step);
+  c.plant.restart = plant.GetChoice("restart", c.plant.restart, {"continued", "cold"});
   c.plant.brake_engage = plant.GetChoice("brake_engage", "lock", {"lock", "torque"});
   ReadPositive(plant, "brake_torque", c.plant.brake_torque);
   c.plant.track_energy = plant.GetBool("track_energy", false);
@@ -533,6 +534,7 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   e << YAML::Key << "atol" << YAML::Value << c.plant.atol;
   e << YAML::Key << "fixed_step" << YAML::Value << c.plant.fixed_step;
   e << YAML::Key << "initial_step" << YAML::Value << c.plant.initial_step;
+  e << YAML::Key << "restart" << YAML::Value << c.plant.restart;
   e << YAML::Key << "brake_engage" << YAML::Value << c.plant.brake_engage;
   e << YAML::Key << "brake_torque" << YAML::Value << c.plant.brake_torque;
   e << YAML::Key << "track_energy" << YAML::Value << c.plant.track_energy;

@@ -460,6 +460,7 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
   po.integrator.atol = c.plant.atol;
   po.integrator.fixed_step = c.plant.fixed_step;
   po.integrator.initial_step = c.plant.initial_step;
+  po.integrator.restart = ParseRestartMode(c.plant.restart, "plant.restart");
   po.engage = c.plant.brake_engage == "lock" ? BrakeEngageMode::kInstantLock
                                              : BrakeEngageMode::kFiniteTorque;
   po.brake_torque = c.plant.brake_torque;

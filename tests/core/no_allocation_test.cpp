@@ -1,4 +1,5 @@
-// A control step, the dynamics and the regressor allocate nothing on the heap.
+// A control step, the dynamics, the regressor and a plant interval (with its restart, continued
+// or cold, on the default and explicit paths) allocate nothing on the heap.
 #include <gtest/gtest.h>
 
 #include "alloc_counter.hpp"
@@ -7,6 +8,7 @@
 #include "passivearm/joint_space_controller.hpp"
 #include "passivearm/operational_controller.hpp"
 #include "passivearm/regressor.hpp"
+#include "passivearm/sim/plant.hpp"
 
 namespace passivearm {
 namespace {
@@ -70,6 +72,35 @@ TEST(NoAllocation, JointSpaceBrakeEngagedDynamicsRegressor) {
   const Model other = model.WithTheta(model.theta());
   EXPECT_EQ(testing::AllocationCount() - before, 0u);
   EXPECT_EQ(other.dof(), 2);
+}
+
+// Not cvode_bdf: SUNDIALS' difference-quotient Jacobian (cvLsDenseDQJac) clones a vector
+// header each time it runs, and a restart makes it run.
+TEST(NoAllocation, PlantIntervalWithRestartOnTheExplicitAndAdamsPaths) {
+  const Model model = Model::FromDescription(PaperArm());
+  Vector q(2), u(2);
+  q << -0.6, 1.5;
+  for (IntegratorMethod m :
+       {IntegratorMethod::kCvodeAdams, IntegratorMethod::kArkodeErk, IntegratorMethod::kRk4}) {
+    for (RestartMode r : {RestartMode::kContinued, RestartMode::kCold}) {
+      PlantOptions o;
+      o.integrator.method = m;
+      o.integrator.restart = r;
+      Plant plant(model, o, 0.0, q, Vector::Zero(2), 0);
+      for (int k = 0; k < 3; ++k) {  // the first intervals set the solver up
+        u << 0.1 * k, 0.0;
+        plant.SetTorque(u);
+        ASSERT_TRUE(plant.Advance(0.002 * (k + 1))) << plant.error();
+      }
+      const std::size_t before = testing::AllocationCount();
+      for (int k = 3; k < 50; ++k) {
+        u << 0.1 * k, 0.0;
+        plant.SetTorque(u);  // a new torque: a restart every interval
+        ASSERT_TRUE(plant.Advance(0.002 * (k + 1)));
+      }
+      EXPECT_EQ(testing::AllocationCount() - before, 0u) << ToString(m) << " " << ToString(r);
+    }
+  }
 }
 
 }  // namespace

@@ -154,34 +154,52 @@ TEST(Result, ReaderRejectsAFileWithoutTheRequiredDatasets) {
   EXPECT_THROW(ReadLog("/nonexistent/file.h5"), InvalidInput);
 }
 
-// Max |q - q_ref| over a 10 s Fig. 5a run.
-double StateError(const std::string& integrator, double rtol, double atol, double fixed_step,
-                  const RowMatrix& reference) {
+// A 10 s Fig. 5a run with the given plant integrator settings.
+Recording Fig5a10s(const std::string& integrator, double rtol, double atol, double fixed_step,
+                   const std::string& restart = "continued") {
   LoadedConfig lc = Shipped("fig5a_ideal");
   lc.config.duration = 10.0;
   lc.config.plant.integrator = integrator;
   lc.config.plant.rtol = rtol;
   lc.config.plant.atol = atol;
   lc.config.plant.fixed_step = fixed_step;
-  return (Simulate(lc).state_q - reference).cwiseAbs().maxCoeff();
+  lc.config.plant.restart = restart;
+  return Simulate(lc);
+}
+
+// Max |q - q_ref| over a 10 s Fig. 5a run.
+double StateError(const std::string& integrator, double rtol, double atol, double fixed_step,
+                  const RowMatrix& reference, const std::string& restart = "continued") {
+  return (Fig5a10s(integrator, rtol, atol, fixed_step, restart).state_q - reference)
+      .cwiseAbs()
+      .maxCoeff();
 }
 
 TEST(PlantAccuracy, EveryPathWithin1e8RadOfTheTightReference) {
-  LoadedConfig lc = Shipped("fig5a_ideal");
-  lc.config.duration = 10.0;
-  lc.config.plant.rtol = 1e-12;
-  lc.config.plant.atol = 1e-14;
-  const RowMatrix reference = Simulate(lc).state_q;
+  // The reference is CVODE in its classic set-up: cold restarts at every sample.
+  const RowMatrix reference = Fig5a10s("cvode_adams", 1e-12, 1e-14, 0.0, "cold").state_q;
   const PlantConfig defaults;
+  EXPECT_EQ(defaults.restart, "continued");
   EXPECT_LT(StateError(defaults.integrator, defaults.rtol, defaults.atol, 0.0, reference), 1e-8);
+  EXPECT_LT(StateError(defaults.integrator, defaults.rtol, defaults.atol, 0.0, reference, "cold"),
+            1e-8);
   // The other paths at the settings bench_plant times.
   EXPECT_LT(StateError("rk4", 1e-6, 1e-8, 0.001, reference), 1e-8);
   EXPECT_LT(StateError("arkode_erk", 1e-6, 1e-8, 0.002, reference), 1e-8);
   EXPECT_LT(StateError("cvode_bdf", 1e-12, 1e-14, 0.0, reference), 1e-8);
+  EXPECT_LT(StateError("cvode_bdf", 1e-12, 1e-14, 0.0, reference, "cold"), 1e-8);
   // An independent integrator agrees with the reference too.
   EXPECT_LT(StateError("arkode_erk", 1e-12, 1e-14, 0.0, reference), 1e-8);
-  // And the comparison can fail: loose tolerances do not meet it.
   EXPECT_GT(StateError("cvode_adams", 1e-6, 1e-8, 0.0, reference), 1e-8);
+}
+
+TEST(PlantAccuracy, ContinuedRestartsTakeFewerStepsThanColdOnes) {
+  const PlantConfig d;
+  const IntegratorStats continued = Fig5a10s(d.integrator, d.rtol, d.atol, 0.0).integrator;
+  const IntegratorStats cold = Fig5a10s(d.integrator, d.rtol, d.atol, 0.0, "cold").integrator;
+  EXPECT_EQ(continued.reinits, cold.reinits);  // a restart at every sample either way
+  EXPECT_LT(continued.steps, 0.9 * cold.steps);
+  EXPECT_LT(continued.rhs_evals, 0.8 * cold.rhs_evals);
 }
 
 }  // namespace

@@ -9,11 +9,14 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <sunnonlinsol/sunnonlinsol_newton.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "passivearm/error.hpp"
+#include "passivearm/sim/deviation_rhs.hpp"
 #include "passivearm/sim/runge_kutta.hpp"
+#include "serial_vector_ops.hpp"
 
 namespace passivearm {
 namespace {
@@ -79,6 +82,16 @@ IntegratorMethod ParseIntegratorMethod(const std::string& name, const std::strin
   ThrowExpected(field, "one of cvode_adams, cvode_bdf, arkode_erk, rk4", "'" + name + "'");
 }
 
+const char* ToString(RestartMode mode) {
+  return mode == RestartMode::kContinued ? "continued" : "cold";
+}
+
+RestartMode ParseRestartMode(const std::string& name, const std::string& field) {
+  if (name == "continued") return RestartMode::kContinued;
+  if (name == "cold") return RestartMode::kCold;
+  ThrowExpected(field, "one of continued, cold", "'" + name + "'");
+}
+
 void IntegratorOptions::Validate() const {
   Require(std::isfinite(rtol) && rtol > 0.0 && rtol < 1.0, "rtol", "a tolerance in (0, 1)", rtol);
   Require(std::isfinite(atol) && atol > 0.0, "atol", "a tolerance > 0", atol);
@@ -105,6 +118,15 @@ struct OdeIntegrator::Impl {
   ErkPtr erk;
   std::unique_ptr<RungeKutta4> rk4;
   long rk_steps = 0, rk_rhs = 0;
+  // Continued restarts: CVODE's state is the deviation from `deviation`'s polynomial.
+  std::unique_ptr<DeviationRhs> deviation;
+  VectorPtr abstol, derivative;
+  double coefficients[(DeviationRhs::kMaxDegree + 1) * DeviationRhs::kMaxSize] = {};
+  double last_y[DeviationRhs::kMaxSize] = {};  // the state Advance() last returned
+  bool have_last = false;
+  int fresh_degree = 0;  // coefficients of the polynomial refreshed from CVODE's history
+  bool first_step_pending = false;
+  long slope_rhs = 0;
   bool initialised = false;
   double t = 0.0;
   std::string error;
@@ -132,6 +154,56 @@ struct OdeIntegrator::Impl {
     s.rhs_evals += rhs_evals;
     return s;
   }
+
+  bool Continued() const { return cvode != nullptr && options.restart == RestartMode::kContinued; }
+
+  // Sets the polynomial for a continued restart at (t, y0) and CVODE's state to z = 0. When
+  // y0 is the state the integrator reached, the polynomial continues the previous piece: its
+  // Taylor coefficients at t are the old polynomial's plus CVODE's Nordsieck history of the
+  // deviation, up to the order CVODE last used. A piece that ended at a low order keeps the
+  // old polynomial's higher coefficients for one more piece (they were fresh one piece ago;
+  // without them every other piece starts badly). Else (a jump of the state) the polynomial
+  // starts afresh from y0. Either way its value is y0 and its slope f(t, y0), the new
+  // right-hand side's.
+  bool BeginContinuedPiece(double t, const double* y0) {
+    const int n = size;
+    bool history = have_last && t == this->t;
+    for (int i = 0; history && i < n; ++i) history = y0[i] == last_y[i];
+    int degree = 1, fresh = 1;
+    if (history) {
+      int order = 0;
+      CVodeGetLastOrder(cvode.get(), &order);
+      fresh = std::max(1, std::min(order, DeviationRhs::kMaxDegree));
+      degree = std::max(fresh, fresh_degree);
+      const double* d = N_VGetArrayPointer(derivative.get());
+      double factorial = 1.0;
+      for (int k = 2; k <= degree; ++k) {
+        factorial *= k;
+        double* c = coefficients + k * n;
+        deviation->TaylorCoefficient(k, t, c);
+        if (k > fresh) continue;
+        if (CVodeGetDky(cvode.get(), t, k, derivative.get()) != 0) {
+          degree = fresh = k - 1;
+          break;
+        }
+        for (int i = 0; i < n; ++i) c[i] += d[i] / factorial;
+      }
+    }
+    fresh_degree = fresh;
+    for (int i = 0; i < n; ++i) coefficients[i] = y0[i];
+    const int f = rhs->Evaluate(t, y0, coefficients + n);
+    ++slope_rhs;
+    if (f != 0) return Fail("the right-hand side at the restart", f);
+    deviation->SetPolynomial(t, degree, coefficients);
+    double* z = N_VGetArrayPointer(y.get());
+    double* a = N_VGetArrayPointer(abstol.get());
+    for (int i = 0; i < n; ++i) {
+      z[i] = 0.0;
+      a[i] = options.rtol * std::abs(y0[i]) + options.atol;
+    }
+    first_step_pending = true;
+    return true;
+  }
 };
 
 OdeIntegrator::OdeIntegrator(int size, OdeRhs* rhs, const IntegratorOptions& options)
@@ -147,6 +219,8 @@ OdeIntegrator::OdeIntegrator(int size, OdeRhs* rhs, const IntegratorOptions& opt
   impl_->context.reset(ctx);
   impl_->y.reset(N_VNew_Serial(size, ctx));
   PASSIVEARM_CHECK(impl_->y != nullptr);
+  // Every vector CVODE or ARKODE makes is a clone of this one and inherits its operations.
+  InstallCompiledSerialOps(impl_->y.get());
   N_VConst(0.0, impl_->y.get());
 }
 
@@ -155,6 +229,8 @@ OdeIntegrator::~OdeIntegrator() {
   if (impl_) {
     impl_->cvode.reset();
     impl_->erk.reset();
+    impl_->abstol.reset();
+    impl_->derivative.reset();
     impl_->nonlinear_solver.reset();
     impl_->linear_solver.reset();
     impl_->matrix.reset();
@@ -165,10 +241,23 @@ OdeIntegrator::~OdeIntegrator() {
 
 bool OdeIntegrator::Reset(double t, const double* y0) {
   Impl& s = *impl_;
-  double* y = N_VGetArrayPointer(s.y.get());
-  for (int i = 0; i < s.size; ++i) y[i] = y0[i];
-  s.t = t;
   const IntegratorOptions& o = s.options;
+  const bool continued =
+      o.restart == RestartMode::kContinued &&
+      (o.method == IntegratorMethod::kCvodeAdams || o.method == IntegratorMethod::kCvodeBdf);
+  if (continued) {
+    if (!s.deviation) {
+      s.deviation = std::make_unique<DeviationRhs>(s.size, s.rhs);
+      s.abstol.reset(N_VClone(s.y.get()));
+      s.derivative.reset(N_VClone(s.y.get()));
+      PASSIVEARM_CHECK(s.abstol != nullptr && s.derivative != nullptr);
+    }
+    if (!s.BeginContinuedPiece(t, y0)) return false;
+  } else {
+    double* y = N_VGetArrayPointer(s.y.get());
+    for (int i = 0; i < s.size; ++i) y[i] = y0[i];
+  }
+  s.t = t;
   if (o.method == IntegratorMethod::kRk4) {
     if (!s.rk4) {
       s.rk4 = std::make_unique<RungeKutta4>(s.size, s.rhs);
@@ -198,10 +287,15 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       if (!s.cvode) return s.Fail("CVodeCreate", -1);
       void* mem = s.cvode.get();
       int f = CVodeInit(mem, RhsTrampoline, t, s.y.get());
-      if (f == 0) f = CVodeSetUserData(mem, s.rhs);
-      if (f == 0) f = CVodeSStolerances(mem, o.rtol, o.atol);
+      if (f == 0) {
+        f = continued ? CVodeSetUserData(mem, s.deviation.get()) : CVodeSetUserData(mem, s.rhs);
+      }
+      if (f == 0) {
+        f = continued ? CVodeSVtolerances(mem, 0.0, s.abstol.get())
+                      : CVodeSStolerances(mem, o.rtol, o.atol);
+      }
       if (f == 0) f = CVodeSetMaxNumSteps(mem, o.max_steps);
-      if (f == 0 && o.initial_step > 0.0) f = CVodeSetInitStep(mem, o.initial_step);
+      if (f == 0 && !continued && o.initial_step > 0.0) f = CVodeSetInitStep(mem, o.initial_step);
       if (f != 0) return s.Fail("CVode set-up", f);
       if (adams) {
         // Adams needs the fixed-point solver set explicitly.
@@ -231,7 +325,10 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       f = ERKStepSetInitStep(s.erk.get(), o.initial_step);
   } else {
     f = CVodeReInit(s.cvode.get(), t, s.y.get());
-    if (f == 0 && o.initial_step > 0.0) f = CVodeSetInitStep(s.cvode.get(), o.initial_step);
+    if (f == 0 && continued) f = CVodeSVtolerances(s.cvode.get(), 0.0, s.abstol.get());
+    if (f == 0 && !continued && o.initial_step > 0.0) {
+      f = CVodeSetInitStep(s.cvode.get(), o.initial_step);
+    }
   }
   if (f != 0) return s.Fail("re-initialisation", f);
   return true;
@@ -256,17 +353,33 @@ bool OdeIntegrator::Advance(double t_out, double* y_out) {
     if (f == 0) f = ERKStepEvolve(s.erk.get(), t_out, s.y.get(), &t_reached, ARK_NORMAL);
   } else {
     f = CVodeSetStopTime(s.cvode.get(), t_out);
+    if (f == 0 && s.Continued() && s.first_step_pending) {
+      const double h0 =
+          s.options.initial_step > 0.0 ? s.options.initial_step : (t_out - s.t) / 20.0;
+      f = CVodeSetInitStep(s.cvode.get(), h0);
+    }
+    s.first_step_pending = false;
     if (f == 0) f = CVode(s.cvode.get(), t_out, s.y.get(), &t_reached, CV_NORMAL);
   }
   if (f < 0) return s.Fail(s.erk ? "ERKStepEvolve" : "CVode", f);
   s.t = t_out;
   const double* y = N_VGetArrayPointer(s.y.get());
-  for (int i = 0; i < s.size; ++i) y_out[i] = y[i];
+  if (s.Continued()) {
+    s.deviation->ToState(t_out, y, y_out);
+    for (int i = 0; i < s.size; ++i) s.last_y[i] = y_out[i];
+    s.have_last = true;
+  } else {
+    for (int i = 0; i < s.size; ++i) y_out[i] = y[i];
+  }
   return true;
 }
 
 const std::string& OdeIntegrator::error() const { return impl_->error; }
-IntegratorStats OdeIntegrator::stats() const { return impl_->Current(); }
+IntegratorStats OdeIntegrator::stats() const {
+  IntegratorStats s = impl_->Current();
+  s.rhs_evals += impl_->slope_rhs;
+  return s;
+}
 const IntegratorOptions& OdeIntegrator::options() const { return impl_->options; }
 
 }  // namespace passivearm

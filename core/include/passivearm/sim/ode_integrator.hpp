@@ -1,11 +1,19 @@
-// The ODE integrators of the plant, all from SUNDIALS 6.4 (this file pair is the only place
-// that touches the SUNDIALS API; every handle is owned by an RAII type inside the .cpp).
+// The ODE integrators of the plant, all from SUNDIALS 6.4 (this file pair and the vector
+// kernels it installs, src/sim/serial_vector_ops, are the only places that touch the SUNDIALS
+// API; every handle is owned by an RAII type inside the .cpp).
 //
 // - kCvodeAdams: CVODE, Adams-Moulton with fixed-point iteration (the reference integrator).
 // - kCvodeBdf:   CVODE, BDF with Newton iteration and a dense linear solver (stiff plants).
 // - kArkodeErk:  ARKODE ERKStep, explicit Dormand-Prince 5(4), adaptive or with a fixed step.
 // - kRk4:        passivearm's own classical Runge-Kutta 4 with a fixed step (runge_kutta.hpp),
 //                the fastest path: no SUNDIALS overhead on a 4-state system.
+//
+// A restart (Reset) follows every discontinuity of the right-hand side; on the CVODE paths it
+// is either cold (CVODE re-initialised at (t, y), order 1, its own first step) or continued:
+// CVODE then integrates the deviation from the previous piece's interpolating polynomial, with
+// the polynomial's slope set to the new right-hand side (deviation_rhs.hpp). It is the same ODE
+// at the same tolerances; on the paper's arm with a 2 ms sample it needs about a fifth fewer
+// steps, because the first steps after the restart no longer have to resolve the whole curve.
 //
 // The right-hand side is an OdeRhs; its Evaluate() is called from C and must not throw (it is
 // noexcept, and returns a code: 0 ok, > 0 recoverable, < 0 fatal).
@@ -23,10 +31,14 @@ class OdeRhs {
 };
 
 enum class IntegratorMethod { kCvodeAdams, kCvodeBdf, kArkodeErk, kRk4 };
+enum class RestartMode { kContinued, kCold };
 
 const char* ToString(IntegratorMethod method);
 // "cvode_adams", "cvode_bdf", "arkode_erk", "rk4"; throws InvalidInput naming `field`.
 IntegratorMethod ParseIntegratorMethod(const std::string& name, const std::string& field);
+const char* ToString(RestartMode mode);
+// "continued", "cold"; throws InvalidInput naming `field`.
+RestartMode ParseRestartMode(const std::string& name, const std::string& field);
 
 struct IntegratorOptions {
   IntegratorMethod method = IntegratorMethod::kCvodeAdams;
@@ -37,8 +49,13 @@ struct IntegratorOptions {
   // into equal steps.
   double fixed_step = 0.0;
   long max_steps = 100000;  // per Advance()
-  // First step after every restart, s (0: the integrator estimates it, at a few extra
-  // right-hand-side calls per restart).
+  // CVODE paths: how a restart begins (see above). With kContinued the error weights are
+  // 1 / (rtol |y_i(t_restart)| + atol), held over the piece.
+  RestartMode restart = RestartMode::kContinued;
+  // First step after every restart, s. 0: CVODE's own estimate on cold restarts (a few extra
+  // right-hand-side calls); on continued ones a twentieth of the first interval, which CVODE's
+  // error test then accepts or shortens (its estimate is needlessly small there: the deviation
+  // starts at zero with zero slope).
   double initial_step = 0.0;
 
   void Validate() const;  // throws InvalidInput naming the field
@@ -46,7 +63,7 @@ struct IntegratorOptions {
 
 struct IntegratorStats {
   long steps = 0;
-  long rhs_evals = 0;
+  long rhs_evals = 0;  // including the slope at each continued restart
   long reinits = 0;
 };
 

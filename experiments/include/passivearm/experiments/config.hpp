@@ -32,6 +32,7 @@ struct PlantConfig {
   double atol = 1e-12;
   double fixed_step = 0.0;            // arkode_erk only; 0 = adaptive
   double initial_step = 0.0;          // s, first step after each restart; 0 = estimate
+  std::string restart = "continued";  // cvode_*: continued | cold (IntegratorOptions::restart)
   std::string brake_engage = "lock";  // lock | torque
   double brake_torque = 10.0;         // N m, brake_engage: torque
   bool track_energy = false;          // integrate the friction loss (energy balance)

@@ -1,0 +1,277 @@
+#include "serial_vector_ops.hpp"
+
+#include <cmath>
+
+namespace passivearm {
+namespace {
+
+using Real = sunrealtype;
+
+inline Real* Data(N_Vector v) { return NV_DATA_S(v); }
+inline sunindextype Length(N_Vector v) { return NV_LENGTH_S(v); }
+
+// y += a x, as the serial Vaxpy.
+void Axpy(Real a, N_Vector x, N_Vector y) {
+  const Real* xd = Data(x);
+  Real* yd = Data(y);
+  const sunindextype n = Length(x);
+  if (a == 1.0) {
+    for (sunindextype i = 0; i < n; ++i) yd[i] += xd[i];
+  } else if (a == -1.0) {
+    for (sunindextype i = 0; i < n; ++i) yd[i] -= xd[i];
+  } else {
+    for (sunindextype i = 0; i < n; ++i) yd[i] += a * xd[i];
+  }
+}
+
+// z = c v1 + s v2 for s = +1 or -1 (the serial VLin1 and VLin2).
+void LinearSumUnit(Real c, N_Vector v1, Real s, N_Vector v2, N_Vector z) {
+  const Real* a = Data(v1);
+  const Real* b = Data(v2);
+  Real* zd = Data(z);
+  const sunindextype n = Length(z);
+  if (s > 0.0) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = c * a[i] + b[i];
+  } else {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = c * a[i] - b[i];
+  }
+}
+
+void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
+  // The serial implementation's case analysis, in its order.
+  if (b == 1.0 && z == y) return Axpy(a, x, y);
+  if (a == 1.0 && z == x) return Axpy(b, y, x);
+  const Real* xd = Data(x);
+  const Real* yd = Data(y);
+  Real* zd = Data(z);
+  const sunindextype n = Length(z);
+  if (a == 1.0 && b == 1.0) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
+    return;
+  }
+  if ((a == 1.0 && b == -1.0) || (a == -1.0 && b == 1.0)) {
+    const bool x_minus_y = a == 1.0;
+    const Real* v2 = x_minus_y ? xd : yd;
+    const Real* v1 = x_minus_y ? yd : xd;
+    for (sunindextype i = 0; i < n; ++i) zd[i] = v2[i] - v1[i];
+    return;
+  }
+  if (a == 1.0 || b == 1.0) {
+    const bool test = a == 1.0;
+    return LinearSumUnit(test ? b : a, test ? y : x, 1.0, test ? x : y, z);
+  }
+  if (a == -1.0 || b == -1.0) {
+    const bool test = a == -1.0;
+    return LinearSumUnit(test ? b : a, test ? y : x, -1.0, test ? x : y, z);
+  }
+  if (a == b) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
+    return;
+  }
+  if (a == -b) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
+    return;
+  }
+  for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+}
+
+void Const(Real c, N_Vector z) {
+  Real* zd = Data(z);
+  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = c;
+}
+
+void Prod(N_Vector x, N_Vector y, N_Vector z) {
+  const Real *xd = Data(x), *yd = Data(y);
+  Real* zd = Data(z);
+  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = xd[i] * yd[i];
+}
+
+void Div(N_Vector x, N_Vector y, N_Vector z) {
+  const Real *xd = Data(x), *yd = Data(y);
+  Real* zd = Data(z);
+  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = xd[i] / yd[i];
+}
+
+void Scale(Real c, N_Vector x, N_Vector z) {
+  const Real* xd = Data(x);
+  Real* zd = Data(z);
+  const sunindextype n = Length(z);
+  if (z == x) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] *= c;
+  } else if (c == 1.0) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i];
+  } else if (c == -1.0) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = -xd[i];
+  } else {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = c * xd[i];
+  }
+}
+
+void Abs(N_Vector x, N_Vector z) {
+  const Real* xd = Data(x);
+  Real* zd = Data(z);
+  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = std::abs(xd[i]);
+}
+
+void Inv(N_Vector x, N_Vector z) {
+  const Real* xd = Data(x);
+  Real* zd = Data(z);
+  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = 1.0 / xd[i];
+}
+
+void AddConst(N_Vector x, Real b, N_Vector z) {
+  const Real* xd = Data(x);
+  Real* zd = Data(z);
+  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = xd[i] + b;
+}
+
+Real MaxNorm(N_Vector x) {
+  const Real* xd = Data(x);
+  Real max = 0.0;
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) {
+    if (std::abs(xd[i]) > max) max = std::abs(xd[i]);
+  }
+  return max;
+}
+
+Real WSqrSumLocal(N_Vector x, N_Vector w) {
+  const Real *xd = Data(x), *wd = Data(w);
+  Real sum = 0.0;
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) {
+    const Real p = xd[i] * wd[i];
+    sum += p * p;
+  }
+  return sum;
+}
+
+Real WrmsNorm(N_Vector x, N_Vector w) {
+  return std::sqrt(WSqrSumLocal(x, w) / static_cast<Real>(Length(x)));
+}
+
+Real Min(N_Vector x) {
+  const Real* xd = Data(x);
+  Real min = xd[0];
+  for (sunindextype i = 1, n = Length(x); i < n; ++i) {
+    if (xd[i] < min) min = xd[i];
+  }
+  return min;
+}
+
+void Compare(Real c, N_Vector x, N_Vector z) {
+  const Real* xd = Data(x);
+  Real* zd = Data(z);
+  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? 1.0 : 0.0;
+}
+
+sunbooleantype InvTest(N_Vector x, N_Vector z) {
+  const Real* xd = Data(x);
+  Real* zd = Data(z);
+  bool no_zero = true;
+  for (sunindextype i = 0, n = Length(x); i < n; ++i) {
+    if (xd[i] == 0.0) {
+      no_zero = false;
+    } else {
+      zd[i] = 1.0 / xd[i];
+    }
+  }
+  return no_zero ? SUNTRUE : SUNFALSE;
+}
+
+int LinearCombination(int count, Real* c, N_Vector* X, N_Vector z) {
+  if (count < 1) return -1;
+  if (count == 1) {
+    Scale(c[0], X[0], z);
+    return 0;
+  }
+  if (count == 2) {
+    LinearSum(c[0], X[0], c[1], X[1], z);
+    return 0;
+  }
+  Real* zd = Data(z);
+  const sunindextype n = Length(z);
+  if (X[0] == z && c[0] == 1.0) {
+    for (int k = 1; k < count; ++k) {
+      const Real* xd = Data(X[k]);
+      for (sunindextype i = 0; i < n; ++i) zd[i] += c[k] * xd[i];
+    }
+    return 0;
+  }
+  if (X[0] == z) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] *= c[0];
+  } else {
+    const Real* xd = Data(X[0]);
+    for (sunindextype i = 0; i < n; ++i) zd[i] = c[0] * xd[i];
+  }
+  for (int k = 1; k < count; ++k) {
+    const Real* xd = Data(X[k]);
+    for (sunindextype i = 0; i < n; ++i) zd[i] += c[k] * xd[i];
+  }
+  return 0;
+}
+
+int ScaleAddMulti(int count, Real* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+  if (count < 1) return -1;
+  if (count == 1) {
+    LinearSum(a[0], x, 1.0, Y[0], Z[0]);
+    return 0;
+  }
+  const Real* xd = Data(x);
+  const sunindextype n = Length(x);
+  for (int k = 0; k < count; ++k) {
+    const Real* yd = Data(Y[k]);
+    Real* zd = Data(Z[k]);
+    if (Y == Z) {
+      for (sunindextype i = 0; i < n; ++i) zd[i] += a[k] * xd[i];
+    } else {
+      for (sunindextype i = 0; i < n; ++i) zd[i] = a[k] * xd[i] + yd[i];
+    }
+  }
+  return 0;
+}
+
+int ScaleVectorArray(int count, Real* c, N_Vector* X, N_Vector* Z) {
+  if (count < 1) return -1;
+  if (count == 1) {
+    Scale(c[0], X[0], Z[0]);
+    return 0;
+  }
+  const sunindextype n = Length(Z[0]);
+  for (int k = 0; k < count; ++k) {
+    const Real* xd = Data(X[k]);
+    Real* zd = Data(Z[k]);
+    if (X == Z) {
+      for (sunindextype i = 0; i < n; ++i) zd[i] *= c[k];
+    } else {
+      for (sunindextype i = 0; i < n; ++i) zd[i] = c[k] * xd[i];
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void InstallCompiledSerialOps(N_Vector v) {
+  N_Vector_Ops ops = v->ops;
+  ops->nvlinearsum = LinearSum;
+  ops->nvconst = Const;
+  ops->nvprod = Prod;
+  ops->nvdiv = Div;
+  ops->nvscale = Scale;
+  ops->nvabs = Abs;
+  ops->nvinv = Inv;
+  ops->nvaddconst = AddConst;
+  ops->nvmaxnorm = MaxNorm;
+  ops->nvwrmsnorm = WrmsNorm;
+  ops->nvmin = Min;
+  ops->nvcompare = Compare;
+  ops->nvinvtest = InvTest;
+  ops->nvwsqrsumlocal = WSqrSumLocal;
+  ops->nvmaxnormlocal = MaxNorm;
+  ops->nvminlocal = Min;
+  ops->nvinvtestlocal = InvTest;
+  ops->nvlinearcombination = LinearCombination;
+  ops->nvscaleaddmulti = ScaleAddMulti;
+  ops->nvscalevectorarray = ScaleVectorArray;
+}
+
+}  // namespace passivearm

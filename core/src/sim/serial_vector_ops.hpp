@@ -1,0 +1,19 @@
+// Compiled replacements for the serial N_Vector operations that CVODE and ARKODE call.
+//
+// Debian 12's SUNDIALS 6.4.1 libraries are built without optimisation (the object code keeps
+// every value on the stack), so on a 4-state plant the vector kernels cost more than the
+// physics. SUNDIALS lets a vector carry its own operations table and clones copy it: installing
+// these on the template vector before CVodeInit / ERKStepCreate covers every vector the solvers
+// make. Each kernel does the serial implementation's arithmetic in the same order, special
+// cases included, so results are bit for bit those of N_V*_Serial (serial_vector_ops_test.cpp).
+// Private to core: only the integrator (and its test) includes it.
+#pragma once
+
+#include <nvector/nvector_serial.h>
+
+namespace passivearm {
+
+// Replaces the operations of a serial vector `v` (before it is cloned).
+void InstallCompiledSerialOps(N_Vector v);
+
+}  // namespace passivearm

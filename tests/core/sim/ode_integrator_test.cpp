@@ -1,0 +1,123 @@
+// The integrator paths against a closed form: a damped oscillator driven by a torque held
+// constant over each sample, as the digital loop drives the plant. Cold and continued restarts
+// must both follow it, also across a jump of the state, and continued ones take fewer steps.
+#include "passivearm/sim/ode_integrator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "passivearm/random.hpp"
+
+namespace passivearm {
+namespace {
+
+constexpr double kOmega = 9.0, kZeta = 0.15, kSample = 0.002;
+
+// x'' = u - omega^2 x - 2 zeta omega x'.
+class Oscillator final : public OdeRhs {
+ public:
+  double u = 0.0;
+  int Evaluate(double, const double* y, double* ydot) noexcept override {
+    ydot[0] = y[1];
+    ydot[1] = u - kOmega * kOmega * y[0] - 2.0 * kZeta * kOmega * y[1];
+    return 0;
+  }
+};
+
+// The exact state after `t` seconds at constant u (underdamped closed form).
+void ExactStep(double u, double t, double* y) {
+  const double xs = u / (kOmega * kOmega), e0 = y[0] - xs, v0 = y[1];
+  const double wd = kOmega * std::sqrt(1.0 - kZeta * kZeta);
+  const double decay = std::exp(-kZeta * kOmega * t), c = std::cos(wd * t), s = std::sin(wd * t);
+  y[0] = xs + decay * (e0 * c + (v0 + kZeta * kOmega * e0) / wd * s);
+  y[1] = decay * (v0 * c - (kZeta * kOmega * v0 + kOmega * kOmega * e0) / wd * s);
+}
+
+struct Outcome {
+  double max_error = 0.0;
+  IntegratorStats stats;
+};
+
+// 1 s of random held torques (or one constant torque, restarted at every sample all the
+// same); at sample `jump_at` the velocity jumps by 0.3 (an impulse).
+Outcome Drive(IntegratorMethod method, RestartMode restart, int jump_at = -1,
+              bool constant_torque = false, bool split_pieces = true) {
+  IntegratorOptions o;
+  o.method = method;
+  o.restart = restart;
+  o.rtol = 1e-11;
+  o.atol = 1e-11;
+  Oscillator rhs;
+  OdeIntegrator integrator(2, &rhs, o);
+  Random rng(7);
+  double y[2] = {0.2, -0.1}, exact[2] = {0.2, -0.1};
+  Outcome out;
+  for (int k = 0; k < 500; ++k) {
+    if (k == jump_at) {
+      y[1] += 0.3;
+      exact[1] += 0.3;
+    }
+    rhs.u = constant_torque ? 3.0 : rng.Uniform(-20.0, 20.0);
+    EXPECT_TRUE(integrator.Reset(k * kSample, y)) << integrator.error();
+    // Two Advance calls per piece: continuing without a restart must work too.
+    if (split_pieces) {
+      EXPECT_TRUE(integrator.Advance((k + 0.5) * kSample, y)) << integrator.error();
+    }
+    EXPECT_TRUE(integrator.Advance((k + 1) * kSample, y)) << integrator.error();
+    ExactStep(rhs.u, kSample, exact);
+    out.max_error = std::max({out.max_error, std::abs(y[0] - exact[0]), std::abs(y[1] - exact[1])});
+  }
+  out.stats = integrator.stats();
+  return out;
+}
+
+TEST(OdeIntegrator, BothRestartModesFollowTheClosedForm) {
+  for (IntegratorMethod m : {IntegratorMethod::kCvodeAdams, IntegratorMethod::kCvodeBdf}) {
+    for (RestartMode r : {RestartMode::kContinued, RestartMode::kCold}) {
+      const Outcome o = Drive(m, r);
+      EXPECT_LT(o.max_error, 1e-8) << ToString(m) << " " << ToString(r);
+      EXPECT_EQ(o.stats.reinits, 499);
+    }
+  }
+}
+
+TEST(OdeIntegrator, ContinuedRestartSeesAJumpOfTheState) {
+  // The previous piece's polynomial no longer fits after the jump; the integrator must notice
+  // and start the polynomial afresh rather than integrate the wrong deviation.
+  const Outcome o = Drive(IntegratorMethod::kCvodeAdams, RestartMode::kContinued, 250);
+  EXPECT_LT(o.max_error, 1e-8);
+}
+
+TEST(OdeIntegrator, ContinuedRestartsAreCheapWhenLittleChanges) {
+  // A restart that changes nothing still costs a cold start its whole ramp from order 1; the
+  // continued one starts from a polynomial that already fits. (With a large random torque jump
+  // at every sample the two cost about the same; the Fig. 5a loop is in between.)
+  const Outcome continued =
+      Drive(IntegratorMethod::kCvodeAdams, RestartMode::kContinued, -1, true, false);
+  const Outcome cold = Drive(IntegratorMethod::kCvodeAdams, RestartMode::kCold, -1, true, false);
+  EXPECT_LT(continued.max_error, 1e-8);
+  EXPECT_LT(continued.stats.steps, 0.8 * cold.stats.steps);
+  EXPECT_LT(continued.stats.rhs_evals, 0.8 * cold.stats.rhs_evals);
+}
+
+TEST(OdeIntegrator, OtherPathsFollowTheClosedFormToo) {
+  for (IntegratorMethod m : {IntegratorMethod::kArkodeErk, IntegratorMethod::kRk4}) {
+    const Outcome o = Drive(m, RestartMode::kContinued);  // restart mode: CVODE only
+    EXPECT_LT(o.max_error, m == IntegratorMethod::kRk4 ? 1e-7 : 1e-8) << ToString(m);
+  }
+}
+
+TEST(OdeIntegrator, RejectsAnUnknownRestartMode) {
+  EXPECT_EQ(ParseRestartMode("cold", "plant.restart"), RestartMode::kCold);
+  EXPECT_EQ(ParseRestartMode("continued", "plant.restart"), RestartMode::kContinued);
+  try {
+    ParseRestartMode("warm", "plant.restart");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.restart"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace passivearm

@@ -1,0 +1,158 @@
+// The compiled vector kernels against SUNDIALS' own serial ones: every operation, with the
+// special coefficients and the aliasing the serial code treats separately, bit for bit.
+#include "serial_vector_ops.hpp"
+
+#include <gtest/gtest.h>
+#include <sundials/sundials_context.h>
+
+#include <cstring>
+#include <vector>
+
+#include "passivearm/random.hpp"
+
+namespace passivearm {
+namespace {
+
+constexpr int kLength = 7, kVectors = 6;
+
+class SerialVectorOps : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(SUNContext_Create(nullptr, &ctx_), 0);
+    N_Vector templ = N_VNew_Serial(kLength, ctx_);
+    InstallCompiledSerialOps(templ);
+    for (int k = 0; k < kVectors; ++k) {
+      ref_.push_back(N_VNew_Serial(kLength, ctx_));
+      ours_.push_back(N_VClone(templ));  // a clone, as CVODE makes them
+    }
+    N_VDestroy(templ);
+    Fill();
+  }
+  void TearDown() override {
+    for (N_Vector v : ref_) N_VDestroy(v);
+    for (N_Vector v : ours_) N_VDestroy(v);
+    SUNContext_Free(&ctx_);
+  }
+  // Same random data in both sets (one entry exactly zero, for InvTest).
+  void Fill() {
+    for (int k = 0; k < kVectors; ++k) {
+      for (int i = 0; i < kLength; ++i) {
+        const double v = (k == 2 && i == 3) ? 0.0 : rng_.Uniform(-3.0, 3.0);
+        NV_Ith_S(ref_[k], i) = v;
+        NV_Ith_S(ours_[k], i) = v;
+      }
+    }
+  }
+  void ExpectSame(const char* what) {
+    for (int k = 0; k < kVectors; ++k) {
+      EXPECT_EQ(std::memcmp(NV_DATA_S(ref_[k]), NV_DATA_S(ours_[k]), kLength * sizeof(double)), 0)
+          << what << ", vector " << k;
+    }
+  }
+  static void ExpectBits(double a, double b, const char* what) {
+    EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << what << ": " << a << " vs " << b;
+  }
+
+  Random rng_{99};
+  SUNContext ctx_ = nullptr;
+  std::vector<N_Vector> ref_, ours_;
+};
+
+TEST_F(SerialVectorOps, ClonesCarryTheCompiledOperations) {
+  N_Vector templ = N_VNew_Serial(kLength, ctx_);
+  const auto serial_linear_sum = templ->ops->nvlinearsum;
+  InstallCompiledSerialOps(templ);
+  EXPECT_NE(ours_[0]->ops->nvlinearsum, serial_linear_sum);
+  EXPECT_EQ(ours_[0]->ops->nvlinearsum, templ->ops->nvlinearsum);
+  EXPECT_EQ(ref_[0]->ops->nvlinearsum, serial_linear_sum);
+  N_VDestroy(templ);
+}
+
+TEST_F(SerialVectorOps, LinearSumInEveryCase) {
+  const double c = rng_.Uniform(0.5, 2.0), d = -rng_.Uniform(0.5, 2.0);
+  const double pairs[][2] = {{1, 1},  {1, -1}, {-1, 1}, {1, c}, {c, 1}, {-1, c},
+                             {c, -1}, {c, c},  {c, -c}, {c, d}, {0, c}, {-1, -1}};
+  for (const auto& ab : pairs) {
+    for (int alias = 0; alias < 3; ++alias) {  // z separate, z == x, z == y
+      const int z = alias == 0 ? 2 : alias == 1 ? 0 : 1;
+      N_VLinearSum_Serial(ab[0], ref_[0], ab[1], ref_[1], ref_[z]);
+      N_VLinearSum(ab[0], ours_[0], ab[1], ours_[1], ours_[z]);
+      ExpectSame("LinearSum");
+      Fill();
+    }
+  }
+}
+
+TEST_F(SerialVectorOps, ElementwiseOperations) {
+  for (double c : {1.0, -1.0, 0.37}) {
+    N_VScale_Serial(c, ref_[0], ref_[1]);
+    N_VScale(c, ours_[0], ours_[1]);
+    N_VScale_Serial(c, ref_[3], ref_[3]);
+    N_VScale(c, ours_[3], ours_[3]);
+    ExpectSame("Scale");
+  }
+  N_VConst_Serial(0.25, ref_[4]);
+  N_VConst(0.25, ours_[4]);
+  N_VProd_Serial(ref_[0], ref_[1], ref_[5]);
+  N_VProd(ours_[0], ours_[1], ours_[5]);
+  N_VDiv_Serial(ref_[0], ref_[1], ref_[5]);
+  N_VDiv(ours_[0], ours_[1], ours_[5]);
+  N_VAbs_Serial(ref_[0], ref_[4]);
+  N_VAbs(ours_[0], ours_[4]);
+  N_VInv_Serial(ref_[1], ref_[4]);
+  N_VInv(ours_[1], ours_[4]);
+  N_VAddConst_Serial(ref_[0], -0.5, ref_[4]);
+  N_VAddConst(ours_[0], -0.5, ours_[4]);
+  N_VCompare_Serial(1.5, ref_[0], ref_[5]);
+  N_VCompare(1.5, ours_[0], ours_[5]);
+  ExpectSame("elementwise");
+  // The zero entry of vector 2: InvTest reports it and leaves that entry alone.
+  EXPECT_EQ(N_VInvTest_Serial(ref_[2], ref_[4]), N_VInvTest(ours_[2], ours_[4]));
+  EXPECT_EQ(N_VInvTest(ours_[2], ours_[4]), SUNFALSE);
+  EXPECT_EQ(N_VInvTest(ours_[0], ours_[5]), N_VInvTest_Serial(ref_[0], ref_[5]));
+  ExpectSame("InvTest");
+}
+
+TEST_F(SerialVectorOps, Reductions) {
+  ExpectBits(N_VWrmsNorm_Serial(ref_[0], ref_[1]), N_VWrmsNorm(ours_[0], ours_[1]), "WrmsNorm");
+  ExpectBits(N_VWSqrSumLocal_Serial(ref_[0], ref_[1]), N_VWSqrSumLocal(ours_[0], ours_[1]),
+             "WSqrSumLocal");
+  ExpectBits(N_VMaxNorm_Serial(ref_[3]), N_VMaxNorm(ours_[3]), "MaxNorm");
+  ExpectBits(N_VMin_Serial(ref_[3]), N_VMin(ours_[3]), "Min");
+}
+
+TEST_F(SerialVectorOps, FusedAndArrayOperations) {
+  double c[] = {1.0, 0.3, -1.7, 2.2, 0.9};
+  for (int count = 1; count <= 5; ++count) {
+    for (int mode = 0; mode < 3; ++mode) {  // z separate; z == X[0] with c0 = 1; z == X[0]
+      c[0] = mode == 1 ? 1.0 : 0.6;
+      N_Vector Xr[5], Xo[5];
+      for (int k = 0; k < count; ++k) {
+        Xr[k] = ref_[k];
+        Xo[k] = ours_[k];
+      }
+      N_Vector zr = mode == 0 ? ref_[5] : ref_[0], zo = mode == 0 ? ours_[5] : ours_[0];
+      N_VLinearCombination_Serial(count, c, Xr, zr);
+      N_VLinearCombination(count, c, Xo, zo);
+      ExpectSame("LinearCombination");
+      Fill();
+    }
+  }
+  for (int count = 1; count <= 3; ++count) {
+    for (bool in_place : {false, true}) {
+      N_Vector Yr[3] = {ref_[1], ref_[2], ref_[3]}, Yo[3] = {ours_[1], ours_[2], ours_[3]};
+      N_Vector Zr[3] = {ref_[4], ref_[5], ref_[2]}, Zo[3] = {ours_[4], ours_[5], ours_[2]};
+      N_VScaleAddMulti_Serial(count, c + 1, ref_[0], Yr, in_place ? Yr : Zr);
+      N_VScaleAddMulti(count, c + 1, ours_[0], Yo, in_place ? Yo : Zo);
+      ExpectSame("ScaleAddMulti");
+      Fill();
+      N_VScaleVectorArray_Serial(count, c + 1, Yr, in_place ? Yr : Zr);
+      N_VScaleVectorArray(count, c + 1, Yo, in_place ? Yo : Zo);
+      ExpectSame("ScaleVectorArray");
+      Fill();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace passivearm
