@@ -448,10 +448,11 @@ void EmitRobotBody(YAML::Emitter& e, const RobotConfig& r) {
     e << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "mass" << YAML::Value << l.mass;
     e << YAML::Key << "length" << YAML::Value << l.length;
-    e << YAML::Key << "com_along" << YAML::Value << l.com_along.value_or(0.5 * l.length);
+    // Unset com_along / inertia_com stay unset: a uniform rod's inertia follows its mass when
+    // plant.scale changes the mass, so writing the derived value would change the plant.
+    if (l.com_along) e << YAML::Key << "com_along" << YAML::Value << *l.com_along;
     e << YAML::Key << "com_across" << YAML::Value << l.com_across;
-    e << YAML::Key << "inertia_com" << YAML::Value
-      << l.inertia_com.value_or(l.mass * l.length * l.length / 12.0);
+    if (l.inertia_com) e << YAML::Key << "inertia_com" << YAML::Value << *l.inertia_com;
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;

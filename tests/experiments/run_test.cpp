@@ -150,6 +150,28 @@ TEST(Result, RoundTripThroughTheCppReader) {
   EXPECT_THROW(RunExperiment(lc.config, lc.source, o), InvalidInput);
 }
 
+// The resolved config that a result stores must reproduce the run on its own, for every shipped
+// config and for plant perturbations whose meaning depends on what the robot left unset (a
+// uniform rod's inertia follows a scaled mass).
+TEST(Result, TheResolvedConfigReproducesEveryShippedRun) {
+  std::vector<LoadedConfig> configs;
+  for (const auto& entry : fs::directory_iterator(DefaultConfigsDir())) {
+    if (entry.path().extension() == ".yaml") configs.push_back(LoadExperimentFile(entry.path()));
+  }
+  ASSERT_GE(configs.size(), 20u);
+  LoadedConfig scaled = Shipped("fig5a_realistic");
+  scaled.config.plant.scale = {{"mass2", 0.9}, {"inertia1", 1.1}, {"mass1", 1.2}};
+  scaled.config.plant.tip_mass = 0.2;
+  configs.push_back(scaled);
+  for (LoadedConfig& lc : configs) {
+    lc.config.duration = std::min(lc.config.duration, 0.3);
+    const std::string text = EmitExperiment(lc.config);
+    const LoadedConfig again = LoadExperimentText(text, "stored", "");
+    EXPECT_EQ(EmitExperiment(again.config), text) << lc.config.name;
+    EXPECT_EQ(Simulate(again).state_q, Simulate(lc).state_q) << lc.config.name;
+  }
+}
+
 TEST(Result, ReaderRejectsAFileWithoutTheRequiredDatasets) {
   EXPECT_THROW(ReadLog("/nonexistent/file.h5"), InvalidInput);
 }
