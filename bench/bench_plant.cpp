@@ -36,7 +36,7 @@ void BM_Fig5a10s_CvodeAdams(benchmark::State& s) { RunFig5a(s, "cvode_adams", 1e
 void BM_Fig5a10s_CvodeAdamsColdRestarts(benchmark::State& s) {
   RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0, "cold");
 }
-void BM_Fig5a10s_CvodeBdf(benchmark::State& s) { RunFig5a(s, "cvode_bdf", 1e-12, 1e-14, 0.0); }
+void BM_Fig5a10s_CvodeBdf(benchmark::State& s) { RunFig5a(s, "cvode_bdf", 5e-13, 1e-14, 0.0); }
 void BM_Fig5a10s_ArkodeErkFixed2ms(benchmark::State& s) {
   RunFig5a(s, "arkode_erk", 1e-6, 1e-8, 0.002);
 }

@@ -124,7 +124,9 @@ struct OdeIntegrator::Impl {
   double coefficients[(DeviationRhs::kMaxDegree + 1) * DeviationRhs::kMaxSize] = {};
   double last_y[DeviationRhs::kMaxSize] = {};  // the state Advance() last returned
   bool have_last = false;
-  int fresh_degree = 0;  // coefficients of the polynomial refreshed from CVODE's history
+  int fresh_degree = 0;     // coefficients of the polynomial refreshed from CVODE's history
+  double fresh_step = 0.0;  // CVODE's step size when they were
+  double last_span = 0.0;   // length of the last Advance()
   bool first_step_pending = false;
   long slope_rhs = 0;
   bool initialised = false;
@@ -165,20 +167,35 @@ struct OdeIntegrator::Impl {
   // without them every other piece starts badly). Else (a jump of the state) the polynomial
   // starts afresh from y0. Either way its value is y0 and its slope f(t, y0), the new
   // right-hand side's.
+  //
+  // The k-th Nordsieck entry carries an error of about the tolerance over CVODE's step h;
+  // extrapolated over the next interval S it grows like (S / h)^k. A coefficient is used only
+  // while that factor stays below kMaxExtrapolationGain, so a piece that ended with tiny steps
+  // (after an error-test failure) does not hand on a polynomial that runs away.
   bool BeginContinuedPiece(double t, const double* y0) {
+    constexpr double kMaxExtrapolationGain = 100.0;
     const int n = size;
-    bool history = have_last && t == this->t;
+    bool history = have_last && t == this->t && last_span > 0.0;
     for (int i = 0; history && i < n; ++i) history = y0[i] == last_y[i];
     int degree = 1, fresh = 1;
+    double last_step = 0.0;
     if (history) {
       int order = 0;
       CVodeGetLastOrder(cvode.get(), &order);
+      CVodeGetCurrentStep(cvode.get(), &last_step);  // not shortened to reach t
       fresh = std::max(1, std::min(order, DeviationRhs::kMaxDegree));
       degree = std::max(fresh, fresh_degree);
       const double* d = N_VGetArrayPointer(derivative.get());
-      double factorial = 1.0;
+      double factorial = 1.0, gain = 1.0, carried_gain = 1.0;
       for (int k = 2; k <= degree; ++k) {
         factorial *= k;
+        gain *= last_span / last_step;
+        carried_gain *= 2.0 * last_span / fresh_step;
+        if (k <= fresh ? gain > kMaxExtrapolationGain : carried_gain > kMaxExtrapolationGain) {
+          degree = k - 1;
+          fresh = std::min(fresh, degree);
+          break;
+        }
         double* c = coefficients + k * n;
         deviation->TaylorCoefficient(k, t, c);
         if (k > fresh) continue;
@@ -190,6 +207,7 @@ struct OdeIntegrator::Impl {
       }
     }
     fresh_degree = fresh;
+    fresh_step = last_step;
     for (int i = 0; i < n; ++i) coefficients[i] = y0[i];
     const int f = rhs->Evaluate(t, y0, coefficients + n);
     ++slope_rhs;
@@ -352,6 +370,10 @@ bool OdeIntegrator::Advance(double t_out, double* y_out) {
     f = ERKStepSetStopTime(s.erk.get(), t_out);
     if (f == 0) f = ERKStepEvolve(s.erk.get(), t_out, s.y.get(), &t_reached, ARK_NORMAL);
   } else {
+    // Continued mode re-anchors the polynomial at every Advance() that no Reset() preceded:
+    // extrapolated further, it drifts from the solution and the error weights, set from the
+    // state at the anchor, go stale.
+    if (s.Continued() && !s.first_step_pending && !Reset(s.t, s.last_y)) return false;
     f = CVodeSetStopTime(s.cvode.get(), t_out);
     if (f == 0 && s.Continued() && s.first_step_pending) {
       const double h0 =
@@ -362,6 +384,7 @@ bool OdeIntegrator::Advance(double t_out, double* y_out) {
     if (f == 0) f = CVode(s.cvode.get(), t_out, s.y.get(), &t_reached, CV_NORMAL);
   }
   if (f < 0) return s.Fail(s.erk ? "ERKStepEvolve" : "CVode", f);
+  s.last_span = t_out - s.t;
   s.t = t_out;
   const double* y = N_VGetArrayPointer(s.y.get());
   if (s.Continued()) {

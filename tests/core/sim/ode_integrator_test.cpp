@@ -77,7 +77,8 @@ TEST(OdeIntegrator, BothRestartModesFollowTheClosedForm) {
     for (RestartMode r : {RestartMode::kContinued, RestartMode::kCold}) {
       const Outcome o = Drive(m, r);
       EXPECT_LT(o.max_error, 1e-8) << ToString(m) << " " << ToString(r);
-      EXPECT_EQ(o.stats.reinits, 499);
+      // Continued mode also re-anchors at the Advance() in the middle of each piece.
+      EXPECT_EQ(o.stats.reinits, r == RestartMode::kCold ? 499 : 999);
     }
   }
 }

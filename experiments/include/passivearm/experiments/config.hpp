@@ -26,8 +26,8 @@ struct RobotConfig {
 // plant: how the simulated arm differs from the robot description, and how it is integrated.
 struct PlantConfig {
   std::string integrator = "cvode_adams";  // cvode_adams | cvode_bdf | arkode_erk | rk4
-  // Defaults meet 1e-8 rad over a 10 s Fig. 5a run against rtol 1e-12, atol 1e-14 (CVODE
-  // restarts at order 1 every sample, so it needs tight tolerances).
+  // Defaults meet 1e-8 rad over a 10 s Fig. 5a run against CVODE at rtol 1e-12, atol 1e-14
+  // with cold restarts (CVODE restarts every sample, so it needs tight tolerances).
   double rtol = 1e-12;
   double atol = 1e-12;
   double fixed_step = 0.0;            // arkode_erk only; 0 = adaptive
