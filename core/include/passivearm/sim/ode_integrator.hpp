@@ -12,8 +12,11 @@
 // is either cold (CVODE re-initialised at (t, y), order 1, its own first step) or continued:
 // CVODE then integrates the deviation from the previous piece's interpolating polynomial, with
 // the polynomial's slope set to the new right-hand side (deviation_rhs.hpp). It is the same ODE
-// at the same tolerances; on the paper's arm with a 2 ms sample it needs about a fifth fewer
-// steps, because the first steps after the restart no longer have to resolve the whole curve.
+// at the same tolerances; on the paper's arm with a 2 ms sample it needs about a sixth fewer
+// steps and a third fewer right-hand sides, because the first steps after the restart no
+// longer have to resolve the whole curve. The polynomial is re-anchored at every Advance()
+// (with or without a Reset() before it), so it is never extrapolated beyond one interval.
+// docs/architecture.md, "The plant's integrators", has the details and the numbers.
 //
 // The right-hand side is an OdeRhs; its Evaluate() is called from C and must not throw (it is
 // noexcept, and returns a code: 0 ok, > 0 recoverable, < 0 fatal).
