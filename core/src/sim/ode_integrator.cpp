@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "passivearm/error.hpp"
@@ -56,6 +57,20 @@ using ErkPtr = std::unique_ptr<void, ErkDeleter>;
 int RhsTrampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* rhs = static_cast<OdeRhs*>(user);
   return rhs->Evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+// The solvers' own error and warning messages, kept for the failure message instead of going
+// to stderr (where they would interleave with a sweep's progress bar). A fixed buffer: the
+// handler is called from C and must neither throw nor allocate.
+struct SolverMessage {
+  char text[320] = {};
+};
+
+void KeepSolverMessage(int /*error_code*/, const char* module, const char* function, char* msg,
+                       void* user) {
+  auto* m = static_cast<SolverMessage*>(user);
+  std::snprintf(m->text, sizeof(m->text), "%s %s: %s", module ? module : "",
+                function ? function : "", msg ? msg : "");
 }
 
 }  // namespace
@@ -132,10 +147,12 @@ struct OdeIntegrator::Impl {
   bool initialised = false;
   double t = 0.0;
   std::string error;
+  SolverMessage solver_message;
   IntegratorStats done;  // counters of the runs before the last re-initialisation
 
   bool Fail(const std::string& what, int flag) {
     error = what + " failed with flag " + std::to_string(flag);
+    if (solver_message.text[0] != '\0') error += " (" + std::string(solver_message.text) + ")";
     return false;
   }
 
@@ -208,6 +225,7 @@ struct OdeIntegrator::Impl {
     }
     fresh_degree = fresh;
     fresh_step = last_step;
+    have_last = false;  // the history is used once: a second Reset before any Advance starts afresh
     for (int i = 0; i < n; ++i) coefficients[i] = y0[i];
     const int f = rhs->Evaluate(t, y0, coefficients + n);
     ++slope_rhs;
@@ -292,6 +310,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       if (!s.erk) return s.Fail("ERKStepCreate", -1);
       void* mem = s.erk.get();
       int f = ERKStepSetUserData(mem, s.rhs);
+      if (f == 0) f = ERKStepSetErrHandlerFn(mem, KeepSolverMessage, &s.solver_message);
       if (f == 0) f = ERKStepSetTableNum(mem, ARKODE_DORMAND_PRINCE_7_4_5);
       if (f == 0) f = ERKStepSStolerances(mem, o.rtol, o.atol);
       if (f == 0) f = ERKStepSetMaxNumSteps(mem, o.max_steps);
@@ -304,7 +323,8 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       s.cvode.reset(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx));
       if (!s.cvode) return s.Fail("CVodeCreate", -1);
       void* mem = s.cvode.get();
-      int f = CVodeInit(mem, RhsTrampoline, t, s.y.get());
+      int f = CVodeSetErrHandlerFn(mem, KeepSolverMessage, &s.solver_message);
+      if (f == 0) f = CVodeInit(mem, RhsTrampoline, t, s.y.get());
       if (f == 0) {
         f = continued ? CVodeSetUserData(mem, s.deviation.get()) : CVodeSetUserData(mem, s.rhs);
       }
@@ -360,6 +380,7 @@ bool OdeIntegrator::Advance(double t_out, double* y_out) {
     return false;
   }
   double t_reached = s.t;
+  s.solver_message.text[0] = '\0';
   int f;
   if (s.rk4) {
     double* y = N_VGetArrayPointer(s.y.get());

@@ -109,6 +109,25 @@ TEST(OdeIntegrator, OtherPathsFollowTheClosedFormToo) {
   }
 }
 
+TEST(OdeIntegrator, ASolverFailureIsAMessageNotStderr) {
+  for (IntegratorMethod m : {IntegratorMethod::kCvodeAdams, IntegratorMethod::kArkodeErk}) {
+    IntegratorOptions o;
+    o.method = m;
+    o.rtol = 1e-30;  // far below the unit roundoff
+    o.atol = 1e-30;
+    Oscillator rhs;
+    rhs.u = 1.0;
+    OdeIntegrator integrator(2, &rhs, o);
+    double y[2] = {0.2, -0.1};
+    ASSERT_TRUE(integrator.Reset(0.0, y));
+    testing::internal::CaptureStderr();
+    EXPECT_FALSE(integrator.Advance(kSample, y));
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    // The solver's own explanation, with the time it failed at.
+    EXPECT_NE(integrator.error().find("At t = 0"), std::string::npos) << integrator.error();
+  }
+}
+
 TEST(OdeIntegrator, RejectsAnUnknownRestartMode) {
   EXPECT_EQ(ParseRestartMode("cold", "plant.restart"), RestartMode::kCold);
   EXPECT_EQ(ParseRestartMode("continued", "plant.restart"), RestartMode::kContinued);
