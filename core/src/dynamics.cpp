@@ -145,6 +145,14 @@ bool SolveFreeAccelerations(const Matrix& M, const Vector& b, const Eigen::Ref<c
   for (int i = 0; i < n; ++i) {
     if (!(locked & (JointMask{1} << i))) free_joints[nf++] = i;
   }
+  SmallLu lu;
+  if (nf == n) {  // nothing locked: the whole system, without gathering it
+    lu.Compute(M);
+    if (lu.determinant() == 0.0) return false;
+    const Vector rhs = u - b;
+    lu.Solve(rhs, qdd);
+    return true;
+  }
   qdd.setZero(n);
   if (nf == 0) return true;
   Matrix Mff(nf, nf);
@@ -153,7 +161,6 @@ bool SolveFreeAccelerations(const Matrix& M, const Vector& b, const Eigen::Ref<c
     rhs[a] = u[free_joints[a]] - b[free_joints[a]];
     for (int c = 0; c < nf; ++c) Mff(a, c) = M(free_joints[a], free_joints[c]);
   }
-  SmallLu lu;
   lu.Compute(Mff);
   if (lu.determinant() == 0.0) return false;
   lu.Solve(rhs, x);

@@ -179,17 +179,21 @@ bool Plant::Advance(double t_next) {
 
 int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
   const int n = n_;
-  Eigen::Map<const Eigen::VectorXd> qm(y, n), qdm(y + n, n);
-  Vector q = qm, qd = qdm;
-  for (int i = 0; i < n; ++i) {
-    if (locked_ & (JointMask{1} << i)) qd[i] = 0.0;
+  const Eigen::Map<const Vector> q(y, n);
+  // Locked joints do not move, whatever the integrator's velocity state holds.
+  if (locked_) {
+    qd_free_ = Eigen::Map<const Vector>(y + n, n);
+    for (int i = 0; i < n; ++i) {
+      if (locked_ & (JointMask{1} << i)) qd_free_[i] = 0.0;
+    }
   }
+  const Eigen::Map<const Vector> qd(locked_ ? qd_free_.data() : y + n, n);
   InertiaAndBias(model_, q, qd, links_, M_, b_);
   if (options_.track_energy) FrictionTorques(model_, qd, f_);
-  drive_ = u_;
   double brake_power = 0.0;
   const JointMask slipping = engaged_ & ~locked_;
   if (slipping) {
+    drive_ = u_;
     for (int i = 0; i < n; ++i) {
       if (slipping & (JointMask{1} << i)) {
         const double tb = options_.brake_torque * std::tanh(qd[i] / options_.brake_smoothing);
@@ -198,7 +202,7 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
       }
     }
   }
-  if (!SolveFreeAccelerations(M_, b_, drive_, locked_, qdd_)) return -1;
+  if (!SolveFreeAccelerations(M_, b_, slipping ? drive_ : u_, locked_, qdd_)) return -1;
   double power_loss = brake_power;
   for (int i = 0; i < n; ++i) {
     ydot[i] = qd[i];

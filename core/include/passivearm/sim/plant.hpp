@@ -89,7 +89,7 @@ class Plant final : public OdeRhs {
   // Right-hand-side workspace.
   LinkStates links_;
   Matrix M_;
-  Vector b_, f_, qdd_, drive_;
+  Vector b_, f_, qdd_, drive_, qd_free_;
 };
 
 }  // namespace passivearm
