@@ -234,6 +234,32 @@ TEST(PlantAccuracy, ContinuedRestartsRunEveryRealisticFig5aVariant) {
   EXPECT_EQ(r.status, "ok") << r.message;
 }
 
+// Continued and cold restarts integrate the same ODE: on every shipped config with ideal
+// sensors (brakes locking moving joints, payload events, singular crossings, three links) the
+// two agree to the accuracy of the tolerances, and both runs end the same way.
+TEST(PlantAccuracy, ContinuedAndColdRestartsAgreeOnEveryIdealShippedConfig) {
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(DefaultConfigsDir())) {
+    if (entry.path().extension() != ".yaml") continue;
+    LoadedConfig lc = LoadExperimentFile(entry.path());
+    const SensorConfig ideal;
+    if (lc.config.sensors.encoder_counts != ideal.encoder_counts ||
+        lc.config.sensors.velocity != ideal.velocity) {
+      continue;  // quantised encoders turn tiny differences into whole counts
+    }
+    LoopResult continued_result, cold_result;
+    const Recording continued = Simulate(lc, &continued_result);
+    lc.config.plant.restart = "cold";
+    const Recording cold = Simulate(lc, &cold_result);
+    EXPECT_EQ(continued_result.status, cold_result.status) << entry.path().filename();
+    ASSERT_EQ(continued.state_q.rows(), cold.state_q.rows()) << entry.path().filename();
+    EXPECT_LT((continued.state_q - cold.state_q).cwiseAbs().maxCoeff(), 1e-8)
+        << entry.path().filename();
+    ++compared;
+  }
+  EXPECT_GE(compared, 15);  // 18 when this was written
+}
+
 TEST(PlantAccuracy, ContinuedRestartsTakeFewerStepsThanColdOnes) {
   const PlantConfig d;
   const IntegratorStats continued = Fig5a10s(d.integrator, d.rtol, d.atol, 0.0).integrator;
