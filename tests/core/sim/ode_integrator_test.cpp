@@ -1,11 +1,14 @@
 // The integrator paths against a closed form: a damped oscillator driven by a torque held
 // constant over each sample, as the digital loop drives the plant. Cold and continued restarts
-// must both follow it, also across a jump of the state, and continued ones take fewer steps.
+// must both follow it, also across a jump of the state; continued ones take fewer steps when
+// little changes between samples; a solver failure comes back as a message.
 #include "passivearm/sim/ode_integrator.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "passivearm/random.hpp"
 
