@@ -1,5 +1,5 @@
 // A control step, the dynamics, the regressor and a plant interval (with its restart, continued
-// or cold, on the default and explicit paths) allocate nothing on the heap.
+// or cold, on every integrator path) allocate nothing on the heap.
 #include <gtest/gtest.h>
 
 #include "alloc_counter.hpp"
@@ -74,14 +74,12 @@ TEST(NoAllocation, JointSpaceBrakeEngagedDynamicsRegressor) {
   EXPECT_EQ(other.dof(), 2);
 }
 
-// Not cvode_bdf: SUNDIALS' difference-quotient Jacobian (cvLsDenseDQJac) clones a vector
-// header each time it runs, and a restart makes it run.
-TEST(NoAllocation, PlantIntervalWithRestartOnTheExplicitAndAdamsPaths) {
+TEST(NoAllocation, PlantIntervalWithRestartOnEveryPath) {
   const Model model = Model::FromDescription(PaperArm());
   Vector q(2), u(2);
   q << -0.6, 1.5;
-  for (IntegratorMethod m :
-       {IntegratorMethod::kCvodeAdams, IntegratorMethod::kArkodeErk, IntegratorMethod::kRk4}) {
+  for (IntegratorMethod m : {IntegratorMethod::kCvodeAdams, IntegratorMethod::kCvodeBdf,
+                             IntegratorMethod::kArkodeErk, IntegratorMethod::kRk4}) {
     for (RestartMode r : {RestartMode::kContinued, RestartMode::kCold}) {
       PlantOptions o;
       o.integrator.method = m;

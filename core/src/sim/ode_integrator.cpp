@@ -2,6 +2,7 @@
 
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "passivearm/error.hpp"
@@ -53,10 +55,57 @@ using NonlinearSolverPtr = std::unique_ptr<_generic_SUNNonlinearSolver, Nonlinea
 using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
 using ErkPtr = std::unique_ptr<void, ErkDeleter>;
 
-// The C callback: never lets anything escape into SUNDIALS.
+// ARKODE's right-hand-side callback (user data: the OdeRhs, whose Evaluate is noexcept).
 int RhsTrampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* rhs = static_cast<OdeRhs*>(user);
   return rhs->Evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+// What CVODE's callbacks receive: the right-hand side it integrates and, for the Jacobian, the
+// solver itself (its error weights and step size).
+struct CvodeCallbackData {
+  OdeRhs* rhs = nullptr;
+  void* cvode = nullptr;
+  long jacobian_rhs = 0;  // right-hand-side calls of the difference-quotient Jacobian
+};
+
+int CvodeRhsTrampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* d = static_cast<CvodeCallbackData*>(user);
+  return d->rhs->Evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+// The dense difference-quotient Jacobian of CVODE's linear solver interface (cvLsDenseDQJac,
+// same increments), written here because SUNDIALS' own clones a vector header at every
+// evaluation, and runs unoptimised: column j is (f(y + inc e_j) - f(y)) / inc with
+// inc = max(sqrt(u) |y_j|, min_inc / ewt_j).
+int DifferenceJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user,
+                       N_Vector f_plus, N_Vector ewt, N_Vector /*tmp3*/) {
+  auto* d = static_cast<CvodeCallbackData*>(user);
+  if (CVodeGetErrWeights(d->cvode, ewt) != 0) return -1;
+  double h = 0.0;
+  CVodeGetCurrentStep(d->cvode, &h);
+  const sunindextype n = NV_LENGTH_S(y);
+  const double uround = std::numeric_limits<double>::epsilon(), srur = std::sqrt(uround);
+  const double fnorm = N_VWrmsNorm(fy, ewt);
+  const double min_inc =
+      fnorm != 0.0 ? 1000.0 * std::abs(h) * uround * static_cast<double>(n) * fnorm : 1.0;
+  double* yd = NV_DATA_S(y);
+  const double* w = NV_DATA_S(ewt);
+  const double* f0 = NV_DATA_S(fy);
+  const double* f1 = NV_DATA_S(f_plus);
+  for (sunindextype j = 0; j < n; ++j) {
+    const double saved = yd[j];
+    const double inc = std::max(srur * std::abs(saved), min_inc / w[j]);
+    yd[j] += inc;
+    const int f = d->rhs->Evaluate(t, yd, NV_DATA_S(f_plus));
+    ++d->jacobian_rhs;
+    yd[j] = saved;
+    if (f != 0) return f;
+    const double inc_inv = 1.0 / inc;
+    double* column = SUNDenseMatrix_Column(J, j);
+    for (sunindextype i = 0; i < n; ++i) column[i] = inc_inv * (f1[i] - f0[i]);
+  }
+  return 0;
 }
 
 // The solvers' own error and warning messages, kept for the failure message instead of going
@@ -148,6 +197,7 @@ struct OdeIntegrator::Impl {
   double t = 0.0;
   std::string error;
   SolverMessage solver_message;
+  CvodeCallbackData callback;
   IntegratorStats done;  // counters of the runs before the last re-initialisation
 
   bool Fail(const std::string& what, int flag) {
@@ -324,10 +374,10 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       if (!s.cvode) return s.Fail("CVodeCreate", -1);
       void* mem = s.cvode.get();
       int f = CVodeSetErrHandlerFn(mem, KeepSolverMessage, &s.solver_message);
-      if (f == 0) f = CVodeInit(mem, RhsTrampoline, t, s.y.get());
-      if (f == 0) {
-        f = continued ? CVodeSetUserData(mem, s.deviation.get()) : CVodeSetUserData(mem, s.rhs);
-      }
+      if (f == 0) f = CVodeInit(mem, CvodeRhsTrampoline, t, s.y.get());
+      s.callback.rhs = continued ? static_cast<OdeRhs*>(s.deviation.get()) : s.rhs;
+      s.callback.cvode = mem;
+      if (f == 0) f = CVodeSetUserData(mem, &s.callback);
       if (f == 0) {
         f = continued ? CVodeSVtolerances(mem, 0.0, s.abstol.get())
                       : CVodeSStolerances(mem, o.rtol, o.atol);
@@ -343,6 +393,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
         s.matrix.reset(SUNDenseMatrix(s.size, s.size, ctx));
         s.linear_solver.reset(SUNLinSol_Dense(s.y.get(), s.matrix.get(), ctx));
         f = CVodeSetLinearSolver(mem, s.linear_solver.get(), s.matrix.get());
+        if (f == 0) f = CVodeSetJacFn(mem, DifferenceJacobian);
         if (f == 0) {
           s.nonlinear_solver.reset(SUNNonlinSol_Newton(s.y.get(), ctx));
           f = CVodeSetNonlinearSolver(mem, s.nonlinear_solver.get());
@@ -421,7 +472,7 @@ bool OdeIntegrator::Advance(double t_out, double* y_out) {
 const std::string& OdeIntegrator::error() const { return impl_->error; }
 IntegratorStats OdeIntegrator::stats() const {
   IntegratorStats s = impl_->Current();
-  s.rhs_evals += impl_->slope_rhs;
+  s.rhs_evals += impl_->slope_rhs + impl_->callback.jacobian_rhs;
   return s;
 }
 const IntegratorOptions& OdeIntegrator::options() const { return impl_->options; }
