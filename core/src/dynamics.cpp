@@ -89,7 +89,8 @@ void FrictionTorques(const Model& model, const Eigen::Ref<const Vector>& qd, Vec
   for (int i = 0; i < n; ++i) {
     const double c = model.theta()[StandardIndex(i, StandardParam::kCoulomb)];
     f[i] = model.theta()[StandardIndex(i, StandardParam::kViscous)] * qd[i] +
-           (c != 0.0 ? c * std::tanh(qd[i] / vs) : 0.0);  // tanh costs more than the rest
+           (c != 0.0 ? c * CoulombFactor(model.coulomb_shape(), qd[i] / vs)
+                     : 0.0);  // tanh costs more than the rest
   }
 }
 

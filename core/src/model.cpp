@@ -80,6 +80,7 @@ Model Model::FromDescription(const ChainDescription& d, bool sequential_release)
   }
   m.gravity_ = d.gravity;
   m.coulomb_smoothing_velocity_ = d.coulomb_smoothing_velocity;
+  m.coulomb_shape_ = d.coulomb_shape;
   m.theta_ = StandardParametersOf(d);
   return m;
 }

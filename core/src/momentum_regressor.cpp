@@ -59,7 +59,7 @@ void MomentumRegressor(const Model& model, const Eigen::Ref<const Vector>& q,
     Yp(i, StandardIndex(i, StandardParam::kRotor)) = qd[i];
     Yw(i, StandardIndex(i, StandardParam::kViscous)) = qd[i];
     Yw(i, StandardIndex(i, StandardParam::kCoulomb)) =
-        std::tanh(qd[i] / model.coulomb_smoothing_velocity());
+        CoulombFactor(model.coulomb_shape(), qd[i] / model.coulomb_smoothing_velocity());
     v += model.length(i) * omega[i] * ep.col(i);
   }
 }

@@ -35,7 +35,8 @@ void Regressor(const Model& model, const Eigen::Ref<const Vector>& q,
   for (int i = 0; i < n; ++i) {
     Y(i, StandardIndex(i, StandardParam::kRotor)) = qdd[i];
     Y(i, StandardIndex(i, StandardParam::kViscous)) = qd[i];
-    Y(i, StandardIndex(i, StandardParam::kCoulomb)) = std::tanh(qd[i] / vs);
+    Y(i, StandardIndex(i, StandardParam::kCoulomb)) =
+        CoulombFactor(model.coulomb_shape(), qd[i] / vs);
   }
 }
 

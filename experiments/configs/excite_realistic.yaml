@@ -24,4 +24,6 @@ brakes:
   - {time: 14.0, engaged: []}
   - {time: 16.0, engaged: [q2]}
   - {time: 18.0, engaged: []}
+sensors:
+  encoder_counts: [400000, 10000]
 duration: 20.0

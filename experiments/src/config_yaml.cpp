@@ -81,6 +81,9 @@ void ReadChainFields(YamlMap& m, ChainDescription& chain) {
   chain.coulomb_smoothing_velocity =
       m.GetDouble("coulomb_smoothing_velocity", chain.coulomb_smoothing_velocity);
   RequirePositive(m, "coulomb_smoothing_velocity", chain.coulomb_smoothing_velocity);
+  chain.coulomb_shape =
+      m.GetChoice("coulomb_shape", "tanh", {"tanh", "atan"}) == "atan" ? CoulombShape::kAtan
+                                                                       : CoulombShape::kTanh;
 }
 
 std::string Resolve(const std::string& base_dir, const std::string& file) {
@@ -471,6 +474,8 @@ void EmitRobotBody(YAML::Emitter& e, const RobotConfig& r) {
   EmitDoubles(e, {r.chain.gravity.x(), r.chain.gravity.y()});
   e << YAML::Key << "coulomb_smoothing_velocity" << YAML::Value
     << r.chain.coulomb_smoothing_velocity;
+  e << YAML::Key << "coulomb_shape" << YAML::Value
+    << (r.chain.coulomb_shape == CoulombShape::kAtan ? "atan" : "tanh");
   e << YAML::EndMap;
 }
 

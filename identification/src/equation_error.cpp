@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/QR>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +48,8 @@ const char* ToString(FitStatus status) {
       return "not identifiable";
     case FitStatus::kSolverFailure:
       return "solver failure";
+    case FitStatus::kNoConvergence:
+      return "no convergence";
   }
   return "?";
 }
@@ -64,57 +67,20 @@ void EquationErrorOptions::Validate() const {
 
 namespace {
 
-// The stacked equation-error rows: A π = b, with kind k = joint index for torque rows and
-// n + joint for passive zero-torque rows. The columns: the set's entries, then one torque
-// offset per joint in `offset_joints`.
-struct RowSystem {
-  Eigen::MatrixXd A;
-  Eigen::VectorXd b;
-  std::vector<int> kind;
-};
-
-RowSystem BuildRows(const Model& model, const Parametrization& set,
-                    const std::vector<RegressionSample>& samples, bool passive_rows,
-                    const std::vector<int>& offset_joints) {
-  const int n = model.dof(), p = set.size(), cols = p + static_cast<int>(offset_joints.size());
-  // Joints with Coulomb friction (fitted or fixed non-zero): their rows near a velocity reversal
-  // are left out (regression_rows.hpp).
-  JointMask coulomb = 0;
-  for (int i = 0; i < n; ++i) {
-    const int c = StandardIndex(i, StandardParam::kCoulomb);
-    if (set.offset[c] != 0.0 || set.to_standard.row(c).cwiseAbs().maxCoeff() > 0.0)
-      coulomb |= JointMask{1} << i;
-  }
-  auto use = [&](const RegressionSample& s, int i) {
-    if ((s.near_reversal & coulomb) >> i & 1u) return false;
-    return model.is_active(i) || (!((s.locked >> i) & 1u) && passive_rows);
-  };
-  int count = 0;
-  for (const RegressionSample& s : samples) {
-    for (int i = 0; i < n; ++i) count += use(s, i);
-  }
-  RowSystem rs;
-  rs.A.setZero(count, cols);
-  rs.b.resize(count);
-  rs.kind.reserve(count);
-  RegressorMatrix Y;
-  Eigen::MatrixXd Yt;
-  Eigen::VectorXd known;
-  int r = 0;
-  for (const RegressionSample& s : samples) {
-    Regressor(model, s.q, s.qd, s.qdd, Y);
-    Yt.noalias() = Eigen::MatrixXd(Y) * set.to_standard;
-    known.noalias() = Eigen::MatrixXd(Y) * set.offset;
-    for (int i = 0; i < n; ++i) {
-      const bool active = model.is_active(i);
-      if (!use(s, i)) continue;
-      rs.A.row(r).head(p) = Yt.row(i);
-      for (size_t c = 0; c < offset_joints.size(); ++c) {
-        if (offset_joints[c] == i) rs.A(r, p + static_cast<int>(c)) = 1.0;
-      }
-      rs.b[r] = (active ? s.tau[i] : 0.0) - known[i];
-      rs.kind.push_back(active ? i : n + i);
-      ++r;
+// The stacked rows with one torque-offset column per joint in `offset_joints` appended (a
+// constant passes the filter unchanged).
+RegressionRows BuildSystem(const Model& model, const Parametrization& set,
+                           const std::vector<IdentificationLog>& logs, const FilterOptions& filter,
+                           const SignalCorrections& corrections, bool passive_rows,
+                           const std::vector<int>& offset_joints) {
+  RegressionRows rs = BuildRegressionRows(model, set, logs, filter, corrections, passive_rows);
+  const int p = set.size(), extra = static_cast<int>(offset_joints.size());
+  if (extra == 0) return rs;
+  rs.A.conservativeResize(Eigen::NoChange, p + extra);
+  rs.raw_A.conservativeResize(Eigen::NoChange, p + extra);
+  for (int r = 0; r < rs.rows(); ++r) {
+    for (int c = 0; c < extra; ++c) {
+      rs.A(r, p + c) = rs.raw_A(r, p + c) = rs.kind[r] == offset_joints[c] ? 1.0 : 0.0;
     }
   }
   return rs;
@@ -175,8 +141,8 @@ class ProjectedResidual {
   bool operator()(double const* const* parameters, double* residuals) const {
     const SignalCorrections c = Apply(parameters[0]);
     if (!std::isfinite(c.delay)) return false;
-    RowSystem rs = BuildRows(model_, set_, BuildRegressionSamples(model_, logs_, o_.filter, c),
-                             o_.passive_rows, offset_joints_);
+    RegressionRows rs =
+        BuildSystem(model_, set_, logs_, o_.filter, c, o_.passive_rows, offset_joints_);
     if (rs.A.rows() != rows_) return false;
     AppendPriors(priors_, rs.A, rs.b);
     const Eigen::VectorXd x = rs.A.colPivHouseholderQr().solve(rs.b);
@@ -223,9 +189,8 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   FitResult res;
   res.names = names;
   res.corrections = options.corrections;
-  RowSystem rs = BuildRows(model, set,
-                           BuildRegressionSamples(model, logs, options.filter, options.corrections),
-                           options.passive_rows, offset_joints);
+  RegressionRows rs = BuildSystem(model, set, logs, options.filter, options.corrections,
+                                  options.passive_rows, offset_joints);
   if (rs.A.rows() < p) {
     throw InvalidInput("log", "expected enough usable samples to fit " + std::to_string(p) +
                                   " parameters, got " + std::to_string(rs.A.rows()) +
@@ -289,14 +254,16 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
       res.estimated.stddev = Eigen::VectorXd::Constant(nc, NAN);
       res.estimated.identifiable = false;
     }
-    rs = BuildRows(model, set, BuildRegressionSamples(model, logs, options.filter, res.corrections),
-                   options.passive_rows, offset_joints);
+    rs = BuildSystem(model, set, logs, options.filter, res.corrections, options.passive_rows,
+                     offset_joints);
   }
   const Eigen::MatrixXd& A = rs.A;
   const Eigen::VectorXd& b = rs.b;
   const std::vector<int>& kind = rs.kind;
   const int N = static_cast<int>(A.rows());
   res.rows = N;
+  res.samples = rs.samples;
+  res.rejected = rs.rejected;
   auto kind_name = [&](int k) {
     return k < n ? "tau" + std::to_string(k + 1) : "passive" + std::to_string(k - n + 1);
   };
@@ -309,7 +276,8 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   for (const std::string& d : res.identifiability.no_effect)
     unresolved = unresolved || !options.priors.count(d);
 
-  auto solve = [&](const Eigen::VectorXd& w, Eigen::VectorXd& x, Eigen::MatrixXd* cov) -> bool {
+  ceres::TerminationType termination = ceres::CONVERGENCE;
+  auto solve = [&](const Eigen::VectorXd& w, Eigen::VectorXd& x) -> bool {
     Eigen::MatrixXd Af = w.asDiagonal() * A;
     Eigen::VectorXd bf = w.asDiagonal() * b;
     AppendPriors(priors, Af, bf);
@@ -332,23 +300,13 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
       res.message = summary.message;
       return false;
     }
-    if (cov) {
-      ceres::Covariance::Options co;
-      co.algorithm_type = ceres::DENSE_SVD;
-      co.null_space_rank = -1;  // drop directions below min_reciprocal_condition_number
-      ceres::Covariance covariance(co);
-      std::vector<std::pair<const double*, const double*>> blocks = {{x.data(), x.data()}};
-      cov->resize(p, p);
-      if (!covariance.Compute(blocks, &problem) ||
-          !covariance.GetCovarianceBlock(x.data(), x.data(), cov->data())) {
-        cov->setConstant(NAN);
-      }
-    }
+    termination = summary.termination_type;
+    res.solver_message = summary.message;
     return true;
   };
   // Pass 1: ordinary least squares; its residuals set the weights of pass 2.
   Eigen::VectorXd w = Eigen::VectorXd::Ones(N), x(p);
-  if (!solve(w, x, nullptr)) {
+  if (!solve(w, x)) {
     res.status = FitStatus::kSolverFailure;
     return res;
   }
@@ -365,8 +323,7 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
       w[i] = sd > 0.0 ? 1.0 / sd : 1.0;
     }
   }
-  Eigen::MatrixXd cov;
-  if (!solve(w, x, &cov)) {
+  if (!solve(w, x)) {
     res.status = FitStatus::kSolverFailure;
     return res;
   }
@@ -429,7 +386,26 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
       res.excitation[k] = std::clamp((Aw.col(k) - others * coef).squaredNorm() / norm2, 0.0, 1.0);
     }
   }
-  res.covariance = cov * sigma2 * tau_int;
+  {
+    // Covariance: the data's information, scaled by the residual variance and the correlation
+    // inflation, plus the priors' own information, never inflated (so posterior <= prior).
+    // Directions below the reciprocal condition 1e-14 (Ceres' default) are dropped.
+    Eigen::MatrixXd J(N + static_cast<int>(priors.size()), p);
+    J.topRows(N) = (w / std::sqrt(sigma2 * tau_int)).asDiagonal() * A;
+    for (size_t k = 0; k < priors.size(); ++k) {
+      J.row(N + k).setZero();
+      J(N + k, priors[k].first) = 1.0 / priors[k].second.second;
+    }
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
+    const Eigen::MatrixXd R = qr.matrixQR().topRows(p).triangularView<Eigen::Upper>();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeFullV);
+    const Eigen::VectorXd sv = svd.singularValues();
+    Eigen::VectorXd inv = Eigen::VectorXd::Zero(p);
+    for (int k = 0; k < p; ++k) {
+      if (sv[0] > 0 && sv[k] > 1e-14 * sv[0]) inv[k] = 1.0 / (sv[k] * sv[k]);
+    }
+    res.covariance = svd.matrixV() * inv.asDiagonal() * svd.matrixV().transpose();
+  }
   res.estimate = x;
   res.stddev = res.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   res.correlation = res.covariance;
@@ -450,6 +426,10 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   for (int k = 0; k < ps; ++k) res.full[base_set.IndexOf(set.names[k])] = x[k];
   res.torque_offset = Eigen::VectorXd::Zero(n);
   for (size_t c = 0; c < offset_joints.size(); ++c) res.torque_offset[offset_joints[c]] = x[ps + c];
+  if (termination == ceres::NO_CONVERGENCE) {
+    res.status = FitStatus::kNoConvergence;
+    res.message = "the solver stopped before convergence: " + res.solver_message;
+  }
   if (unresolved) {
     res.status = FitStatus::kNotIdentifiable;
     std::string which;
@@ -551,42 +531,45 @@ TorquePrediction PredictTorque(const Model& model, const Parametrization& set,
   Require(full.size() == set.size(), "model",
           "a value for each of the set's " + std::to_string(set.size()) + " entries", full.size());
   const int n = model.dof();
+  // Rows of the standard set: A θ is the predicted torque, b the logged one.
   const Eigen::VectorXd theta = set.ToStandard(full);
-  const std::vector<RegressionSample> samples =
-      BuildRegressionSamples(model, logs, filter, corrections);
+  const RegressionRows rows = BuildRegressionRows(model, StandardSet(n), logs, filter, corrections,
+                                                  /*passive_rows=*/false);
   TorquePrediction out;
-  std::vector<int> joints;
+  std::vector<int> column(n, -1);
   for (int i = 0; i < n; ++i) {
     if (!model.is_active(i)) continue;
-    joints.push_back(i);
+    column[i] = static_cast<int>(out.joints.size());
     out.joints.push_back("tau" + std::to_string(i + 1));
   }
-  const int m = static_cast<int>(joints.size());
+  const int m = static_cast<int>(out.joints.size());
   Eigen::VectorXd se = Eigen::VectorXd::Zero(m), st = Eigen::VectorXd::Zero(m);
-  Eigen::VectorXi count = Eigen::VectorXi::Zero(m);
-  RegressorMatrix Y;
-  for (const RegressionSample& s : samples) {
-    Regressor(model, s.q, s.qd, s.qdd, Y);
-    const Eigen::VectorXd predicted = Eigen::MatrixXd(Y) * theta;
+  Eigen::VectorXd raw_se = se, raw_st = st;
+  out.count = Eigen::VectorXi::Zero(m);
+  const Eigen::VectorXd predicted = rows.A * theta, raw_predicted = rows.raw_A * theta;
+  for (int r = 0; r < rows.rows(); ++r) {
+    const int i = rows.kind[r], c = column[i];
+    const double offset = torque_offset.size() ? torque_offset[i] : 0.0;
+    const double e = predicted[r] + offset - rows.b[r];
+    const double raw_e = raw_predicted[r] + offset - rows.raw_b[r];
+    ++out.count[c];
+    se[c] += e * e;
+    st[c] += rows.b[r] * rows.b[r];
+    raw_se[c] += raw_e * raw_e;
+    raw_st[c] += rows.raw_b[r] * rows.raw_b[r];
+  }
+  out.samples = out.count.size() ? out.count.maxCoeff() : 0;
+  auto finish = [&](const Eigen::VectorXd& e2, const Eigen::VectorXd& t2, Eigen::VectorXd& rms,
+                    Eigen::VectorXd& nrms) {
+    rms.resize(m);
+    nrms.resize(m);
     for (int c = 0; c < m; ++c) {
-      const int i = joints[c];
-      // As in the fit: rows of a joint with Coulomb friction skip its velocity reversals.
-      if (((s.near_reversal >> i) & 1u) && theta[StandardIndex(i, StandardParam::kCoulomb)] != 0)
-        continue;
-      ++count[c];
-      const double offset = torque_offset.size() ? torque_offset[i] : 0.0;
-      const double e = predicted[i] + offset - s.tau[i];
-      se[c] += e * e;
-      st[c] += s.tau[i] * s.tau[i];
+      rms[c] = out.count[c] ? std::sqrt(e2[c] / out.count[c]) : NAN;
+      nrms[c] = t2[c] > 0 ? std::sqrt(e2[c] / t2[c]) : NAN;
     }
-  }
-  out.samples = static_cast<int>(samples.size());
-  out.rms.resize(m);
-  out.nrms.resize(m);
-  for (int c = 0; c < m; ++c) {
-    out.rms[c] = count[c] ? std::sqrt(se[c] / count[c]) : NAN;
-    out.nrms[c] = st[c] > 0 ? std::sqrt(se[c] / st[c]) : NAN;
-  }
+  };
+  finish(se, st, out.rms, out.nrms);
+  finish(raw_se, raw_st, out.raw_rms, out.raw_nrms);
   return out;
 }
 

@@ -7,6 +7,10 @@
 
 namespace passivearm::identification {
 
+const char* ToString(TorqueTiming timing) {
+  return timing == TorqueTiming::kHeld ? "held" : "sampled";
+}
+
 void IdentificationLog::Validate(int n) const {
   const Eigen::Index N = time.size();
   auto fail = [&](const std::string& what) { throw InvalidInput("log", name + ": " + what); };
@@ -17,6 +21,10 @@ void IdentificationLog::Validate(int n) const {
          std::to_string(q.rows()) + ", " + std::to_string(tau.rows()) + ", " +
          std::to_string(brake.rows()));
   }
+  if (segment.size() != 0 && segment.size() != N) {
+    fail("expected " + std::to_string(N) + " segment indices like /time, got " +
+         std::to_string(segment.size()));
+  }
   if (q.cols() != n || tau.cols() != n || brake.cols() != n) {
     fail("expected " + std::to_string(n) + " joints like the model, got " +
          std::to_string(q.cols()));
@@ -26,9 +34,13 @@ void IdentificationLog::Validate(int n) const {
       fail("expected finite samples, got NaN or Inf at sample " + std::to_string(k) +
            " (t = " + std::to_string(time[k]) + " s)");
     }
-    if (k > 0 && !(time[k] > time[k - 1])) {
+    if (k > 0 && SegmentOf(k) < SegmentOf(k - 1)) {
+      fail("expected non-decreasing segment indices, got " + std::to_string(SegmentOf(k)) +
+           " after " + std::to_string(SegmentOf(k - 1)) + " at sample " + std::to_string(k));
+    }
+    if (k > 0 && SegmentOf(k) == SegmentOf(k - 1) && !(time[k] > time[k - 1])) {
       fail("expected increasing time, got t = " + std::to_string(time[k]) + " s after " +
-           std::to_string(time[k - 1]));
+           std::to_string(time[k - 1]) + " at sample " + std::to_string(k));
     }
   }
 }
@@ -44,6 +56,8 @@ std::pair<IdentificationLog, IdentificationLog> SplitAtTime(const Identification
     p.q = log.q.middleRows(from, count);
     p.tau = log.tau.middleRows(from, count);
     p.brake = log.brake.middleRows(from, count);
+    p.timing = log.timing;
+    if (log.segment.size()) p.segment = log.segment.segment(from, count);
     return p;
   };
   return {part(0, k, "before"), part(k, log.time.size() - k, "from")};

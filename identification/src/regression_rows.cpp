@@ -2,15 +2,30 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "passivearm/error.hpp"
+#include "passivearm/regressor.hpp"
 
 namespace passivearm::identification {
 
+const char* ToString(RowMethod method) {
+  return method == RowMethod::kParallel ? "parallel" : "prefilter";
+}
+
 void FilterOptions::Validate(double sample_time) const {
+  Require(std::isfinite(sample_time) && sample_time > 0.0, "sample interval",
+          "a median sample interval > 0 s", sample_time);
   Require(std::isfinite(cutoff) && cutoff > 0.0 && cutoff < 0.5 / sample_time, "cutoff",
           "a frequency in (0, " + std::to_string(0.5 / sample_time) + ") Hz", cutoff);
+  Require(position_cutoff == -1.0 || position_cutoff == 0.0 ||
+              (std::isfinite(position_cutoff) && position_cutoff >= cutoff &&
+               position_cutoff < 0.5 / sample_time),
+          "position_cutoff",
+          "0 (none), -1 (4 x cutoff) or a frequency in [cutoff, " +
+              std::to_string(0.5 / sample_time) + ") Hz",
+          position_cutoff);
   Require(edge >= -1, "edge", "a sample count >= 0 (or -1 for the default)", edge);
   Require(decimate >= 1, "decimate", "a factor >= 1", decimate);
   Require(reversal_guard >= -1, "reversal_guard", "a sample count >= 0 (or -1 for the default)",
@@ -114,20 +129,57 @@ double Interpolate(const Eigen::VectorXd& t, const Eigen::VectorXd& x, Eigen::In
 std::vector<std::pair<Eigen::Index, Eigen::Index>> LogSegments(const IdentificationLog& log,
                                                                double max_gap) {
   const Eigen::Index N = log.time.size();
-  std::vector<double> h(N - 1);
-  for (Eigen::Index k = 0; k + 1 < N; ++k) h[k] = log.time[k + 1] - log.time[k];
-  const double gap = max_gap * Median(h);
   std::vector<std::pair<Eigen::Index, Eigen::Index>> out;
   Eigen::Index start = 0;
+  double gap = 0.0;
+  auto segment_gap = [&](Eigen::Index first) {
+    Eigen::Index last = first;
+    while (last + 1 < N && log.SegmentOf(last + 1) == log.SegmentOf(first)) ++last;
+    std::vector<double> h;
+    for (Eigen::Index k = first; k < last; ++k) h.push_back(log.time[k + 1] - log.time[k]);
+    return h.empty() ? INFINITY : max_gap * Median(h);
+  };
+  gap = segment_gap(0);
   for (Eigen::Index k = 0; k < N; ++k) {
-    const bool last = k + 1 == N || log.brake.row(k + 1) != log.brake.row(start) || h[k] > gap;
+    const bool new_segment = k + 1 < N && log.SegmentOf(k + 1) != log.SegmentOf(k);
+    const bool last = k + 1 == N || new_segment || log.brake.row(k + 1) != log.brake.row(start) ||
+                      log.time[k + 1] - log.time[k] > gap;
     if (last) {
       out.push_back({start, k});
       start = k + 1;
+      if (new_segment) gap = segment_gap(k + 1);
     }
   }
   return out;
 }
+
+namespace {
+
+// The median sample interval over the intervals inside recording segments.
+double MedianInterval(const IdentificationLog& log) {
+  std::vector<double> h;
+  for (Eigen::Index k = 0; k + 1 < log.time.size(); ++k) {
+    if (log.SegmentOf(k + 1) == log.SegmentOf(k)) h.push_back(log.time[k + 1] - log.time[k]);
+  }
+  return h.empty() ? NAN : Median(h);
+}
+
+// Linear interpolation of a sampled signal at u (held at the ends), within [first, last].
+double InterpolateLinear(const Eigen::VectorXd& t, const Eigen::VectorXd& x, Eigen::Index first,
+                         Eigen::Index last, double u, Eigen::Index& hint) {
+  if (u <= t[first]) return x[first];
+  if (u >= t[last]) return x[last];
+  while (hint + 1 < last && t[hint + 1] <= u) ++hint;
+  while (hint > first && t[hint] > u) --hint;
+  const double w = (u - t[hint]) / (t[hint + 1] - t[hint]);
+  return (1.0 - w) * x[hint] + w * x[hint + 1];
+}
+
+int DefaultSamples(double factor, double cutoff, double T) {
+  return static_cast<int>(std::ceil(factor / (2 * M_PI * cutoff * T)));
+}
+
+}  // namespace
 
 std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
                                                      const std::vector<IdentificationLog>& logs,
@@ -141,13 +193,13 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
   Require(std::isfinite(corrections.delay), "delay", "a finite delay in s", corrections.delay);
   Require(std::isfinite(options.max_gap) && options.max_gap > 1.0, "max_gap",
           "a factor > 1 of the median sample interval", options.max_gap);
+  const bool parallel = options.method == RowMethod::kParallel;
+  int piece = 0;
   for (size_t li = 0; li < logs.size(); ++li) {
     const IdentificationLog& log = logs[li];
     log.Validate(n);
-    std::vector<double> h(log.time.size() - 1);
-    for (size_t k = 0; k < h.size(); ++k) h[k] = log.time[k + 1] - log.time[k];
-    const double T_log = Median(h);
-    options.Validate(T_log);
+    options.Validate(MedianInterval(log));
+    const bool held = log.timing == TorqueTiming::kHeld;
     std::vector<HeldIntegral> torque;
     Eigen::MatrixXd q = log.q;
     for (int i = 0; i < n; ++i) {
@@ -161,16 +213,18 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
       const Eigen::Index count = last - first + 1;
       if (count < 8) continue;
       // Uniform grid: the samples themselves if the piece is periodic, else its median interval.
-      std::vector<double> hs(h.begin() + first, h.begin() + last);
+      std::vector<double> hs;
+      for (Eigen::Index k = first; k < last; ++k) hs.push_back(log.time[k + 1] - log.time[k]);
       const double T = Median(hs);
       bool uniform = true;
       for (double v : hs) uniform = uniform && std::abs(v - T) <= 1e-9 * T;
       const double span = log.time[last] - log.time[first];
       const Eigen::Index len =
           uniform ? count : static_cast<Eigen::Index>(std::floor(span / T + 1e-9)) + 1;
-      const int edge = options.edge >= 0
-                           ? options.edge
-                           : static_cast<int>(std::ceil(10.0 / (2 * M_PI * options.cutoff * T)));
+      // kPrefilter drops the filter's edges here; kParallel after filtering the rows.
+      const int edge = parallel ? 0
+                       : options.edge >= 0 ? options.edge
+                                           : DefaultSamples(10.0, options.cutoff, T);
       if (len <= 2 * edge + 4) continue;
       Eigen::VectorXd u(len);
       for (Eigen::Index j = 0; j < len; ++j)
@@ -179,51 +233,68 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
       for (int i = 0; i < n; ++i) {
         if (log.brake(first, i) && !model.is_active(i)) locked |= JointMask{1} << i;
       }
+      double position_cutoff = options.cutoff;
+      if (parallel) {
+        position_cutoff = options.position_cutoff;
+        if (position_cutoff < 0.0) {
+          position_cutoff = 4.0 * options.cutoff;
+          if (position_cutoff >= 0.4 / T) position_cutoff = 0.0;
+        }
+      }
       Eigen::MatrixXd qf(len, n), tf(len, n);
       for (int i = 0; i < n; ++i) {
         Eigen::VectorXd qi(len), ti(len);
         const Eigen::VectorXd col = q.col(i);
-        Eigen::Index hint = first, ghint = first;
+        Eigen::Index hint = first, ghint = first, thint = first;
         for (Eigen::Index j = 0; j < len; ++j) {
           qi[j] = uniform ? col[first + j] : Interpolate(log.time, col, first, last, u[j], hint);
         }
-        // τ̄_j from the second difference of G, for j = 1 .. len-3; the ends repeat (dropped).
-        const double inv = 1.0 / (2.0 * T * T);
-        for (Eigen::Index j = 1; j + 2 < len; ++j) {
-          const double d = corrections.delay;
-          Eigen::Index g = ghint;
-          const long double a = torque[i](u[j - 1] - d, g);
-          ghint = g;
-          const long double b = torque[i](u[j] - d, g);
-          const long double c = torque[i](u[j + 1] - d, g);
-          const long double e = torque[i](u[j + 2] - d, g);
-          ti[j] = static_cast<double>((e - c - b + a) * inv);
+        const double d = corrections.delay;
+        if (held) {
+          // τ̄_j from the second difference of G, for j = 1 .. len-3; the ends repeat (unused).
+          const double inv = 1.0 / (2.0 * T * T);
+          for (Eigen::Index j = 1; j + 2 < len; ++j) {
+            Eigen::Index g = ghint;
+            const long double a = torque[i](u[j - 1] - d, g);
+            ghint = g;
+            const long double b = torque[i](u[j] - d, g);
+            const long double c = torque[i](u[j + 1] - d, g);
+            const long double e = torque[i](u[j + 2] - d, g);
+            ti[j] = static_cast<double>((e - c - b + a) * inv);
+          }
+          ti[0] = ti[1];
+          ti[len - 2] = ti[len - 1] = ti[len - 3];
+        } else {
+          for (Eigen::Index j = 0; j < len; ++j) {
+            ti[j] = uniform && d == 0.0
+                        ? tau_cols[i][first + j]
+                        : InterpolateLinear(log.time, tau_cols[i], first, last, u[j] - d, thint);
+          }
         }
-        ti[0] = ti[1];
-        ti[len - 2] = ti[len - 1] = ti[len - 3];
-        qf.col(i) = ZeroPhaseLowPass(qi, options.cutoff, T);
-        tf.col(i) = ZeroPhaseLowPass(ti, options.cutoff, T);
+        qf.col(i) = position_cutoff > 0.0 ? ZeroPhaseLowPass(qi, position_cutoff, T) : qi;
+        tf.col(i) = parallel ? ti : ZeroPhaseLowPass(ti, options.cutoff, T);
       }
       // Velocity reversals: sign changes of the interval velocity, per joint.
-      const int guard = options.reversal_guard >= 0
-                            ? options.reversal_guard
-                            : static_cast<int>(std::ceil(6.0 / (2 * M_PI * options.cutoff * T)));
+      const int guard = options.reversal_guard >= 0 ? options.reversal_guard
+                                                    : DefaultSamples(6.0, options.cutoff, T);
       std::vector<std::vector<Eigen::Index>> reversals(n);
-      for (int i = 0; i < n; ++i) {
+      for (int i = 0; guard > 0 && i < n; ++i) {
         for (Eigen::Index k = 1; k + 1 < len; ++k) {
           const double a = qf(k, i) - qf(k - 1, i), b = qf(k + 1, i) - qf(k, i);
           if ((a > 0 && b <= 0) || (a < 0 && b >= 0)) reversals[i].push_back(k);
         }
       }
       std::vector<size_t> next(n, 0);
-      for (Eigen::Index k = std::max<Eigen::Index>(edge, 1); k + 2 < len - edge; ++k) {
+      // Held: state at k+½ needs k-1..k+2; sampled: state at k needs k-1..k+1.
+      const Eigen::Index stop = held ? len - 2 : len - 1;
+      for (Eigen::Index k = std::max<Eigen::Index>(edge, 1); k < stop - edge; ++k) {
         JointMask near = 0;
-        for (int i = 0; i < n; ++i) {
+        for (int i = 0; guard > 0 && i < n; ++i) {
           auto& r = reversals[i];
           while (next[i] < r.size() && r[next[i]] < k - guard) ++next[i];
           if (next[i] < r.size() && r[next[i]] <= k + guard) near |= JointMask{1} << i;
         }
-        if ((kept++) % options.decimate != 0) continue;
+        if (!parallel && (kept++) % options.decimate != 0) continue;
         RegressionSample s;
         s.q.resize(n);
         s.qd.resize(n);
@@ -231,19 +302,145 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
         s.tau.resize(n);
         for (int i = 0; i < n; ++i) {
           const bool lock = (locked >> i) & 1u;
-          s.q[i] = 0.5 * (qf(k, i) + qf(k + 1, i));
-          s.qd[i] = lock ? 0.0 : (qf(k + 1, i) - qf(k, i)) / T;
-          s.qdd[i] =
-              lock ? 0.0 : (qf(k + 2, i) - qf(k + 1, i) - qf(k, i) + qf(k - 1, i)) / (2 * T * T);
+          if (held) {
+            s.q[i] = 0.5 * (qf(k, i) + qf(k + 1, i));
+            s.qd[i] = lock ? 0.0 : (qf(k + 1, i) - qf(k, i)) / T;
+            s.qdd[i] =
+                lock ? 0.0 : (qf(k + 2, i) - qf(k + 1, i) - qf(k, i) + qf(k - 1, i)) / (2 * T * T);
+          } else {
+            s.q[i] = qf(k, i);
+            s.qd[i] = lock ? 0.0 : (qf(k + 1, i) - qf(k - 1, i)) / (2 * T);
+            s.qdd[i] = lock ? 0.0 : (qf(k + 1, i) - 2 * qf(k, i) + qf(k - 1, i)) / (T * T);
+          }
           s.tau[i] = tf(k, i);
         }
         s.locked = locked;
         s.near_reversal = near & ~locked;
         s.log = static_cast<int>(li);
-        s.time = u[k] + 0.5 * T;
+        s.piece = piece;
+        s.time = u[k] + (held ? 0.5 * T : 0.0);
         out.push_back(s);
       }
+      ++piece;
     }
+  }
+  return out;
+}
+
+RegressionRows BuildRegressionRows(const Model& model, const Parametrization& set,
+                                   const std::vector<IdentificationLog>& logs,
+                                   const FilterOptions& options,
+                                   const SignalCorrections& corrections, bool passive_rows) {
+  const int n = model.dof(), p = set.size();
+  Require(set.to_standard.rows() == model.num_params(), "parametrisation",
+          std::to_string(model.num_params()) + " standard rows", set.to_standard.rows());
+  const std::vector<RegressionSample> samples =
+      BuildRegressionSamples(model, logs, options, corrections);
+  // Joints with Coulomb friction (fitted or fixed non-zero) are subject to the reversal guard.
+  JointMask coulomb = 0;
+  for (int i = 0; i < n; ++i) {
+    const int c = StandardIndex(i, StandardParam::kCoulomb);
+    if (set.offset[c] != 0.0 || set.to_standard.row(c).cwiseAbs().maxCoeff() > 0.0)
+      coulomb |= JointMask{1} << i;
+  }
+  auto row_of = [&](const RegressionSample& s, int i) {
+    return model.is_active(i) || (!((s.locked >> i) & 1u) && passive_rows);
+  };
+  RegressionRows out;
+  out.samples = static_cast<int>(samples.size());
+  // Raw rows, grouped by (piece, joint) so that each group is one time series to filter.
+  struct Series {
+    int piece, joint;
+    std::vector<Eigen::Index> rows;  // indices into the raw arrays
+  };
+  std::vector<Series> series;
+  std::vector<Eigen::RowVectorXd> raw_rows;
+  std::vector<double> raw_b;
+  std::vector<char> keep;
+  std::vector<const RegressionSample*> origin;
+  std::vector<int> joint_of;
+  std::map<std::pair<int, int>, size_t> series_of;
+  RegressorMatrix Y;
+  Eigen::MatrixXd Yt;
+  Eigen::VectorXd known;
+  for (const RegressionSample& s : samples) {
+    Regressor(model, s.q, s.qd, s.qdd, Y);
+    Yt.noalias() = Eigen::MatrixXd(Y) * set.to_standard;
+    known.noalias() = Eigen::MatrixXd(Y) * set.offset;
+    for (int i = 0; i < n; ++i) {
+      if (!row_of(s, i)) continue;
+      const auto [it, fresh] = series_of.try_emplace({s.piece, i}, series.size());
+      if (fresh) series.push_back({s.piece, i, {}});
+      series[it->second].rows.push_back(static_cast<Eigen::Index>(raw_b.size()));
+      joint_of.push_back(i);
+      raw_rows.push_back(Yt.row(i));
+      raw_b.push_back((model.is_active(i) ? s.tau[i] : 0.0) - known[i]);
+      keep.push_back(!(((s.near_reversal & coulomb) >> i) & 1u));
+      origin.push_back(&s);
+    }
+  }
+  const Eigen::Index R = static_cast<Eigen::Index>(raw_b.size());
+  Eigen::MatrixXd fA(R, p), rA(R, p);
+  Eigen::VectorXd fb(R), rb(R);
+  for (Eigen::Index r = 0; r < R; ++r) {
+    rA.row(r) = raw_rows[r];
+    rb[r] = raw_b[r];
+  }
+  fA = rA;
+  fb = rb;
+  std::vector<char> use(keep.begin(), keep.end());
+  if (options.method == RowMethod::kParallel) {
+    for (const Series& sr : series) {
+      const Eigen::Index m = static_cast<Eigen::Index>(sr.rows.size());
+      const double T =
+          m > 1 ? (origin[sr.rows[m - 1]]->time - origin[sr.rows[0]]->time) / (m - 1) : 0.0;
+      const int edge =
+          options.edge >= 0 ? options.edge : (T > 0 ? DefaultSamples(10.0, options.cutoff, T) : 0);
+      if (m <= 2 * edge + 4) {
+        for (Eigen::Index r : sr.rows) use[r] = 0;
+        continue;
+      }
+      Eigen::VectorXd x(m);
+      for (int c = 0; c <= p; ++c) {
+        for (Eigen::Index j = 0; j < m; ++j) x[j] = c < p ? rA(sr.rows[j], c) : rb[sr.rows[j]];
+        const Eigen::VectorXd y = ZeroPhaseLowPass(x, options.cutoff, T);
+        for (Eigen::Index j = 0; j < m; ++j) (c < p ? fA(sr.rows[j], c) : fb[sr.rows[j]]) = y[j];
+      }
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const bool inside = j >= edge && j < m - edge && (j - edge) % options.decimate == 0;
+        if (!inside) use[sr.rows[j]] = 0;
+      }
+    }
+  }
+  Eigen::Index count = 0;
+  for (Eigen::Index r = 0; r < R; ++r) {
+    count += use[r] != 0;
+    // Only rows the guard alone removes count as rejected.
+    if (!keep[r]) ++out.rejected;
+  }
+  out.A.resize(count, p);
+  out.raw_A.resize(count, p);
+  out.b.resize(count);
+  out.raw_b.resize(count);
+  out.kind.reserve(count);
+  Eigen::Index w = 0;
+  // Rows in sample order (joints interleaved), as the samples came.
+  for (Eigen::Index r = 0; r < R; ++r) {
+    if (!use[r]) continue;
+    out.A.row(w) = fA.row(r);
+    out.raw_A.row(w) = rA.row(r);
+    out.b[w] = fb[r];
+    out.raw_b[w] = rb[r];
+    ++w;
+  }
+  for (Eigen::Index r = 0; r < R; ++r) {
+    if (!use[r]) continue;
+    const RegressionSample& s = *origin[r];
+    const int i = joint_of[r];
+    out.kind.push_back(model.is_active(i) ? i : n + i);
+    out.log.push_back(s.log);
+    out.piece.push_back(s.piece);
+    out.time.push_back(s.time);
   }
   return out;
 }

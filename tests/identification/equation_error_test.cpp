@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
@@ -171,6 +174,22 @@ FitResult FitRealistic(std::uint64_t seed, std::uint64_t noise_seed) {
   return FitEquationError(s.model, s.set, s.values, {log}, o);
 }
 
+TEST(EquationError, TheRealisticLogReallyHasQuantisedEncoders) {
+  // The accuracy claims below are about quantised encoders: 10000 counts per turn on joint 2.
+  LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/excite_realistic.yaml");
+  experiments::Experiment e(lc.config, lc.source);
+  Recording rec;
+  ASSERT_EQ(e.Run(rec).status, "ok");
+  const double count = 2 * M_PI / 10000;
+  int off_grid = 0;
+  for (Eigen::Index k = 0; k < rec.measured_q.rows(); ++k) {
+    const double c = rec.measured_q(k, 1) / count;
+    off_grid += std::abs(c - std::round(c)) > 1e-6;
+  }
+  EXPECT_EQ(off_grid, 0);
+  EXPECT_GT((rec.measured_q.col(1) - rec.state_q.col(1)).cwiseAbs().maxCoeff(), 0.2 * count);
+}
+
 TEST(EquationError, RealisticEncodersAndLoggedTorqueNoise) {
   for (int seed = 1; seed <= 5; ++seed) {
     const FitResult r = FitRealistic(seed, 100 + seed);
@@ -188,11 +207,21 @@ TEST(EquationError, StandardDeviationsAreCalibratedOver50Seeds) {
   const double truth[3] = {1.0, 2.2, 0.24};
   int inside[3] = {0, 0, 0};
   const int runs = 50;
+  double worst[3] = {0, 0, 0};
   for (int seed = 1; seed <= runs; ++seed) {
     const FitResult r = FitRealistic(seed, 1000 + seed);
     ASSERT_EQ(r.status, FitStatus::kOk);
-    for (int k = 0; k < 3; ++k) inside[k] += std::abs(r.estimate[k] - truth[k]) <= 2 * r.stddev[k];
+    for (int k = 0; k < 3; ++k) {
+      inside[k] += std::abs(r.estimate[k] - truth[k]) <= 2 * r.stddev[k];
+      worst[k] = std::max(worst[k], std::abs(r.estimate[k] / truth[k] - 1.0));
+      EXPECT_LT(std::abs(r.estimate[k] / truth[k] - 1.0), 0.02) << "seed " << seed << " k " << k;
+    }
   }
+  // The numbers docs/identification.md quotes.
+  std::printf("realistic encoders, 50 seeds: worst |error| m2 %.2f%%, D1 %.2f%%, JM1 %.2f%%; "
+              "within 2 sigma %d, %d, %d of %d\n",
+              100 * worst[0], 100 * worst[1], 100 * worst[2], inside[0], inside[1], inside[2],
+              runs);
   for (int k = 0; k < 3; ++k) {
     EXPECT_GE(inside[k], 0.85 * runs) << "parameter " << k;
     EXPECT_LE(inside[k], 0.99 * runs) << "parameter " << k;

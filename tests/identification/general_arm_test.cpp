@@ -159,16 +159,22 @@ TEST(Validation, HeldBackTorquePredictionHasTheKnownError) {
   Eigen::VectorXd off = truth;
   off[rod.IndexOf("D1")] += 0.5;
   const TorquePrediction bad = PredictTorque(model, rod, off, {}, {test}, filter, {});
+  // Before the parallel filter the error is 0.5 q̇1 on every row: compare with the simulator's
+  // true velocity at the rows' times (the midpoints of the held torque's intervals).
+  const RegressionRows rows = BuildRegressionRows(model, StandardSet(2), {test}, filter, {}, false);
   double s = 0;
   int count = 0;
-  for (const RegressionSample& r : BuildRegressionSamples(model, {test}, filter)) {
-    const Eigen::Index k = std::llround((r.time - 0.001) / 0.002);  // midpoint of [t_k, t_k+1]
+  for (int r = 0; r < rows.rows(); ++r) {
+    const Eigen::Index k = std::llround((rows.time[r] - 0.001) / 0.002);  // midpoint of [t_k, t_k+1]
     const double qd = 0.5 * (rec.state_qd(k, 0) + rec.state_qd(k + 1, 0));
     s += qd * qd;
     ++count;
   }
-  ASSERT_EQ(count, bad.samples);
-  EXPECT_NEAR(bad.rms[0] / (0.5 * std::sqrt(s / count)), 1.0, 2e-3);
+  ASSERT_EQ(count, bad.count[0]);
+  EXPECT_NEAR(bad.raw_rms[0] / (0.5 * std::sqrt(s / count)), 1.0, 2e-3);
+  // Through the filter the error is smaller (the filter removes nothing of a 0.2-3.3 Hz signal,
+  // but q̇1 of this log has content above 8 Hz at the brake switches): at most the raw one.
+  EXPECT_LE(bad.rms[0], bad.raw_rms[0] * 1.001);
   // A constant offset of 0.2 N m gives that RMS (on top of the true model's ~0).
   const TorquePrediction shifted =
       PredictTorque(model, rod, truth, Eigen::Vector2d(0.2, 0), {test}, filter, {});

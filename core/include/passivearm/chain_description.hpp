@@ -26,7 +26,7 @@ struct JointDescription {
   bool active = true;          // false: passive joint with a holding brake and an encoder
   double rotor_inertia = 0.0;  // J_M, kg m^2, adds to M_ii only (high-ratio drive)
   double viscous = 0.0;        // D, N m s/rad
-  double coulomb = 0.0;        // C, N m; regularised as C tanh(qd / coulomb_smoothing_velocity)
+  double coulomb = 0.0;        // C, N m; regularised as C φ(qd / coulomb_smoothing_velocity)
 };
 
 struct ChainDescription {
@@ -38,6 +38,8 @@ struct ChainDescription {
   // Velocity scale of the regularised Coulomb friction C tanh(qd / v_s), rad/s. The plant stays
   // smooth for the integrator; at |qd| = 3 v_s the friction reaches 99.5% of C.
   double coulomb_smoothing_velocity = 1e-3;
+  // The shape φ of the regularised Coulomb friction C φ(qd / v_s); both rise from 0 to ±1.
+  CoulombShape coulomb_shape = CoulombShape::kTanh;
 };
 
 // The arm of Arai & Tachi (1991), Table 1: horizontal, two uniform rods of 0.3 m,

@@ -34,6 +34,7 @@ class Model {
   const Vector& lengths() const { return lengths_; }
   const Vector2& gravity() const { return gravity_; }
   double coulomb_smoothing_velocity() const { return coulomb_smoothing_velocity_; }
+  CoulombShape coulomb_shape() const { return coulomb_shape_; }
 
   // Standard inertial parameters, 7 per joint (parameters.hpp).
   const ParamVector& theta() const { return theta_; }
@@ -51,6 +52,7 @@ class Model {
   Vector lengths_;
   Vector2 gravity_ = Vector2::Zero();
   double coulomb_smoothing_velocity_ = 1e-3;
+  CoulombShape coulomb_shape_ = CoulombShape::kTanh;
   ParamVector theta_;
 };
 

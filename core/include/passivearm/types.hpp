@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 
 namespace passivearm {
@@ -23,5 +24,14 @@ using RegressorMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxParams>;
 using IndexList = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
 using Vector2 = Eigen::Vector2d;
+
+// The regularised Coulomb friction C φ(q̇ / v_s) of a joint: kTanh φ(x) = tanh(x), smooth for the
+// integrator; kAtan φ(x) = (2/π) atan(x), the form many labs fit (it reaches 99.5% of C only at
+// |x| = 127, tanh at 3). Both are odd, rise from 0 to ±1 and have slope 1 at 0 (tanh) or 2/π (atan).
+enum class CoulombShape { kTanh, kAtan };
+
+inline double CoulombFactor(CoulombShape shape, double x) {
+  return shape == CoulombShape::kTanh ? std::tanh(x) : 0.63661977236758134308 * std::atan(x);
+}
 
 }  // namespace passivearm

@@ -55,7 +55,8 @@ struct CorrectionEstimate {
   bool identifiable = true;       // the corrections' Jacobian has full rank
 };
 
-enum class FitStatus { kOk, kNotIdentifiable, kSolverFailure };
+// kNoConvergence: the solver stopped at its iteration limit; the estimate is not a minimum.
+enum class FitStatus { kOk, kNotIdentifiable, kSolverFailure, kNoConvergence };
 const char* ToString(FitStatus status);
 
 struct FitResult {
@@ -74,7 +75,10 @@ struct FitResult {
   // the other columns do not explain, 1 / ((AᵀA)⁻¹_ii ‖a_i‖²), in (0, 1]: 1 = independent of the
   // others, near 0 = nearly collinear (poorly excited on its own).
   Eigen::VectorXd excitation;
-  int rows = 0;
+  int rows = 0;      // rows used
+  int samples = 0;   // state samples they came from
+  int rejected = 0;  // rows left out by the reversal guard (0 unless it is on)
+  std::string solver_message;  // Ceres' own summary of the final solve
   Eigen::VectorXd torque_offset;  // N m per joint (0 where not fitted)
   SignalCorrections corrections;  // as used by the final linear fit
   CorrectionEstimate estimated;   // the estimated corrections (empty if none)
@@ -92,14 +96,19 @@ FitResult FitEquationError(const Model& model, const Parametrization& set,
 
 namespace passivearm::identification {
 
-// How well a model predicts the torque of logs it was not fitted to: per active joint, the RMS of
-// predicted minus logged torque over the regression samples (same filtering and alignment as the
-// fit), and that RMS divided by the RMS of the logged torque (normalised RMS: 0 perfect, 1 no
-// better than predicting zero).
+// How well a model predicts the torque of logs it was not fitted to, per active joint, on the
+// same rows as the fit (same segments, alignment and edges): `rms` and `nrms` compare predicted
+// and logged torque both through the fit's filter (the parallel filter with
+// RowMethod::kParallel), `raw_rms` and `raw_nrms` before it (the regressor on the lightly
+// smoothed states against the torque as logged). NRMS = RMS(predicted - logged) / RMS(logged):
+// 0 perfect, 1 no better than predicting zero. A log whose torque only drives the arm through
+// friction (a joint left unpowered) has a small RMS(logged), so its NRMS is large.
 struct TorquePrediction {
   std::vector<std::string> joints;  // "tau1", ...
-  Eigen::VectorXd rms, nrms;        // N m, 1
-  int samples = 0;
+  Eigen::VectorXd rms, nrms;        // N m, 1 (filtered)
+  Eigen::VectorXd raw_rms, raw_nrms;
+  Eigen::VectorXi count;  // rows per joint
+  int samples = 0;        // the largest count
 };
 
 // `full`: the whole parametrisation vector of the model to evaluate; `torque_offset` (N m per
