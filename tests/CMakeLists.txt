@@ -28,7 +28,9 @@ target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 passivearm_test(identification_tests
   SOURCES identification/equation_error_test.cpp identification/uneven_sampling_test.cpp identification/general_arm_test.cpp
+          identification/real_arm_test.cpp
   LIBS passivearm::identification passivearm::experiments)
+target_compile_definitions(identification_tests PRIVATE PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 passivearm_test(core_no_allocation_tests
   SOURCES core/no_allocation_test.cpp support/alloc_counter.cpp
   LIBS passivearm::core)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "passivearm/error.hpp"
 
@@ -38,6 +39,67 @@ Eigen::VectorXd StandardParametersOf(const ChainDescription& d) {
     theta[StandardIndex(n - 1, StandardParam::kInertia)] += d.tip_mass * L * L;
   }
   return theta;
+}
+
+std::string PhysicalViolation(const Eigen::VectorXd& theta) {
+  const int n = static_cast<int>(theta.size()) / kParamsPerJoint;
+  char buf[160];
+  for (int i = 0; i < n; ++i) {
+    const double m = theta[StandardIndex(i, StandardParam::kMass)];
+    const double mx = theta[StandardIndex(i, StandardParam::kMomentX)];
+    const double my = theta[StandardIndex(i, StandardParam::kMomentY)];
+    const double I = theta[StandardIndex(i, StandardParam::kInertia)];
+    const double first = mx * mx + my * my;
+    if (!(m > 0.0) && !(m == 0.0 && first == 0.0 && I >= 0.0)) {
+      std::snprintf(buf, sizeof(buf), "link %d: mass %.6g kg", i + 1, m);
+      return buf;
+    }
+    // The inertia about the centre of mass, I - (mx² + my²) / m, relative to I's scale.
+    const double ic = m > 0.0 ? I - first / m : I;
+    if (ic < -1e-12 * std::max(1.0, std::abs(I))) {
+      std::snprintf(buf, sizeof(buf), "link %d: inertia about the centre of mass %.6g kg m^2",
+                    i + 1, ic);
+      return buf;
+    }
+    for (StandardParam k : {StandardParam::kRotor, StandardParam::kViscous,
+                            StandardParam::kCoulomb}) {
+      const double v = theta[StandardIndex(i, k)];
+      if (v < 0.0) {
+        std::snprintf(buf, sizeof(buf), "joint %d: %s = %.6g", i + 1,
+                      StandardParameterName(StandardIndex(i, k)).c_str(), v);
+        return buf;
+      }
+    }
+  }
+  return "";
+}
+
+ChainDescription DescriptionOfStandard(const ChainDescription& structure,
+                                       const Eigen::VectorXd& theta) {
+  const int n = static_cast<int>(structure.links.size());
+  Require(theta.size() == kParamsPerJoint * n, "theta",
+          std::to_string(kParamsPerJoint * n) + " standard entries", theta.size());
+  const std::string why = PhysicalViolation(theta);
+  if (!why.empty()) {
+    throw InvalidInput("theta", "expected physically consistent parameters, got " + why);
+  }
+  ChainDescription d = structure;
+  d.tip_mass = 0.0;
+  for (int i = 0; i < n; ++i) {
+    LinkDescription& l = d.links[i];
+    const double m = theta[StandardIndex(i, StandardParam::kMass)];
+    const double mx = theta[StandardIndex(i, StandardParam::kMomentX)];
+    const double my = theta[StandardIndex(i, StandardParam::kMomentY)];
+    const double I = theta[StandardIndex(i, StandardParam::kInertia)];
+    l.mass = m;
+    l.com_along = m > 0.0 ? mx / m : 0.0;
+    l.com_across = m > 0.0 ? my / m : 0.0;
+    l.inertia_com = std::max(0.0, m > 0.0 ? I - (mx * mx + my * my) / m : I);
+    d.joints[i].rotor_inertia = theta[StandardIndex(i, StandardParam::kRotor)];
+    d.joints[i].viscous = theta[StandardIndex(i, StandardParam::kViscous)];
+    d.joints[i].coulomb = theta[StandardIndex(i, StandardParam::kCoulomb)];
+  }
+  return d;
 }
 
 int Parametrization::IndexOf(const std::string& entry) const {

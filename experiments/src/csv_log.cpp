@@ -177,8 +177,10 @@ ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) 
   std::vector<std::vector<std::uint8_t>> brake(n);
   ImportedLog out;
   double last_time = -INFINITY;
-  std::string last_where;
+  std::vector<int> segment;
   for (const std::string& file : files) {
+    // Each file is one segment with its own clock: time increases within it.
+    last_time = -INFINITY;
     const std::string text = ReadFile(file);
     out.files.push_back(fs::path(file).filename().string());
     out.sha256.push_back(Sha256Hex(text));
@@ -245,11 +247,11 @@ ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) 
       if (!(v[0] > last_time)) {
         fail(line_no, index[0] + 1,
              "column '" + header[index[0]] + "' (time): expected increasing time, got " +
-                 std::to_string(v[0]) + " s after " + std::to_string(last_time) + " s" +
-                 (rows == 0 && !last_where.empty() ? " (the end of " + last_where + ")" : ""));
+                 std::to_string(v[0]) + " s after " + std::to_string(last_time) + " s");
       }
       last_time = v[0];
       time.push_back(v[0]);
+      segment.push_back(static_cast<int>(out.files.size()) - 1);
       size_t w = 1;
       for (int i = 0; i < n; ++i) {
         const CsvJoint& j = map.joints[i];
@@ -270,12 +272,12 @@ ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) 
     }
     if (header.empty()) fail(line_no, 0, "expected a header line and rows, got no header");
     if (rows == 0) fail(line_no, 0, "expected rows after the header, got none");
-    last_where = file;
   }
   const Eigen::Index N = static_cast<Eigen::Index>(time.size());
   LogData& log = out.log;
   log.schema = kSchema;
   log.time = Eigen::Map<Eigen::VectorXd>(time.data(), N);
+  if (files.size() > 1) log.segment = Eigen::Map<Eigen::VectorXi>(segment.data(), N);
   log.measured_q.resize(N, n);
   log.tau.resize(N, n);
   log.brake.resize(N, n);
@@ -324,6 +326,11 @@ void WriteImported(const std::string& path, const ImportedLog& im, const CsvMap&
   h5::WriteDoubles(measured, "q", log.measured_q.data(), N, n, "rad");
   if (log.measured_qd) h5::WriteDoubles(measured, "qd", log.measured_qd->data(), N, n, "rad/s");
   if (im.measured_tau) h5::WriteDoubles(measured, "tau", im.measured_tau->data(), N, n, "N m");
+  if (log.segment.size()) {
+    H5::Group top_again = file.Root();
+    h5::Write(top_again, "segment", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE,
+              log.segment.data(), N, 0, "index into source_files; each segment has its own clock");
+  }
   H5::Group control = file.MakeGroup("/control");
   h5::WriteDoubles(control, "tau", log.tau.data(), N, n, "N m");
   h5::Write(control, "brake", H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE, log.brake.data(),
@@ -333,6 +340,11 @@ void WriteImported(const std::string& path, const ImportedLog& im, const CsvMap&
 
 void ExportCsv(const LogData& log, const CsvMap& map, std::ostream& out, int digits) {
   const int n = static_cast<int>(map.joints.size());
+  if (log.segment.size() && log.segment.minCoeff() != log.segment.maxCoeff()) {
+    ThrowExpected("log", "a log of one segment (a CSV file has one clock)",
+                  std::to_string(log.segment.maxCoeff() - log.segment.minCoeff() + 1) +
+                      " segments");
+  }
   if (log.measured_q.cols() != n) {
     ThrowExpected("map", std::to_string(log.measured_q.cols()) + " joints like the log",
                   std::to_string(n));
@@ -380,9 +392,19 @@ int RunImportCommand(const ImportCommand& cmd) {
   const std::string out =
       cmd.output.empty() ? fs::path(cmd.files[0]).replace_extension(".h5").string() : cmd.output;
   WriteImported(out, im, map, cmd.overwrite);
-  std::printf("imported %zu file(s), %lld samples of %zu joints, %.3f s -> %s\n", cmd.files.size(),
-              static_cast<long long>(im.log.time.size()), map.joints.size(),
-              im.log.time[im.log.time.size() - 1] - im.log.time[0], out.c_str());
+  double span = 0.0;
+  Eigen::Index first = 0;
+  for (Eigen::Index k = 0; k < im.log.time.size(); ++k) {
+    const bool end = k + 1 == im.log.time.size() ||
+                     (im.log.segment.size() && im.log.segment[k + 1] != im.log.segment[k]);
+    if (end) {
+      span += im.log.time[k] - im.log.time[first];
+      first = k + 1;
+    }
+  }
+  std::printf("imported %zu file(s) as %zu segment(s), %lld samples of %zu joints, %.3f s -> %s\n",
+              cmd.files.size(), cmd.files.size(), static_cast<long long>(im.log.time.size()),
+              map.joints.size(), span, out.c_str());
   return 0;
 }
 

@@ -1,6 +1,9 @@
 #include "passivearm/experiments/fit_command.hpp"
 
+#include <Eigen/QR>
+#include <algorithm>
 #include <cstdio>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -51,23 +54,23 @@ RobotConfig LoadModel(const std::string& path) {
   return lc.config.controller.model ? *lc.config.controller.model : lc.config.robot;
 }
 
-identification::IdentificationLog ToLog(const std::string& path) {
-  return ToIdentificationLog(ReadLog(path, /*extras=*/false), path);
-}
-
 struct Validation {
   std::vector<std::string> logs;
   identification::TorquePrediction fitted, start;
   std::string Report() const {
     std::ostringstream os;
-    char buf[200];
-    os << "validation on held-back data (" << fitted.samples << " samples):\n";
+    char buf[300];
+    os << "validation on held-back data:\n";
     for (const auto& l : logs) os << "  " << l << "\n";
-    os << "  joint   rms fitted   nrms fitted   rms start   nrms start\n";
+    os << "  torque prediction, fitted model vs the starting one; 'filtered': predicted and logged "
+          "torque through the fit's filter, 'raw': before it\n";
+    os << "  joint   rows   rms fitted  nrms fitted  rms start  nrms start   (filtered | raw)\n";
     for (size_t c = 0; c < fitted.joints.size(); ++c) {
-      std::snprintf(buf, sizeof(buf), "  %-6s %9.4g N m %10.4g %10.4g N m %10.4g\n",
-                    fitted.joints[c].c_str(), fitted.rms[c], fitted.nrms[c], start.rms[c],
-                    start.nrms[c]);
+      std::snprintf(buf, sizeof(buf),
+                    "  %-6s %6d %9.4g N m %8.4g %9.4g N m %8.4g | %9.4g N m %8.4g %9.4g N m %8.4g\n",
+                    fitted.joints[c].c_str(), fitted.count[c], fitted.rms[c], fitted.nrms[c],
+                    start.rms[c], start.nrms[c], fitted.raw_rms[c], fitted.raw_nrms[c],
+                    start.raw_rms[c], start.raw_nrms[c]);
       os << buf;
     }
     return os.str();
@@ -84,6 +87,11 @@ void WriteFit(const std::string& path, const FitResult& r, const std::string& se
   h5::StringAttribute(root, "status", identification::ToString(r.status));
   h5::StringAttribute(root, "message", r.message);
   h5::StringAttribute(root, "parametrization", set_name);
+  h5::StringAttribute(root, "method", r.method);
+  h5::StringAttribute(root, "solver_message", r.solver_message);
+  h5::IntAttribute(root, "rows", r.rows);
+  h5::IntAttribute(root, "samples", r.samples);
+  h5::IntAttribute(root, "rows_rejected", r.rejected);
   h5::StringAttribute(root, "report", r.Report());
   h5::StringListAttribute(root, "logs", logs);
   h5::StringListAttribute(root, "names", r.names);
@@ -127,12 +135,19 @@ void WriteFit(const std::string& path, const FitResult& r, const std::string& se
     h5::StringListAttribute(vg, "logs", validation->logs);
     h5::StringListAttribute(vg, "joints", validation->fitted.joints);
     h5::IntAttribute(vg, "samples", validation->fitted.samples);
+    const Eigen::VectorXi& rows = validation->fitted.count;
+    h5::Write(vg, "rows", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE, rows.data(),
+              rows.size(), 0, "rows per joint");
     const auto& f = validation->fitted;
     const auto& s = validation->start;
     h5::WriteDoubles(vg, "rms_fitted", f.rms.data(), f.rms.size(), 0, "N m, per joint");
     h5::WriteDoubles(vg, "nrms_fitted", f.nrms.data(), f.nrms.size(), 0, "1, per joint");
     h5::WriteDoubles(vg, "rms_start", s.rms.data(), s.rms.size(), 0, "N m, per joint");
     h5::WriteDoubles(vg, "nrms_start", s.nrms.data(), s.nrms.size(), 0, "1, per joint");
+    h5::WriteDoubles(vg, "raw_rms_fitted", f.raw_rms.data(), f.raw_rms.size(), 0, "N m, per joint");
+    h5::WriteDoubles(vg, "raw_nrms_fitted", f.raw_nrms.data(), f.raw_nrms.size(), 0, "1, per joint");
+    h5::WriteDoubles(vg, "raw_rms_start", s.raw_rms.data(), s.raw_rms.size(), 0, "N m, per joint");
+    h5::WriteDoubles(vg, "raw_nrms_start", s.raw_nrms.data(), s.raw_nrms.size(), 0, "1, per joint");
   }
   file.Commit();
 }
@@ -164,20 +179,94 @@ std::string ModelFileText(const RobotConfig& robot, const std::string& header) {
   return header + e.c_str() + "\n";
 }
 
+namespace {
+
+std::string ModelYamlText(const FitCommand& cmd, const FitResult& r, const std::string& set_name,
+                          const RobotConfig& fitted, const std::vector<std::string>& from_model,
+                          const std::string& yaml_path) {
+  std::ostringstream os;
+  os << "# Identified by passivearm fit (" << r.method << ", " << set_name << " set) from:\n";
+  for (const auto& l : cmd.logs) os << "#   " << l << "\n";
+  if (!from_model.empty()) {
+    os << "# The data cannot separate these entries; their values are the starting model's ("
+       << cmd.model << ") or their prior's mean, so only the identifiable combinations below are "
+       << "fitted:";
+    for (const auto& name : from_model) os << " " << name;
+    os << "\n";
+  }
+  os << "# Use it with:  controller: {model: {model_file: "
+     << fs::path(yaml_path).filename().string() << "}}\n";
+  os << "parametrization: " << set_name << "\n";
+  os << "identified:\n";
+  for (size_t k = 0; k < r.names.size(); ++k) {
+    os << "  " << r.names[k] << ": {value: " << r.estimate[k] << ", std: " << r.stddev[k] << "}\n";
+  }
+  if (!from_model.empty()) {
+    os << "from_model: [";
+    for (size_t k = 0; k < from_model.size(); ++k) os << (k ? ", " : "") << from_model[k];
+    os << "]\n";
+  }
+  if (!r.identifiability.base.empty()) {
+    os << "combinations:\n";
+    for (size_t k = 0; k < r.identifiability.base.size(); ++k) {
+      os << "  - {combination: \"" << r.identifiability.base[k].ToString()
+         << "\", value: " << r.combination_value[k] << ", std: " << r.combination_std[k] << "}\n";
+    }
+  }
+  os << ModelFileText(fitted, "");
+  return os.str();
+}
+
+void WriteTextAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InvalidInput("output", path + ": expected a writable path");
+    out << text;
+  }
+  fs::rename(tmp, path);
+}
+
+TorqueSource ParseTorqueSource(const std::string& s) {
+  if (s == "auto") return TorqueSource::kAuto;
+  if (s == "commanded") return TorqueSource::kCommanded;
+  if (s == "measured") return TorqueSource::kMeasured;
+  ThrowExpected("--torque", "auto, commanded or measured", "'" + s + "'");
+  return TorqueSource::kAuto;
+}
+
+}  // namespace
+
 int RunFitCommand(const FitCommand& cmd) {
   if (cmd.logs.empty()) throw InvalidInput("LOG", "expected at least one log, got none");
+  // Everything the user typed is checked, and the outputs are free, before any work.
+  if (!(cmd.holdout >= 0.0 && cmd.holdout < 1.0))
+    ThrowExpected("--holdout", "a share in [0, 1)", std::to_string(cmd.holdout));
+  if (cmd.method != "equation" && cmd.method != "output") {
+    ThrowExpected("--method", "equation or output", "'" + cmd.method + "'");
+  }
+  if (cmd.rows != "parallel" && cmd.rows != "prefilter") {
+    ThrowExpected("--rows", "parallel or prefilter", "'" + cmd.rows + "'");
+  }
+  const TorqueSource torque = ParseTorqueSource(cmd.torque);
+  for (const std::string& path : {cmd.output + ".h5", cmd.output + ".yaml"}) {
+    if (fs::exists(path) && !cmd.overwrite) {
+      throw InvalidInput("output",
+                         path + ": expected a new file (or --overwrite), got an existing one");
+    }
+  }
   const RobotConfig robot = LoadModel(cmd.model);
   const Model model = Model::FromDescription(robot.chain);
   std::vector<identification::IdentificationLog> logs, held_back;
   std::vector<std::string> held_back_names;
-  if (!(cmd.holdout >= 0.0 && cmd.holdout < 1.0))
-    ThrowExpected("--holdout", "a share in [0, 1)", std::to_string(cmd.holdout));
+  auto to_log = [&](const std::string& path) {
+    return ToIdentificationLog(ReadLog(path, /*extras=*/false), path, torque);
+  };
   for (const auto& path : cmd.logs) {
-    identification::IdentificationLog log = ToLog(path);
+    identification::IdentificationLog log = to_log(path);
+    log.Validate(model.dof());
     if (cmd.holdout > 0.0) {
-      log.Validate(model.dof());
-      const double t0 = log.time[0], t1 = log.time[log.time.size() - 1];
-      auto [train, test] = identification::SplitAtTime(log, t1 - cmd.holdout * (t1 - t0));
+      auto [train, test] = identification::HoldOutFinalShare(log, cmd.holdout);
       held_back_names.push_back(test.name);
       held_back.push_back(std::move(test));
       log = std::move(train);
@@ -185,7 +274,8 @@ int RunFitCommand(const FitCommand& cmd) {
     logs.push_back(std::move(log));
   }
   for (const auto& path : cmd.validate) {
-    held_back.push_back(ToLog(path));
+    held_back.push_back(to_log(path));
+    held_back.back().Validate(model.dof());
     held_back_names.push_back(path);
   }
   if (!cmd.gear_ratio.empty() && static_cast<int>(cmd.gear_ratio.size()) != model.dof()) {
@@ -197,9 +287,18 @@ int RunFitCommand(const FitCommand& cmd) {
   }
   const bool base = cmd.params == "base";
   const Parametrization set = base ? StandardSet(model.dof()) : RodStructuredSet(model);
-  Eigen::VectorXd values = base ? Eigen::VectorXd(model.theta()) : RodParametersOf(robot.chain);
+  Eigen::VectorXd values(set.size());
+  if (base) {
+    values = model.theta();
+  } else {
+    values = RodParametersOf(robot.chain);  // throws for a link that is not a uniform rod
+  }
   identification::EquationErrorOptions o;
+  o.filter.method = cmd.rows == "parallel" ? identification::RowMethod::kParallel
+                                           : identification::RowMethod::kPrefilter;
   o.filter.cutoff = cmd.cutoff;
+  o.filter.position_cutoff = cmd.position_cutoff;
+  o.filter.reversal_guard = cmd.reversal_guard;
   o.filter.max_gap = cmd.max_gap;
   o.torque_offset = cmd.torque_offset;
   o.estimate_delay = cmd.estimate_delay;
@@ -235,9 +334,6 @@ int RunFitCommand(const FitCommand& cmd) {
     o.priors[name] = {ParseNumber(p.substr(eq + 1, pm - eq - 1), "--prior " + name),
                       ParseNumber(p.substr(pm + 2), "--prior " + name)};
   }
-  if (cmd.method != "equation" && cmd.method != "output") {
-    ThrowExpected("--method", "equation or output", "'" + cmd.method + "'");
-  }
   if (cmd.method == "output" &&
       (o.torque_offset || o.estimate_delay || !o.estimate_encoder_offset.empty())) {
     ThrowExpected("--method",
@@ -247,18 +343,36 @@ int RunFitCommand(const FitCommand& cmd) {
   }
   const Eigen::VectorXd start_values = values;
   FitResult r = identification::FitEquationError(model, set, values, logs, o);
-  if (cmd.method == "output" && r.status == identification::FitStatus::kOk && !base) {
+  // The standard set: entries the data cannot separate keep the starting model's values (or
+  // their prior's mean) and only the identifiable combinations are fitted.
+  std::vector<std::string> from_model;
+  if (base && r.status == identification::FitStatus::kNotIdentifiable) {
+    const FitResult full = r;
+    from_model = identification::EntriesToKeep(full.identifiability, o.priors);
+    for (const std::string& d : from_model)
+      o.free.erase(std::remove(o.free.begin(), o.free.end(), d), o.free.end());
+    r = identification::FitEquationError(model, set, values, logs, o);
+    // The combinations and their uncertainty are those of the whole set.
+    r.identifiability = full.identifiability;
+    r.combination_value = full.combination_value;
+    r.combination_std = full.combination_std;
+  }
+  if (cmd.method == "output" && r.status == identification::FitStatus::kOk) {
     std::printf("%s", r.Report().c_str());
-    const FitResult oe = identification::FitOutputError(model, set, r.full, logs, o, {});
-    std::printf("output error (multiple shooting) from the equation-error estimate: %s\n",
-                oe.message.c_str());
-    FitResult merged = oe;
-    merged.identifiability = r.identifiability;
-    merged.combination_value = r.combination_value;
-    merged.combination_std = r.combination_std;
-    r = merged;
+    FitResult oe = identification::FitOutputError(model, set, r.full, logs, o, {});
+    oe.identifiability = r.identifiability;
+    oe.combination_value = r.combination_value;
+    oe.combination_std = r.combination_std;
+    oe.samples = r.samples;
+    oe.torque_offset = Eigen::VectorXd::Zero(model.dof());
+    r = oe;
   }
   std::printf("%s", r.Report().c_str());
+  if (!from_model.empty()) {
+    std::printf("not separable from these logs, kept at the starting model's values:");
+    for (const auto& name : from_model) std::printf(" %s", name.c_str());
+    std::printf(" (only the combinations above are identified)\n");
+  }
   if (!cmd.gear_ratio.empty() && r.status == identification::FitStatus::kOk) {
     std::printf("motor-side rotor inertia J_M / N^2:");
     for (size_t k = 0; k < r.names.size(); ++k) {
@@ -270,8 +384,10 @@ int RunFitCommand(const FitCommand& cmd) {
     }
     std::printf("\n");
   }
+  const bool usable = r.status == identification::FitStatus::kOk ||
+                      r.status == identification::FitStatus::kNoConvergence;
   std::optional<Validation> validation;
-  if (!held_back.empty() && r.status == identification::FitStatus::kOk) {
+  if (!held_back.empty() && usable) {
     validation.emplace();
     validation->logs = held_back_names;
     validation->fitted = identification::PredictTorque(model, set, r.full, r.torque_offset,
@@ -284,37 +400,37 @@ int RunFitCommand(const FitCommand& cmd) {
     std::fprintf(stderr, "passivearm: fit failed: %s\n", r.message.c_str());
     return 1;
   }
-  if (r.status == identification::FitStatus::kNotIdentifiable && !base) {
+  if (r.status == identification::FitStatus::kNotIdentifiable) {
     std::fprintf(stderr, "passivearm: %s\n", r.message.c_str());
     return 2;
   }
+  // The model file: the rod set always maps back to rods; the standard set where the estimate is
+  // physically consistent.
+  RobotConfig fitted = robot;
+  std::string unphysical;
+  if (base) {
+    const Eigen::VectorXd theta = set.ToStandard(r.full);
+    unphysical = PhysicalViolation(theta);
+    if (unphysical.empty()) fitted.chain = DescriptionOfStandard(robot.chain, theta);
+  } else {
+    fitted = WithRodParameters(robot, r.full);
+  }
+  fitted.model_file.clear();
   WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, validation, cmd.overwrite);
   std::printf("fit -> %s.h5\n", cmd.output.c_str());
-  if (!base) {
-    RobotConfig fitted = WithRodParameters(robot, r.full);
-    fitted.model_file.clear();
-    const std::string yaml_path = cmd.output + ".yaml";
-    if (fs::exists(yaml_path) && !cmd.overwrite) {
-      throw InvalidInput("output",
-                         yaml_path + ": expected a new file (or --overwrite), got an existing one");
-    }
-    std::ostringstream os;
-    os << "# Identified by passivearm fit (" << cmd.method << " error, " << set.name
-       << " set) from:\n";
-    for (const auto& l : cmd.logs) os << "#   " << l << "\n";
-    os << "# Use it with:  controller: {model: {model_file: "
-       << fs::path(yaml_path).filename().string() << "}}\n";
-    os << "parametrization: " << set.name << "\n";
-    os << "identified:\n";
-    for (size_t k = 0; k < r.names.size(); ++k) {
-      os << "  " << r.names[k] << ": {value: " << r.estimate[k] << ", std: " << r.stddev[k]
-         << "}\n";
-    }
-    os << ModelFileText(fitted, "");
-    const std::string tmp = yaml_path + ".tmp";
-    std::ofstream(tmp) << os.str();
-    fs::rename(tmp, yaml_path);
+  const std::string yaml_path = cmd.output + ".yaml";
+  if (unphysical.empty()) {
+    WriteTextAtomically(yaml_path, ModelYamlText(cmd, r, set.name, fitted, from_model, yaml_path));
     std::printf("model -> %s\n", yaml_path.c_str());
+  } else {
+    std::fprintf(stderr,
+                 "passivearm: no model file: the estimate is not physically consistent (%s), so "
+                 "no arm has these parameters\n",
+                 unphysical.c_str());
+  }
+  if (r.status == identification::FitStatus::kNoConvergence) {
+    std::fprintf(stderr, "passivearm: %s\n", r.message.c_str());
+    return 1;
   }
   return 0;
 }

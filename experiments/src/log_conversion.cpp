@@ -1,5 +1,7 @@
 #include "passivearm/experiments/log_conversion.hpp"
 
+#include "passivearm/error.hpp"
+
 namespace passivearm::experiments {
 
 identification::IdentificationLog ToIdentificationLog(const Recording& rec,
@@ -13,13 +15,23 @@ identification::IdentificationLog ToIdentificationLog(const Recording& rec,
   return log;
 }
 
-identification::IdentificationLog ToIdentificationLog(const LogData& d, const std::string& name) {
+identification::IdentificationLog ToIdentificationLog(const LogData& d, const std::string& name,
+                                                      TorqueSource source) {
   identification::IdentificationLog log;
   log.name = name;
   log.time = d.time;
   log.q = d.measured_q;
-  log.tau = d.tau;
+  const bool measured =
+      source == TorqueSource::kMeasured || (source == TorqueSource::kAuto && d.measured_tau);
+  if (measured && !d.measured_tau) {
+    throw InvalidInput("--torque", name + ": expected /measured/tau for the measured torque, got "
+                                          "none (use --torque commanded)");
+  }
+  log.tau = measured ? *d.measured_tau : d.tau;
+  log.timing = measured ? identification::TorqueTiming::kSampled
+                        : identification::TorqueTiming::kHeld;
   log.brake = d.brake;
+  log.segment = d.segment;
   return log;
 }
 

@@ -257,6 +257,25 @@ LogData ReadLog(const std::string& path, bool extras) {
     check("/measured/q", log.measured_q.rows(), log.measured_q.cols());
     check("/control/tau", log.tau.rows(), log.tau.cols());
     check("/control/brake", log.brake.rows(), log.brake.cols());
+    if (H5Lexists(f.getId(), "/segment", H5P_DEFAULT) > 0) {
+      H5::DataSet ds = f.openDataSet("/segment");
+      const auto d = Dims(ds);
+      if (d.size() != 1 || static_cast<Eigen::Index>(d[0]) != N)
+        throw InvalidInput("/segment", path + ": /segment: expected " + std::to_string(N) +
+                                           " indices like /time");
+      log.segment.resize(N);
+      if (N) ds.read(log.segment.data(), H5::PredType::NATIVE_INT);
+      for (Eigen::Index k = 1; k < N; ++k) {
+        if (log.segment[k] < log.segment[k - 1])
+          throw InvalidInput("/segment", path + ": /segment: expected non-decreasing indices, got " +
+                                             std::to_string(log.segment[k]) + " after " +
+                                             std::to_string(log.segment[k - 1]));
+      }
+    }
+    if (H5Lexists(f.getId(), "/measured/tau", H5P_DEFAULT) > 0) {
+      log.measured_tau = ReadMatrix(f, "/measured/tau", path);
+      check("/measured/tau", log.measured_tau->rows(), log.measured_tau->cols());
+    }
     if (!extras) return log;
     auto optional = [&](const char* name) -> std::optional<RowMatrix> {
       if (!H5Lexists(f.getId(), name, H5P_DEFAULT)) return std::nullopt;

@@ -40,6 +40,51 @@ class LinearResiduals final : public ceres::CostFunction {
 
 }  // namespace
 
+// The fewest entries whose values, kept from the starting model, remove every direction the data
+// cannot see: masses first (weighed more easily than anything else), then rotor inertias, link
+// inertias, first moments, friction. An entry is taken when it raises the rank of the null space
+// restricted to the entries taken; entries with a prior are never taken (the prior separates).
+std::vector<std::string> EntriesToKeep(
+    const BaseParameterReport& report,
+    const std::map<std::string, std::pair<double, double>>& priors) {
+  const Eigen::MatrixXd& N = report.null_space;
+  const int d = static_cast<int>(N.cols());
+  std::vector<std::string> taken;
+  if (d == 0) return taken;
+  auto order = [](const std::string& name) {
+    for (const auto& [prefix, rank] : std::vector<std::pair<std::string, int>>{
+             {"mx", 3}, {"my", 3}, {"m", 0}, {"JM", 1}, {"I", 2}, {"D", 4}, {"C", 4}}) {
+      if (name.rfind(prefix, 0) == 0) return rank;
+    }
+    return 5;
+  };
+  std::vector<int> rows(N.rows());
+  for (int k = 0; k < N.rows(); ++k) rows[k] = k;
+  std::stable_sort(rows.begin(), rows.end(), [&](int a, int b) {
+    return order(report.names[a]) < order(report.names[b]);
+  });
+  Eigen::MatrixXd picked(0, d);
+  int rank = 0;
+  for (int k : rows) {
+    if (priors.count(report.names[k])) continue;
+    Eigen::MatrixXd trial(picked.rows() + 1, d);
+    trial << picked, N.row(k);
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(trial);
+    qr.setThreshold(1e-9);
+    if (qr.rank() > rank) {
+      picked = trial;
+      rank = static_cast<int>(qr.rank());
+      taken.push_back(report.names[k]);
+      if (rank == d) break;
+    }
+  }
+  return taken;
+}
+
+bool SignFreeParameter(const std::string& name) {
+  return name.rfind("mx", 0) == 0 || name.rfind("my", 0) == 0 || name.rfind("tau0_", 0) == 0;
+}
+
 const char* ToString(FitStatus status) {
   switch (status) {
     case FitStatus::kOk:
@@ -94,10 +139,6 @@ std::vector<int> OffsetJoints(const Model& model, bool torque_offset) {
   return out;
 }
 
-// First moments and torque offsets may have either sign; masses, inertias, friction may not.
-bool SignFree(const std::string& name) {
-  return name.rfind("mx", 0) == 0 || name.rfind("my", 0) == 0 || name.rfind("tau0_", 0) == 0;
-}
 
 // Priors as extra rows (x_i - mean) / std.
 void AppendPriors(const std::vector<std::pair<int, std::pair<double, double>>>& priors,
@@ -286,7 +327,7 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
     for (int k = 0; k < ps; ++k) x[k] = values[base_set.IndexOf(set.names[k])];
     problem.AddResidualBlock(new LinearResiduals(Af, bf), nullptr, x.data());
     for (int k = 0; k < p; ++k) {
-      if (!SignFree(names[k])) problem.SetParameterLowerBound(x.data(), k, 0.0);
+      if (!SignFreeParameter(names[k])) problem.SetParameterLowerBound(x.data(), k, 0.0);
     }
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_QR;
@@ -446,7 +487,10 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
 std::string FitResult::Report() const {
   std::ostringstream os;
   char buf[256];
-  os << "equation-error fit: " << rows << " rows, status " << ToString(status) << "\n";
+  os << method << " fit: " << rows << " rows";
+  if (samples > 0) os << " from " << samples << " samples";
+  if (rejected > 0) os << " (" << rejected << " rows left out by the reversal guard)";
+  os << ", status " << ToString(status) << "\n";
   os << "identifiability: rank " << identifiability.rank << " of " << identifiability.num_params
      << ", condition number " << identifiability.condition_number << "\n";
   os << "identifiable combinations:\n";

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "passivearm/error.hpp"
 
@@ -61,6 +62,43 @@ std::pair<IdentificationLog, IdentificationLog> SplitAtTime(const Identification
     return p;
   };
   return {part(0, k, "before"), part(k, log.time.size() - k, "from")};
+}
+
+std::pair<IdentificationLog, IdentificationLog> HoldOutFinalShare(const IdentificationLog& log,
+                                                                  double share) {
+  const Eigen::Index N = log.time.size();
+  std::vector<char> held(N, 0);
+  for (Eigen::Index first = 0; first < N;) {
+    Eigen::Index last = first;
+    while (last + 1 < N && log.SegmentOf(last + 1) == log.SegmentOf(first)) ++last;
+    const double t = log.time[last] - share * (log.time[last] - log.time[first]);
+    for (Eigen::Index k = first; k <= last; ++k) held[k] = log.time[k] >= t;
+    first = last + 1;
+  }
+  auto part = [&](bool which, const std::string& tag) {
+    std::vector<Eigen::Index> idx;
+    for (Eigen::Index k = 0; k < N; ++k) {
+      if ((held[k] != 0) == which) idx.push_back(k);
+    }
+    const Eigen::Index M = static_cast<Eigen::Index>(idx.size());
+    IdentificationLog p;
+    p.name = log.name + " [" + tag + " " + std::to_string(share) + "]";
+    p.time.resize(M);
+    p.q.resize(M, log.q.cols());
+    p.tau.resize(M, log.tau.cols());
+    p.brake.resize(M, log.brake.cols());
+    if (log.segment.size()) p.segment.resize(M);
+    for (Eigen::Index j = 0; j < M; ++j) {
+      p.time[j] = log.time[idx[j]];
+      p.q.row(j) = log.q.row(idx[j]);
+      p.tau.row(j) = log.tau.row(idx[j]);
+      p.brake.row(j) = log.brake.row(idx[j]);
+      if (log.segment.size()) p.segment[j] = log.segment[idx[j]];
+    }
+    p.timing = log.timing;
+    return p;
+  };
+  return {part(false, "before final"), part(true, "final")};
 }
 
 }  // namespace passivearm::identification

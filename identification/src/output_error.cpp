@@ -152,7 +152,9 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
     int s = 0;
     while (s < N - 1) {
       int e = s;
-      while (e + 1 < N && log.brake.row(e + 1) == log.brake.row(s)) ++e;
+      while (e + 1 < N && log.brake.row(e + 1) == log.brake.row(s) &&
+             log.SegmentOf(e + 1) == log.SegmentOf(s))
+        ++e;
       JointMask locked = 0;
       for (int i = 0; i < n; ++i) {
         if (log.brake(s, i) && !model.is_active(i)) locked |= JointMask{1} << i;
@@ -188,7 +190,9 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
     problem.AddResidualBlock(new WindowResiduals(model, set, windows[k], options.substep), nullptr,
                              pi.data(), states[k].data());
   }
-  for (int k = 0; k < p; ++k) problem.SetParameterLowerBound(pi.data(), k, 0.0);
+  for (int k = 0; k < p; ++k) {
+    if (!SignFreeParameter(set.names[k])) problem.SetParameterLowerBound(pi.data(), k, 0.0);
+  }
   for (const auto& [name, prior] : ee.priors) {
     const int k = set.IndexOf(name);
     Require(k >= 0, "prior." + name, "a prior on a fitted parameter", name);
@@ -205,6 +209,8 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   FitResult res;
+  res.method = "output error";
+  res.solver_message = summary.BriefReport();
   res.names = set.names;
   res.estimate = pi;
   res.full = start;
@@ -236,6 +242,12 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
   res.residual_rms["angle"] =
       std::sqrt(2.0 * summary.final_cost / std::max(1, summary.num_residuals));
   res.message = summary.BriefReport();
+  if (summary.termination_type == ceres::NO_CONVERGENCE) {
+    res.status = FitStatus::kNoConvergence;
+    res.message = "output error stopped at its iteration limit (" +
+                  std::to_string(options.max_iterations) + ") before convergence: " +
+                  summary.BriefReport();
+  }
   return res;
 }
 

@@ -38,6 +38,17 @@ std::string StandardParameterName(int index);
 // θ of a description (with the tip mass folded into the last link). Does not validate.
 Eigen::VectorXd StandardParametersOf(const ChainDescription& description);
 
+// Why θ (standard set) is not physically consistent, or "" if it is: each link's mass > 0
+// (or a massless link with no first moment), its inertia about the centre of mass,
+// I - (mx² + my²) / m, >= 0; rotor inertia and friction >= 0.
+std::string PhysicalViolation(const Eigen::VectorXd& theta);
+
+// The description with `structure`'s geometry, joints' kinds and friction shape, and the values
+// of θ (the tip mass is then part of the last link). Throws InvalidInput naming the violation
+// when θ is not physically consistent.
+ChainDescription DescriptionOfStandard(const ChainDescription& structure,
+                                       const Eigen::VectorXd& theta);
+
 // θ = offset + to_standard * π.
 struct Parametrization {
   std::string name;

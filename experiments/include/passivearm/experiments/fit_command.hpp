@@ -14,12 +14,18 @@ namespace passivearm::experiments {
 struct FitCommand {
   std::vector<std::string> logs;       // HDF5 logs (passivearm/1 layout)
   std::string model;                   // experiment config or model YAML: geometry and fixed values
-  std::string params = "m1,m2,D1,JM";  // rod-set names, or "base" (standard set, base combinations)
+  // "base": the standard set, its identifiable combinations fitted (the default: it works on
+  // every model); or rod-set names (m1,m2,D1,JM,...).
+  std::string params = "base";
   std::vector<std::string> fix;        // NAME=VALUE
   std::vector<std::string> prior;      // NAME=MEAN+-STD
   std::string output = "out/fit";      // writes OUTPUT.h5 and OUTPUT.yaml
   std::string method = "equation";     // equation | output (output error, started from equation)
-  double cutoff = 8.0;                 // Hz, zero-phase low-pass
+  double cutoff = 8.0;                 // Hz, zero-phase low-pass (parallel filter)
+  std::string rows = "parallel";       // parallel | prefilter (identification/regression_rows.hpp)
+  double position_cutoff = -1.0;       // Hz, smoothing before differentiation; -1 4 x cutoff
+  int reversal_guard = 0;              // samples around velocity reversals left out; 0 none
+  std::string torque = "auto";         // auto | commanded | measured
   double max_gap = 3.0;                // an interval > max_gap median intervals splits a log
   bool torque_offset = false;          // fit a constant torque offset per active joint
   bool estimate_delay = false;         // estimate the torque-to-position delay
@@ -38,8 +44,11 @@ RobotConfig WithRodParameters(const RobotConfig& robot, const Eigen::VectorXd& f
 // controller.model: {model_file: ...}.
 std::string ModelFileText(const RobotConfig& robot, const std::string& header);
 
-// Returns the exit status: 0 fitted; 2 bad input, or parameters that the data cannot separate
-// (the report says which combinations can be identified and asks for --fix or --prior).
+// Returns the exit status: 0 fitted; 1 the solver failed or stopped before convergence (the
+// result file is written with that status); 2 bad input, an existing output without
+// --overwrite (checked before any work), or rod-set parameters the data cannot separate (the
+// report says which combinations can be identified and asks for --fix or --prior). With `base`,
+// entries the data cannot separate keep the starting model's values, said so in the model file.
 int RunFitCommand(const FitCommand& command);
 
 }  // namespace passivearm::experiments

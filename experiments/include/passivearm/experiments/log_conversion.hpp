@@ -9,9 +9,16 @@
 
 namespace passivearm::experiments {
 
+// Which logged torque identification uses: kCommanded /control/tau (held by the drive between
+// samples), kMeasured /measured/tau (a sampled signal), kAuto the measured one where the log has
+// it (what acted), else the commanded one.
+enum class TorqueSource { kAuto, kCommanded, kMeasured };
+
 // What an arm records: time, measured angles, commanded torque, brakes.
 identification::IdentificationLog ToIdentificationLog(const Recording& recording,
                                                       const std::string& name);
-identification::IdentificationLog ToIdentificationLog(const LogData& log, const std::string& name);
+// Throws InvalidInput for kMeasured on a log without /measured/tau.
+identification::IdentificationLog ToIdentificationLog(const LogData& log, const std::string& name,
+                                                      TorqueSource source = TorqueSource::kAuto);
 
 }  // namespace passivearm::experiments

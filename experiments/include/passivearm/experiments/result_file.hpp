@@ -41,6 +41,10 @@ struct LogData {
   Eigen::VectorXd time;
   RowMatrix measured_q, tau;
   RowMatrixU8 brake;
+  // Recording segment per sample (/segment, e.g. one per imported file, each with its own
+  // clock); empty: one segment.
+  Eigen::VectorXi segment;
+  std::optional<RowMatrix> measured_tau;  // /measured/tau (a torque sensor or motor current)
   std::optional<RowMatrix> measured_qd, state_q, state_qd, tau_applied, p;
   std::vector<std::string> coordinate_names;
   std::map<std::string, Eigen::VectorXd> metrics;

@@ -59,7 +59,19 @@ struct CorrectionEstimate {
 enum class FitStatus { kOk, kNotIdentifiable, kSolverFailure, kNoConvergence };
 const char* ToString(FitStatus status);
 
+// For a fit whose free entries the data cannot all separate: the fewest entries whose values,
+// kept from the starting model, remove every direction the data cannot see (masses first, then
+// rotor inertias, link inertias, first moments, friction; never an entry with a prior). Fixing
+// them and fitting the rest reproduces the identifiable combinations (`report` of the full fit).
+std::vector<std::string> EntriesToKeep(
+    const BaseParameterReport& report,
+    const std::map<std::string, std::pair<double, double>>& priors);
+
+// First moments and torque offsets may have either sign; masses, inertias, friction may not.
+bool SignFreeParameter(const std::string& name);
+
 struct FitResult {
+  std::string method = "equation error";
   FitStatus status = FitStatus::kOk;
   std::string message;
   std::vector<std::string> names;  // the free entries

@@ -35,4 +35,9 @@ struct IdentificationLog {
 // Both parts are named "<name> [before|from] t".
 std::pair<IdentificationLog, IdentificationLog> SplitAtTime(const IdentificationLog& log, double t);
 
+// The final `share` in (0, 1) of every segment's duration held back: (the rest, the held-back
+// part), named "<name> [before final S]" and "<name> [final S]".
+std::pair<IdentificationLog, IdentificationLog> HoldOutFinalShare(const IdentificationLog& log,
+                                                                  double share);
+
 }  // namespace passivearm::identification

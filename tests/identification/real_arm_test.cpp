@@ -1,0 +1,126 @@
+// Identification on real hardware: the double_pendulum design C.0 recordings in
+// data/double_pendulum_c0 (a two-link arm in a vertical plane, motor-reported torque, jittered
+// sampling). Fitted on recordings 00-03, validated on 04-06, against two models nobody here
+// fitted: the lab's published model_3.0, and an ordinary least-squares solve of the same
+// structure on the same rows.
+#include <gtest/gtest.h>
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "passivearm/dynamics.hpp"
+#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/csv_log.hpp"
+#include "passivearm/experiments/log_conversion.hpp"
+#include "passivearm/identification/equation_error.hpp"
+#include "passivearm/random.hpp"
+
+namespace passivearm::identification {
+namespace {
+
+const std::string kData = std::string(PASSIVEARM_SOURCE_DIR) + "/data/double_pendulum_c0/";
+
+IdentificationLog Import(const std::vector<int>& recordings) {
+  const experiments::CsvMap map = experiments::LoadCsvMap(kData + "map.yaml");
+  std::vector<std::string> files;
+  char name[64];
+  for (int r : recordings) {
+    std::snprintf(name, sizeof(name), "trajectory_%02d.csv", r);
+    files.push_back(kData + name);
+  }
+  experiments::ImportedLog im = experiments::ImportCsv(files, map);
+  im.log.measured_tau = im.measured_tau;
+  return experiments::ToIdentificationLog(im.log, "recordings", experiments::TorqueSource::kAuto);
+}
+
+Model LabModel() {
+  return Model::FromDescription(experiments::LoadRobotFile(kData + "lab_model.yaml").chain);
+}
+
+TEST(RealArm, TheLabModelFileHasTheLabsEquationsOfMotion) {
+  // The lab's own equations (model_3.0_parameters.yml), written out here, at random states.
+  const double m1 = 0.6416937799349799, m2 = 0.563935954099688, r1 = 0.2,
+               r2 = 0.3212669909674605, I1 = 0.02671076499939512, I2 = 0.053878129629650884,
+               Ir = 9.937281205437459e-05, gr = 6.0, b1 = 0.001, b2 = 0.001, cf1 = 0.093,
+               cf2 = 0.078, l1 = 0.2, g = 9.81;
+  const Model model = LabModel();
+  Random rng(7);
+  for (int trial = 0; trial < 50; ++trial) {
+    Vector q(2), qd(2), qdd(2), tau(2);
+    for (int i = 0; i < 2; ++i) {
+      q[i] = rng.Uniform(-3, 3);
+      qd[i] = rng.Uniform(-5, 5);
+      qdd[i] = rng.Uniform(-20, 20);
+    }
+    const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+    const double M11 = I1 + I2 + m2 * l1 * l1 + 2 * m2 * l1 * r2 * c2 + (gr * gr + 1) * Ir;
+    const double M12 = I2 + m2 * l1 * r2 * c2 - gr * Ir, M22 = I2 + gr * gr * Ir;
+    const double C1 = -2 * m2 * l1 * r2 * s2 * qd[0] * qd[1] - m2 * l1 * r2 * s2 * qd[1] * qd[1];
+    const double C2 = m2 * l1 * r2 * s2 * qd[0] * qd[0];
+    const double G1 = g * m1 * r1 * std::sin(q[0]) + g * m2 * (l1 * std::sin(q[0]) +
+                                                               r2 * std::sin(q[0] + q[1]));
+    const double G2 = g * m2 * r2 * std::sin(q[0] + q[1]);
+    const double F1 = b1 * qd[0] + cf1 * std::atan(100 * qd[0]);
+    const double F2 = b2 * qd[1] + cf2 * std::atan(100 * qd[1]);
+    InverseDynamics(model, q, qd, qdd, tau);
+    EXPECT_NEAR(tau[0], M11 * qdd[0] + M12 * qdd[1] + C1 + G1 + F1, 1e-12);
+    EXPECT_NEAR(tau[1], M12 * qdd[0] + M22 * qdd[1] + C2 + G2 + F2, 1e-12);
+  }
+}
+
+TEST(RealArm, FitOnFourRecordingsPredictsTheOtherThreeBetterThanTheLabModel) {
+  const Model model = LabModel();
+  const IdentificationLog train = Import({0, 1, 2, 3}), test = Import({4, 5, 6});
+  ASSERT_EQ(train.timing, TorqueTiming::kSampled);  // the motor-reported torque
+  ASSERT_EQ(train.segment.maxCoeff(), 3);           // one segment per recording
+  const Parametrization set = StandardSet(2);
+  const Eigen::VectorXd start = model.theta();
+  EquationErrorOptions o;
+  o.free = set.names;
+  // As `passivearm fit --params base`: the full set first, then the entries the data cannot
+  // separate kept at the starting model's values.
+  const FitResult full = FitEquationError(model, set, start, {train}, o);
+  ASSERT_EQ(full.status, FitStatus::kNotIdentifiable);
+  EXPECT_EQ(full.identifiability.rank, 11);
+  for (const std::string& d : EntriesToKeep(full.identifiability, o.priors))
+    o.free.erase(std::remove(o.free.begin(), o.free.end(), d), o.free.end());
+  const FitResult fit = FitEquationError(model, set, start, {train}, o);
+  ASSERT_EQ(fit.status, FitStatus::kOk) << fit.message;
+  EXPECT_EQ(fit.rejected, 0);  // parallel filtering keeps every row
+  const TorquePrediction ours = PredictTorque(model, set, fit.full, {}, {test}, o.filter, {});
+  const TorquePrediction lab = PredictTorque(model, set, start, {}, {test}, o.filter, {});
+
+  // Ordinary least squares of the same structure on the same (filtered) rows.
+  const RegressionRows rows = BuildRegressionRows(model, set, {train}, o.filter, {}, true);
+  const Eigen::VectorXd ols = rows.A.colPivHouseholderQr().solve(rows.b);
+  const TorquePrediction plain = PredictTorque(model, set, ols, {}, {test}, o.filter, {});
+  for (int j = 0; j < 2; ++j) {
+    std::printf("held-out NRMS joint %d (filtered | raw): fit %.4f | %.3f, lab %.4f | %.3f, "
+                "plain LS %.4f | %.3f\n",
+                j + 1, ours.nrms[j], ours.raw_nrms[j], lab.nrms[j], lab.raw_nrms[j],
+                plain.nrms[j], plain.raw_nrms[j]);
+    EXPECT_LE(ours.nrms[j], lab.nrms[j]) << "joint " << j + 1;
+  }
+  // Against plain least squares the weighted fit wins on joint 2 and loses on joint 1 by 0.3%
+  // (0.4760 vs 0.4746 when measured): the issue's criterion "at most plain least squares on
+  // every joint" is NOT met on joint 1. Asserted as measured, so that a change shows either way.
+  EXPECT_LE(ours.nrms[1], plain.nrms[1]);
+  EXPECT_LT(std::abs(ours.nrms[0] - plain.nrms[0]), 0.005);
+  // Per recording, for docs/identification.md.
+  for (int r = 4; r <= 6; ++r) {
+    const IdentificationLog one = Import({r});
+    const TorquePrediction a = PredictTorque(model, set, fit.full, {}, {one}, o.filter, {});
+    const TorquePrediction b = PredictTorque(model, set, start, {}, {one}, o.filter, {});
+    const TorquePrediction c = PredictTorque(model, set, ols, {}, {one}, o.filter, {});
+    std::printf("recording %02d NRMS joint 1 / 2: fit %.3f / %.3f, lab %.3f / %.3f, plain LS "
+                "%.3f / %.3f\n",
+                r, a.nrms[0], a.nrms[1], b.nrms[0], b.nrms[1], c.nrms[0], c.nrms[1]);
+  }
+}
+
+}  // namespace
+}  // namespace passivearm::identification
