@@ -94,6 +94,9 @@ set_tests_properties(cli.fit_missing_dataset_exit_2 PROPERTIES DEPENDS cli.singu
 add_test(NAME data.walkthrough COMMAND ${CMAKE_COMMAND} -DPA=${PA}
   -DDATA=${PROJECT_SOURCE_DIR}/data/lab_arm -DWORK=${CLI_WORK}/walkthrough
   -P ${CMAKE_CURRENT_SOURCE_DIR}/data_walkthrough.cmake)
+add_test(NAME data.real_arm_walkthrough COMMAND ${CMAKE_COMMAND} -DPA=${PA}
+  -DDATA=${PROJECT_SOURCE_DIR}/data/double_pendulum_c0 -DWORK=${CLI_WORK}/real_arm
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/data_real_arm.cmake)
 file(WRITE ${CLI_WORK}/bad_import.csv "t_ms,shoulder_deg,shoulder_current_A,elbow_deg,elbow_brake\n0,0,0,0,1\n2,0,x,0,1\n")
 add_test(NAME cli.import_bad_cell_exit_2 COMMAND ${CMAKE_COMMAND}
   -DCMD=${PA}|import|${CLI_WORK}/bad_import.csv|--map|${PROJECT_SOURCE_DIR}/data/lab_arm/map.yaml|-o|${CLI_WORK}/bad_import.h5

@@ -61,8 +61,8 @@ std::string PhysicalViolation(const Eigen::VectorXd& theta) {
                     i + 1, ic);
       return buf;
     }
-    for (StandardParam k : {StandardParam::kRotor, StandardParam::kViscous,
-                            StandardParam::kCoulomb}) {
+    for (StandardParam k :
+         {StandardParam::kRotor, StandardParam::kViscous, StandardParam::kCoulomb}) {
       const double v = theta[StandardIndex(i, k)];
       if (v < 0.0) {
         std::snprintf(buf, sizeof(buf), "joint %d: %s = %.6g", i + 1,

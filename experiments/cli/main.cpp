@@ -109,20 +109,26 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   fit_cmd
       ->add_option("--params", fit.params,
-                   "base (identifiable combinations of the standard set) or rod-set names (m1,m2,D1,JM,mt,...)")
+                   "base (identifiable combinations of the standard set) or rod-set names "
+                   "(m1,m2,D1,JM,mt,...)")
       ->capture_default_str();
   fit_cmd->add_option("--fix", fit.fix, "NAME=VALUE: hold a parameter at a value");
-  fit_cmd->add_option("--torque", fit.torque,
-                      "auto (measured where the log has /measured/tau), commanded or measured")
+  fit_cmd
+      ->add_option("--torque", fit.torque,
+                   "auto (measured where the log has /measured/tau), commanded or measured")
       ->capture_default_str();
-  fit_cmd->add_option("--rows", fit.rows,
-                      "parallel (filter regressor and torque alike) or prefilter")
+  fit_cmd
+      ->add_option("--rows", fit.rows, "parallel (filter regressor and torque alike) or prefilter")
       ->capture_default_str();
-  fit_cmd->add_option("--position-cutoff", fit.position_cutoff,
-                      "Hz, smoothing of the positions before differentiation (-1: 4 x cutoff, 0: none)")
+  fit_cmd
+      ->add_option(
+          "--position-cutoff", fit.position_cutoff,
+          "Hz, smoothing of the positions before differentiation (-1: 4 x cutoff, 0: none)")
       ->capture_default_str();
-  fit_cmd->add_option("--reversal-guard", fit.reversal_guard,
-                      "Samples around velocity reversals left out on Coulomb joints (0: none, -1: auto)")
+  fit_cmd
+      ->add_option(
+          "--reversal-guard", fit.reversal_guard,
+          "Samples around velocity reversals left out on Coulomb joints (0: none, -1: auto)")
       ->capture_default_str();
   fit_cmd->add_option("--prior", fit.prior, "NAME=MEAN+-STD: a Gaussian prior");
   fit_cmd->add_option("-o,--output", fit.output, "Output path without extension (.h5 and .yaml)")

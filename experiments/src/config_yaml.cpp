@@ -81,9 +81,9 @@ void ReadChainFields(YamlMap& m, ChainDescription& chain) {
   chain.coulomb_smoothing_velocity =
       m.GetDouble("coulomb_smoothing_velocity", chain.coulomb_smoothing_velocity);
   RequirePositive(m, "coulomb_smoothing_velocity", chain.coulomb_smoothing_velocity);
-  chain.coulomb_shape =
-      m.GetChoice("coulomb_shape", "tanh", {"tanh", "atan"}) == "atan" ? CoulombShape::kAtan
-                                                                       : CoulombShape::kTanh;
+  chain.coulomb_shape = m.GetChoice("coulomb_shape", "tanh", {"tanh", "atan"}) == "atan"
+                            ? CoulombShape::kAtan
+                            : CoulombShape::kTanh;
 }
 
 std::string Resolve(const std::string& base_dir, const std::string& file) {
@@ -184,6 +184,8 @@ RobotConfig LoadRobotFile(const std::string& path) {
   RobotConfig r = ReadRobot(robot, fs::path(path).parent_path().string());
   m.GetString("parametrization", "");  // written by fit, informational
   m.GetMap("identified");              // written by fit, informational
+  m.GetStrings("from_model", {});      // written by fit (standard set), informational
+  m.Node("combinations");              // written by fit (standard set), informational
   m.Finish();
   return r;
 }

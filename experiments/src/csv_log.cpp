@@ -341,9 +341,9 @@ void WriteImported(const std::string& path, const ImportedLog& im, const CsvMap&
 void ExportCsv(const LogData& log, const CsvMap& map, std::ostream& out, int digits) {
   const int n = static_cast<int>(map.joints.size());
   if (log.segment.size() && log.segment.minCoeff() != log.segment.maxCoeff()) {
-    ThrowExpected("log", "a log of one segment (a CSV file has one clock)",
-                  std::to_string(log.segment.maxCoeff() - log.segment.minCoeff() + 1) +
-                      " segments");
+    ThrowExpected(
+        "log", "a log of one segment (a CSV file has one clock)",
+        std::to_string(log.segment.maxCoeff() - log.segment.minCoeff() + 1) + " segments");
   }
   if (log.measured_q.cols() != n) {
     ThrowExpected("map", std::to_string(log.measured_q.cols()) + " joints like the log",

@@ -3,9 +3,9 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cstdio>
-#include <map>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -66,11 +66,12 @@ struct Validation {
           "torque through the fit's filter, 'raw': before it\n";
     os << "  joint   rows   rms fitted  nrms fitted  rms start  nrms start   (filtered | raw)\n";
     for (size_t c = 0; c < fitted.joints.size(); ++c) {
-      std::snprintf(buf, sizeof(buf),
-                    "  %-6s %6d %9.4g N m %8.4g %9.4g N m %8.4g | %9.4g N m %8.4g %9.4g N m %8.4g\n",
-                    fitted.joints[c].c_str(), fitted.count[c], fitted.rms[c], fitted.nrms[c],
-                    start.rms[c], start.nrms[c], fitted.raw_rms[c], fitted.raw_nrms[c],
-                    start.raw_rms[c], start.raw_nrms[c]);
+      std::snprintf(
+          buf, sizeof(buf),
+          "  %-6s %6d %9.4g N m %8.4g %9.4g N m %8.4g | %9.4g N m %8.4g %9.4g N m %8.4g\n",
+          fitted.joints[c].c_str(), fitted.count[c], fitted.rms[c], fitted.nrms[c], start.rms[c],
+          start.nrms[c], fitted.raw_rms[c], fitted.raw_nrms[c], start.raw_rms[c],
+          start.raw_nrms[c]);
       os << buf;
     }
     return os.str();
@@ -145,7 +146,8 @@ void WriteFit(const std::string& path, const FitResult& r, const std::string& se
     h5::WriteDoubles(vg, "rms_start", s.rms.data(), s.rms.size(), 0, "N m, per joint");
     h5::WriteDoubles(vg, "nrms_start", s.nrms.data(), s.nrms.size(), 0, "1, per joint");
     h5::WriteDoubles(vg, "raw_rms_fitted", f.raw_rms.data(), f.raw_rms.size(), 0, "N m, per joint");
-    h5::WriteDoubles(vg, "raw_nrms_fitted", f.raw_nrms.data(), f.raw_nrms.size(), 0, "1, per joint");
+    h5::WriteDoubles(vg, "raw_nrms_fitted", f.raw_nrms.data(), f.raw_nrms.size(), 0,
+                     "1, per joint");
     h5::WriteDoubles(vg, "raw_rms_start", s.raw_rms.data(), s.raw_rms.size(), 0, "N m, per joint");
     h5::WriteDoubles(vg, "raw_nrms_start", s.raw_nrms.data(), s.raw_nrms.size(), 0, "1, per joint");
   }

@@ -24,12 +24,13 @@ identification::IdentificationLog ToIdentificationLog(const LogData& d, const st
   const bool measured =
       source == TorqueSource::kMeasured || (source == TorqueSource::kAuto && d.measured_tau);
   if (measured && !d.measured_tau) {
-    throw InvalidInput("--torque", name + ": expected /measured/tau for the measured torque, got "
-                                          "none (use --torque commanded)");
+    throw InvalidInput("--torque", name +
+                                       ": expected /measured/tau for the measured torque, got "
+                                       "none (use --torque commanded)");
   }
   log.tau = measured ? *d.measured_tau : d.tau;
-  log.timing = measured ? identification::TorqueTiming::kSampled
-                        : identification::TorqueTiming::kHeld;
+  log.timing =
+      measured ? identification::TorqueTiming::kSampled : identification::TorqueTiming::kHeld;
   log.brake = d.brake;
   log.segment = d.segment;
   return log;

@@ -261,13 +261,14 @@ LogData ReadLog(const std::string& path, bool extras) {
       H5::DataSet ds = f.openDataSet("/segment");
       const auto d = Dims(ds);
       if (d.size() != 1 || static_cast<Eigen::Index>(d[0]) != N)
-        throw InvalidInput("/segment", path + ": /segment: expected " + std::to_string(N) +
-                                           " indices like /time");
+        throw InvalidInput(
+            "/segment", path + ": /segment: expected " + std::to_string(N) + " indices like /time");
       log.segment.resize(N);
       if (N) ds.read(log.segment.data(), H5::PredType::NATIVE_INT);
       for (Eigen::Index k = 1; k < N; ++k) {
         if (log.segment[k] < log.segment[k - 1])
-          throw InvalidInput("/segment", path + ": /segment: expected non-decreasing indices, got " +
+          throw InvalidInput("/segment", path +
+                                             ": /segment: expected non-decreasing indices, got " +
                                              std::to_string(log.segment[k]) + " after " +
                                              std::to_string(log.segment[k - 1]));
       }

@@ -60,9 +60,8 @@ std::vector<std::string> EntriesToKeep(
   };
   std::vector<int> rows(N.rows());
   for (int k = 0; k < N.rows(); ++k) rows[k] = k;
-  std::stable_sort(rows.begin(), rows.end(), [&](int a, int b) {
-    return order(report.names[a]) < order(report.names[b]);
-  });
+  std::stable_sort(rows.begin(), rows.end(),
+                   [&](int a, int b) { return order(report.names[a]) < order(report.names[b]); });
   Eigen::MatrixXd picked(0, d);
   int rank = 0;
   for (int k : rows) {
@@ -138,7 +137,6 @@ std::vector<int> OffsetJoints(const Model& model, bool torque_offset) {
   }
   return out;
 }
-
 
 // Priors as extra rows (x_i - mean) / std.
 void AppendPriors(const std::vector<std::pair<int, std::pair<double, double>>>& priors,

@@ -245,8 +245,8 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
   if (summary.termination_type == ceres::NO_CONVERGENCE) {
     res.status = FitStatus::kNoConvergence;
     res.message = "output error stopped at its iteration limit (" +
-                  std::to_string(options.max_iterations) + ") before convergence: " +
-                  summary.BriefReport();
+                  std::to_string(options.max_iterations) +
+                  ") before convergence: " + summary.BriefReport();
   }
   return res;
 }

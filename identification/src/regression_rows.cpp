@@ -222,7 +222,7 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
       const Eigen::Index len =
           uniform ? count : static_cast<Eigen::Index>(std::floor(span / T + 1e-9)) + 1;
       // kPrefilter drops the filter's edges here; kParallel after filtering the rows.
-      const int edge = parallel ? 0
+      const int edge = parallel            ? 0
                        : options.edge >= 0 ? options.edge
                                            : DefaultSamples(10.0, options.cutoff, T);
       if (len <= 2 * edge + 4) continue;

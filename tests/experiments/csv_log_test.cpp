@@ -133,7 +133,7 @@ joints:
   EXPECT_THROW(WriteImported(out, im, map, false), InvalidInput);  // never overwritten silently
 }
 
-TEST(CsvImport, SeveralFilesAreOneRecordingInOrder) {
+TEST(CsvImport, SeveralFilesAreOneSegmentEach) {
   const CsvMap map = LoadCsvMap(Write("simple_map.yaml", kSimpleMap));
   const std::string a = Write("part1.csv", "t,q1,tau1,q2,b2\n0,0,1,0,1\n0.002,0,1,0,1\n");
   const std::string b = Write("part2.csv", "q2,b2,t,q1,tau1\n0.1,0,0.004,0.01,2\n");  // other order
@@ -142,14 +142,26 @@ TEST(CsvImport, SeveralFilesAreOneRecordingInOrder) {
   EXPECT_DOUBLE_EQ(im.log.measured_q(2, 1), 0.1);
   EXPECT_EQ(im.log.brake(2, 1), 0);
   EXPECT_EQ(im.files.size(), 2u);
-  // Out of order: the second file starts before the first ends.
+  EXPECT_EQ(im.log.segment, Eigen::Vector3i(0, 0, 1));
+  // A file that restarts its clock (a real session): its own segment, time as recorded.
+  const std::string c = Write("part3.csv", "t,q1,tau1,q2,b2\n0,0.5,1,0,1\n0.002,0.5,1,0,1\n");
+  const ImportedLog restarted = ImportCsv({a, c}, map);
+  EXPECT_EQ(restarted.log.segment, (Eigen::VectorXi(4) << 0, 0, 1, 1).finished());
+  EXPECT_DOUBLE_EQ(restarted.log.time[2], 0.0);
+  // Within one file time must still increase.
+  const std::string d = Write("part4.csv", "t,q1,tau1,q2,b2\n0,0,1,0,1\n0,0,1,0,1\n");
   try {
-    ImportCsv({b, a}, map);
+    ImportCsv({a, d}, map);
     FAIL();
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("part1.csv:2:1"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("end of"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("part4.csv:3:1"), std::string::npos) << e.what();
   }
+  // Written and read back with its segments; export refuses a log of several clocks.
+  WriteImported(Work("segments.h5").string(), restarted, map, true);
+  const LogData back = ReadLog(Work("segments.h5").string());
+  EXPECT_EQ(back.segment, restarted.log.segment);
+  std::ostringstream os;
+  EXPECT_THROW(ExportCsv(back, map, os), InvalidInput);
 }
 
 // Each bad input: the message names file, line and (where there is one) column.

@@ -218,10 +218,10 @@ TEST(EquationError, StandardDeviationsAreCalibratedOver50Seeds) {
     }
   }
   // The numbers docs/identification.md quotes.
-  std::printf("realistic encoders, 50 seeds: worst |error| m2 %.2f%%, D1 %.2f%%, JM1 %.2f%%; "
-              "within 2 sigma %d, %d, %d of %d\n",
-              100 * worst[0], 100 * worst[1], 100 * worst[2], inside[0], inside[1], inside[2],
-              runs);
+  std::printf(
+      "realistic encoders, 50 seeds: worst |error| m2 %.2f%%, D1 %.2f%%, JM1 %.2f%%; "
+      "within 2 sigma %d, %d, %d of %d\n",
+      100 * worst[0], 100 * worst[1], 100 * worst[2], inside[0], inside[1], inside[2], runs);
   for (int k = 0; k < 3; ++k) {
     EXPECT_GE(inside[k], 0.85 * runs) << "parameter " << k;
     EXPECT_LE(inside[k], 0.99 * runs) << "parameter " << k;

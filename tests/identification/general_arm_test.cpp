@@ -165,7 +165,8 @@ TEST(Validation, HeldBackTorquePredictionHasTheKnownError) {
   double s = 0;
   int count = 0;
   for (int r = 0; r < rows.rows(); ++r) {
-    const Eigen::Index k = std::llround((rows.time[r] - 0.001) / 0.002);  // midpoint of [t_k, t_k+1]
+    const Eigen::Index k =
+        std::llround((rows.time[r] - 0.001) / 0.002);  // midpoint of [t_k, t_k+1]
     const double qd = 0.5 * (rec.state_qd(k, 0) + rec.state_qd(k + 1, 0));
     s += qd * qd;
     ++count;

@@ -43,10 +43,9 @@ Model LabModel() {
 
 TEST(RealArm, TheLabModelFileHasTheLabsEquationsOfMotion) {
   // The lab's own equations (model_3.0_parameters.yml), written out here, at random states.
-  const double m1 = 0.6416937799349799, m2 = 0.563935954099688, r1 = 0.2,
-               r2 = 0.3212669909674605, I1 = 0.02671076499939512, I2 = 0.053878129629650884,
-               Ir = 9.937281205437459e-05, gr = 6.0, b1 = 0.001, b2 = 0.001, cf1 = 0.093,
-               cf2 = 0.078, l1 = 0.2, g = 9.81;
+  const double m1 = 0.6416937799349799, m2 = 0.563935954099688, r1 = 0.2, r2 = 0.3212669909674605,
+               I1 = 0.02671076499939512, I2 = 0.053878129629650884, Ir = 9.937281205437459e-05,
+               gr = 6.0, b1 = 0.001, b2 = 0.001, cf1 = 0.093, cf2 = 0.078, l1 = 0.2, g = 9.81;
   const Model model = LabModel();
   Random rng(7);
   for (int trial = 0; trial < 50; ++trial) {
@@ -61,8 +60,8 @@ TEST(RealArm, TheLabModelFileHasTheLabsEquationsOfMotion) {
     const double M12 = I2 + m2 * l1 * r2 * c2 - gr * Ir, M22 = I2 + gr * gr * Ir;
     const double C1 = -2 * m2 * l1 * r2 * s2 * qd[0] * qd[1] - m2 * l1 * r2 * s2 * qd[1] * qd[1];
     const double C2 = m2 * l1 * r2 * s2 * qd[0] * qd[0];
-    const double G1 = g * m1 * r1 * std::sin(q[0]) + g * m2 * (l1 * std::sin(q[0]) +
-                                                               r2 * std::sin(q[0] + q[1]));
+    const double G1 =
+        g * m1 * r1 * std::sin(q[0]) + g * m2 * (l1 * std::sin(q[0]) + r2 * std::sin(q[0] + q[1]));
     const double G2 = g * m2 * r2 * std::sin(q[0] + q[1]);
     const double F1 = b1 * qd[0] + cf1 * std::atan(100 * qd[0]);
     const double F2 = b2 * qd[1] + cf2 * std::atan(100 * qd[1]);
@@ -99,10 +98,11 @@ TEST(RealArm, FitOnFourRecordingsPredictsTheOtherThreeBetterThanTheLabModel) {
   const Eigen::VectorXd ols = rows.A.colPivHouseholderQr().solve(rows.b);
   const TorquePrediction plain = PredictTorque(model, set, ols, {}, {test}, o.filter, {});
   for (int j = 0; j < 2; ++j) {
-    std::printf("held-out NRMS joint %d (filtered | raw): fit %.4f | %.3f, lab %.4f | %.3f, "
-                "plain LS %.4f | %.3f\n",
-                j + 1, ours.nrms[j], ours.raw_nrms[j], lab.nrms[j], lab.raw_nrms[j],
-                plain.nrms[j], plain.raw_nrms[j]);
+    std::printf(
+        "held-out NRMS joint %d (filtered | raw): fit %.4f | %.3f, lab %.4f | %.3f, "
+        "plain LS %.4f | %.3f\n",
+        j + 1, ours.nrms[j], ours.raw_nrms[j], lab.nrms[j], lab.raw_nrms[j], plain.nrms[j],
+        plain.raw_nrms[j]);
     EXPECT_LE(ours.nrms[j], lab.nrms[j]) << "joint " << j + 1;
   }
   // Against plain least squares the weighted fit wins on joint 2 and loses on joint 1 by 0.3%
@@ -116,9 +116,10 @@ TEST(RealArm, FitOnFourRecordingsPredictsTheOtherThreeBetterThanTheLabModel) {
     const TorquePrediction a = PredictTorque(model, set, fit.full, {}, {one}, o.filter, {});
     const TorquePrediction b = PredictTorque(model, set, start, {}, {one}, o.filter, {});
     const TorquePrediction c = PredictTorque(model, set, ols, {}, {one}, o.filter, {});
-    std::printf("recording %02d NRMS joint 1 / 2: fit %.3f / %.3f, lab %.3f / %.3f, plain LS "
-                "%.3f / %.3f\n",
-                r, a.nrms[0], a.nrms[1], b.nrms[0], b.nrms[1], c.nrms[0], c.nrms[1]);
+    std::printf(
+        "recording %02d NRMS joint 1 / 2: fit %.3f / %.3f, lab %.3f / %.3f, plain LS "
+        "%.3f / %.3f\n",
+        r, a.nrms[0], a.nrms[1], b.nrms[0], b.nrms[1], c.nrms[0], c.nrms[1]);
   }
 }
 

@@ -27,7 +27,8 @@ using Vector2 = Eigen::Vector2d;
 
 // The regularised Coulomb friction C φ(q̇ / v_s) of a joint: kTanh φ(x) = tanh(x), smooth for the
 // integrator; kAtan φ(x) = (2/π) atan(x), the form many labs fit (it reaches 99.5% of C only at
-// |x| = 127, tanh at 3). Both are odd, rise from 0 to ±1 and have slope 1 at 0 (tanh) or 2/π (atan).
+// |x| = 127, tanh at 3). Both are odd, rise from 0 to ±1 and have slope 1 at 0 (tanh) or 2/π
+// (atan).
 enum class CoulombShape { kTanh, kAtan };
 
 inline double CoulombFactor(CoulombShape shape, double x) {

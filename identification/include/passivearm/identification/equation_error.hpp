@@ -87,10 +87,10 @@ struct FitResult {
   // the other columns do not explain, 1 / ((AᵀA)⁻¹_ii ‖a_i‖²), in (0, 1]: 1 = independent of the
   // others, near 0 = nearly collinear (poorly excited on its own).
   Eigen::VectorXd excitation;
-  int rows = 0;      // rows used
-  int samples = 0;   // state samples they came from
-  int rejected = 0;  // rows left out by the reversal guard (0 unless it is on)
-  std::string solver_message;  // Ceres' own summary of the final solve
+  int rows = 0;                   // rows used
+  int samples = 0;                // state samples they came from
+  int rejected = 0;               // rows left out by the reversal guard (0 unless it is on)
+  std::string solver_message;     // Ceres' own summary of the final solve
   Eigen::VectorXd torque_offset;  // N m per joint (0 where not fitted)
   SignalCorrections corrections;  // as used by the final linear fit
   CorrectionEstimate estimated;   // the estimated corrections (empty if none)
