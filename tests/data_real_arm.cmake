@@ -5,14 +5,7 @@
 # Inputs: PA (passivearm), DATA (source data/double_pendulum_c0), WORK (a scratch folder).
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-function(step)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-  endif()
-  message(STATUS "${out}")
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/walkthrough_step.cmake)
 step(${PA} import ${DATA}/trajectory_00.csv ${DATA}/trajectory_01.csv ${DATA}/trajectory_02.csv
      ${DATA}/trajectory_03.csv --map ${DATA}/map.yaml -o ${WORK}/train.h5)
 if(NOT last_output MATCHES "4 segment")

@@ -4,14 +4,7 @@
 # Inputs: PA (passivearm), DATA (source data/lab_arm), WORK (a scratch folder).
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-function(step)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-  endif()
-  message(STATUS "${out}")
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/walkthrough_step.cmake)
 step(${PA} run ${DATA}/session.yaml -o ${WORK})
 step(${PA} export ${WORK}/lab_session.h5 --map ${DATA}/map.yaml --digits 8 -o ${WORK}/session.csv)
 execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/session.csv ${DATA}/session.csv

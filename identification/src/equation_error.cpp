@@ -329,7 +329,7 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
     }
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_QR;
-    so.max_num_iterations = 50;
+    so.max_num_iterations = 500;  // a convex problem: LM with bounds may need many steps
     so.function_tolerance = 1e-14;
     so.gradient_tolerance = 1e-14;
     so.parameter_tolerance = 1e-14;
