@@ -285,14 +285,14 @@ ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) 
   bool has_mtau = false;
   for (const CsvJoint& j : map.joints) has_mtau |= j.measured_torque.has_value();
   if (has_qd) log.measured_qd = RowMatrix(N, n);
-  if (has_mtau) out.measured_tau = RowMatrix::Zero(N, n);
+  if (has_mtau) log.measured_tau = RowMatrix::Zero(N, n);
   for (int i = 0; i < n; ++i) {
     for (Eigen::Index k = 0; k < N; ++k) {
       log.measured_q(k, i) = q[i][k];
       log.tau(k, i) = tau[i][k];
       log.brake(k, i) = brake[i][k];
       if (has_qd) (*log.measured_qd)(k, i) = qd[i][k];
-      if (map.joints[i].measured_torque) (*out.measured_tau)(k, i) = mtau[i][k];
+      if (map.joints[i].measured_torque) (*log.measured_tau)(k, i) = mtau[i][k];
     }
     out.joint_names.push_back(map.joints[i].name);
     out.active.push_back(map.joints[i].active);
@@ -325,7 +325,8 @@ void WriteImported(const std::string& path, const ImportedLog& im, const CsvMap&
   H5::Group measured = file.MakeGroup("/measured");
   h5::WriteDoubles(measured, "q", log.measured_q.data(), N, n, "rad");
   if (log.measured_qd) h5::WriteDoubles(measured, "qd", log.measured_qd->data(), N, n, "rad/s");
-  if (im.measured_tau) h5::WriteDoubles(measured, "tau", im.measured_tau->data(), N, n, "N m");
+  if (log.measured_tau)
+    h5::WriteDoubles(measured, "tau", log.measured_tau->data(), N, n, "N m");
   if (log.segment.size()) {
     H5::Group top_again = file.Root();
     h5::Write(top_again, "segment", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE,

@@ -78,11 +78,22 @@ struct Validation {
   }
 };
 
+// How the rows were made, for the record: the row method, each log's torque timing, and the
+// entries kept at the starting model's values.
+struct FitSetup {
+  identification::RowMethod rows = identification::RowMethod::kParallel;
+  std::vector<std::string> torque_timing;
+  std::vector<std::string> from_model;
+};
+
 void WriteFit(const std::string& path, const FitResult& r, const std::string& set_name,
               const std::vector<std::string>& logs, const std::optional<Validation>& validation,
-              bool overwrite) {
+              const FitSetup& setup, bool overwrite) {
   h5::AtomicFile file(path, overwrite);
   H5::Group root = file.Root();
+  h5::StringAttribute(root, "row_method", identification::ToString(setup.rows));
+  h5::StringListAttribute(root, "torque_timing", setup.torque_timing);
+  h5::StringListAttribute(root, "from_model", setup.from_model);
   h5::StringAttribute(root, "schema", "passivearm-fit/1");
   h5::StringAttribute(root, "version", Version());
   h5::StringAttribute(root, "status", identification::ToString(r.status));
@@ -191,8 +202,7 @@ std::string ModelYamlText(const FitCommand& cmd, const FitResult& r, const std::
   for (const auto& l : cmd.logs) os << "#   " << l << "\n";
   if (!from_model.empty()) {
     os << "# The data cannot separate these entries; their values are the starting model's ("
-       << cmd.model << ") or their prior's mean, so only the identifiable combinations below are "
-       << "fitted:";
+       << cmd.model << "), and only the identifiable combinations below are fitted:";
     for (const auto& name : from_model) os << " " << name;
     os << "\n";
   }
@@ -418,7 +428,11 @@ int RunFitCommand(const FitCommand& cmd) {
     fitted = WithRodParameters(robot, r.full);
   }
   fitted.model_file.clear();
-  WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, validation, cmd.overwrite);
+  FitSetup setup;
+  setup.rows = o.filter.method;
+  for (const auto& log : logs) setup.torque_timing.push_back(identification::ToString(log.timing));
+  setup.from_model = from_model;
+  WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, validation, setup, cmd.overwrite);
   std::printf("fit -> %s.h5\n", cmd.output.c_str());
   const std::string yaml_path = cmd.output + ".yaml";
   if (unphysical.empty()) {

@@ -98,7 +98,7 @@ joints:
   EXPECT_NEAR(im.log.measured_q(0, 0), -M_PI / 2 + 0.5, 1e-15);
   EXPECT_NEAR((*im.log.measured_qd)(1, 0), -M_PI / 2, 1e-15);
   EXPECT_NEAR(im.log.tau(0, 0), 2 * 0.1 * 50, 1e-12);
-  EXPECT_NEAR((*im.measured_tau)(1, 0), 0.75, 1e-15);
+  EXPECT_NEAR((*im.log.measured_tau)(1, 0), 0.75, 1e-15);
   // A logger with only a torque sensor: the measured torque stands in for the commanded one.
   const std::string sensor_map = Write("sensor_map.yaml", R"(time: {column: t}
 joints:
@@ -107,7 +107,7 @@ joints:
   const ImportedLog sensed =
       ImportCsv({Write("sensor.csv", "t,q,m\n0,0,100\n1,0,200\n")}, LoadCsvMap(sensor_map));
   EXPECT_NEAR(sensed.log.tau(1, 0), 0.2, 1e-15);
-  EXPECT_NEAR((*sensed.measured_tau)(1, 0), 0.2, 1e-15);
+  EXPECT_NEAR((*sensed.log.measured_tau)(1, 0), 0.2, 1e-15);
 }
 
 TEST(CsvImport, OutputRecordsSourcesChecksumsAndMapAndReadsAsALog) {

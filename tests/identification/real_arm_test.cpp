@@ -32,8 +32,7 @@ IdentificationLog Import(const std::vector<int>& recordings) {
     std::snprintf(name, sizeof(name), "trajectory_%02d.csv", r);
     files.push_back(kData + name);
   }
-  experiments::ImportedLog im = experiments::ImportCsv(files, map);
-  im.log.measured_tau = im.measured_tau;
+  const experiments::ImportedLog im = experiments::ImportCsv(files, map);
   return experiments::ToIdentificationLog(im.log, "recordings", experiments::TorqueSource::kAuto);
 }
 

@@ -56,8 +56,9 @@ CsvMap LoadCsvMap(const std::string& path);
 
 // A recording after import, in SI; `files` and `sha256` name its sources.
 struct ImportedLog {
-  LogData log;  // time, measured_q, tau, brake, and measured_qd when the map has velocities
-  std::optional<RowMatrix> measured_tau;
+  // time, measured_q, tau, brake, segment (several files), and measured_qd / measured_tau
+  // when the map has those columns
+  LogData log;
   std::vector<std::string> files, sha256;
   std::vector<std::string> joint_names;
   std::vector<bool> active;
