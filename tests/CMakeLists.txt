@@ -49,6 +49,14 @@ add_test(NAME experiments.python_reader
           $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR}/experiments/configs/fig5a_ideal.yaml
           ${PROJECT_SOURCE_DIR}/experiments/python ${CMAKE_CURRENT_BINARY_DIR}/python_reader_work)
 
+# Every shipped config's result, dataset by dataset, against digests written by the code before
+# the restructuring (issue: behaviour unchanged). Regenerate only for an intended change of numbers.
+add_test(NAME experiments.result_digests
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/result_digests.py
+          $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR}/experiments/configs
+          ${CMAKE_CURRENT_BINARY_DIR}/result_digests_work
+          ${CMAKE_CURRENT_SOURCE_DIR}/experiments/fixtures/result_digests.json)
+
 # CLI smoke tests: every subcommand answers --help, runs, and maps errors to exit status 2.
 set(PA $<TARGET_FILE:passivearm>)
 set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
