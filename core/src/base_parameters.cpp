@@ -128,11 +128,9 @@ BaseParameterReport ReduceRegressor(const Eigen::MatrixXd& W, const std::vector<
     rep.base_map(k, ck) = 1.0;
     for (int d = 0; d < nl - rank; ++d) {
       const int cd = live[perm[rank + d]];
-      double coef = K(k, d) * scale[cd] / scale[ck];
+      // Full precision here: only the text (FormatCoefficient, 6 digits) rounds.
+      const double coef = K(k, d) * scale[cd] / scale[ck];
       if (std::abs(K(k, d)) <= options.coefficient_tolerance) continue;
-      // Round away the last bits of noise so that 0.03 prints as 0.03.
-      const double mag = std::pow(10.0, std::floor(std::log10(std::abs(coef))) - 9);
-      coef = std::round(coef / mag) * mag;
       comb.terms.emplace_back(names[cd], coef);
       rep.base_map(k, cd) = coef;
     }

@@ -38,15 +38,20 @@ TEST(NoAllocation, OperationalStepSevenJointsThreePassive) {
   const Model model =
       Model::FromDescription(UniformChain({true, false, true, false, true, false, true}));
   OperationalController::Options o;
-  o.controlled = {"x", "y", "theta", "q1"};
+  o.controlled = {"x", "y", "q1", "q3"};
   OperationalController law(model, OperationalCoordinates::Cartesian(model), o, StepReference(4));
   Vector q(7), qd(7);
-  q << 0.1, 0.5, -0.4, 0.7, 0.3, -0.6, 0.4;
+  // A state well away from the dynamic singularity (normalised coupling measure 0.067 against
+  // the threshold 1e-3), so every step runs the whole eq. 14 path, not the early refusal.
+  q << 0.8, 0.1, 1.0, 1.2, 1.4, 1.5, 0.1;
   qd.setConstant(0.1);
-  law.Step(0.0, q, qd);
+  ASSERT_EQ(law.Step(0.0, q, qd).status, ControlStatus::kOk);
   const std::size_t before = testing::AllocationCount();
-  for (int k = 1; k <= 20; ++k) law.Step(0.002 * k, q, qd);
+  int ok = 0;
+  for (int k = 1; k <= 20; ++k) ok += law.Step(0.002 * k, q, qd).status == ControlStatus::kOk;
   EXPECT_EQ(testing::AllocationCount() - before, 0u);
+  EXPECT_EQ(ok, 20);
+  EXPECT_GT(law.Step(0.05, q, qd).singularity.coupling_measure, 0.01);
 }
 
 TEST(NoAllocation, JointSpaceBrakeEngagedDynamicsRegressor) {

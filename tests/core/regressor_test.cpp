@@ -121,6 +121,26 @@ TEST(BaseParameters, RodSetJoinsM1AndJMOnly) {
   EXPECT_NE(rep.ToString().find("JM1 + 0.03 m1"), std::string::npos) << rep.ToString();
 }
 
+// The null space is exact to rounding, not to printed digits: the regressor at states the
+// reduction never saw, times each null direction, vanishes relative to the regressor's size.
+TEST(BaseParameters, NullSpaceIsExactOnGeneralChains) {
+  Random rng(23);
+  for (int n = 2; n <= 5; ++n) {
+    const Model model = Model::FromDescription(RandomChain(rng, n, true));
+    const BaseParameterReport rep = ComputeBaseParameters(model, StandardSet(n));
+    ASSERT_GT(rep.null_space.cols(), 0);
+    for (int trial = 0; trial < 5; ++trial) {
+      const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 2.0),
+                   qdd = RandomVector(rng, n, 6.0);
+      RegressorMatrix Y;
+      Regressor(model, q, qd, qdd, Y);
+      const Eigen::MatrixXd W = Eigen::MatrixXd(Y) * StandardSet(n).to_standard;
+      const Eigen::MatrixXd lost = W * rep.null_space;
+      EXPECT_LT(lost.cwiseAbs().maxCoeff(), 1e-13 * W.cwiseAbs().maxCoeff()) << "n " << n;
+    }
+  }
+}
+
 TEST(BaseParameters, StandardSetOfThePaperArm) {
   const Model model = Model::FromDescription(PaperArm());
   const BaseParameterReport rep = ComputeBaseParameters(model, StandardSet(2));
