@@ -11,17 +11,20 @@ passivearm_test(core_tests
   SOURCES core/controllers_test.cpp core/dynamics_test.cpp core/model_test.cpp
           core/operational_coordinates_test.cpp core/regressor_test.cpp
           core/small_lu_test.cpp core/singularity_map_test.cpp core/singularity_guard_test.cpp
-          core/momentum_regressor_test.cpp core/trajectory_test.cpp
+          core/momentum_regressor_test.cpp core/trajectory_test.cpp core/excitation_test.cpp
+          core/singularity_measure_test.cpp core/feedback_options_test.cpp
   LIBS passivearm::core)
 passivearm_test(core_sim_tests
   SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp core/sim/ode_integrator_test.cpp
           core/sim/deviation_rhs_test.cpp core/sim/serial_vector_ops_test.cpp
+          core/sim/digital_loop_test.cpp
   LIBS passivearm::core SUNDIALS::nvecserial)
 # serial_vector_ops.hpp is private to core.
 target_include_directories(core_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src/sim)
 passivearm_test(experiments_tests
   SOURCES experiments/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
           experiments/csv_log_test.cpp experiments/sweep_test.cpp
+          experiments/metrics_test.cpp
   LIBS passivearm::experiments)
 target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments"

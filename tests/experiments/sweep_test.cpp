@@ -192,6 +192,53 @@ TEST(Sweep, BadSweepFilesNameTheKey) {
   expect("name: x\naxes:\n  - {key: a, values: [1], extra: 2}\n", "extra");
 }
 
+// The summary's CSV, byte for byte: columns in their documented order (axes, values, paper
+// values, metrics as the sorted union), quoting of commas and quotes, empty cells for what a
+// run does not have, and no temporary file left behind.
+TEST(Sweep, SummaryFilesHaveTheDocumentedColumns) {
+  const fs::path dir = Work("summary");
+  SweepSummary s;
+  s.axis_names = {"plant.tip_mass", "noise"};
+  s.axis_random = {false, true};
+  SweepRowResult a;
+  a.run.index = 0;
+  a.run.name = "r0";
+  a.run.labels = {"0.5", "0.01"};
+  a.run.values = {0.5, 0.01};
+  a.run.paper = {{"rms_tracking_error[y]", 0.14}};
+  a.status = "ok";
+  a.metrics = {{"rms_tracking_error[y]", 0.25}, {"settling_time[y]", 1.5}};
+  a.wall_seconds = 2.0;
+  SweepRowResult b = a;
+  b.run.index = 1;
+  b.run.name = "r1";
+  b.run.sample = 1;
+  b.run.values = {NAN, 0.02};
+  b.run.labels = {"light", "0.02"};
+  b.run.paper.clear();
+  b.status = "dynamic singularity";
+  b.message = "stopped at t = 1, \"early\"";
+  b.metrics = {{"max_abs_torque[q1]", 3.0}};
+  b.skipped = true;
+  s.rows = {a, b};
+  WriteSweepSummary(dir.string(), s);
+  std::ifstream in(dir / "summary.csv");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(
+      text.str(),
+      "index,name,status,message,sample,skipped,wall_seconds,axis:plant.tip_mass,draw:noise,"
+      "value:plant.tip_mass,value:noise,paper:rms_tracking_error[y],max_abs_torque[q1],"
+      "rms_tracking_error[y],settling_time[y]\n"
+      "0,r0,ok,,0,0,2,0.5,0.01,0.5,0.01,0.14,,0.25,1.5\n"
+      "1,r1,dynamic singularity,\"stopped at t = 1, \"\"early\"\"\",1,1,2,light,0.02,,0.02,,3,,"
+      "\n");
+  EXPECT_TRUE(fs::exists(dir / "summary.h5"));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  EXPECT_EQ(ReadRootAttribute((dir / "summary.h5").string(), "schema"), "passivearm-sweep/1");
+}
+
 TEST(Table, AggregatesKnownInputs) {
   // Two scenarios x two variants, three Monte Carlo runs each, with known values; one failure.
   const fs::path dir = Work("table");

@@ -1,6 +1,6 @@
 // Open-loop excitation for identification logs: a multi-sine torque on every active joint,
-// τ_i(t) = A_i Σ_k sin(2π f_k t + φ_k) / K with Schroeder phases φ_k = -π k (k - 1) / K (low
-// crest factor, so the torque stays within ±A_i). No feedback: the log shows the arm's own
+// τ_i(t) = A_i Σ_k sin(2π f_k t + φ_k) / K, k = 0..K-1, with Schroeder phases φ_k = -π k (k - 1) /
+// K (low crest factor, so the torque stays within ±A_i). No feedback: the log shows the arm's own
 // response.
 #pragma once
 
