@@ -25,7 +25,7 @@ void RunFig5a(benchmark::State& state, const char* integrator, double rtol, doub
     Recording rec;
     state.ResumeTiming();
     const LoopResult r = experiment.Run(rec);
-    if (r.status != "ok") state.SkipWithError(r.message.c_str());
+    if (!r.ok()) state.SkipWithError(r.message.c_str());
     benchmark::DoNotOptimize(rec.state_q.data());
   }
   state.counters["realtime_factor"] = benchmark::Counter(

@@ -42,7 +42,7 @@ std::vector<AdaptiveRow> RunAdaptiveStudy(const std::string& configs_dir,
       AdaptiveRow row;
       row.experiment = name;
       row.variant = v;
-      row.status = lr.status;
+      row.status = ToString(lr.status);
       row.final_error = m.steady_state_error_true[0];
       row.rms_error = m.rms_tracking_error[0];
       row.time_to_5_percent = m.adaptation_time_to_5_percent;

@@ -325,8 +325,7 @@ void WriteImported(const std::string& path, const ImportedLog& im, const CsvMap&
   H5::Group measured = file.MakeGroup("/measured");
   h5::WriteDoubles(measured, "q", log.measured_q.data(), N, n, "rad");
   if (log.measured_qd) h5::WriteDoubles(measured, "qd", log.measured_qd->data(), N, n, "rad/s");
-  if (log.measured_tau)
-    h5::WriteDoubles(measured, "tau", log.measured_tau->data(), N, n, "N m");
+  if (log.measured_tau) h5::WriteDoubles(measured, "tau", log.measured_tau->data(), N, n, "N m");
   if (log.segment.size()) {
     H5::Group top_again = file.Root();
     h5::Write(top_again, "segment", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE,

@@ -24,9 +24,7 @@ auto InSection(const SourceMap& source, const std::string& section, F&& build)
   } catch (const ConfigError&) {
     throw;
   } catch (const InvalidInput& e) {
-    const std::string what = e.what();
-    const std::string message = what.substr(std::min(what.size(), e.field().size() + 2));
-    source.Fail(section.empty() ? e.field() : section + "." + e.field(), message);
+    source.Fail(section.empty() ? e.field() : section + "." + e.field(), e.message());
   }
 }
 

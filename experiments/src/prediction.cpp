@@ -47,7 +47,7 @@ Prediction PredictRun(const ExperimentConfig& config) {
                   config.controller.singularity_policy.c_str());
     pred.warnings.push_back(buf);
   }
-  if (r.status != "ok") pred.warnings.push_back("predicted: " + r.message);
+  if (!r.ok()) pred.warnings.push_back("predicted: " + r.message);
   std::vector<double> limits = config.actuator.torque_limit;
   if (limits.empty()) limits = config.controller.feedback.torque_limit;
   if (!limits.empty()) {

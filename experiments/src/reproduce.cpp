@@ -77,9 +77,9 @@ int Reproduce(const ReproduceOptions& options) {
     ro.output_dir = options.output_dir;
     ro.overwrite = options.overwrite;
     const RunReport r = RunExperiment(lc.config, lc.source, ro);
-    std::printf("%-18s %-6s %6.3f s  %s\n", lc.config.name.c_str(), r.status.c_str(),
+    std::printf("%-18s %-6s %6.3f s  %s\n", lc.config.name.c_str(), ToString(r.status),
                 r.wall_seconds, r.output_path.c_str());
-    if (r.status != "ok") ++failures;
+    if (r.status != RunStatus::kOk) ++failures;
     reports[lc.config.name] = r;
   }
 
@@ -98,7 +98,7 @@ int Reproduce(const ReproduceOptions& options) {
       Experiment e(c, ptp->source);
       Recording rec;
       const LoopResult lr = e.Run(rec);
-      if (lr.status != "ok") ++failures;
+      if (!lr.ok()) ++failures;
       const int j = e.plant_model().passive_joints()[0];
       const double final_angle = rec.state_q(rec.size - 1, j);
       passive_errors.push_back(final_angle - e.goal()[j]);
@@ -336,8 +336,9 @@ int Reproduce(const ReproduceOptions& options) {
   md << "\n## Runs\n\n| run | status | samples | wall time |\n|---|---|---|---|\n";
   for (const std::string& name : PaperSet()) {
     const RunReport& r = reports.at(name);
-    md << "| " << name << " | " << r.status << (r.message.empty() ? "" : " (" + r.message + ")")
-       << " | " << r.samples << " | " << Num(r.wall_seconds, "s") << " |\n";
+    md << "| " << name << " | " << ToString(r.status)
+       << (r.message.empty() ? "" : " (" + r.message + ")") << " | " << r.samples << " | "
+       << Num(r.wall_seconds, "s") << " |\n";
   }
   if (plotted) {
     md << "\n## Figures\n\n";

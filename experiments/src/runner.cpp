@@ -21,7 +21,7 @@ ResultAttributes ResultAttributesOf(const ExperimentConfig& config, const LoopRe
   attr.config = EmitExperiment(config);
   attr.version = Version();
   attr.seed = config.seed;
-  attr.status = result.status;
+  attr.status = ToString(result.status);
   attr.message = result.message;
   attr.integrator = config.plant.integrator;
   return attr;

@@ -187,7 +187,7 @@ Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const
     const LoopResult& lr = f.loop;
     f.metrics = ComputeMetrics(f.rec, e.controlled(), e.compensating(),
                                lc.config.metrics.final_window, lc.config.metrics.settling_band);
-    f.row.status = lr.status;
+    f.row.status = ToString(lr.status);
     f.row.message = lr.message;
     f.row.metrics = MetricColumns(f.metrics);
     f.cfg = lc.config;

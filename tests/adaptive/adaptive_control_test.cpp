@@ -24,9 +24,9 @@ Recording Simulate(const ExperimentConfig& c, std::string* status = nullptr) {
   Recording rec;
   const LoopResult r = e.Run(rec);
   if (status) {
-    *status = r.status;
+    *status = ToString(r.status);
   } else {
-    EXPECT_EQ(r.status, "ok") << r.message;
+    EXPECT_EQ(r.status, RunStatus::kOk) << r.message;
   }
   return rec;
 }

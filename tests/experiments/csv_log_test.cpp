@@ -42,7 +42,7 @@ LogData Simulated(const std::string& config, double jitter) {
   lc.config.sample_jitter = jitter;
   Experiment e(lc.config, lc.source);
   Recording rec;
-  EXPECT_EQ(e.Run(rec).status, "ok");
+  EXPECT_EQ(e.Run(rec).status, RunStatus::kOk);
   LogData d;
   d.time = rec.time;
   d.measured_q = rec.measured_q;

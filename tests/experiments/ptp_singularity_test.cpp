@@ -36,7 +36,7 @@ int SampleAt(const Recording& rec, double t) {
 
 TEST(PointToPoint, IdealPlantReachesTheGoalThroughThreePeriods) {
   const SimRun run = Simulate("fig2_ptp_ideal");
-  ASSERT_EQ(run.result.status, "ok") << run.result.message;
+  ASSERT_EQ(run.result.status, RunStatus::kOk) << run.result.message;
   const Recording& rec = run.rec;
   const int last = rec.size - 1;
   EXPECT_LT(std::abs(rec.state_q(last, 1) - run.goal[1]), 1e-4);  // passive joint
@@ -55,7 +55,7 @@ TEST(PointToPoint, IdealPlantReachesTheGoalThroughThreePeriods) {
 
 TEST(PointToPoint, ThreeLinksOneActuatorReleasesTheBrakesOneAtATime) {
   const SimRun run = Simulate("three_link_ptp_sequential");
-  ASSERT_EQ(run.result.status, "ok") << run.result.message;
+  ASSERT_EQ(run.result.status, RunStatus::kOk) << run.result.message;
   const Recording& rec = run.rec;
   const int last = rec.size - 1;
   for (int i = 0; i < 3; ++i)
@@ -72,7 +72,7 @@ TEST(PointToPoint, ThreeLinksOneActuatorReleasesTheBrakesOneAtATime) {
 
 TEST(ThreeLink, XAndYControlledWithTheOrientationCompensating) {
   const SimRun run = Simulate("three_link_xy");
-  ASSERT_EQ(run.result.status, "ok") << run.result.message;
+  ASSERT_EQ(run.result.status, RunStatus::kOk) << run.result.message;
   const Recording& rec = run.rec;
   const int last = rec.size - 1;
   EXPECT_LT(std::abs(rec.p(last, 0) - 0.115), 1e-6);
@@ -87,7 +87,7 @@ TEST(SingularityPolicy, FixedChoiceStopsWithAStatusAndTheFileWritten) {
   RunOptions o;
   o.output_dir = dir.string();
   const RunReport r = RunExperiment(lc.config, lc.source, o);
-  EXPECT_EQ(r.status, "dynamic singularity");
+  EXPECT_EQ(r.status, RunStatus::kDynamicSingularity);
   const LogData log = ReadLog(r.output_path);
   EXPECT_EQ(log.status, "dynamic singularity");
   EXPECT_NE(log.message.find("refused"), std::string::npos);
@@ -99,7 +99,7 @@ TEST(SingularityPolicy, FixedChoiceStopsWithAStatusAndTheFileWritten) {
 
 TEST(SingularityPolicy, SwitchingCompletesContinuouslyWithoutNaN) {
   const SimRun run = Simulate("singular_crossing_switch");
-  ASSERT_EQ(run.result.status, "ok") << run.result.message;
+  ASSERT_EQ(run.result.status, RunStatus::kOk) << run.result.message;
   const Recording& rec = run.rec;
   ASSERT_EQ(rec.size, 2001);
   EXPECT_TRUE(rec.tau.allFinite());
@@ -125,7 +125,7 @@ TEST(SingularityPolicy, SwitchingCompletesContinuouslyWithoutNaN) {
 
 TEST(SingularityPolicy, BrakeAndHold) {
   const SimRun run = Simulate("singular_crossing_brake");
-  ASSERT_EQ(run.result.status, "ok") << run.result.message;
+  ASSERT_EQ(run.result.status, RunStatus::kOk) << run.result.message;
   const Recording& rec = run.rec;
   EXPECT_NE(run.result.message.find("brake"), std::string::npos);
   EXPECT_EQ(rec.brake(rec.size - 1, 1), 1);

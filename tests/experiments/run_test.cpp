@@ -39,7 +39,7 @@ fs::path TempDir(const std::string& name) {
 TEST(EndToEnd, Fig5aIdealConverges) {
   LoopResult r;
   const Recording rec = Simulate(Shipped("fig5a_ideal"), &r);
-  ASSERT_EQ(r.status, "ok") << r.message;
+  ASSERT_EQ(r.status, RunStatus::kOk) << r.message;
   ASSERT_EQ(rec.size, 1501);
   EXPECT_DOUBLE_EQ(rec.time[rec.size - 1], 3.0);
   EXPECT_LT(std::abs(rec.p(rec.size - 1, 1) - 0.05), 1e-6);  // y
@@ -52,7 +52,7 @@ TEST(EndToEnd, Fig5aIdealConverges) {
 TEST(EndToEnd, Fig5aTipLoadConvergesWithTheNominalModel) {
   LoopResult r;
   const Recording rec = Simulate(Shipped("fig5a_tipload"), &r);
-  ASSERT_EQ(r.status, "ok") << r.message;
+  ASSERT_EQ(r.status, RunStatus::kOk) << r.message;
   EXPECT_LT(std::abs(rec.p(rec.size - 1, 1) - 0.05), 1e-6);
   // The load is really there: the transient differs from the nominal run.
   const Recording nominal = Simulate(Shipped("fig5a_ideal"));
@@ -226,12 +226,12 @@ TEST(PlantAccuracy, ContinuedRestartsRunEveryRealisticFig5aVariant) {
     lc.config.plant.scale = {{"mass2", 0.8 + 0.01 * k}};
     LoopResult r;
     Simulate(lc, &r);
-    EXPECT_EQ(r.status, "ok") << "mass2 x " << 0.8 + 0.01 * k << ": " << r.message;
+    EXPECT_EQ(r.status, RunStatus::kOk) << "mass2 x " << 0.8 + 0.01 * k << ": " << r.message;
   }
   lc.config.plant.scale = {{"mass2", 1.0036360964989106}};  // a run that failed
   LoopResult r;
   Simulate(lc, &r);
-  EXPECT_EQ(r.status, "ok") << r.message;
+  EXPECT_EQ(r.status, RunStatus::kOk) << r.message;
 }
 
 // Continued and cold restarts integrate the same ODE: on every shipped config with ideal

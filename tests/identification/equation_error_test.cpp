@@ -165,7 +165,7 @@ FitResult FitRealistic(std::uint64_t seed, std::uint64_t noise_seed) {
   lc.config.seed = seed;
   experiments::Experiment e(lc.config, lc.source);
   Recording rec;
-  EXPECT_EQ(e.Run(rec).status, "ok");
+  EXPECT_EQ(e.Run(rec).status, RunStatus::kOk);
   IdentificationLog log = experiments::ToIdentificationLog(rec, "excite_realistic");
   Random rng(noise_seed);
   for (Eigen::Index k = 0; k < log.tau.rows(); ++k) log.tau(k, 0) += 0.05 * rng.Normal();
@@ -179,7 +179,7 @@ TEST(EquationError, TheRealisticLogReallyHasQuantisedEncoders) {
   LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/excite_realistic.yaml");
   experiments::Experiment e(lc.config, lc.source);
   Recording rec;
-  ASSERT_EQ(e.Run(rec).status, "ok");
+  ASSERT_EQ(e.Run(rec).status, RunStatus::kOk);
   const double count = 2 * M_PI / 10000;
   int off_grid = 0;
   for (Eigen::Index k = 0; k < rec.measured_q.rows(); ++k) {

@@ -144,7 +144,7 @@ TEST(Validation, HeldBackTorquePredictionHasTheKnownError) {
       experiments::LoadExperimentFile(experiments::DefaultConfigsDir() + "/excite_ideal.yaml");
   experiments::Experiment e(lc.config, lc.source);
   Recording rec;
-  ASSERT_EQ(e.Run(rec).status, "ok");
+  ASSERT_EQ(e.Run(rec).status, RunStatus::kOk);
   const IdentificationLog log = experiments::ToIdentificationLog(rec, "excite_ideal");
   const auto [train, test] = SplitAtTime(log, 5.0);
   EXPECT_LT(train.time[train.time.size() - 1], 5.0);

@@ -21,7 +21,7 @@ inline identification::IdentificationLog SimulatedLog(
   if (edit) edit(lc.config);
   experiments::Experiment e(lc.config, lc.source);
   Recording rec;
-  EXPECT_EQ(e.Run(rec).status, "ok");
+  EXPECT_EQ(e.Run(rec).status, RunStatus::kOk);
   return experiments::ToIdentificationLog(rec, name);
 }
 

@@ -4,7 +4,7 @@
 //    "expected X, got Y".
 // 2. A broken internal invariant is caught by PASSIVEARM_CHECK, which is on in every build type.
 // 3. A numerical outcome (singularity, solver failure) is never an exception: it is a status
-//    value returned to the caller (see control_status.hpp).
+//    value returned to the caller (ControlStatus, RunStatus, FitStatus).
 #pragma once
 
 #include <sstream>
@@ -16,11 +16,14 @@ namespace passivearm {
 class InvalidInput : public std::invalid_argument {
  public:
   InvalidInput(std::string field, const std::string& message)
-      : std::invalid_argument(field + ": " + message), field_(std::move(field)) {}
+      : std::invalid_argument(field + ": " + message),
+        field_(std::move(field)),
+        message_(message) {}
   const std::string& field() const { return field_; }
+  const std::string& message() const { return message_; }  // what() without the field
 
  private:
-  std::string field_;
+  std::string field_, message_;
 };
 
 // Throws InvalidInput("field: expected <expected>, got <got>").

@@ -7,6 +7,37 @@
 
 namespace passivearm {
 
+const char* ToString(RunStatus status) {
+  switch (status) {
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kDynamicSingularity:
+      return "dynamic singularity";
+    case RunStatus::kKinematicSingularity:
+      return "kinematic singularity";
+    case RunStatus::kInvalidMeasurement:
+      return "invalid measurement";
+    case RunStatus::kIntegratorFailure:
+      return "integrator failure";
+  }
+  return "unknown";
+}
+
+RunStatus RunStatusOf(ControlStatus status) {
+  switch (status) {
+    case ControlStatus::kOk:
+      return RunStatus::kOk;
+    case ControlStatus::kDynamicSingularity:
+      return RunStatus::kDynamicSingularity;
+    case ControlStatus::kKinematicSingularity:
+      return RunStatus::kKinematicSingularity;
+    case ControlStatus::kInvalidMeasurement:
+      return RunStatus::kInvalidMeasurement;
+  }
+  PASSIVEARM_CHECK(false);
+  return RunStatus::kOk;
+}
+
 void LoopOptions::Validate() const {
   Require(std::isfinite(sample_time) && sample_time > 0.0, "sample_time", "a time > 0 s",
           sample_time);
@@ -126,7 +157,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     if (parts_.on_sample) parts_.on_sample(k, rec);
 
     if (out.status != ControlStatus::kOk) {
-      result.status = ToString(out.status);
+      result.status = RunStatusOf(out.status);
       result.message = std::string("the ") + (all_braked ? "brake-engaged" : "released") +
                        " law refused at t = " + std::to_string(t) + " s (" + ToString(out.status) +
                        ", normalised measure " + std::to_string(out.singularity.coupling_measure) +
@@ -137,7 +168,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     if (k == N - 1) break;
     plant.SetTorque(applied);
     if (!plant.Advance(t_next)) {
-      result.status = "integrator failure";
+      result.status = RunStatus::kIntegratorFailure;
       result.message = plant.error();
       break;
     }

@@ -76,7 +76,7 @@ TEST(DigitalLoop, SamplesBrakePhasesAndTheLawOfEachPhase) {
   o.duration = 0.3;
   Recording rec;
   const LoopResult result = DigitalLoop(o, std::move(parts)).Run(rec);
-  EXPECT_EQ(result.status, "ok");
+  EXPECT_EQ(result.status, RunStatus::kOk);
   ASSERT_EQ(result.samples, 151);
   ASSERT_EQ(rec.size, 151);
   for (int k = 0; k < 151; ++k) {
@@ -115,7 +115,8 @@ TEST(DigitalLoop, ARefusedStepEndsTheRunWithItsStatusAndKeepsTheSamples) {
   o.duration = 0.3;
   Recording rec;
   const LoopResult result = DigitalLoop(o, rig.Parts(&law, nullptr)).Run(rec);
-  EXPECT_EQ(result.status, "dynamic singularity");
+  EXPECT_EQ(result.status, RunStatus::kDynamicSingularity);
+  EXPECT_STREQ(ToString(result.status), "dynamic singularity");
   EXPECT_NE(result.message.find("t = 0.05"), std::string::npos) << result.message;
   EXPECT_EQ(result.samples, 26);  // samples 0..25, the last one the refusal at 0.05 s
   EXPECT_EQ(rec.size, 26);
@@ -129,7 +130,7 @@ TEST(DigitalLoop, ABrakeRequestLocksEveryPassiveJointFromThatSampleOn) {
   o.duration = 0.1;
   Recording rec;
   const LoopResult result = DigitalLoop(o, rig.Parts(&law, nullptr)).Run(rec);
-  EXPECT_EQ(result.status, "ok");
+  EXPECT_EQ(result.status, RunStatus::kOk);
   EXPECT_NE(result.message.find("every brake engaged"), std::string::npos) << result.message;
   for (int k = 0; k < rec.size; ++k) EXPECT_EQ(rec.brake(k, 1), k >= 10 ? 1 : 0) << k;
 }

@@ -47,10 +47,25 @@ struct PlantEvent {
   std::string description;
 };
 
+// How a run ended: kOk, or why it stopped early (a refused control step, or the integrator).
+enum class RunStatus {
+  kOk = 0,
+  kDynamicSingularity,
+  kKinematicSingularity,
+  kInvalidMeasurement,
+  kIntegratorFailure,
+};
+
+// The names result files and summaries use: "ok", "dynamic singularity", "kinematic
+// singularity", "invalid measurement", "integrator failure".
+const char* ToString(RunStatus status);
+RunStatus RunStatusOf(ControlStatus status);
+
 struct LoopResult {
-  std::string status = "ok";  // "ok", or why the run stopped
-  std::string message;
+  RunStatus status = RunStatus::kOk;
+  std::string message;  // details of the status, or what a singularity policy did
   int samples = 0;
+  bool ok() const { return status == RunStatus::kOk; }
 };
 
 struct LoopParts {

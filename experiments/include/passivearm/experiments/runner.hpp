@@ -22,7 +22,7 @@ struct RunOptions {
 struct RunReport {
   std::string config_path;
   std::string output_path;
-  std::string status;  // "ok" or why the run stopped
+  RunStatus status = RunStatus::kOk;  // how the run ended (ToString: its name in the file)
   std::string message;
   Metrics metrics;
   double wall_seconds = 0.0;
