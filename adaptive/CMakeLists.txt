@@ -12,7 +12,7 @@ target_include_directories(passivearm_adaptive PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(passivearm_adaptive PUBLIC passivearm::core PRIVATE ${PASSIVEARM_WARNINGS})
-install(TARGETS passivearm_adaptive EXPORT passivearmTargets
+install(TARGETS passivearm_adaptive EXPORT passivearm-adaptive
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/passivearm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

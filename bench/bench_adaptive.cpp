@@ -11,7 +11,7 @@
 #include "passivearm/adaptive/adaptive_controller.hpp"
 #include "passivearm/adaptive/gradient_estimator.hpp"
 #include "passivearm/adaptive/recursive_least_squares.hpp"
-#include "passivearm/operational_controller.hpp"
+#include "passivearm/control/operational_controller.hpp"
 
 namespace passivearm::adaptive {
 namespace {

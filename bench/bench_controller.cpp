@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "passivearm/operational_controller.hpp"
-#include "passivearm/random.hpp"
+#include "passivearm/control/operational_controller.hpp"
+#include "passivearm/model/random.hpp"
 
 namespace passivearm {
 namespace {

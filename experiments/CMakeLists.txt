@@ -39,7 +39,7 @@ target_include_directories(passivearm_experiments PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(passivearm_experiments
-  PUBLIC passivearm::core passivearm::identification passivearm::adaptive ${PASSIVEARM_YAML}
+  PUBLIC passivearm::core passivearm::sim passivearm::identification passivearm::adaptive ${PASSIVEARM_YAML}
   PRIVATE hdf5::hdf5_cpp hdf5::hdf5 ${PASSIVEARM_WARNINGS})
 target_compile_definitions(passivearm_experiments PRIVATE
   PASSIVEARM_VERSION="${PROJECT_VERSION}"
@@ -51,7 +51,7 @@ target_compile_definitions(passivearm_experiments PRIVATE
 add_executable(passivearm cli/main.cpp)
 target_link_libraries(passivearm PRIVATE passivearm::experiments CLI11::CLI11 hdf5::hdf5_cpp hdf5::hdf5 ${PASSIVEARM_WARNINGS})
 
-install(TARGETS passivearm_experiments EXPORT passivearmTargets
+install(TARGETS passivearm_experiments EXPORT passivearm-experiments
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS passivearm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,4 +1,4 @@
-# passivearm::identification — offline fits of θ from logs (Ceres). Uses core only.
+# passivearm::identification — offline fits of θ from logs (Ceres). Uses the model layer only.
 add_library(passivearm_identification
   src/equation_error.cpp
   src/log.cpp
@@ -10,9 +10,9 @@ set_target_properties(passivearm_identification PROPERTIES EXPORT_NAME identific
 target_include_directories(passivearm_identification PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(passivearm_identification PUBLIC passivearm::core
+target_link_libraries(passivearm_identification PUBLIC passivearm::model
   PRIVATE Ceres::ceres ${PASSIVEARM_WARNINGS})
-install(TARGETS passivearm_identification EXPORT passivearmTargets
+install(TARGETS passivearm_identification EXPORT passivearm-identification
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/passivearm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

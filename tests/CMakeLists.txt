@@ -7,20 +7,24 @@ function(passivearm_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-passivearm_test(core_tests
-  SOURCES core/controllers_test.cpp core/dynamics_test.cpp core/model_test.cpp
-          core/operational_coordinates_test.cpp core/regressor_test.cpp
-          core/small_lu_test.cpp core/singularity_map_test.cpp core/singularity_guard_test.cpp
-          core/momentum_regressor_test.cpp core/trajectory_test.cpp core/excitation_test.cpp
-          core/singularity_measure_test.cpp core/feedback_options_test.cpp
-  LIBS passivearm::core)
+passivearm_test(core_model_tests
+  SOURCES core/model/dynamics_test.cpp core/model/model_test.cpp
+          core/model/momentum_regressor_test.cpp core/model/operational_coordinates_test.cpp
+          core/model/regressor_test.cpp core/model/singularity_measure_test.cpp
+          core/model/small_lu_test.cpp
+  LIBS passivearm::model)
+passivearm_test(core_control_tests
+  SOURCES core/control/controllers_test.cpp core/control/excitation_test.cpp
+          core/control/feedback_options_test.cpp core/control/singularity_guard_test.cpp
+          core/control/singularity_map_test.cpp core/control/trajectory_test.cpp
+  LIBS passivearm::control)
 passivearm_test(core_sim_tests
   SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp core/sim/ode_integrator_test.cpp
           core/sim/deviation_rhs_test.cpp core/sim/serial_vector_ops_test.cpp
           core/sim/digital_loop_test.cpp
-  LIBS passivearm::core SUNDIALS::nvecserial)
-# serial_vector_ops.hpp is private to core.
-target_include_directories(core_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src/sim)
+  LIBS passivearm::sim SUNDIALS::nvecserial)
+# serial_vector_ops.hpp is private to sim.
+target_include_directories(core_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/sim/src)
 passivearm_test(experiments_tests
   SOURCES experiments/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
           experiments/csv_log_test.cpp experiments/sweep_test.cpp
@@ -36,7 +40,7 @@ passivearm_test(identification_tests
 target_compile_definitions(identification_tests PRIVATE PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 passivearm_test(core_no_allocation_tests
   SOURCES core/no_allocation_test.cpp support/alloc_counter.cpp
-  LIBS passivearm::core)
+  LIBS passivearm::core passivearm::sim)
 
 # cmake --install, then a separate project that find_package(passivearm)s and links core.
 add_test(NAME install.consumer_project

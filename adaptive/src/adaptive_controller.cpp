@@ -1,6 +1,6 @@
 #include "passivearm/adaptive/adaptive_controller.hpp"
 
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::adaptive {
 

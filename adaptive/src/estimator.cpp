@@ -4,7 +4,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::adaptive {
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "passivearm/error.hpp"
-#include "passivearm/momentum_regressor.hpp"
+#include "passivearm/model/error.hpp"
+#include "passivearm/model/momentum_regressor.hpp"
 
 namespace passivearm::adaptive {
 

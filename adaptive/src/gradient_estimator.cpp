@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::adaptive {
 

@@ -4,13 +4,13 @@
 
 #include "passivearm/adaptive/gradient_estimator.hpp"
 #include "passivearm/adaptive/recursive_least_squares.hpp"
-#include "passivearm/brake_engaged_controller.hpp"
-#include "passivearm/excitation.hpp"
-#include "passivearm/joint_space_controller.hpp"
-#include "passivearm/operational_controller.hpp"
-#include "passivearm/parameters.hpp"
-#include "passivearm/point_to_point.hpp"
-#include "passivearm/singularity_guard.hpp"
+#include "passivearm/control/brake_engaged_controller.hpp"
+#include "passivearm/control/excitation.hpp"
+#include "passivearm/control/joint_space_controller.hpp"
+#include "passivearm/control/operational_controller.hpp"
+#include "passivearm/control/point_to_point.hpp"
+#include "passivearm/control/singularity_guard.hpp"
+#include "passivearm/model/parameters.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -159,16 +159,14 @@ Vector InitialJointAngles(const ExperimentConfig& c, const Model& model, const S
                                    "-joint arm (tip works for 2 joints), got tip");
   const double x = c.initial.tip[0], y = c.initial.tip[1], L1 = model.length(0),
                L2 = model.length(1);
-  const double cpsi = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2);
-  if (!(cpsi >= -1.0 && cpsi <= 1.0)) {
+  Vector2 angles;
+  if (!TwoLinkAngles(L1, L2, x, y, c.initial.elbow == "positive", angles)) {
     source.Fail("initial.tip", "expected a point within reach (|tip| between " +
                                    std::to_string(std::abs(L1 - L2)) + " and " +
                                    std::to_string(L1 + L2) + " m), got distance " +
                                    std::to_string(std::hypot(x, y)));
   }
-  const double psi = (c.initial.elbow == "positive" ? 1.0 : -1.0) * std::acos(cpsi);
-  q[0] = std::atan2(y, x) - std::atan2(L2 * std::sin(psi), L1 + L2 * std::cos(psi));
-  q[1] = psi;
+  q = angles;
   return q;
 }
 

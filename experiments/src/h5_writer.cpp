@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::experiments::h5 {
 

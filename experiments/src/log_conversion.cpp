@@ -1,6 +1,6 @@
 #include "passivearm/experiments/log_conversion.hpp"
 
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::experiments {
 

@@ -17,7 +17,7 @@
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
 #include "passivearm/identification/equation_error.hpp"
-#include "passivearm/singularity_map.hpp"
+#include "passivearm/control/singularity_map.hpp"
 
 #ifndef PASSIVEARM_SOURCE_CONFIGS
 #define PASSIVEARM_SOURCE_CONFIGS ""

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "h5_writer.hpp"
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::experiments {
 namespace {

@@ -25,7 +25,7 @@
 #include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/yaml_reader.hpp"
-#include "passivearm/random.hpp"
+#include "passivearm/model/random.hpp"
 #include "sha256.hpp"
 
 namespace passivearm::experiments {

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::experiments {
 namespace {

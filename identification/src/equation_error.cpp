@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "passivearm/error.hpp"
-#include "passivearm/regressor.hpp"
+#include "passivearm/model/error.hpp"
+#include "passivearm/model/regressor.hpp"
 
 namespace passivearm::identification {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::identification {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <memory>
 
-#include "passivearm/dynamics.hpp"
-#include "passivearm/error.hpp"
+#include "passivearm/model/dynamics.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::identification {
 namespace {

@@ -5,8 +5,8 @@
 #include <map>
 #include <vector>
 
-#include "passivearm/error.hpp"
-#include "passivearm/regressor.hpp"
+#include "passivearm/model/error.hpp"
+#include "passivearm/model/regressor.hpp"
 
 namespace passivearm::identification {
 

@@ -3,8 +3,8 @@
 
 #include "passivearm/adaptive/gradient_estimator.hpp"
 #include "passivearm/adaptive/recursive_least_squares.hpp"
-#include "passivearm/error.hpp"
-#include "passivearm/random.hpp"
+#include "passivearm/model/error.hpp"
+#include "passivearm/model/random.hpp"
 
 namespace passivearm::adaptive {
 namespace {

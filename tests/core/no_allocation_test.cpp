@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 
 #include "alloc_counter.hpp"
-#include "passivearm/brake_engaged_controller.hpp"
-#include "passivearm/dynamics.hpp"
-#include "passivearm/joint_space_controller.hpp"
-#include "passivearm/operational_controller.hpp"
-#include "passivearm/regressor.hpp"
+#include "passivearm/control/brake_engaged_controller.hpp"
+#include "passivearm/model/dynamics.hpp"
+#include "passivearm/control/joint_space_controller.hpp"
+#include "passivearm/control/operational_controller.hpp"
+#include "passivearm/model/regressor.hpp"
 #include "passivearm/sim/plant.hpp"
 
 namespace passivearm {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/table.hpp"

@@ -10,7 +10,7 @@
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/reproduce.hpp"
-#include "passivearm/random.hpp"
+#include "passivearm/model/random.hpp"
 #include "simulated_log.hpp"
 
 namespace passivearm::identification {

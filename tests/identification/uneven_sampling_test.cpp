@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "passivearm/identification/equation_error.hpp"
-#include "passivearm/random.hpp"
+#include "passivearm/model/random.hpp"
 #include "simulated_log.hpp"
 
 namespace passivearm::identification {

@@ -1,7 +1,7 @@
 // A researcher's own program linking the installed passivearm::core.
 #include <cstdio>
-#include <passivearm/dynamics.hpp>
-#include <passivearm/model.hpp>
+#include <passivearm/model/dynamics.hpp>
+#include <passivearm/model/model.hpp>
 
 int main() {
   const passivearm::Model model = passivearm::Model::FromDescription(passivearm::PaperArm());

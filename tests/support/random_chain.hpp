@@ -3,9 +3,9 @@
 
 #include <vector>
 
-#include "passivearm/chain_description.hpp"
-#include "passivearm/random.hpp"
-#include "passivearm/types.hpp"
+#include "passivearm/model/chain_description.hpp"
+#include "passivearm/model/random.hpp"
+#include "passivearm/model/types.hpp"
 
 namespace passivearm::testing {
 

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "passivearm/error.hpp"
-#include "passivearm/excitation.hpp"
+#include "passivearm/model/error.hpp"
+#include "passivearm/control/excitation.hpp"
 
 namespace passivearm {
 namespace {

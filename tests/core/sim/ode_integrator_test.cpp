@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string>
 
-#include "passivearm/random.hpp"
+#include "passivearm/model/random.hpp"
 
 namespace passivearm {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 #include "random_chain.hpp"
 
 namespace passivearm {

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <vector>
 
-#include "passivearm/random.hpp"
+#include "passivearm/model/random.hpp"
 
 namespace passivearm {
 namespace {

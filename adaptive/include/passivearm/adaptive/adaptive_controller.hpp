@@ -16,9 +16,9 @@
 
 #include "passivearm/adaptive/estimator.hpp"
 #include "passivearm/adaptive/filtered_regression.hpp"
-#include "passivearm/controller.hpp"
-#include "passivearm/model.hpp"
-#include "passivearm/parameters.hpp"
+#include "passivearm/control/controller.hpp"
+#include "passivearm/model/model.hpp"
+#include "passivearm/model/parameters.hpp"
 
 namespace passivearm::adaptive {
 

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "passivearm/dynamics.hpp"
-#include "passivearm/parameters.hpp"
-#include "passivearm/types.hpp"
+#include "passivearm/model/dynamics.hpp"
+#include "passivearm/model/parameters.hpp"
+#include "passivearm/model/types.hpp"
 
 namespace passivearm::adaptive {
 

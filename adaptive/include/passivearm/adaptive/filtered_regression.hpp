@@ -16,9 +16,9 @@
 // valid for `settle` / λ seconds while that start-up transient decays.
 #pragma once
 
-#include "passivearm/model.hpp"
-#include "passivearm/parameters.hpp"
-#include "passivearm/types.hpp"
+#include "passivearm/model/model.hpp"
+#include "passivearm/model/parameters.hpp"
+#include "passivearm/model/types.hpp"
 
 namespace passivearm::adaptive {
 

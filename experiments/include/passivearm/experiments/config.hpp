@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "passivearm/chain_description.hpp"
+#include "passivearm/model/chain_description.hpp"
 
 namespace passivearm::experiments {
 

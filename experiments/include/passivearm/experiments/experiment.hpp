@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "passivearm/adaptive/adaptive_controller.hpp"
-#include "passivearm/controller.hpp"
+#include "passivearm/control/controller.hpp"
 #include "passivearm/experiments/config.hpp"
 #include "passivearm/experiments/yaml_reader.hpp"
-#include "passivearm/feedback_options.hpp"
-#include "passivearm/operational_coordinates.hpp"
+#include "passivearm/control/feedback_options.hpp"
+#include "passivearm/model/operational_coordinates.hpp"
 #include "passivearm/sim/digital_loop.hpp"
 
 namespace passivearm::experiments {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "passivearm/sim/recording.hpp"
-#include "passivearm/types.hpp"
+#include "passivearm/model/types.hpp"
 
 namespace passivearm::experiments {
 

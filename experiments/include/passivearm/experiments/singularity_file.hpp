@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "passivearm/singularity_map.hpp"
+#include "passivearm/control/singularity_map.hpp"
 
 namespace passivearm::experiments {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "passivearm/error.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::experiments {
 

@@ -26,9 +26,9 @@
 #include <utility>
 #include <vector>
 
-#include "passivearm/base_parameters.hpp"
+#include "passivearm/model/base_parameters.hpp"
 #include "passivearm/identification/regression_rows.hpp"
-#include "passivearm/parameters.hpp"
+#include "passivearm/model/parameters.hpp"
 
 namespace passivearm::identification {
 

@@ -47,10 +47,10 @@
 #include <utility>
 #include <vector>
 
-#include "passivearm/dynamics.hpp"
+#include "passivearm/model/dynamics.hpp"
 #include "passivearm/identification/log.hpp"
-#include "passivearm/model.hpp"
-#include "passivearm/parameters.hpp"
+#include "passivearm/model/model.hpp"
+#include "passivearm/model/parameters.hpp"
 
 namespace passivearm::identification {
 

@@ -1,0 +1,40 @@
+// Open-loop excitation for identification logs: a multi-sine torque on every active joint,
+// τ_i(t) = A_i Σ_k sin(2π f_k t + φ_k) / K, k = 0..K-1, with Schroeder phases φ_k = -π k (k - 1) /
+// K (low crest factor, so the torque stays within ±A_i). No feedback: the log shows the arm's own
+// response.
+#pragma once
+
+#include <vector>
+
+#include "passivearm/control/controller.hpp"
+#include "passivearm/model/model.hpp"
+
+namespace passivearm {
+
+class ExcitationController final : public Controller {
+ public:
+  struct Options {
+    std::vector<double> amplitude = {1.0};  // N m per active joint (or one for all)
+    std::vector<double> frequencies = {0.3, 0.7, 1.3, 2.1, 3.4};  // Hz
+    void Validate(const Model& model) const;  // throws InvalidInput naming the field
+  };
+  ExcitationController(const Model& model, const Options& options);
+
+  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
+  const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector&, const Vector&,
+                               const Vector&, double) override {
+    return Step(last_t_, q, qd);
+  }
+  void Reset() override {}
+  PidLaw& pid() override { return pid_; }
+
+ private:
+  Model model_;
+  Options options_;
+  Vector amplitude_;
+  PidLaw pid_;
+  ControlOutput out_;
+  double last_t_ = 0.0;
+};
+
+}  // namespace passivearm

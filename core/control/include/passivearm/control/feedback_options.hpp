@@ -1,0 +1,35 @@
+// Options every control law shares: PID gains on the controlled coordinates (eq. 15 / eq. 7),
+// integrator bound, and per-joint torque limits.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "passivearm/model/model.hpp"
+#include "passivearm/control/pid.hpp"
+
+namespace passivearm {
+
+struct FeedbackOptions {
+  // Triple pole at -pole rad/s for every controlled coordinate (K_v = 3λ, K_p = 3λ², K_i = λ³).
+  double pole = 10.0;
+  // Explicit diagonal gains, one per controlled coordinate; an empty list uses `pole`.
+  std::vector<double> kp, kv, ki;
+  // Bound on |∫e| per controlled coordinate (in the coordinate's unit times s).
+  double integral_limit = std::numeric_limits<double>::infinity();
+  // Torque limit per joint (N m), indexed by joint; entries of passive joints are ignored.
+  // Empty: unlimited. A single entry applies to every active joint.
+  std::vector<double> torque_limit;
+
+  // Throws InvalidInput naming the field (pole, kp[k], torque_limit[i], ...).
+  void ValidateFeedback(const Model& model, int r) const;
+  PidGains Gains(int r) const { return PidGains::FromOptions(pole, r, kp, kv, ki); }
+  // Per-joint limits (infinity where unlimited), size n.
+  Vector TorqueLimits(const Model& model) const;
+};
+
+// Clips tau to ±limits elementwise; returns true if anything was clipped.
+bool ClipTorques(const Vector& limits, Vector& tau);
+
+}  // namespace passivearm

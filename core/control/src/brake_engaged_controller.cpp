@@ -1,0 +1,117 @@
+#include "passivearm/control/brake_engaged_controller.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "passivearm/model/dynamics.hpp"
+#include "passivearm/model/error.hpp"
+#include "passivearm/model/singularity_measure.hpp"
+
+namespace passivearm {
+
+std::vector<std::string> BrakeEngagedController::Options::ResolvedControlled(
+    const Model& model) const {
+  if (!controlled.empty()) return controlled;
+  std::vector<std::string> out;
+  for (int k = 0; k < model.num_active(); ++k) {
+    out.push_back(Coordinate::Joint(model.active_joints()[k]).Name());
+  }
+  return out;
+}
+
+void BrakeEngagedController::Options::Validate(const Model& model,
+                                               const OperationalCoordinates& coordinates) const {
+  const std::vector<std::string> c = ResolvedControlled(model);
+  const int r = model.num_active();
+  Require(static_cast<int>(c.size()) == r, "controlled",
+          std::to_string(r) + " controlled coordinates (one per active joint)", c.size());
+  for (size_t k = 0; k < c.size(); ++k) {
+    const std::string field = "controlled[" + std::to_string(k) + "]";
+    Require(coordinates.IndexOf(Coordinate::Parse(c[k], field)) >= 0, field,
+            "one of the operational coordinates", c[k]);
+    for (size_t j = 0; j < k; ++j) Require(c[j] != c[k], field, "each coordinate once", c[k]);
+  }
+  ValidateFeedback(model, r);
+  Require(kinematic_threshold >= 0.0 && kinematic_threshold < 1.0, "kinematic_threshold",
+          "a value in [0, 1)", kinematic_threshold);
+}
+
+BrakeEngagedController::BrakeEngagedController(const Model& model,
+                                               const OperationalCoordinates& coordinates,
+                                               const Options& options,
+                                               std::shared_ptr<const Reference> reference)
+    : TrackingController(std::move(reference), model.num_active()),
+      model_(model),
+      coords_(coordinates),
+      options_(options) {
+  options_.Validate(model, coordinates);
+  const int n = model.dof(), r = model.num_active();
+  const std::vector<std::string> c = options_.ResolvedControlled(model);
+  controlled_.resize(r);
+  for (int k = 0; k < r; ++k)
+    controlled_[k] = coords_.IndexOf(Coordinate::Parse(c[k], "controlled"));
+  out_.coordinate = controlled_;
+  torque_limits_ = options_.TorqueLimits(model);
+  pid_ = PidLaw(options_.Gains(r), options_.integral_limit);
+  M_.setZero(n, n);
+  J_.setZero(n, n);
+  Jya_.setZero(r, r);
+  out_.Resize(n, r);
+}
+
+const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vector& qd,
+                                                     const Vector& y_desired,
+                                                     const Vector& yd_desired,
+                                                     const Vector& ydd_desired, double dt) {
+  const int n = model_.dof(), r = model_.num_active();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out_.tau.setZero(n);
+  out_.saturated = false;
+  out_.SetReference(y_desired, yd_desired, ydd_desired);
+  out_.singularity = SingularityReport{nan, nan, nan, nan};
+  bool finite = q.size() == n && qd.size() == n;
+  for (int i = 0; finite && i < n; ++i) finite = std::isfinite(q[i]) && std::isfinite(qd[i]);
+  if (!finite) {
+    out_.status = ControlStatus::kInvalidMeasurement;
+    return out_;
+  }
+  // The brakes hold the passive joints: their measured velocity is noise, use zero.
+  qd_locked_ = qd;
+  for (int k = 0; k < model_.num_passive(); ++k) qd_locked_[model_.passive_joints()[k]] = 0.0;
+  InertiaAndBias(model_, q, qd_locked_, links_, M_, b_);
+  coords_.Evaluate(links_, q, &p_, &J_, &jdqd_);
+  for (int a = 0; a < r; ++a) {
+    for (int c = 0; c < r; ++c) Jya_(a, c) = J_(controlled_[a], model_.active_joints()[c]);
+  }
+  lu_.Compute(Jya_);
+  const double det = lu_.determinant();
+  out_.singularity.det_jacobian = det;
+  out_.singularity.jacobian_measure = HadamardRatio(Jya_, det);
+  Vector edot(r);
+  for (int k = 0; k < r; ++k) {
+    out_.error[k] = y_desired[k] - p_[controlled_[k]];
+    edot[k] = yd_desired[k] - J_.row(controlled_[k]).dot(qd_locked_);
+  }
+  if (!(out_.singularity.jacobian_measure > options_.kinematic_threshold)) {
+    out_.status = ControlStatus::kKinematicSingularity;
+    return out_;
+  }
+  pid_.Command(out_.error, edot, ydd_desired, dt, out_.command);
+  Vector rhs(r);
+  for (int k = 0; k < r; ++k) rhs[k] = out_.command[k] - jdqd_[controlled_[k]];
+  Vector qdd_active;
+  lu_.Solve(rhs, qdd_active);
+  qdd_.setZero(n);
+  for (int k = 0; k < r; ++k) qdd_[model_.active_joints()[k]] = qdd_active[k];
+  for (int k = 0; k < r; ++k) {
+    const int i = model_.active_joints()[k];
+    const double tau = M_.row(i).dot(qdd_) + b_[i];
+    out_.tau[i] = std::isfinite(tau) ? tau : 0.0;
+  }
+  out_.saturated = ClipTorques(torque_limits_, out_.tau);
+  if (!out_.saturated) pid_.Commit();
+  out_.status = ControlStatus::kOk;
+  return out_;
+}
+
+}  // namespace passivearm

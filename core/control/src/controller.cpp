@@ -1,0 +1,54 @@
+#include "passivearm/control/controller.hpp"
+
+#include <string>
+
+#include "passivearm/model/error.hpp"
+
+namespace passivearm {
+
+void ControlOutput::Resize(int n, int r) {
+  tau.setZero(n);
+  command.setZero(r);
+  error.setZero(r);
+  reference.setZero(r);
+  reference_velocity.setZero(r);
+  reference_acceleration.setZero(r);
+}
+
+TrackingController::TrackingController(std::shared_ptr<const Reference> reference, int r)
+    : reference_(std::move(reference)) {
+  if (reference_) {
+    Require(reference_->size() == r, "reference",
+            std::to_string(r) + " profiles (one per controlled coordinate)", reference_->size());
+  }
+  yd_.setZero(r);
+  ydv_.setZero(r);
+  ydd_.setZero(r);
+}
+
+const ControlOutput& TrackingController::Step(double t, const Vector& q, const Vector& qd) {
+  PASSIVEARM_CHECK(reference_ != nullptr);
+  reference_->Evaluate(t, yd_, ydv_, ydd_);
+  return Compute(q, qd, yd_, ydv_, ydd_, clock_.Advance(t));
+}
+
+void TrackingController::Reset() {
+  pid().Reset();
+  clock_.Reset();
+}
+
+const char* ToString(ControlStatus status) {
+  switch (status) {
+    case ControlStatus::kOk:
+      return "ok";
+    case ControlStatus::kDynamicSingularity:
+      return "dynamic singularity";
+    case ControlStatus::kKinematicSingularity:
+      return "kinematic singularity";
+    case ControlStatus::kInvalidMeasurement:
+      return "invalid measurement";
+  }
+  return "unknown";
+}
+
+}  // namespace passivearm

@@ -1,0 +1,53 @@
+// User-facing description of a planar serial chain with active and passive revolute joints.
+//
+// Joint i connects link i-1 (the base for i = 0) to link i; link i's frame has its x axis along
+// the link, from joint i towards joint i+1. A description is plain data: Model::FromDescription
+// validates it and turns it into structure plus the parameter vector θ.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "passivearm/model/types.hpp"
+
+namespace passivearm {
+
+struct LinkDescription {
+  double mass = 1.0;    // kg
+  double length = 0.3;  // m, joint i to joint i+1 (the last link: joint n to the tip)
+  // Centre of mass in the link frame. Defaults: halfway along the link, on its axis.
+  std::optional<double> com_along;  // m
+  double com_across = 0.0;          // m
+  // Moment of inertia about the centre of mass. Default: uniform rod, mass * length^2 / 12.
+  std::optional<double> inertia_com;  // kg m^2
+};
+
+struct JointDescription {
+  bool active = true;          // false: passive joint with a holding brake and an encoder
+  double rotor_inertia = 0.0;  // J_M, kg m^2, adds to M_ii only (high-ratio drive)
+  double viscous = 0.0;        // D, N m s/rad
+  double coulomb = 0.0;        // C, N m; regularised as C φ(qd / coulomb_smoothing_velocity)
+};
+
+struct ChainDescription {
+  std::vector<LinkDescription> links;
+  std::vector<JointDescription> joints;
+  double tip_mass = 0.0;  // kg, point payload at the end of the last link
+  // Gravitational acceleration in the base plane, m/s^2. Zero: a horizontal arm.
+  Vector2 gravity = Vector2::Zero();
+  // Velocity scale of the regularised Coulomb friction C tanh(qd / v_s), rad/s. The plant stays
+  // smooth for the integrator; at |qd| = 3 v_s the friction reaches 99.5% of C.
+  double coulomb_smoothing_velocity = 1e-3;
+  // The shape φ of the regularised Coulomb friction C φ(qd / v_s); both rise from 0 to ±1.
+  CoulombShape coulomb_shape = CoulombShape::kTanh;
+};
+
+// The arm of Arai & Tachi (1991), Table 1: horizontal, two uniform rods of 0.3 m,
+// m1 = 2 kg, m2 = 1 kg, joint 1 active (J_M = 0.24 kg m^2, D1 = 2.2 N m s/rad), joint 2 passive.
+ChainDescription PaperArm(double tip_mass = 0.0);
+
+// A horizontal chain of n uniform rods. active[i] says whether joint i is actuated.
+ChainDescription UniformChain(const std::vector<bool>& active, double mass = 1.0,
+                              double length = 0.3);
+
+}  // namespace passivearm

@@ -1,0 +1,59 @@
+// Model: the immutable structure of a planar chain plus its dynamic parameters θ.
+//
+// The structure (number of joints, link lengths, which joints are active, gravity, friction
+// smoothing) never changes after construction. θ is the standard inertial parameter vector,
+// kept as explicit data beside the structure (see parameters.hpp for its layout and for the
+// rod-structured physical set of the paper): identification and adaptation act on θ through the
+// regressor, and WithTheta() makes a copy with new parameters without touching the heap.
+#pragma once
+
+#include "passivearm/model/chain_description.hpp"
+#include "passivearm/model/types.hpp"
+
+namespace passivearm {
+
+class Model {
+ public:
+  // An empty placeholder (dof 0) to be assigned from FromDescription().
+  Model() = default;
+  // Validates the description; throws InvalidInput naming the bad field. The laws that move
+  // all passive joints at once need r >= n - r actuators; `sequential_release` admits more
+  // passive joints than actuators, for point-to-point control that releases the brakes one at
+  // a time (paper §2.2).
+  static Model FromDescription(const ChainDescription& description,
+                               bool sequential_release = false);
+
+  int dof() const { return dof_; }
+  int num_active() const { return static_cast<int>(active_joints_.size()); }
+  int num_passive() const { return static_cast<int>(passive_joints_.size()); }
+  bool is_active(int joint) const { return active_mask_[joint] != 0; }
+  // Joint indices (0-based, increasing) of the active and the passive joints.
+  const IndexList& active_joints() const { return active_joints_; }
+  const IndexList& passive_joints() const { return passive_joints_; }
+  double length(int link) const { return lengths_[link]; }
+  const Vector& lengths() const { return lengths_; }
+  const Vector2& gravity() const { return gravity_; }
+  double coulomb_smoothing_velocity() const { return coulomb_smoothing_velocity_; }
+  CoulombShape coulomb_shape() const { return coulomb_shape_; }
+
+  // Standard inertial parameters, 7 per joint (parameters.hpp).
+  const ParamVector& theta() const { return theta_; }
+  int num_params() const { return kParamsPerJoint * dof_; }
+
+  // Copy with other parameters. Throws InvalidInput on a size mismatch or non-finite entries;
+  // allocation-free (all storage is bounded).
+  Model WithTheta(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
+
+ private:
+  int dof_ = 0;
+  Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxJoints, 1> active_mask_;
+  IndexList active_joints_;
+  IndexList passive_joints_;
+  Vector lengths_;
+  Vector2 gravity_ = Vector2::Zero();
+  double coulomb_smoothing_velocity_ = 1e-3;
+  CoulombShape coulomb_shape_ = CoulombShape::kTanh;
+  ParamVector theta_;
+};
+
+}  // namespace passivearm

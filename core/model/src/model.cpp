@@ -1,0 +1,100 @@
+#include "passivearm/model/model.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "passivearm/model/error.hpp"
+#include "passivearm/model/parameters.hpp"
+
+namespace passivearm {
+namespace {
+
+std::string LinkField(int i, const char* name) {
+  return "links[" + std::to_string(i) + "]." + name;
+}
+std::string JointField(int i, const char* name) {
+  return "joints[" + std::to_string(i) + "]." + name;
+}
+
+void RequireFinite(double v, const std::string& field) {
+  Require(std::isfinite(v), field, "a finite number", v);
+}
+
+void RequireNonNegative(double v, const std::string& field) {
+  RequireFinite(v, field);
+  Require(v >= 0.0, field, "a value >= 0", v);
+}
+
+}  // namespace
+
+Model Model::FromDescription(const ChainDescription& d, bool sequential_release) {
+  const int n = static_cast<int>(d.links.size());
+  Require(n >= 2 && n <= kMaxJoints, "links",
+          "between 2 and " + std::to_string(kMaxJoints) + " links", n);
+  Require(static_cast<int>(d.joints.size()) == n, "joints",
+          std::to_string(n) + " joints (one per link)", d.joints.size());
+  for (int i = 0; i < n; ++i) {
+    const LinkDescription& l = d.links[i];
+    RequireNonNegative(l.mass, LinkField(i, "mass"));
+    RequireFinite(l.length, LinkField(i, "length"));
+    Require(l.length > 0.0, LinkField(i, "length"), "a length > 0", l.length);
+    if (l.com_along) RequireFinite(*l.com_along, LinkField(i, "com_along"));
+    RequireFinite(l.com_across, LinkField(i, "com_across"));
+    if (l.inertia_com) RequireNonNegative(*l.inertia_com, LinkField(i, "inertia_com"));
+    const JointDescription& j = d.joints[i];
+    RequireNonNegative(j.rotor_inertia, JointField(i, "rotor_inertia"));
+    RequireNonNegative(j.viscous, JointField(i, "viscous"));
+    RequireNonNegative(j.coulomb, JointField(i, "coulomb"));
+  }
+  RequireNonNegative(d.tip_mass, "tip_mass");
+  RequireFinite(d.gravity.x(), "gravity[0]");
+  RequireFinite(d.gravity.y(), "gravity[1]");
+  RequireFinite(d.coulomb_smoothing_velocity, "coulomb_smoothing_velocity");
+  Require(d.coulomb_smoothing_velocity > 0.0, "coulomb_smoothing_velocity", "a velocity > 0",
+          d.coulomb_smoothing_velocity);
+
+  int r = 0;
+  for (const auto& j : d.joints) r += j.active ? 1 : 0;
+  Require(r >= 1, "joints", "at least one active joint", "none");
+  // The operational and joint-space laws need as many actuators as passive joints.
+  Require(sequential_release || r >= n - r, "joints",
+          "at least as many active as passive joints (r >= n - r), r = " + std::to_string(r) +
+              ", n - r = " + std::to_string(n - r),
+          "r < n - r (allowed only for point-to-point control with sequential release)");
+
+  Model m;
+  m.dof_ = n;
+  m.active_mask_.resize(n);
+  m.active_joints_.resize(r);
+  m.passive_joints_.resize(n - r);
+  m.lengths_.resize(n);
+  int ia = 0, ip = 0;
+  for (int i = 0; i < n; ++i) {
+    m.active_mask_[i] = d.joints[i].active ? 1 : 0;
+    if (d.joints[i].active) {
+      m.active_joints_[ia++] = i;
+    } else {
+      m.passive_joints_[ip++] = i;
+    }
+    m.lengths_[i] = d.links[i].length;
+  }
+  m.gravity_ = d.gravity;
+  m.coulomb_smoothing_velocity_ = d.coulomb_smoothing_velocity;
+  m.coulomb_shape_ = d.coulomb_shape;
+  m.theta_ = StandardParametersOf(d);
+  return m;
+}
+
+Model Model::WithTheta(const Eigen::Ref<const Eigen::VectorXd>& theta) const {
+  Require(theta.size() == num_params(), "theta", std::to_string(num_params()) + " entries",
+          theta.size());
+  for (int k = 0; k < theta.size(); ++k) {
+    if (!std::isfinite(theta[k]))
+      ThrowExpected("theta." + StandardParameterName(k), "a finite number", theta[k]);
+  }
+  Model copy = *this;
+  copy.theta_ = theta;
+  return copy;
+}
+
+}  // namespace passivearm

@@ -1,0 +1,95 @@
+// The simulated arm: a Model integrated by SUNDIALS, with a holding brake on every passive joint.
+//
+// State: q and q̇, and with track_energy the friction loss W_loss = ∫ q̇ᵀ f dt (friction,
+// including a finite brake while it slips). The work of the torques, W_in = ∫ q̇ᵀ u dt, needs
+// no state: u is constant over each interval, so W_in grows by uᵀ Δq exactly. Then
+// T(t) - T(0) + V(t) - V(0) = W_in - W_loss - (kinetic energy lost in instantaneous locks).
+// The torque u is held between Advance() calls; every change of torque, brakes or model
+// restarts the integrator at the current sample (known discontinuity times).
+#pragma once
+
+#include <string>
+
+#include "passivearm/model/dynamics.hpp"
+#include "passivearm/model/model.hpp"
+#include "passivearm/sim/ode_integrator.hpp"
+#include "passivearm/model/types.hpp"
+
+namespace passivearm {
+
+enum class BrakeEngageMode {
+  // Engaging locks the joint at once. The impulse acts on the locked joints only, so the
+  // generalised momentum (M q̇) of the free rows is conserved; the kinetic energy lost is logged.
+  kInstantLock,
+  // Engaging applies a friction torque of at most brake_torque until the joint's speed falls
+  // below lock_velocity at a sample instant, then it locks.
+  kFiniteTorque,
+};
+
+struct PlantOptions {
+  IntegratorOptions integrator;
+  BrakeEngageMode engage = BrakeEngageMode::kInstantLock;
+  double brake_torque = 10.0;     // N m, kFiniteTorque
+  double brake_smoothing = 1e-3;  // rad/s, tanh regularisation of the slipping brake
+  double lock_velocity = 1e-3;    // rad/s, kFiniteTorque: slower than this locks
+  bool track_energy = false;      // integrate W_loss (one more state, a little slower)
+  void Validate() const;          // throws InvalidInput naming the field
+};
+
+class Plant final : public OdeRhs {
+ public:
+  // `engaged`: passive joints whose brakes are on at t0 (their q̇0 must be zero).
+  Plant(const Model& model, const PlantOptions& options, double t0, const Vector& q0,
+        const Vector& qd0, JointMask engaged);
+
+  double time() const { return t_; }
+  const Vector& q() const { return q_; }
+  const Vector& qd() const { return qd_; }
+  const Model& model() const { return model_; }
+  JointMask engaged() const { return engaged_; }
+  JointMask locked() const { return locked_; }
+
+  // Torque over the next interval (size n; entries of passive joints are ignored).
+  void SetTorque(const Vector& u);
+  // Brake command at the current instant; only passive joints can be engaged.
+  void SetBrakes(JointMask engaged);
+  // Replace the plant's parameters (e.g. a payload attached) at the current instant.
+  void SetModel(const Model& model);
+  // Integrate to t_next. On failure returns false and error() says why.
+  bool Advance(double t_next);
+
+  double work_in() const { return work_in_; }
+  double work_loss() const { return work_loss_; }  // NaN without track_energy
+  double lock_loss() const { return lock_loss_; }  // kinetic energy lost in instantaneous locks
+  double KineticEnergy() const;
+  double PotentialEnergy() const;
+  IntegratorStats stats() const { return integrator_.stats(); }
+  const std::string& error() const { return error_; }
+
+  int Evaluate(double t, const double* y, double* ydot) noexcept override;
+
+ private:
+  void LockJoints(JointMask joints);
+  void PackState(double* y) const;
+
+  Model model_;
+  PlantOptions options_;
+  int n_;
+  int size_;  // ODE state: 2n, plus W_loss
+  JointMask passive_mask_ = 0;
+  JointMask engaged_ = 0;  // brake commanded on
+  JointMask locked_ = 0;   // joint held (q̇ = 0)
+  double t_;
+  Vector q_, qd_, u_;
+  double work_in_ = 0.0, work_loss_ = 0.0, lock_loss_ = 0.0;
+  bool restart_ = true;
+  std::string error_;
+  OdeIntegrator integrator_;
+  double state_[2 * kMaxJoints + 1] = {};
+  // Right-hand-side workspace.
+  LinkStates links_;
+  Matrix M_;
+  Vector b_, f_, qdd_, drive_, qd_free_;
+};
+
+}  // namespace passivearm

@@ -1,0 +1,47 @@
+// What the controller sees: encoder angles (quantised, with additive noise) and velocities
+// estimated from successive encoder samples by a filtered difference, unless the options say
+// ideal. All randomness comes from the caller's seeded passivearm::Random.
+#pragma once
+
+#include <vector>
+
+#include "passivearm/model/random.hpp"
+#include "passivearm/model/types.hpp"
+
+namespace passivearm {
+
+struct SensorOptions {
+  // Encoder counts per revolution, per joint; 0 = no quantisation. Empty: all ideal; one entry
+  // applies to every joint. The reading is rounded to the nearest count.
+  std::vector<double> encoder_counts;
+  // Standard deviation of additive Gaussian noise on each joint angle, rad (empty: none).
+  std::vector<double> position_noise;
+  enum class Velocity {
+    kIdeal,               // true q̇ (plus velocity_noise)
+    kFilteredDifference,  // (q_k - q_{k-1}) / T through a first-order low-pass
+  };
+  Velocity velocity = Velocity::kIdeal;
+  // Cut-off of the first-order low-pass on the difference quotient, Hz.
+  double velocity_cutoff = 50.0;
+  // Standard deviation of noise on the ideal velocity, rad/s (empty: none).
+  std::vector<double> velocity_noise;
+
+  void Validate(int n, double sample_time) const;  // throws InvalidInput naming the field
+  bool ideal() const;
+};
+
+class Sensors {
+ public:
+  Sensors(int n, const SensorOptions& options, double sample_time);
+  // One sample at t_k from the true state. The first call starts the velocity filter at rest.
+  void Measure(const Vector& q_true, const Vector& qd_true, Random& rng, Vector& q, Vector& qd);
+
+ private:
+  int n_;
+  SensorOptions options_;
+  double sample_time_, alpha_;
+  Vector step_, noise_, vnoise_, last_q_, velocity_;
+  bool started_ = false;
+};
+
+}  // namespace passivearm

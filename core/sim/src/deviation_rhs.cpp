@@ -1,0 +1,52 @@
+#include "passivearm/sim/deviation_rhs.hpp"
+
+#include "passivearm/model/error.hpp"
+
+namespace passivearm {
+
+DeviationRhs::DeviationRhs(int size, OdeRhs* inner) : size_(size), inner_(inner) {
+  PASSIVEARM_CHECK(size > 0 && size <= kMaxSize && inner != nullptr);
+}
+
+void DeviationRhs::SetPolynomial(double t0, int degree, const double* coefficients) {
+  PASSIVEARM_CHECK(degree >= 0 && degree <= kMaxDegree);
+  t0_ = t0;
+  degree_ = degree;
+  for (int k = 0; k <= degree; ++k) {
+    for (int i = 0; i < size_; ++i) c_[k][i] = coefficients[k * size_ + i];
+  }
+}
+
+void DeviationRhs::TaylorCoefficient(int k, double t, double* out) const {
+  const double s = t - t0_;
+  for (int i = 0; i < size_; ++i) out[i] = 0.0;
+  // sum_{j >= k} C(j, k) c_j s^(j-k), by Horner in s.
+  for (int j = degree_; j >= k; --j) {
+    double binomial = 1.0;
+    for (int a = 0; a < k; ++a) binomial = binomial * (j - a) / (a + 1);
+    for (int i = 0; i < size_; ++i) out[i] = out[i] * s + binomial * c_[j][i];
+  }
+}
+
+void DeviationRhs::ToState(double t, const double* z, double* y) const {
+  const double s = t - t0_;
+  for (int i = 0; i < size_; ++i) {
+    double p = c_[degree_][i];
+    for (int j = degree_ - 1; j >= 0; --j) p = p * s + c_[j][i];
+    y[i] = z[i] + p;
+  }
+}
+
+int DeviationRhs::Evaluate(double t, const double* z, double* zdot) noexcept {
+  const double s = t - t0_;
+  ToState(t, z, y_);
+  const int f = inner_->Evaluate(t, y_, zdot);
+  for (int i = 0; i < size_; ++i) {
+    double dp = 0.0;  // P'(s) by Horner
+    for (int j = degree_; j >= 1; --j) dp = dp * s + j * c_[j][i];
+    zdot[i] -= dp;
+  }
+  return f;
+}
+
+}  // namespace passivearm

@@ -1,0 +1,166 @@
+#include "passivearm/sim/digital_loop.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "passivearm/control/supervisor.hpp"
+#include "passivearm/model/error.hpp"
+
+namespace passivearm {
+
+const char* ToString(RunStatus status) {
+  switch (status) {
+    case RunStatus::kOk:
+      return "ok";
+    case RunStatus::kDynamicSingularity:
+      return "dynamic singularity";
+    case RunStatus::kKinematicSingularity:
+      return "kinematic singularity";
+    case RunStatus::kInvalidMeasurement:
+      return "invalid measurement";
+    case RunStatus::kIntegratorFailure:
+      return "integrator failure";
+  }
+  return "unknown";
+}
+
+RunStatus RunStatusOf(ControlStatus status) {
+  switch (status) {
+    case ControlStatus::kOk:
+      return RunStatus::kOk;
+    case ControlStatus::kDynamicSingularity:
+      return RunStatus::kDynamicSingularity;
+    case ControlStatus::kKinematicSingularity:
+      return RunStatus::kKinematicSingularity;
+    case ControlStatus::kInvalidMeasurement:
+      return RunStatus::kInvalidMeasurement;
+  }
+  PASSIVEARM_CHECK(false);
+  return RunStatus::kOk;
+}
+
+void LoopOptions::Validate() const {
+  Require(std::isfinite(sample_time) && sample_time > 0.0, "sample_time", "a time > 0 s",
+          sample_time);
+  Require(std::isfinite(duration) && duration >= sample_time, "duration",
+          "a time >= sample_time (" + std::to_string(sample_time) + " s)", duration);
+  Require(std::isfinite(jitter) && jitter >= 0.0 && jitter < 0.5 * sample_time, "sample_jitter",
+          "a time in [0, sample_time / 2) s", jitter);
+  Require(duration / sample_time <= 1e8, "duration", "at most 1e8 samples", duration / sample_time);
+}
+
+int LoopOptions::num_samples() const {
+  return static_cast<int>(std::llround(duration / sample_time)) + 1;
+}
+
+DigitalLoop::DigitalLoop(const LoopOptions& options, LoopParts parts)
+    : options_(options), parts_(std::move(parts)) {
+  options_.Validate();
+  PASSIVEARM_CHECK(parts_.plant && parts_.sensors && parts_.actuator && parts_.released &&
+                   parts_.coordinates && parts_.num_controlled > 0);
+}
+
+LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& progress) {
+  Plant& plant = *parts_.plant;
+  const Model& structure = plant.model();
+  const int n = structure.dof(), r = parts_.num_controlled;
+  const int N = options_.num_samples();
+  const double T = options_.sample_time;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Supervisor supervisor(structure, parts_.brakes, parts_.released, parts_.braked);
+  const JointMask passive = supervisor.passive();
+  const JointMask active = ((JointMask{1} << n) - 1) & ~passive;
+
+  rec.Allocate(N, n, r);
+  rec.coordinate_names = parts_.coordinates->Names();
+  Random rng(options_.seed);
+  Random timing(options_.seed ^ 0x6a09e667f3bcc908ULL);
+  auto sample_time = [&](int k) {
+    return k == 0 ? 0.0
+                  : k * T + (options_.jitter > 0 ? timing.Uniform(-1, 1) * options_.jitter : 0);
+  };
+  double t_next = 0.0;
+  LoopResult result;
+  Vector qm, qdm, applied, previous = Vector::Zero(n), p;
+  size_t next_event = 0;
+  const int progress_every = std::max(1, N / 100);
+
+  for (int k = 0; k < N; ++k) {
+    const double t = t_next;
+    if (k + 1 < N) t_next = sample_time(k + 1);
+    while (next_event < parts_.events.size() && parts_.events[next_event].time <= t + 5e-10) {
+      plant.SetModel(parts_.events[next_event].model);
+      ++next_event;
+    }
+    const JointMask engaged = supervisor.BrakesAt(t);
+    if (engaged != plant.engaged()) plant.SetBrakes(engaged);
+    parts_.sensors->Measure(plant.q(), plant.qd(), rng, qm, qdm);
+    const ControlOutput& out = supervisor.Step(t, qm, qdm, plant.engaged());
+    const bool all_braked = supervisor.braked_law_active();
+    if (supervisor.brakes_just_requested()) {
+      plant.SetBrakes(supervisor.brakes());
+      result.message =
+          "every brake engaged at t = " + std::to_string(t) + " s by the law (singularity policy)";
+    }
+    const Vector& command = out.tau;
+    parts_.actuator->Apply(options_.delay_one_sample ? previous : command, active, rng, applied);
+
+    // Record sample k.
+    rec.time[k] = t;
+    rec.state_q.row(k) = plant.q().transpose();
+    rec.state_qd.row(k) = plant.qd().transpose();
+    rec.measured_q.row(k) = qm.transpose();
+    rec.measured_qd.row(k) = qdm.transpose();
+    rec.tau.row(k) = command.transpose();
+    rec.tau_applied.row(k) = applied.transpose();
+    for (int i = 0; i < n; ++i) rec.brake(k, i) = (plant.engaged() >> i) & 1u;
+    parts_.coordinates->Evaluate(plant.q(), plant.qd(), &p, nullptr, nullptr);
+    rec.p.row(k) = p.transpose();
+    parts_.coordinates->Evaluate(qm, qdm, &p, nullptr, nullptr);
+    rec.measured_p.row(k) = p.transpose();
+    for (int c = 0; c < r && c < out.reference.size(); ++c) {
+      rec.ref_p(k, c) = out.reference[c];
+      rec.ref_pd(k, c) = out.reference_velocity[c];
+      rec.ref_pdd(k, c) = out.reference_acceleration[c];
+      rec.ref_coordinate(k, c) = out.coordinate[c];
+    }
+    if (all_braked) {
+      rec.singularity[k] = rec.det_m2h1[k] = rec.det_j[k] = nan;
+    } else {
+      rec.singularity[k] = out.singularity.coupling_measure;
+      rec.det_m2h1[k] = out.singularity.det_coupling;
+      rec.det_j[k] = out.singularity.det_jacobian;
+    }
+    rec.control_status[k] = static_cast<int>(out.status);
+    rec.kinetic_energy[k] = plant.KineticEnergy();
+    rec.work_in[k] = plant.work_in();
+    rec.work_loss[k] = plant.work_loss();
+    rec.lock_loss[k] = plant.lock_loss();
+    result.samples = k + 1;
+    if (parts_.on_sample) parts_.on_sample(k, rec);
+
+    if (out.status != ControlStatus::kOk) {
+      result.status = RunStatusOf(out.status);
+      result.message = std::string("the ") + (all_braked ? "brake-engaged" : "released") +
+                       " law refused at t = " + std::to_string(t) + " s (" + ToString(out.status) +
+                       ", normalised measure " + std::to_string(out.singularity.coupling_measure) +
+                       ")";
+      break;
+    }
+    if (progress && (k % progress_every == 0)) progress(static_cast<double>(k) / N);
+    if (k == N - 1) break;
+    plant.SetTorque(applied);
+    if (!plant.Advance(t_next)) {
+      result.status = RunStatus::kIntegratorFailure;
+      result.message = plant.error();
+      break;
+    }
+    previous = command;
+  }
+  rec.integrator = plant.stats();
+  rec.Truncate(result.samples);
+  if (progress) progress(1.0);
+  return result;
+}
+
+}  // namespace passivearm

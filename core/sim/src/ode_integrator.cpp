@@ -1,0 +1,480 @@
+#include "passivearm/sim/ode_integrator.hpp"
+
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+#include <sunnonlinsol/sunnonlinsol_newton.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "passivearm/model/error.hpp"
+#include "passivearm/sim/deviation_rhs.hpp"
+#include "passivearm/sim/runge_kutta.hpp"
+#include "serial_vector_ops.hpp"
+
+namespace passivearm {
+namespace {
+
+// RAII owners of SUNDIALS handles.
+struct ContextDeleter {
+  void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
+};
+struct VectorDeleter {
+  void operator()(_generic_N_Vector* v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(_generic_SUNMatrix* m) const { SUNMatDestroy(m); }
+};
+struct LinearSolverDeleter {
+  void operator()(_generic_SUNLinearSolver* s) const { SUNLinSolFree(s); }
+};
+struct NonlinearSolverDeleter {
+  void operator()(_generic_SUNNonlinearSolver* s) const { SUNNonlinSolFree(s); }
+};
+struct CvodeDeleter {
+  void operator()(void* mem) const { CVodeFree(&mem); }
+};
+struct ErkDeleter {
+  void operator()(void* mem) const { ERKStepFree(&mem); }
+};
+
+using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+using VectorPtr = std::unique_ptr<_generic_N_Vector, VectorDeleter>;
+using MatrixPtr = std::unique_ptr<_generic_SUNMatrix, MatrixDeleter>;
+using LinearSolverPtr = std::unique_ptr<_generic_SUNLinearSolver, LinearSolverDeleter>;
+using NonlinearSolverPtr = std::unique_ptr<_generic_SUNNonlinearSolver, NonlinearSolverDeleter>;
+using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
+using ErkPtr = std::unique_ptr<void, ErkDeleter>;
+
+// ARKODE's right-hand-side callback (user data: the OdeRhs, whose Evaluate is noexcept).
+int RhsTrampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* rhs = static_cast<OdeRhs*>(user);
+  return rhs->Evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+// What CVODE's callbacks receive: the right-hand side it integrates and, for the Jacobian, the
+// solver itself (its error weights and step size).
+struct CvodeCallbackData {
+  OdeRhs* rhs = nullptr;
+  void* cvode = nullptr;
+  long jacobian_rhs = 0;  // right-hand-side calls of the difference-quotient Jacobian
+};
+
+int CvodeRhsTrampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* d = static_cast<CvodeCallbackData*>(user);
+  return d->rhs->Evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+// The dense difference-quotient Jacobian of CVODE's linear solver interface (cvLsDenseDQJac,
+// same increments), written here because SUNDIALS' own clones a vector header at every
+// evaluation, and runs unoptimised: column j is (f(y + inc e_j) - f(y)) / inc with
+// inc = max(sqrt(u) |y_j|, min_inc / ewt_j).
+int DifferenceJacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user,
+                       N_Vector f_plus, N_Vector ewt, N_Vector /*tmp3*/) {
+  auto* d = static_cast<CvodeCallbackData*>(user);
+  if (CVodeGetErrWeights(d->cvode, ewt) != 0) return -1;
+  double h = 0.0;
+  CVodeGetCurrentStep(d->cvode, &h);
+  const sunindextype n = NV_LENGTH_S(y);
+  const double uround = std::numeric_limits<double>::epsilon(), srur = std::sqrt(uround);
+  const double fnorm = N_VWrmsNorm(fy, ewt);
+  const double min_inc =
+      fnorm != 0.0 ? 1000.0 * std::abs(h) * uround * static_cast<double>(n) * fnorm : 1.0;
+  double* yd = NV_DATA_S(y);
+  const double* w = NV_DATA_S(ewt);
+  const double* f0 = NV_DATA_S(fy);
+  const double* f1 = NV_DATA_S(f_plus);
+  for (sunindextype j = 0; j < n; ++j) {
+    const double saved = yd[j];
+    const double inc = std::max(srur * std::abs(saved), min_inc / w[j]);
+    yd[j] += inc;
+    const int f = d->rhs->Evaluate(t, yd, NV_DATA_S(f_plus));
+    ++d->jacobian_rhs;
+    yd[j] = saved;
+    if (f != 0) return f;
+    const double inc_inv = 1.0 / inc;
+    double* column = SUNDenseMatrix_Column(J, j);
+    for (sunindextype i = 0; i < n; ++i) column[i] = inc_inv * (f1[i] - f0[i]);
+  }
+  return 0;
+}
+
+// The solvers' own error and warning messages, kept for the failure message instead of going
+// to stderr (where they would interleave with a sweep's progress bar). A fixed buffer: the
+// handler is called from C and must neither throw nor allocate.
+struct SolverMessage {
+  char text[320] = {};
+};
+
+void KeepSolverMessage(int /*error_code*/, const char* module, const char* function, char* msg,
+                       void* user) {
+  auto* m = static_cast<SolverMessage*>(user);
+  std::snprintf(m->text, sizeof(m->text), "%s %s: %s", module ? module : "",
+                function ? function : "", msg ? msg : "");
+}
+
+}  // namespace
+
+const char* ToString(IntegratorMethod method) {
+  switch (method) {
+    case IntegratorMethod::kCvodeAdams:
+      return "cvode_adams";
+    case IntegratorMethod::kCvodeBdf:
+      return "cvode_bdf";
+    case IntegratorMethod::kArkodeErk:
+      return "arkode_erk";
+    case IntegratorMethod::kRk4:
+      return "rk4";
+  }
+  return "?";
+}
+
+IntegratorMethod ParseIntegratorMethod(const std::string& name, const std::string& field) {
+  if (name == "cvode_adams") return IntegratorMethod::kCvodeAdams;
+  if (name == "cvode_bdf") return IntegratorMethod::kCvodeBdf;
+  if (name == "arkode_erk") return IntegratorMethod::kArkodeErk;
+  if (name == "rk4") return IntegratorMethod::kRk4;
+  ThrowExpected(field, "one of cvode_adams, cvode_bdf, arkode_erk, rk4", "'" + name + "'");
+}
+
+const char* ToString(RestartMode mode) {
+  return mode == RestartMode::kContinued ? "continued" : "cold";
+}
+
+RestartMode ParseRestartMode(const std::string& name, const std::string& field) {
+  if (name == "continued") return RestartMode::kContinued;
+  if (name == "cold") return RestartMode::kCold;
+  ThrowExpected(field, "one of continued, cold", "'" + name + "'");
+}
+
+void IntegratorOptions::Validate() const {
+  Require(std::isfinite(rtol) && rtol > 0.0 && rtol < 1.0, "rtol", "a tolerance in (0, 1)", rtol);
+  Require(std::isfinite(atol) && atol > 0.0, "atol", "a tolerance > 0", atol);
+  Require(std::isfinite(fixed_step) && fixed_step >= 0.0, "fixed_step", "a step >= 0 s",
+          fixed_step);
+  Require(fixed_step == 0.0 || method == IntegratorMethod::kArkodeErk ||
+              method == IntegratorMethod::kRk4,
+          "fixed_step", "0 unless the method is arkode_erk or rk4", fixed_step);
+  Require(max_steps > 0, "max_steps", "a count > 0", max_steps);
+  Require(std::isfinite(initial_step) && initial_step >= 0.0, "initial_step", "a step >= 0 s",
+          initial_step);
+}
+
+struct OdeIntegrator::Impl {
+  int size = 0;
+  OdeRhs* rhs = nullptr;
+  IntegratorOptions options;
+  ContextPtr context;
+  VectorPtr y;
+  MatrixPtr matrix;
+  LinearSolverPtr linear_solver;
+  NonlinearSolverPtr nonlinear_solver;
+  CvodePtr cvode;
+  ErkPtr erk;
+  std::unique_ptr<RungeKutta4> rk4;
+  long rk_steps = 0, rk_rhs = 0;
+  // Continued restarts: CVODE's state is the deviation from `deviation`'s polynomial.
+  std::unique_ptr<DeviationRhs> deviation;
+  VectorPtr abstol, derivative;
+  double coefficients[(DeviationRhs::kMaxDegree + 1) * DeviationRhs::kMaxSize] = {};
+  double last_y[DeviationRhs::kMaxSize] = {};  // the state Advance() last returned
+  bool have_last = false;
+  int fresh_degree = 0;     // coefficients of the polynomial refreshed from CVODE's history
+  double fresh_step = 0.0;  // CVODE's step size when they were
+  double last_span = 0.0;   // length of the last Advance()
+  bool first_step_pending = false;
+  long slope_rhs = 0;
+  bool initialised = false;
+  double t = 0.0;
+  std::string error;
+  SolverMessage solver_message;
+  CvodeCallbackData callback;
+  IntegratorStats done;  // counters of the runs before the last re-initialisation
+
+  bool Fail(const std::string& what, int flag) {
+    error = what + " failed with flag " + std::to_string(flag);
+    if (solver_message.text[0] != '\0') error += " (" + std::string(solver_message.text) + ")";
+    return false;
+  }
+
+  IntegratorStats Current() const {
+    IntegratorStats s = done;
+    long steps = 0, rhs_evals = 0;
+    if (cvode) {
+      CVodeGetNumSteps(cvode.get(), &steps);
+      CVodeGetNumRhsEvals(cvode.get(), &rhs_evals);
+    } else if (erk) {
+      ERKStepGetNumSteps(erk.get(), &steps);
+      ERKStepGetNumRhsEvals(erk.get(), &rhs_evals);
+    } else {
+      steps = rk_steps;
+      rhs_evals = rk_rhs;
+    }
+    s.steps += steps;
+    s.rhs_evals += rhs_evals;
+    return s;
+  }
+
+  bool Continued() const { return cvode != nullptr && options.restart == RestartMode::kContinued; }
+
+  // Sets the polynomial for a continued restart at (t, y0) and CVODE's state to z = 0. When
+  // y0 is the state the integrator reached, the polynomial continues the previous piece: its
+  // Taylor coefficients at t are the old polynomial's plus CVODE's Nordsieck history of the
+  // deviation, up to the order CVODE last used. A piece that ended at a low order keeps the
+  // old polynomial's higher coefficients for one more piece (they were fresh one piece ago;
+  // without them every other piece starts badly). Else (a jump of the state) the polynomial
+  // starts afresh from y0. Either way its value is y0 and its slope f(t, y0), the new
+  // right-hand side's.
+  //
+  // The k-th Nordsieck entry carries an error of about the tolerance over CVODE's step h;
+  // extrapolated over the next interval S it grows like (S / h)^k. A coefficient is used only
+  // while that factor stays below kMaxExtrapolationGain, so a piece that ended with tiny steps
+  // (after an error-test failure) does not hand on a polynomial that runs away.
+  bool BeginContinuedPiece(double t, const double* y0) {
+    constexpr double kMaxExtrapolationGain = 100.0;
+    const int n = size;
+    bool history = have_last && t == this->t && last_span > 0.0;
+    for (int i = 0; history && i < n; ++i) history = y0[i] == last_y[i];
+    int degree = 1, fresh = 1;
+    double last_step = 0.0;
+    if (history) {
+      int order = 0;
+      CVodeGetLastOrder(cvode.get(), &order);
+      CVodeGetCurrentStep(cvode.get(), &last_step);  // not shortened to reach t
+      fresh = std::max(1, std::min(order, DeviationRhs::kMaxDegree));
+      degree = std::max(fresh, fresh_degree);
+      const double* d = N_VGetArrayPointer(derivative.get());
+      double factorial = 1.0, gain = 1.0, carried_gain = 1.0;
+      for (int k = 2; k <= degree; ++k) {
+        factorial *= k;
+        gain *= last_span / last_step;
+        carried_gain *= 2.0 * last_span / fresh_step;
+        if (k <= fresh ? gain > kMaxExtrapolationGain : carried_gain > kMaxExtrapolationGain) {
+          degree = k - 1;
+          fresh = std::min(fresh, degree);
+          break;
+        }
+        double* c = coefficients + k * n;
+        deviation->TaylorCoefficient(k, t, c);
+        if (k > fresh) continue;
+        if (CVodeGetDky(cvode.get(), t, k, derivative.get()) != 0) {
+          degree = fresh = k - 1;
+          break;
+        }
+        for (int i = 0; i < n; ++i) c[i] += d[i] / factorial;
+      }
+    }
+    fresh_degree = fresh;
+    fresh_step = last_step;
+    have_last = false;  // the history is used once: a second Reset before any Advance starts afresh
+    for (int i = 0; i < n; ++i) coefficients[i] = y0[i];
+    const int f = rhs->Evaluate(t, y0, coefficients + n);
+    ++slope_rhs;
+    if (f != 0) return Fail("the right-hand side at the restart", f);
+    deviation->SetPolynomial(t, degree, coefficients);
+    double* z = N_VGetArrayPointer(y.get());
+    double* a = N_VGetArrayPointer(abstol.get());
+    for (int i = 0; i < n; ++i) {
+      z[i] = 0.0;
+      a[i] = options.rtol * std::abs(y0[i]) + options.atol;
+    }
+    first_step_pending = true;
+    return true;
+  }
+};
+
+OdeIntegrator::OdeIntegrator(int size, OdeRhs* rhs, const IntegratorOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  options.Validate();
+  Require(size > 0, "size", "a state size > 0", size);
+  PASSIVEARM_CHECK(rhs != nullptr);
+  impl_->size = size;
+  impl_->rhs = rhs;
+  impl_->options = options;
+  SUNContext ctx = nullptr;
+  PASSIVEARM_CHECK(SUNContext_Create(nullptr, &ctx) == 0);
+  impl_->context.reset(ctx);
+  impl_->y.reset(N_VNew_Serial(size, ctx));
+  PASSIVEARM_CHECK(impl_->y != nullptr);
+  // Every vector CVODE or ARKODE makes is a clone of this one and inherits its operations.
+  InstallCompiledSerialOps(impl_->y.get());
+  N_VConst(0.0, impl_->y.get());
+}
+
+OdeIntegrator::~OdeIntegrator() {
+  // Solvers reference the context: free them first, the context last.
+  if (impl_) {
+    impl_->cvode.reset();
+    impl_->erk.reset();
+    impl_->abstol.reset();
+    impl_->derivative.reset();
+    impl_->nonlinear_solver.reset();
+    impl_->linear_solver.reset();
+    impl_->matrix.reset();
+    impl_->y.reset();
+    impl_->context.reset();
+  }
+}
+
+bool OdeIntegrator::Reset(double t, const double* y0) {
+  Impl& s = *impl_;
+  const IntegratorOptions& o = s.options;
+  const bool continued =
+      o.restart == RestartMode::kContinued &&
+      (o.method == IntegratorMethod::kCvodeAdams || o.method == IntegratorMethod::kCvodeBdf);
+  if (continued) {
+    if (!s.deviation) {
+      s.deviation = std::make_unique<DeviationRhs>(s.size, s.rhs);
+      s.abstol.reset(N_VClone(s.y.get()));
+      s.derivative.reset(N_VClone(s.y.get()));
+      PASSIVEARM_CHECK(s.abstol != nullptr && s.derivative != nullptr);
+    }
+    if (!s.BeginContinuedPiece(t, y0)) return false;
+  } else {
+    double* y = N_VGetArrayPointer(s.y.get());
+    for (int i = 0; i < s.size; ++i) y[i] = y0[i];
+  }
+  s.t = t;
+  if (o.method == IntegratorMethod::kRk4) {
+    if (!s.rk4) {
+      s.rk4 = std::make_unique<RungeKutta4>(s.size, s.rhs);
+      s.initialised = true;
+    } else {
+      s.done.reinits += 1;
+    }
+    return true;
+  }
+  if (!s.initialised) {
+    SUNContext ctx = s.context.get();
+    if (o.method == IntegratorMethod::kArkodeErk) {
+      s.erk.reset(ERKStepCreate(RhsTrampoline, t, s.y.get(), ctx));
+      if (!s.erk) return s.Fail("ERKStepCreate", -1);
+      void* mem = s.erk.get();
+      int f = ERKStepSetUserData(mem, s.rhs);
+      if (f == 0) f = ERKStepSetErrHandlerFn(mem, KeepSolverMessage, &s.solver_message);
+      if (f == 0) f = ERKStepSetTableNum(mem, ARKODE_DORMAND_PRINCE_7_4_5);
+      if (f == 0) f = ERKStepSStolerances(mem, o.rtol, o.atol);
+      if (f == 0) f = ERKStepSetMaxNumSteps(mem, o.max_steps);
+      if (f == 0 && o.fixed_step > 0.0) f = ERKStepSetFixedStep(mem, o.fixed_step);
+      if (f == 0 && o.fixed_step == 0.0 && o.initial_step > 0.0)
+        f = ERKStepSetInitStep(mem, o.initial_step);
+      if (f != 0) return s.Fail("ERKStep set-up", f);
+    } else {
+      const bool adams = o.method == IntegratorMethod::kCvodeAdams;
+      s.cvode.reset(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx));
+      if (!s.cvode) return s.Fail("CVodeCreate", -1);
+      void* mem = s.cvode.get();
+      int f = CVodeSetErrHandlerFn(mem, KeepSolverMessage, &s.solver_message);
+      if (f == 0) f = CVodeInit(mem, CvodeRhsTrampoline, t, s.y.get());
+      s.callback.rhs = continued ? static_cast<OdeRhs*>(s.deviation.get()) : s.rhs;
+      s.callback.cvode = mem;
+      if (f == 0) f = CVodeSetUserData(mem, &s.callback);
+      if (f == 0) {
+        f = continued ? CVodeSVtolerances(mem, 0.0, s.abstol.get())
+                      : CVodeSStolerances(mem, o.rtol, o.atol);
+      }
+      if (f == 0) f = CVodeSetMaxNumSteps(mem, o.max_steps);
+      if (f == 0 && !continued && o.initial_step > 0.0) f = CVodeSetInitStep(mem, o.initial_step);
+      if (f != 0) return s.Fail("CVode set-up", f);
+      if (adams) {
+        // Adams needs the fixed-point solver set explicitly.
+        s.nonlinear_solver.reset(SUNNonlinSol_FixedPoint(s.y.get(), 0, ctx));
+        f = CVodeSetNonlinearSolver(mem, s.nonlinear_solver.get());
+      } else {
+        s.matrix.reset(SUNDenseMatrix(s.size, s.size, ctx));
+        s.linear_solver.reset(SUNLinSol_Dense(s.y.get(), s.matrix.get(), ctx));
+        f = CVodeSetLinearSolver(mem, s.linear_solver.get(), s.matrix.get());
+        if (f == 0) f = CVodeSetJacFn(mem, DifferenceJacobian);
+        if (f == 0) {
+          s.nonlinear_solver.reset(SUNNonlinSol_Newton(s.y.get(), ctx));
+          f = CVodeSetNonlinearSolver(mem, s.nonlinear_solver.get());
+        }
+      }
+      if (f != 0) return s.Fail("CVode solver set-up", f);
+    }
+    s.initialised = true;
+    return true;
+  }
+  s.done = s.Current();
+  s.done.reinits += 1;
+  int f;
+  if (s.erk) {
+    f = ERKStepReInit(s.erk.get(), RhsTrampoline, t, s.y.get());
+    if (f == 0 && o.fixed_step > 0.0) f = ERKStepSetFixedStep(s.erk.get(), o.fixed_step);
+    if (f == 0 && o.fixed_step == 0.0 && o.initial_step > 0.0)
+      f = ERKStepSetInitStep(s.erk.get(), o.initial_step);
+  } else {
+    f = CVodeReInit(s.cvode.get(), t, s.y.get());
+    if (f == 0 && continued) f = CVodeSVtolerances(s.cvode.get(), 0.0, s.abstol.get());
+    if (f == 0 && !continued && o.initial_step > 0.0) {
+      f = CVodeSetInitStep(s.cvode.get(), o.initial_step);
+    }
+  }
+  if (f != 0) return s.Fail("re-initialisation", f);
+  return true;
+}
+
+bool OdeIntegrator::Advance(double t_out, double* y_out) {
+  Impl& s = *impl_;
+  PASSIVEARM_CHECK(s.initialised);
+  if (!(t_out > s.t)) {
+    s.error = "Advance: t_out " + std::to_string(t_out) + " is not after t " + std::to_string(s.t);
+    return false;
+  }
+  double t_reached = s.t;
+  s.solver_message.text[0] = '\0';
+  int f;
+  if (s.rk4) {
+    double* y = N_VGetArrayPointer(s.y.get());
+    f = s.rk4->Integrate(s.t, t_out, s.options.fixed_step, y, s.rk_steps, s.rk_rhs);
+    if (f != 0) return s.Fail("rk4 right-hand side", f);
+  } else if (s.erk) {
+    // Re-set the stop time every call: re-initialisation keeps the old one.
+    f = ERKStepSetStopTime(s.erk.get(), t_out);
+    if (f == 0) f = ERKStepEvolve(s.erk.get(), t_out, s.y.get(), &t_reached, ARK_NORMAL);
+  } else {
+    // Continued mode re-anchors the polynomial at every Advance() that no Reset() preceded:
+    // extrapolated further, it drifts from the solution and the error weights, set from the
+    // state at the anchor, go stale.
+    if (s.Continued() && !s.first_step_pending && !Reset(s.t, s.last_y)) return false;
+    f = CVodeSetStopTime(s.cvode.get(), t_out);
+    if (f == 0 && s.Continued() && s.first_step_pending) {
+      const double h0 =
+          s.options.initial_step > 0.0 ? s.options.initial_step : (t_out - s.t) / 20.0;
+      f = CVodeSetInitStep(s.cvode.get(), h0);
+    }
+    s.first_step_pending = false;
+    if (f == 0) f = CVode(s.cvode.get(), t_out, s.y.get(), &t_reached, CV_NORMAL);
+  }
+  if (f < 0) return s.Fail(s.erk ? "ERKStepEvolve" : "CVode", f);
+  s.last_span = t_out - s.t;
+  s.t = t_out;
+  const double* y = N_VGetArrayPointer(s.y.get());
+  if (s.Continued()) {
+    s.deviation->ToState(t_out, y, y_out);
+    for (int i = 0; i < s.size; ++i) s.last_y[i] = y_out[i];
+    s.have_last = true;
+  } else {
+    for (int i = 0; i < s.size; ++i) y_out[i] = y[i];
+  }
+  return true;
+}
+
+const std::string& OdeIntegrator::error() const { return impl_->error; }
+IntegratorStats OdeIntegrator::stats() const {
+  IntegratorStats s = impl_->Current();
+  s.rhs_evals += impl_->slope_rhs + impl_->callback.jacobian_rhs;
+  return s;
+}
+const IntegratorOptions& OdeIntegrator::options() const { return impl_->options; }
+
+}  // namespace passivearm

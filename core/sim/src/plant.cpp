@@ -1,0 +1,222 @@
+#include "passivearm/sim/plant.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "passivearm/model/error.hpp"
+#include "passivearm/model/small_lu.hpp"
+
+namespace passivearm {
+
+void PlantOptions::Validate() const {
+  integrator.Validate();
+  Require(std::isfinite(brake_torque) && brake_torque > 0.0, "brake_torque", "a torque > 0 N m",
+          brake_torque);
+  Require(std::isfinite(brake_smoothing) && brake_smoothing > 0.0, "brake_smoothing",
+          "a velocity > 0 rad/s", brake_smoothing);
+  Require(std::isfinite(lock_velocity) && lock_velocity > 0.0, "lock_velocity",
+          "a velocity > 0 rad/s", lock_velocity);
+}
+
+Plant::Plant(const Model& model, const PlantOptions& options, double t0, const Vector& q0,
+             const Vector& qd0, JointMask engaged)
+    : model_(model),
+      options_(options),
+      n_(model.dof()),
+      size_(2 * model.dof() + (options.track_energy ? 1 : 0)),
+      t_(t0),
+      integrator_(size_, this, (options.Validate(), options.integrator)) {
+  if (!options.track_energy) work_loss_ = std::numeric_limits<double>::quiet_NaN();
+  Require(q0.size() == n_, "initial.q", std::to_string(n_) + " joint angles", q0.size());
+  Require(qd0.size() == n_, "initial.qd", std::to_string(n_) + " joint velocities", qd0.size());
+  Require(q0.allFinite() && qd0.allFinite(), "initial", "finite q and qd", "a non-finite value");
+  for (int k = 0; k < model.num_passive(); ++k)
+    passive_mask_ |= JointMask{1} << model.passive_joints()[k];
+  Require((engaged & ~passive_mask_) == 0, "brakes", "brakes on passive joints only",
+          "a brake on an active joint");
+  q_ = q0;
+  qd_ = qd0;
+  u_.setZero(n_);
+  engaged_ = engaged;
+  for (int i = 0; i < n_; ++i) {
+    if (engaged & (JointMask{1} << i)) {
+      Require(qd0[i] == 0.0, "initial.qd[" + std::to_string(i) + "]",
+              "0 on a joint whose brake is engaged at the start", qd0[i]);
+    }
+  }
+  locked_ = engaged;
+}
+
+void Plant::SetTorque(const Vector& u) {
+  PASSIVEARM_CHECK(u.size() == n_);
+  for (int i = 0; i < n_; ++i) {
+    const double v = (passive_mask_ & (JointMask{1} << i)) ? 0.0 : u[i];
+    if (v != u_[i]) {
+      u_[i] = v;
+      restart_ = true;
+    }
+  }
+}
+
+void Plant::LockJoints(JointMask joints) {
+  joints &= ~locked_;
+  if (!joints) return;
+  // Impulse on the newly locked joints only: the momentum of the rows that stay free is kept.
+  Matrix M;
+  InertiaMatrix(model_, q_, M);
+  const double before = 0.5 * qd_.dot(M * qd_);
+  const JointMask now_locked = locked_ | joints;
+  int free_joints[kMaxJoints], nf = 0;
+  for (int i = 0; i < n_; ++i) {
+    if (!(now_locked & (JointMask{1} << i))) free_joints[nf++] = i;
+  }
+  Vector dv = Vector::Zero(n_);
+  if (nf > 0) {
+    Matrix Mff(nf, nf);
+    Vector rhs(nf), x;
+    for (int a = 0; a < nf; ++a) {
+      double s = 0.0;
+      for (int i = 0; i < n_; ++i) {
+        if (joints & (JointMask{1} << i)) s += M(free_joints[a], i) * qd_[i];
+      }
+      rhs[a] = s;
+      for (int c = 0; c < nf; ++c) Mff(a, c) = M(free_joints[a], free_joints[c]);
+    }
+    SmallLu lu;
+    lu.Compute(Mff);
+    lu.Solve(rhs, x);
+    for (int a = 0; a < nf; ++a) dv[free_joints[a]] = x[a];
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (joints & (JointMask{1} << i)) {
+      qd_[i] = 0.0;
+    } else {
+      qd_[i] += dv[i];
+    }
+  }
+  locked_ = now_locked;
+  lock_loss_ += before - 0.5 * qd_.dot(M * qd_);
+  restart_ = true;
+}
+
+void Plant::SetBrakes(JointMask engaged) {
+  PASSIVEARM_CHECK((engaged & ~passive_mask_) == 0);
+  const JointMask released = engaged_ & ~engaged;
+  const JointMask newly = engaged & ~engaged_;
+  engaged_ = engaged;
+  if (released) {
+    locked_ &= ~released;
+    restart_ = true;
+  }
+  if (newly) {
+    if (options_.engage == BrakeEngageMode::kInstantLock) {
+      LockJoints(newly);
+    } else {
+      // A joint already at rest locks at once; a moving one slips until it is slow enough.
+      JointMask slow = 0;
+      for (int i = 0; i < n_; ++i) {
+        if ((newly & (JointMask{1} << i)) && std::abs(qd_[i]) < options_.lock_velocity) {
+          slow |= JointMask{1} << i;
+        }
+      }
+      LockJoints(slow);
+      restart_ = true;
+    }
+  }
+}
+
+void Plant::SetModel(const Model& model) {
+  PASSIVEARM_CHECK(model.dof() == n_);
+  model_ = model;
+  restart_ = true;
+}
+
+void Plant::PackState(double* y) const {
+  for (int i = 0; i < n_; ++i) {
+    y[i] = q_[i];
+    y[n_ + i] = qd_[i];
+  }
+  if (options_.track_energy) y[2 * n_] = work_loss_;
+}
+
+bool Plant::Advance(double t_next) {
+  if (options_.engage == BrakeEngageMode::kFiniteTorque) {
+    // Slipping brakes that have slowed the joint enough lock now.
+    JointMask slow = 0;
+    for (int i = 0; i < n_; ++i) {
+      const JointMask bit = JointMask{1} << i;
+      if ((engaged_ & bit) && !(locked_ & bit) && std::abs(qd_[i]) < options_.lock_velocity) {
+        slow |= bit;
+      }
+    }
+    LockJoints(slow);
+  }
+  if (restart_) {
+    PackState(state_);
+    if (!integrator_.Reset(t_, state_)) {
+      error_ = integrator_.error();
+      return false;
+    }
+    restart_ = false;
+  }
+  if (!integrator_.Advance(t_next, state_)) {
+    error_ = integrator_.error();
+    return false;
+  }
+  t_ = t_next;
+  for (int i = 0; i < n_; ++i) {
+    work_in_ += u_[i] * (state_[i] - q_[i]);  // u is held, so ∫ q̇ᵀu dt = uᵀ Δq
+    q_[i] = state_[i];
+    qd_[i] = (locked_ & (JointMask{1} << i)) ? 0.0 : state_[n_ + i];
+  }
+  if (options_.track_energy) work_loss_ = state_[2 * n_];
+  if (!q_.allFinite() || !qd_.allFinite()) {
+    error_ = "the plant state became non-finite at t = " + std::to_string(t_next);
+    return false;
+  }
+  return true;
+}
+
+int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
+  const int n = n_;
+  const Eigen::Map<const Vector> q(y, n);
+  // Locked joints do not move, whatever the integrator's velocity state holds.
+  if (locked_) {
+    qd_free_ = Eigen::Map<const Vector>(y + n, n);
+    for (int i = 0; i < n; ++i) {
+      if (locked_ & (JointMask{1} << i)) qd_free_[i] = 0.0;
+    }
+  }
+  const Eigen::Map<const Vector> qd(locked_ ? qd_free_.data() : y + n, n);
+  InertiaAndBias(model_, q, qd, links_, M_, b_);
+  if (options_.track_energy) FrictionTorques(model_, qd, f_);
+  double brake_power = 0.0;
+  const JointMask slipping = engaged_ & ~locked_;
+  if (slipping) {
+    drive_ = u_;
+    for (int i = 0; i < n; ++i) {
+      if (slipping & (JointMask{1} << i)) {
+        const double tb = options_.brake_torque * std::tanh(qd[i] / options_.brake_smoothing);
+        drive_[i] -= tb;
+        brake_power += qd[i] * tb;
+      }
+    }
+  }
+  if (!SolveFreeAccelerations(M_, b_, slipping ? drive_ : u_, locked_, qdd_)) return -1;
+  double power_loss = brake_power;
+  for (int i = 0; i < n; ++i) {
+    ydot[i] = qd[i];
+    ydot[n + i] = qdd_[i];
+    if (options_.track_energy) power_loss += qd[i] * f_[i];
+  }
+  if (options_.track_energy) ydot[2 * n] = power_loss;
+  for (int i = 0; i < size_; ++i) {
+    if (!std::isfinite(ydot[i])) return 1;  // recoverable: the integrator retries smaller
+  }
+  return 0;
+}
+
+double Plant::KineticEnergy() const { return passivearm::KineticEnergy(model_, q_, qd_); }
+double Plant::PotentialEnergy() const { return passivearm::PotentialEnergy(model_, q_); }
+
+}  // namespace passivearm

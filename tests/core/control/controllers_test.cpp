@@ -1,0 +1,348 @@
+// The control laws against the model's own forward dynamics (eq. 16: ÿ = a), the analytic
+// dynamic-singularity condition of the paper's arm, and input validation.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "passivearm/control/brake_engaged_controller.hpp"
+#include "passivearm/model/dynamics.hpp"
+#include "passivearm/model/error.hpp"
+#include "passivearm/control/joint_space_controller.hpp"
+#include "passivearm/control/operational_controller.hpp"
+#include "random_chain.hpp"
+
+namespace passivearm {
+namespace {
+
+using testing::RandomChain;
+using testing::RandomVector;
+
+// Achieved acceleration of coordinates `idx` under torque u with the joints in `locked` held.
+Vector AchievedAcceleration(const Model& model, const OperationalCoordinates& oc, const Vector& q,
+                            const Vector& qd, const Vector& u, const IndexList& idx,
+                            JointMask locked = 0) {
+  Vector qdd, jd;
+  Matrix J;
+  ForwardDynamics(model, q, qd, u, locked, qdd);
+  oc.Evaluate(q, qd, nullptr, &J, &jd);
+  const Vector pdd = J * qdd + jd;
+  Vector out(idx.size());
+  for (int k = 0; k < idx.size(); ++k) out[k] = pdd[idx[k]];
+  return out;
+}
+
+TEST(OperationalController, Equation14GivesTheCommandedAcceleration) {
+  Random rng(41);
+  int checked = 0;
+  for (int n = 2; n <= 4; ++n) {
+    for (int trial = 0; trial < 60; ++trial) {
+      const Model model = Model::FromDescription(RandomChain(rng, n, trial % 2 == 0));
+      const int r = model.num_active();
+      const OperationalCoordinates oc = OperationalCoordinates::Cartesian(model);
+      // A random choice of r controlled coordinates.
+      std::vector<std::string> names = oc.Names();
+      for (int k = n - 1; k > 0; --k)
+        std::swap(names[k], names[static_cast<int>(rng.Uniform() * (k + 1))]);
+      OperationalController::Options opt;
+      opt.controlled.assign(names.begin(), names.begin() + r);
+      OperationalController law(model, oc, opt, nullptr);
+      const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 1.5);
+      const Vector yd = RandomVector(rng, r, 0.3), ydv = RandomVector(rng, r, 0.5),
+                   ydd = RandomVector(rng, r, 2.0);
+      const ControlOutput& out = law.Compute(q, qd, yd, ydv, ydd, 0.002);
+      if (out.status != ControlStatus::kOk) {
+        EXPECT_TRUE(out.singularity.coupling_measure <= 1e-3 ||
+                    out.singularity.jacobian_measure <= 1e-6);
+        continue;
+      }
+      ASSERT_TRUE(out.tau.allFinite());
+      for (int k = 0; k < model.num_passive(); ++k) {
+        EXPECT_EQ(out.tau[model.passive_joints()[k]], 0.0);
+      }
+      const Vector ydd_achieved = AchievedAcceleration(model, oc, q, qd, out.tau, law.controlled());
+      const double scale = std::max(1.0, out.command.cwiseAbs().maxCoeff());
+      EXPECT_LT((ydd_achieved - out.command).cwiseAbs().maxCoeff(), 1e-9 * scale)
+          << "n " << n << " measure " << out.singularity.coupling_measure;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(OperationalController, PidCommandIsEquation15WithTriplePoleGains) {
+  const Model model = Model::FromDescription(PaperArm());
+  OperationalController::Options opt;
+  opt.pole = 10.0;
+  OperationalController law(model, OperationalCoordinates::Cartesian(model), opt, nullptr);
+  Vector q(2), qd(2);
+  q << -0.5, 1.4;
+  qd << 0.1, -0.2;
+  Vector yd(1), ydv(1), ydd(1);
+  yd << 0.05;
+  ydv << 0.01;
+  ydd << 0.3;
+  const double dt = 0.002;
+  const ControlOutput& out = law.Compute(q, qd, yd, ydv, ydd, dt);
+  ASSERT_EQ(out.status, ControlStatus::kOk);
+  const double L = 0.3;
+  const double y = L * std::sin(q[0]) + L * std::sin(q[0] + q[1]);
+  const double ydot =
+      L * (std::cos(q[0]) + std::cos(q[0] + q[1])) * qd[0] + L * std::cos(q[0] + q[1]) * qd[1];
+  const double e = 0.05 - y;
+  const double expected = 0.3 + 30.0 * (0.01 - ydot) + 300.0 * e + 1000.0 * e * dt;
+  EXPECT_NEAR(out.command[0], expected, 1e-12);
+}
+
+// For the paper's arm, det(M2 H1) = 0 with y controlled where
+// (M21 - M22) cos(φ+ψ) = M22 cos φ, i.e. 3 cos ψ cos(φ+ψ) = 2 cos φ without a tip mass, so
+// tan φ = (3 cos²ψ - 2) / (3 cos ψ sin ψ).
+double SingularPhiYControlled(double psi) {
+  return std::atan((3 * std::cos(psi) * std::cos(psi) - 2) / (3 * std::cos(psi) * std::sin(psi)));
+}
+
+TEST(OperationalController, RefusesAtTheDynamicSingularityWithoutNaN) {
+  const Model model = Model::FromDescription(PaperArm());
+  OperationalController::Options opt;
+  OperationalController law(model, OperationalCoordinates::Cartesian(model), opt, nullptr);
+  Vector yd(1), zero1(1);
+  yd << 0.1;
+  zero1 << 0.0;
+  for (double psi : {0.4, 1.0, 1.6, 2.4}) {
+    Vector q(2), qd(2);
+    q << SingularPhiYControlled(psi), psi;
+    qd << 0.3, -0.2;
+    const ControlOutput& at = law.Compute(q, qd, yd, zero1, zero1, 0.002);
+    EXPECT_EQ(at.status, ControlStatus::kDynamicSingularity) << "psi " << psi;
+    EXPECT_LT(std::abs(at.singularity.det_coupling), 1e-9);
+    EXPECT_TRUE(at.tau.allFinite());
+    EXPECT_EQ(at.tau.cwiseAbs().maxCoeff(), 0.0);
+    // det changes sign across the curve.
+    Vector qa = q, qb = q;
+    qa[0] -= 0.05;
+    qb[0] += 0.05;
+    const double da = law.Compute(qa, qd, yd, zero1, zero1, 0.0).singularity.det_coupling;
+    const double db = law.Compute(qb, qd, yd, zero1, zero1, 0.0).singularity.det_coupling;
+    EXPECT_LT(da * db, 0.0) << "psi " << psi;
+  }
+}
+
+TEST(OperationalController, RefusesAtTheKinematicSingularity) {
+  const Model model = Model::FromDescription(PaperArm());
+  OperationalController law(model, OperationalCoordinates::Cartesian(model), {}, nullptr);
+  Vector q(2), qd = Vector::Zero(2), one(1);
+  q << 0.3, 0.0;  // arm stretched: sin ψ = 0
+  one << 0.0;
+  const ControlOutput& out = law.Compute(q, qd, one, one, one, 0.0);
+  EXPECT_EQ(out.status, ControlStatus::kKinematicSingularity);
+  EXPECT_TRUE(out.tau.allFinite());
+}
+
+TEST(OperationalController, NonFiniteOrMisSizedMeasurementIsAStatus) {
+  const Model model = Model::FromDescription(PaperArm());
+  OperationalController law(model, OperationalCoordinates::Cartesian(model), {}, nullptr);
+  Vector q(2), qd(2), one(1);
+  q << 0.3, std::nan("");
+  qd.setZero();
+  one << 0.0;
+  EXPECT_EQ(law.Compute(q, qd, one, one, one, 0.0).status, ControlStatus::kInvalidMeasurement);
+  Vector q3 = Vector::Zero(3);
+  EXPECT_EQ(law.Compute(q3, qd, one, one, one, 0.0).status, ControlStatus::kInvalidMeasurement);
+}
+
+TEST(OperationalController, TorqueLimitClipsAndFreezesTheIntegrator) {
+  const Model model = Model::FromDescription(PaperArm());
+  OperationalController::Options opt;
+  opt.torque_limit = {0.5};
+  OperationalController law(model, OperationalCoordinates::Cartesian(model), opt, nullptr);
+  Vector q(2), qd = Vector::Zero(2), yd(1), z(1);
+  q << -0.5, 1.4;
+  yd << 0.3;  // far away: large torque
+  z << 0.0;
+  const ControlOutput& out = law.Compute(q, qd, yd, z, z, 0.01);
+  EXPECT_TRUE(out.saturated);
+  EXPECT_NEAR(std::abs(out.tau[0]), 0.5, 1e-15);
+  EXPECT_EQ(law.pid().integral()[0], 0.0);
+}
+
+TEST(OperationalController, OptionsNameTheBadField) {
+  const Model model = Model::FromDescription(PaperArm());
+  const auto oc = OperationalCoordinates::Cartesian(model);
+  auto field_of = [&](OperationalController::Options o) -> std::string {
+    try {
+      OperationalController law(model, oc, o, nullptr);
+    } catch (const InvalidInput& e) {
+      return e.field();
+    }
+    return "";
+  };
+  OperationalController::Options o;
+  o.controlled = {"x", "y"};
+  EXPECT_EQ(field_of(o), "controlled");
+  o.controlled = {"z"};
+  EXPECT_EQ(field_of(o), "controlled[0]");
+  o = {};
+  o.pole = -1;
+  EXPECT_EQ(field_of(o), "pole");
+  o = {};
+  o.kp = {1.0, 2.0};
+  EXPECT_EQ(field_of(o), "kp");
+  o = {};
+  o.torque_limit = {1.0, -2.0};
+  EXPECT_EQ(field_of(o), "torque_limit[1]");
+  o = {};
+  o.singularity_threshold = 2.0;
+  EXPECT_EQ(field_of(o), "singularity_threshold");
+}
+
+TEST(JointSpaceController, Equation6GivesTheDesiredPassiveAcceleration) {
+  Random rng(42);
+  int checked = 0;
+  for (int n = 2; n <= 4; ++n) {
+    for (int trial = 0; trial < 40; ++trial) {
+      const Model model = Model::FromDescription(RandomChain(rng, n, true, n / 2));
+      JointSpaceController law(model, {}, nullptr);
+      const int r = model.num_active();
+      const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 1.5);
+      const Vector pd = RandomVector(rng, r, 1.0), pdv = RandomVector(rng, r, 1.0),
+                   pdd = RandomVector(rng, r, 3.0);
+      const ControlOutput& out = law.Compute(q, qd, pd, pdv, pdd, 0.0);
+      if (out.status != ControlStatus::kOk) continue;
+      const auto oc = OperationalCoordinates::JointAngles(model);
+      const Vector achieved = AchievedAcceleration(model, oc, q, qd, out.tau, law.psi());
+      EXPECT_LT((achieved - out.command).cwiseAbs().maxCoeff(),
+                1e-9 * std::max(1.0, out.command.cwiseAbs().maxCoeff()));
+      // ψ contains every passive joint.
+      for (int k = 0; k < model.num_passive(); ++k) {
+        EXPECT_TRUE((law.psi().array() == model.passive_joints()[k]).any());
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 80);
+}
+
+TEST(JointSpaceController, SequentialReleaseMovesOnePassiveJointWithTheOthersLocked) {
+  // One actuator, two passive joints: only one may be free at a time.
+  Random rng(44);
+  const Model model = Model::FromDescription(UniformChain({true, false, false}, 1.0, 0.3),
+                                             /*sequential_release=*/true);
+  for (int free_joint : {1, 2}) {
+    JointSpaceController::Options o;
+    o.locked = JointMask{1} << (free_joint == 1 ? 2 : 1);
+    JointSpaceController law(model, o, nullptr);
+    ASSERT_EQ(law.psi()[0], free_joint);
+    for (int trial = 0; trial < 20; ++trial) {
+      const Vector q = RandomVector(rng, 3, M_PI);
+      Vector qd = RandomVector(rng, 3, 1.0);
+      qd[free_joint == 1 ? 2 : 1] = 0.0;
+      const Vector pd = RandomVector(rng, 1, 1.0), pdv = RandomVector(rng, 1, 1.0),
+                   pdd = RandomVector(rng, 1, 3.0);
+      const ControlOutput& out = law.Compute(q, qd, pd, pdv, pdd, 0.0);
+      if (out.status != ControlStatus::kOk) continue;
+      const Vector achieved = AchievedAcceleration(
+          model, OperationalCoordinates::JointAngles(model), q, qd, out.tau, law.psi(), o.locked);
+      EXPECT_NEAR(achieved[0], out.command[0], 1e-9 * std::max(1.0, std::abs(out.command[0])));
+    }
+  }
+  // Both passive joints free at once is refused: one actuator cannot hold two.
+  JointSpaceController::Options both;
+  EXPECT_THROW(JointSpaceController(model, both, nullptr), InvalidInput);
+  // And the operational law needs r >= n - r.
+  EXPECT_THROW(OperationalController(model, OperationalCoordinates::Cartesian(model), {}, nullptr),
+               InvalidInput);
+}
+
+TEST(JointSpaceController, PaperArmDeterminantIsM21) {
+  const Model model = Model::FromDescription(PaperArm());
+  JointSpaceController law(model, {}, nullptr);
+  Vector q(2), qd = Vector::Zero(2), z = Vector::Zero(1);
+  q << 0.2, 0.9;
+  const ControlOutput& out = law.Compute(q, qd, z, z, z, 0.0);
+  EXPECT_NEAR(out.singularity.det_coupling, 0.09 / 3 + 0.09 * std::cos(0.9) / 2, 1e-14);
+  // M21 = m2 L² (1/3 + cos ψ / 2) = 0 at cos ψ = -2/3.
+  q << 0.2, std::acos(-2.0 / 3.0);
+  EXPECT_EQ(law.Compute(q, qd, z, z, z, 0.0).status, ControlStatus::kDynamicSingularity);
+}
+
+TEST(JointSpaceController, PsiMustHoldEveryPassiveJoint) {
+  const Model model = Model::FromDescription(PaperArm());
+  JointSpaceController::Options o;
+  o.psi = {"q1"};
+  try {
+    JointSpaceController law(model, o, nullptr);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "psi");
+  }
+  o.psi = {"q7"};
+  try {
+    JointSpaceController law(model, o, nullptr);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "psi[0]");
+  }
+}
+
+TEST(BrakeEngagedController, ComputedTorqueOnTheLockedChain) {
+  Random rng(43);
+  for (int n = 2; n <= 4; ++n) {
+    const Model model = Model::FromDescription(RandomChain(rng, n, true, n / 2));
+    const int r = model.num_active();
+    const auto joints = OperationalCoordinates::JointAngles(model);
+    BrakeEngagedController law(model, joints, {}, nullptr);
+    JointMask locked = 0;
+    for (int k = 0; k < model.num_passive(); ++k)
+      locked |= JointMask{1} << model.passive_joints()[k];
+    Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 1.0);
+    for (int k = 0; k < model.num_passive(); ++k) qd[model.passive_joints()[k]] = 0.0;
+    const Vector yd = RandomVector(rng, r, 1.0), ydv = RandomVector(rng, r, 1.0),
+                 ydd = RandomVector(rng, r, 3.0);
+    const ControlOutput& out = law.Compute(q, qd, yd, ydv, ydd, 0.0);
+    ASSERT_EQ(out.status, ControlStatus::kOk);
+    const Vector achieved =
+        AchievedAcceleration(model, joints, q, qd, out.tau, law.controlled(), locked);
+    EXPECT_LT((achieved - out.command).cwiseAbs().maxCoeff(), 1e-10);
+  }
+}
+
+TEST(BrakeEngagedController, TipCoordinateWithTheBrakeOn) {
+  const Model model = Model::FromDescription(PaperArm());
+  BrakeEngagedController::Options o;
+  o.controlled = {"y"};
+  const auto oc = OperationalCoordinates::Cartesian(model);
+  BrakeEngagedController law(model, oc, o, nullptr);
+  Vector q(2), qd(2), yd(1), ydv(1), ydd(1);
+  q << -0.4, 1.2;
+  qd << 0.5, 0.0;
+  yd << 0.02;
+  ydv << 0.1;
+  ydd << 0.5;
+  const ControlOutput& out = law.Compute(q, qd, yd, ydv, ydd, 0.0);
+  ASSERT_EQ(out.status, ControlStatus::kOk);
+  const Vector achieved = AchievedAcceleration(model, oc, q, qd, out.tau, law.controlled(), 0b10);
+  EXPECT_NEAR(achieved[0], out.command[0], 1e-10);
+}
+
+TEST(PidGains, TriplePolePlacesAllThreePolesAtMinusLambda) {
+  const PidGains g = PidGains::TriplePole(7.0, 1);
+  // s³ + Kv s² + Kp s + Ki = (s + 7)³ = s³ + 21 s² + 147 s + 343.
+  EXPECT_DOUBLE_EQ(g.kv[0], 21.0);
+  EXPECT_DOUBLE_EQ(g.kp[0], 147.0);
+  EXPECT_DOUBLE_EQ(g.ki[0], 343.0);
+}
+
+TEST(PidLaw, IntegralIsBounded) {
+  PidLaw pid(PidGains::TriplePole(1.0, 1), 0.01);
+  Vector e(1), z(1), a;
+  e << 1.0;
+  z << 0.0;
+  for (int k = 0; k < 100; ++k) {
+    pid.Command(e, z, z, 0.1, a);
+    pid.Commit();
+  }
+  EXPECT_DOUBLE_EQ(pid.integral()[0], 0.01);
+}
+
+}  // namespace
+}  // namespace passivearm

@@ -1,0 +1,81 @@
+// Model validation: every bad field is named.
+#include "passivearm/model/model.hpp"
+
+#include <gtest/gtest.h>
+
+#include "passivearm/model/error.hpp"
+
+namespace passivearm {
+namespace {
+
+std::string FieldOf(const ChainDescription& d) {
+  try {
+    Model::FromDescription(d);
+  } catch (const InvalidInput& e) {
+    return e.field();
+  }
+  return "";
+}
+
+TEST(Model, ValidPaperArm) {
+  const Model m = Model::FromDescription(PaperArm());
+  EXPECT_EQ(m.dof(), 2);
+  EXPECT_EQ(m.num_active(), 1);
+  EXPECT_EQ(m.num_passive(), 1);
+  EXPECT_EQ(m.passive_joints()[0], 1);
+  EXPECT_EQ(m.num_params(), 14);
+}
+
+TEST(Model, RejectsInvalidDescriptions) {
+  ChainDescription d = PaperArm();
+  d.links[1].mass = -1.0;
+  EXPECT_EQ(FieldOf(d), "links[1].mass");
+  d = PaperArm();
+  d.links[0].length = 0.0;
+  EXPECT_EQ(FieldOf(d), "links[0].length");
+  d = PaperArm();
+  d.joints[0].viscous = -2.0;
+  EXPECT_EQ(FieldOf(d), "joints[0].viscous");
+  d = PaperArm();
+  d.joints.pop_back();
+  EXPECT_EQ(FieldOf(d), "joints");
+  d = UniformChain({true, false, false});  // r = 1 < n - r = 2
+  EXPECT_EQ(FieldOf(d), "joints");
+  d = UniformChain({true});
+  EXPECT_EQ(FieldOf(d), "links");
+  d = UniformChain(std::vector<bool>(kMaxJoints + 1, true));
+  EXPECT_EQ(FieldOf(d), "links");
+  d = PaperArm();
+  d.tip_mass = -0.5;
+  EXPECT_EQ(FieldOf(d), "tip_mass");
+  d = PaperArm();
+  d.coulomb_smoothing_velocity = 0.0;
+  EXPECT_EQ(FieldOf(d), "coulomb_smoothing_velocity");
+  d = PaperArm();
+  d.links[0].inertia_com = -1.0;
+  EXPECT_EQ(FieldOf(d), "links[0].inertia_com");
+}
+
+TEST(Model, MessagesSayExpectedAndGot) {
+  ChainDescription d = PaperArm();
+  d.links[1].mass = -1.0;
+  try {
+    Model::FromDescription(d);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "links[1].mass: expected a value >= 0, got -1");
+  }
+}
+
+TEST(Model, WithThetaChecksSize) {
+  const Model m = Model::FromDescription(PaperArm());
+  EXPECT_THROW(m.WithTheta(Eigen::VectorXd::Zero(3)), InvalidInput);
+  Eigen::VectorXd t = m.theta();
+  t[0] = 5.0;
+  EXPECT_DOUBLE_EQ(m.WithTheta(t).theta()[0], 5.0);
+  t[2] = std::nan("");
+  EXPECT_THROW(m.WithTheta(t), InvalidInput);
+}
+
+}  // namespace
+}  // namespace passivearm
