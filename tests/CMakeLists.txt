@@ -16,7 +16,8 @@ passivearm_test(core_model_tests
 passivearm_test(core_control_tests
   SOURCES core/control/controllers_test.cpp core/control/excitation_test.cpp
           core/control/feedback_options_test.cpp core/control/singularity_guard_test.cpp
-          core/control/singularity_map_test.cpp core/control/trajectory_test.cpp
+          core/control/singularity_map_test.cpp core/control/supervisor_test.cpp
+          core/control/trajectory_test.cpp
   LIBS passivearm::control)
 passivearm_test(core_sim_tests
   SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp core/sim/ode_integrator_test.cpp
@@ -42,12 +43,14 @@ passivearm_test(core_no_allocation_tests
   SOURCES core/no_allocation_test.cpp support/alloc_counter.cpp
   LIBS passivearm::core passivearm::sim)
 
-# cmake --install, then a separate project that find_package(passivearm)s and links core.
+# cmake --install, then a separate project that find_package(passivearm COMPONENTS core)s,
+# links core and runs the README's sample loop.
 add_test(NAME install.consumer_project
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer_work
+    -DREADME=${PROJECT_SOURCE_DIR}/README.md
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
 
 # The Python (h5py) reader, with Debian's python3.
