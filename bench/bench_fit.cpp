@@ -3,8 +3,8 @@
 // (multiple shooting from the equation-error estimate).
 #include <benchmark/benchmark.h>
 
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/identification/output_error.hpp"

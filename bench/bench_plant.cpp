@@ -3,8 +3,8 @@
 // run; the real-time factor is 10 s divided by it (also given as a counter).
 #include <benchmark/benchmark.h>
 
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 
 namespace passivearm::experiments {
@@ -14,11 +14,11 @@ void RunFig5a(benchmark::State& state, const char* integrator, double rtol, doub
               double fixed_step, const char* restart = "continued") {
   LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/fig5a_ideal.yaml");
   lc.config.duration = 10.0;
-  lc.config.plant.integrator = integrator;
-  lc.config.plant.rtol = rtol;
-  lc.config.plant.atol = atol;
-  lc.config.plant.fixed_step = fixed_step;
-  lc.config.plant.restart = restart;
+  lc.config.plant.options.integrator.method = ParseIntegratorMethod(integrator, "integrator");
+  lc.config.plant.options.integrator.rtol = rtol;
+  lc.config.plant.options.integrator.atol = atol;
+  lc.config.plant.options.integrator.fixed_step = fixed_step;
+  lc.config.plant.options.integrator.restart = ParseRestartMode(restart, "restart");
   for (auto _ : state) {
     state.PauseTiming();
     Experiment experiment(lc.config, lc.source);

@@ -2,7 +2,7 @@
 # metrics, the report, and the passivearm CLI. The only module that knows YAML, HDF5 and CLI11.
 add_library(passivearm_experiments
   src/adaptive_study.cpp
-  src/config_yaml.cpp
+  src/io/config_yaml.cpp
   src/csv_log.cpp
   src/experiment.cpp
   src/fit_command.cpp
@@ -18,7 +18,7 @@ add_library(passivearm_experiments
   src/singularity_file.cpp
   src/sweep.cpp
   src/table.cpp
-  src/yaml_reader.cpp
+  src/io/yaml_archive.cpp
 )
 add_library(passivearm::experiments ALIAS passivearm_experiments)
 # MPI for `passivearm sweep` across ranks: on when found (Debian's OpenMPI), off with

@@ -67,6 +67,11 @@ add_test(NAME experiments.result_digests
           ${CMAKE_CURRENT_BINARY_DIR}/result_digests_work
           ${CMAKE_CURRENT_SOURCE_DIR}/experiments/fixtures/result_digests.json)
 
+# No option default written twice: config.hpp takes the library's defaults by reference.
+add_test(NAME experiments.defaults_written_once
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/defaults_once.py
+          ${PROJECT_SOURCE_DIR})
+
 # CLI smoke tests: every subcommand answers --help, runs, and maps errors to exit status 2.
 set(PA $<TARGET_FILE:passivearm>)
 set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli_work)

@@ -8,15 +8,15 @@
 #include <cstdio>
 #include <iostream>
 
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/csv_log.hpp"
 #include "passivearm/experiments/fit_command.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/yaml_archive.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
 #include "passivearm/experiments/sweep.hpp"
 #include "passivearm/experiments/table.hpp"
-#include "passivearm/experiments/yaml_reader.hpp"
 
 namespace {
 

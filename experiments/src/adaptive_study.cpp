@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/metrics.hpp"
 #include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"

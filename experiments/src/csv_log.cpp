@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "h5_writer.hpp"
+#include "passivearm/experiments/io/yaml_archive.hpp"
 #include "passivearm/experiments/runner.hpp"
-#include "passivearm/experiments/yaml_reader.hpp"
 #include "sha256.hpp"
 
 namespace passivearm::experiments {

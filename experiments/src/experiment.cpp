@@ -214,14 +214,7 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
   coordinates_->Evaluate(q0, qd0, &p0, nullptr, nullptr);
 
   const int r = controller_model_.num_active();
-  auto FeedbackInto = [&](FeedbackOptions& f) {
-    f.pole = c.controller.feedback.pole;
-    f.kp = c.controller.feedback.kp;
-    f.kv = c.controller.feedback.kv;
-    f.ki = c.controller.feedback.ki;
-    f.integral_limit = c.controller.feedback.integral_limit;
-    f.torque_limit = c.controller.feedback.torque_limit;
-  };
+  auto FeedbackInto = [&](FeedbackOptions& f) { f = c.controller.feedback; };
   JointMask passive = 0;
   for (int k = 0; k < plant_model_.num_passive(); ++k)
     passive |= JointMask{1} << plant_model_.passive_joints()[k];
@@ -257,9 +250,7 @@ Experiment::Experiment(const ExperimentConfig& config, const SourceMap& source) 
     released_ = std::move(law);
     controlled_ = controller_model_.active_joints();
   } else if (c.controller.type == "excitation") {
-    ExcitationController::Options o;
-    o.amplitude = c.controller.excitation_amplitude;
-    o.frequencies = c.controller.excitation_frequencies;
+    const ExcitationController::Options& o = c.controller.excitation;
     released_ = InSection(source, "controller", [&] {
       return std::make_unique<ExcitationController>(controller_model_, o);
     });
@@ -392,18 +383,13 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
     o.controlled = controlled_names;
     o.singularity_threshold = c.controller.singularity_threshold;
     o.kinematic_threshold = c.controller.kinematic_threshold;
-    if (c.controller.singularity_policy == "stop") {
+    if (c.controller.guard.policy == SingularityGuard::Policy::kStop) {
       released_ = InSection(source, "controller", [&] {
         return std::make_unique<OperationalController>(controller_model_, *coordinates_, o,
                                                        reference_);
       });
     } else {
-      SingularityGuard::Options g;
-      g.policy = ParseSingularityPolicy(c.controller.singularity_policy, "singularity_policy");
-      g.alternate = c.controller.alternate;
-      g.act_threshold = c.controller.act_threshold;
-      g.return_threshold = c.controller.return_threshold;
-      g.replan_time = c.controller.replan_time;
+      const SingularityGuard::Options& g = c.controller.guard;
       released_ = InSection(source, "controller", [&] {
         return std::make_unique<SingularityGuard>(controller_model_, *coordinates_, o, reference_,
                                                   g);
@@ -450,34 +436,15 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
                             const Vector& qd0, const BrakeSchedule& schedule) {
   const int n = plant_model_.dof(), r = controller_model_.num_active();
   // Plant, sensors, actuator.
-  PlantOptions po;
-  po.integrator.method = ParseIntegratorMethod(c.plant.integrator, "plant.integrator");
-  po.integrator.rtol = c.plant.rtol;
-  po.integrator.atol = c.plant.atol;
-  po.integrator.fixed_step = c.plant.fixed_step;
-  po.integrator.initial_step = c.plant.initial_step;
-  po.integrator.restart = ParseRestartMode(c.plant.restart, "plant.restart");
-  po.engage = c.plant.brake_engage == "lock" ? BrakeEngageMode::kInstantLock
-                                             : BrakeEngageMode::kFiniteTorque;
-  po.brake_torque = c.plant.brake_torque;
-  po.track_energy = c.plant.track_energy;
+  const PlantOptions& po = c.plant.options;
   const JointMask engaged0 = schedule.EngagedAt(0.0);
   plant_ = InSection(source, "plant", [&] {
     return std::make_unique<Plant>(plant_model_, po, 0.0, q0, qd0, engaged0);
   });
-  SensorOptions so;
-  so.encoder_counts = c.sensors.encoder_counts;
-  so.position_noise = c.sensors.position_noise;
-  so.velocity = c.sensors.velocity == "ideal" ? SensorOptions::Velocity::kIdeal
-                                              : SensorOptions::Velocity::kFilteredDifference;
-  so.velocity_cutoff = c.sensors.velocity_cutoff;
-  so.velocity_noise = c.sensors.velocity_noise;
+  const SensorOptions& so = c.sensors;
   sensors_ =
       InSection(source, "sensors", [&] { return std::make_unique<Sensors>(n, so, c.sample_time); });
-  ActuatorOptions ao;
-  ao.torque_limit = c.actuator.torque_limit;
-  ao.quantization = c.actuator.quantization;
-  ao.noise = c.actuator.noise;
+  const ActuatorOptions& ao = c.actuator.options;
   actuator_ = InSection(source, "actuator", [&] { return std::make_unique<Actuator>(n, ao); });
 
   LoopOptions lo;

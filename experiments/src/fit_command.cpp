@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "h5_writer.hpp"
-#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"

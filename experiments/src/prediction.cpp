@@ -17,12 +17,12 @@ Prediction PredictRun(const ExperimentConfig& config) {
   c.robot = config.controller.model ? *config.controller.model : config.robot;
   c.controller.model.reset();
   c.plant = PlantConfig{};
-  c.plant.integrator = "rk4";
-  c.plant.fixed_step = 0.001;
-  c.sensors = SensorConfig{};
+  c.plant.options.integrator.method = IntegratorMethod::kRk4;
+  c.plant.options.integrator.fixed_step = 0.001;
+  c.sensors = SensorOptions{};
   c.actuator = ActuatorConfig{};
   c.events.clear();
-  c.controller.singularity_policy = "stop";
+  c.controller.guard.policy = SingularityGuard::Policy::kStop;
   c.controller.predict = false;
   const SourceMap source("(prediction)");
   Experiment e(c, source);
@@ -30,7 +30,7 @@ Prediction PredictRun(const ExperimentConfig& config) {
   const LoopResult r = e.Run(rec);
   char buf[256];
   const double warn_level =
-      std::max(config.controller.act_threshold, 10 * config.controller.singularity_threshold);
+      std::max(config.controller.guard.act_threshold, 10 * config.controller.singularity_threshold);
   for (int k = 0; k < rec.size; ++k) {
     const double m = rec.singularity[k];
     if (std::isfinite(m) && m < pred.min_measure) {
@@ -43,12 +43,11 @@ Prediction PredictRun(const ExperimentConfig& config) {
                   "predicted: the normalised singularity measure falls to %.3g at t = %.3f s "
                   "(acts below %.3g, refuses below %.3g; policy %s)",
                   pred.min_measure, pred.min_measure_time, warn_level,
-                  config.controller.singularity_threshold,
-                  config.controller.singularity_policy.c_str());
+                  config.controller.singularity_threshold, NameOf(config.controller.guard.policy));
     pred.warnings.push_back(buf);
   }
   if (!r.ok()) pred.warnings.push_back("predicted: " + r.message);
-  std::vector<double> limits = config.actuator.torque_limit;
+  std::vector<double> limits = config.actuator.options.torque_limit;
   if (limits.empty()) limits = config.controller.feedback.torque_limit;
   if (!limits.empty()) {
     for (int k = 0; k < rec.size; ++k) {

@@ -8,16 +8,16 @@
 #include <map>
 #include <sstream>
 
+#include "passivearm/control/singularity_map.hpp"
 #include "passivearm/experiments/adaptive_study.hpp"
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/fit_command.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/robustness_study.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
 #include "passivearm/identification/equation_error.hpp"
-#include "passivearm/control/singularity_map.hpp"
 
 #ifndef PASSIVEARM_SOURCE_CONFIGS
 #define PASSIVEARM_SOURCE_CONFIGS ""

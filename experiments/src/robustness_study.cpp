@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/fit_command.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/sweep.hpp"
 #include "passivearm/experiments/table.hpp"

@@ -3,8 +3,8 @@
 #include <chrono>
 #include <filesystem>
 
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/prediction.hpp"
 #include "passivearm/experiments/result_file.hpp"
 
@@ -23,7 +23,7 @@ ResultAttributes ResultAttributesOf(const ExperimentConfig& config, const LoopRe
   attr.seed = config.seed;
   attr.status = ToString(result.status);
   attr.message = result.message;
-  attr.integrator = config.plant.integrator;
+  attr.integrator = NameOf(config.plant.options.integrator.method);
   return attr;
 }
 

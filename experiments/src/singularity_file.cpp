@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "h5_writer.hpp"
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/runner.hpp"
 
 #ifndef PASSIVEARM_PYTHON_DIR

@@ -20,11 +20,11 @@
 #include <thread>
 
 #include "h5_writer.hpp"
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/yaml_archive.hpp"
 #include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"
-#include "passivearm/experiments/yaml_reader.hpp"
 #include "passivearm/model/random.hpp"
 #include "sha256.hpp"
 

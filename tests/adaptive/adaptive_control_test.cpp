@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "passivearm/adaptive/adaptive_controller.hpp"
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 
 namespace passivearm::adaptive {
@@ -108,7 +108,7 @@ TEST(AdaptiveControl, PoorExcitationNeitherDriftsNorWindsUp) {
     c.reference[0].goal = 0.0;  // y stays where it starts
     c.sensors.encoder_counts = {400000, 10000};
     c.sensors.position_noise = {2e-6, 2e-6};
-    c.sensors.velocity = "filtered_difference";
+    c.sensors.velocity = SensorOptions::Velocity::kFilteredDifference;
     c.sensors.velocity_cutoff = 20;
     c.controller.adaptation.excitation_threshold = threshold;
     std::string status;

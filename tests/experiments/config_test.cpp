@@ -7,7 +7,8 @@
 #include <regex>
 #include <sstream>
 
-#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/yaml_archive.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
 
@@ -61,17 +62,111 @@ TEST(BadConfigs, EachIsRejectedWithKeyAndLineAndNoOutput) {
 }
 
 TEST(Config, ResolvedConfigRoundTrips) {
-  for (const std::string& name : PaperSet()) {
-    const LoadedConfig a = LoadExperimentFile(DefaultConfigsDir() + "/" + name + ".yaml");
+  for (const auto& entry : fs::directory_iterator(DefaultConfigsDir())) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().stem().string();
+    const LoadedConfig a = LoadExperimentFile(entry.path().string());
     const std::string emitted = EmitExperiment(a.config);
     const LoadedConfig b = LoadExperimentText(emitted, name + " (resolved)", "");
     EXPECT_EQ(EmitExperiment(b.config), emitted) << name;
   }
 }
 
+// Sets every field a Serialize() visits to a value other than its default that still passes
+// validation: numbers scaled and shifted (infinity becomes finite), booleans flipped, lists
+// given one entry, enums the last name of their table.
+class Perturb {
+ public:
+  template <typename T>
+  void Visit(const char* key, T* v) {
+    keys.push_back(key);
+    Change(v);
+  }
+  std::vector<std::string> keys;
+
+ private:
+  static void Change(double* v) { *v = std::isinf(*v) ? 123.0 : *v * 1.25 + 0.001; }
+  static void Change(long* v) { *v = *v * 5 / 4 + 1; }
+  static void Change(bool* v) { *v = !*v; }
+  static void Change(std::vector<double>* v) { *v = {v->empty() ? 0.75 : v->front() * 1.25}; }
+  static void Change(std::vector<std::string>* v) { *v = {"q1"}; }
+  template <typename E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  static void Change(E* v) {
+    *v = EnumNames(*v).back().value;
+  }
+};
+
+// Every visited field as text, by key, for comparing two configs field by field.
+class Collect {
+ public:
+  template <typename T>
+  void Visit(const char* key, T* v) {
+    YAML::Emitter e;
+    e.SetDoublePrecision(17);
+    YamlWriteArchive(&e).Visit(key, v);
+    fields[key] = e.c_str();
+  }
+  std::map<std::string, std::string> fields;
+};
+
+template <typename T>
+std::map<std::string, std::string> Fields(const T& options) {
+  Collect c;
+  const_cast<T&>(options).Serialize(&c);
+  return c.fields;
+}
+
+// load(emit(c)) == c and emit(load(text)) == text with every field of the Options sections at
+// a non-default value: a field the emitter forgot or the reader ignored shows up here.
+TEST(Config, EveryOptionsFieldSurvivesEmitAndLoad) {
+  for (const char* name : {"fig6_ideal", "excite_ideal"}) {
+    LoadedConfig base = LoadExperimentFile(DefaultConfigsDir() + "/" + name + ".yaml");
+    ExperimentConfig& c = base.config;
+    Perturb p;
+    c.plant.options.Serialize(&p);
+    c.controller.feedback.Serialize(&p);
+    c.controller.feedback.kp = c.controller.feedback.kv = c.controller.feedback.ki = {30.0};
+    c.controller.feedback.torque_limit = {2.0};
+    if (c.controller.type == "operational") c.controller.guard.Serialize(&p);
+    if (c.controller.type == "excitation") c.controller.excitation.Serialize(&p);
+    c.sensors.Serialize(&p);
+    c.sensors.encoder_counts = {100000.0};
+    c.actuator.options.Serialize(&p);
+    c.actuator.options.torque_limit = {5.0};
+    c.actuator.delay = !c.actuator.delay;
+    c.metrics.Serialize(&p);
+    c.sample_time = 0.001;
+    c.sample_jitter = 1e-4;
+    c.duration = 0.5;
+    c.seed = 7;
+    EXPECT_GE(p.keys.size(), 25u) << name;
+
+    const std::string emitted = EmitExperiment(c);
+    const LoadedConfig back = LoadExperimentText(emitted, std::string(name) + " (emitted)", "");
+    EXPECT_EQ(EmitExperiment(back.config), emitted) << name;
+    EXPECT_EQ(Fields(back.config.plant.options), Fields(c.plant.options));
+    EXPECT_NE(Fields(back.config.plant.options), Fields(PlantOptions{}));
+    EXPECT_EQ(Fields(back.config.controller.feedback), Fields(c.controller.feedback));
+    EXPECT_EQ(Fields(back.config.controller.guard), Fields(c.controller.guard));
+    EXPECT_EQ(Fields(back.config.controller.excitation), Fields(c.controller.excitation));
+    EXPECT_EQ(Fields(back.config.sensors), Fields(c.sensors));
+    EXPECT_NE(Fields(back.config.sensors), Fields(SensorOptions{}));
+    EXPECT_EQ(Fields(back.config.actuator.options), Fields(c.actuator.options));
+    EXPECT_EQ(back.config.actuator.delay, c.actuator.delay);
+    EXPECT_EQ(Fields(back.config.metrics), Fields(c.metrics));
+    EXPECT_EQ(back.config.sample_time, 0.001);
+    EXPECT_EQ(back.config.sample_jitter, 1e-4);
+    EXPECT_EQ(back.config.seed, 7u);
+    // Every perturbed field differs from its default, so the comparisons above can fail.
+    const auto defaults = Fields(PlantOptions{});
+    for (const auto& [key, text] : Fields(back.config.plant.options))
+      EXPECT_NE(text, defaults.at(key)) << key;
+  }
+}
+
 TEST(Config, DefaultsAreFilledIn) {
   const LoadedConfig a = LoadExperimentFile(DefaultConfigsDir() + "/fig5a_ideal.yaml");
-  EXPECT_EQ(a.config.plant.integrator, "cvode_adams");
+  EXPECT_EQ(a.config.plant.options.integrator.method, IntegratorMethod::kCvodeAdams);
   EXPECT_DOUBLE_EQ(a.config.sample_time, 0.002);
   EXPECT_EQ(a.config.controller.controlled, std::vector<std::string>{"y"});
   EXPECT_EQ(a.config.robot.chain.links.size(), 2u);

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 
 namespace passivearm::experiments {

@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/prediction.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/result_file.hpp"

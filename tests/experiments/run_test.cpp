@@ -6,8 +6,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"
@@ -181,11 +181,11 @@ Recording Fig5a10s(const std::string& integrator, double rtol, double atol, doub
                    const std::string& restart = "continued") {
   LoadedConfig lc = Shipped("fig5a_ideal");
   lc.config.duration = 10.0;
-  lc.config.plant.integrator = integrator;
-  lc.config.plant.rtol = rtol;
-  lc.config.plant.atol = atol;
-  lc.config.plant.fixed_step = fixed_step;
-  lc.config.plant.restart = restart;
+  lc.config.plant.options.integrator.method = ParseIntegratorMethod(integrator, "integrator");
+  lc.config.plant.options.integrator.rtol = rtol;
+  lc.config.plant.options.integrator.atol = atol;
+  lc.config.plant.options.integrator.fixed_step = fixed_step;
+  lc.config.plant.options.integrator.restart = ParseRestartMode(restart, "restart");
   return Simulate(lc);
 }
 
@@ -200,11 +200,11 @@ double StateError(const std::string& integrator, double rtol, double atol, doubl
 TEST(PlantAccuracy, EveryPathWithin1e8RadOfTheTightReference) {
   // The reference is CVODE in its classic set-up: cold restarts at every sample.
   const RowMatrix reference = Fig5a10s("cvode_adams", 1e-12, 1e-14, 0.0, "cold").state_q;
-  const PlantConfig defaults;
-  EXPECT_EQ(defaults.restart, "continued");
-  EXPECT_LT(StateError(defaults.integrator, defaults.rtol, defaults.atol, 0.0, reference), 1e-8);
-  EXPECT_LT(StateError(defaults.integrator, defaults.rtol, defaults.atol, 0.0, reference, "cold"),
-            1e-8);
+  const IntegratorOptions defaults;
+  EXPECT_EQ(defaults.restart, RestartMode::kContinued);
+  const char* method = NameOf(defaults.method);
+  EXPECT_LT(StateError(method, defaults.rtol, defaults.atol, 0.0, reference), 1e-8);
+  EXPECT_LT(StateError(method, defaults.rtol, defaults.atol, 0.0, reference, "cold"), 1e-8);
   // The other paths at the settings bench_plant times.
   EXPECT_LT(StateError("rk4", 1e-6, 1e-8, 0.001, reference), 1e-8);
   EXPECT_LT(StateError("arkode_erk", 1e-6, 1e-8, 0.002, reference), 1e-8);
@@ -242,14 +242,14 @@ TEST(PlantAccuracy, ContinuedAndColdRestartsAgreeOnEveryIdealShippedConfig) {
   for (const auto& entry : fs::directory_iterator(DefaultConfigsDir())) {
     if (entry.path().extension() != ".yaml") continue;
     LoadedConfig lc = LoadExperimentFile(entry.path());
-    const SensorConfig ideal;
+    const SensorOptions ideal;
     if (lc.config.sensors.encoder_counts != ideal.encoder_counts ||
         lc.config.sensors.velocity != ideal.velocity) {
       continue;  // quantised encoders turn tiny differences into whole counts
     }
     LoopResult continued_result, cold_result;
     const Recording continued = Simulate(lc, &continued_result);
-    lc.config.plant.restart = "cold";
+    lc.config.plant.options.integrator.restart = RestartMode::kCold;
     const Recording cold = Simulate(lc, &cold_result);
     EXPECT_EQ(continued_result.status, cold_result.status) << entry.path().filename();
     ASSERT_EQ(continued.state_q.rows(), cold.state_q.rows()) << entry.path().filename();
@@ -261,9 +261,9 @@ TEST(PlantAccuracy, ContinuedAndColdRestartsAgreeOnEveryIdealShippedConfig) {
 }
 
 TEST(PlantAccuracy, ContinuedRestartsTakeFewerStepsThanColdOnes) {
-  const PlantConfig d;
-  const IntegratorStats continued = Fig5a10s(d.integrator, d.rtol, d.atol, 0.0).integrator;
-  const IntegratorStats cold = Fig5a10s(d.integrator, d.rtol, d.atol, 0.0, "cold").integrator;
+  const IntegratorOptions d;
+  const IntegratorStats continued = Fig5a10s(NameOf(d.method), d.rtol, d.atol, 0.0).integrator;
+  const IntegratorStats cold = Fig5a10s(NameOf(d.method), d.rtol, d.atol, 0.0, "cold").integrator;
   EXPECT_EQ(continued.reinits, cold.reinits);  // a restart at every sample either way
   EXPECT_LT(continued.steps, 0.9 * cold.steps);
   EXPECT_LT(continued.rhs_evals, 0.8 * cold.rhs_evals);

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "passivearm/model/dynamics.hpp"
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/csv_log.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/identification/equation_error.hpp"
+#include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/random.hpp"
 
 namespace passivearm::identification {

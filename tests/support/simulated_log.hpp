@@ -6,8 +6,8 @@
 #include <functional>
 #include <string>
 
-#include "passivearm/experiments/config_yaml.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 

@@ -1,6 +1,9 @@
-// Experiment configuration: one struct per YAML section, every field with its default. The
-// loader (config_yaml.hpp) fills these strictly; the emitter writes the fully resolved config
-// back, which is what a result file stores.
+// Experiment configuration: one struct per YAML section. A section that is a core Options
+// struct is that struct (its Serialize() names the keys, its in-class initialisers are the
+// defaults); a config field that feeds one core field takes that field's default by reference
+// (`= LoopOptions{}.sample_time`), so no default is written twice. The loader
+// (io/config_yaml.hpp) fills these strictly; the emitter writes the fully resolved config back,
+// which is what a result file stores.
 //
 // Units are SI throughout: m, kg, s, rad, N m. docs/config.md documents every key.
 #pragma once
@@ -11,7 +14,20 @@
 #include <string>
 #include <vector>
 
+#include "passivearm/adaptive/adaptive_controller.hpp"
+#include "passivearm/adaptive/filtered_regression.hpp"
+#include "passivearm/adaptive/gradient_estimator.hpp"
+#include "passivearm/adaptive/recursive_least_squares.hpp"
+#include "passivearm/control/excitation.hpp"
+#include "passivearm/control/feedback_options.hpp"
+#include "passivearm/control/operational_controller.hpp"
+#include "passivearm/control/point_to_point.hpp"
+#include "passivearm/control/singularity_guard.hpp"
 #include "passivearm/model/chain_description.hpp"
+#include "passivearm/sim/actuator.hpp"
+#include "passivearm/sim/digital_loop.hpp"
+#include "passivearm/sim/plant.hpp"
+#include "passivearm/sim/sensors.hpp"
 
 namespace passivearm::experiments {
 
@@ -23,31 +39,15 @@ struct RobotConfig {
   std::string model_file;
 };
 
-// plant: how the simulated arm differs from the robot description, and how it is integrated.
+// plant: how the simulated arm is integrated (PlantOptions, with its integrator), and how it
+// differs from the robot description.
 struct PlantConfig {
-  std::string integrator = "cvode_adams";  // cvode_adams | cvode_bdf | arkode_erk | rk4
-  // Defaults meet 1e-8 rad over a 10 s Fig. 5a run against CVODE at rtol 1e-12, atol 1e-14
-  // with cold restarts (CVODE restarts every sample, so it needs tight tolerances).
-  double rtol = 1e-12;
-  double atol = 1e-12;
-  double fixed_step = 0.0;            // arkode_erk only; 0 = adaptive
-  double initial_step = 0.0;          // s, first step after each restart; 0 = estimate
-  std::string restart = "continued";  // cvode_*: continued | cold (IntegratorOptions::restart)
-  std::string brake_engage = "lock";  // lock | torque
-  double brake_torque = 10.0;         // N m, brake_engage: torque
-  bool track_energy = false;          // integrate the friction loss (energy balance)
-  double tip_mass = 0.0;              // kg of payload on the plant only
+  PlantOptions options;   // integrator, rtol, atol, ..., brake_engage, brake_torque, track_energy
+  double tip_mass = 0.0;  // kg of payload on the plant only
   // Scale factors on the robot's parameters, by name: mass<i>, inertia<i> (about the centre of
   // mass), rotor<i>, viscous<i>, coulomb<i> (joints and links from 1).
   std::map<std::string, double> scale;
   std::vector<double> coulomb;  // N m of unmodelled Coulomb friction per joint
-};
-
-struct FeedbackConfig {
-  double pole = 10.0;
-  std::vector<double> kp, kv, ki;
-  double integral_limit = 1e300;  // effectively unbounded
-  std::vector<double> torque_limit;
 };
 
 // controller.type: point_to_point (paper §2.2): the goal and the length of each period.
@@ -55,12 +55,15 @@ struct PointToPointConfig {
   std::vector<double> goal;  // joint angles; or goal_tip + goal_elbow (2-link arms)
   std::vector<double> goal_tip;
   std::string goal_elbow = "positive";
-  double accelerate_time = 0.2;  // s, period (i), brakes on
-  double start_velocity = 0.5;   // rad/s of the compensating active joints after period (i)
-  double passive_time = 1.0;     // s, period (ii) (per passive joint when sequential)
-  double active_time = 1.0;      // s, period (iii), brakes on
-  bool sequential = false;       // release the brakes one at a time
-  double settle_fraction = 0.3;  // share of periods ii and iii holding the goal before locking
+  // Periods (i) with brakes on, (ii) per passive joint, (iii) with brakes on (s), the speed of
+  // the compensating active joints after (i) (rad/s), one brake at a time, and the share of
+  // (ii) and (iii) holding the goal before locking: PointToPointController::Options.
+  double accelerate_time = PointToPointController::Options{}.accelerate_time;
+  double start_velocity = PointToPointController::Options{}.start_velocity;
+  double passive_time = PointToPointController::Options{}.passive_time;
+  double active_time = PointToPointController::Options{}.active_time;
+  bool sequential = PointToPointController::Options{}.sequential;
+  double settle_fraction = PointToPointController::Options{}.settle_fraction;
 };
 
 // Online adaptation of the law's model (adaptive/): `controller.adaptation`.
@@ -68,19 +71,29 @@ struct AdaptationConfig {
   std::string estimator = "none";       // none (no section) | rls | gradient | off (update skipped)
   std::string set = "rod";              // rod (the paper's physical set) | standard
   std::vector<std::string> parameters;  // the adapted entries (required unless none)
-  double filter_bandwidth = 20.0;       // rad/s
-  double settle = 6.0;                  // rows valid from settle / bandwidth after a restart
-  double forgetting = 0.998;            // rls
-  double initial_covariance = 1e5;      // rls, normalised
-  double max_trace = 0.0;               // rls, 0: the initial trace
-  double min_trace = 1e-6;              // rls, per parameter
-  double gain = 20.0;                   // gradient, 1/s
-  double normalization = 1e-4;          // gradient, N m^2
-  double excitation_threshold = 0.01;   // N m
-  bool passive_rows = true;
+  // The filter (rad/s, rows valid from settle / bandwidth after a restart), RLS, gradient law
+  // and the excitation gate (N m, both estimators): the adaptive module's Options.
+  double filter_bandwidth = adaptive::FilteredRegression::Options{}.bandwidth;
+  double settle = adaptive::FilteredRegression::Options{}.settle;
+  double forgetting = adaptive::RecursiveLeastSquares::Options{}.forgetting;
+  double initial_covariance = adaptive::RecursiveLeastSquares::Options{}.initial_covariance;
+  double max_trace = adaptive::RecursiveLeastSquares::Options{}.max_trace;
+  double min_trace = adaptive::RecursiveLeastSquares::Options{}.min_trace;
+  double gain = adaptive::GradientEstimator::Options{}.gain;
+  double normalization = adaptive::GradientEstimator::Options{}.normalization;
+  double excitation_threshold = adaptive::RecursiveLeastSquares::Options{}.excitation_threshold;
+  bool passive_rows = adaptive::AdaptiveController::Options{}.passive_rows;
   std::map<std::string, double> lower, upper;  // bounds (defaults: 0 / none)
   bool enabled() const { return estimator != "none"; }
 };
+
+// The experiment runs no guard unless asked (singularity_policy: stop); SingularityGuard's own
+// default, for a guard that is built, is switch.
+inline SingularityGuard::Options NoGuard() {
+  SingularityGuard::Options o;
+  o.policy = SingularityGuard::Policy::kStop;
+  return o;
+}
 
 struct ControllerConfig {
   // operational | joint_space | point_to_point | excitation
@@ -88,39 +101,26 @@ struct ControllerConfig {
   std::optional<RobotConfig> model;             // the model of eq. 14; defaults to the robot
   std::vector<std::string> coordinates;         // p; empty: x, y (, theta, q1, ...)
   std::vector<std::string> controlled = {"y"};  // y (operational) or ψ (joint_space)
-  FeedbackConfig feedback;
-  double singularity_threshold = 1e-3;
-  double kinematic_threshold = 1e-6;
+  FeedbackOptions feedback;                     // pole, kp, kv, ki, integral_limit, torque_limit
+  double singularity_threshold = OperationalController::Options{}.singularity_threshold;
+  double kinematic_threshold = OperationalController::Options{}.kinematic_threshold;
   // The law while every brake is engaged: computed torque on these coordinates (default: the
   // same as `controlled`).
   std::vector<std::string> braked_controlled;
   PointToPointConfig ptp;  // type: point_to_point only
-  // Operational control near dynamic singularities (singularity_guard.hpp).
-  std::string singularity_policy = "stop";  // stop | switch | brake
-  std::vector<std::string> alternate;       // coordinates after a switch (default: the others)
-  double act_threshold = 0.05;              // measure below which the policy acts
-  double return_threshold = 0.15;           // measure above which a switch is undone
-  double replan_time = 0.5;                 // s
-  bool predict = true;                      // simulate the model first and warn
+  // Operational control near dynamic singularities (singularity_guard.hpp): singularity_policy,
+  // alternate, act_threshold, return_threshold, replan_time.
+  SingularityGuard::Options guard = NoGuard();
+  bool predict = true;  // simulate the model first and warn
   // type: excitation (identification logs): open-loop multi-sine torque.
-  std::vector<double> excitation_amplitude = {1.0};
-  std::vector<double> excitation_frequencies = {0.3, 0.7, 1.3, 2.1, 3.4};
+  ExcitationController::Options excitation;
   AdaptationConfig adaptation;
 };
 
-struct SensorConfig {
-  std::vector<double> encoder_counts;  // counts/rev per joint, 0 = ideal
-  std::vector<double> position_noise;  // rad
-  std::string velocity = "ideal";      // ideal | filtered_difference
-  double velocity_cutoff = 50.0;       // Hz
-  std::vector<double> velocity_noise;  // rad/s (ideal velocity only)
-};
-
+// actuator: the drive (ActuatorOptions) and the loop's one-sample computation delay.
 struct ActuatorConfig {
-  std::vector<double> torque_limit;  // N m
-  double quantization = 0.0;         // N m
-  std::vector<double> noise;         // N m
-  bool delay = false;                // one-sample computation delay
+  ActuatorOptions options;  // torque_limit, quantization, noise
+  bool delay = LoopOptions{}.delay_one_sample;
 };
 
 // One profile per controlled coordinate. A value given as the string "start" is the
@@ -158,6 +158,11 @@ struct EventConfig {
 };
 
 struct MetricsConfig {
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("final_window", &final_window);
+    a->Visit("settling_band", &settling_band);
+  }
   double final_window = 0.5;    // s, window of the steady-state error and drift
   double settling_band = 1e-3;  // |y_d - y| band of the settling time (coordinate unit)
 };
@@ -168,16 +173,16 @@ struct ExperimentConfig {
   RobotConfig robot;
   PlantConfig plant;
   ControllerConfig controller;
-  SensorConfig sensors;
+  SensorOptions sensors;
   ActuatorConfig actuator;
   std::vector<ProfileConfig> reference;
   InitialConfig initial;
   std::vector<BrakePhaseConfig> brakes;
   std::vector<EventConfig> events;
-  double sample_time = 0.002;
-  double sample_jitter = 0.0;  // s, controller timing jitter (LoopOptions::jitter)
-  double duration = 3.0;
-  std::uint64_t seed = 1;
+  double sample_time = LoopOptions{}.sample_time;  // s
+  double sample_jitter = LoopOptions{}.jitter;     // s, controller timing jitter
+  double duration = LoopOptions{}.duration;        // s
+  std::uint64_t seed = LoopOptions{}.seed;
   MetricsConfig metrics;
 };
 

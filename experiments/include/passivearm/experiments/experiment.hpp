@@ -10,9 +10,9 @@
 
 #include "passivearm/adaptive/adaptive_controller.hpp"
 #include "passivearm/control/controller.hpp"
-#include "passivearm/experiments/config.hpp"
-#include "passivearm/experiments/yaml_reader.hpp"
 #include "passivearm/control/feedback_options.hpp"
+#include "passivearm/experiments/config.hpp"
+#include "passivearm/experiments/source_map.hpp"
 #include "passivearm/model/operational_coordinates.hpp"
 #include "passivearm/sim/digital_loop.hpp"
 

@@ -8,7 +8,7 @@
 #include "passivearm/experiments/config.hpp"
 #include "passivearm/experiments/metrics.hpp"
 #include "passivearm/experiments/result_file.hpp"
-#include "passivearm/experiments/yaml_reader.hpp"
+#include "passivearm/experiments/source_map.hpp"
 #include "passivearm/sim/digital_loop.hpp"
 
 namespace passivearm::experiments {

@@ -17,6 +17,11 @@ class ExcitationController final : public Controller {
     std::vector<double> amplitude = {1.0};  // N m per active joint (or one for all)
     std::vector<double> frequencies = {0.3, 0.7, 1.3, 2.1, 3.4};  // Hz
     void Validate(const Model& model) const;  // throws InvalidInput naming the field
+    template <typename Archive>
+    void Serialize(Archive* a) {
+      a->Visit("excitation_amplitude", &amplitude);
+      a->Visit("excitation_frequencies", &frequencies);
+    }
   };
   ExcitationController(const Model& model, const Options& options);
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "passivearm/model/model.hpp"
 #include "passivearm/control/pid.hpp"
+#include "passivearm/model/model.hpp"
 
 namespace passivearm {
 
@@ -21,6 +21,17 @@ struct FeedbackOptions {
   // Torque limit per joint (N m), indexed by joint; entries of passive joints are ignored.
   // Empty: unlimited. A single entry applies to every active joint.
   std::vector<double> torque_limit;
+
+  // Every field by its config key (experiments' YAML reader and writer; Drake's pattern).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("pole", &pole);
+    a->Visit("kp", &kp);
+    a->Visit("kv", &kv);
+    a->Visit("ki", &ki);
+    a->Visit("integral_limit", &integral_limit);
+    a->Visit("torque_limit", &torque_limit);
+  }
 
   // Throws InvalidInput naming the field (pole, kp[k], torque_limit[i], ...).
   void ValidateFeedback(const Model& model, int r) const;

@@ -22,6 +22,7 @@
 #include "passivearm/control/brake_engaged_controller.hpp"
 #include "passivearm/control/operational_controller.hpp"
 #include "passivearm/control/point_to_point.hpp"
+#include "passivearm/model/named_enum.hpp"
 
 namespace passivearm {
 
@@ -37,6 +38,15 @@ class SingularityGuard final : public Controller {
     // are not primary.
     std::vector<std::string> alternate;
     void Validate() const;  // throws InvalidInput naming the field
+    // Config keys (the controller section): singularity_policy, alternate, act_threshold, ...
+    template <typename Archive>
+    void Serialize(Archive* a) {
+      a->Visit("singularity_policy", &policy);
+      a->Visit("alternate", &alternate);
+      a->Visit("act_threshold", &act_threshold);
+      a->Visit("return_threshold", &return_threshold);
+      a->Visit("replan_time", &replan_time);
+    }
   };
 
   SingularityGuard(const Model& model, const OperationalCoordinates& coordinates,
@@ -82,6 +92,11 @@ class SingularityGuard final : public Controller {
 };
 
 const char* ToString(SingularityGuard::Policy policy);
+constexpr std::array<NamedValue<SingularityGuard::Policy>, 3> EnumNames(SingularityGuard::Policy) {
+  return {{{SingularityGuard::Policy::kStop, "stop"},
+           {SingularityGuard::Policy::kSwitch, "switch"},
+           {SingularityGuard::Policy::kBrake, "brake"}}};
+}
 SingularityGuard::Policy ParseSingularityPolicy(const std::string& name, const std::string& field);
 
 }  // namespace passivearm

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "passivearm/model/named_enum.hpp"
+
 namespace passivearm {
 
 inline constexpr int kMaxJoints = 8;
@@ -30,6 +32,9 @@ using Vector2 = Eigen::Vector2d;
 // |x| = 127, tanh at 3). Both are odd, rise from 0 to ±1 and have slope 1 at 0 (tanh) or 2/π
 // (atan).
 enum class CoulombShape { kTanh, kAtan };
+constexpr std::array<NamedValue<CoulombShape>, 2> EnumNames(CoulombShape) {
+  return {{{CoulombShape::kTanh, "tanh"}, {CoulombShape::kAtan, "atan"}}};
+}
 
 inline double CoulombFactor(CoulombShape shape, double x) {
   return shape == CoulombShape::kTanh ? std::tanh(x) : 0.63661977236758134308 * std::atan(x);

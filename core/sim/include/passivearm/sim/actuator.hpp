@@ -15,6 +15,12 @@ struct ActuatorOptions {
   double quantization = 0.0;         // N m step of the commanded torque (0: none)
   std::vector<double> noise;         // N m standard deviation per joint (empty: none)
   void Validate(int n) const;        // throws InvalidInput naming the field
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("torque_limit", &torque_limit);
+    a->Visit("quantization", &quantization);
+    a->Visit("noise", &noise);
+  }
 };
 
 class Actuator {

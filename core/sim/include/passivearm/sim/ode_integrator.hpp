@@ -25,6 +25,8 @@
 #include <memory>
 #include <string>
 
+#include "passivearm/model/named_enum.hpp"
+
 namespace passivearm {
 
 class OdeRhs {
@@ -36,6 +38,15 @@ class OdeRhs {
 enum class IntegratorMethod { kCvodeAdams, kCvodeBdf, kArkodeErk, kRk4 };
 enum class RestartMode { kContinued, kCold };
 
+constexpr std::array<NamedValue<IntegratorMethod>, 4> EnumNames(IntegratorMethod) {
+  return {{{IntegratorMethod::kCvodeAdams, "cvode_adams"},
+           {IntegratorMethod::kCvodeBdf, "cvode_bdf"},
+           {IntegratorMethod::kArkodeErk, "arkode_erk"},
+           {IntegratorMethod::kRk4, "rk4"}}};
+}
+constexpr std::array<NamedValue<RestartMode>, 2> EnumNames(RestartMode) {
+  return {{{RestartMode::kContinued, "continued"}, {RestartMode::kCold, "cold"}}};
+}
 const char* ToString(IntegratorMethod method);
 // "cvode_adams", "cvode_bdf", "arkode_erk", "rk4"; throws InvalidInput naming `field`.
 IntegratorMethod ParseIntegratorMethod(const std::string& name, const std::string& field);
@@ -61,6 +72,17 @@ struct IntegratorOptions {
   // starts at zero with zero slope).
   double initial_step = 0.0;
 
+  // Config keys: `integrator` is the method.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("integrator", &method);
+    a->Visit("rtol", &rtol);
+    a->Visit("atol", &atol);
+    a->Visit("fixed_step", &fixed_step);
+    a->Visit("max_steps", &max_steps);
+    a->Visit("restart", &restart);
+    a->Visit("initial_step", &initial_step);
+  }
   void Validate() const;  // throws InvalidInput naming the field
 };
 

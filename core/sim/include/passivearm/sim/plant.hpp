@@ -12,8 +12,8 @@
 
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/model.hpp"
-#include "passivearm/sim/ode_integrator.hpp"
 #include "passivearm/model/types.hpp"
+#include "passivearm/sim/ode_integrator.hpp"
 
 namespace passivearm {
 
@@ -26,6 +26,10 @@ enum class BrakeEngageMode {
   kFiniteTorque,
 };
 
+constexpr std::array<NamedValue<BrakeEngageMode>, 2> EnumNames(BrakeEngageMode) {
+  return {{{BrakeEngageMode::kInstantLock, "lock"}, {BrakeEngageMode::kFiniteTorque, "torque"}}};
+}
+
 struct PlantOptions {
   IntegratorOptions integrator;
   BrakeEngageMode engage = BrakeEngageMode::kInstantLock;
@@ -34,6 +38,16 @@ struct PlantOptions {
   double lock_velocity = 1e-3;    // rad/s, kFiniteTorque: slower than this locks
   bool track_energy = false;      // integrate W_loss (one more state, a little slower)
   void Validate() const;          // throws InvalidInput naming the field
+  // The integrator's keys, then these (config key of `engage`: brake_engage).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    integrator.Serialize(a);
+    a->Visit("brake_engage", &engage);
+    a->Visit("brake_torque", &brake_torque);
+    a->Visit("brake_smoothing", &brake_smoothing);
+    a->Visit("lock_velocity", &lock_velocity);
+    a->Visit("track_energy", &track_energy);
+  }
 };
 
 class Plant final : public OdeRhs {

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "passivearm/model/named_enum.hpp"
 #include "passivearm/model/random.hpp"
 #include "passivearm/model/types.hpp"
 
@@ -26,9 +27,22 @@ struct SensorOptions {
   // Standard deviation of noise on the ideal velocity, rad/s (empty: none).
   std::vector<double> velocity_noise;
 
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("encoder_counts", &encoder_counts);
+    a->Visit("position_noise", &position_noise);
+    a->Visit("velocity", &velocity);
+    a->Visit("velocity_cutoff", &velocity_cutoff);
+    a->Visit("velocity_noise", &velocity_noise);
+  }
   void Validate(int n, double sample_time) const;  // throws InvalidInput naming the field
   bool ideal() const;
 };
+
+constexpr std::array<NamedValue<SensorOptions::Velocity>, 2> EnumNames(SensorOptions::Velocity) {
+  return {{{SensorOptions::Velocity::kIdeal, "ideal"},
+           {SensorOptions::Velocity::kFilteredDifference, "filtered_difference"}}};
+}
 
 class Sensors {
  public:

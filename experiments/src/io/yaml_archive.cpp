@@ -1,4 +1,4 @@
-#include "passivearm/experiments/yaml_reader.hpp"
+#include "passivearm/experiments/io/yaml_archive.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -122,6 +122,13 @@ int YamlMap::GetInt(const std::string& key, int fallback) {
   if (v != std::floor(v) || std::abs(v) > 2e9)
     Fail(key, "expected an integer, got " + std::to_string(v));
   return static_cast<int>(v);
+}
+
+long YamlMap::GetLong(const std::string& key, long fallback) {
+  const double v = GetDouble(key, static_cast<double>(fallback));
+  if (v != std::floor(v) || std::abs(v) > 9e15)
+    Fail(key, "expected an integer, got " + std::to_string(v));
+  return static_cast<long>(v);
 }
 
 std::uint64_t YamlMap::GetUint64(const std::string& key, std::uint64_t fallback) {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "passivearm/experiments/config.hpp"
-#include "passivearm/experiments/yaml_reader.hpp"
+#include "passivearm/experiments/io/yaml_archive.hpp"
 
 namespace passivearm::experiments {
 

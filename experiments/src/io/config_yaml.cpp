@@ -1,4 +1,4 @@
-#include "passivearm/experiments/config_yaml.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -33,6 +33,18 @@ void ReadNonNegative(YamlMap& m, const std::string& key, double& field) {
   RequireNonNegative(m, key, field);
 }
 
+// Runs an Options struct's own Validate(); its InvalidInput names a key of `m`'s section.
+template <typename F>
+void CheckSection(YamlMap& m, F&& validate) {
+  try {
+    validate();
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const InvalidInput& e) {
+    m.Fail(e.field(), e.message());
+  }
+}
+
 void ReadChainFields(YamlMap& m, ChainDescription& chain) {
   if (m.Has("links") || m.Has("joints")) {
     std::vector<YamlMap> links = m.GetMapList("links");
@@ -51,7 +63,7 @@ void ReadChainFields(YamlMap& m, ChainDescription& chain) {
       d.length = l.RequireDouble("length");
       RequirePositive(l, "length", d.length);
       if (l.Has("com_along")) d.com_along = l.GetDouble("com_along", 0.0);
-      d.com_across = l.GetDouble("com_across", 0.0);
+      d.com_across = l.GetDouble("com_across", d.com_across);
       if (l.Has("inertia_com")) {
         d.inertia_com = l.GetDouble("inertia_com", 0.0);
         RequireNonNegative(l, "inertia_com", *d.inertia_com);
@@ -63,11 +75,11 @@ void ReadChainFields(YamlMap& m, ChainDescription& chain) {
       JointDescription d;
       const std::string kind = j.GetChoice("type", "active", {"active", "passive"});
       d.active = kind == "active";
-      d.rotor_inertia = j.GetDouble("rotor_inertia", 0.0);
+      d.rotor_inertia = j.GetDouble("rotor_inertia", d.rotor_inertia);
       RequireNonNegative(j, "rotor_inertia", d.rotor_inertia);
-      d.viscous = j.GetDouble("viscous", 0.0);
+      d.viscous = j.GetDouble("viscous", d.viscous);
       RequireNonNegative(j, "viscous", d.viscous);
-      d.coulomb = j.GetDouble("coulomb", 0.0);
+      d.coulomb = j.GetDouble("coulomb", d.coulomb);
       RequireNonNegative(j, "coulomb", d.coulomb);
       j.Finish();
       chain.joints.push_back(d);
@@ -81,9 +93,7 @@ void ReadChainFields(YamlMap& m, ChainDescription& chain) {
   chain.coulomb_smoothing_velocity =
       m.GetDouble("coulomb_smoothing_velocity", chain.coulomb_smoothing_velocity);
   RequirePositive(m, "coulomb_smoothing_velocity", chain.coulomb_smoothing_velocity);
-  chain.coulomb_shape = m.GetChoice("coulomb_shape", "tanh", {"tanh", "atan"}) == "atan"
-                            ? CoulombShape::kAtan
-                            : CoulombShape::kTanh;
+  YamlReadArchive(&m).Visit("coulomb_shape", &chain.coulomb_shape);
 }
 
 std::string Resolve(const std::string& base_dir, const std::string& file) {
@@ -93,7 +103,7 @@ std::string Resolve(const std::string& base_dir, const std::string& file) {
 
 ProfileConfig ReadProfile(YamlMap& m) {
   ProfileConfig p;
-  p.type = m.GetChoice("type", "step",
+  p.type = m.GetChoice("type", p.type,
                        {"step", "trapezoidal", "piecewise_linear", "polynomial", "sinusoid"});
   auto start_value = [&](const std::string& key) -> std::optional<double> {
     YAML::Node n = m.Node(key);
@@ -104,33 +114,33 @@ ProfileConfig ReadProfile(YamlMap& m) {
   if (p.type == "step") {
     p.start = start_value("initial");
     if (!m.Has("final")) m.Fail("final", "expected the step's final value, got nothing");
-    p.goal = m.GetDouble("final", 0.0);
-    p.time = m.GetDouble("time", 0.0);
+    p.goal = m.GetDouble("final", p.goal);
+    p.time = m.GetDouble("time", p.time);
   } else if (p.type == "trapezoidal") {
     p.start = start_value("start");
     if (!m.Has("goal")) m.Fail("goal", "expected the goal value, got nothing");
-    p.goal = m.GetDouble("goal", 0.0);
-    p.time = m.GetDouble("time", 0.0);
+    p.goal = m.GetDouble("goal", p.goal);
+    p.time = m.GetDouble("time", p.time);
     ReadPositive(m, "max_velocity", p.max_velocity);
     ReadPositive(m, "max_acceleration", p.max_acceleration);
   } else if (p.type == "sinusoid") {
     p.start = start_value("start");
     if (!m.Has("amplitude")) m.Fail("amplitude", "expected the amplitude, got nothing");
-    p.amplitude = m.GetDouble("amplitude", 0.0);
+    p.amplitude = m.GetDouble("amplitude", p.amplitude);
     ReadPositive(m, "frequency", p.frequency);
-    p.time = m.GetDouble("time", 0.0);
+    p.time = m.GetDouble("time", p.time);
   } else if (p.type == "polynomial") {
     p.start = start_value("start");
     if (!m.Has("goal")) m.Fail("goal", "expected the goal value, got nothing");
-    p.goal = m.GetDouble("goal", 0.0);
-    p.time = m.GetDouble("time", 0.0);
+    p.goal = m.GetDouble("goal", p.goal);
+    p.time = m.GetDouble("time", p.time);
     p.end_time = m.GetDouble("end_time", p.time + 1.0);
     if (!(p.end_time > p.time)) {
       m.Fail("end_time", "expected a time after time = " + std::to_string(p.time) + ", got " +
                              std::to_string(p.end_time));
     }
   } else {
-    p.relative = m.GetBool("relative", false);
+    p.relative = m.GetBool("relative", p.relative);
     YAML::Node pts = m.Node("points");
     if (!pts.IsSequence() || pts.size() == 0) {
       m.Fail("points", "expected a list of [time, value] pairs, got nothing");
@@ -205,22 +215,13 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   if (c.name.empty() || c.name.find_first_of("/\\ ") != std::string::npos) {
     m.Fail("name", "expected a file-name-safe name (no spaces or slashes), got '" + c.name + "'");
   }
-  c.description = m.GetString("description", "");
+  c.description = m.GetString("description", c.description);
   c.robot = ReadRobot(m.GetMap("robot"), base_dir);
 
   YamlMap plant = m.GetMap("plant");
-  c.plant.integrator = plant.GetChoice("integrator", c.plant.integrator,
-                                       {"cvode_adams", "cvode_bdf", "arkode_erk", "rk4"});
-  ReadPositive(plant, "rtol", c.plant.rtol);
-  ReadPositive(plant, "atol", c.plant.atol);
-  c.plant.fixed_step = plant.GetDouble("fixed_step", 0.0);
-  RequireNonNegative(plant, "fixed_step", c.plant.fixed_step);
-  ReadNonNegative(plant, "initial_step", c.plant.initial_step);
-  c.plant.restart = plant.GetChoice("restart", c.plant.restart, {"continued", "cold"});
-  c.plant.brake_engage = plant.GetChoice("brake_engage", "lock", {"lock", "torque"});
-  ReadPositive(plant, "brake_torque", c.plant.brake_torque);
-  c.plant.track_energy = plant.GetBool("track_energy", false);
-  c.plant.tip_mass = plant.GetDouble("tip_mass", 0.0);
+  YamlReadArchive(&plant).Read(&c.plant.options);
+  CheckSection(plant, [&] { c.plant.options.Validate(); });
+  c.plant.tip_mass = plant.GetDouble("tip_mass", c.plant.tip_mass);
   RequireNonNegative(plant, "tip_mass", c.plant.tip_mass);
   {
     YamlMap scale = plant.GetMap("scale");
@@ -235,7 +236,7 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
     }
     scale.Finish();
   }
-  c.plant.coulomb = plant.GetDoubles("coulomb", {});
+  c.plant.coulomb = plant.GetDoubles("coulomb", c.plant.coulomb);
   for (size_t i = 0; i < c.plant.coulomb.size(); ++i) {
     if (!(c.plant.coulomb[i] >= 0.0)) {
       plant.Fail("coulomb",
@@ -249,42 +250,33 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
       "type", "operational", {"operational", "joint_space", "point_to_point", "excitation"});
   const bool ptp = c.controller.type == "point_to_point";
   const bool excitation = c.controller.type == "excitation";
-  if (excitation) {
-    c.controller.excitation_amplitude =
-        ctrl.GetDoubles("excitation_amplitude", c.controller.excitation_amplitude);
-    c.controller.excitation_frequencies =
-        ctrl.GetDoubles("excitation_frequencies", c.controller.excitation_frequencies);
-  }
+  if (excitation) YamlReadArchive(&ctrl).Read(&c.controller.excitation);
   if (ctrl.Has("model")) c.controller.model = ReadRobot(ctrl.GetMap("model"), base_dir);
-  c.controller.coordinates = ctrl.GetStrings("coordinates", {});
+  c.controller.coordinates = ctrl.GetStrings("coordinates", c.controller.coordinates);
   c.controller.controlled = ctrl.GetStrings("controlled", c.controller.type == "operational"
                                                               ? std::vector<std::string>{"y"}
                                                               : std::vector<std::string>{});
-  c.controller.feedback.pole = ctrl.GetDouble("pole", 10.0);
+  YamlReadArchive(&ctrl).Read(&c.controller.feedback);
   RequirePositive(ctrl, "pole", c.controller.feedback.pole);
-  c.controller.feedback.kp = ctrl.GetDoubles("kp", {});
-  c.controller.feedback.kv = ctrl.GetDoubles("kv", {});
-  c.controller.feedback.ki = ctrl.GetDoubles("ki", {});
-  c.controller.feedback.integral_limit = ctrl.GetDouble("integral_limit", 1e300);
-  RequirePositive(ctrl, "integral_limit", c.controller.feedback.integral_limit);
-  c.controller.feedback.torque_limit = ctrl.GetDoubles("torque_limit", {});
-  c.controller.singularity_threshold = ctrl.GetDouble("singularity_threshold", 1e-3);
-  c.controller.kinematic_threshold = ctrl.GetDouble("kinematic_threshold", 1e-6);
-  c.controller.braked_controlled = ctrl.GetStrings("braked_controlled", {});
-  c.controller.singularity_policy =
-      ctrl.GetChoice("singularity_policy", "stop", {"stop", "switch", "brake"});
-  c.controller.alternate = ctrl.GetStrings("alternate", {});
-  c.controller.act_threshold = ctrl.GetDouble("act_threshold", c.controller.act_threshold);
-  c.controller.return_threshold = ctrl.GetDouble("return_threshold", c.controller.return_threshold);
-  ReadPositive(ctrl, "replan_time", c.controller.replan_time);
-  c.controller.predict = ctrl.GetBool("predict", true);
+  if (!(c.controller.feedback.integral_limit > 0.0)) {
+    ctrl.Fail("integral_limit", "expected a bound > 0, got " +
+                                    std::to_string(c.controller.feedback.integral_limit));
+  }
+  c.controller.singularity_threshold =
+      ctrl.GetDouble("singularity_threshold", c.controller.singularity_threshold);
+  c.controller.kinematic_threshold =
+      ctrl.GetDouble("kinematic_threshold", c.controller.kinematic_threshold);
+  c.controller.braked_controlled = ctrl.GetStrings("braked_controlled", c.controller.braked_controlled);
+  YamlReadArchive(&ctrl).Read(&c.controller.guard);
+  CheckSection(ctrl, [&] { c.controller.guard.Validate(); });
+  c.controller.predict = ctrl.GetBool("predict", c.controller.predict);
   if (ctrl.Has("adaptation")) {
     if (ptp) ctrl.Fail("adaptation", "expected no adaptation for point_to_point control");
     YamlMap a = ctrl.GetMap("adaptation");
     AdaptationConfig& ad = c.controller.adaptation;
     ad.estimator = a.GetChoice("estimator", "rls", {"rls", "gradient", "off"});
-    ad.set = a.GetChoice("set", "rod", {"rod", "standard"});
-    ad.parameters = a.GetStrings("parameters", {});
+    ad.set = a.GetChoice("set", ad.set, {"rod", "standard"});
+    ad.parameters = a.GetStrings("parameters", ad.parameters);
     if (ad.parameters.empty())
       a.Fail("parameters", "expected the adapted entries (e.g. [m2, JM1, D1]), got none");
     ReadPositive(a, "filter_bandwidth", ad.filter_bandwidth);
@@ -298,7 +290,7 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
     ReadPositive(a, "gain", ad.gain);
     ReadPositive(a, "normalization", ad.normalization);
     ReadNonNegative(a, "excitation_threshold", ad.excitation_threshold);
-    ad.passive_rows = a.GetBool("passive_rows", true);
+    ad.passive_rows = a.GetBool("passive_rows", ad.passive_rows);
     for (const char* which : {"lower", "upper"}) {
       YamlMap b = a.GetMap(which);
       auto& target = std::string(which) == "lower" ? ad.lower : ad.upper;
@@ -309,17 +301,18 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
     }
     a.Finish();
   }
-  if (c.controller.singularity_policy != "stop" && c.controller.type != "operational") {
+  if (c.controller.guard.policy != SingularityGuard::Policy::kStop &&
+      c.controller.type != "operational") {
     ctrl.Fail("singularity_policy",
               "expected stop for " + c.controller.type +
                   " control (switch and brake act on operational control), got " +
-                  c.controller.singularity_policy);
+                  NameOf(c.controller.guard.policy));
   }
   if (ptp) {
     PointToPointConfig& p = c.controller.ptp;
-    p.goal = ctrl.GetDoubles("goal", {});
-    p.goal_tip = ctrl.GetDoubles("goal_tip", {});
-    p.goal_elbow = ctrl.GetChoice("goal_elbow", "positive", {"positive", "negative"});
+    p.goal = ctrl.GetDoubles("goal", p.goal);
+    p.goal_tip = ctrl.GetDoubles("goal_tip", p.goal_tip);
+    p.goal_elbow = ctrl.GetChoice("goal_elbow", p.goal_elbow, {"positive", "negative"});
     if (p.goal.empty() == p.goal_tip.empty()) {
       ctrl.Fail("goal", "expected either goal (joint angles) or goal_tip ([x, y]), got " +
                             std::string(p.goal.empty() ? "neither" : "both"));
@@ -332,7 +325,7 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
     ReadNonNegative(ctrl, "start_velocity", p.start_velocity);
     ReadPositive(ctrl, "passive_time", p.passive_time);
     ReadPositive(ctrl, "active_time", p.active_time);
-    p.sequential = ctrl.GetBool("sequential", false);
+    p.sequential = ctrl.GetBool("sequential", p.sequential);
     p.settle_fraction = ctrl.GetDouble("settle_fraction", p.settle_fraction);
     if (!(p.settle_fraction >= 0.0 && p.settle_fraction < 1.0)) {
       ctrl.Fail("settle_fraction",
@@ -342,18 +335,12 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   ctrl.Finish();
 
   YamlMap sens = m.GetMap("sensors");
-  c.sensors.encoder_counts = sens.GetDoubles("encoder_counts", {});
-  c.sensors.position_noise = sens.GetDoubles("position_noise", {});
-  c.sensors.velocity = sens.GetChoice("velocity", "ideal", {"ideal", "filtered_difference"});
-  c.sensors.velocity_cutoff = sens.GetDouble("velocity_cutoff", 50.0);
-  c.sensors.velocity_noise = sens.GetDoubles("velocity_noise", {});
+  YamlReadArchive(&sens).Read(&c.sensors);
   sens.Finish();
 
   YamlMap act = m.GetMap("actuator");
-  c.actuator.torque_limit = act.GetDoubles("torque_limit", {});
-  c.actuator.quantization = act.GetDouble("quantization", 0.0);
-  c.actuator.noise = act.GetDoubles("noise", {});
-  c.actuator.delay = act.GetBool("delay", false);
+  YamlReadArchive(&act).Read(&c.actuator.options);
+  c.actuator.delay = act.GetBool("delay", c.actuator.delay);
   act.Finish();
 
   for (auto& pm : m.GetMapList("reference")) c.reference.push_back(ReadProfile(pm));
@@ -365,10 +352,10 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
     m.Fail("reference", "expected one profile per controlled coordinate, got none");
 
   YamlMap init = m.GetMap("initial");
-  c.initial.q = init.GetDoubles("q", {});
-  c.initial.qd = init.GetDoubles("qd", {});
-  c.initial.tip = init.GetDoubles("tip", {});
-  c.initial.elbow = init.GetChoice("elbow", "positive", {"positive", "negative"});
+  c.initial.q = init.GetDoubles("q", c.initial.q);
+  c.initial.qd = init.GetDoubles("qd", c.initial.qd);
+  c.initial.tip = init.GetDoubles("tip", c.initial.tip);
+  c.initial.elbow = init.GetChoice("elbow", c.initial.elbow, {"positive", "negative"});
   if (c.initial.q.empty() == c.initial.tip.empty()) {
     init.Fail("q", "expected either q (joint angles) or tip ([x, y]), got " +
                        std::string(c.initial.q.empty() ? "neither" : "both"));
@@ -384,9 +371,9 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   }
   for (auto& b : brake_list) {
     BrakePhaseConfig p;
-    p.time = b.GetDouble("time", 0.0);
+    p.time = b.GetDouble("time", p.time);
     RequireNonNegative(b, "time", p.time);
-    p.engaged = b.GetStrings("engaged", {});
+    p.engaged = b.GetStrings("engaged", p.engaged);
     b.Finish();
     if (!c.brakes.empty() && !(p.time > c.brakes.back().time)) {
       b.Fail("time", "expected a time after the previous phase's " +
@@ -396,32 +383,31 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   }
   for (auto& e : m.GetMapList("events")) {
     EventConfig ev;
-    ev.time = e.GetDouble("time", 0.0);
+    ev.time = e.GetDouble("time", ev.time);
     RequireNonNegative(e, "time", ev.time);
-    ev.type = e.GetChoice("type", "attach_payload", {"attach_payload"});
-    ev.mass = e.GetDouble("mass", 0.0);
+    ev.type = e.GetChoice("type", ev.type, {"attach_payload"});
+    ev.mass = e.GetDouble("mass", ev.mass);
     RequireNonNegative(e, "mass", ev.mass);
     e.Finish();
     c.events.push_back(ev);
   }
-  c.sample_time = m.GetDouble("sample_time", 0.002);
+  c.sample_time = m.GetDouble("sample_time", c.sample_time);
   RequirePositive(m, "sample_time", c.sample_time);
-  c.sample_jitter = m.GetDouble("sample_jitter", 0.0);
+  c.sample_jitter = m.GetDouble("sample_jitter", c.sample_jitter);
   if (!(c.sample_jitter >= 0.0 && c.sample_jitter < 0.5 * c.sample_time)) {
     m.Fail("sample_jitter",
            "expected a time in [0, sample_time / 2) s, got " + std::to_string(c.sample_jitter));
   }
-  c.duration = m.GetDouble("duration", 3.0);
+  c.duration = m.GetDouble("duration", c.duration);
   RequirePositive(m, "duration", c.duration);
   if (c.duration < c.sample_time) {
     m.Fail("duration", "expected at least sample_time = " + std::to_string(c.sample_time) +
                            " s, got " + std::to_string(c.duration));
   }
-  c.seed = m.GetUint64("seed", 1);
+  c.seed = m.GetUint64("seed", c.seed);
   YamlMap met = m.GetMap("metrics");
-  c.metrics.final_window = met.GetDouble("final_window", 0.5);
+  YamlReadArchive(&met).Read(&c.metrics);
   RequirePositive(met, "final_window", c.metrics.final_window);
-  c.metrics.settling_band = met.GetDouble("settling_band", 1e-3);
   RequirePositive(met, "settling_band", c.metrics.settling_band);
   met.Finish();
   m.Finish();
@@ -477,7 +463,7 @@ void EmitRobotBody(YAML::Emitter& e, const RobotConfig& r) {
   e << YAML::Key << "coulomb_smoothing_velocity" << YAML::Value
     << r.chain.coulomb_smoothing_velocity;
   e << YAML::Key << "coulomb_shape" << YAML::Value
-    << (r.chain.coulomb_shape == CoulombShape::kAtan ? "atan" : "tanh");
+    << NameOf(r.chain.coulomb_shape);
   e << YAML::EndMap;
 }
 
@@ -537,15 +523,7 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   e << YAML::Key << "robot" << YAML::Value;
   EmitRobotBody(e, c.robot);
   e << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "integrator" << YAML::Value << c.plant.integrator;
-  e << YAML::Key << "rtol" << YAML::Value << c.plant.rtol;
-  e << YAML::Key << "atol" << YAML::Value << c.plant.atol;
-  e << YAML::Key << "fixed_step" << YAML::Value << c.plant.fixed_step;
-  e << YAML::Key << "initial_step" << YAML::Value << c.plant.initial_step;
-  e << YAML::Key << "restart" << YAML::Value << c.plant.restart;
-  e << YAML::Key << "brake_engage" << YAML::Value << c.plant.brake_engage;
-  e << YAML::Key << "brake_torque" << YAML::Value << c.plant.brake_torque;
-  e << YAML::Key << "track_energy" << YAML::Value << c.plant.track_energy;
+  YamlWriteArchive(&e).Write(c.plant.options);
   e << YAML::Key << "tip_mass" << YAML::Value << c.plant.tip_mass;
   e << YAML::Key << "scale" << YAML::Value << YAML::BeginMap;
   for (const auto& [k, v] : c.plant.scale) e << YAML::Key << k << YAML::Value << v;
@@ -561,25 +539,12 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   }
   e << YAML::Key << "coordinates" << YAML::Value << YAML::Flow << c.controller.coordinates;
   e << YAML::Key << "controlled" << YAML::Value << YAML::Flow << c.controller.controlled;
-  e << YAML::Key << "pole" << YAML::Value << c.controller.feedback.pole;
-  e << YAML::Key << "kp" << YAML::Value;
-  EmitDoubles(e, c.controller.feedback.kp);
-  e << YAML::Key << "kv" << YAML::Value;
-  EmitDoubles(e, c.controller.feedback.kv);
-  e << YAML::Key << "ki" << YAML::Value;
-  EmitDoubles(e, c.controller.feedback.ki);
-  e << YAML::Key << "integral_limit" << YAML::Value << c.controller.feedback.integral_limit;
-  e << YAML::Key << "torque_limit" << YAML::Value;
-  EmitDoubles(e, c.controller.feedback.torque_limit);
+  YamlWriteArchive(&e).Write(c.controller.feedback);
   e << YAML::Key << "singularity_threshold" << YAML::Value << c.controller.singularity_threshold;
   e << YAML::Key << "kinematic_threshold" << YAML::Value << c.controller.kinematic_threshold;
   e << YAML::Key << "braked_controlled" << YAML::Value << YAML::Flow
     << c.controller.braked_controlled;
-  e << YAML::Key << "singularity_policy" << YAML::Value << c.controller.singularity_policy;
-  e << YAML::Key << "alternate" << YAML::Value << YAML::Flow << c.controller.alternate;
-  e << YAML::Key << "act_threshold" << YAML::Value << c.controller.act_threshold;
-  e << YAML::Key << "return_threshold" << YAML::Value << c.controller.return_threshold;
-  e << YAML::Key << "replan_time" << YAML::Value << c.controller.replan_time;
+  YamlWriteArchive(&e).Write(c.controller.guard);
   e << YAML::Key << "predict" << YAML::Value << c.controller.predict;
   if (c.controller.adaptation.enabled()) {
     const AdaptationConfig& a = c.controller.adaptation;
@@ -604,12 +569,7 @@ std::string EmitExperiment(const ExperimentConfig& c) {
     }
     e << YAML::EndMap;
   }
-  if (c.controller.type == "excitation") {
-    e << YAML::Key << "excitation_amplitude" << YAML::Value;
-    EmitDoubles(e, c.controller.excitation_amplitude);
-    e << YAML::Key << "excitation_frequencies" << YAML::Value;
-    EmitDoubles(e, c.controller.excitation_frequencies);
-  }
+  if (c.controller.type == "excitation") YamlWriteArchive(&e).Write(c.controller.excitation);
   if (c.controller.type == "point_to_point") {
     const PointToPointConfig& p = c.controller.ptp;
     if (!p.goal.empty()) {
@@ -629,21 +589,10 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   }
   e << YAML::EndMap;
   e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "encoder_counts" << YAML::Value;
-  EmitDoubles(e, c.sensors.encoder_counts);
-  e << YAML::Key << "position_noise" << YAML::Value;
-  EmitDoubles(e, c.sensors.position_noise);
-  e << YAML::Key << "velocity" << YAML::Value << c.sensors.velocity;
-  e << YAML::Key << "velocity_cutoff" << YAML::Value << c.sensors.velocity_cutoff;
-  e << YAML::Key << "velocity_noise" << YAML::Value;
-  EmitDoubles(e, c.sensors.velocity_noise);
+  YamlWriteArchive(&e).Write(c.sensors);
   e << YAML::EndMap;
   e << YAML::Key << "actuator" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "torque_limit" << YAML::Value;
-  EmitDoubles(e, c.actuator.torque_limit);
-  e << YAML::Key << "quantization" << YAML::Value << c.actuator.quantization;
-  e << YAML::Key << "noise" << YAML::Value;
-  EmitDoubles(e, c.actuator.noise);
+  YamlWriteArchive(&e).Write(c.actuator.options);
   e << YAML::Key << "delay" << YAML::Value << c.actuator.delay;
   e << YAML::EndMap;
   e << YAML::Key << "reference" << YAML::Value << YAML::BeginSeq;
@@ -679,8 +628,7 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   e << YAML::Key << "duration" << YAML::Value << c.duration;
   e << YAML::Key << "seed" << YAML::Value << c.seed;
   e << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "final_window" << YAML::Value << c.metrics.final_window;
-  e << YAML::Key << "settling_band" << YAML::Value << c.metrics.settling_band;
+  YamlWriteArchive(&e).Write(c.metrics);
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
