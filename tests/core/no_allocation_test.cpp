@@ -4,9 +4,9 @@
 
 #include "alloc_counter.hpp"
 #include "passivearm/control/brake_engaged_controller.hpp"
-#include "passivearm/model/dynamics.hpp"
 #include "passivearm/control/joint_space_controller.hpp"
 #include "passivearm/control/operational_controller.hpp"
+#include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/regressor.hpp"
 #include "passivearm/sim/plant.hpp"
 

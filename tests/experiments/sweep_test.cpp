@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "passivearm/model/error.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/table.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm::experiments {
 namespace {

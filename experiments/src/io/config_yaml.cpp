@@ -259,14 +259,15 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   YamlReadArchive(&ctrl).Read(&c.controller.feedback);
   RequirePositive(ctrl, "pole", c.controller.feedback.pole);
   if (!(c.controller.feedback.integral_limit > 0.0)) {
-    ctrl.Fail("integral_limit", "expected a bound > 0, got " +
-                                    std::to_string(c.controller.feedback.integral_limit));
+    ctrl.Fail("integral_limit",
+              "expected a bound > 0, got " + std::to_string(c.controller.feedback.integral_limit));
   }
   c.controller.singularity_threshold =
       ctrl.GetDouble("singularity_threshold", c.controller.singularity_threshold);
   c.controller.kinematic_threshold =
       ctrl.GetDouble("kinematic_threshold", c.controller.kinematic_threshold);
-  c.controller.braked_controlled = ctrl.GetStrings("braked_controlled", c.controller.braked_controlled);
+  c.controller.braked_controlled =
+      ctrl.GetStrings("braked_controlled", c.controller.braked_controlled);
   YamlReadArchive(&ctrl).Read(&c.controller.guard);
   CheckSection(ctrl, [&] { c.controller.guard.Validate(); });
   c.controller.predict = ctrl.GetBool("predict", c.controller.predict);
@@ -462,8 +463,7 @@ void EmitRobotBody(YAML::Emitter& e, const RobotConfig& r) {
   EmitDoubles(e, {r.chain.gravity.x(), r.chain.gravity.y()});
   e << YAML::Key << "coulomb_smoothing_velocity" << YAML::Value
     << r.chain.coulomb_smoothing_velocity;
-  e << YAML::Key << "coulomb_shape" << YAML::Value
-    << NameOf(r.chain.coulomb_shape);
+  e << YAML::Key << "coulomb_shape" << YAML::Value << NameOf(r.chain.coulomb_shape);
   e << YAML::EndMap;
 }
 

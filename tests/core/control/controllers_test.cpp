@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "passivearm/control/brake_engaged_controller.hpp"
-#include "passivearm/model/dynamics.hpp"
-#include "passivearm/model/error.hpp"
 #include "passivearm/control/joint_space_controller.hpp"
 #include "passivearm/control/operational_controller.hpp"
+#include "passivearm/model/dynamics.hpp"
+#include "passivearm/model/error.hpp"
 #include "random_chain.hpp"
 
 namespace passivearm {

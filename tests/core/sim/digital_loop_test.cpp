@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "passivearm/model/error.hpp"
 #include "passivearm/control/excitation.hpp"
+#include "passivearm/model/error.hpp"
 
 namespace passivearm {
 namespace {

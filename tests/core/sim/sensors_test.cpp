@@ -5,10 +5,10 @@
 
 #include <cmath>
 
+#include "passivearm/control/brake_schedule.hpp"
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/random.hpp"
 #include "passivearm/sim/actuator.hpp"
-#include "passivearm/control/brake_schedule.hpp"
 
 namespace passivearm {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "passivearm/sim/recording.hpp"
 #include "passivearm/model/types.hpp"
+#include "passivearm/sim/recording.hpp"
 
 namespace passivearm::experiments {
 

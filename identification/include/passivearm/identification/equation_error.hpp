@@ -26,8 +26,8 @@
 #include <utility>
 #include <vector>
 
-#include "passivearm/model/base_parameters.hpp"
 #include "passivearm/identification/regression_rows.hpp"
+#include "passivearm/model/base_parameters.hpp"
 #include "passivearm/model/parameters.hpp"
 
 namespace passivearm::identification {

@@ -47,8 +47,8 @@
 #include <utility>
 #include <vector>
 
-#include "passivearm/model/dynamics.hpp"
 #include "passivearm/identification/log.hpp"
+#include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/model.hpp"
 #include "passivearm/model/parameters.hpp"
 

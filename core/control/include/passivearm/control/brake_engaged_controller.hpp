@@ -14,9 +14,9 @@
 
 #include "passivearm/control/controller.hpp"
 #include "passivearm/control/feedback_options.hpp"
+#include "passivearm/control/trajectory.hpp"
 #include "passivearm/model/operational_coordinates.hpp"
 #include "passivearm/model/small_lu.hpp"
-#include "passivearm/control/trajectory.hpp"
 
 namespace passivearm {
 

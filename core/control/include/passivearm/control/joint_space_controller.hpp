@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "passivearm/control/controller.hpp"
-#include "passivearm/model/dynamics.hpp"
 #include "passivearm/control/feedback_options.hpp"
+#include "passivearm/control/trajectory.hpp"
+#include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/link_states.hpp"
 #include "passivearm/model/small_lu.hpp"
-#include "passivearm/control/trajectory.hpp"
 
 namespace passivearm {
 

@@ -17,11 +17,11 @@
 
 #include "passivearm/control/controller.hpp"
 #include "passivearm/control/feedback_options.hpp"
+#include "passivearm/control/pid.hpp"
+#include "passivearm/control/trajectory.hpp"
 #include "passivearm/model/model.hpp"
 #include "passivearm/model/operational_coordinates.hpp"
-#include "passivearm/control/pid.hpp"
 #include "passivearm/model/small_lu.hpp"
-#include "passivearm/control/trajectory.hpp"
 
 namespace passivearm {
 

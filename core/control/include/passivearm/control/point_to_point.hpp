@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "passivearm/control/brake_engaged_controller.hpp"
+#include "passivearm/control/brake_schedule.hpp"
 #include "passivearm/control/controller.hpp"
 #include "passivearm/control/feedback_options.hpp"
 #include "passivearm/control/joint_space_controller.hpp"
-#include "passivearm/control/brake_schedule.hpp"
 
 namespace passivearm {
 

@@ -10,8 +10,8 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "passivearm/experiments/source_map.hpp"
