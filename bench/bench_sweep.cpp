@@ -24,7 +24,6 @@ void BM_Sweep1000RunsFig5a(benchmark::State& state) {
   const std::vector<SweepRun> runs = ExpandSweep(spec);
   SweepOptions o;
   o.jobs = static_cast<int>(state.range(0));
-  o.progress = false;
   for (auto _ : state) {
     state.PauseTiming();
     fs::remove_all(dir / "out");  // no resume: every run is simulated and written

@@ -5,7 +5,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 
 #include "passivearm/experiments/csv_log.hpp"
@@ -30,6 +33,23 @@ void ProgressBar(const std::string& name, double fraction) {
                static_cast<int>(fraction * 100));
   if (fraction >= 1.0) std::fprintf(stderr, "\r%*s\r", width + 40, "");
   std::fflush(stderr);
+}
+
+// A sweep's progress on a terminal: runs done, failures, the time left at the pace so far.
+std::function<void(size_t, size_t, int)> SweepProgressBar(const std::string& name) {
+  if (!isatty(fileno(stderr))) return {};
+  const auto start = std::chrono::steady_clock::now();
+  return [name, start](size_t done, size_t total, int failures) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double eta = done ? elapsed * static_cast<double>(total - done) / done : NAN;
+    const int width = 30, filled = total ? static_cast<int>(width * done / total) : width;
+    std::fprintf(stderr, "\r  %s [%.*s%*s] %zu/%zu runs, %d failed, ETA %.0f s   ", name.c_str(),
+                 filled, "##############################", width - filled, "", done, total,
+                 failures, eta);
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
 }
 
 int Run(const std::vector<std::string>& configs, const std::string& out, bool overwrite) {
@@ -213,17 +233,18 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return Run(configs, out, overwrite);
-    if (*fit_cmd) return RunFitCommand(fit);
-    if (*import_cmd) return RunImportCommand(import);
-    if (*table_cmd) return RunTableCommand(table);
+    if (*fit_cmd) return RunFitCommand(fit, std::cout, std::cerr);
+    if (*import_cmd) return RunImportCommand(import, std::cout);
+    if (*table_cmd) return RunTableCommand(table, std::cout);
     if (*sweep_cmd) {
       sweep.mpi = mpi;
-      return RunSweepCommand(sweep);
+      sweep.progress = SweepProgressBar(sweep.file);
+      return RunSweepCommand(sweep, std::cout);
     }
-    if (*export_cmd) return RunExportCommand(export_);
+    if (*export_cmd) return RunExportCommand(export_, std::cout);
     if (*singularity) {
       sing.plot = !no_plot;
-      return RunSingularityCommand(sing);
+      return RunSingularityCommand(sing, std::cout, std::cerr);
     }
     if (*reproduce) {
       ReproduceOptions o;
@@ -231,7 +252,7 @@ int main(int argc, char** argv) {
       o.configs_dir = configs_dir;
       o.plots = !skip_plots;
       o.overwrite = overwrite;
-      return Reproduce(o);
+      return Reproduce(o, std::cout, std::cerr);
     }
   } catch (const passivearm::InvalidInput& e) {
     std::fprintf(stderr, "passivearm: error: %s\n", e.what());

@@ -11,6 +11,7 @@
 #include "passivearm/experiments/io/yaml_archive.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "sha256.hpp"
+#include "text_format.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -386,7 +387,7 @@ void ExportCsv(const LogData& log, const CsvMap& map, std::ostream& out, int dig
   }
 }
 
-int RunImportCommand(const ImportCommand& cmd) {
+int RunImportCommand(const ImportCommand& cmd, std::ostream& report) {
   const CsvMap map = LoadCsvMap(cmd.map);
   const ImportedLog im = ImportCsv(cmd.files, map);
   const std::string out =
@@ -402,13 +403,14 @@ int RunImportCommand(const ImportCommand& cmd) {
       first = k + 1;
     }
   }
-  std::printf("imported %zu file(s) as %zu segment(s), %lld samples of %zu joints, %.3f s -> %s\n",
-              cmd.files.size(), cmd.files.size(), static_cast<long long>(im.log.time.size()),
-              map.joints.size(), span, out.c_str());
+  report << Format(
+      "imported %zu file(s) as %zu segment(s), %lld samples of %zu joints, %.3f s -> %s\n",
+      cmd.files.size(), cmd.files.size(), static_cast<long long>(im.log.time.size()),
+      map.joints.size(), span, out.c_str());
   return 0;
 }
 
-int RunExportCommand(const ExportCommand& cmd) {
+int RunExportCommand(const ExportCommand& cmd, std::ostream& report) {
   const CsvMap map = LoadCsvMap(cmd.map);
   const LogData log = ReadLog(cmd.log);
   if (fs::exists(cmd.output) && !cmd.overwrite) {
@@ -422,8 +424,8 @@ int RunExportCommand(const ExportCommand& cmd) {
     ExportCsv(log, map, os, cmd.digits);
   }
   fs::rename(tmp, cmd.output);
-  std::printf("exported %lld samples -> %s\n", static_cast<long long>(log.time.size()),
-              cmd.output.c_str());
+  report << Format("exported %lld samples -> %s\n", static_cast<long long>(log.time.size()),
+                   cmd.output.c_str());
   return 0;
 }
 

@@ -16,6 +16,7 @@
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/identification/equation_error.hpp"
 #include "passivearm/identification/output_error.hpp"
+#include "text_format.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -249,7 +250,7 @@ TorqueSource ParseTorqueSource(const std::string& s) {
 
 }  // namespace
 
-int RunFitCommand(const FitCommand& cmd) {
+int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& problems) {
   if (cmd.logs.empty()) throw InvalidInput("LOG", "expected at least one log, got none");
   // Everything the user typed is checked, and the outputs are free, before any work.
   if (!(cmd.holdout >= 0.0 && cmd.holdout < 1.0))
@@ -370,7 +371,7 @@ int RunFitCommand(const FitCommand& cmd) {
     r.combination_std = full.combination_std;
   }
   if (cmd.method == "output" && r.status == identification::FitStatus::kOk) {
-    std::printf("%s", r.Report().c_str());
+    report << Format("%s", r.Report().c_str());
     FitResult oe = identification::FitOutputError(model, set, r.full, logs, o, {});
     oe.identifiability = r.identifiability;
     oe.combination_value = r.combination_value;
@@ -379,22 +380,23 @@ int RunFitCommand(const FitCommand& cmd) {
     oe.torque_offset = Eigen::VectorXd::Zero(model.dof());
     r = oe;
   }
-  std::printf("%s", r.Report().c_str());
+  report << Format("%s", r.Report().c_str());
   if (!from_model.empty()) {
-    std::printf("not separable from these logs, kept at the starting model's values:");
-    for (const auto& name : from_model) std::printf(" %s", name.c_str());
-    std::printf(" (only the combinations above are identified)\n");
+    report << Format("not separable from these logs, kept at the starting model's values:");
+    for (const auto& name : from_model) report << Format(" %s", name.c_str());
+    report << Format(" (only the combinations above are identified)\n");
   }
   if (!cmd.gear_ratio.empty() && r.status == identification::FitStatus::kOk) {
-    std::printf("motor-side rotor inertia J_M / N^2:");
+    report << Format("motor-side rotor inertia J_M / N^2:");
     for (size_t k = 0; k < r.names.size(); ++k) {
       if (r.names[k].rfind("JM", 0) != 0) continue;
       const int j = std::atoi(r.names[k].c_str() + 2) - 1;
       if (j >= 0 && j < static_cast<int>(cmd.gear_ratio.size()))
-        std::printf(" %s %.6g kg m^2 (N = %g)", r.names[k].c_str(),
-                    r.estimate[k] / (cmd.gear_ratio[j] * cmd.gear_ratio[j]), cmd.gear_ratio[j]);
+        report << Format(" %s %.6g kg m^2 (N = %g)", r.names[k].c_str(),
+                         r.estimate[k] / (cmd.gear_ratio[j] * cmd.gear_ratio[j]),
+                         cmd.gear_ratio[j]);
     }
-    std::printf("\n");
+    report << Format("\n");
   }
   const bool usable = r.status == identification::FitStatus::kOk ||
                       r.status == identification::FitStatus::kNoConvergence;
@@ -406,14 +408,14 @@ int RunFitCommand(const FitCommand& cmd) {
                                                        held_back, o.filter, r.corrections);
     validation->start = identification::PredictTorque(model, set, start_values, {}, held_back,
                                                       o.filter, o.corrections);
-    std::printf("%s", validation->Report().c_str());
+    report << Format("%s", validation->Report().c_str());
   }
   if (r.status == identification::FitStatus::kSolverFailure) {
-    std::fprintf(stderr, "passivearm: fit failed: %s\n", r.message.c_str());
+    problems << Format("passivearm: fit failed: %s\n", r.message.c_str());
     return 1;
   }
   if (r.status == identification::FitStatus::kNotIdentifiable) {
-    std::fprintf(stderr, "passivearm: %s\n", r.message.c_str());
+    problems << Format("passivearm: %s\n", r.message.c_str());
     return 2;
   }
   // The model file: the rod set always maps back to rods; the standard set where the estimate is
@@ -433,19 +435,19 @@ int RunFitCommand(const FitCommand& cmd) {
   for (const auto& log : logs) setup.torque_timing.push_back(identification::ToString(log.timing));
   setup.from_model = from_model;
   WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, validation, setup, cmd.overwrite);
-  std::printf("fit -> %s.h5\n", cmd.output.c_str());
+  report << Format("fit -> %s.h5\n", cmd.output.c_str());
   const std::string yaml_path = cmd.output + ".yaml";
   if (unphysical.empty()) {
     WriteTextAtomically(yaml_path, ModelYamlText(cmd, r, set.name, fitted, from_model, yaml_path));
-    std::printf("model -> %s\n", yaml_path.c_str());
+    report << Format("model -> %s\n", yaml_path.c_str());
   } else {
-    std::fprintf(stderr,
-                 "passivearm: no model file: the estimate is not physically consistent (%s), so "
-                 "no arm has these parameters\n",
-                 unphysical.c_str());
+    problems << Format(
+        "passivearm: no model file: the estimate is not physically consistent (%s), so "
+        "no arm has these parameters\n",
+        unphysical.c_str());
   }
   if (r.status == identification::FitStatus::kNoConvergence) {
-    std::fprintf(stderr, "passivearm: %s\n", r.message.c_str());
+    problems << Format("passivearm: %s\n", r.message.c_str());
     return 1;
   }
   return 0;

@@ -18,6 +18,7 @@
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
 #include "passivearm/identification/equation_error.hpp"
+#include "text_format.hpp"
 
 #ifndef PASSIVEARM_SOURCE_CONFIGS
 #define PASSIVEARM_SOURCE_CONFIGS ""
@@ -62,7 +63,7 @@ std::string DefaultConfigsDir() {
   return "experiments/configs";
 }
 
-int Reproduce(const ReproduceOptions& options) {
+int Reproduce(const ReproduceOptions& options, std::ostream& report, std::ostream& problems) {
   const std::string dir = options.configs_dir.empty() ? DefaultConfigsDir() : options.configs_dir;
   // Load all configs first, so a bad one stops before anything runs.
   std::vector<LoadedConfig> loaded;
@@ -77,8 +78,8 @@ int Reproduce(const ReproduceOptions& options) {
     ro.output_dir = options.output_dir;
     ro.overwrite = options.overwrite;
     const RunReport r = RunExperiment(lc.config, lc.source, ro);
-    std::printf("%-18s %-6s %6.3f s  %s\n", lc.config.name.c_str(), ToString(r.status),
-                r.wall_seconds, r.output_path.c_str());
+    report << Format("%-18s %-6s %6.3f s  %s\n", lc.config.name.c_str(), ToString(r.status),
+                     r.wall_seconds, r.output_path.c_str());
     if (r.status != RunStatus::kOk) ++failures;
     reports[lc.config.name] = r;
   }
@@ -116,8 +117,8 @@ int Reproduce(const ReproduceOptions& options) {
   for (double e : passive_errors)
     var += (e - mean) * (e - mean) / std::max<size_t>(1, passive_errors.size() - 1);
   const double stddev = std::sqrt(var);
-  std::printf("repeatability: %zu runs, largest passive error %.3g rad, std %.3g rad\n",
-              passive_errors.size(), worst, stddev);
+  report << Format("repeatability: %zu runs, largest passive error %.3g rad, std %.3g rad\n",
+                   passive_errors.size(), worst, stddev);
 
   // Dynamic-singularity maps (Fig. 8) and their agreement with the analytic condition.
   const Model paper = Model::FromDescription(PaperArm());
@@ -210,13 +211,13 @@ int Reproduce(const ReproduceOptions& options) {
   const std::vector<AdaptiveRow> adaptive_rows =
       RunAdaptiveStudy(dir, options.output_dir, options.overwrite);
   for (const AdaptiveRow& r : adaptive_rows) failures += r.status != "ok";
-  std::printf("adaptive: %zu runs\n", adaptive_rows.size());
+  report << Format("adaptive: %zu runs\n", adaptive_rows.size());
   // The robustness table, extended: a Monte Carlo sweep of the Fig. 5 steps.
   const RobustnessStudy robustness =
       RunRobustnessStudy(dir, options.output_dir, options.robustness_samples, 0);
   failures += robustness.failures;
-  std::printf("robustness: %d runs, %d failed, %.1f s\n", robustness.runs, robustness.failures,
-              robustness.wall_seconds);
+  report << Format("robustness: %d runs, %d failed, %.1f s\n", robustness.runs, robustness.failures,
+                   robustness.wall_seconds);
 
   bool plotted = false;
   if (options.plots) {
@@ -231,8 +232,8 @@ int Reproduce(const ReproduceOptions& options) {
         "/fig8_singularity.png' >> '" + options.output_dir + "/plots.log' 2>&1";
     plotted = plotted && std::system(sing.c_str()) == 0;
     if (!plotted)
-      std::fprintf(stderr, "passivearm: plots not made (see %s/plots.log)\n",
-                   options.output_dir.c_str());
+      problems << Format("passivearm: plots not made (see %s/plots.log)\n",
+                         options.output_dir.c_str());
   }
 
   auto sse = [&](const std::string& name) {
@@ -350,7 +351,7 @@ int Reproduce(const ReproduceOptions& options) {
     }
   }
   std::ofstream(fs::path(options.output_dir) / "report.md") << md.str();
-  std::printf("report: %s\n", (fs::path(options.output_dir) / "report.md").string().c_str());
+  report << Format("report: %s\n", (fs::path(options.output_dir) / "report.md").string().c_str());
   return failures ? 1 : 0;
 }
 

@@ -81,7 +81,6 @@ RobustnessStudy RunRobustnessStudy(const std::string& configs_dir, const std::st
     SweepOptions o;
     o.jobs = jobs;
     o.output_dir = (dir / scenario).string();
-    o.progress = false;
     const SweepSummary s = RunSweep(spec, ExpandSweep(spec), o);
     study.runs += static_cast<int>(s.rows.size());
     study.failures += s.failures;

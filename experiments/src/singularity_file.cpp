@@ -8,6 +8,7 @@
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/runner.hpp"
+#include "text_format.hpp"
 
 #ifndef PASSIVEARM_PYTHON_DIR
 #define PASSIVEARM_PYTHON_DIR ""
@@ -62,7 +63,8 @@ void WriteSingularityMap(const std::string& path, const SingularityMap& map,
   file.Commit();
 }
 
-int RunSingularityCommand(const SingularityCommand& cmd) {
+int RunSingularityCommand(const SingularityCommand& cmd, std::ostream& report,
+                          std::ostream& problems) {
   ExperimentConfig config;
   SourceMap source("(paper's arm)");
   if (!cmd.config.empty()) {
@@ -93,16 +95,16 @@ int RunSingularityCommand(const SingularityCommand& cmd) {
   const Vector rest = InitialJointAngles(config, model, source);
   const SingularityMap map = ComputeSingularityMap(model, *coords, rest, o);
   WriteSingularityMap(cmd.output, map, EmitExperiment(config), cmd.overwrite);
-  std::printf("singularity maps (%zu choices of controlled coordinates) -> %s\n",
-              map.choices.size(), cmd.output.c_str());
+  report << Format("singularity maps (%zu choices of controlled coordinates) -> %s\n",
+                   map.choices.size(), cmd.output.c_str());
   if (cmd.plot) {
     const std::string png = (fs::path(cmd.output).replace_extension(".png")).string();
     const std::string script = std::string(PASSIVEARM_PYTHON_DIR) + "/plot_singularity.py";
     const std::string run = "/usr/bin/python3 '" + script + "' '" + cmd.output + "' '" + png + "'";
     if (fs::exists(script) && std::system(run.c_str()) == 0) {
-      std::printf("plot -> %s\n", png.c_str());
+      report << Format("plot -> %s\n", png.c_str());
     } else {
-      std::fprintf(stderr, "passivearm: the plot was not made (%s)\n", run.c_str());
+      problems << Format("passivearm: the plot was not made (%s)\n", run.c_str());
     }
   }
   return 0;

@@ -27,6 +27,7 @@
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/model/random.hpp"
 #include "sha256.hpp"
+#include "text_format.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -214,32 +215,6 @@ void WriteFinished(Finished& f) {
   }
   f.rec = Recording{};
 }
-
-class Progress {
- public:
-  Progress(std::string name, size_t total, bool show)
-      : name_(std::move(name)),
-        total_(total),
-        show_(show && isatty(fileno(stderr))),
-        start_(Clock::now()) {}
-  void Update(size_t done, int failures) {
-    if (!show_) return;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-    const double eta = done ? elapsed * (total_ - done) / done : NAN;
-    const int width = 30, filled = total_ ? static_cast<int>(width * done / total_) : width;
-    std::fprintf(stderr, "\r  %s [%.*s%*s] %zu/%zu runs, %d failed, ETA %.0f s   ", name_.c_str(),
-                 filled, "##############################", width - filled, "", done, total_,
-                 failures, eta);
-    if (done == total_) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  }
-
- private:
-  std::string name_;
-  size_t total_;
-  bool show_;
-  Clock::time_point start_;
-};
 
 SweepSummary EmptySummary(const SweepSpec& spec, size_t runs) {
   SweepSummary summary;
@@ -490,7 +465,6 @@ SweepSummary RunSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
     });
   }
   // This thread writes every file: the serial HDF5 library is not thread-safe.
-  Progress progress(spec.name, runs.size(), options.progress);
   size_t done = 0;
   while (true) {
     std::unique_lock<std::mutex> lock(mutex);
@@ -504,7 +478,8 @@ SweepSummary RunSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
     summary.failures += f.row.status != "ok";
     summary.skipped += f.row.skipped;
     summary.rows[f.slot] = std::move(f.row);
-    progress.Update(++done, summary.failures);
+    ++done;
+    if (options.progress) options.progress(done, runs.size(), summary.failures);
   }
   for (std::thread& t : workers) t.join();
   summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -711,7 +686,6 @@ SweepSummary RunSweepMpi(const SweepSpec& spec, const std::vector<SweepRun>& run
   // Rank 0 hands out run indices in order and collects the rows.
   SweepSummary summary = EmptySummary(spec, runs.size());
   const auto start = Clock::now();
-  Progress progress(spec.name, runs.size(), options.progress);
   long next = 0;
   size_t done = 0;
   int stopped = 0;
@@ -730,7 +704,8 @@ SweepSummary RunSweepMpi(const SweepSpec& spec, const std::vector<SweepRun>& run
       summary.failures += row.status != "ok";
       summary.skipped += row.skipped;
       summary.rows[slot] = std::move(row);
-      progress.Update(++done, summary.failures);
+      ++done;
+      if (options.progress) options.progress(done, runs.size(), summary.failures);
     }
     if (next < static_cast<long>(runs.size())) {
       MPI_Send(&next, 1, MPI_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
@@ -752,7 +727,7 @@ SweepSummary RunSweepMpi(const SweepSpec& spec, const std::vector<SweepRun>& run
 #endif
 }
 
-int RunSweepCommand(const SweepCommand& cmd) {
+int RunSweepCommand(const SweepCommand& cmd, std::ostream& report) {
   if (!cmd.mpi && LauncherRanks() >= 2) {
     // Every rank would run the whole sweep into the same folder.
     throw InvalidInput("mpirun",
@@ -764,15 +739,16 @@ int RunSweepCommand(const SweepCommand& cmd) {
   SweepOptions o;
   o.jobs = cmd.jobs;
   o.output_dir = cmd.output.empty() ? "out/" + spec.name : cmd.output;
+  o.progress = cmd.progress;
   o.Validate();
   const SweepSummary s = cmd.mpi ? RunSweepMpi(spec, runs, o) : RunSweep(spec, runs, o);
   if (s.rows.empty() && cmd.mpi) return 0;  // a worker rank
-  std::printf("sweep %s: %zu runs (%d resumed), %d failed, %.2f s -> %s/summary.csv\n",
-              spec.name.c_str(), s.rows.size(), s.skipped, s.failures, s.wall_seconds,
-              o.output_dir.c_str());
+  report << Format("sweep %s: %zu runs (%d resumed), %d failed, %.2f s -> %s/summary.csv\n",
+                   spec.name.c_str(), s.rows.size(), s.skipped, s.failures, s.wall_seconds,
+                   o.output_dir.c_str());
   for (const SweepRowResult& r : s.rows) {
     if (r.status != "ok")
-      std::printf("  %s: %s %s\n", r.run.name.c_str(), r.status.c_str(), r.message.c_str());
+      report << Format("  %s: %s %s\n", r.run.name.c_str(), r.status.c_str(), r.message.c_str());
   }
   return s.failures ? 1 : 0;
 }

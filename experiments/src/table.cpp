@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "passivearm/model/error.hpp"
+#include "text_format.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -290,7 +291,7 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
   return os.str();
 }
 
-int RunTableCommand(const TableCommand& cmd) {
+int RunTableCommand(const TableCommand& cmd, std::ostream& report) {
   if (cmd.inputs.empty()) throw InvalidInput("RESULTS", "expected at least one summary, got none");
   std::vector<SummaryCsv> s;
   for (const auto& in : cmd.inputs) s.push_back(ReadSummaryCsv(in));
@@ -300,10 +301,10 @@ int RunTableCommand(const TableCommand& cmd) {
   o.format = cmd.format;
   const std::string table = RobustnessTable(s, o);
   if (cmd.output.empty()) {
-    std::printf("%s", table.c_str());
+    report << Format("%s", table.c_str());
   } else {
     std::ofstream(cmd.output) << table;
-    std::printf("table -> %s\n", cmd.output.c_str());
+    report << Format("table -> %s\n", cmd.output.c_str());
   }
   return 0;
 }

@@ -123,7 +123,6 @@ TEST(Sweep, ParallelEqualsSerialAndResumeSkipsCurrentFiles) {
   SweepOptions serial, parallel;
   serial.jobs = 1;
   serial.output_dir = (dir / "serial").string();
-  serial.progress = false;
   parallel = serial;
   parallel.jobs = 2;
   parallel.output_dir = (dir / "parallel").string();
@@ -161,7 +160,6 @@ axes:
 )"));
   SweepOptions o;
   o.output_dir = (dir / "out").string();
-  o.progress = false;
   const SweepSummary s = RunSweep(spec, ExpandSweep(spec), o);
   ASSERT_EQ(s.rows.size(), 3u);
   EXPECT_EQ(s.failures, 1);

@@ -86,13 +86,14 @@ struct ImportCommand {
   std::string output;  // default: the first file with .h5
   bool overwrite = false;
 };
-int RunImportCommand(const ImportCommand& command);  // 0, or throws InvalidInput (exit 2)
+// The commands report to `out`. 0, or throws InvalidInput (exit 2).
+int RunImportCommand(const ImportCommand& command, std::ostream& out);
 
 struct ExportCommand {
   std::string log, map, output;
   int digits = 9;
   bool overwrite = false;
 };
-int RunExportCommand(const ExportCommand& command);
+int RunExportCommand(const ExportCommand& command, std::ostream& out);
 
 }  // namespace passivearm::experiments

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,6 @@ std::string ModelFileText(const RobotConfig& robot, const std::string& header);
 // --overwrite (checked before any work), or rod-set parameters the data cannot separate (the
 // report says which combinations can be identified and asks for --fix or --prior). With `base`,
 // entries the data cannot separate keep the starting model's values, said so in the model file.
-int RunFitCommand(const FitCommand& command);
+int RunFitCommand(const FitCommand& command, std::ostream& out, std::ostream& err);
 
 }  // namespace passivearm::experiments

@@ -2,6 +2,7 @@
 // reported values beside the simulated ones.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ std::string DefaultConfigsDir();
 
 // Runs everything and writes <output_dir>/report.md; returns the exit status (0, or 1 if a run
 // failed). Bad input throws.
-int Reproduce(const ReproduceOptions& options);
+// Reports progress and results to `out`, problems (plots not made) to `err`.
+int Reproduce(const ReproduceOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace passivearm::experiments

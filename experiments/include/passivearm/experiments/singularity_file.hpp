@@ -2,6 +2,7 @@
 // "passivearm-singularity/1" (layout in docs/results.md).
 #pragma once
 
+#include <ostream>
 #include <string>
 
 #include "passivearm/control/singularity_map.hpp"
@@ -18,7 +19,7 @@ struct SingularityCommand {
 };
 
 // Computes and writes the maps; returns 0. Bad input throws.
-int RunSingularityCommand(const SingularityCommand& command);
+int RunSingularityCommand(const SingularityCommand& command, std::ostream& out, std::ostream& err);
 
 void WriteSingularityMap(const std::string& path, const SingularityMap& map,
                          const std::string& config, bool overwrite);

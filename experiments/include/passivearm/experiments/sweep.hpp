@@ -24,6 +24,7 @@
 
 #include <functional>
 #include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -93,7 +94,9 @@ struct SweepRowResult {
 struct SweepOptions {
   int jobs = 0;  // worker threads (0: all cores)
   std::string output_dir = "out/sweep";
-  bool progress = true;  // a progress bar on stderr (when it is a terminal)
+  // Called after each finished run with (done, total, failures) on the writing thread (rank 0
+  // under MPI); empty: nothing.
+  std::function<void(size_t, size_t, int)> progress;
   void Validate() const;
 };
 
@@ -129,7 +132,8 @@ struct SweepCommand {
   int jobs = 0;
   std::string output;  // default out/<sweep name>
   bool mpi = false;    // set by main when started under mpirun with more than one rank
+  std::function<void(size_t, size_t, int)> progress;  // SweepOptions::progress
 };
-int RunSweepCommand(const SweepCommand& command);
+int RunSweepCommand(const SweepCommand& command, std::ostream& out);
 
 }  // namespace passivearm::experiments

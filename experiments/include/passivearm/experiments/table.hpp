@@ -9,6 +9,7 @@
 #pragma once
 
 #include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,6 @@ struct TableCommand {
   std::string format = "md";
   std::string output;  // file (default: standard output)
 };
-int RunTableCommand(const TableCommand& command);
+int RunTableCommand(const TableCommand& command, std::ostream& out);
 
 }  // namespace passivearm::experiments
