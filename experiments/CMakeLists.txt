@@ -3,15 +3,15 @@
 add_library(passivearm_experiments
   src/adaptive_study.cpp
   src/io/config_yaml.cpp
-  src/csv_log.cpp
+  src/io/csv_log.cpp
   src/experiment.cpp
   src/fit_command.cpp
-  src/h5_writer.cpp
+  src/io/h5_writer.cpp
   src/log_conversion.cpp
   src/metrics.cpp
   src/prediction.cpp
   src/reproduce.cpp
-  src/result_file.cpp
+  src/io/result_file.cpp
   src/robustness_study.cpp
   src/runner.cpp
   src/sha256.cpp

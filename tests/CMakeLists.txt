@@ -27,8 +27,8 @@ passivearm_test(core_sim_tests
 # serial_vector_ops.hpp is private to sim.
 target_include_directories(core_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/sim/src)
 passivearm_test(experiments_tests
-  SOURCES experiments/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
-          experiments/csv_log_test.cpp experiments/sweep_test.cpp
+  SOURCES experiments/io/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
+          experiments/io/csv_log_test.cpp experiments/sweep_test.cpp
           experiments/metrics_test.cpp
   LIBS passivearm::experiments)
 target_compile_definitions(experiments_tests PRIVATE

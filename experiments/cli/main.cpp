@@ -1,7 +1,6 @@
 // passivearm: the command-line interface (CLI11 lives in this file only).
 //
 // Exit status: 0 success, 1 a run failed (its status is not "ok"), 2 bad input.
-#include <H5Cpp.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -11,9 +10,9 @@
 #include <functional>
 #include <iostream>
 
-#include "passivearm/experiments/csv_log.hpp"
 #include "passivearm/experiments/fit_command.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/csv_log.hpp"
 #include "passivearm/experiments/io/yaml_archive.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
@@ -259,9 +258,6 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "passivearm: failed: %s\n", e.what());
-    return 1;
-  } catch (const H5::Exception& e) {
-    std::fprintf(stderr, "passivearm: HDF5 failed: %s\n", e.getDetailMsg().c_str());
     return 1;
   }
   return 0;

@@ -6,8 +6,8 @@
 
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/metrics.hpp"
-#include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"
 
 namespace passivearm::experiments {

@@ -9,10 +9,11 @@
 #include <optional>
 #include <sstream>
 
-#include "h5_writer.hpp"
+#include "io/h5_writer.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/io_error.hpp"
+#include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
-#include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/identification/equation_error.hpp"
 #include "passivearm/identification/output_error.hpp"
@@ -90,80 +91,87 @@ struct FitSetup {
 void WriteFit(const std::string& path, const FitResult& r, const std::string& set_name,
               const std::vector<std::string>& logs, const std::optional<Validation>& validation,
               const FitSetup& setup, bool overwrite) {
-  h5::AtomicFile file(path, overwrite);
-  H5::Group root = file.Root();
-  h5::StringAttribute(root, "row_method", identification::ToString(setup.rows));
-  h5::StringListAttribute(root, "torque_timing", setup.torque_timing);
-  h5::StringListAttribute(root, "from_model", setup.from_model);
-  h5::StringAttribute(root, "schema", "passivearm-fit/1");
-  h5::StringAttribute(root, "version", Version());
-  h5::StringAttribute(root, "status", identification::ToString(r.status));
-  h5::StringAttribute(root, "message", r.message);
-  h5::StringAttribute(root, "parametrization", set_name);
-  h5::StringAttribute(root, "method", r.method);
-  h5::StringAttribute(root, "solver_message", r.solver_message);
-  h5::IntAttribute(root, "rows", r.rows);
-  h5::IntAttribute(root, "samples", r.samples);
-  h5::IntAttribute(root, "rows_rejected", r.rejected);
-  h5::StringAttribute(root, "report", r.Report());
-  h5::StringListAttribute(root, "logs", logs);
-  h5::StringListAttribute(root, "names", r.names);
-  H5::Group g = file.MakeGroup("/estimates");
-  h5::WriteDoubles(g, "value", r.estimate.data(), r.estimate.size(), 0, "SI, per name");
-  h5::WriteDoubles(g, "std", r.stddev.data(), r.stddev.size(), 0, "SI, per name");
-  const RowMatrix cov = r.covariance, corr = r.correlation;
-  h5::WriteMatrix(g, "covariance", cov.data(), cov.rows(), cov.cols(), "SI");
-  h5::WriteMatrix(g, "correlation", corr.data(), corr.rows(), corr.cols(), "1");
-  H5::Group id = file.MakeGroup("/identifiability");
-  h5::IntAttribute(id, "rank", r.identifiability.rank);
-  h5::NumberAttribute(id, "condition_number", r.identifiability.condition_number);
-  std::vector<std::string> combos;
-  for (const auto& c : r.identifiability.base) combos.push_back(c.ToString());
-  h5::StringListAttribute(id, "combinations", combos);
-  h5::WriteDoubles(id, "combination_value", r.combination_value.data(), r.combination_value.size(),
-                   0, "SI");
-  h5::WriteDoubles(id, "combination_std", r.combination_std.data(), r.combination_std.size(), 0,
-                   "SI");
-  const RowMatrix ns = r.identifiability.null_space;
-  h5::WriteMatrix(id, "null_space", ns.data(), ns.rows(), ns.cols(), "1 (rows: names)");
-  H5::Group res = file.MakeGroup("/residuals");
-  h5::WriteDoubles(res, "weighted", r.residuals.data(), r.residuals.size(), 0, "1");
-  for (const auto& [k, v] : r.residual_rms) h5::NumberAttribute(res, "rms_" + k, v);
-  h5::NumberAttribute(res, "variance_inflation", r.inflation);
-  H5::Group cg = file.MakeGroup("/corrections");
-  h5::NumberAttribute(cg, "delay", r.corrections.delay);
-  const Eigen::VectorXd offsets = r.corrections.encoder_offset.size()
-                                      ? r.corrections.encoder_offset
-                                      : Eigen::VectorXd::Zero(r.torque_offset.size());
-  h5::WriteDoubles(cg, "encoder_offset", offsets.data(), offsets.size(), 0, "rad, per joint");
-  h5::WriteDoubles(cg, "torque_offset", r.torque_offset.data(), r.torque_offset.size(), 0,
-                   "N m, per joint");
-  h5::StringListAttribute(cg, "estimated", r.estimated.names);
-  h5::WriteDoubles(cg, "estimated_value", r.estimated.value.data(), r.estimated.value.size(), 0,
-                   "s or rad, per estimated name");
-  h5::WriteDoubles(cg, "estimated_std", r.estimated.stddev.data(), r.estimated.stddev.size(), 0,
-                   "s or rad, per estimated name");
-  if (validation) {
-    H5::Group vg = file.MakeGroup("/validation");
-    h5::StringListAttribute(vg, "logs", validation->logs);
-    h5::StringListAttribute(vg, "joints", validation->fitted.joints);
-    h5::IntAttribute(vg, "samples", validation->fitted.samples);
-    const Eigen::VectorXi& rows = validation->fitted.count;
-    h5::Write(vg, "rows", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE, rows.data(),
-              rows.size(), 0, "rows per joint");
-    const auto& f = validation->fitted;
-    const auto& s = validation->start;
-    h5::WriteDoubles(vg, "rms_fitted", f.rms.data(), f.rms.size(), 0, "N m, per joint");
-    h5::WriteDoubles(vg, "nrms_fitted", f.nrms.data(), f.nrms.size(), 0, "1, per joint");
-    h5::WriteDoubles(vg, "rms_start", s.rms.data(), s.rms.size(), 0, "N m, per joint");
-    h5::WriteDoubles(vg, "nrms_start", s.nrms.data(), s.nrms.size(), 0, "1, per joint");
-    h5::WriteDoubles(vg, "raw_rms_fitted", f.raw_rms.data(), f.raw_rms.size(), 0, "N m, per joint");
-    h5::WriteDoubles(vg, "raw_nrms_fitted", f.raw_nrms.data(), f.raw_nrms.size(), 0,
-                     "1, per joint");
-    h5::WriteDoubles(vg, "raw_rms_start", s.raw_rms.data(), s.raw_rms.size(), 0, "N m, per joint");
-    h5::WriteDoubles(vg, "raw_nrms_start", s.raw_nrms.data(), s.raw_nrms.size(), 0, "1, per joint");
+  try {
+    h5::AtomicFile file(path, overwrite);
+    H5::Group root = file.Root();
+    h5::StringAttribute(root, "row_method", identification::ToString(setup.rows));
+    h5::StringListAttribute(root, "torque_timing", setup.torque_timing);
+    h5::StringListAttribute(root, "from_model", setup.from_model);
+    h5::StringAttribute(root, "schema", "passivearm-fit/1");
+    h5::StringAttribute(root, "version", Version());
+    h5::StringAttribute(root, "status", identification::ToString(r.status));
+    h5::StringAttribute(root, "message", r.message);
+    h5::StringAttribute(root, "parametrization", set_name);
+    h5::StringAttribute(root, "method", r.method);
+    h5::StringAttribute(root, "solver_message", r.solver_message);
+    h5::IntAttribute(root, "rows", r.rows);
+    h5::IntAttribute(root, "samples", r.samples);
+    h5::IntAttribute(root, "rows_rejected", r.rejected);
+    h5::StringAttribute(root, "report", r.Report());
+    h5::StringListAttribute(root, "logs", logs);
+    h5::StringListAttribute(root, "names", r.names);
+    H5::Group g = file.MakeGroup("/estimates");
+    h5::WriteDoubles(g, "value", r.estimate.data(), r.estimate.size(), 0, "SI, per name");
+    h5::WriteDoubles(g, "std", r.stddev.data(), r.stddev.size(), 0, "SI, per name");
+    const RowMatrix cov = r.covariance, corr = r.correlation;
+    h5::WriteMatrix(g, "covariance", cov.data(), cov.rows(), cov.cols(), "SI");
+    h5::WriteMatrix(g, "correlation", corr.data(), corr.rows(), corr.cols(), "1");
+    H5::Group id = file.MakeGroup("/identifiability");
+    h5::IntAttribute(id, "rank", r.identifiability.rank);
+    h5::NumberAttribute(id, "condition_number", r.identifiability.condition_number);
+    std::vector<std::string> combos;
+    for (const auto& c : r.identifiability.base) combos.push_back(c.ToString());
+    h5::StringListAttribute(id, "combinations", combos);
+    h5::WriteDoubles(id, "combination_value", r.combination_value.data(),
+                     r.combination_value.size(), 0, "SI");
+    h5::WriteDoubles(id, "combination_std", r.combination_std.data(), r.combination_std.size(), 0,
+                     "SI");
+    const RowMatrix ns = r.identifiability.null_space;
+    h5::WriteMatrix(id, "null_space", ns.data(), ns.rows(), ns.cols(), "1 (rows: names)");
+    H5::Group res = file.MakeGroup("/residuals");
+    h5::WriteDoubles(res, "weighted", r.residuals.data(), r.residuals.size(), 0, "1");
+    for (const auto& [k, v] : r.residual_rms) h5::NumberAttribute(res, "rms_" + k, v);
+    h5::NumberAttribute(res, "variance_inflation", r.inflation);
+    H5::Group cg = file.MakeGroup("/corrections");
+    h5::NumberAttribute(cg, "delay", r.corrections.delay);
+    const Eigen::VectorXd offsets = r.corrections.encoder_offset.size()
+                                        ? r.corrections.encoder_offset
+                                        : Eigen::VectorXd::Zero(r.torque_offset.size());
+    h5::WriteDoubles(cg, "encoder_offset", offsets.data(), offsets.size(), 0, "rad, per joint");
+    h5::WriteDoubles(cg, "torque_offset", r.torque_offset.data(), r.torque_offset.size(), 0,
+                     "N m, per joint");
+    h5::StringListAttribute(cg, "estimated", r.estimated.names);
+    h5::WriteDoubles(cg, "estimated_value", r.estimated.value.data(), r.estimated.value.size(), 0,
+                     "s or rad, per estimated name");
+    h5::WriteDoubles(cg, "estimated_std", r.estimated.stddev.data(), r.estimated.stddev.size(), 0,
+                     "s or rad, per estimated name");
+    if (validation) {
+      H5::Group vg = file.MakeGroup("/validation");
+      h5::StringListAttribute(vg, "logs", validation->logs);
+      h5::StringListAttribute(vg, "joints", validation->fitted.joints);
+      h5::IntAttribute(vg, "samples", validation->fitted.samples);
+      const Eigen::VectorXi& rows = validation->fitted.count;
+      h5::Write(vg, "rows", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE, rows.data(),
+                rows.size(), 0, "rows per joint");
+      const auto& f = validation->fitted;
+      const auto& s = validation->start;
+      h5::WriteDoubles(vg, "rms_fitted", f.rms.data(), f.rms.size(), 0, "N m, per joint");
+      h5::WriteDoubles(vg, "nrms_fitted", f.nrms.data(), f.nrms.size(), 0, "1, per joint");
+      h5::WriteDoubles(vg, "rms_start", s.rms.data(), s.rms.size(), 0, "N m, per joint");
+      h5::WriteDoubles(vg, "nrms_start", s.nrms.data(), s.nrms.size(), 0, "1, per joint");
+      h5::WriteDoubles(vg, "raw_rms_fitted", f.raw_rms.data(), f.raw_rms.size(), 0,
+                       "N m, per joint");
+      h5::WriteDoubles(vg, "raw_nrms_fitted", f.raw_nrms.data(), f.raw_nrms.size(), 0,
+                       "1, per joint");
+      h5::WriteDoubles(vg, "raw_rms_start", s.raw_rms.data(), s.raw_rms.size(), 0,
+                       "N m, per joint");
+      h5::WriteDoubles(vg, "raw_nrms_start", s.raw_nrms.data(), s.raw_nrms.size(), 0,
+                       "1, per joint");
+    }
+    file.Commit();
+  } catch (const H5::Exception& e) {
+    throw IoError(std::string(path) + ": HDF5 failed: " + e.getDetailMsg());
   }
-  file.Commit();
 }
 
 }  // namespace

@@ -5,8 +5,8 @@
 
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/prediction.hpp"
-#include "passivearm/experiments/result_file.hpp"
 
 #ifndef PASSIVEARM_VERSION
 #define PASSIVEARM_VERSION "0.0.0"

@@ -4,9 +4,10 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "h5_writer.hpp"
+#include "io/h5_writer.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "text_format.hpp"
 
@@ -20,47 +21,51 @@ namespace fs = std::filesystem;
 
 void WriteSingularityMap(const std::string& path, const SingularityMap& map,
                          const std::string& config, bool overwrite) {
-  h5::AtomicFile file(path, overwrite);
-  H5::Group root = file.Root();
-  h5::StringAttribute(root, "schema", "passivearm-singularity/1");
-  h5::StringAttribute(root, "config", config);
-  h5::StringAttribute(root, "version", Version());
-  h5::StringListAttribute(root, "coordinates", map.coordinates);
-  std::vector<std::string> names;
-  for (const auto& c : map.choices) names.push_back(c.name);
-  h5::StringListAttribute(root, "choices", names);
-  H5::Group js = file.MakeGroup("/joint_space");
-  h5::WriteDoubles(js, "axis_a", map.axis_a.data(), map.axis_a.size(), 0, "rad");
-  h5::WriteDoubles(js, "axis_b", map.axis_b.data(), map.axis_b.size(), 0, "rad");
-  for (const auto& c : map.choices) {
-    H5::Group g = file.MakeGroup("/joint_space/" + c.name);
-    h5::StringListAttribute(g, "controlled", c.controlled);
-    // Row-major copies: rows follow axis_a, columns axis_b.
-    const RowMatrix det = c.det_joint, measure = c.measure_joint, det_j = c.det_j_joint;
-    h5::WriteDoubles(g, "det_m2h1", det.data(), det.rows(), det.cols(),
-                     "SI (kg m for the paper's arm)");
-    h5::WriteDoubles(g, "measure", measure.data(), measure.rows(), measure.cols(), "1");
-    h5::WriteDoubles(g, "det_j", det_j.data(), det_j.rows(), det_j.cols(),
-                     "SI (m^2 for the paper's arm)");
-  }
-  if (map.axis_x.size()) {
-    H5::Group ws = file.MakeGroup("/workspace");
-    h5::WriteDoubles(ws, "axis_x", map.axis_x.data(), map.axis_x.size(), 0, "m");
-    h5::WriteDoubles(ws, "axis_y", map.axis_y.data(), map.axis_y.size(), 0, "m");
-    const char* elbows[2] = {"elbow_positive", "elbow_negative"};
-    for (int e = 0; e < 2; ++e) {
-      file.MakeGroup(std::string("/workspace/") + elbows[e]);
-      for (const auto& c : map.choices) {
-        H5::Group g = file.MakeGroup(std::string("/workspace/") + elbows[e] + "/" + c.name);
-        const RowMatrix det = c.det_workspace[e], measure = c.measure_workspace[e],
-                        det_j = c.det_j_workspace[e];
-        h5::WriteDoubles(g, "det_m2h1", det.data(), det.rows(), det.cols(), "SI");
-        h5::WriteDoubles(g, "measure", measure.data(), measure.rows(), measure.cols(), "1");
-        h5::WriteDoubles(g, "det_j", det_j.data(), det_j.rows(), det_j.cols(), "SI");
+  try {
+    h5::AtomicFile file(path, overwrite);
+    H5::Group root = file.Root();
+    h5::StringAttribute(root, "schema", "passivearm-singularity/1");
+    h5::StringAttribute(root, "config", config);
+    h5::StringAttribute(root, "version", Version());
+    h5::StringListAttribute(root, "coordinates", map.coordinates);
+    std::vector<std::string> names;
+    for (const auto& c : map.choices) names.push_back(c.name);
+    h5::StringListAttribute(root, "choices", names);
+    H5::Group js = file.MakeGroup("/joint_space");
+    h5::WriteDoubles(js, "axis_a", map.axis_a.data(), map.axis_a.size(), 0, "rad");
+    h5::WriteDoubles(js, "axis_b", map.axis_b.data(), map.axis_b.size(), 0, "rad");
+    for (const auto& c : map.choices) {
+      H5::Group g = file.MakeGroup("/joint_space/" + c.name);
+      h5::StringListAttribute(g, "controlled", c.controlled);
+      // Row-major copies: rows follow axis_a, columns axis_b.
+      const RowMatrix det = c.det_joint, measure = c.measure_joint, det_j = c.det_j_joint;
+      h5::WriteDoubles(g, "det_m2h1", det.data(), det.rows(), det.cols(),
+                       "SI (kg m for the paper's arm)");
+      h5::WriteDoubles(g, "measure", measure.data(), measure.rows(), measure.cols(), "1");
+      h5::WriteDoubles(g, "det_j", det_j.data(), det_j.rows(), det_j.cols(),
+                       "SI (m^2 for the paper's arm)");
+    }
+    if (map.axis_x.size()) {
+      H5::Group ws = file.MakeGroup("/workspace");
+      h5::WriteDoubles(ws, "axis_x", map.axis_x.data(), map.axis_x.size(), 0, "m");
+      h5::WriteDoubles(ws, "axis_y", map.axis_y.data(), map.axis_y.size(), 0, "m");
+      const char* elbows[2] = {"elbow_positive", "elbow_negative"};
+      for (int e = 0; e < 2; ++e) {
+        file.MakeGroup(std::string("/workspace/") + elbows[e]);
+        for (const auto& c : map.choices) {
+          H5::Group g = file.MakeGroup(std::string("/workspace/") + elbows[e] + "/" + c.name);
+          const RowMatrix det = c.det_workspace[e], measure = c.measure_workspace[e],
+                          det_j = c.det_j_workspace[e];
+          h5::WriteDoubles(g, "det_m2h1", det.data(), det.rows(), det.cols(), "SI");
+          h5::WriteDoubles(g, "measure", measure.data(), measure.rows(), measure.cols(), "1");
+          h5::WriteDoubles(g, "det_j", det_j.data(), det_j.rows(), det_j.cols(), "SI");
+        }
       }
     }
+    file.Commit();
+  } catch (const H5::Exception& e) {
+    throw IoError(std::string(path) + ": HDF5 failed: " + e.getDetailMsg());
   }
-  file.Commit();
 }
 
 int RunSingularityCommand(const SingularityCommand& cmd, std::ostream& report,

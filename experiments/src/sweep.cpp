@@ -19,11 +19,12 @@
 #include <sstream>
 #include <thread>
 
-#include "h5_writer.hpp"
+#include "io/h5_writer.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/io_error.hpp"
+#include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/io/yaml_archive.hpp"
-#include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/model/random.hpp"
 #include "sha256.hpp"
@@ -101,6 +102,16 @@ void SetPath(YAML::Node root, const std::string& path, const YAML::Node& value) 
     }
   }
 }
+
+// A value as YAML text and back: the spec keeps YAML out of its public header.
+std::string ToText(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << n;
+  return e.c_str();
+}
+
+YAML::Node FromText(const std::string& text) { return YAML::Load(text); }
 
 std::string Scalar(const YAML::Node& n) {
   if (n.IsNull()) return "none";
@@ -263,7 +274,7 @@ SweepSpec LoadSweepFile(const std::string& path) {
   const fs::path base_path = fs::path(path).parent_path() / base;
   if (!fs::exists(base_path))
     m.Fail("base", "expected an experiment config, got no such file: " + base_path.string());
-  spec.base = LoadYamlFile(base_path.string());
+  spec.base = ToText(LoadYamlFile(base_path.string()));
   spec.base_dir = base_path.parent_path().string();
   LoadExperimentFile(base_path.string());  // the base itself must be valid
   spec.samples = m.GetInt("samples", 1);
@@ -288,7 +299,7 @@ SweepSpec LoadSweepFile(const std::string& path) {
           a.Fail("labels", "expected one label per value (" + std::to_string(v.size()) + ")");
         for (size_t i = 0; i < v.size(); ++i) {
           axis.labels.push_back(labels.empty() ? Scalar(v[i]) : labels[i]);
-          axis.options.push_back({{axis.key, v[i]}});
+          axis.options.push_back({{axis.key, ToText(v[i])}});
         }
       } else {
         axis.random = true;
@@ -296,7 +307,7 @@ SweepSpec LoadSweepFile(const std::string& path) {
           axis.distribution = "choice";
           const YAML::Node v = a.Node("choice");
           if (!v.IsSequence() || v.size() == 0) a.Fail("choice", "expected a non-empty list");
-          for (size_t i = 0; i < v.size(); ++i) axis.choices.push_back(v[i]);
+          for (size_t i = 0; i < v.size(); ++i) axis.choices.push_back(ToText(v[i]));
         } else {
           axis.distribution = a.Has("uniform") ? "uniform" : "normal";
           const std::vector<double> p = a.GetDoubles(axis.distribution, {});
@@ -313,14 +324,14 @@ SweepSpec LoadSweepFile(const std::string& path) {
       axis.name = a.RequireString("name");
       for (YamlMap& o : a.GetMapList("options")) {
         axis.labels.push_back(o.RequireString("label"));
-        std::vector<std::pair<std::string, YAML::Node>> sets;
+        std::vector<std::pair<std::string, std::string>> sets;
         const YAML::Node set = o.Node("set");
         if (set.IsDefined() && !set.IsNull()) {
           if (!set.IsMap()) o.Fail("set", "expected a map of key: value");
           for (auto it = set.begin(); it != set.end(); ++it) {
             const std::string key = it->first.as<std::string>();
             ParsePath(key, source, o.PathOf("set") + "." + key);
-            sets.push_back({key, it->second});
+            sets.push_back({key, ToText(it->second)});
           }
         }
         o.Finish();
@@ -362,8 +373,9 @@ std::vector<SweepRun> ExpandSweep(const SweepSpec& spec) {
   }
   const size_t total = points * spec.samples;
   const int width = static_cast<int>(std::to_string(std::max<size_t>(1, total - 1)).size());
+  const YAML::Node base = FromText(spec.base);
   const std::uint64_t base_seed =
-      spec.base["seed"] ? spec.base["seed"].as<std::uint64_t>() : std::uint64_t{1};
+      base["seed"] ? base["seed"].as<std::uint64_t>() : std::uint64_t{1};
   std::vector<SweepRun> runs;
   for (size_t g = 0; g < points; ++g) {
     // Mixed-radix digits of g, the first grid axis slowest.
@@ -381,15 +393,16 @@ std::vector<SweepRun> ExpandSweep(const SweepSpec& spec) {
       char idx[32];
       std::snprintf(idx, sizeof(idx), "%0*d", width, run.index);
       run.name = spec.name + "_" + idx;
-      YAML::Node cfg = YAML::Clone(spec.base);
+      YAML::Node cfg = YAML::Clone(base);
       Random rng(spec.seed ^ (0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(run.index) + 1)));
       for (size_t a = 0; a < spec.axes.size(); ++a) {
         const SweepAxis& axis = spec.axes[a];
         if (!axis.random) {
-          for (const auto& [key, value] : axis.options[choice[a]]) SetPath(cfg, key, value);
+          for (const auto& [key, value] : axis.options[choice[a]])
+            SetPath(cfg, key, FromText(value));
           run.labels.push_back(axis.labels[choice[a]]);
           run.values.push_back(axis.options[choice[a]].size() == 1
-                                   ? NumberOf(axis.options[choice[a]][0].second)
+                                   ? NumberOf(FromText(axis.options[choice[a]][0].second))
                                    : static_cast<double>(choice[a]));
           continue;
         }
@@ -397,7 +410,7 @@ std::vector<SweepRun> ExpandSweep(const SweepSpec& spec) {
         if (axis.distribution == "choice") {
           const size_t k = std::min(axis.choices.size() - 1,
                                     static_cast<size_t>(rng.Uniform() * axis.choices.size()));
-          v = axis.choices[k];
+          v = FromText(axis.choices[k]);
         } else {
           const double x = axis.distribution == "uniform" ? rng.Uniform(axis.a, axis.b)
                                                           : rng.Normal(axis.a, axis.b);
@@ -488,87 +501,91 @@ SweepSummary RunSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
 }
 
 void WriteSweepSummary(const std::string& dir, const SweepSummary& summary) {
-  // Columns: the union of every run's metrics and paper values, sorted.
-  std::set<std::string> metric_names, paper_names;
-  for (const SweepRowResult& r : summary.rows) {
-    for (const auto& [k, v] : r.metrics) metric_names.insert(k);
-    for (const auto& [k, v] : r.run.paper) paper_names.insert(k);
-  }
-  const fs::path csv_path = fs::path(dir) / "summary.csv";
-  {
-    std::ofstream os(csv_path.string() + ".tmp");
-    os << "index,name,status,message,sample,skipped,wall_seconds";
-    for (size_t a = 0; a < summary.axis_names.size(); ++a)
-      os << ","
-         << Csv((a < summary.axis_random.size() && summary.axis_random[a] ? "draw:" : "axis:") +
-                summary.axis_names[a]);
-    for (const auto& a : summary.axis_names) os << "," << Csv("value:" + a);
-    for (const auto& p : paper_names) os << "," << Csv("paper:" + p);
-    for (const auto& m : metric_names) os << "," << Csv(m);
-    os << "\n";
+  try {
+    // Columns: the union of every run's metrics and paper values, sorted.
+    std::set<std::string> metric_names, paper_names;
     for (const SweepRowResult& r : summary.rows) {
-      os << r.run.index << "," << r.run.name << "," << Csv(r.status) << "," << Csv(r.message) << ","
-         << r.run.sample << "," << (r.skipped ? 1 : 0) << "," << Number(r.wall_seconds);
+      for (const auto& [k, v] : r.metrics) metric_names.insert(k);
+      for (const auto& [k, v] : r.run.paper) paper_names.insert(k);
+    }
+    const fs::path csv_path = fs::path(dir) / "summary.csv";
+    {
+      std::ofstream os(csv_path.string() + ".tmp");
+      os << "index,name,status,message,sample,skipped,wall_seconds";
       for (size_t a = 0; a < summary.axis_names.size(); ++a)
-        os << "," << Csv(a < r.run.labels.size() ? r.run.labels[a] : "");
-      for (size_t a = 0; a < summary.axis_names.size(); ++a)
-        os << "," << (a < r.run.values.size() ? Number(r.run.values[a]) : "");
-      for (const auto& p : paper_names) {
-        auto it = r.run.paper.find(p);
-        os << "," << (it == r.run.paper.end() ? "" : Number(it->second));
-      }
-      for (const auto& m : metric_names) {
-        auto it = r.metrics.find(m);
-        os << "," << (it == r.metrics.end() ? "" : Number(it->second));
-      }
+        os << ","
+           << Csv((a < summary.axis_random.size() && summary.axis_random[a] ? "draw:" : "axis:") +
+                  summary.axis_names[a]);
+      for (const auto& a : summary.axis_names) os << "," << Csv("value:" + a);
+      for (const auto& p : paper_names) os << "," << Csv("paper:" + p);
+      for (const auto& m : metric_names) os << "," << Csv(m);
       os << "\n";
+      for (const SweepRowResult& r : summary.rows) {
+        os << r.run.index << "," << r.run.name << "," << Csv(r.status) << "," << Csv(r.message)
+           << "," << r.run.sample << "," << (r.skipped ? 1 : 0) << "," << Number(r.wall_seconds);
+        for (size_t a = 0; a < summary.axis_names.size(); ++a)
+          os << "," << Csv(a < r.run.labels.size() ? r.run.labels[a] : "");
+        for (size_t a = 0; a < summary.axis_names.size(); ++a)
+          os << "," << (a < r.run.values.size() ? Number(r.run.values[a]) : "");
+        for (const auto& p : paper_names) {
+          auto it = r.run.paper.find(p);
+          os << "," << (it == r.run.paper.end() ? "" : Number(it->second));
+        }
+        for (const auto& m : metric_names) {
+          auto it = r.metrics.find(m);
+          os << "," << (it == r.metrics.end() ? "" : Number(it->second));
+        }
+        os << "\n";
+      }
     }
-  }
-  fs::rename(csv_path.string() + ".tmp", csv_path);
-  h5::AtomicFile file((fs::path(dir) / "summary.h5").string(), /*overwrite=*/true);
-  H5::Group root = file.Root();
-  h5::StringAttribute(root, "schema", "passivearm-sweep/1");
-  h5::StringAttribute(root, "version", Version());
-  h5::StringListAttribute(root, "axes", summary.axis_names);
-  H5::Group g = file.MakeGroup("/runs");
-  const size_t N = summary.rows.size();
-  std::vector<std::string> names(N), status(N), message(N);
-  std::vector<double> index(N), wall(N);
-  for (size_t i = 0; i < N; ++i) {
-    names[i] = summary.rows[i].run.name;
-    status[i] = summary.rows[i].status;
-    message[i] = summary.rows[i].message;
-    index[i] = summary.rows[i].run.index;
-    wall[i] = summary.rows[i].wall_seconds;
-  }
-  h5::WriteDoubles(g, "index", index.data(), N, 0, "1");
-  h5::WriteStrings(g, "name", names, "");
-  h5::WriteStrings(g, "status", status, "");
-  h5::WriteStrings(g, "message", message, "");
-  h5::WriteDoubles(g, "wall_seconds", wall.data(), N, 0, "s");
-  H5::Group axes = file.MakeGroup("/axes");
-  for (size_t a = 0; a < summary.axis_names.size(); ++a) {
-    std::vector<std::string> labels(N);
-    std::vector<double> values(N);
+    fs::rename(csv_path.string() + ".tmp", csv_path);
+    h5::AtomicFile file((fs::path(dir) / "summary.h5").string(), /*overwrite=*/true);
+    H5::Group root = file.Root();
+    h5::StringAttribute(root, "schema", "passivearm-sweep/1");
+    h5::StringAttribute(root, "version", Version());
+    h5::StringListAttribute(root, "axes", summary.axis_names);
+    H5::Group g = file.MakeGroup("/runs");
+    const size_t N = summary.rows.size();
+    std::vector<std::string> names(N), status(N), message(N);
+    std::vector<double> index(N), wall(N);
     for (size_t i = 0; i < N; ++i) {
-      labels[i] = a < summary.rows[i].run.labels.size() ? summary.rows[i].run.labels[a] : "";
-      values[i] = a < summary.rows[i].run.values.size() ? summary.rows[i].run.values[a] : NAN;
+      names[i] = summary.rows[i].run.name;
+      status[i] = summary.rows[i].status;
+      message[i] = summary.rows[i].message;
+      index[i] = summary.rows[i].run.index;
+      wall[i] = summary.rows[i].wall_seconds;
     }
-    H5::Group ag = file.MakeGroup("/axes/" + std::to_string(a));
-    h5::StringAttribute(ag, "name", summary.axis_names[a]);
-    h5::WriteStrings(ag, "label", labels, "");
-    h5::WriteDoubles(ag, "value", values.data(), N, 0, "as the key");
-  }
-  H5::Group mg = file.MakeGroup("/metrics");
-  for (const auto& m : metric_names) {
-    std::vector<double> v(N, NAN);
-    for (size_t i = 0; i < N; ++i) {
-      auto it = summary.rows[i].metrics.find(m);
-      if (it != summary.rows[i].metrics.end()) v[i] = it->second;
+    h5::WriteDoubles(g, "index", index.data(), N, 0, "1");
+    h5::WriteStrings(g, "name", names, "");
+    h5::WriteStrings(g, "status", status, "");
+    h5::WriteStrings(g, "message", message, "");
+    h5::WriteDoubles(g, "wall_seconds", wall.data(), N, 0, "s");
+    H5::Group axes = file.MakeGroup("/axes");
+    for (size_t a = 0; a < summary.axis_names.size(); ++a) {
+      std::vector<std::string> labels(N);
+      std::vector<double> values(N);
+      for (size_t i = 0; i < N; ++i) {
+        labels[i] = a < summary.rows[i].run.labels.size() ? summary.rows[i].run.labels[a] : "";
+        values[i] = a < summary.rows[i].run.values.size() ? summary.rows[i].run.values[a] : NAN;
+      }
+      H5::Group ag = file.MakeGroup("/axes/" + std::to_string(a));
+      h5::StringAttribute(ag, "name", summary.axis_names[a]);
+      h5::WriteStrings(ag, "label", labels, "");
+      h5::WriteDoubles(ag, "value", values.data(), N, 0, "as the key");
     }
-    h5::WriteDoubles(mg, m, v.data(), N, 0, "SI (see docs/results.md)");
+    H5::Group mg = file.MakeGroup("/metrics");
+    for (const auto& m : metric_names) {
+      std::vector<double> v(N, NAN);
+      for (size_t i = 0; i < N; ++i) {
+        auto it = summary.rows[i].metrics.find(m);
+        if (it != summary.rows[i].metrics.end()) v[i] = it->second;
+      }
+      h5::WriteDoubles(mg, m, v.data(), N, 0, "SI (see docs/results.md)");
+    }
+    file.Commit();
+  } catch (const H5::Exception& e) {
+    throw IoError(std::string((dir + "/summary.h5")) + ": HDF5 failed: " + e.getDetailMsg());
   }
-  file.Commit();
 }
 
 bool MpiAvailable() {

@@ -5,9 +5,9 @@
 
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/prediction.hpp"
 #include "passivearm/experiments/reproduce.hpp"
-#include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"
 
 namespace passivearm::experiments {

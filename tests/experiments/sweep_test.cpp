@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/reproduce.hpp"
-#include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/table.hpp"
 #include "passivearm/model/error.hpp"
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "passivearm/experiments/csv_log.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/csv_log.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/identification/equation_error.hpp"
 #include "passivearm/model/dynamics.hpp"

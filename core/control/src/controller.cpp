@@ -13,6 +13,7 @@ void ControlOutput::Resize(int n, int r) {
   reference.setZero(r);
   reference_velocity.setZero(r);
   reference_acceleration.setZero(r);
+  if (coordinate.size() != r) coordinate.setConstant(r, -1);  // -1: unknown, a law sets them
 }
 
 TrackingController::TrackingController(std::shared_ptr<const Reference> reference, int r)

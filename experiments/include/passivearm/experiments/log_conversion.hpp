@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "passivearm/experiments/result_file.hpp"
+#include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/identification/log.hpp"
 #include "passivearm/sim/recording.hpp"
 

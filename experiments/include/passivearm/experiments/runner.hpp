@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "passivearm/experiments/config.hpp"
+#include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/metrics.hpp"
-#include "passivearm/experiments/result_file.hpp"
 #include "passivearm/experiments/source_map.hpp"
 #include "passivearm/sim/digital_loop.hpp"
 

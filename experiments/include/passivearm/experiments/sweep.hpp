@@ -20,8 +20,6 @@
 // config) matches; a file with another hash is stale and is run again.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <functional>
 #include <map>
 #include <ostream>
@@ -34,14 +32,14 @@ namespace passivearm::experiments {
 
 struct SweepAxis {
   std::string name;  // label of the axis (the key for a single-key axis)
-  // Grid: one entry per option; each option sets keys to YAML values (null removes).
+  // Grid: one entry per option; each option sets keys to values, as YAML text (null removes).
   std::vector<std::string> labels;
-  std::vector<std::vector<std::pair<std::string, YAML::Node>>> options;
+  std::vector<std::vector<std::pair<std::string, std::string>>> options;
   // Random: key and distribution.
   bool random = false;
-  std::string key, distribution;  // uniform | normal | choice
-  double a = 0.0, b = 0.0;        // uniform [a, b]; normal (mean a, std b)
-  std::vector<YAML::Node> choices;
+  std::string key, distribution;     // uniform | normal | choice
+  double a = 0.0, b = 0.0;           // uniform [a, b]; normal (mean a, std b)
+  std::vector<std::string> choices;  // YAML text of each choice
 };
 
 // A reported value of the paper for the runs whose labels match `where`.
@@ -55,7 +53,7 @@ struct SweepSpec {
   std::string name;      // run files are <name>_<index>.h5
   std::string file;      // the sweep file (for messages)
   std::string base_dir;  // for relative paths in the base config
-  YAML::Node base;       // the base experiment config
+  std::string base;      // the base experiment config, as YAML text
   std::vector<SweepAxis> axes;
   int samples = 1;         // runs per grid point (Monte Carlo)
   std::uint64_t seed = 1;  // of the random draws

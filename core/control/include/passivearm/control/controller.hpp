@@ -49,7 +49,8 @@ struct ControlOutput {
   bool saturated = false;       // a torque limit clipped the output this step
   bool request_brakes = false;  // the law asks for every brake to be engaged from now on
 
-  // Sizes every vector once (n joints, r controlled coordinates), all zero.
+  // Sizes every vector once (n joints, r controlled coordinates), all zero; coordinate -1 unless
+  // the law set it.
   void Resize(int n, int r);
   // Records the reference a step was computed for.
   void SetReference(const Vector& position, const Vector& velocity, const Vector& acceleration) {

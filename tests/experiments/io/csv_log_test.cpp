@@ -1,5 +1,5 @@
 // CSV import: the map, the round trip simulate -> CSV -> import, and every kind of bad input.
-#include "passivearm/experiments/csv_log.hpp"
+#include "passivearm/experiments/io/csv_log.hpp"
 
 #include <gtest/gtest.h>
 

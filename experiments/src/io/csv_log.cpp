@@ -1,4 +1,4 @@
-#include "passivearm/experiments/csv_log.hpp"
+#include "passivearm/experiments/io/csv_log.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -7,11 +7,12 @@
 #include <map>
 #include <sstream>
 
+#include "../sha256.hpp"
+#include "../text_format.hpp"
 #include "h5_writer.hpp"
+#include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/experiments/io/yaml_archive.hpp"
 #include "passivearm/experiments/runner.hpp"
-#include "sha256.hpp"
-#include "text_format.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -303,40 +304,45 @@ ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) 
 
 void WriteImported(const std::string& path, const ImportedLog& im, const CsvMap& map,
                    bool overwrite) {
-  const LogData& log = im.log;
-  h5::AtomicFile file(path, overwrite);
-  H5::Group root = file.Root();
-  h5::StringAttribute(root, "schema", kSchema);
-  h5::StringAttribute(root, "config", "");
-  h5::StringAttribute(root, "version", Version());
-  h5::IntAttribute(root, "seed", 0);
-  h5::StringAttribute(root, "status", "ok");
-  h5::StringAttribute(root, "message", "imported by passivearm import");
-  h5::StringAttribute(root, "warnings", "");
-  h5::StringAttribute(root, "map", map.text);
-  h5::StringListAttribute(root, "source_files", im.files);
-  h5::StringListAttribute(root, "source_sha256", im.sha256);
-  h5::StringListAttribute(root, "joint_names", im.joint_names);
-  std::vector<std::string> types;
-  for (bool a : im.active) types.push_back(a ? "active" : "passive");
-  h5::StringListAttribute(root, "joint_types", types);
-  const hsize_t N = log.time.size(), n = log.measured_q.cols();
-  H5::Group top = file.Root();
-  h5::WriteDoubles(top, "time", log.time.data(), N, 0, "s");
-  H5::Group measured = file.MakeGroup("/measured");
-  h5::WriteDoubles(measured, "q", log.measured_q.data(), N, n, "rad");
-  if (log.measured_qd) h5::WriteDoubles(measured, "qd", log.measured_qd->data(), N, n, "rad/s");
-  if (log.measured_tau) h5::WriteDoubles(measured, "tau", log.measured_tau->data(), N, n, "N m");
-  if (log.segment.size()) {
-    H5::Group top_again = file.Root();
-    h5::Write(top_again, "segment", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE,
-              log.segment.data(), N, 0, "index into source_files; each segment has its own clock");
+  try {
+    const LogData& log = im.log;
+    h5::AtomicFile file(path, overwrite);
+    H5::Group root = file.Root();
+    h5::StringAttribute(root, "schema", kSchema);
+    h5::StringAttribute(root, "config", "");
+    h5::StringAttribute(root, "version", Version());
+    h5::IntAttribute(root, "seed", 0);
+    h5::StringAttribute(root, "status", "ok");
+    h5::StringAttribute(root, "message", "imported by passivearm import");
+    h5::StringAttribute(root, "warnings", "");
+    h5::StringAttribute(root, "map", map.text);
+    h5::StringListAttribute(root, "source_files", im.files);
+    h5::StringListAttribute(root, "source_sha256", im.sha256);
+    h5::StringListAttribute(root, "joint_names", im.joint_names);
+    std::vector<std::string> types;
+    for (bool a : im.active) types.push_back(a ? "active" : "passive");
+    h5::StringListAttribute(root, "joint_types", types);
+    const hsize_t N = log.time.size(), n = log.measured_q.cols();
+    H5::Group top = file.Root();
+    h5::WriteDoubles(top, "time", log.time.data(), N, 0, "s");
+    H5::Group measured = file.MakeGroup("/measured");
+    h5::WriteDoubles(measured, "q", log.measured_q.data(), N, n, "rad");
+    if (log.measured_qd) h5::WriteDoubles(measured, "qd", log.measured_qd->data(), N, n, "rad/s");
+    if (log.measured_tau) h5::WriteDoubles(measured, "tau", log.measured_tau->data(), N, n, "N m");
+    if (log.segment.size()) {
+      H5::Group top_again = file.Root();
+      h5::Write(top_again, "segment", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE,
+                log.segment.data(), N, 0,
+                "index into source_files; each segment has its own clock");
+    }
+    H5::Group control = file.MakeGroup("/control");
+    h5::WriteDoubles(control, "tau", log.tau.data(), N, n, "N m");
+    h5::Write(control, "brake", H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE,
+              log.brake.data(), N, n, "1 = engaged");
+    file.Commit();
+  } catch (const H5::Exception& e) {
+    throw IoError(std::string(path) + ": HDF5 failed: " + e.getDetailMsg());
   }
-  H5::Group control = file.MakeGroup("/control");
-  h5::WriteDoubles(control, "tau", log.tau.data(), N, n, "N m");
-  h5::Write(control, "brake", H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE, log.brake.data(),
-            N, n, "1 = engaged");
-  file.Commit();
 }
 
 void ExportCsv(const LogData& log, const CsvMap& map, std::ostream& out, int digits) {

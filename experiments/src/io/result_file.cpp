@@ -1,4 +1,4 @@
-#include "passivearm/experiments/result_file.hpp"
+#include "passivearm/experiments/io/result_file.hpp"
 
 #include <H5Cpp.h>
 
@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "h5_writer.hpp"
+#include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/model/error.hpp"
 
 namespace passivearm::experiments {
@@ -167,7 +168,7 @@ void WriteResult(const std::string& path, const Recording& rec, const Metrics& m
     }
     WriteMetrics(file, metrics);
   } catch (const H5::Exception& e) {
-    throw std::runtime_error("HDF5: writing " + path + " failed: " + e.getDetailMsg());
+    throw IoError(path + ": HDF5 failed while writing: " + e.getDetailMsg());
   }
   file.Commit();
 }

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "passivearm/experiments/result_file.hpp"
+#include "passivearm/experiments/io/result_file.hpp"
 
 namespace passivearm::experiments {
 
