@@ -17,6 +17,11 @@ add_library(passivearm_experiments
   src/sha256.cpp
   src/singularity_file.cpp
   src/sweep.cpp
+  src/sweep_expand.cpp
+  src/sweep_mpi.cpp
+  src/sweep_pool.cpp
+  src/sweep_spec.cpp
+  src/sweep_summary.cpp
   src/table.cpp
   src/io/yaml_archive.cpp
 )
