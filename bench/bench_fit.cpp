@@ -1,9 +1,15 @@
-// Identification on a 10 s log at 2 ms (5001 samples, the excite_ideal config): the
-// equation-error fit (filtering, regressor rows, Ceres, covariance) and the output-error fit
-// (multiple shooting from the equation-error estimate).
+// Identification on a 10 s log at 2 ms (5001 samples, the excite_ideal config), and on five real
+// recordings of the double pendulum in data/double_pendulum_c0 (as `passivearm fit --params
+// base` does it: the standard set, entries the data cannot separate kept at the lab model's
+// values): the equation-error fit (filtering, regressor rows, Ceres, covariance) and the
+// output-error fit (multiple shooting from the equation-error estimate).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/csv_log.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/reproduce.hpp"
@@ -49,8 +55,62 @@ void BM_OutputError10s(benchmark::State& state) {
   }
 }
 
+const std::string kData = std::string(PASSIVEARM_SOURCE_DIR) + "/data/double_pendulum_c0/";
+
+// Recordings 00-04 (about 20 000 samples at 2-3.5 ms) and the lab's model.
+struct RealArm {
+  Model model;
+  Parametrization set;
+  std::vector<IdentificationLog> logs;
+  EquationErrorOptions options;
+};
+
+RealArm FiveRecordings() {
+  RealArm a{Model::FromDescription(
+                experiments::LoadRobotFile(kData + "lab_model.yaml").chain),
+            StandardSet(2), {}, {}};
+  std::vector<std::string> files;
+  char name[64];
+  for (int r = 0; r < 5; ++r) {
+    std::snprintf(name, sizeof(name), "trajectory_%02d.csv", r);
+    files.push_back(kData + name);
+  }
+  const experiments::ImportedLog im =
+      experiments::ImportCsv(files, experiments::LoadCsvMap(kData + "map.yaml"));
+  a.logs = {experiments::ToIdentificationLog(im.log, "five", experiments::TorqueSource::kAuto)};
+  a.options.free = a.set.names;
+  const FitResult full = FitEquationError(a.model, a.set, a.model.theta(), a.logs, a.options);
+  for (const std::string& d : EntriesToKeep(full.identifiability, a.options.priors))
+    a.options.free.erase(std::remove(a.options.free.begin(), a.options.free.end(), d),
+                         a.options.free.end());
+  return a;
+}
+
+void BM_EquationErrorFiveRealRecordings(benchmark::State& state) {
+  const RealArm a = FiveRecordings();
+  for (auto _ : state) {
+    const FitResult r = FitEquationError(a.model, a.set, a.model.theta(), a.logs, a.options);
+    if (r.status != FitStatus::kOk) state.SkipWithError(r.message.c_str());
+    benchmark::DoNotOptimize(r.estimate.data());
+  }
+  state.counters["samples"] = static_cast<double>(a.logs[0].time.size());
+}
+
+void BM_OutputErrorFiveRealRecordings(benchmark::State& state) {
+  const RealArm a = FiveRecordings();
+  const FitResult ee = FitEquationError(a.model, a.set, a.model.theta(), a.logs, a.options);
+  for (auto _ : state) {
+    const FitResult r =
+        FitOutputError(a.model, a.set, ee.full, a.logs, a.options, OutputErrorOptions{});
+    state.SetLabel(ToString(r.status));  // the fit's outcome beside its time
+    benchmark::DoNotOptimize(r.estimate.data());
+  }
+}
+
 BENCHMARK(BM_EquationError10s)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OutputError10s)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_EquationErrorFiveRealRecordings)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OutputErrorFiveRealRecordings)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace passivearm::identification
