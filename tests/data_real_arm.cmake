@@ -1,6 +1,6 @@
 # data/double_pendulum_c0/README.md's walkthrough, end to end: import two sets of real
 # recordings (one segment per file), fit with the default --params base and validate on the
-# held-back set; then the same fit again without --overwrite must be refused before any work,
+# held-back set, with its figure (--plot); then the same fit again without --overwrite must be refused before any work,
 # leaving the first result untouched.
 # Inputs: PA (passivearm), DATA (source data/double_pendulum_c0), WORK (a scratch folder).
 file(REMOVE_RECURSE "${WORK}")
@@ -14,13 +14,14 @@ endif()
 step(${PA} import ${DATA}/trajectory_04.csv ${DATA}/trajectory_05.csv ${DATA}/trajectory_06.csv
      --map ${DATA}/map.yaml -o ${WORK}/test.h5)
 step(${PA} fit ${WORK}/train.h5 --model ${DATA}/lab_model.yaml --validate ${WORK}/test.h5
-     -o ${WORK}/fit)
-foreach(f fit.h5 fit.yaml)
+     -o ${WORK}/fit --plot)
+foreach(f fit.h5 fit.yaml fit.png)
   if(NOT EXISTS ${WORK}/${f})
     message(FATAL_ERROR "expected ${WORK}/${f}")
   endif()
 endforeach()
-foreach(text "kept at the starting model's values: m1 m2 JM1" "status ok" "tau1" "tau2")
+foreach(text "kept at the starting model's values: m1 m2 JM1" "status ok" "tau1" "tau2"
+             "plot -> ")
   string(FIND "${last_output}" "${text}" at)
   if(at LESS 0)
     message(FATAL_ERROR "expected '${text}' in the fit's report")

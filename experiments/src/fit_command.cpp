@@ -3,6 +3,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -167,6 +168,16 @@ void WriteFit(const std::string& path, const FitResult& r, const std::string& se
                        "N m, per joint");
       h5::WriteDoubles(vg, "raw_nrms_start", s.raw_nrms.data(), s.raw_nrms.size(), 0,
                        "1, per joint");
+      // Row by row, for plots: time, joint, filtered measured and predicted torque.
+      H5::Group series = file.MakeGroup("/validation/series");
+      h5::WriteDoubles(series, "time", f.time.data(), f.time.size(), 0, "s");
+      h5::Write(series, "joint", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE, f.joint.data(),
+                f.joint.size(), 0, "0-based joint index");
+      h5::Write(series, "piece", H5::PredType::NATIVE_INT, H5::PredType::STD_I32LE, f.piece.data(),
+                f.piece.size(), 0, "continuous piece of the row");
+      h5::WriteDoubles(series, "measured", f.measured.data(), f.measured.size(), 0, "N m");
+      h5::WriteDoubles(series, "predicted", f.predicted.data(), f.predicted.size(), 0, "N m");
+      h5::WriteDoubles(series, "predicted_start", s.predicted.data(), s.predicted.size(), 0, "N m");
     }
     file.Commit();
   } catch (const H5::Exception& e) {
@@ -270,7 +281,8 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
     ThrowExpected("--rows", "parallel or prefilter", "'" + cmd.rows + "'");
   }
   const TorqueSource torque = ParseTorqueSource(cmd.torque);
-  for (const std::string& path : {cmd.output + ".h5", cmd.output + ".yaml"}) {
+  for (const std::string& path : {cmd.output + ".h5", cmd.output + ".yaml", cmd.output + ".png"}) {
+    if (path == cmd.output + ".png" && !cmd.plot) continue;
     if (fs::exists(path) && !cmd.overwrite) {
       throw InvalidInput("output",
                          path + ": expected a new file (or --overwrite), got an existing one");
@@ -444,6 +456,19 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
   setup.from_model = from_model;
   WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, validation, setup, cmd.overwrite);
   report << Format("fit -> %s.h5\n", cmd.output.c_str());
+  if (cmd.plot) {
+    const std::string png = cmd.output + ".png";
+    const std::string script = std::string(PASSIVEARM_PYTHON_DIR) + "/plot_fit.py";
+    const std::string run = "/usr/bin/python3 '" + script + "' '" + cmd.output + ".h5' '" + png +
+                            "' > '" + cmd.output + ".plot.log' 2>&1";
+    if (fs::exists(script) && std::system(run.c_str()) == 0) {
+      fs::remove(cmd.output + ".plot.log");
+      report << Format("plot -> %s\n", png.c_str());
+    } else {
+      problems << Format("passivearm: the plot was not made (see %s.plot.log)\n",
+                         cmd.output.c_str());
+    }
+  }
   const std::string yaml_path = cmd.output + ".yaml";
   if (unphysical.empty()) {
     WriteTextAtomically(yaml_path, ModelYamlText(cmd, r, set.name, fitted, from_model, yaml_path));

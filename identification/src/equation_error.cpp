@@ -589,10 +589,20 @@ TorquePrediction PredictTorque(const Model& model, const Parametrization& set,
   Eigen::VectorXd raw_se = se, raw_st = st;
   out.count = Eigen::VectorXi::Zero(m);
   const Eigen::VectorXd predicted = rows.A * theta, raw_predicted = rows.raw_A * theta;
+  out.time.resize(rows.rows());
+  out.measured.resize(rows.rows());
+  out.predicted.resize(rows.rows());
+  out.joint.resize(rows.rows());
+  out.piece.resize(rows.rows());
   for (int r = 0; r < rows.rows(); ++r) {
     const int i = rows.kind[r], c = column[i];
     const double offset = torque_offset.size() ? torque_offset[i] : 0.0;
     const double e = predicted[r] + offset - rows.b[r];
+    out.time[r] = rows.time[r];
+    out.measured[r] = rows.b[r];
+    out.predicted[r] = predicted[r] + offset;
+    out.joint[r] = i;
+    out.piece[r] = rows.piece[r];
     const double raw_e = raw_predicted[r] + offset - rows.raw_b[r];
     ++out.count[c];
     se[c] += e * e;

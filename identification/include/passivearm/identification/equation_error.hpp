@@ -121,6 +121,11 @@ struct TorquePrediction {
   Eigen::VectorXd raw_rms, raw_nrms;
   Eigen::VectorXi count;  // rows per joint
   int samples = 0;        // the largest count
+  // Row by row (active joints only), for plots: the sample time, the joint, the filtered
+  // measured torque and the prediction through the same filter.
+  Eigen::VectorXd time, measured, predicted;
+  Eigen::VectorXi joint;  // 0-based joint index
+  Eigen::VectorXi piece;  // the continuous piece (segment, gap-free stretch) of the row
 };
 
 // `full`: the whole parametrisation vector of the model to evaluate; `torque_offset` (N m per
