@@ -9,8 +9,8 @@
 #include <cstdio>
 
 #include "passivearm/experiments/experiment.hpp"
-#include "passivearm/experiments/io/csv_log.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/csv_log.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/identification/output_error.hpp"
@@ -66,9 +66,10 @@ struct RealArm {
 };
 
 RealArm FiveRecordings() {
-  RealArm a{Model::FromDescription(
-                experiments::LoadRobotFile(kData + "lab_model.yaml").chain),
-            StandardSet(2), {}, {}};
+  RealArm a{Model::FromDescription(experiments::LoadRobotFile(kData + "lab_model.yaml").chain),
+            StandardSet(2),
+            {},
+            {}};
   std::vector<std::string> files;
   char name[64];
   for (int r = 0; r < 5; ++r) {

@@ -180,6 +180,9 @@ int main(int argc, char** argv) {
                    "Hold back this final share (0..1) of every fitted log for validation")
       ->capture_default_str();
   fit_cmd->add_flag("--overwrite", fit.overwrite, "Replace existing outputs");
+  fit_cmd->add_flag(
+      "--physical", fit.physical,
+      "Standard set: refit a physically inconsistent estimate with I >= (mx^2+my^2)/m");
   fit_cmd->add_flag("--plot", fit.plot,
                     "Also draw OUTPUT.png: held-out torque, residuals, estimates with 2 sigma");
 

@@ -390,6 +390,23 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
     r.combination_value = full.combination_value;
     r.combination_std = full.combination_std;
   }
+  // --physical: say whether the free estimate is physically consistent; if not, fit again with
+  // the physical parametrisation (identification/equation_error.hpp).
+  if (cmd.physical && r.status == identification::FitStatus::kOk) {
+    const std::string violation = PhysicalViolation(set.ToStandard(r.full));
+    if (violation.empty()) {
+      report << "physical: the free estimate is physically consistent; kept\n";
+    } else {
+      report << "physical: the free estimate is not physically consistent (" << violation
+             << "); fitted again with I_i >= (mx_i^2 + my_i^2) / m_i\n";
+      o.physical = true;
+      FitResult constrained = identification::FitEquationError(model, set, values, logs, o);
+      constrained.identifiability = r.identifiability;
+      constrained.combination_value = r.combination_value;
+      constrained.combination_std = r.combination_std;
+      r = constrained;
+    }
+  }
   if (cmd.method == "output" && r.status == identification::FitStatus::kOk) {
     report << Format("%s", r.Report().c_str());
     FitResult oe = identification::FitOutputError(model, set, r.full, logs, o, {});

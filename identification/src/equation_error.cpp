@@ -38,6 +38,37 @@ class LinearResiduals final : public ceres::CostFunction {
   Eigen::VectorXd b_;
 };
 
+// The physical parametrisation of the standard set: entry `inertia` of x holds the slack
+// s = I - (mx² + my²) / m, and Apply() turns it back into I. Each of mx, my, m is an entry of x
+// (index >= 0) or fixed at its value.
+struct PhysicalLink {
+  int inertia = -1, mx = -1, my = -1, mass = -1;
+  double fixed_mx = 0.0, fixed_my = 0.0, fixed_mass = 0.0;
+  double Shift(const double* x) const {
+    const double a = mx >= 0 ? x[mx] : fixed_mx, b = my >= 0 ? x[my] : fixed_my;
+    const double m = mass >= 0 ? x[mass] : fixed_mass;
+    return (a * a + b * b) / std::max(m, 1e-12);
+  }
+};
+
+void ApplyPhysical(const std::vector<PhysicalLink>& links, double* x) {
+  for (const PhysicalLink& l : links) x[l.inertia] += l.Shift(x);
+}
+
+// r = A T(x) - b with T the physical parametrisation (numeric derivatives: T is cheap, A T is
+// one matrix-vector product).
+struct PhysicalResiduals {
+  const Eigen::MatrixXd* A;
+  const Eigen::VectorXd* b;
+  const std::vector<PhysicalLink>* links;
+  bool operator()(double const* const* parameters, double* residuals) const {
+    Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(parameters[0], A->cols());
+    ApplyPhysical(*links, x.data());
+    Eigen::Map<Eigen::VectorXd>(residuals, A->rows()) = *A * x - *b;
+    return true;
+  }
+};
+
 }  // namespace
 
 // The fewest entries whose values, kept from the starting model, remove every direction the data
@@ -315,15 +346,43 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   for (const std::string& d : res.identifiability.no_effect)
     unresolved = unresolved || !options.priors.count(d);
 
+  // The links the physical parametrisation constrains: those whose inertia is fitted.
+  std::vector<PhysicalLink> physical;
+  if (options.physical) {
+    Require(base_set.name == "standard", "physical", "the standard set", base_set.name);
+    for (int i = 1; i <= n; ++i) {
+      const std::string s = std::to_string(i);
+      PhysicalLink l;
+      l.inertia = set.IndexOf("I" + s);
+      if (l.inertia < 0) continue;
+      l.mx = set.IndexOf("mx" + s);
+      l.my = set.IndexOf("my" + s);
+      l.mass = set.IndexOf("m" + s);
+      l.fixed_mx = values[base_set.IndexOf("mx" + s)];
+      l.fixed_my = values[base_set.IndexOf("my" + s)];
+      l.fixed_mass = values[base_set.IndexOf("m" + s)];
+      physical.push_back(l);
+    }
+  }
+
   ceres::TerminationType termination = ceres::CONVERGENCE;
-  auto solve = [&](const Eigen::VectorXd& w, Eigen::VectorXd& x) -> bool {
-    Eigen::MatrixXd Af = w.asDiagonal() * A;
-    Eigen::VectorXd bf = w.asDiagonal() * b;
-    AppendPriors(priors, Af, bf);
+  // One bounded least-squares solve from x (in place); the final cost in `cost`.
+  auto solve_from = [&](const Eigen::MatrixXd& Af, const Eigen::VectorXd& bf, Eigen::VectorXd& x,
+                        double& cost) -> bool {
     ceres::Problem problem;
-    x = Eigen::VectorXd::Zero(p);
-    for (int k = 0; k < ps; ++k) x[k] = values[base_set.IndexOf(set.names[k])];
-    problem.AddResidualBlock(new LinearResiduals(Af, bf), nullptr, x.data());
+    PhysicalResiduals physical_residuals{&Af, &bf, &physical};
+    if (physical.empty()) {
+      problem.AddResidualBlock(new LinearResiduals(Af, bf), nullptr, x.data());
+    } else {
+      for (const PhysicalLink& l : physical)  // from I to its slack
+        x[l.inertia] = std::max(0.0, x[l.inertia] - l.Shift(x.data()));
+      auto* cost_function =
+          new ceres::DynamicNumericDiffCostFunction<PhysicalResiduals, ceres::CENTRAL>(
+              &physical_residuals, ceres::DO_NOT_TAKE_OWNERSHIP);
+      cost_function->AddParameterBlock(p);
+      cost_function->SetNumResiduals(static_cast<int>(Af.rows()));
+      problem.AddResidualBlock(cost_function, nullptr, x.data());
+    }
     for (int k = 0; k < p; ++k) {
       if (!SignFreeParameter(names[k])) problem.SetParameterLowerBound(x.data(), k, 0.0);
     }
@@ -341,6 +400,52 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
     }
     termination = summary.termination_type;
     res.solver_message = summary.message;
+    cost = summary.final_cost;
+    ApplyPhysical(physical, x.data());  // the slack back to I (nothing without --physical)
+    return true;
+  };
+  auto solve = [&](const Eigen::VectorXd& w, Eigen::VectorXd& x) -> bool {
+    Eigen::MatrixXd Af = w.asDiagonal() * A;
+    Eigen::VectorXd bf = w.asDiagonal() * b;
+    AppendPriors(priors, Af, bf);
+    x = Eigen::VectorXd::Zero(p);
+    for (int k = 0; k < ps; ++k) x[k] = values[base_set.IndexOf(set.names[k])];
+    double cost = 0.0;
+    if (physical.empty()) return solve_from(Af, bf, x, cost);
+    // The physical problem is not convex: start also from the free (linear) optimum moved onto
+    // the feasible set (first moments scaled down where they exceed I m), keep the better end.
+    Eigen::VectorXd y = x;
+    const std::vector<PhysicalLink> none;
+    {
+      std::vector<PhysicalLink> saved;
+      saved.swap(physical);
+      double unused = 0.0;
+      const bool ok = solve_from(Af, bf, y, unused);
+      saved.swap(physical);
+      if (!ok) return false;
+    }
+    for (const PhysicalLink& l : physical) {
+      const double m = l.mass >= 0 ? y[l.mass] : l.fixed_mass;
+      double* mx = l.mx >= 0 ? &y[l.mx] : nullptr;
+      double* my = l.my >= 0 ? &y[l.my] : nullptr;
+      const double first = l.Shift(y.data()) * std::max(m, 1e-12);
+      if (first > y[l.inertia] * m && first > 0.0) {
+        const double scale = std::sqrt(std::max(0.0, y[l.inertia] * m) / first);
+        if (mx) *mx *= scale;
+        if (my) *my *= scale;
+      }
+    }
+    double cost_x = 0.0, cost_y = 0.0;
+    if (!solve_from(Af, bf, x, cost_x)) return false;
+    const std::string message_x = res.solver_message;
+    const ceres::TerminationType termination_x = termination;
+    if (!solve_from(Af, bf, y, cost_y)) return false;
+    if (cost_x <= cost_y) {
+      y = x;
+      res.solver_message = message_x;
+      termination = termination_x;
+    }
+    x = y;
     return true;
   };
   // Pass 1: ordinary least squares; its residuals set the weights of pass 2.

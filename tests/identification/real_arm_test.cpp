@@ -122,5 +122,52 @@ TEST(RealArm, FitOnFourRecordingsPredictsTheOtherThreeBetterThanTheLabModel) {
   }
 }
 
+// The physical parametrisation: where the free estimate is physical it changes nothing; where a
+// prior pulls I2 below (mx2² + my2²) / m2 the free estimate follows it and is not physical,
+// while the physical fit keeps the prior's I2 and moves the first moments to stay physical.
+TEST(RealArm, PhysicalFitKeepsTheInertiaAboutTheCentreOfMassNonNegative) {
+  const Model model = LabModel();
+  const IdentificationLog train = Import({0, 1, 2, 3});
+  const Parametrization set = StandardSet(2);
+  const Eigen::VectorXd start = model.theta();
+  EquationErrorOptions o;
+  o.free = set.names;
+  const FitResult full = FitEquationError(model, set, start, {train}, o);
+  for (const std::string& d : EntriesToKeep(full.identifiability, o.priors))
+    o.free.erase(std::remove(o.free.begin(), o.free.end(), d), o.free.end());
+  const FitResult free_fit = FitEquationError(model, set, start, {train}, o);
+  ASSERT_EQ(free_fit.status, FitStatus::kOk);
+  ASSERT_EQ(PhysicalViolation(set.ToStandard(free_fit.full)), "");
+  EquationErrorOptions physical = o;
+  physical.physical = true;
+  const FitResult same = FitEquationError(model, set, start, {train}, physical);
+  ASSERT_EQ(same.status, FitStatus::kOk) << same.message;
+  for (int k = 0; k < set.size(); ++k)
+    EXPECT_NEAR(same.full[k], free_fit.full[k], 1e-6 * (1e-3 + std::abs(free_fit.full[k])))
+        << set.names[k];
+
+  const auto at = [&](const FitResult& r, const std::string& name) {
+    return r.full[set.IndexOf(name)];
+  };
+  const double shift =
+      (std::pow(at(free_fit, "mx2"), 2) + std::pow(at(free_fit, "my2"), 2)) / at(free_fit, "m2");
+  o.priors["I2"] = {0.5 * shift, 1e-6};  // a (wrong) belief: half the smallest physical I2
+  physical.priors = o.priors;
+  const FitResult pulled = FitEquationError(model, set, start, {train}, o);
+  ASSERT_EQ(pulled.status, FitStatus::kOk);
+  EXPECT_NE(PhysicalViolation(set.ToStandard(pulled.full)), "");
+  const FitResult kept = FitEquationError(model, set, start, {train}, physical);
+  ASSERT_EQ(kept.status, FitStatus::kOk) << kept.message;
+  EXPECT_EQ(PhysicalViolation(set.ToStandard(kept.full)), "");
+  const double com = at(kept, "I2") -
+                     (std::pow(at(kept, "mx2"), 2) + std::pow(at(kept, "my2"), 2)) / at(kept, "m2");
+  EXPECT_GE(com, 0.0);
+  EXPECT_NEAR(at(kept, "I2"), 0.5 * shift, 1e-3 * shift);  // the prior still holds I2
+  // Not asserted: that it is the best physical point. Started from elsewhere the physical fit
+  // ends elsewhere in a flat valley (on these logs up to 10% apart in the first moments at
+  // costs within 0.5%), so the fit starts also from the free optimum moved onto the boundary
+  // and keeps the better end: never worse than that projection, not certified optimal.
+}
+
 }  // namespace
 }  // namespace passivearm::identification

@@ -38,6 +38,9 @@ struct FitCommand {
   // Also draw OUTPUT.png (experiments/python/plot_fit.py with Debian's /usr/bin/python3): the
   // held-out torque measured and predicted, the residuals, the estimates with ±2σ.
   bool plot = false;
+  // Standard set: if the free estimate is not physically consistent, fit again keeping every
+  // fitted link inertia at least (mx^2 + my^2) / m (EquationErrorOptions::physical).
+  bool physical = false;
 };
 
 // The robot with the values of a rod-set vector π (masses, rotor inertias, viscous and Coulomb

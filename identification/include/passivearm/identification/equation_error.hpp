@@ -37,6 +37,11 @@ struct EquationErrorOptions {
   std::map<std::string, std::pair<double, double>> priors;  // name -> (mean, std)
   bool weighted = true;                                     // weighted least squares
   bool passive_rows = true;                                 // use the zero-torque rows
+  // Standard set only: every link whose inertia I_i is fitted keeps I_i >= (mx_i² + my_i²) / m_i
+  // (a non-negative inertia about its centre of mass), by fitting the slack
+  // I_i - (mx_i² + my_i²) / m_i >= 0 instead of I_i. Masses, rotor inertias and friction are
+  // >= 0 with or without it.
+  bool physical = false;
   FilterOptions filter;
   int max_lag = 200;           // samples, for the residual autocorrelation behind the std inflation
   bool torque_offset = false;  // a constant torque offset per active joint ("tau0_<joint>")
