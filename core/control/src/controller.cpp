@@ -38,18 +38,6 @@ void TrackingController::Reset() {
   clock_.Reset();
 }
 
-const char* ToString(ControlStatus status) {
-  switch (status) {
-    case ControlStatus::kOk:
-      return "ok";
-    case ControlStatus::kDynamicSingularity:
-      return "dynamic singularity";
-    case ControlStatus::kKinematicSingularity:
-      return "kinematic singularity";
-    case ControlStatus::kInvalidMeasurement:
-      return "invalid measurement";
-  }
-  return "unknown";
-}
+const char* ToString(ControlStatus status) { return NameOf(status); }
 
 }  // namespace passivearm

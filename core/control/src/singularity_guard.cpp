@@ -38,23 +38,10 @@ std::shared_ptr<const Reference> Hold(int r) {
 
 }  // namespace
 
-const char* ToString(SingularityGuard::Policy policy) {
-  switch (policy) {
-    case SingularityGuard::Policy::kStop:
-      return "stop";
-    case SingularityGuard::Policy::kSwitch:
-      return "switch";
-    case SingularityGuard::Policy::kBrake:
-      return "brake";
-  }
-  return "?";
-}
+const char* ToString(SingularityGuard::Policy policy) { return NameOf(policy); }
 
 SingularityGuard::Policy ParseSingularityPolicy(const std::string& name, const std::string& field) {
-  if (name == "stop") return SingularityGuard::Policy::kStop;
-  if (name == "switch") return SingularityGuard::Policy::kSwitch;
-  if (name == "brake") return SingularityGuard::Policy::kBrake;
-  ThrowExpected(field, "one of stop, switch, brake", "'" + name + "'");
+  return ParseName<SingularityGuard::Policy>(name, field);
 }
 
 void SingularityGuard::Options::Validate() const {

@@ -8,21 +8,7 @@
 
 namespace passivearm {
 
-const char* ToString(RunStatus status) {
-  switch (status) {
-    case RunStatus::kOk:
-      return "ok";
-    case RunStatus::kDynamicSingularity:
-      return "dynamic singularity";
-    case RunStatus::kKinematicSingularity:
-      return "kinematic singularity";
-    case RunStatus::kInvalidMeasurement:
-      return "invalid measurement";
-    case RunStatus::kIntegratorFailure:
-      return "integrator failure";
-  }
-  return "unknown";
-}
+const char* ToString(RunStatus status) { return NameOf(status); }
 
 RunStatus RunStatusOf(ControlStatus status) {
   switch (status) {

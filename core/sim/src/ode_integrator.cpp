@@ -124,36 +124,16 @@ void KeepSolverMessage(int /*error_code*/, const char* module, const char* funct
 
 }  // namespace
 
-const char* ToString(IntegratorMethod method) {
-  switch (method) {
-    case IntegratorMethod::kCvodeAdams:
-      return "cvode_adams";
-    case IntegratorMethod::kCvodeBdf:
-      return "cvode_bdf";
-    case IntegratorMethod::kArkodeErk:
-      return "arkode_erk";
-    case IntegratorMethod::kRk4:
-      return "rk4";
-  }
-  return "?";
-}
+const char* ToString(IntegratorMethod method) { return NameOf(method); }
 
 IntegratorMethod ParseIntegratorMethod(const std::string& name, const std::string& field) {
-  if (name == "cvode_adams") return IntegratorMethod::kCvodeAdams;
-  if (name == "cvode_bdf") return IntegratorMethod::kCvodeBdf;
-  if (name == "arkode_erk") return IntegratorMethod::kArkodeErk;
-  if (name == "rk4") return IntegratorMethod::kRk4;
-  ThrowExpected(field, "one of cvode_adams, cvode_bdf, arkode_erk, rk4", "'" + name + "'");
+  return ParseName<IntegratorMethod>(name, field);
 }
 
-const char* ToString(RestartMode mode) {
-  return mode == RestartMode::kContinued ? "continued" : "cold";
-}
+const char* ToString(RestartMode mode) { return NameOf(mode); }
 
 RestartMode ParseRestartMode(const std::string& name, const std::string& field) {
-  if (name == "continued") return RestartMode::kContinued;
-  if (name == "cold") return RestartMode::kCold;
-  ThrowExpected(field, "one of continued, cold", "'" + name + "'");
+  return ParseName<RestartMode>(name, field);
 }
 
 void IntegratorOptions::Validate() const {

@@ -6,6 +6,7 @@
 
 #include "passivearm/control/pid.hpp"
 #include "passivearm/control/trajectory.hpp"
+#include "passivearm/model/named_enum.hpp"
 #include "passivearm/model/types.hpp"
 
 namespace passivearm {
@@ -19,6 +20,12 @@ enum class ControlStatus {
   kInvalidMeasurement,    // non-finite q or q̇ (or wrong size)
 };
 
+constexpr std::array<NamedValue<ControlStatus>, 4> EnumNames(ControlStatus) {
+  return {{{ControlStatus::kOk, "ok"},
+           {ControlStatus::kDynamicSingularity, "dynamic singularity"},
+           {ControlStatus::kKinematicSingularity, "kinematic singularity"},
+           {ControlStatus::kInvalidMeasurement, "invalid measurement"}}};
+}
 const char* ToString(ControlStatus status);
 
 // Singularity diagnostics of one step. NaN where a quantity is undefined (e.g. det M2H1 while

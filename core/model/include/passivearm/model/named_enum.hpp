@@ -5,6 +5,9 @@
 #pragma once
 
 #include <array>
+#include <string>
+
+#include "passivearm/model/error.hpp"
 
 namespace passivearm {
 
@@ -20,6 +23,17 @@ const char* NameOf(E value) {
   for (const auto& entry : EnumNames(value))
     if (entry.value == value) return entry.name;
   return "unknown";
+}
+
+// The value named `name`; throws InvalidInput naming `field` ("expected one of a, b, got 'c'").
+template <typename E>
+E ParseName(const std::string& name, const std::string& field) {
+  std::string names;
+  for (const auto& entry : EnumNames(E{})) {
+    if (name == entry.name) return entry.value;
+    names += (names.empty() ? "" : ", ") + std::string(entry.name);
+  }
+  ThrowExpected(field, "one of " + names, "'" + name + "'");
 }
 
 }  // namespace passivearm

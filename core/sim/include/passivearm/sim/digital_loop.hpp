@@ -59,6 +59,13 @@ enum class RunStatus {
 
 // The names result files and summaries use: "ok", "dynamic singularity", "kinematic
 // singularity", "invalid measurement", "integrator failure".
+constexpr std::array<NamedValue<RunStatus>, 5> EnumNames(RunStatus) {
+  return {{{RunStatus::kOk, "ok"},
+           {RunStatus::kDynamicSingularity, "dynamic singularity"},
+           {RunStatus::kKinematicSingularity, "kinematic singularity"},
+           {RunStatus::kInvalidMeasurement, "invalid measurement"},
+           {RunStatus::kIntegratorFailure, "integrator failure"}}};
+}
 const char* ToString(RunStatus status);
 RunStatus RunStatusOf(ControlStatus status);
 
