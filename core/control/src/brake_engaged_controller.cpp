@@ -50,13 +50,10 @@ BrakeEngagedController::BrakeEngagedController(const Model& model,
   controlled_.resize(r);
   for (int k = 0; k < r; ++k)
     controlled_[k] = coords_.IndexOf(Coordinate::Parse(c[k], "controlled"));
-  out_.coordinate = controlled_;
-  torque_limits_ = options_.TorqueLimits(model);
-  pid_ = PidLaw(options_.Gains(r), options_.integral_limit);
+  SetUpFeedback(model, options_, controlled_);
   M_.setZero(n, n);
   J_.setZero(n, n);
   Jya_.setZero(r, r);
-  out_.Resize(n, r);
 }
 
 const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vector& qd,

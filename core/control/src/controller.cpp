@@ -33,6 +33,15 @@ const ControlOutput& TrackingController::Step(double t, const Vector& q, const V
   return Compute(q, qd, yd_, ydv_, ydd_, clock_.Advance(t));
 }
 
+void TrackingController::SetUpFeedback(const Model& model, const FeedbackOptions& feedback,
+                                       const IndexList& coordinate) {
+  const int r = static_cast<int>(coordinate.size());
+  out_.coordinate = coordinate;
+  torque_limits_ = feedback.TorqueLimits(model);
+  pid_ = PidLaw(feedback.Gains(r), feedback.integral_limit);
+  out_.Resize(model.dof(), r);
+}
+
 void TrackingController::Reset() {
   pid().Reset();
   clock_.Reset();

@@ -92,13 +92,10 @@ JointSpaceController::JointSpaceController(const Model& model, const Options& op
     if (!(psi_.array() == j).any()) phi_[f++] = j;
   }
   PASSIVEARM_CHECK(f == m);
-  out_.coordinate = psi_;
-  torque_limits_ = options_.TorqueLimits(model);
-  pid_ = PidLaw(options_.Gains(r), options_.integral_limit);
+  SetUpFeedback(model, options_, psi_);
   M_.setZero(n, n);
   M2_.setZero(m, n);
   M21_.setZero(m, m);
-  out_.Resize(n, r);
 }
 
 const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector& qd,

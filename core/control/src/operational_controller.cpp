@@ -70,16 +70,13 @@ OperationalController::OperationalController(const Model& model,
     for (int j = 0; j < r; ++j) is_controlled = is_controlled || controlled_[j] == k;
     if (!is_controlled) compensating_[m++] = k;
   }
-  out_.coordinate = controlled_;
-  torque_limits_ = options_.TorqueLimits(model);
-  pid_ = PidLaw(options_.Gains(r), options_.integral_limit);
+  SetUpFeedback(model, options_, controlled_);
   // Size the workspace once; Compute() only writes into it.
   M_.setZero(n, n);
   J_.setZero(n, n);
   H1_.setZero(n, n - r);
   M2_.setZero(n - r, n);
   M2H1_.setZero(n - r, n - r);
-  out_.Resize(n, r);
 }
 
 const ControlOutput& OperationalController::Compute(const Vector& q, const Vector& qd,

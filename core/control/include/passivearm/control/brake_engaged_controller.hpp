@@ -43,7 +43,6 @@ class BrakeEngagedController final : public TrackingController {
     model_ = model_.WithTheta(theta);
     return true;
   }
-  PidLaw& pid() override { return pid_; }
   const IndexList& controlled() const { return controlled_; }
 
  private:
@@ -51,9 +50,6 @@ class BrakeEngagedController final : public TrackingController {
   OperationalCoordinates coords_;
   Options options_;
   IndexList controlled_;
-  Vector torque_limits_;
-  PidLaw pid_;
-  ControlOutput out_;
   Matrix M_, J_, Jya_;
   Vector b_, p_, jdqd_, qd_locked_, qdd_;
   SmallLu lu_;

@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "passivearm/control/feedback_options.hpp"
 #include "passivearm/control/pid.hpp"
 #include "passivearm/control/trajectory.hpp"
 #include "passivearm/model/named_enum.hpp"
@@ -117,10 +118,20 @@ class TrackingController : public Controller {
  public:
   const ControlOutput& Step(double t, const Vector& q, const Vector& qd) final;
   void Reset() override;
+  PidLaw& pid() override { return pid_; }
 
  protected:
   // `reference` may be null when only Compute() is used; otherwise it must have r profiles.
   TrackingController(std::shared_ptr<const Reference> reference, int r);
+  // What every tracking law sets up the same way: the output sized for n joints and r
+  // controlled coordinates (`coordinate`: their indices), the per-joint torque limits and the
+  // PID of eq. 15 / eq. 7 from `feedback`.
+  void SetUpFeedback(const Model& model, const FeedbackOptions& feedback,
+                     const IndexList& coordinate);
+
+  ControlOutput out_;
+  PidLaw pid_;
+  Vector torque_limits_;  // per joint, infinity where unlimited
 
  private:
   std::shared_ptr<const Reference> reference_;

@@ -51,7 +51,6 @@ class JointSpaceController final : public TrackingController {
     model_ = model_.WithTheta(theta);
     return true;
   }
-  PidLaw& pid() override { return pid_; }
   // Joint indices of ψ and φ.
   const IndexList& psi() const { return psi_; }
   const IndexList& phi() const { return phi_; }
@@ -60,9 +59,6 @@ class JointSpaceController final : public TrackingController {
   Model model_;
   Options options_;
   IndexList psi_, phi_, free_passive_;
-  Vector torque_limits_;
-  PidLaw pid_;
-  ControlOutput out_;
   LinkStates links_;
   Matrix M_, M2_, M21_;
   Vector b_, qd_locked_, qdd_;

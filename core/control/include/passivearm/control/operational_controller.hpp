@@ -59,7 +59,6 @@ class OperationalController final : public TrackingController {
   // Indices into p of the controlled (y) and compensating (x) coordinates.
   const IndexList& controlled() const { return controlled_; }
   const IndexList& compensating() const { return compensating_; }
-  PidLaw& pid() override { return pid_; }
   const Options& options() const { return options_; }
 
  private:
@@ -67,9 +66,6 @@ class OperationalController final : public TrackingController {
   OperationalCoordinates coords_;
   Options options_;
   IndexList controlled_, compensating_;
-  Vector torque_limits_;
-  PidLaw pid_;
-  ControlOutput out_;
   // Workspace, sized once.
   Matrix M_, J_, H1_, M2_, M2H1_;
   Vector b_, p_, jdqd_, w_, xdd_, qdd_, unit_, column_;
