@@ -40,10 +40,7 @@ BrakeEngagedController::BrakeEngagedController(const Model& model,
                                                const OperationalCoordinates& coordinates,
                                                const Options& options,
                                                std::shared_ptr<const Reference> reference)
-    : TrackingController(std::move(reference), model.num_active()),
-      model_(model),
-      coords_(coordinates),
-      options_(options) {
+    : TrackingController(std::move(reference), model), coords_(coordinates), options_(options) {
   options_.Validate(model, coordinates);
   const int n = model.dof(), r = model.num_active();
   const std::vector<std::string> c = options_.ResolvedControlled(model);

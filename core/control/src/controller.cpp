@@ -16,8 +16,10 @@ void ControlOutput::Resize(int n, int r) {
   if (coordinate.size() != r) coordinate.setConstant(r, -1);  // -1: unknown, a law sets them
 }
 
-TrackingController::TrackingController(std::shared_ptr<const Reference> reference, int r)
-    : reference_(std::move(reference)) {
+TrackingController::TrackingController(std::shared_ptr<const Reference> reference,
+                                       const Model& model)
+    : model_(model), reference_(std::move(reference)) {
+  const int r = model.num_active();
   if (reference_) {
     Require(reference_->size() == r, "reference",
             std::to_string(r) + " profiles (one per controlled coordinate)", reference_->size());

@@ -70,9 +70,7 @@ void JointSpaceController::Options::Validate(const Model& model) const {
 
 JointSpaceController::JointSpaceController(const Model& model, const Options& options,
                                            std::shared_ptr<const Reference> reference)
-    : TrackingController(std::move(reference), model.num_active()),
-      model_(model),
-      options_(options) {
+    : TrackingController(std::move(reference), model), options_(options) {
   options_.Validate(model);
   const int n = model.dof(), r = model.num_active();
   const std::vector<std::string> names = options_.ResolvedPsi(model);

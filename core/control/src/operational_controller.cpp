@@ -47,10 +47,7 @@ OperationalController::OperationalController(const Model& model,
                                              const OperationalCoordinates& coordinates,
                                              const Options& options,
                                              std::shared_ptr<const Reference> reference)
-    : TrackingController(std::move(reference), model.num_active()),
-      model_(model),
-      coords_(coordinates),
-      options_(options) {
+    : TrackingController(std::move(reference), model), coords_(coordinates), options_(options) {
   Require(coordinates.size() == model.dof(), "coordinates",
           std::to_string(model.dof()) + " coordinates", coordinates.size());
   Require(model.num_active() >= model.num_passive(), "joints",

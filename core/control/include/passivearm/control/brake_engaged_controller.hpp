@@ -38,15 +38,9 @@ class BrakeEngagedController final : public TrackingController {
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
                                const Vector& yd_desired, const Vector& ydd_desired,
                                double dt) override;
-  const Model& model() const { return model_; }
-  bool SetParameters(const ParamVector& theta) override {
-    model_ = model_.WithTheta(theta);
-    return true;
-  }
   const IndexList& controlled() const { return controlled_; }
 
  private:
-  Model model_;
   OperationalCoordinates coords_;
   Options options_;
   IndexList controlled_;

@@ -119,16 +119,24 @@ class TrackingController : public Controller {
   const ControlOutput& Step(double t, const Vector& q, const Vector& qd) final;
   void Reset() override;
   PidLaw& pid() override { return pid_; }
+  // The model whose θ the law uses (eq. 14's M and b), and a way to swap θ (adaptive control).
+  const Model& model() const { return model_; }
+  bool SetParameters(const ParamVector& theta) override {
+    model_ = model_.WithTheta(theta);
+    return true;
+  }
 
  protected:
-  // `reference` may be null when only Compute() is used; otherwise it must have r profiles.
-  TrackingController(std::shared_ptr<const Reference> reference, int r);
+  // `reference` may be null when only Compute() is used; otherwise it must have one profile
+  // per active joint of `model` (r controlled coordinates).
+  TrackingController(std::shared_ptr<const Reference> reference, const Model& model);
   // What every tracking law sets up the same way: the output sized for n joints and r
   // controlled coordinates (`coordinate`: their indices), the per-joint torque limits and the
   // PID of eq. 15 / eq. 7 from `feedback`.
   void SetUpFeedback(const Model& model, const FeedbackOptions& feedback,
                      const IndexList& coordinate);
 
+  Model model_;
   ControlOutput out_;
   PidLaw pid_;
   Vector torque_limits_;  // per joint, infinity where unlimited

@@ -46,17 +46,11 @@ class JointSpaceController final : public TrackingController {
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& psi_desired,
                                const Vector& psid_desired, const Vector& psidd_desired,
                                double dt) override;
-  const Model& model() const { return model_; }
-  bool SetParameters(const ParamVector& theta) override {
-    model_ = model_.WithTheta(theta);
-    return true;
-  }
   // Joint indices of ψ and φ.
   const IndexList& psi() const { return psi_; }
   const IndexList& phi() const { return phi_; }
 
  private:
-  Model model_;
   Options options_;
   IndexList psi_, phi_, free_passive_;
   LinkStates links_;

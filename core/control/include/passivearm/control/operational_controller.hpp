@@ -48,12 +48,6 @@ class OperationalController final : public TrackingController {
   const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
                                const Vector& yd_desired, const Vector& ydd_desired,
                                double dt) override;
-  // The model whose θ the law uses (eq. 14's M and b), and a way to swap θ (adaptive control).
-  const Model& model() const { return model_; }
-  bool SetParameters(const ParamVector& theta) override {
-    model_ = model_.WithTheta(theta);
-    return true;
-  }
 
   const OperationalCoordinates& coordinates() const { return coords_; }
   // Indices into p of the controlled (y) and compensating (x) coordinates.
@@ -62,7 +56,6 @@ class OperationalController final : public TrackingController {
   const Options& options() const { return options_; }
 
  private:
-  Model model_;
   OperationalCoordinates coords_;
   Options options_;
   IndexList controlled_, compensating_;
