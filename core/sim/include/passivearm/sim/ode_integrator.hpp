@@ -1,5 +1,5 @@
 // The ODE integrators of the plant, all from SUNDIALS 6.4 (this file pair and the vector
-// kernels it installs, src/sim/serial_vector_ops, are the only places that touch the SUNDIALS
+// kernels it installs, core/sim/src/serial_vector_ops, are the only places that touch the SUNDIALS
 // API; every handle is owned by an RAII type inside the .cpp).
 //
 // - kCvodeAdams: CVODE, Adams-Moulton with fixed-point iteration (the reference integrator).
