@@ -21,16 +21,8 @@ std::vector<std::string> BrakeEngagedController::Options::ResolvedControlled(
 
 void BrakeEngagedController::Options::Validate(const Model& model,
                                                const OperationalCoordinates& coordinates) const {
-  const std::vector<std::string> c = ResolvedControlled(model);
   const int r = model.num_active();
-  Require(static_cast<int>(c.size()) == r, "controlled",
-          std::to_string(r) + " controlled coordinates (one per active joint)", c.size());
-  for (size_t k = 0; k < c.size(); ++k) {
-    const std::string field = "controlled[" + std::to_string(k) + "]";
-    Require(coordinates.IndexOf(Coordinate::Parse(c[k], field)) >= 0, field,
-            "one of the operational coordinates", c[k]);
-    for (size_t j = 0; j < k; ++j) Require(c[j] != c[k], field, "each coordinate once", c[k]);
-  }
+  CoordinateIndices(coordinates, ResolvedControlled(model), r, "controlled");
   ValidateFeedback(model, r);
   Require(kinematic_threshold >= 0.0 && kinematic_threshold < 1.0, "kinematic_threshold",
           "a value in [0, 1)", kinematic_threshold);
@@ -43,10 +35,7 @@ BrakeEngagedController::BrakeEngagedController(const Model& model,
     : TrackingController(std::move(reference), model), coords_(coordinates), options_(options) {
   options_.Validate(model, coordinates);
   const int n = model.dof(), r = model.num_active();
-  const std::vector<std::string> c = options_.ResolvedControlled(model);
-  controlled_.resize(r);
-  for (int k = 0; k < r; ++k)
-    controlled_[k] = coords_.IndexOf(Coordinate::Parse(c[k], "controlled"));
+  controlled_ = CoordinateIndices(coords_, options_.ResolvedControlled(model), r, "controlled");
   SetUpFeedback(model, options_, controlled_);
   M_.setZero(n, n);
   J_.setZero(n, n);

@@ -23,19 +23,7 @@ bool AllFinite(const Vector& v, int n) {
 void OperationalController::Options::Validate(const Model& model,
                                               const OperationalCoordinates& coordinates) const {
   const int r = model.num_active();
-  Require(static_cast<int>(controlled.size()) == r, "controlled",
-          std::to_string(r) + " controlled coordinates (one per active joint)", controlled.size());
-  for (size_t k = 0; k < controlled.size(); ++k) {
-    const std::string field = "controlled[" + std::to_string(k) + "]";
-    const Coordinate c = Coordinate::Parse(controlled[k], field);
-    std::string known;
-    for (const auto& name : coordinates.Names()) known += (known.empty() ? "" : ", ") + name;
-    Require(coordinates.IndexOf(c) >= 0, field,
-            "one of the operational coordinates (" + known + ")", controlled[k]);
-    for (size_t j = 0; j < k; ++j) {
-      Require(controlled[j] != controlled[k], field, "each coordinate once", controlled[k]);
-    }
-  }
+  CoordinateIndices(coordinates, controlled, r, "controlled");
   ValidateFeedback(model, r);
   Require(singularity_threshold >= 0.0 && singularity_threshold < 1.0, "singularity_threshold",
           "a value in [0, 1)", singularity_threshold);
@@ -56,11 +44,8 @@ OperationalController::OperationalController(const Model& model,
               " passive");
   options_.Validate(model, coordinates);
   const int n = model.dof(), r = model.num_active();
-  controlled_.resize(r);
+  controlled_ = CoordinateIndices(coordinates, options_.controlled, r, "controlled");
   compensating_.resize(n - r);
-  for (int k = 0; k < r; ++k) {
-    controlled_[k] = coordinates.IndexOf(Coordinate::Parse(options_.controlled[k], "controlled"));
-  }
   int m = 0;
   for (int k = 0; k < n; ++k) {
     bool is_controlled = false;

@@ -57,6 +57,23 @@ OperationalCoordinates::OperationalCoordinates(const Model& model,
   }
 }
 
+IndexList CoordinateIndices(const OperationalCoordinates& coordinates,
+                            const std::vector<std::string>& names, int count,
+                            const std::string& field) {
+  Require(static_cast<int>(names.size()) == count, field,
+          std::to_string(count) + " controlled coordinates (one per active joint)", names.size());
+  std::string known;
+  for (const auto& name : coordinates.Names()) known += (known.empty() ? "" : ", ") + name;
+  IndexList out(count);
+  for (int k = 0; k < count; ++k) {
+    const std::string at = field + "[" + std::to_string(k) + "]";
+    out[k] = coordinates.IndexOf(Coordinate::Parse(names[k], at));
+    Require(out[k] >= 0, at, "one of the operational coordinates (" + known + ")", names[k]);
+    for (int j = 0; j < k; ++j) Require(names[j] != names[k], at, "each coordinate once", names[k]);
+  }
+  return out;
+}
+
 bool TwoLinkAngles(double L1, double L2, double x, double y, bool positive_elbow, Vector2& q) {
   const double cpsi = (x * x + y * y - L1 * L1 - L2 * L2) / (2 * L1 * L2);
   if (!(cpsi >= -1.0 && cpsi <= 1.0)) return false;

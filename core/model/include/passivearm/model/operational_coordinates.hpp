@@ -61,6 +61,13 @@ class OperationalCoordinates {
   Coordinate coords_[kMaxJoints];
 };
 
+// The indices in `coordinates` of `names` (e.g. a law's controlled coordinates): exactly
+// `count` of them, each known and each once. Throws InvalidInput naming `field` or
+// `field[k]`.
+IndexList CoordinateIndices(const OperationalCoordinates& coordinates,
+                            const std::vector<std::string>& names, int count,
+                            const std::string& field);
+
 // Tip position (x, y) for joint angles q; lengths from the model.
 Vector2 TipPosition(const Model& model, const Eigen::Ref<const Vector>& q);
 
