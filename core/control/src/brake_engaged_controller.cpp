@@ -52,9 +52,7 @@ const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vect
   out_.saturated = false;
   out_.SetReference(y_desired, yd_desired, ydd_desired);
   out_.singularity = SingularityReport{nan, nan, nan, nan};
-  bool finite = q.size() == n && qd.size() == n;
-  for (int i = 0; finite && i < n; ++i) finite = std::isfinite(q[i]) && std::isfinite(qd[i]);
-  if (!finite) {
+  if (!IsUsableState(q, qd, n)) {
     out_.status = ControlStatus::kInvalidMeasurement;
     return out_;
   }

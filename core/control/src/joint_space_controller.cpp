@@ -106,9 +106,7 @@ const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector
   out_.saturated = false;
   out_.SetReference(psi_desired, psid_desired, psidd_desired);
   out_.singularity = SingularityReport{nan, 1.0, nan, 1.0};
-  bool finite = q.size() == n && qd.size() == n;
-  for (int i = 0; finite && i < n; ++i) finite = std::isfinite(q[i]) && std::isfinite(qd[i]);
-  if (!finite) {
+  if (!IsUsableState(q, qd, n)) {
     out_.status = ControlStatus::kInvalidMeasurement;
     return out_;
   }

@@ -25,11 +25,6 @@ OperationalController::Options Alternate(const Model& model, const OperationalCo
   return o;
 }
 
-OperationalController::Options Probe(OperationalController::Options o) {
-  o.singularity_threshold = 0.0;  // measure only
-  return o;
-}
-
 std::shared_ptr<const Reference> Hold(int r) {
   std::vector<std::shared_ptr<const ScalarProfile>> p;
   for (int k = 0; k < r; ++k) p.push_back(std::make_shared<StepProfile>(0.0, 0.0, 0.0));
@@ -63,9 +58,8 @@ SingularityGuard::SingularityGuard(const Model& model, const OperationalCoordina
       primary_(model, coordinates, law, reference_),
       alternate_(model, coordinates, Alternate(model, coordinates, law, options.alternate),
                  nullptr),
-      primary_probe_(model, coordinates, Probe(law), nullptr),
-      alternate_probe_(model, coordinates,
-                       Probe(Alternate(model, coordinates, law, options.alternate)), nullptr) {
+      primary_coupling_(model, primary_.controlled()),
+      alternate_coupling_(model, alternate_.controlled()) {
   Require(
       options_.act_threshold > law.singularity_threshold || options_.policy == Policy::kStop,
       "act_threshold",
@@ -90,10 +84,10 @@ void SingularityGuard::Reset() {
   clock_.Reset();
 }
 
-double SingularityGuard::Measure(OperationalController& probe, const Vector& q, const Vector& qd) {
-  const int r = static_cast<int>(yd_.size());
-  const Vector zero = Vector::Zero(r);
-  return probe.Compute(q, qd, zero, zero, zero, 0.0).singularity.coupling_measure;
+double SingularityGuard::Measure(const OperationalController& law, const Vector& q,
+                                 const Vector& qd, CouplingData* data) const {
+  return EvaluateCoupling(law.model(), coords_, q, qd, law.options().kinematic_threshold, data)
+      .coupling_measure;
 }
 
 const ControlOutput& SingularityGuard::Step(double t, const Vector& q, const Vector& qd) {
@@ -135,7 +129,7 @@ const ControlOutput& SingularityGuard::Step(double t, const Vector& q, const Vec
     return out_;
   }
   if (mode_ == Mode::kAlternate) {
-    const double back = Measure(primary_probe_, q, qd);
+    const double back = Measure(primary_, q, qd, &primary_coupling_);
     if (back > options_.return_threshold && t - mode_since_ >= options_.replan_time) {
       mode_ = Mode::kRejoin;
       mode_since_ = t;
@@ -150,10 +144,10 @@ const ControlOutput& SingularityGuard::Step(double t, const Vector& q, const Vec
   }
   if (mode_ == Mode::kRejoin && t >= mode_since_ + options_.replan_time) mode_ = Mode::kPrimary;
 
-  const double measure = Measure(primary_probe_, q, qd);
+  const double measure = Measure(primary_, q, qd, &primary_coupling_);
   if (measure < options_.act_threshold && options_.policy != Policy::kStop) {
     if (options_.policy == Policy::kSwitch &&
-        Measure(alternate_probe_, q, qd) > options_.act_threshold) {
+        Measure(alternate_, q, qd, &alternate_coupling_) > options_.act_threshold) {
       mode_ = Mode::kAlternate;
       mode_since_ = t;
       ++switches_;

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <limits>
 
-#include "passivearm/control/operational_controller.hpp"
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/error.hpp"
+#include "passivearm/model/operational_coupling.hpp"
 
 namespace passivearm {
 namespace {
@@ -56,25 +56,16 @@ SingularityMap ComputeSingularityMap(const Model& model, const OperationalCoordi
   std::vector<int> current;
   Subsets(n, r, 0, current, subsets);
   const Vector zero = Vector::Zero(n);
-  const Vector none = Vector::Zero(r);
   for (const auto& subset : subsets) {
     CoordinateChoiceMap c;
     for (int k : subset) c.controlled.push_back(map.coordinates[k]);
     for (size_t k = 0; k < c.controlled.size(); ++k) c.name += (k ? "+" : "") + c.controlled[k];
-    OperationalController::Options opt;
-    opt.controlled = c.controlled;
-    opt.singularity_threshold = 0.0;
-    opt.kinematic_threshold = 1e-9;
-    OperationalController law(model, coordinates, opt, nullptr);
+    CouplingData data(model, CoordinateIndices(coordinates, c.controlled, r, "controlled"));
     auto eval = [&](const Vector& q, double& det, double& measure, double& det_j) {
-      const ControlOutput& out = law.Compute(q, zero, none, none, none, 0.0);
-      det_j = out.singularity.det_jacobian;
-      if (out.status == ControlStatus::kKinematicSingularity) {
-        det = measure = nan;
-      } else {
-        det = out.singularity.det_coupling;
-        measure = out.singularity.coupling_measure;
-      }
+      const SingularityReport& s = EvaluateCoupling(model, coordinates, q, zero, 1e-9, &data);
+      det_j = s.det_jacobian;
+      det = s.det_coupling;  // NaN where J is singular
+      measure = s.coupling_measure;
     };
     c.det_joint.resize(o.joint_grid, o.joint_grid);
     c.measure_joint.resize(o.joint_grid, o.joint_grid);

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "paper_arm_closed_form.hpp"
 #include "passivearm/model/chain_description.hpp"
 #include "passivearm/model/model.hpp"
 #include "random_chain.hpp"
@@ -15,22 +16,9 @@
 namespace passivearm {
 namespace {
 
+using testing::PaperClosedForm;
 using testing::RandomChain;
 using testing::RandomVector;
-
-// Eq. 17 with a tip point mass mt (equations.md).
-void PaperClosedForm(double phi_d, double psi, double psi_d, double mt, Matrix& M, Vector& b) {
-  const double m1 = 2.0, m2 = 1.0, L = 0.3, D1 = 2.2, JM = 0.24;
-  const double L2 = L * L, c = std::cos(psi), s = std::sin(psi);
-  M.resize(2, 2);
-  M(0, 0) = m1 * L2 / 3 + 4 * m2 * L2 / 3 + m2 * L2 * c + JM + mt * L2 * (2 + 2 * c);
-  M(0, 1) = M(1, 0) = m2 * L2 / 3 + m2 * L2 * c / 2 + mt * L2 * (1 + c);
-  M(1, 1) = m2 * L2 / 3 + mt * L2;
-  const double h = (m2 / 2 + mt) * L2 * s;
-  b.resize(2);
-  b[0] = -2 * h * phi_d * psi_d - h * psi_d * psi_d + D1 * phi_d;
-  b[1] = h * phi_d * phi_d;
-}
 
 TEST(Dynamics, PaperArmMatchesEquation17) {
   for (double mt : {0.0, 0.5}) {

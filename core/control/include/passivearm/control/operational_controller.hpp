@@ -21,7 +21,7 @@
 #include "passivearm/control/trajectory.hpp"
 #include "passivearm/model/model.hpp"
 #include "passivearm/model/operational_coordinates.hpp"
-#include "passivearm/model/small_lu.hpp"
+#include "passivearm/model/operational_coupling.hpp"
 
 namespace passivearm {
 
@@ -51,19 +51,16 @@ class OperationalController final : public TrackingController {
 
   const OperationalCoordinates& coordinates() const { return coords_; }
   // Indices into p of the controlled (y) and compensating (x) coordinates.
-  const IndexList& controlled() const { return controlled_; }
-  const IndexList& compensating() const { return compensating_; }
+  const IndexList& controlled() const { return coupling_.controlled; }
+  const IndexList& compensating() const { return coupling_.compensating; }
   const Options& options() const { return options_; }
 
  private:
   OperationalCoordinates coords_;
   Options options_;
-  IndexList controlled_, compensating_;
-  // Workspace, sized once.
-  Matrix M_, J_, H1_, M2_, M2H1_;
-  Vector b_, p_, jdqd_, w_, xdd_, qdd_, unit_, column_;
-  SmallLu lu_j_, lu_c_;
-  LinkStates links_;
+  // Workspace, sized once: the coupling of eq. 13, then the rest of the step.
+  CouplingData coupling_;
+  Vector w_, xdd_, qdd_, unit_;
 };
 
 }  // namespace passivearm

@@ -61,10 +61,9 @@ class SingularityGuard final : public Controller {
   }
   void Reset() override;
   PidLaw& pid() override { return mode_ == Mode::kAlternate ? alternate_.pid() : primary_.pid(); }
-  // Every law and probe the guard holds uses the same θ.
+  // Every law the guard holds uses the same θ.
   bool SetParameters(const ParamVector& theta) override {
-    for (OperationalController* c : {&primary_, &alternate_, &primary_probe_, &alternate_probe_})
-      c->SetParameters(theta);
+    for (OperationalController* c : {&primary_, &alternate_}) c->SetParameters(theta);
     if (hold_) hold_->SetParameters(theta);
     return true;
   }
@@ -74,12 +73,16 @@ class SingularityGuard final : public Controller {
 
  private:
   enum class Mode { kPrimary, kAlternate, kRejoin, kHold };
-  double Measure(OperationalController& probe, const Vector& q, const Vector& qd);
+  // The coupling measure of `law`'s controlled coordinates at (q, q̇), whatever the law's
+  // threshold (NaN where J is singular).
+  double Measure(const OperationalController& law, const Vector& q, const Vector& qd,
+                 CouplingData* data) const;
 
   Options options_;
   OperationalCoordinates coords_;
   std::shared_ptr<const Reference> reference_;
-  OperationalController primary_, alternate_, primary_probe_, alternate_probe_;
+  OperationalController primary_, alternate_;
+  CouplingData primary_coupling_, alternate_coupling_;  // for Measure
   std::unique_ptr<BrakeEngagedController> hold_;
   Mode mode_ = Mode::kPrimary;
   double mode_since_ = 0.0;

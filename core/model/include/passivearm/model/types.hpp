@@ -27,6 +27,13 @@ using RegressorMatrix =
 using IndexList = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
 using Vector2 = Eigen::Vector2d;
 
+// A measured state a step can use: q and q̇ both of size n, every entry finite.
+inline bool IsUsableState(const Vector& q, const Vector& qd, int n) {
+  bool usable = q.size() == n && qd.size() == n;
+  for (int i = 0; usable && i < n; ++i) usable = std::isfinite(q[i]) && std::isfinite(qd[i]);
+  return usable;
+}
+
 // The regularised Coulomb friction C φ(q̇ / v_s) of a joint: kTanh φ(x) = tanh(x), smooth for the
 // integrator; kAtan φ(x) = (2/π) atan(x), the form many labs fit (it reaches 99.5% of C only at
 // |x| = 127, tanh at 3). Both are odd, rise from 0 to ±1 and have slope 1 at 0 (tanh) or 2/π

@@ -1,0 +1,70 @@
+#include "passivearm/model/operational_coupling.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "passivearm/model/dynamics.hpp"
+#include "passivearm/model/error.hpp"
+
+namespace passivearm {
+CouplingData::CouplingData(const Model& model, const IndexList& controlled_coordinates)
+    : controlled(controlled_coordinates) {
+  const int n = model.dof(), r = model.num_active();
+  PASSIVEARM_CHECK(controlled.size() == r);
+  compensating.resize(n - r);
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    bool is_controlled = false;
+    for (int j = 0; j < r; ++j) is_controlled = is_controlled || controlled[j] == k;
+    if (!is_controlled) compensating[m++] = k;
+  }
+  PASSIVEARM_CHECK(m == n - r);
+  M.setZero(n, n);
+  b.setZero(n);
+  p.setZero(n);
+  jdqd.setZero(n);
+  J.setZero(n, n);
+  H1.setZero(n, n - r);
+  M2.setZero(n - r, n);
+  M2H1.setZero(n - r, n - r);
+  unit.setZero(n);
+  column.setZero(n);
+}
+
+const SingularityReport& EvaluateCoupling(const Model& model,
+                                          const OperationalCoordinates& coordinates,
+                                          const Vector& q, const Vector& qd,
+                                          double kinematic_threshold, CouplingData* data) {
+  CouplingData& d = *data;
+  const int n = model.dof(), m = n - model.num_active();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  d.report = SingularityReport{nan, nan, nan, nan};
+  if (!IsUsableState(q, qd, n)) return d.report;
+  InertiaAndBias(model, q, qd, d.links, d.M, d.b);
+  coordinates.Evaluate(d.links, q, &d.p, &d.J, &d.jdqd);
+
+  d.lu_j.Compute(d.J);
+  const double det_j = d.lu_j.determinant();
+  d.report.det_jacobian = det_j;
+  d.report.jacobian_measure = HadamardRatio(d.J, det_j);
+  if (!(d.report.jacobian_measure > kinematic_threshold)) return d.report;
+  // Only the columns H1 = J⁻¹ E_x are needed explicitly; H2 a - H J̇q̇ is one more solve.
+  for (int k = 0; k < m; ++k) {
+    d.unit.setZero(n);
+    d.unit[d.compensating[k]] = 1.0;
+    d.lu_j.Solve(d.unit, d.column);
+    d.H1.col(k) = d.column;
+  }
+  for (int k = 0; k < m; ++k) d.M2.row(k) = d.M.row(model.passive_joints()[k]);
+  d.M2H1.noalias() = d.M2.lazyProduct(d.H1);
+  if (m > 0) {
+    d.lu_c.Compute(d.M2H1);
+    d.report.det_coupling = d.lu_c.determinant();
+  } else {
+    d.report.det_coupling = 1.0;
+  }
+  d.report.coupling_measure = CouplingMeasure(d.M2, d.H1, d.M2H1);
+  return d.report;
+}
+
+}  // namespace passivearm

@@ -1,0 +1,94 @@
+// The coupling of eq. 13 against the paper's arm in closed form, and its edge cases.
+#include "passivearm/model/operational_coupling.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "paper_arm_closed_form.hpp"
+#include "passivearm/model/chain_description.hpp"
+
+namespace passivearm {
+namespace {
+
+using testing::PaperClosedForm;
+using testing::PaperJacobian;
+
+// y controlled (x compensates) or x controlled (y compensates): M2 H1 is the scalar
+// (row ψ of M) · (column of J⁻¹ for the compensating coordinate).
+TEST(OperationalCoupling, PaperArmMatchesTheClosedForm) {
+  const Model model = Model::FromDescription(PaperArm(0.5));
+  const OperationalCoordinates coords = OperationalCoordinates::Cartesian(model);
+  for (int controlled : {1, 0}) {
+    IndexList y(1);
+    y << controlled;
+    CouplingData data(model, y);
+    EXPECT_EQ(data.compensating[0], 1 - controlled);
+    for (double psi : {0.4, 1.2, 2.0, -2.6}) {
+      Vector q(2), qd(2);
+      q << 0.7, psi;
+      qd << 0.3, -0.8;
+      const SingularityReport& s = EvaluateCoupling(model, coords, q, qd, 1e-6, &data);
+      Matrix M;
+      Vector b;
+      PaperClosedForm(qd[0], psi, qd[1], 0.5, M, b);
+      const Matrix J = PaperJacobian(q[0], psi);
+      const Eigen::Matrix2d H = Eigen::Matrix2d(J).inverse();
+      const Eigen::Vector2d h1 = H.col(1 - controlled), m2 = M.row(1).transpose();
+      const double coupling = m2.dot(h1);
+      EXPECT_NEAR(s.det_coupling / coupling, 1.0, 1e-12) << psi;
+      EXPECT_NEAR(s.det_jacobian, 0.09 * std::sin(psi), 1e-14) << psi;  // det J = L² sin ψ
+      // n - r = 1: |cos| of the angle between the row M2 and the column H1.
+      EXPECT_NEAR(s.coupling_measure, std::abs(coupling) / (m2.norm() * h1.norm()), 1e-12);
+      EXPECT_NEAR(s.jacobian_measure,
+                  std::abs(J.determinant()) / (J.row(0).norm() * J.row(1).norm()), 1e-12);
+      EXPECT_LT((data.M - M).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT((data.b - b).cwiseAbs().maxCoeff(), 1e-12);
+    }
+  }
+}
+
+TEST(OperationalCoupling, NoCouplingAtTheKinematicSingularity) {
+  const Model model = Model::FromDescription(PaperArm());
+  IndexList y(1);
+  y << 1;
+  CouplingData data(model, y);
+  Vector q(2), qd = Vector::Zero(2);
+  q << 0.3, 0.0;  // stretched out: sin ψ = 0
+  const SingularityReport& s =
+      EvaluateCoupling(model, OperationalCoordinates::Cartesian(model), q, qd, 1e-6, &data);
+  EXPECT_EQ(s.jacobian_measure, 0.0);
+  EXPECT_TRUE(std::isnan(s.coupling_measure));
+  EXPECT_TRUE(std::isnan(s.det_coupling));
+}
+
+TEST(OperationalCoupling, NonFiniteOrMisSizedStateGivesNaNEverywhere) {
+  const Model model = Model::FromDescription(PaperArm());
+  const OperationalCoordinates coords = OperationalCoordinates::Cartesian(model);
+  IndexList y(1);
+  y << 1;
+  CouplingData data(model, y);
+  Vector q(2), qd = Vector::Zero(2);
+  q << 0.3, NAN;
+  EXPECT_TRUE(std::isnan(EvaluateCoupling(model, coords, q, qd, 1e-6, &data).det_jacobian));
+  const Vector q3 = Vector::Zero(3);
+  EXPECT_TRUE(std::isnan(EvaluateCoupling(model, coords, q3, qd, 1e-6, &data).jacobian_measure));
+}
+
+TEST(OperationalCoupling, FullyActuatedChainHasNothingToCouple) {
+  const Model model = Model::FromDescription(UniformChain({true, true}));
+  IndexList y(2);
+  y << 0, 1;
+  CouplingData data(model, y);
+  EXPECT_EQ(data.compensating.size(), 0);
+  Vector q(2), qd = Vector::Zero(2);
+  q << 0.3, 1.0;
+  const SingularityReport& s =
+      EvaluateCoupling(model, OperationalCoordinates::Cartesian(model), q, qd, 1e-6, &data);
+  EXPECT_EQ(s.det_coupling, 1.0);
+  EXPECT_EQ(s.coupling_measure, 1.0);
+}
+
+}  // namespace
+}  // namespace passivearm
