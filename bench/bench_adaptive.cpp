@@ -86,7 +86,7 @@ void BM_AdaptiveControlStepPaperArm(benchmark::State& state) {
   double t = 0.0;
   for (auto _ : state) {
     t += 0.002;
-    const ControlOutput& out = c.Step(t, s.q[k], s.qd[k]);
+    const ControlOutput& out = c.Step(t, s.q[k], s.qd[k], 0);
     benchmark::DoNotOptimize(out.tau.data());
     k = (k + 1) % 1000;
   }

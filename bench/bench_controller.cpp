@@ -36,7 +36,7 @@ void RunSteps(benchmark::State& state, const Model& model, const std::vector<std
   double t = 0.0;
   for (auto _ : state) {
     t += 0.002;
-    const ControlOutput& out = law.Step(t, q, qd);
+    const ControlOutput& out = law.Step(t, q, qd, 0);
     benchmark::DoNotOptimize(out.tau.data());
     if (out.status != ControlStatus::kOk) state.SkipWithError("control step refused");
   }

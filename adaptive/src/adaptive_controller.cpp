@@ -11,6 +11,7 @@ AdaptiveController::AdaptiveController(const Model& model, const Parametrization
                                        const FilteredRegression::Options& filter,
                                        const Options& options)
     : law_(std::move(law)),
+      model_based_(dynamic_cast<ModelBasedLaw*>(law_.get())),
       estimator_(std::move(estimator)),
       regression_(model, set, filter),
       options_(options),
@@ -30,14 +31,13 @@ AdaptiveController::AdaptiveController(const Model& model, const Parametrization
   }
 }
 
-void AdaptiveController::SetEngaged(JointMask engaged) {
+void AdaptiveController::NoteBrakes(JointMask engaged) {
   for (int i = 0; i < static_cast<int>(tau_previous_.size()); ++i) {
     const bool was = (engaged_ >> i) & 1u, is = (engaged >> i) & 1u;
     if (is) released_at_[i] = INFINITY;
     if (was && !is) released_at_[i] = t_last_;  // released from about now
   }
   engaged_ = engaged;
-  law_->SetEngaged(engaged);
 }
 
 void AdaptiveController::Adapt(double t, const Vector& q, const Vector& qd) {
@@ -55,32 +55,32 @@ void AdaptiveController::Adapt(double t, const Vector& q, const Vector& qd) {
   // θ̂ = θ0 + T (π̂ − π0): exactly θ0 while π̂ = π0.
   theta_ = theta0_;
   theta_.noalias() += to_standard_ * (estimator_->estimate() - pi0_);
-  law_->SetParameters(theta_);
+  if (model_based_ != nullptr) model_based_->SetParameters(theta_);
 }
 
-const ControlOutput& AdaptiveController::Step(double t, const Vector& q, const Vector& qd) {
+const ControlOutput& AdaptiveController::Step(double t, const Vector& q, const Vector& qd,
+                                              JointMask engaged) {
+  NoteBrakes(engaged);
   Adapt(t, q, qd);
-  const ControlOutput& out = law_->Step(t, q, qd);
+  const ControlOutput& out = law_->Step(t, q, qd, engaged);
   tau_previous_ = out.tau;
   return out;
 }
 
-const ControlOutput& AdaptiveController::Compute(const Vector& q, const Vector& qd,
-                                                 const Vector& y_desired, const Vector& yd_desired,
-                                                 const Vector& ydd_desired, double dt) {
-  Adapt(t_last_ + dt, q, qd);
-  const ControlOutput& out = law_->Compute(q, qd, y_desired, yd_desired, ydd_desired, dt);
-  tau_previous_ = out.tau;
-  return out;
-}
-
-void AdaptiveController::Reset() {
-  // The law forgets its integral; the estimate is kept (it is what was learnt), the filters
-  // restart.
-  law_->Reset();
+void AdaptiveController::RestartFilters() {
   regression_.Reset();
   tau_previous_.setZero();
   started_ = false;
+}
+
+void AdaptiveController::Reset() {
+  law_->Reset();
+  RestartFilters();
+}
+
+void AdaptiveController::TakeOver(const ControlOutput& previous) {
+  law_->TakeOver(previous);
+  RestartFilters();
 }
 
 }  // namespace passivearm::adaptive

@@ -40,11 +40,11 @@ TEST(NoAllocation, AdaptiveStepPaperArm) {
     Vector q(2), qd(2);
     q << -0.6, 1.5;
     qd << 0.1, 0.2;
-    for (int k = 0; k < 300; ++k) c->Step(0.002 * k, q, qd);  // past the filter's settling
+    for (int k = 0; k < 300; ++k) c->Step(0.002 * k, q, qd, 0);  // past the filter's settling
     const std::size_t before = passivearm::testing::AllocationCount();
     for (int k = 300; k < 400; ++k) {
       q[0] += 1e-3, qd[1] -= 1e-3;
-      c->Step(0.002 * k, q, qd);
+      c->Step(0.002 * k, q, qd, 0);
     }
     EXPECT_EQ(passivearm::testing::AllocationCount() - before, 0u) << (rls ? "rls" : "gradient");
     EXPECT_GT(c->excitation(), 0.0);

@@ -25,9 +25,9 @@ TEST(NoAllocation, OperationalStepPaperArm) {
   Vector q(2), qd(2);
   q << -0.6, 1.5;
   qd << 0.1, 0.2;
-  law.Step(0.0, q, qd);
+  law.Step(0.0, q, qd, 0);
   const std::size_t before = testing::AllocationCount();
-  for (int k = 1; k <= 100; ++k) law.Step(0.002 * k, q, qd);
+  for (int k = 1; k <= 100; ++k) law.Step(0.002 * k, q, qd, 0);
   EXPECT_EQ(testing::AllocationCount() - before, 0u);
   // The counter is live: a vector allocates.
   std::vector<int> v(3);
@@ -45,13 +45,13 @@ TEST(NoAllocation, OperationalStepSevenJointsThreePassive) {
   // the threshold 1e-3), so every step runs the whole eq. 14 path, not the early refusal.
   q << 0.8, 0.1, 1.0, 1.2, 1.4, 1.5, 0.1;
   qd.setConstant(0.1);
-  ASSERT_EQ(law.Step(0.0, q, qd).status, ControlStatus::kOk);
+  ASSERT_EQ(law.Step(0.0, q, qd, 0).status, ControlStatus::kOk);
   const std::size_t before = testing::AllocationCount();
   int ok = 0;
-  for (int k = 1; k <= 20; ++k) ok += law.Step(0.002 * k, q, qd).status == ControlStatus::kOk;
+  for (int k = 1; k <= 20; ++k) ok += law.Step(0.002 * k, q, qd, 0).status == ControlStatus::kOk;
   EXPECT_EQ(testing::AllocationCount() - before, 0u);
   EXPECT_EQ(ok, 20);
-  EXPECT_GT(law.Step(0.05, q, qd).singularity.coupling_measure, 0.01);
+  EXPECT_GT(law.Step(0.05, q, qd, 0).singularity.coupling_measure, 0.01);
 }
 
 TEST(NoAllocation, JointSpaceBrakeEngagedDynamicsRegressor) {
@@ -65,11 +65,11 @@ TEST(NoAllocation, JointSpaceBrakeEngagedDynamicsRegressor) {
   qdd << 1.0, -1.0;
   RegressorMatrix Y;
   Matrix M;
-  js.Step(0.0, q, qd);
-  be.Step(0.0, q, qd);
+  js.Step(0.0, q, qd, 0);
+  be.Step(0.0, q, qd, 0);
   const std::size_t before = testing::AllocationCount();
-  js.Step(0.002, q, qd);
-  be.Step(0.002, q, qd);
+  js.Step(0.002, q, qd, 0);
+  be.Step(0.002, q, qd, 0);
   InertiaMatrix(model, q, M);
   InverseDynamics(model, q, qd, qdd, out);
   ForwardDynamics(model, q, qd, qdd, 0b10, out);

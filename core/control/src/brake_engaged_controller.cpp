@@ -90,7 +90,7 @@ const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vect
     out_.tau[i] = std::isfinite(tau) ? tau : 0.0;
   }
   out_.saturated = ClipTorques(torque_limits_, out_.tau);
-  if (!out_.saturated) pid_.Commit();
+  CommitFeedback();
   out_.status = ControlStatus::kOk;
   return out_;
 }

@@ -13,6 +13,7 @@ void ControlOutput::Resize(int n, int r) {
   reference.setZero(r);
   reference_velocity.setZero(r);
   reference_acceleration.setZero(r);
+  integral.setZero(r);
   if (coordinate.size() != r) coordinate.setConstant(r, -1);  // -1: unknown, a law sets them
 }
 
@@ -29,7 +30,8 @@ TrackingController::TrackingController(std::shared_ptr<const Reference> referenc
   ydd_.setZero(r);
 }
 
-const ControlOutput& TrackingController::Step(double t, const Vector& q, const Vector& qd) {
+const ControlOutput& TrackingController::Step(double t, const Vector& q, const Vector& qd,
+                                              JointMask) {
   PASSIVEARM_CHECK(reference_ != nullptr);
   reference_->Evaluate(t, yd_, ydv_, ydd_);
   return Compute(q, qd, yd_, ydv_, ydd_, clock_.Advance(t));
@@ -45,8 +47,17 @@ void TrackingController::SetUpFeedback(const Model& model, const FeedbackOptions
 }
 
 void TrackingController::Reset() {
-  pid().Reset();
+  pid_.Reset();
+  out_.integral = pid_.integral();
   clock_.Reset();
+}
+
+void TrackingController::TakeOver(const ControlOutput& previous) {
+  Reset();
+  if (previous.integral.size() == pid_.size()) {
+    pid_.SetIntegral(previous.integral);
+    out_.integral = pid_.integral();
+  }
 }
 
 const char* ToString(ControlStatus status) { return NameOf(status); }

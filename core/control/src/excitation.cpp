@@ -29,14 +29,13 @@ ExcitationController::ExcitationController(const Model& model, const Options& op
   amplitude_.resize(r);
   for (int k = 0; k < r; ++k)
     amplitude_[k] = options_.amplitude.size() == 1 ? options_.amplitude[0] : options_.amplitude[k];
-  pid_ = PidLaw(PidGains::TriplePole(1.0, r), 1.0);
   out_.Resize(model.dof(), r);
   out_.coordinate = model.active_joints();
   out_.singularity = SingularityReport{NAN, NAN, NAN, NAN};
 }
 
-const ControlOutput& ExcitationController::Step(double t, const Vector& q, const Vector&) {
-  last_t_ = t;
+const ControlOutput& ExcitationController::Step(double t, const Vector& q, const Vector&,
+                                                JointMask) {
   const int r = model_.num_active(), K = static_cast<int>(options_.frequencies.size());
   double s = 0.0;
   for (int k = 0; k < K; ++k) {

@@ -163,7 +163,7 @@ const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector
     out_.tau[i] = tau;
   }
   out_.saturated = ClipTorques(torque_limits_, out_.tau);
-  if (!out_.saturated) pid_.Commit();
+  CommitFeedback();
   out_.status = ControlStatus::kOk;
   return out_;
 }

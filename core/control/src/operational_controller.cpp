@@ -91,7 +91,7 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
     }
   }
   out_.saturated = ClipTorques(torque_limits_, out_.tau);
-  if (!out_.saturated) pid_.Commit();
+  CommitFeedback();
   out_.status = ControlStatus::kOk;
   return out_;
 }

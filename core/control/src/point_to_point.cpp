@@ -160,7 +160,8 @@ void PointToPointController::Enter(int index, double t, const Vector& q, const V
   current_ = index;
 }
 
-const ControlOutput& PointToPointController::Step(double t, const Vector& q, const Vector& qd) {
+const ControlOutput& PointToPointController::Step(double t, const Vector& q, const Vector& qd,
+                                                  JointMask) {
   int index = static_cast<int>(stages_.size()) - 1;
   for (int k = 0; k < static_cast<int>(stages_.size()); ++k) {
     if (t < stages_[k].end - 5e-10) {
@@ -179,14 +180,6 @@ const ControlOutput& PointToPointController::Step(double t, const Vector& q, con
     ydd_[k] = ref.acceleration;
   }
   return s.law->Compute(q, qd, yd_, ydv_, ydd_, dt);
-}
-
-const ControlOutput& PointToPointController::Compute(const Vector& q, const Vector& qd,
-                                                     const Vector& y_desired,
-                                                     const Vector& yd_desired,
-                                                     const Vector& ydd_desired, double dt) {
-  if (current_ < 0) Enter(0, 0.0, q, qd);
-  return stages_[current_].law->Compute(q, qd, y_desired, yd_desired, ydd_desired, dt);
 }
 
 void PointToPointController::DesiredAt(double t, Vector& q) const {

@@ -90,7 +90,8 @@ double SingularityGuard::Measure(const OperationalController& law, const Vector&
       .coupling_measure;
 }
 
-const ControlOutput& SingularityGuard::Step(double t, const Vector& q, const Vector& qd) {
+const ControlOutput& SingularityGuard::Step(double t, const Vector& q, const Vector& qd,
+                                            JointMask engaged) {
   const double dt = clock_.Advance(t);
   const int r = static_cast<int>(yd_.size());
   auto replan = [&](const IndexList& idx, double t1, bool rejoin) {
@@ -167,10 +168,10 @@ const ControlOutput& SingularityGuard::Step(double t, const Vector& q, const Vec
         hold_q_[k] = q[hold_->model().active_joints()[k]];
         hold_p_[k] = p_[primary_.controlled()[k]];
       }
-      return Step(t, q, qd);
+      return Step(t, q, qd, engaged);
     }
   }
-  out_ = mode_ == Mode::kRejoin ? follow(primary_) : primary_.Step(t, q, qd);
+  out_ = mode_ == Mode::kRejoin ? follow(primary_) : primary_.Step(t, q, qd, engaged);
   out_.request_brakes = false;
   return out_;
 }

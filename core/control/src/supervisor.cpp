@@ -23,15 +23,16 @@ const ControlOutput& Supervisor::Step(double t, const Vector& q, const Vector& q
   // After a latched request the law that asked keeps running with every brake on.
   Controller* law = requested_ ? current_ : (braked_law_ ? braked_ : released_);
   if (law != current_) {
-    // Bumpless hand-over: the new law continues the integral of the old one.
-    const bool carry = current_ && current_->pid().size() == law->pid().size();
-    if (carry) integral_ = current_->pid().integral();
-    law->Reset();
-    if (carry) law->pid().SetIntegral(integral_);
+    // Bumpless hand-over: the new law continues from the old one's last output.
+    if (last_ != nullptr) {
+      law->TakeOver(*last_);
+    } else {
+      law->Reset();
+    }
     current_ = law;
   }
-  law->SetEngaged(engaged);
-  const ControlOutput& out = law->Step(t, q, qd);
+  const ControlOutput& out = law->Step(t, q, qd, engaged);
+  last_ = &out;
   brakes_ = engaged;
   just_requested_ = out.request_brakes && !requested_ && passive_ != 0;
   if (just_requested_) {
@@ -44,6 +45,7 @@ const ControlOutput& Supervisor::Step(double t, const Vector& q, const Vector& q
 
 void Supervisor::Reset() {
   current_ = nullptr;
+  last_ = nullptr;
   brakes_ = 0;
   requested_ = just_requested_ = braked_law_ = false;
 }

@@ -23,7 +23,7 @@ TEST(ExcitationController, IsTheSchroederMultiSineOnActiveJointsOnly) {
     const double s = (std::sin(2 * M_PI * 0.4 * t) + std::sin(2 * M_PI * 1.1 * t) +
                       std::sin(2 * M_PI * 2.9 * t - 2 * M_PI / 3)) /
                      3.0;
-    const ControlOutput& out = law.Step(t, q, qd);
+    const ControlOutput& out = law.Step(t, q, qd, 0);
     ASSERT_EQ(out.status, ControlStatus::kOk);
     EXPECT_NEAR(out.tau[0], 2.0 * s, 1e-13) << "t = " << t;
     EXPECT_EQ(out.tau[1], 0.0);

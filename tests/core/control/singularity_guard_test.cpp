@@ -35,10 +35,10 @@ TEST(SingularityGuard, SwitchesToXAndBackToY) {
   const Vector qd = Vector::Zero(2);
   Vector good(2);
   good << -0.84, 1.68;  // the Fig. 5 start, far from both singular sets
-  EXPECT_EQ(guard.Step(0.0, good, qd).coordinate[0], 1);  // y
+  EXPECT_EQ(guard.Step(0.0, good, qd, 0).coordinate[0], 1);  // y
   // Near the y-singular curve: the guard hands over to x, bumplessly, and never emits NaN.
   const Vector bad = SingularState(1.2);
-  const ControlOutput& at = guard.Step(0.002, bad, qd);
+  const ControlOutput& at = guard.Step(0.002, bad, qd, 0);
   EXPECT_EQ(at.status, ControlStatus::kOk);
   EXPECT_EQ(at.coordinate[0], 0);  // x
   Vector p;
@@ -48,13 +48,13 @@ TEST(SingularityGuard, SwitchesToXAndBackToY) {
   EXPECT_EQ(guard.switches(), 1);
   // Still near: stays on x. Back in a good state after replan_time: returns to y, on a path that
   // starts where y is and rejoins the original reference.
-  EXPECT_EQ(guard.Step(0.004, bad, qd).coordinate[0], 0);
-  const ControlOutput& back = guard.Step(0.2, good, qd);
+  EXPECT_EQ(guard.Step(0.004, bad, qd, 0).coordinate[0], 0);
+  const ControlOutput& back = guard.Step(0.2, good, qd, 0);
   EXPECT_EQ(back.coordinate[0], 1);
   EXPECT_EQ(guard.switches(), 2);
   coords.Evaluate(good, qd, &p, nullptr, nullptr);
   EXPECT_NEAR(back.reference[0], p[1], 1e-12);
-  const ControlOutput& later = guard.Step(0.5, good, qd);
+  const ControlOutput& later = guard.Step(0.5, good, qd, 0);
   EXPECT_NEAR(later.reference[0], 0.1, 1e-12);  // the original reference again
 }
 
@@ -68,7 +68,7 @@ TEST(SingularityGuard, BrakePolicyRequestsTheBrakesAndHolds) {
   const Vector q = SingularState(1.0);
   Vector qd(2);
   qd << 0.2, 0.0;
-  const ControlOutput& out = guard.Step(0.0, q, qd);
+  const ControlOutput& out = guard.Step(0.0, q, qd, 0);
   EXPECT_TRUE(out.request_brakes);
   EXPECT_TRUE(guard.holding());
   EXPECT_TRUE(out.tau.allFinite());

@@ -12,35 +12,31 @@ namespace {
 // A law whose integral grows by its `rate` every step; asks for the brakes from `request_at`.
 class CountingLaw final : public Controller {
  public:
-  CountingLaw(double rate, double request_at = INFINITY)
-      : rate_(rate), request_at_(request_at), pid_(PidGains::TriplePole(10.0, 1), INFINITY) {
+  CountingLaw(double rate, double request_at = INFINITY) : rate_(rate), request_at_(request_at) {
     out_.Resize(2, 1);
   }
-  const ControlOutput& Step(double t, const Vector&, const Vector&) override {
-    Vector next = pid_.integral();
-    next[0] += rate_;
-    pid_.SetIntegral(next);
-    out_.tau[0] = next[0];
+  const ControlOutput& Step(double t, const Vector&, const Vector&, JointMask engaged) override {
+    seen = engaged;
+    out_.integral[0] += rate_;
+    out_.tau[0] = out_.integral[0];
     out_.request_brakes = t >= request_at_;
     ++steps;
     return out_;
   }
-  const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector&, const Vector&,
-                               const Vector&, double) override {
-    return Step(0.0, q, qd);
-  }
   void Reset() override {
-    pid_.Reset();
+    out_.integral.setZero();
     ++resets;
   }
-  PidLaw& pid() override { return pid_; }
-  void SetEngaged(JointMask engaged) override { seen = engaged; }
+  void TakeOver(const ControlOutput& previous) override {
+    Reset();
+    out_.integral = previous.integral;
+  }
+  double integral() const { return out_.integral[0]; }
   int steps = 0, resets = 0;
   JointMask seen = 0;
 
  private:
   double rate_, request_at_;
-  PidLaw pid_;
   ControlOutput out_;
 };
 
@@ -60,7 +56,7 @@ TEST(Supervisor, EachBrakePhaseRunsItsLawAndTheIntegralCarriesOver) {
     EXPECT_TRUE(s.braked_law_active());
   }
   EXPECT_EQ(braked.steps, 5);
-  EXPECT_EQ(braked.pid().integral()[0], 50.0);
+  EXPECT_EQ(braked.integral(), 50.0);
   // The released law starts from the braked law's integral: no bump.
   const ControlOutput& first = s.Step(0.1, kZero, kZero, s.BrakesAt(0.1));
   EXPECT_FALSE(s.braked_law_active());

@@ -20,7 +20,7 @@ class ScriptedLaw final : public Controller {
       : torque_(torque), refuse_at_(refuse_at), request_(request) {
     out_.Resize(n, 1);
   }
-  const ControlOutput& Step(double t, const Vector&, const Vector&) override {
+  const ControlOutput& Step(double t, const Vector&, const Vector&, JointMask) override {
     out_.tau.setZero();
     out_.status = ControlStatus::kOk;
     out_.request_brakes = false;
@@ -33,18 +33,12 @@ class ScriptedLaw final : public Controller {
     ++steps;
     return out_;
   }
-  const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector&, const Vector&,
-                               const Vector&, double) override {
-    return Step(0.0, q, qd);
-  }
   void Reset() override {}
-  PidLaw& pid() override { return pid_; }
   int steps = 0;
 
  private:
   double torque_, refuse_at_;
   bool request_;
-  PidLaw pid_;
   ControlOutput out_;
 };
 

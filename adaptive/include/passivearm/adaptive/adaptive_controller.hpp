@@ -1,6 +1,7 @@
 // Adaptive control: each sample the estimator updates π̂ from the filtered momentum rows, and
-// the wrapped law (the operational law of eq. 14, the joint-space law of eq. 6, or any law whose
-// SetParameters takes θ) runs with θ̂ = θ0 + T (π̂ − π0).
+// the wrapped law (the operational law of eq. 14, the joint-space law of eq. 6, or any other
+// ModelBasedLaw) runs with θ̂ = θ0 + T (π̂ − π0). A law without a model (open-loop excitation)
+// runs unchanged while π̂ is learnt.
 //
 // θ̂ is formed that way (not offset + T π̂) so that at π̂ = π0 it is θ0 bit for bit: with
 // `adapt` false the update is skipped but the same θ passes through the same SetParameters,
@@ -34,17 +35,16 @@ class AdaptiveController final : public Controller {
                      std::unique_ptr<Controller> law, std::unique_ptr<Estimator> estimator,
                      const FilteredRegression::Options& filter, const Options& options);
 
-  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
-  const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
-                               const Vector& yd_desired, const Vector& ydd_desired,
-                               double dt) override;
-  void Reset() override;
-  PidLaw& pid() override { return law_->pid(); }
-  bool SetParameters(const ParamVector& theta) override { return law_->SetParameters(theta); }
   // A passive joint's row is used only once its brake has been released for the filter's
   // settling time (a held joint's torque is the brake's, unknown); active rows always (a lock
   // keeps the active rows' momentum, so their filtered equation stays valid).
-  void SetEngaged(JointMask engaged) override;
+  const ControlOutput& Step(double t, const Vector& q, const Vector& qd,
+                            JointMask engaged) override;
+  // The law forgets its integral; the estimate is kept (it is what was learnt), the filters
+  // restart.
+  void Reset() override;
+  // As Reset(), the law taking over from `previous`.
+  void TakeOver(const ControlOutput& previous) override;
 
   const std::vector<std::string>& names() const { return names_; }
   const ParamVector& estimate() const { return estimator_->estimate(); }
@@ -55,8 +55,11 @@ class AdaptiveController final : public Controller {
 
  private:
   void Adapt(double t, const Vector& q, const Vector& qd);
+  void NoteBrakes(JointMask engaged);
+  void RestartFilters();
 
   std::unique_ptr<Controller> law_;
+  ModelBasedLaw* model_based_;  // law_ as a law with a θ, or null (then only π̂ is learnt)
   std::unique_ptr<Estimator> estimator_;
   FilteredRegression regression_;
   Options options_;

@@ -38,6 +38,7 @@ struct ControlOutput {
   Vector reference;  // r desired positions y_d
   Vector reference_velocity, reference_acceleration;  // r: ẏ_d, ÿ_d
   IndexList coordinate;  // r: index of each controlled coordinate in the law's coordinates
+  Vector integral;       // r: the PID integral ∫e after the step (for a bumpless hand-over)
   SingularityReport singularity;
   bool saturated = false;       // a torque limit clipped the output this step
   bool request_brakes = false;  // the law asks for every brake to be engaged from now on
@@ -53,30 +54,33 @@ struct ControlOutput {
   }
 };
 
+// What the sample loop calls: one Step per sample, a Reset to start over, and TakeOver when the
+// Supervisor hands the arm from one law to another.
 class Controller {
  public:
   virtual ~Controller() = default;
-  // One control step at time t from measured joint angles q and velocities q̇ (size n). Never
-  // allocates, never returns NaN or Inf in tau. The reference is the one given at construction.
-  virtual const ControlOutput& Step(double t, const Vector& q, const Vector& qd) = 0;
-  // One step with an explicit desired y_d, ẏ_d, ÿ_d of the controlled coordinates (size r)
-  // and integrator step dt, for callers that plan the reference themselves.
-  virtual const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
-                                       const Vector& yd_desired, const Vector& ydd_desired,
-                                       double dt) = 0;
+  // One control step at time t from measured joint angles q and velocities q̇ (size n), with
+  // the brakes `engaged` for this step. Never allocates, never returns NaN or Inf in tau. The
+  // reference is the one the law was built with.
+  virtual const ControlOutput& Step(double t, const Vector& q, const Vector& qd,
+                                    JointMask engaged) = 0;
   // Forget the integrator state and the time of the last step.
   virtual void Reset() = 0;
-  // The PID on the controlled coordinates (for a bumpless hand-over between laws).
-  virtual PidLaw& pid() = 0;
-  // Replaces the θ of the law's model (adaptive control); false if the law has no model.
-  // Allocation-free; θ must be finite and of the model's size.
-  virtual bool SetParameters(const ParamVector& theta) {
-    (void)theta;
-    return false;
+  // Start over as the successor of the law whose last output is `previous` (bumpless
+  // hand-over): as Reset(), and a law with a PID continues from previous.integral where the
+  // sizes match.
+  virtual void TakeOver(const ControlOutput& previous) {
+    (void)previous;
+    Reset();
   }
-  // The brakes engaged for the coming step (the digital loop calls it before every Step);
-  // laws that do not care ignore it.
-  virtual void SetEngaged(JointMask engaged) { (void)engaged; }
+};
+
+// A law computed from a model's θ (eq. 14's M and b): adaptive control replaces θ between steps.
+class ModelBasedLaw {
+ public:
+  virtual ~ModelBasedLaw() = default;
+  // Allocation-free; θ must be finite and of the model's size.
+  virtual void SetParameters(const ParamVector& theta) = 0;
 };
 
 // The time step of a law's integrator from successive sample times (0 on the first sample, and
@@ -99,17 +103,21 @@ class SampleClock {
 
 // A law that follows a Reference on its r controlled coordinates: Step() evaluates the reference
 // at t and calls Compute(); Reset() clears the PID and the clock.
-class TrackingController : public Controller {
+class TrackingController : public Controller, public ModelBasedLaw {
  public:
-  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) final;
+  const ControlOutput& Step(double t, const Vector& q, const Vector& qd, JointMask engaged) final;
+  // One step with an explicit desired y_d, ẏ_d, ÿ_d of the controlled coordinates (size r)
+  // and integrator step dt, for callers that plan the reference themselves.
+  virtual const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
+                                       const Vector& yd_desired, const Vector& ydd_desired,
+                                       double dt) = 0;
   void Reset() override;
-  PidLaw& pid() override { return pid_; }
-  // The model whose θ the law uses (eq. 14's M and b), and a way to swap θ (adaptive control).
+  void TakeOver(const ControlOutput& previous) override;
+  // The PID on the controlled coordinates (eq. 15 / eq. 7).
+  const PidLaw& pid() const { return pid_; }
+  // The model whose θ the law uses (eq. 14's M and b).
   const Model& model() const { return model_; }
-  bool SetParameters(const ParamVector& theta) override {
-    model_ = model_.WithTheta(theta);
-    return true;
-  }
+  void SetParameters(const ParamVector& theta) override { model_ = model_.WithTheta(theta); }
 
  protected:
   // `reference` may be null when only Compute() is used; otherwise it must have one profile
@@ -120,6 +128,12 @@ class TrackingController : public Controller {
   // PID of eq. 15 / eq. 7 from `feedback`.
   void SetUpFeedback(const Model& model, const FeedbackOptions& feedback,
                      const IndexList& coordinate);
+  // The end of a step that produced torques: the integrator advance is kept unless a limit
+  // clipped the torque (anti-windup), and the output reports the integral.
+  void CommitFeedback() {
+    if (!out_.saturated) pid_.Commit();
+    out_.integral = pid_.integral();
+  }
 
   Model model_;
   ControlOutput out_;

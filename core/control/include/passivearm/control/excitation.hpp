@@ -25,21 +25,15 @@ class ExcitationController final : public Controller {
   };
   ExcitationController(const Model& model, const Options& options);
 
-  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
-  const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector&, const Vector&,
-                               const Vector&, double) override {
-    return Step(last_t_, q, qd);
-  }
+  const ControlOutput& Step(double t, const Vector& q, const Vector& qd,
+                            JointMask engaged) override;
   void Reset() override {}
-  PidLaw& pid() override { return pid_; }
 
  private:
   Model model_;
   Options options_;
   Vector amplitude_;
-  PidLaw pid_;
   ControlOutput out_;
-  double last_t_ = 0.0;
 };
 
 }  // namespace passivearm

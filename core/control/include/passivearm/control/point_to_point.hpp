@@ -55,14 +55,9 @@ class PointToPointController final : public Controller {
 
   PointToPointController(const Model& model, const Options& options, const Vector& q0);
 
-  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
-  // The current period's law with an explicit reference for its r coordinates (the stage is
-  // the one Step() last ran, the first before any Step()).
-  const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
-                               const Vector& yd_desired, const Vector& ydd_desired,
-                               double dt) override;
+  const ControlOutput& Step(double t, const Vector& q, const Vector& qd,
+                            JointMask engaged) override;
   void Reset() override;
-  PidLaw& pid() override { return stages_[current_].law->pid(); }
 
   // The brakes the plan needs, for the plant.
   const BrakeSchedule& brake_schedule() const { return schedule_; }
@@ -77,7 +72,7 @@ class PointToPointController final : public Controller {
     int period = 1;
     double start = 0.0, end = 0.0;
     JointMask locked = 0;
-    std::unique_ptr<Controller> law;
+    std::unique_ptr<TrackingController> law;
     IndexList joints;               // the joints whose references the law takes
     std::vector<Quintic> profiles;  // one per entry of `joints`, (re)planned at entry
   };

@@ -26,7 +26,7 @@
 
 namespace passivearm {
 
-class SingularityGuard final : public Controller {
+class SingularityGuard final : public Controller, public ModelBasedLaw {
  public:
   enum class Policy { kStop, kSwitch, kBrake };
   struct Options {
@@ -53,19 +53,18 @@ class SingularityGuard final : public Controller {
                    const OperationalController::Options& law,
                    std::shared_ptr<const Reference> reference, const Options& options);
 
-  const ControlOutput& Step(double t, const Vector& q, const Vector& qd) override;
-  const ControlOutput& Compute(const Vector& q, const Vector& qd, const Vector& y_desired,
-                               const Vector& yd_desired, const Vector& ydd_desired,
-                               double dt) override {
-    return primary_.Compute(q, qd, y_desired, yd_desired, ydd_desired, dt);
-  }
+  const ControlOutput& Step(double t, const Vector& q, const Vector& qd,
+                            JointMask engaged) override;
   void Reset() override;
-  PidLaw& pid() override { return mode_ == Mode::kAlternate ? alternate_.pid() : primary_.pid(); }
+  // Back to the primary law, which continues from the previous law's integral.
+  void TakeOver(const ControlOutput& previous) override {
+    Reset();
+    primary_.TakeOver(previous);
+  }
   // Every law the guard holds uses the same θ.
-  bool SetParameters(const ParamVector& theta) override {
+  void SetParameters(const ParamVector& theta) override {
     for (OperationalController* c : {&primary_, &alternate_}) c->SetParameters(theta);
     if (hold_) hold_->SetParameters(theta);
-    return true;
   }
 
   int switches() const { return switches_; }

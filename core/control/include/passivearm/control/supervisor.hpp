@@ -26,8 +26,8 @@ class Supervisor {
 
   // The brakes to engage at t, before the sensors are read.
   JointMask BrakesAt(double t) const;
-  // One sample with the brakes now engaged (`engaged`, normally BrakesAt(t)). Allocates only
-  // at a hand-over between laws.
+  // One sample with the brakes now engaged (`engaged`, normally BrakesAt(t)). Allocation-free,
+  // hand-overs included.
   const ControlOutput& Step(double t, const Vector& q, const Vector& qd, JointMask engaged);
 
   // The brakes to command after the last Step: BrakesAt's, or every passive brake from the
@@ -47,9 +47,9 @@ class Supervisor {
   Controller* released_;
   Controller* braked_;
   Controller* current_ = nullptr;
+  const ControlOutput* last_ = nullptr;  // current_'s output of the last step
   JointMask passive_ = 0, brakes_ = 0;
   bool requested_ = false, just_requested_ = false, braked_law_ = false;
-  Vector integral_;
 };
 
 }  // namespace passivearm
