@@ -165,6 +165,39 @@ TEST(OperationalController, TorqueLimitClipsAndFreezesTheIntegrator) {
   EXPECT_EQ(law.pid().integral()[0], 0.0);
 }
 
+// The hand-over: a law taking over continues the previous law's integral (same size only), and
+// its first command carries K_i ∫e = λ³ ∫e (eq. 15) with no error yet.
+TEST(TrackingController, TakeOverContinuesTheIntegralOfTheSameSize) {
+  const Model model = Model::FromDescription(PaperArm());
+  OperationalController::Options opt;
+  opt.pole = 10.0;
+  OperationalController law(model, OperationalCoordinates::Cartesian(model), opt, nullptr);
+  Vector q(2), qd = Vector::Zero(2), z = Vector::Zero(1);
+  q << -0.5, 1.4;
+  ControlOutput previous;
+  previous.Resize(2, 1);
+  previous.integral[0] = 0.002;
+  law.TakeOver(previous);
+  EXPECT_EQ(law.pid().integral()[0], 0.002);
+  Vector p;
+  OperationalCoordinates::Cartesian(model).Evaluate(q, qd, &p, nullptr, nullptr);
+  Vector y(1);
+  y << p[1];  // on the reference: e = ė = 0
+  const ControlOutput& out = law.Compute(q, qd, y, z, z, 0.0);
+  ASSERT_EQ(out.status, ControlStatus::kOk);
+  EXPECT_NEAR(out.command[0], 1000.0 * 0.002, 1e-12);
+  EXPECT_EQ(out.integral[0], 0.002);
+  previous.Resize(2, 2);  // another law's two coordinates: nothing to continue
+  previous.integral.setConstant(0.5);
+  law.TakeOver(previous);
+  EXPECT_EQ(law.pid().integral()[0], 0.0);
+  previous.Resize(2, 1);
+  previous.integral[0] = 0.002;
+  law.TakeOver(previous);
+  law.Reset();  // forgets
+  EXPECT_EQ(law.pid().integral()[0], 0.0);
+}
+
 TEST(OperationalController, OptionsNameTheBadField) {
   const Model model = Model::FromDescription(PaperArm());
   const auto oc = OperationalCoordinates::Cartesian(model);
