@@ -30,7 +30,7 @@ target_include_directories(core_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/sim
 passivearm_test(experiments_tests
   SOURCES experiments/io/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
           experiments/io/csv_log_test.cpp experiments/sweep_test.cpp
-          experiments/metrics_test.cpp
+          experiments/metrics_test.cpp experiments/adaptive_runs_test.cpp
   LIBS passivearm::experiments)
 target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
@@ -131,8 +131,8 @@ add_test(NAME cli.fit_bad_encoder_offset_exit_2 COMMAND ${CMAKE_COMMAND}
   -DEXPECT=2 -DNO_FILE=${CLI_WORK}/fit/bad_offset.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(cli.fit_bad_encoder_offset_exit_2 PROPERTIES DEPENDS cli.fit_log PASS_REGULAR_EXPRESSION "encoder-offset")
 passivearm_test(adaptive_tests
-  SOURCES adaptive/estimator_test.cpp adaptive/adaptive_control_test.cpp
-  LIBS passivearm::adaptive passivearm::experiments)
+  SOURCES adaptive/estimator_test.cpp adaptive/adaptive_controller_test.cpp
+  LIBS passivearm::adaptive)
 passivearm_test(adaptive_no_allocation_tests
   SOURCES adaptive/no_allocation_test.cpp support/alloc_counter.cpp
   LIBS passivearm::adaptive)

@@ -37,8 +37,7 @@ std::vector<AdaptiveRow> RunAdaptiveStudy(const std::string& configs_dir,
       Experiment e(c, lc.source);
       Recording rec;
       const LoopResult lr = e.Run(rec);
-      const Metrics m = ComputeMetrics(rec, e.controlled(), e.compensating(),
-                                       c.metrics.final_window, c.metrics.settling_band);
+      const Metrics m = MetricsOf(e, rec);
       AdaptiveRow row;
       row.experiment = name;
       row.variant = v;
@@ -52,8 +51,9 @@ std::vector<AdaptiveRow> RunAdaptiveStudy(const std::string& configs_dir,
       for (int k = 0; k < N; ++k)
         row.stray = std::max(row.stray, std::abs(rec.p(k, x) - reference_run.p(k, x)));
       if (v == "adaptive") {
-        WriteResult((fs::path(output_dir) / (name + ".h5")).string(), rec, m,
-                    ResultAttributesOf(c, lr), overwrite);
+        ResultAttributes attr = ResultAttributesOf(c, lr);
+        attr.adaptation = e.adaptation();
+        WriteResult((fs::path(output_dir) / (name + ".h5")).string(), rec, m, attr, overwrite);
       }
       block.push_back(row);
     }

@@ -325,13 +325,14 @@ void Experiment::WrapAdaptive(const ExperimentConfig& c, const SourceMap& source
   ChainDescription plant = PlantChain(c, source);
   for (const EventConfig& ev : c.events) {
     plant.tip_mass += ev.mass;
-    adaptation_truth_from_ = std::max(adaptation_truth_from_, ev.time);
+    adaptation_.from = std::max(adaptation_.from, ev.time);
   }
   const Model plant_model = Model::FromDescription(plant);
   const Eigen::VectorXd truth =
       InSection(source, "robot", [&] { return values_of(plant, plant_model); });
-  adaptation_truth_.resize(set.size());
-  for (int k = 0; k < set.size(); ++k) adaptation_truth_[k] = truth[base.IndexOf(set.names[k])];
+  adaptation_.names = set.names;
+  adaptation_.values.resize(set.size());
+  for (int k = 0; k < set.size(); ++k) adaptation_.values[k] = truth[base.IndexOf(set.names[k])];
 }
 
 void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,
@@ -473,26 +474,28 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
   }
   if (adaptive_) {
     parts.on_sample = [this](int k, Recording& rec) {
-      rec.adaptation_estimate.row(k) = adaptive_->estimate().transpose();
-      rec.adaptation_trace[k] = adaptive_->covariance_trace();
-      rec.adaptation_excitation[k] = adaptive_->excitation();
+      rec.series[series_estimate_].values.row(k) = adaptive_->estimate().transpose();
+      rec.series[series_trace_].values(k, 0) = adaptive_->covariance_trace();
+      rec.series[series_excitation_].values(k, 0) = adaptive_->excitation();
     };
   }
-  num_samples_ = lo.num_samples();
   loop_ =
       InSection(source, "", [&] { return std::make_unique<DigitalLoop>(lo, std::move(parts)); });
 }
 
 LoopResult Experiment::Run(Recording& recording, const std::function<void(double)>& progress) {
   if (adaptive_) {
-    recording.adaptation_names = adaptive_->names();
-    recording.adaptation_estimate.setConstant(num_samples_, adaptive_->names().size(), NAN);
-    recording.adaptation_trace.setConstant(num_samples_, NAN);
-    recording.adaptation_excitation.setConstant(num_samples_, NAN);
-    recording.adaptation_truth = adaptation_truth_;
-    recording.adaptation_truth_from = adaptation_truth_from_;
+    series_estimate_ = recording.AddSeries(kAdaptationEstimate, "SI, per name", adaptive_->names());
+    series_trace_ = recording.AddSeries(kAdaptationTrace, "1 (normalised covariance or gain)");
+    series_excitation_ = recording.AddSeries(kAdaptationExcitation, "N m");
   }
   return loop_->Run(recording, progress);
+}
+
+Metrics MetricsOf(const Experiment& experiment, const Recording& recording) {
+  const MetricsConfig& m = experiment.config().metrics;
+  return ComputeMetrics(recording, experiment.controlled(), experiment.compensating(),
+                        m.final_window, m.settling_band, experiment.adaptation());
 }
 
 }  // namespace passivearm::experiments

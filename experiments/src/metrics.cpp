@@ -7,7 +7,8 @@
 namespace passivearm::experiments {
 
 Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
-                       const IndexList& compensating, double final_window, double band) {
+                       const IndexList& compensating, double final_window, double band,
+                       const AdaptationTruth& adaptation) {
   Metrics m;
   m.final_window = final_window;
   m.settling_band = band;
@@ -60,13 +61,14 @@ Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
     const double denom = window * stt - st * st;
     m.drift_velocity[k] = denom > 0 ? (window * stv - st * sv) / denom : nan;
   }
-  const Eigen::Index p = rec.adaptation_truth.size();
-  if (p > 0 && rec.adaptation_estimate.rows() == N && N > 0) {
+  const RecordedSeries* estimate = rec.FindSeries(kAdaptationEstimate);
+  const Eigen::Index p = adaptation.values.size();
+  if (p > 0 && estimate && estimate->values.rows() == N && estimate->values.cols() == p && N > 0) {
     auto error = [&](int s) {
       double e = 0.0;
       for (Eigen::Index i = 0; i < p; ++i) {
-        const double truth = rec.adaptation_truth[i];
-        const double d = std::abs(rec.adaptation_estimate(s, i) - truth);
+        const double truth = adaptation.values[i];
+        const double d = std::abs(estimate->values(s, i) - truth);
         e = std::max(e, truth != 0.0 ? d / std::abs(truth) : d);
       }
       return e;
@@ -74,7 +76,7 @@ Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
     m.adaptation_final_error = error(N - 1);
     int last_out = -1;
     for (int s = 0; s < N; ++s) {
-      if (rec.time[s] < rec.adaptation_truth_from || !(error(s) <= 0.05)) last_out = s;
+      if (rec.time[s] < adaptation.from || !(error(s) <= 0.05)) last_out = s;
     }
     if (last_out < N - 1) m.adaptation_time_to_5_percent = rec.time[last_out + 1];
   }

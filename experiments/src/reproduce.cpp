@@ -196,9 +196,7 @@ int Reproduce(const ReproduceOptions& options, std::ostream& report, std::ostrea
         Experiment run(lc.config, lc.source);
         Recording r2;
         run.Run(r2);
-        const Metrics m =
-            ComputeMetrics(r2, run.controlled(), run.compensating(), lc.config.metrics.final_window,
-                           lc.config.metrics.settling_band);
+        const Metrics m = MetricsOf(run, r2);
         std::snprintf(row, sizeof(row), "| %s | %s | %.4g mm | %.3g mm |\n", name,
                       variant ? "identified" : "nominal", m.rms_tracking_error[0] * 1e3,
                       m.steady_state_error_true[0] * 1e3);

@@ -47,9 +47,9 @@ RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
   report.status = result.status;
   report.message = result.message;
   report.samples = result.samples;
-  report.metrics = ComputeMetrics(rec, experiment.controlled(), experiment.compensating(),
-                                  config.metrics.final_window, config.metrics.settling_band);
+  report.metrics = MetricsOf(experiment, rec);
   ResultAttributes attr = ResultAttributesOf(config, result);
+  attr.adaptation = experiment.adaptation();
   for (const auto& w : report.warnings) attr.warnings += (attr.warnings.empty() ? "" : "\n") + w;
   WriteResult(report.output_path, rec, report.metrics, attr, options.overwrite);
   return report;

@@ -46,6 +46,7 @@ struct Finished {
   std::string path, hash, config;
   Recording rec;
   Metrics metrics;
+  AdaptationTruth adaptation;
   ExperimentConfig cfg;
   LoopResult loop;
   bool write = false;

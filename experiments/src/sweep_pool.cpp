@@ -71,8 +71,8 @@ Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const
     Experiment e(lc.config, lc.source);
     f.loop = e.Run(f.rec);
     const LoopResult& lr = f.loop;
-    f.metrics = ComputeMetrics(f.rec, e.controlled(), e.compensating(),
-                               lc.config.metrics.final_window, lc.config.metrics.settling_band);
+    f.metrics = MetricsOf(e, f.rec);
+    f.adaptation = e.adaptation();
     f.row.status = ToString(lr.status);
     f.row.message = lr.message;
     f.row.metrics = MetricColumns(f.metrics);
@@ -91,6 +91,7 @@ void WriteFinished(Finished& f) {
   if (!f.write) return;
   try {
     ResultAttributes attr = ResultAttributesOf(f.cfg, f.loop);
+    attr.adaptation = f.adaptation;
     attr.extra["config_hash"] = f.hash;
     attr.extra["sweep_metrics"] = EncodeMetrics(f.row.metrics);
     WriteResult(f.path, f.rec, f.metrics, attr, /*overwrite=*/true);

@@ -64,17 +64,17 @@ TEST(Metrics, NeverSettlingIsNaN) {
 
 TEST(Metrics, AdaptationTimeCountsFromThePlantsLastEvent) {
   Recording rec = ExponentialApproach();
-  rec.adaptation_names = {"mt"};
-  rec.adaptation_estimate.resize(rec.size, 1);
-  rec.adaptation_truth.resize(1);
-  rec.adaptation_truth[0] = 0.5;
-  rec.adaptation_truth_from = 1.0;
+  AdaptationTruth truth;
+  truth.names = {"mt"};
+  truth.values.setConstant(1, 0.5);
+  truth.from = 1.0;
+  RowMatrix& estimate = rec.series[rec.AddSeries(kAdaptationEstimate, "kg", {"mt"})].values;
   // Correct from the start; wrong by 10% between 1.0 and 1.2 s; then within 1%.
   for (int k = 0; k < rec.size; ++k) {
     const double t = rec.time[k];
-    rec.adaptation_estimate(k, 0) = t < 1.0 - 1e-9 ? 0.5 : (t < 1.2 - 1e-9 ? 0.55 : 0.505);
+    estimate(k, 0) = t < 1.0 - 1e-9 ? 0.5 : (t < 1.2 - 1e-9 ? 0.55 : 0.505);
   }
-  const Metrics m = ComputeMetrics(rec, One(0), One(1), 0.5, 1e-3);
+  const Metrics m = ComputeMetrics(rec, One(0), One(1), 0.5, 1e-3, truth);
   EXPECT_NEAR(m.adaptation_time_to_5_percent, 1.2, 1e-12);
   EXPECT_NEAR(m.adaptation_final_error, 0.01, 1e-12);
 }

@@ -20,6 +20,28 @@ void Recording::Allocate(int samples, int n, int r) {
     v->setConstant(samples, nan);
   }
   control_status.setZero(samples);
+  for (RecordedSeries& s : series) s.values.setConstant(samples, s.values.cols(), nan);
+}
+
+int Recording::AddSeries(const std::string& path, const std::string& unit,
+                         std::vector<std::string> columns) {
+  int index = 0;
+  while (index < static_cast<int>(series.size()) && series[index].path != path) ++index;
+  if (index == static_cast<int>(series.size())) series.emplace_back();
+  RecordedSeries& s = series[index];
+  s.path = path;
+  s.unit = unit;
+  s.columns = std::move(columns);
+  const Eigen::Index width = s.columns.empty() ? 1 : static_cast<Eigen::Index>(s.columns.size());
+  s.values.setConstant(time.size(), width, std::numeric_limits<double>::quiet_NaN());
+  return index;
+}
+
+const RecordedSeries* Recording::FindSeries(const std::string& path) const {
+  for (const RecordedSeries& s : series) {
+    if (s.path == path) return &s;
+  }
+  return nullptr;
 }
 
 namespace {
@@ -46,10 +68,8 @@ void Recording::Truncate(int samples) {
     KeepRows(*v, samples);
   }
   KeepRows(control_status, samples);
-  if (adaptation_estimate.rows() >= samples) {
-    KeepRows(adaptation_estimate, samples);
-    KeepRows(adaptation_trace, samples);
-    KeepRows(adaptation_excitation, samples);
+  for (RecordedSeries& s : series) {
+    if (s.values.rows() >= samples) KeepRows(s.values, samples);
   }
 }
 

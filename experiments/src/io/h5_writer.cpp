@@ -46,6 +46,12 @@ H5::Group AtomicFile::MakeGroup(const std::string& name) {
   return file_->openGroup(name);
 }
 
+H5::Group AtomicFile::OpenOrMakeGroup(const std::string& name) {
+  if (name == "/" || H5Lexists(file_->getId(), name.c_str(), H5P_DEFAULT) > 0)
+    return file_->openGroup(name);
+  return MakeGroup(name);
+}
+
 void AtomicFile::Commit() {
   file_->close();
   delete file_;

@@ -19,6 +19,8 @@ class AtomicFile {
   H5::H5File& file() { return *file_; }
   H5::Group Root() { return file_->openGroup("/"); }
   H5::Group MakeGroup(const std::string& name);
+  // The group `name` ("/" or one level below an existing group), made if it does not exist.
+  H5::Group OpenOrMakeGroup(const std::string& name);
   void Commit();
 
  private:

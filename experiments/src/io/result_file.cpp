@@ -57,6 +57,21 @@ std::string CoordinateUnits(const std::vector<std::string>& names, bool rate = f
   return s;
 }
 
+// A Recording's extension series at its path (groups made as needed): one value per sample, or
+// N x columns with the column names as attribute `names`.
+void WriteSeries(h5::AtomicFile& file, const RecordedSeries& s) {
+  const size_t slash = s.path.rfind('/');
+  const std::string group = slash == 0 ? "/" : s.path.substr(0, slash);
+  H5::Group g = file.OpenOrMakeGroup(group);
+  const std::string name = s.path.substr(slash + 1);
+  if (s.columns.empty()) {
+    h5::WriteDoubles(g, name, s.values.data(), s.values.rows(), 0, s.unit);
+    return;
+  }
+  H5::DataSet ds = Doubles(g, name, s.values, s.unit);
+  StringListAttribute(ds, "names", s.columns);
+}
+
 void WriteMetrics(h5::AtomicFile& file, const Metrics& m) {
   H5::Group g = file.MakeGroup("/metrics");
   NumberAttribute(g, "final_window", m.final_window);
@@ -155,16 +170,16 @@ void WriteResult(const std::string& path, const Recording& rec, const Metrics& m
     IntAttribute(diag, "integrator_steps", rec.integrator.steps);
     IntAttribute(diag, "rhs_evals", rec.integrator.rhs_evals);
     IntAttribute(diag, "reinits", rec.integrator.reinits);
-    if (!rec.adaptation_names.empty()) {
+    if (!attr.adaptation.names.empty()) {
       H5::Group ad = file.MakeGroup("/adaptation");
-      StringListAttribute(ad, "names", rec.adaptation_names);
-      H5::DataSet th = Doubles(ad, "theta", rec.adaptation_estimate, "SI, per name");
-      StringListAttribute(th, "names", rec.adaptation_names);
-      Vector1(ad, "p_trace", rec.adaptation_trace, "1 (normalised covariance or gain)");
-      Vector1(ad, "excitation", rec.adaptation_excitation, "N m");
-      h5::WriteDoubles(ad, "truth", rec.adaptation_truth.data(), rec.adaptation_truth.size(), 0,
+      StringListAttribute(ad, "names", attr.adaptation.names);
+    }
+    for (const RecordedSeries& s : rec.series) WriteSeries(file, s);
+    if (!attr.adaptation.names.empty()) {
+      H5::Group ad = file.OpenOrMakeGroup("/adaptation");
+      h5::WriteDoubles(ad, "truth", attr.adaptation.values.data(), attr.adaptation.values.size(), 0,
                        "SI, per name (the plant after its last event)");
-      NumberAttribute(ad, "truth_from", rec.adaptation_truth_from);
+      NumberAttribute(ad, "truth_from", attr.adaptation.from);
     }
     WriteMetrics(file, metrics);
   } catch (const H5::Exception& e) {

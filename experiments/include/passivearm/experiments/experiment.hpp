@@ -12,6 +12,7 @@
 #include "passivearm/control/controller.hpp"
 #include "passivearm/control/feedback_options.hpp"
 #include "passivearm/experiments/config.hpp"
+#include "passivearm/experiments/metrics.hpp"
 #include "passivearm/experiments/source_map.hpp"
 #include "passivearm/model/operational_coordinates.hpp"
 #include "passivearm/sim/digital_loop.hpp"
@@ -42,12 +43,10 @@ class Experiment {
   // Goal joint angles of a point-to-point experiment (empty otherwise).
   const Vector& goal() const { return goal_; }
 
-  // With controller.adaptation: the adaptive wrapper of the released law (else null), the
-  // plant's true values of the adapted entries after the last event, and that event's time
-  // (0 without events).
+  // With controller.adaptation: the adaptive wrapper of the released law (else null), and the
+  // plant's true values of the adapted entries after the last event (empty without it).
   const adaptive::AdaptiveController* adaptive() const { return adaptive_; }
-  const Eigen::VectorXd& adaptation_truth() const { return adaptation_truth_; }
-  double adaptation_truth_from() const { return adaptation_truth_from_; }
+  const AdaptationTruth& adaptation() const { return adaptation_; }
 
  private:
   void BuildLaws(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,
@@ -70,9 +69,11 @@ class Experiment {
   std::unique_ptr<Actuator> actuator_;
   std::unique_ptr<DigitalLoop> loop_;
   adaptive::AdaptiveController* adaptive_ = nullptr;  // owned by released_
-  Eigen::VectorXd adaptation_truth_;
-  double adaptation_truth_from_ = 0.0;
-  int num_samples_ = 0;
+  AdaptationTruth adaptation_;
+  int series_estimate_ = -1, series_trace_ = -1, series_excitation_ = -1;  // in the Recording
 };
+
+// The run's metrics, with the config's metrics section and the adaptation truth.
+Metrics MetricsOf(const Experiment& experiment, const Recording& recording);
 
 }  // namespace passivearm::experiments

@@ -35,8 +35,23 @@ struct Metrics {
   double adaptation_final_error = NAN;
 };
 
+// What an adaptive run is judged against: the adapted entries' names, the plant's values of
+// them after its last event, and that event's time (0 without events).
+struct AdaptationTruth {
+  std::vector<std::string> names;
+  Eigen::VectorXd values;
+  double from = 0.0;
+};
+// The series an adaptive run adds to its Recording.
+inline constexpr const char* kAdaptationEstimate = "/adaptation/theta";  // N x p, SI per name
+inline constexpr const char* kAdaptationTrace = "/adaptation/p_trace";   // N
+inline constexpr const char* kAdaptationExcitation = "/adaptation/excitation";  // N, N m
+
+// `adaptation`: with online adaptation, what the estimate (the kAdaptationEstimate series) is
+// judged against; without it (no names), the adaptation metrics stay NaN.
 Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
-                       const IndexList& compensating, double final_window, double settling_band);
+                       const IndexList& compensating, double final_window, double settling_band,
+                       const AdaptationTruth& adaptation = {});
 
 // A short human-readable summary, one line per coordinate.
 std::string FormatMetrics(const Metrics& m);

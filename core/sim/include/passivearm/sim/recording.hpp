@@ -15,6 +15,16 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 using RowMatrixU8 = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using RowMatrixI = Eigen::Matrix<std::int32_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// An extension of the record: a per-sample signal that the caller of the loop adds and fills
+// from LoopParts::on_sample (an adaptive law's estimate, a user's own signals). Result files
+// write it at `path` with its unit and, for several columns, their names.
+struct RecordedSeries {
+  std::string path;                  // e.g. "/adaptation/theta"
+  std::string unit;                  // e.g. "N m"
+  std::vector<std::string> columns;  // one name per column; empty: one value per sample
+  RowMatrix values;                  // samples x max(1, columns.size()), NaN until filled
+};
+
 struct Recording {
   int size = 0;  // samples filled
   Eigen::VectorXd time;
@@ -31,16 +41,17 @@ struct Recording {
   Eigen::VectorXd kinetic_energy, work_in, work_loss, lock_loss;
   std::vector<std::string> coordinate_names;
   IntegratorStats integrator;
-  // Online adaptation (empty without it), filled by the caller's per-sample hook
-  // (LoopParts::on_sample): the estimate per sample, the covariance trace, the excitation.
-  std::vector<std::string> adaptation_names;
-  RowMatrix adaptation_estimate;
-  Eigen::VectorXd adaptation_trace, adaptation_excitation;
-  Eigen::VectorXd adaptation_truth;    // the plant's values after its last event
-  double adaptation_truth_from = 0.0;  // s, that event's time
+  std::vector<RecordedSeries> series;  // extensions, in the order they were added
 
+  // Sizes every field, the series' included, for `samples`, all NaN (brake 0, status 0).
   void Allocate(int samples, int n, int r);
   void Truncate(int samples);  // keeps the first `samples`
+  // Adds a series (or starts afresh the one at the same path), sized like `time`; returns its
+  // index in `series`.
+  int AddSeries(const std::string& path, const std::string& unit,
+                std::vector<std::string> columns = {});
+  // The series at `path`, or null.
+  const RecordedSeries* FindSeries(const std::string& path) const;
 };
 
 }  // namespace passivearm

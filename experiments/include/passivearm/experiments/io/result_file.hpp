@@ -25,6 +25,7 @@ struct ResultAttributes {
   std::string integrator;
   std::string warnings;                      // newline-separated, from the prediction
   std::map<std::string, std::string> extra;  // further root attributes (e.g. a sweep's config_hash)
+  AdaptationTruth adaptation;  // with online adaptation: /adaptation's names, truth, truth_from
 };
 
 // The string root attribute `name` of an HDF5 file ("" if absent or unreadable).

@@ -1,4 +1,4 @@
-// The adaptive law in closed loop on the simulated arm.
+// The adaptive law in closed loop on the simulated arm, built from the shipped configs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,33 +8,42 @@
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 
-namespace passivearm::adaptive {
+namespace passivearm::experiments {
 namespace {
 
-using experiments::ExperimentConfig;
-
 ExperimentConfig Config(const std::string& name) {
-  return experiments::LoadExperimentFile(experiments::DefaultConfigsDir() + "/" + name + ".yaml")
-      .config;
+  return LoadExperimentFile(DefaultConfigsDir() + "/" + name + ".yaml").config;
 }
 
-Recording Simulate(const ExperimentConfig& c, std::string* status = nullptr) {
-  experiments::SourceMap source;
-  experiments::Experiment e(c, source);
-  Recording rec;
-  const LoopResult r = e.Run(rec);
+// A run's record with its adaptation series and the truth they are judged against.
+struct AdaptiveRun : Recording {
+  RowMatrix estimate;
+  Eigen::VectorXd trace, excitation, truth;
+};
+
+AdaptiveRun Simulate(const ExperimentConfig& c, std::string* status = nullptr) {
+  SourceMap source;
+  Experiment e(c, source);
+  AdaptiveRun run;
+  const LoopResult r = e.Run(run);
   if (status) {
     *status = ToString(r.status);
   } else {
     EXPECT_EQ(r.status, RunStatus::kOk) << r.message;
   }
-  return rec;
+  if (const RecordedSeries* s = run.FindSeries(kAdaptationEstimate)) {
+    run.estimate = s->values;
+    run.trace = run.FindSeries(kAdaptationTrace)->values.col(0);
+    run.excitation = run.FindSeries(kAdaptationExcitation)->values.col(0);
+  }
+  run.truth = e.adaptation().values;
+  return run;
 }
 
 // Largest relative error of the estimate at sample k.
-double Error(const Recording& rec, int k) {
-  return (rec.adaptation_estimate.row(k).transpose() - rec.adaptation_truth)
-      .cwiseQuotient(rec.adaptation_truth)
+double Error(const AdaptiveRun& rec, int k) {
+  return (rec.estimate.row(k).transpose() - rec.truth)
+      .cwiseQuotient(rec.truth)
       .cwiseAbs()
       .maxCoeff();
 }
@@ -45,8 +54,8 @@ TEST(AdaptiveControl, PersistentExcitationReachesTheTruthWithin1PercentIn5Second
     ExperimentConfig c = Config("adaptive_param_error");
     c.controller.adaptation.estimator = estimator;
     if (estimator == "gradient") c.controller.adaptation.gain = 100.0;
-    const Recording rec = Simulate(c);
-    ASSERT_EQ(rec.adaptation_estimate.cols(), 3);
+    const AdaptiveRun rec = Simulate(c);
+    ASSERT_EQ(rec.estimate.cols(), 3);
     EXPECT_GT(Error(rec, 0), 0.29);
     const int k5 = static_cast<int>(5.0 / c.sample_time);
     if (estimator == "rls") {
@@ -58,9 +67,7 @@ TEST(AdaptiveControl, PersistentExcitationReachesTheTruthWithin1PercentIn5Second
       const Eigen::Vector3d scale(1.3, 0.168, 2.86);
       double last = INFINITY, first = NAN;
       for (int k = 0; k < rec.size; ++k) {
-        const double e = (rec.adaptation_estimate.row(k).transpose() - rec.adaptation_truth)
-                             .cwiseQuotient(scale)
-                             .norm();
+        const double e = (rec.estimate.row(k).transpose() - rec.truth).cwiseQuotient(scale).norm();
         ASSERT_LE(e, last + 1e-6) << "t = " << rec.time[k];
         if (k == 0) first = e;
         last = e;
@@ -75,15 +82,15 @@ TEST(AdaptiveControl, JointSpaceLawAdaptsToo) {
   ExperimentConfig c = Config("adaptive_param_error");
   c.controller.type = "joint_space";
   c.controller.controlled = {"q2"};
-  c.reference[0] = experiments::ProfileConfig{};
+  c.reference[0] = ProfileConfig{};
   c.reference[0].type = "sinusoid";
   c.reference[0].amplitude = 0.1;
   c.reference[0].frequency = 0.5;
-  const Recording rec = Simulate(c);
+  const AdaptiveRun rec = Simulate(c);
   EXPECT_LT(Error(rec, rec.size - 1), 0.01);
   ExperimentConfig fixed = c;
-  fixed.controller.adaptation = experiments::AdaptationConfig{};
-  const Recording f = Simulate(fixed);
+  fixed.controller.adaptation = AdaptationConfig{};
+  const AdaptiveRun f = Simulate(fixed);
   // The adaptive law tracks ψ better than the fixed wrong model.
   auto rms = [](const Recording& r) {
     return std::sqrt((r.ref_p.col(0) - r.p.col(1)).squaredNorm() / r.size);
@@ -92,8 +99,8 @@ TEST(AdaptiveControl, JointSpaceLawAdaptsToo) {
 }
 
 TEST(AdaptiveControl, TipLoadFromTheStartIsLearnt) {
-  const Recording rec = Simulate(Config("adaptive_tipload_start"));
-  EXPECT_NEAR(rec.adaptation_truth[0], 0.5, 1e-15);
+  const AdaptiveRun rec = Simulate(Config("adaptive_tipload_start"));
+  EXPECT_NEAR(rec.truth[0], 0.5, 1e-15);
   EXPECT_LT(Error(rec, static_cast<int>(2.0 / 0.002)), 0.01);
 }
 
@@ -103,7 +110,7 @@ TEST(AdaptiveControl, PoorExcitationNeitherDriftsNorWindsUp) {
   // grow. (Without the gate the flicker would move the estimates.)
   for (const double threshold : {0.01, 0.0}) {
     ExperimentConfig c = Config("adaptive_param_error");
-    c.reference[0] = experiments::ProfileConfig{};
+    c.reference[0] = ProfileConfig{};
     c.reference[0].type = "step";
     c.reference[0].goal = 0.0;  // y stays where it starts
     c.sensors.encoder_counts = {400000, 10000};
@@ -112,25 +119,25 @@ TEST(AdaptiveControl, PoorExcitationNeitherDriftsNorWindsUp) {
     c.sensors.velocity_cutoff = 20;
     c.controller.adaptation.excitation_threshold = threshold;
     std::string status;
-    const Recording rec = Simulate(c, &status);
+    const AdaptiveRun rec = Simulate(c, &status);
     // Without the gate the wandering model may even drive the law into a dynamic singularity.
     if (threshold > 0) {
       EXPECT_EQ(status, "ok");
     }
     const int end = rec.size - 1;
-    const double moved = (rec.adaptation_estimate.row(end) - rec.adaptation_estimate.row(0))
-                             .cwiseQuotient(rec.adaptation_estimate.row(0))
+    const double moved = (rec.estimate.row(end) - rec.estimate.row(0))
+                             .cwiseQuotient(rec.estimate.row(0))
                              .cwiseAbs()
                              .maxCoeff();
     if (threshold > 0) {
-      EXPECT_LT(rec.adaptation_excitation.maxCoeff(), threshold);
+      EXPECT_LT(rec.excitation.maxCoeff(), threshold);
       EXPECT_EQ(moved, 0.0);
-      EXPECT_EQ(rec.adaptation_trace[end], rec.adaptation_trace[0]);
+      EXPECT_EQ(rec.trace[end], rec.trace[0]);
     } else {
       EXPECT_GT(moved, 1e-3);  // the gate is what holds them
     }
-    EXPECT_LE(rec.adaptation_trace.maxCoeff(), 3 * c.controller.adaptation.initial_covariance);
-    for (int k = 0; k < rec.size; ++k) ASSERT_GE(rec.adaptation_estimate.row(k).minCoeff(), 0.0);
+    EXPECT_LE(rec.trace.maxCoeff(), 3 * c.controller.adaptation.initial_covariance);
+    for (int k = 0; k < rec.size; ++k) ASSERT_GE(rec.estimate.row(k).minCoeff(), 0.0);
   }
 }
 
@@ -138,20 +145,20 @@ TEST(AdaptiveControl, NeverNaNAndTheTorqueLimitHolds) {
   ExperimentConfig c = Config("adaptive_param_error");
   c.controller.feedback.torque_limit = {0.5};
   c.controller.adaptation.initial_covariance = 1e9;  // aggressive start
-  const Recording rec = Simulate(c);
+  const AdaptiveRun rec = Simulate(c);
   EXPECT_TRUE(rec.tau.allFinite());
-  EXPECT_TRUE(rec.adaptation_estimate.allFinite());
+  EXPECT_TRUE(rec.estimate.allFinite());
   EXPECT_LE(rec.tau.cwiseAbs().maxCoeff(), 0.5);
 }
 
 TEST(AdaptiveControl, SwitchedOffItEqualsTheFixedModelRunBitForBit) {
   ExperimentConfig fixed = Config("adaptive_param_error");
-  fixed.controller.adaptation = experiments::AdaptationConfig{};  // no adaptation at all
+  fixed.controller.adaptation = AdaptationConfig{};  // no adaptation at all
   ExperimentConfig off = Config("adaptive_param_error");
   off.controller.adaptation.estimator = "off";
-  const Recording a = Simulate(fixed), b = Simulate(off);
+  const AdaptiveRun a = Simulate(fixed), b = Simulate(off);
   ASSERT_EQ(a.size, b.size);
-  EXPECT_TRUE(b.adaptation_estimate.size() > 0);
+  EXPECT_TRUE(b.estimate.size() > 0);
   for (const auto& [x, y] :
        {std::pair{&a.state_q, &b.state_q}, std::pair{&a.state_qd, &b.state_qd},
         std::pair{&a.measured_q, &b.measured_q}, std::pair{&a.measured_qd, &b.measured_qd},
@@ -160,7 +167,7 @@ TEST(AdaptiveControl, SwitchedOffItEqualsTheFixedModelRunBitForBit) {
   }
   EXPECT_TRUE(a.brake.cwiseEqual(b.brake).all());
   // And adapting does change the run (the comparison can fail).
-  const Recording adapted = Simulate(Config("adaptive_param_error"));
+  const AdaptiveRun adapted = Simulate(Config("adaptive_param_error"));
   EXPECT_FALSE(adapted.tau.cwiseEqual(a.tau).all());
 }
 
@@ -176,7 +183,7 @@ TEST(AdaptiveControl, BrakedPhasesLeaveThePassiveRowsOut) {
   c.controller.model->chain.joints[0].viscous = 2.86;
   c.controller.adaptation.estimator = "rls";
   c.controller.adaptation.parameters = {"m2", "JM1", "D1"};
-  const Recording rec = Simulate(c);
+  const AdaptiveRun rec = Simulate(c);
   EXPECT_LT(Error(rec, rec.size - 1), 0.01);
 }
 
@@ -190,8 +197,8 @@ reference: [{type: step, final: 0.05}]
 initial: {tip: [0.4, 0.0]}
 )";
   const auto load = [](const std::string& text) {
-    const experiments::LoadedConfig lc = experiments::LoadExperimentText(text, "bad.yaml", ".");
-    experiments::Experiment e(lc.config, lc.source);
+    const LoadedConfig lc = LoadExperimentText(text, "bad.yaml", ".");
+    Experiment e(lc.config, lc.source);
   };
   try {
     load(base);
@@ -209,4 +216,4 @@ initial: {tip: [0.4, 0.0]}
 }
 
 }  // namespace
-}  // namespace passivearm::adaptive
+}  // namespace passivearm::experiments
