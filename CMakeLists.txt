@@ -27,6 +27,10 @@ if(PASSIVEARM_BUILD_EXPERIMENTS AND NOT (PASSIVEARM_BUILD_SIM AND PASSIVEARM_BUI
   message(FATAL_ERROR "PASSIVEARM_BUILD_EXPERIMENTS: expected sim, identification and adaptive "
                       "on (PASSIVEARM_BUILD_SIM/IDENTIFICATION/ADAPTIVE), got one of them off")
 endif()
+if(PASSIVEARM_BUILD_IDENTIFICATION AND NOT PASSIVEARM_BUILD_SIM)
+  message(FATAL_ERROR "PASSIVEARM_BUILD_IDENTIFICATION: expected PASSIVEARM_BUILD_SIM on (output "
+                      "error integrates with sim's RK4), got it off")
+endif()
 if(PASSIVEARM_BUILD_TESTS AND NOT PASSIVEARM_BUILD_EXPERIMENTS)
   message(STATUS "passivearm: tests need every component; PASSIVEARM_BUILD_TESTS turned off")
   set(PASSIVEARM_BUILD_TESTS OFF)

@@ -1,4 +1,5 @@
-# passivearm::identification — offline fits of θ from logs (Ceres). Uses the model layer only.
+# passivearm::identification — offline fits of θ from logs (Ceres). Uses the model layer, and
+# sim's fixed-step RK4 for the output-error simulation.
 add_library(passivearm_identification
   src/equation_error.cpp
   src/log.cpp
@@ -11,7 +12,7 @@ target_include_directories(passivearm_identification PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(passivearm_identification PUBLIC passivearm::model
-  PRIVATE Ceres::ceres ${PASSIVEARM_WARNINGS})
+  PRIVATE passivearm::sim Ceres::ceres ${PASSIVEARM_WARNINGS})
 install(TARGETS passivearm_identification EXPORT passivearm-identification
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

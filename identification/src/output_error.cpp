@@ -7,9 +7,35 @@
 
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/error.hpp"
+#include "passivearm/sim/runge_kutta.hpp"
 
 namespace passivearm::identification {
 namespace {
+
+// The arm under a held torque u with the joints in `locked` braked, as the ODE of y = (q, q̇).
+class HeldTorqueRhs final : public OdeRhs {
+ public:
+  HeldTorqueRhs(const Model& model, JointMask locked) : model_(model), locked_(locked) {
+    u.setZero(model.dof());
+  }
+  int Evaluate(double, const double* y, double* ydot) noexcept override {
+    const int n = model_.dof();
+    q_ = Eigen::Map<const Eigen::VectorXd>(y, n);
+    qd_ = Eigen::Map<const Eigen::VectorXd>(y + n, n);
+    ForwardDynamics(model_, q_, qd_, u, locked_, qdd_);
+    for (int i = 0; i < n; ++i) {
+      ydot[i] = qd_[i];
+      ydot[n + i] = qdd_[i];
+    }
+    return 0;  // non-finite states are caught per sample by the caller
+  }
+  Vector u;  // the torque held over the current interval
+
+ private:
+  const Model& model_;
+  JointMask locked_;
+  Vector q_, qd_, qdd_;
+};
 
 struct Window {
   const IdentificationLog* log;
@@ -35,34 +61,18 @@ class WindowResiduals final : public ceres::CostFunction {
       if (!std::isfinite(theta[k])) return false;
     }
     const Model m = model_.WithTheta(theta);
-    Vector q(n_), qd(n_), u(n_), k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v, qq, vv;
+    HeldTorqueRhs rhs(m, w_.locked);
+    RungeKutta4 rk4(2 * n_, &rhs);
+    Eigen::VectorXd y(2 * n_);
     for (int i = 0; i < n_; ++i) {
-      q[i] = x0[i];
-      qd[i] = ((w_.locked >> i) & 1u) ? 0.0 : x0[n_ + i];
+      y[i] = x0[i];
+      y[n_ + i] = ((w_.locked >> i) & 1u) ? 0.0 : x0[n_ + i];
     }
-    auto acc = [&](const Vector& a, const Vector& b, Vector& out) {
-      ForwardDynamics(m, a, b, u, w_.locked, out);
-    };
+    long steps = 0, evaluations = 0;
     for (int s = w_.begin; s < w_.end; ++s) {
-      for (int i = 0; i < n_; ++i) u[i] = model_.is_active(i) ? w_.log->tau(s, i) : 0.0;
-      const double T = w_.log->time[s + 1] - w_.log->time[s];
-      const int steps = std::max(1, static_cast<int>(std::ceil(T / substep_ - 1e-9)));
-      const double h = T / steps;
-      for (int k = 0; k < steps; ++k) {
-        acc(q, qd, k1v);
-        k1q = qd;
-        qq = q + 0.5 * h * k1q, vv = qd + 0.5 * h * k1v;
-        acc(qq, vv, k2v);
-        k2q = vv;
-        qq = q + 0.5 * h * k2q, vv = qd + 0.5 * h * k2v;
-        acc(qq, vv, k3v);
-        k3q = vv;
-        qq = q + h * k3q, vv = qd + h * k3v;
-        acc(qq, vv, k4v);
-        k4q = vv;
-        q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
-        qd += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-      }
+      for (int i = 0; i < n_; ++i) rhs.u[i] = model_.is_active(i) ? w_.log->tau(s, i) : 0.0;
+      rk4.Integrate(w_.log->time[s], w_.log->time[s + 1], substep_, y.data(), steps, evaluations);
+      const auto q = y.head(n_), qd = y.tail(n_);
       if (!q.allFinite() || !qd.allFinite()) return false;
       for (int i = 0; i < n_; ++i) residuals[(s - w_.begin) * n_ + i] = q[i] - w_.log->q(s + 1, i);
     }
