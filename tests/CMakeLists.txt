@@ -36,10 +36,17 @@ target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
   PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 passivearm_test(identification_tests
-  SOURCES identification/equation_error_test.cpp identification/uneven_sampling_test.cpp identification/general_arm_test.cpp
-          identification/real_arm_test.cpp
+  SOURCES identification/simulated_arm_test.cpp
+  LIBS passivearm::identification passivearm::sim)
+# Identification on logs the experiments layer makes (shipped configs) or imports (CSV).
+passivearm_test(experiments_identification_tests
+  SOURCES experiments/identification/equation_error_test.cpp
+          experiments/identification/uneven_sampling_test.cpp
+          experiments/identification/general_arm_test.cpp
+          experiments/identification/real_arm_test.cpp
   LIBS passivearm::identification passivearm::experiments)
-target_compile_definitions(identification_tests PRIVATE PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(experiments_identification_tests PRIVATE
+  PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 passivearm_test(core_no_allocation_tests
   SOURCES core/no_allocation_test.cpp support/alloc_counter.cpp
   LIBS passivearm::core passivearm::sim)

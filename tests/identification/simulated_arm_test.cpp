@@ -1,0 +1,93 @@
+// Identification on logs made here with core's simulator alone (no config, no file): the paper's
+// arm driven open loop by a multi-sine torque with brake ON/OFF phases, ideal sensors. The
+// truth is the arm the log came from.
+#include <gtest/gtest.h>
+
+#include "passivearm/control/excitation.hpp"
+#include "passivearm/identification/equation_error.hpp"
+#include "passivearm/identification/output_error.hpp"
+#include "passivearm/sim/digital_loop.hpp"
+
+namespace passivearm::identification {
+namespace {
+
+// `phases`: the passive brake's schedule (joint 2 braked while the mask is 0b10).
+IdentificationLog ExcitationLog(const std::vector<BrakePhase>& phases, double duration) {
+  const Model arm = Model::FromDescription(PaperArm());
+  ExcitationController::Options eo;
+  eo.amplitude = {1.5};
+  eo.frequencies = {0.2, 0.45, 0.8, 1.3, 2.1, 3.3};
+  ExcitationController law(arm, eo);
+  BrakeSchedule brakes(phases, 0b10);
+  Vector q0(2);
+  q0 << 0.0, 1.0;
+  Plant plant(arm, PlantOptions{}, 0.0, q0, Vector::Zero(2), brakes.EngagedAt(0.0));
+  Sensors sensors(2, SensorOptions{}, 0.002);
+  Actuator actuator(2, ActuatorOptions{});
+  const OperationalCoordinates coordinates = OperationalCoordinates::Cartesian(arm);
+  LoopParts parts;
+  parts.plant = &plant;
+  parts.sensors = &sensors;
+  parts.actuator = &actuator;
+  parts.released = &law;
+  parts.coordinates = &coordinates;
+  parts.num_controlled = 1;
+  parts.brakes = brakes;
+  LoopOptions lo;
+  lo.duration = duration;
+  Recording rec;
+  EXPECT_EQ(DigitalLoop(lo, std::move(parts)).Run(rec).status, RunStatus::kOk);
+  IdentificationLog log;
+  log.name = "simulated";
+  log.time = rec.time;
+  log.q = rec.measured_q;
+  log.tau = rec.tau;
+  log.brake = rec.brake;
+  return log;
+}
+
+const std::vector<BrakePhase> kOnOff = {{0.0, 0b10}, {2.0, 0}, {4.0, 0b10}, {6.0, 0}, {8.0, 0b10}};
+
+struct PaperSet {
+  Model model = Model::FromDescription(PaperArm());
+  Parametrization set = RodStructuredSet(model);
+  Eigen::VectorXd values = RodParametersOf(PaperArm());
+  Eigen::VectorXd Start() const {  // the fitted entries well off the truth
+    Eigen::VectorXd start = values;
+    start[set.IndexOf("m2")] = 1.4;
+    start[set.IndexOf("D1")] = 1.0;
+    start[set.IndexOf("JM1")] = 0.3;
+    return start;
+  }
+};
+
+TEST(SimulatedArm, EquationThenOutputErrorRecoverTheArm) {
+  const PaperSet s;
+  const std::vector<IdentificationLog> logs = {ExcitationLog(kOnOff, 10.0)};
+  EquationErrorOptions o;
+  o.free = {"m2", "D1", "JM1"};
+  const FitResult ee = FitEquationError(s.model, s.set, s.Start(), logs, o);
+  ASSERT_EQ(ee.status, FitStatus::kOk) << ee.message;
+  const double truth[3] = {1.0, 2.2, 0.24};  // m2, D1, JM1 (docs/equations.md, Table 1)
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(ee.estimate[k] / truth[k], 1.0, 1e-4) << k;
+  EXPECT_EQ(ee.identifiability.rank, 3);
+  // Simulating the arm (no differentiated signals) takes the last of the filter's bias away.
+  const FitResult oe = FitOutputError(s.model, s.set, ee.full, logs, o, OutputErrorOptions{});
+  ASSERT_EQ(oe.status, FitStatus::kOk) << oe.message;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(oe.estimate[k] / truth[k], 1.0, 1e-6) << k;
+}
+
+// With the passive joint braked throughout, link 2 only adds to the rotor's inertia about
+// joint 1: m2 and J_M are one combination, and the fit says so instead of splitting it.
+TEST(SimulatedArm, ALogWithTheBrakeAlwaysOnCannotSeparateM2FromJM) {
+  const PaperSet s;
+  EquationErrorOptions o;
+  o.free = {"m2", "D1", "JM1"};
+  const FitResult r =
+      FitEquationError(s.model, s.set, s.Start(), {ExcitationLog({{0.0, 0b10}}, 4.0)}, o);
+  EXPECT_EQ(r.status, FitStatus::kNotIdentifiable) << r.message;
+  EXPECT_EQ(r.identifiability.rank, 2);
+}
+
+}  // namespace
+}  // namespace passivearm::identification
