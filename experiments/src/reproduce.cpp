@@ -312,7 +312,7 @@ int Reproduce(const ReproduceOptions& options, std::ostream& report, std::ostrea
   }
   md << "\nrepeatability.csv lists the final passive angle of every point-to-point repetition.\n\n";
   md << "## Internal motion of the compensating coordinate\n\n";
-  md << "equations.md: with ideal sensors and a triple pole at -10 rad/s, x keeps drifting at "
+  md << "docs/equations.md: with ideal sensors and a triple pole at -10 rad/s, x keeps drifting at "
         "about "
      << "6 mm/s after the Fig. 5a step and y at about 10 mm/s after Fig. 5b.\n\n";
   md << "| run | drift of the compensating coordinate over the final window |\n|---|---|\n";

@@ -43,7 +43,7 @@ TEST(EndToEnd, Fig5aIdealConverges) {
   ASSERT_EQ(rec.size, 1501);
   EXPECT_DOUBLE_EQ(rec.time[rec.size - 1], 3.0);
   EXPECT_LT(std::abs(rec.p(rec.size - 1, 1) - 0.05), 1e-6);  // y
-  // Internal motion: x keeps drifting (equations.md: about 6 mm/s).
+  // Internal motion: x keeps drifting (docs/equations.md: about 6 mm/s).
   const double drift = (rec.p(rec.size - 1, 0) - rec.p(rec.size - 251, 0)) / 0.5;
   EXPECT_GT(std::abs(drift), 4e-3);
   EXPECT_LT(std::abs(drift), 8e-3);

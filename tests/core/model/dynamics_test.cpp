@@ -1,5 +1,5 @@
 // Dynamics against independent oracles: the paper's closed forms (eq. 17 and the tip-mass
-// expressions of equations.md), symmetry and definiteness, the power identity, energy balance,
+// expressions of docs/equations.md), symmetry and definiteness, the power identity, energy balance,
 // closed-form gravity torques, and forward dynamics with brakes as the inverse of Newton-Euler.
 #include "passivearm/model/dynamics.hpp"
 
@@ -38,7 +38,7 @@ TEST(Dynamics, PaperArmMatchesEquation17) {
 }
 
 TEST(Dynamics, TipMassIsNotAHeavierLink) {
-  // equations.md: 0.5 kg at the tip differs from m2 + 0.5 kg.
+  // docs/equations.md: 0.5 kg at the tip differs from m2 + 0.5 kg.
   ChainDescription heavier = PaperArm();
   heavier.links[1].mass += 0.5;
   const Model a = Model::FromDescription(PaperArm(0.5)), b = Model::FromDescription(heavier);

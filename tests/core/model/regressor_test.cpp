@@ -1,5 +1,5 @@
 // The regressor against Newton-Euler on random chains, the two parametrisations through their
-// map, and the base-parameter reduction against the combinations derived in equations.md.
+// map, and the base-parameter reduction against the combinations derived in docs/equations.md.
 #include "passivearm/model/regressor.hpp"
 
 #include <gtest/gtest.h>
@@ -157,7 +157,7 @@ TEST(BaseParameters, StandardSetOfThePaperArm) {
   EXPECT_EQ(n1.size(), 3u) << c1->ToString();
   EXPECT_NEAR(n1["I1"], 1.0, 1e-9);
   EXPECT_NEAR(n1["m2"], L2, 1e-9);
-  // I2o, m2 c2 and D1 alone, as in equations.md; the standard set also carries the first
+  // I2o, m2 c2 and D1 alone, as in docs/equations.md; the standard set also carries the first
   // moment across link 2, a rotor at joint 2 (which enters M22 only, unlike I2) and the
   // friction of both joints, each identifiable on its own.
   for (const char* alone : {"I2", "mx2", "D1", "my2", "JM2", "D2", "C1", "C2"}) {
