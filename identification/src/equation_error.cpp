@@ -144,6 +144,9 @@ namespace {
 
 // The stacked rows with one torque-offset column per joint in `offset_joints` appended (a
 // constant passes the filter unchanged).
+// Priors as (parameter index, (mean, std)).
+using Priors = std::vector<std::pair<int, std::pair<double, double>>>;
+
 RegressionRows BuildSystem(const Model& model, const Parametrization& set,
                            const std::vector<IdentificationLog>& logs, const FilterOptions& filter,
                            const SignalCorrections& corrections, bool passive_rows,
@@ -170,8 +173,7 @@ std::vector<int> OffsetJoints(const Model& model, bool torque_offset) {
 }
 
 // Priors as extra rows (x_i - mean) / std.
-void AppendPriors(const std::vector<std::pair<int, std::pair<double, double>>>& priors,
-                  Eigen::MatrixXd& A, Eigen::VectorXd& b) {
+void AppendPriors(const Priors& priors, Eigen::MatrixXd& A, Eigen::VectorXd& b) {
   const Eigen::Index N = A.rows();
   A.conservativeResize(N + priors.size(), Eigen::NoChange);
   b.conservativeResize(N + priors.size());
@@ -188,8 +190,7 @@ class ProjectedResidual {
  public:
   ProjectedResidual(const Model& model, const Parametrization& set,
                     const std::vector<IdentificationLog>& logs, const EquationErrorOptions& o,
-                    const std::vector<int>& offset_joints,
-                    const std::vector<std::pair<int, std::pair<double, double>>>& priors, int rows)
+                    const std::vector<int>& offset_joints, const Priors& priors, int rows)
       : model_(model),
         set_(set),
         logs_(logs),
@@ -226,9 +227,316 @@ class ProjectedResidual {
   const std::vector<IdentificationLog>& logs_;
   const EquationErrorOptions& o_;
   const std::vector<int>& offset_joints_;
-  const std::vector<std::pair<int, std::pair<double, double>>>& priors_;
+  const Priors& priors_;
   int rows_;
 };
+
+}  // namespace
+
+namespace {
+
+// The nonlinear corrections (delay, encoder offsets) by variable projection: each trial value
+// rebuilds the rows and solves the linear fit inside. Fills res.corrections and res.estimated;
+// false (with res's status and message) if Ceres fails.
+bool EstimateCorrections(const Model& model, const Parametrization& set,
+                         const std::vector<IdentificationLog>& logs,
+                         const EquationErrorOptions& options, const std::vector<int>& offset_joints,
+                         const Priors& priors, int p, int rows, FitResult& res) {
+  const int nc =
+      (options.estimate_delay ? 1 : 0) + static_cast<int>(options.estimate_encoder_offset.size());
+  const int residuals = rows + static_cast<int>(priors.size());
+  auto* functor = new ProjectedResidual(model, set, logs, options, offset_joints, priors, rows);
+  auto* cost = new ceres::DynamicNumericDiffCostFunction<ProjectedResidual, ceres::CENTRAL>(
+      functor, ceres::TAKE_OWNERSHIP);
+  cost->AddParameterBlock(nc);
+  cost->SetNumResiduals(residuals);
+  Eigen::VectorXd phi(nc);
+  int k = 0;
+  if (options.estimate_delay) phi[k++] = options.corrections.delay;
+  for (int j : options.estimate_encoder_offset) {
+    phi[k++] =
+        options.corrections.encoder_offset.size() ? options.corrections.encoder_offset[j] : 0.0;
+  }
+  ceres::Problem problem;
+  problem.AddResidualBlock(cost, nullptr, phi.data());
+  if (options.estimate_delay) {
+    problem.SetParameterLowerBound(phi.data(), 0, -options.max_delay);
+    problem.SetParameterUpperBound(phi.data(), 0, options.max_delay);
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = 30;
+  so.function_tolerance = 1e-12;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  if (!summary.IsSolutionUsable()) {
+    res.status = FitStatus::kSolverFailure;
+    res.message = "estimating the corrections failed: " + summary.message;
+    return false;
+  }
+  res.corrections = functor->Apply(phi.data());
+  res.estimated.value = phi;
+  if (options.estimate_delay) res.estimated.names.push_back("delay");
+  for (int j : options.estimate_encoder_offset)
+    res.estimated.names.push_back("offset_q" + std::to_string(j + 1));
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.null_space_rank = -1;
+  ceres::Covariance covariance(co);
+  std::vector<std::pair<const double*, const double*>> blocks = {{phi.data(), phi.data()}};
+  Eigen::MatrixXd cov(nc, nc);
+  if (covariance.Compute(blocks, &problem) &&
+      covariance.GetCovarianceBlock(phi.data(), phi.data(), cov.data())) {
+    const double sigma2 = 2.0 * summary.final_cost / std::max(1, residuals - nc - p);
+    res.estimated.stddev = (cov.diagonal() * sigma2).cwiseMax(0.0).cwiseSqrt();
+    // A rank-deficient Jacobian leaves zero rows in the pseudo-inverse.
+    for (int c = 0; c < nc; ++c) res.estimated.identifiable &= cov(c, c) > 0.0;
+  } else {
+    res.estimated.stddev = Eigen::VectorXd::Constant(nc, NAN);
+    res.estimated.identifiable = false;
+  }
+  return true;
+}
+
+// The links the physical parametrisation constrains: those whose inertia is fitted.
+std::vector<PhysicalLink> PhysicalLinks(const Model& model, const Parametrization& base_set,
+                                        const Parametrization& set, const Eigen::VectorXd& values,
+                                        const EquationErrorOptions& options) {
+  std::vector<PhysicalLink> physical;
+  if (!options.physical) return physical;
+  Require(base_set.name == "standard", "physical", "the standard set", base_set.name);
+  for (int i = 1; i <= model.dof(); ++i) {
+    const std::string s = std::to_string(i);
+    PhysicalLink l;
+    l.inertia = set.IndexOf("I" + s);
+    if (l.inertia < 0) continue;
+    l.mx = set.IndexOf("mx" + s);
+    l.my = set.IndexOf("my" + s);
+    l.mass = set.IndexOf("m" + s);
+    l.fixed_mx = values[base_set.IndexOf("mx" + s)];
+    l.fixed_my = values[base_set.IndexOf("my" + s)];
+    l.fixed_mass = values[base_set.IndexOf("m" + s)];
+    physical.push_back(l);
+  }
+  return physical;
+}
+
+// The bounded linear fit of A θ = b with row weights w (two passes call it): the parameters
+// that must not be negative are bounded at 0; with --physical, the links' inertia through a
+// slack and two starts (the problem is then not convex).
+class BoundedFit {
+ public:
+  BoundedFit(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Priors& priors,
+             std::vector<PhysicalLink> physical, const std::vector<std::string>& names,
+             Eigen::VectorXd start, FitResult& res)
+      : A_(A),
+        b_(b),
+        priors_(priors),
+        physical_(std::move(physical)),
+        names_(names),
+        start_(std::move(start)),
+        res_(res) {}
+
+  bool Solve(const Eigen::VectorXd& w, Eigen::VectorXd& x) {
+    Eigen::MatrixXd Af = w.asDiagonal() * A_;
+    Eigen::VectorXd bf = w.asDiagonal() * b_;
+    AppendPriors(priors_, Af, bf);
+    x = start_;
+    double cost = 0.0;
+    if (physical_.empty()) return SolveFrom(Af, bf, x, cost);
+    // The physical problem is not convex: start also from the free (linear) optimum moved onto
+    // the feasible set (first moments scaled down where they exceed I m), keep the better end.
+    Eigen::VectorXd y = x;
+    {
+      std::vector<PhysicalLink> saved;
+      saved.swap(physical_);
+      double unused = 0.0;
+      const bool ok = SolveFrom(Af, bf, y, unused);
+      saved.swap(physical_);
+      if (!ok) return false;
+    }
+    for (const PhysicalLink& l : physical_) {
+      const double m = l.mass >= 0 ? y[l.mass] : l.fixed_mass;
+      double* mx = l.mx >= 0 ? &y[l.mx] : nullptr;
+      double* my = l.my >= 0 ? &y[l.my] : nullptr;
+      const double first = l.Shift(y.data()) * std::max(m, 1e-12);
+      if (first > y[l.inertia] * m && first > 0.0) {
+        const double scale = std::sqrt(std::max(0.0, y[l.inertia] * m) / first);
+        if (mx) *mx *= scale;
+        if (my) *my *= scale;
+      }
+    }
+    double cost_x = 0.0, cost_y = 0.0;
+    if (!SolveFrom(Af, bf, x, cost_x)) return false;
+    const std::string message_x = res_.solver_message;
+    const ceres::TerminationType termination_x = termination_;
+    if (!SolveFrom(Af, bf, y, cost_y)) return false;
+    if (cost_x <= cost_y) {
+      y = x;
+      res_.solver_message = message_x;
+      termination_ = termination_x;
+    }
+    x = y;
+    return true;
+  }
+  ceres::TerminationType termination() const { return termination_; }
+
+ private:
+  // One bounded least-squares solve from x (in place); the final cost in `cost`.
+  bool SolveFrom(const Eigen::MatrixXd& Af, const Eigen::VectorXd& bf, Eigen::VectorXd& x,
+                 double& cost) {
+    const int p = static_cast<int>(x.size());
+    ceres::Problem problem;
+    PhysicalResiduals physical_residuals{&Af, &bf, &physical_};
+    if (physical_.empty()) {
+      problem.AddResidualBlock(new LinearResiduals(Af, bf), nullptr, x.data());
+    } else {
+      for (const PhysicalLink& l : physical_)  // from I to its slack
+        x[l.inertia] = std::max(0.0, x[l.inertia] - l.Shift(x.data()));
+      auto* cost_function =
+          new ceres::DynamicNumericDiffCostFunction<PhysicalResiduals, ceres::CENTRAL>(
+              &physical_residuals, ceres::DO_NOT_TAKE_OWNERSHIP);
+      cost_function->AddParameterBlock(p);
+      cost_function->SetNumResiduals(static_cast<int>(Af.rows()));
+      problem.AddResidualBlock(cost_function, nullptr, x.data());
+    }
+    for (int k = 0; k < p; ++k) {
+      if (!SignFreeParameter(names_[k])) problem.SetParameterLowerBound(x.data(), k, 0.0);
+    }
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.max_num_iterations = 500;  // a convex problem: LM with bounds may need many steps
+    so.function_tolerance = 1e-14;
+    so.gradient_tolerance = 1e-14;
+    so.parameter_tolerance = 1e-14;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    if (!summary.IsSolutionUsable()) {
+      res_.message = summary.message;
+      return false;
+    }
+    termination_ = summary.termination_type;
+    res_.solver_message = summary.message;
+    cost = summary.final_cost;
+    ApplyPhysical(physical_, x.data());  // the slack back to I (nothing without --physical)
+    return true;
+  }
+
+  const Eigen::MatrixXd& A_;
+  const Eigen::VectorXd& b_;
+  const Priors& priors_;
+  std::vector<PhysicalLink> physical_;
+  const std::vector<std::string>& names_;
+  Eigen::VectorXd start_;
+  FitResult& res_;
+  ceres::TerminationType termination_ = ceres::CONVERGENCE;
+};
+
+// Sum of squared residuals and the row count per kind of row.
+void SumsByKind(const Eigen::VectorXd& r, const std::vector<int>& kind, std::map<int, double>& ss,
+                std::map<int, int>& count) {
+  ss.clear();
+  count.clear();
+  for (int i = 0; i < static_cast<int>(r.size()); ++i) {
+    ss[kind[i]] += r[i] * r[i];
+    count[kind[i]] += 1;
+  }
+}
+
+// The integrated autocorrelation of the residuals of each kind (filtering and differentiation
+// correlate neighbouring rows), averaged over the kinds by their row counts.
+double CorrelationInflation(const Eigen::VectorXd& rw, const std::vector<int>& kind, int max_lag) {
+  std::map<int, std::vector<double>> series;
+  for (int i = 0; i < static_cast<int>(rw.size()); ++i) series[kind[i]].push_back(rw[i]);
+  double weighted = 0.0, total = 0.0;
+  for (const auto& [k, v] : series) {
+    const int m = static_cast<int>(v.size());
+    double c0 = 0.0;
+    for (double e : v) c0 += e * e;
+    double t = 1.0;
+    for (int lag = 1; lag <= std::min(max_lag, m - 1); ++lag) {
+      double c = 0.0;
+      for (int j = 0; j + lag < m; ++j) c += v[j] * v[j + lag];
+      const double rho = c0 > 0 ? c / c0 : 0.0;
+      if (rho < 0.05) break;
+      t += 2.0 * rho;
+    }
+    weighted += t * m;
+    total += m;
+  }
+  return total > 0 ? weighted / total : 1.0;
+}
+
+// 1 - R² of each column of Aw regressed on the others.
+Eigen::VectorXd ColumnExcitation(const Eigen::MatrixXd& Aw) {
+  const int N = static_cast<int>(Aw.rows()), p = static_cast<int>(Aw.cols());
+  Eigen::VectorXd excitation(p);
+  for (int k = 0; k < p; ++k) {
+    const double norm2 = Aw.col(k).squaredNorm();
+    if (!(norm2 > 0.0)) {
+      excitation[k] = 0.0;
+      continue;
+    }
+    if (p == 1) {
+      excitation[k] = 1.0;
+      continue;
+    }
+    Eigen::MatrixXd others(N, p - 1);
+    for (int j = 0, c = 0; j < p; ++j) {
+      if (j != k) others.col(c++) = Aw.col(j);
+    }
+    const Eigen::VectorXd coef = others.colPivHouseholderQr().solve(Aw.col(k));
+    excitation[k] = std::clamp((Aw.col(k) - others * coef).squaredNorm() / norm2, 0.0, 1.0);
+  }
+  return excitation;
+}
+
+// The data's information, scaled by the residual variance and the correlation inflation, plus
+// the priors' own information, never inflated (so posterior <= prior), inverted. Directions
+// below the reciprocal condition 1e-14 (Ceres' default) are dropped.
+Eigen::MatrixXd ParameterCovariance(const Eigen::MatrixXd& A, const Eigen::VectorXd& w,
+                                    double variance, const Priors& priors) {
+  const int N = static_cast<int>(A.rows()), p = static_cast<int>(A.cols());
+  Eigen::MatrixXd J(N + static_cast<int>(priors.size()), p);
+  J.topRows(N) = (w / std::sqrt(variance)).asDiagonal() * A;
+  for (size_t k = 0; k < priors.size(); ++k) {
+    J.row(N + k).setZero();
+    J(N + k, priors[k].first) = 1.0 / priors[k].second.second;
+  }
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
+  const Eigen::MatrixXd R = qr.matrixQR().topRows(p).triangularView<Eigen::Upper>();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  Eigen::VectorXd inv = Eigen::VectorXd::Zero(p);
+  for (int k = 0; k < p; ++k) {
+    if (sv[0] > 0 && sv[k] > 1e-14 * sv[0]) inv[k] = 1.0 / (sv[k] * sv[k]);
+  }
+  Eigen::MatrixXd covariance;
+  covariance = svd.matrixV() * inv.asDiagonal() * svd.matrixV().transpose();
+  return covariance;
+}
+
+// Standard deviations and correlations from res.covariance, and the values of the identifiable
+// combinations (with their std from the same covariance).
+void DescribeUncertainty(const std::vector<std::string>& names, const Eigen::VectorXd& x,
+                         FitResult& res) {
+  const int p = static_cast<int>(x.size());
+  res.stddev = res.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  res.correlation = res.covariance;
+  for (int i = 0; i < p; ++i) {
+    for (int j = 0; j < p; ++j) {
+      const double d = res.stddev[i] * res.stddev[j];
+      res.correlation(i, j) = d > 0 ? res.covariance(i, j) / d : NAN;
+    }
+  }
+  for (const BaseCombination& c : res.identifiability.base) {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(p);
+    for (const auto& [name, coef] : c.terms)
+      g[std::find(names.begin(), names.end(), name) - names.begin()] = coef;
+    res.combination_value.push_back(g.dot(x));
+    res.combination_std.push_back(std::sqrt(std::max(0.0, g.dot(res.covariance * g))));
+  }
+}
 
 }  // namespace
 
@@ -250,11 +558,10 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
             "a prior on a fitted parameter", name);
   }
   const int p = static_cast<int>(names.size()), ps = set.size();
-  auto index_of = [&](const std::string& name) {
-    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
-  };
-  std::vector<std::pair<int, std::pair<double, double>>> priors;
-  for (const auto& [name, prior] : options.priors) priors.push_back({index_of(name), prior});
+  Priors priors;
+  for (const auto& [name, prior] : options.priors)
+    priors.push_back(
+        {static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin()), prior});
 
   FitResult res;
   res.names = names;
@@ -267,63 +574,11 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
                                   " rows (too short, or every segment shorter than the filter "
                                   "edge)");
   }
-
   // Nonlinear corrections first (variable projection), then the linear fit with them.
-  const int nc =
-      (options.estimate_delay ? 1 : 0) + static_cast<int>(options.estimate_encoder_offset.size());
-  if (nc > 0) {
-    const int rows = static_cast<int>(rs.A.rows());
-    const int residuals = rows + static_cast<int>(priors.size());
-    auto* functor = new ProjectedResidual(model, set, logs, options, offset_joints, priors, rows);
-    auto* cost = new ceres::DynamicNumericDiffCostFunction<ProjectedResidual, ceres::CENTRAL>(
-        functor, ceres::TAKE_OWNERSHIP);
-    cost->AddParameterBlock(nc);
-    cost->SetNumResiduals(residuals);
-    Eigen::VectorXd phi(nc);
-    int k = 0;
-    if (options.estimate_delay) phi[k++] = options.corrections.delay;
-    for (int j : options.estimate_encoder_offset) {
-      phi[k++] =
-          options.corrections.encoder_offset.size() ? options.corrections.encoder_offset[j] : 0.0;
-    }
-    ceres::Problem problem;
-    problem.AddResidualBlock(cost, nullptr, phi.data());
-    if (options.estimate_delay) {
-      problem.SetParameterLowerBound(phi.data(), 0, -options.max_delay);
-      problem.SetParameterUpperBound(phi.data(), 0, options.max_delay);
-    }
-    ceres::Solver::Options so;
-    so.linear_solver_type = ceres::DENSE_QR;
-    so.max_num_iterations = 30;
-    so.function_tolerance = 1e-12;
-    ceres::Solver::Summary summary;
-    ceres::Solve(so, &problem, &summary);
-    if (!summary.IsSolutionUsable()) {
-      res.status = FitStatus::kSolverFailure;
-      res.message = "estimating the corrections failed: " + summary.message;
+  if (options.estimate_delay || !options.estimate_encoder_offset.empty()) {
+    if (!EstimateCorrections(model, set, logs, options, offset_joints, priors, p,
+                             static_cast<int>(rs.A.rows()), res))
       return res;
-    }
-    res.corrections = functor->Apply(phi.data());
-    res.estimated.value = phi;
-    if (options.estimate_delay) res.estimated.names.push_back("delay");
-    for (int j : options.estimate_encoder_offset)
-      res.estimated.names.push_back("offset_q" + std::to_string(j + 1));
-    ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
-    co.null_space_rank = -1;
-    ceres::Covariance covariance(co);
-    std::vector<std::pair<const double*, const double*>> blocks = {{phi.data(), phi.data()}};
-    Eigen::MatrixXd cov(nc, nc);
-    if (covariance.Compute(blocks, &problem) &&
-        covariance.GetCovarianceBlock(phi.data(), phi.data(), cov.data())) {
-      const double sigma2 = 2.0 * summary.final_cost / std::max(1, residuals - nc - p);
-      res.estimated.stddev = (cov.diagonal() * sigma2).cwiseMax(0.0).cwiseSqrt();
-      // A rank-deficient Jacobian leaves zero rows in the pseudo-inverse.
-      for (int c = 0; c < nc; ++c) res.estimated.identifiable &= cov(c, c) > 0.0;
-    } else {
-      res.estimated.stddev = Eigen::VectorXd::Constant(nc, NAN);
-      res.estimated.identifiable = false;
-    }
     rs = BuildSystem(model, set, logs, options.filter, res.corrections, options.passive_rows,
                      offset_joints);
   }
@@ -334,9 +589,6 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   res.rows = N;
   res.samples = rs.samples;
   res.rejected = rs.rejected;
-  auto kind_name = [&](int k) {
-    return k < n ? "tau" + std::to_string(k + 1) : "passive" + std::to_string(k - n + 1);
-  };
 
   // Identifiability on this data (priors add information: only entries without one matter).
   res.identifiability = ReduceRegressor(A, names, set.name);
@@ -346,231 +598,50 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   for (const std::string& d : res.identifiability.no_effect)
     unresolved = unresolved || !options.priors.count(d);
 
-  // The links the physical parametrisation constrains: those whose inertia is fitted.
-  std::vector<PhysicalLink> physical;
-  if (options.physical) {
-    Require(base_set.name == "standard", "physical", "the standard set", base_set.name);
-    for (int i = 1; i <= n; ++i) {
-      const std::string s = std::to_string(i);
-      PhysicalLink l;
-      l.inertia = set.IndexOf("I" + s);
-      if (l.inertia < 0) continue;
-      l.mx = set.IndexOf("mx" + s);
-      l.my = set.IndexOf("my" + s);
-      l.mass = set.IndexOf("m" + s);
-      l.fixed_mx = values[base_set.IndexOf("mx" + s)];
-      l.fixed_my = values[base_set.IndexOf("my" + s)];
-      l.fixed_mass = values[base_set.IndexOf("m" + s)];
-      physical.push_back(l);
-    }
-  }
-
-  ceres::TerminationType termination = ceres::CONVERGENCE;
-  // One bounded least-squares solve from x (in place); the final cost in `cost`.
-  auto solve_from = [&](const Eigen::MatrixXd& Af, const Eigen::VectorXd& bf, Eigen::VectorXd& x,
-                        double& cost) -> bool {
-    ceres::Problem problem;
-    PhysicalResiduals physical_residuals{&Af, &bf, &physical};
-    if (physical.empty()) {
-      problem.AddResidualBlock(new LinearResiduals(Af, bf), nullptr, x.data());
-    } else {
-      for (const PhysicalLink& l : physical)  // from I to its slack
-        x[l.inertia] = std::max(0.0, x[l.inertia] - l.Shift(x.data()));
-      auto* cost_function =
-          new ceres::DynamicNumericDiffCostFunction<PhysicalResiduals, ceres::CENTRAL>(
-              &physical_residuals, ceres::DO_NOT_TAKE_OWNERSHIP);
-      cost_function->AddParameterBlock(p);
-      cost_function->SetNumResiduals(static_cast<int>(Af.rows()));
-      problem.AddResidualBlock(cost_function, nullptr, x.data());
-    }
-    for (int k = 0; k < p; ++k) {
-      if (!SignFreeParameter(names[k])) problem.SetParameterLowerBound(x.data(), k, 0.0);
-    }
-    ceres::Solver::Options so;
-    so.linear_solver_type = ceres::DENSE_QR;
-    so.max_num_iterations = 500;  // a convex problem: LM with bounds may need many steps
-    so.function_tolerance = 1e-14;
-    so.gradient_tolerance = 1e-14;
-    so.parameter_tolerance = 1e-14;
-    ceres::Solver::Summary summary;
-    ceres::Solve(so, &problem, &summary);
-    if (!summary.IsSolutionUsable()) {
-      res.message = summary.message;
-      return false;
-    }
-    termination = summary.termination_type;
-    res.solver_message = summary.message;
-    cost = summary.final_cost;
-    ApplyPhysical(physical, x.data());  // the slack back to I (nothing without --physical)
-    return true;
-  };
-  auto solve = [&](const Eigen::VectorXd& w, Eigen::VectorXd& x) -> bool {
-    Eigen::MatrixXd Af = w.asDiagonal() * A;
-    Eigen::VectorXd bf = w.asDiagonal() * b;
-    AppendPriors(priors, Af, bf);
-    x = Eigen::VectorXd::Zero(p);
-    for (int k = 0; k < ps; ++k) x[k] = values[base_set.IndexOf(set.names[k])];
-    double cost = 0.0;
-    if (physical.empty()) return solve_from(Af, bf, x, cost);
-    // The physical problem is not convex: start also from the free (linear) optimum moved onto
-    // the feasible set (first moments scaled down where they exceed I m), keep the better end.
-    Eigen::VectorXd y = x;
-    const std::vector<PhysicalLink> none;
-    {
-      std::vector<PhysicalLink> saved;
-      saved.swap(physical);
-      double unused = 0.0;
-      const bool ok = solve_from(Af, bf, y, unused);
-      saved.swap(physical);
-      if (!ok) return false;
-    }
-    for (const PhysicalLink& l : physical) {
-      const double m = l.mass >= 0 ? y[l.mass] : l.fixed_mass;
-      double* mx = l.mx >= 0 ? &y[l.mx] : nullptr;
-      double* my = l.my >= 0 ? &y[l.my] : nullptr;
-      const double first = l.Shift(y.data()) * std::max(m, 1e-12);
-      if (first > y[l.inertia] * m && first > 0.0) {
-        const double scale = std::sqrt(std::max(0.0, y[l.inertia] * m) / first);
-        if (mx) *mx *= scale;
-        if (my) *my *= scale;
-      }
-    }
-    double cost_x = 0.0, cost_y = 0.0;
-    if (!solve_from(Af, bf, x, cost_x)) return false;
-    const std::string message_x = res.solver_message;
-    const ceres::TerminationType termination_x = termination;
-    if (!solve_from(Af, bf, y, cost_y)) return false;
-    if (cost_x <= cost_y) {
-      y = x;
-      res.solver_message = message_x;
-      termination = termination_x;
-    }
-    x = y;
-    return true;
-  };
+  Eigen::VectorXd start = Eigen::VectorXd::Zero(p);
+  for (int k = 0; k < ps; ++k) start[k] = values[base_set.IndexOf(set.names[k])];
+  BoundedFit fit(A, b, priors, PhysicalLinks(model, base_set, set, values, options), names, start,
+                 res);
   // Pass 1: ordinary least squares; its residuals set the weights of pass 2.
   Eigen::VectorXd w = Eigen::VectorXd::Ones(N), x(p);
-  if (!solve(w, x)) {
+  if (!fit.Solve(w, x)) {
     res.status = FitStatus::kSolverFailure;
     return res;
   }
   std::map<int, double> ss;
   std::map<int, int> count;
-  Eigen::VectorXd r = A * x - b;
-  for (int i = 0; i < N; ++i) {
-    ss[kind[i]] += r[i] * r[i];
-    count[kind[i]] += 1;
-  }
+  SumsByKind(A * x - b, kind, ss, count);
   if (options.weighted) {
     for (int i = 0; i < N; ++i) {
       const double sd = std::sqrt(ss[kind[i]] / count[kind[i]]);
       w[i] = sd > 0.0 ? 1.0 / sd : 1.0;
     }
   }
-  if (!solve(w, x)) {
+  if (!fit.Solve(w, x)) {
     res.status = FitStatus::kSolverFailure;
     return res;
   }
-  r = A * x - b;
+  const Eigen::VectorXd r = A * x - b;
   const Eigen::VectorXd rw = w.asDiagonal() * r;
   res.residuals = rw;
-  ss.clear();
-  count.clear();
-  for (int i = 0; i < N; ++i) {
-    ss[kind[i]] += r[i] * r[i];
-    count[kind[i]] += 1;
+  SumsByKind(r, kind, ss, count);
+  for (const auto& [k, s] : ss) {
+    const std::string kind_name =
+        k < n ? "tau" + std::to_string(k + 1) : "passive" + std::to_string(k - n + 1);
+    res.residual_rms[kind_name] = std::sqrt(s / count[k]);
   }
-  for (const auto& [k, s] : ss) res.residual_rms[kind_name(k)] = std::sqrt(s / count[k]);
-  // Variance: the weighted residual variance, inflated by the integrated autocorrelation of the
-  // residuals (filtering and differentiation correlate neighbouring rows of one kind).
-  const double dof = std::max(1, N - p);
-  const double sigma2 = rw.squaredNorm() / dof;
-  double tau_int = 1.0;
-  {
-    std::map<int, std::vector<double>> series;
-    for (int i = 0; i < N; ++i) series[kind[i]].push_back(rw[i]);
-    double weighted = 0.0, total = 0.0;
-    for (const auto& [k, v] : series) {
-      const int m = static_cast<int>(v.size());
-      double c0 = 0.0;
-      for (double e : v) c0 += e * e;
-      double t = 1.0;
-      for (int lag = 1; lag <= std::min(options.max_lag, m - 1); ++lag) {
-        double c = 0.0;
-        for (int j = 0; j + lag < m; ++j) c += v[j] * v[j + lag];
-        const double rho = c0 > 0 ? c / c0 : 0.0;
-        if (rho < 0.05) break;
-        t += 2.0 * rho;
-      }
-      weighted += t * m;
-      total += m;
-    }
-    tau_int = total > 0 ? weighted / total : 1.0;
-  }
-  res.inflation = tau_int;
-  {
-    // 1 - R² of each column regressed on the others.
-    const Eigen::MatrixXd Aw = w.asDiagonal() * A;
-    res.excitation.resize(p);
-    for (int k = 0; k < p; ++k) {
-      const double norm2 = Aw.col(k).squaredNorm();
-      if (!(norm2 > 0.0)) {
-        res.excitation[k] = 0.0;
-        continue;
-      }
-      if (p == 1) {
-        res.excitation[k] = 1.0;
-        continue;
-      }
-      Eigen::MatrixXd others(N, p - 1);
-      for (int j = 0, c = 0; j < p; ++j) {
-        if (j != k) others.col(c++) = Aw.col(j);
-      }
-      const Eigen::VectorXd coef = others.colPivHouseholderQr().solve(Aw.col(k));
-      res.excitation[k] = std::clamp((Aw.col(k) - others * coef).squaredNorm() / norm2, 0.0, 1.0);
-    }
-  }
-  {
-    // Covariance: the data's information, scaled by the residual variance and the correlation
-    // inflation, plus the priors' own information, never inflated (so posterior <= prior).
-    // Directions below the reciprocal condition 1e-14 (Ceres' default) are dropped.
-    Eigen::MatrixXd J(N + static_cast<int>(priors.size()), p);
-    J.topRows(N) = (w / std::sqrt(sigma2 * tau_int)).asDiagonal() * A;
-    for (size_t k = 0; k < priors.size(); ++k) {
-      J.row(N + k).setZero();
-      J(N + k, priors[k].first) = 1.0 / priors[k].second.second;
-    }
-    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
-    const Eigen::MatrixXd R = qr.matrixQR().topRows(p).triangularView<Eigen::Upper>();
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeFullV);
-    const Eigen::VectorXd sv = svd.singularValues();
-    Eigen::VectorXd inv = Eigen::VectorXd::Zero(p);
-    for (int k = 0; k < p; ++k) {
-      if (sv[0] > 0 && sv[k] > 1e-14 * sv[0]) inv[k] = 1.0 / (sv[k] * sv[k]);
-    }
-    res.covariance = svd.matrixV() * inv.asDiagonal() * svd.matrixV().transpose();
-  }
+  // Variance: the weighted residual variance, inflated by the residuals' correlation.
+  const double sigma2 = rw.squaredNorm() / std::max(1, N - p);
+  res.inflation = CorrelationInflation(rw, kind, options.max_lag);
+  res.excitation = ColumnExcitation(w.asDiagonal() * A);
+  res.covariance = ParameterCovariance(A, w, sigma2 * res.inflation, priors);
   res.estimate = x;
-  res.stddev = res.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
-  res.correlation = res.covariance;
-  for (int i = 0; i < p; ++i) {
-    for (int j = 0; j < p; ++j) {
-      const double d = res.stddev[i] * res.stddev[j];
-      res.correlation(i, j) = d > 0 ? res.covariance(i, j) / d : NAN;
-    }
-  }
-  // Values of the identifiable combinations (with the std from the same covariance).
-  for (const BaseCombination& c : res.identifiability.base) {
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(p);
-    for (const auto& [name, coef] : c.terms) g[index_of(name)] = coef;
-    res.combination_value.push_back(g.dot(x));
-    res.combination_std.push_back(std::sqrt(std::max(0.0, g.dot(res.covariance * g))));
-  }
+  DescribeUncertainty(names, x, res);
   res.full = values;
   for (int k = 0; k < ps; ++k) res.full[base_set.IndexOf(set.names[k])] = x[k];
   res.torque_offset = Eigen::VectorXd::Zero(n);
   for (size_t c = 0; c < offset_joints.size(); ++c) res.torque_offset[offset_joints[c]] = x[ps + c];
-  if (termination == ceres::NO_CONVERGENCE) {
+  if (fit.termination() == ceres::NO_CONVERGENCE) {
     res.status = FitStatus::kNoConvergence;
     res.message = "the solver stopped before convergence: " + res.solver_message;
   }
