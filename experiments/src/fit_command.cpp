@@ -269,7 +269,11 @@ TorqueSource ParseTorqueSource(const std::string& s) {
 
 }  // namespace
 
-int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& problems) {
+namespace {
+
+// What the user typed that needs no file: checked, and the outputs free, before any work.
+// Returns the --torque choice.
+TorqueSource CheckFitCommand(const FitCommand& cmd) {
   if (cmd.logs.empty()) throw InvalidInput("LOG", "expected at least one log, got none");
   // Everything the user typed is checked, and the outputs are free, before any work.
   if (!(cmd.holdout >= 0.0 && cmd.holdout < 1.0))
@@ -288,10 +292,17 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
                          path + ": expected a new file (or --overwrite), got an existing one");
     }
   }
-  const RobotConfig robot = LoadModel(cmd.model);
-  const Model model = Model::FromDescription(robot.chain);
-  std::vector<identification::IdentificationLog> logs, held_back;
+  return torque;
+}
+
+// The logs to fit and the held-back ones (--holdout shares, --validate logs), validated.
+struct FitLogs {
+  std::vector<identification::IdentificationLog> fit, held_back;
   std::vector<std::string> held_back_names;
+};
+
+FitLogs LoadFitLogs(const FitCommand& cmd, const Model& model, TorqueSource torque) {
+  FitLogs out;
   auto to_log = [&](const std::string& path) {
     return ToIdentificationLog(ReadLog(path, /*extras=*/false), path, torque);
   };
@@ -300,32 +311,24 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
     log.Validate(model.dof());
     if (cmd.holdout > 0.0) {
       auto [train, test] = identification::HoldOutFinalShare(log, cmd.holdout);
-      held_back_names.push_back(test.name);
-      held_back.push_back(std::move(test));
+      out.held_back_names.push_back(test.name);
+      out.held_back.push_back(std::move(test));
       log = std::move(train);
     }
-    logs.push_back(std::move(log));
+    out.fit.push_back(std::move(log));
   }
   for (const auto& path : cmd.validate) {
-    held_back.push_back(to_log(path));
-    held_back.back().Validate(model.dof());
-    held_back_names.push_back(path);
+    out.held_back.push_back(to_log(path));
+    out.held_back.back().Validate(model.dof());
+    out.held_back_names.push_back(path);
   }
-  if (!cmd.gear_ratio.empty() && static_cast<int>(cmd.gear_ratio.size()) != model.dof()) {
-    ThrowExpected("--gear-ratio", "one ratio per joint (" + std::to_string(model.dof()) + ")",
-                  std::to_string(cmd.gear_ratio.size()) + " values");
-  }
-  for (double g : cmd.gear_ratio) {
-    if (!(g > 0.0)) ThrowExpected("--gear-ratio", "ratios > 0", std::to_string(g));
-  }
-  const bool base = cmd.params == "base";
-  const Parametrization set = base ? StandardSet(model.dof()) : RodStructuredSet(model);
-  Eigen::VectorXd values(set.size());
-  if (base) {
-    values = model.theta();
-  } else {
-    values = RodParametersOf(robot.chain);  // throws for a link that is not a uniform rod
-  }
+  return out;
+}
+
+// The equation-error options of the command line; --fix values go into `values`.
+identification::EquationErrorOptions FitOptionsOf(const FitCommand& cmd, const Model& model,
+                                                  const Parametrization& set, bool base,
+                                                  Eigen::VectorXd& values) {
   identification::EquationErrorOptions o;
   o.filter.method = cmd.rows == "parallel" ? identification::RowMethod::kParallel
                                            : identification::RowMethod::kPrefilter;
@@ -374,11 +377,21 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
                   "--encoder-offset (output error does not model them)",
                   "output");
   }
-  const Eigen::VectorXd start_values = values;
+  return o;
+}
+
+// The fits the command asks for, in order: equation error; for the standard set, again with the
+// entries the data cannot separate kept at the model's values; with --physical, again under the
+// physical parametrisation if the free estimate is not consistent; with --method output, output
+// error from the equation-error estimate. `from_model`: the entries kept.
+FitResult RunFits(const FitCommand& cmd, const Model& model, const Parametrization& set, bool base,
+                  const Eigen::VectorXd& values,
+                  const std::vector<identification::IdentificationLog>& logs,
+                  identification::EquationErrorOptions& o, std::vector<std::string>& from_model,
+                  std::ostream& report) {
   FitResult r = identification::FitEquationError(model, set, values, logs, o);
   // The standard set: entries the data cannot separate keep the starting model's values (or
   // their prior's mean) and only the identifiable combinations are fitted.
-  std::vector<std::string> from_model;
   if (base && r.status == identification::FitStatus::kNotIdentifiable) {
     const FitResult full = r;
     from_model = identification::EntriesToKeep(full.identifiability, o.priors);
@@ -417,33 +430,79 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
     oe.torque_offset = Eigen::VectorXd::Zero(model.dof());
     r = oe;
   }
+  return r;
+}
+
+// With --gear-ratio: the rotor inertia on the motor side.
+void ReportMotorSideInertia(const FitCommand& cmd, const FitResult& r, std::ostream& report) {
+  if (cmd.gear_ratio.empty() || r.status != identification::FitStatus::kOk) return;
+  report << Format("motor-side rotor inertia J_M / N^2:");
+  for (size_t k = 0; k < r.names.size(); ++k) {
+    if (r.names[k].rfind("JM", 0) != 0) continue;
+    const int j = std::atoi(r.names[k].c_str() + 2) - 1;
+    if (j >= 0 && j < static_cast<int>(cmd.gear_ratio.size()))
+      report << Format(" %s %.6g kg m^2 (N = %g)", r.names[k].c_str(),
+                       r.estimate[k] / (cmd.gear_ratio[j] * cmd.gear_ratio[j]), cmd.gear_ratio[j]);
+  }
+  report << Format("\n");
+}
+
+// --plot: the fit's figure, with Debian's Python.
+void PlotFit(const FitCommand& cmd, std::ostream& report, std::ostream& problems) {
+  const std::string png = cmd.output + ".png";
+  const std::string script = std::string(PASSIVEARM_PYTHON_DIR) + "/plot_fit.py";
+  const std::string run = "/usr/bin/python3 '" + script + "' '" + cmd.output + ".h5' '" + png +
+                          "' > '" + cmd.output + ".plot.log' 2>&1";
+  if (fs::exists(script) && std::system(run.c_str()) == 0) {
+    fs::remove(cmd.output + ".plot.log");
+    report << Format("plot -> %s\n", png.c_str());
+  } else {
+    problems << Format("passivearm: the plot was not made (see %s.plot.log)\n", cmd.output.c_str());
+  }
+}
+
+}  // namespace
+
+int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& problems) {
+  const TorqueSource torque = CheckFitCommand(cmd);
+  const RobotConfig robot = LoadModel(cmd.model);
+  const Model model = Model::FromDescription(robot.chain);
+  const FitLogs logs = LoadFitLogs(cmd, model, torque);
+  if (!cmd.gear_ratio.empty() && static_cast<int>(cmd.gear_ratio.size()) != model.dof()) {
+    ThrowExpected("--gear-ratio", "one ratio per joint (" + std::to_string(model.dof()) + ")",
+                  std::to_string(cmd.gear_ratio.size()) + " values");
+  }
+  for (double g : cmd.gear_ratio) {
+    if (!(g > 0.0)) ThrowExpected("--gear-ratio", "ratios > 0", std::to_string(g));
+  }
+  const bool base = cmd.params == "base";
+  const Parametrization set = base ? StandardSet(model.dof()) : RodStructuredSet(model);
+  Eigen::VectorXd values(set.size());
+  if (base) {
+    values = model.theta();
+  } else {
+    values = RodParametersOf(robot.chain);  // throws for a link that is not a uniform rod
+  }
+  identification::EquationErrorOptions o = FitOptionsOf(cmd, model, set, base, values);
+  const Eigen::VectorXd start_values = values;
+  std::vector<std::string> from_model;
+  const FitResult r = RunFits(cmd, model, set, base, values, logs.fit, o, from_model, report);
   report << Format("%s", r.Report().c_str());
   if (!from_model.empty()) {
     report << Format("not separable from these logs, kept at the starting model's values:");
     for (const auto& name : from_model) report << Format(" %s", name.c_str());
     report << Format(" (only the combinations above are identified)\n");
   }
-  if (!cmd.gear_ratio.empty() && r.status == identification::FitStatus::kOk) {
-    report << Format("motor-side rotor inertia J_M / N^2:");
-    for (size_t k = 0; k < r.names.size(); ++k) {
-      if (r.names[k].rfind("JM", 0) != 0) continue;
-      const int j = std::atoi(r.names[k].c_str() + 2) - 1;
-      if (j >= 0 && j < static_cast<int>(cmd.gear_ratio.size()))
-        report << Format(" %s %.6g kg m^2 (N = %g)", r.names[k].c_str(),
-                         r.estimate[k] / (cmd.gear_ratio[j] * cmd.gear_ratio[j]),
-                         cmd.gear_ratio[j]);
-    }
-    report << Format("\n");
-  }
+  ReportMotorSideInertia(cmd, r, report);
   const bool usable = r.status == identification::FitStatus::kOk ||
                       r.status == identification::FitStatus::kNoConvergence;
   std::optional<Validation> validation;
-  if (!held_back.empty() && usable) {
+  if (!logs.held_back.empty() && usable) {
     validation.emplace();
-    validation->logs = held_back_names;
+    validation->logs = logs.held_back_names;
     validation->fitted = identification::PredictTorque(model, set, r.full, r.torque_offset,
-                                                       held_back, o.filter, r.corrections);
-    validation->start = identification::PredictTorque(model, set, start_values, {}, held_back,
+                                                       logs.held_back, o.filter, r.corrections);
+    validation->start = identification::PredictTorque(model, set, start_values, {}, logs.held_back,
                                                       o.filter, o.corrections);
     report << Format("%s", validation->Report().c_str());
   }
@@ -469,23 +528,12 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
   fitted.model_file.clear();
   FitSetup setup;
   setup.rows = o.filter.method;
-  for (const auto& log : logs) setup.torque_timing.push_back(identification::ToString(log.timing));
+  for (const auto& log : logs.fit)
+    setup.torque_timing.push_back(identification::ToString(log.timing));
   setup.from_model = from_model;
   WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, validation, setup, cmd.overwrite);
   report << Format("fit -> %s.h5\n", cmd.output.c_str());
-  if (cmd.plot) {
-    const std::string png = cmd.output + ".png";
-    const std::string script = std::string(PASSIVEARM_PYTHON_DIR) + "/plot_fit.py";
-    const std::string run = "/usr/bin/python3 '" + script + "' '" + cmd.output + ".h5' '" + png +
-                            "' > '" + cmd.output + ".plot.log' 2>&1";
-    if (fs::exists(script) && std::system(run.c_str()) == 0) {
-      fs::remove(cmd.output + ".plot.log");
-      report << Format("plot -> %s\n", png.c_str());
-    } else {
-      problems << Format("passivearm: the plot was not made (see %s.plot.log)\n",
-                         cmd.output.c_str());
-    }
-  }
+  if (cmd.plot) PlotFit(cmd, report, problems);
   const std::string yaml_path = cmd.output + ".yaml";
   if (unphysical.empty()) {
     WriteTextAtomically(yaml_path, ModelYamlText(cmd, r, set.name, fitted, from_model, yaml_path));
