@@ -200,29 +200,14 @@ RobotConfig LoadRobotFile(const std::string& path) {
   return r;
 }
 
-LoadedConfig LoadExperimentText(const std::string& text, const std::string& file,
-                                const std::string& base_dir) {
-  LoadedConfig out{ExperimentConfig{}, SourceMap(file)};
-  const YAML::Node root = ParseYaml(text, file);
-  if (!root.IsMap()) {
-    throw ConfigError("config", file + ":1: config: expected a map of sections, got " +
-                                    (root.IsNull() ? std::string("an empty file")
-                                                   : std::string("something else")));
-  }
-  YamlMap m(root, "", &out.source);
-  ExperimentConfig& c = out.config;
-  c.name = m.RequireString("name");
-  if (c.name.empty() || c.name.find_first_of("/\\ ") != std::string::npos) {
-    m.Fail("name", "expected a file-name-safe name (no spaces or slashes), got '" + c.name + "'");
-  }
-  c.description = m.GetString("description", c.description);
-  c.robot = ReadRobot(m.GetMap("robot"), base_dir);
+namespace {
 
-  YamlMap plant = m.GetMap("plant");
-  YamlReadArchive(&plant).Read(&c.plant.options);
-  CheckSection(plant, [&] { c.plant.options.Validate(); });
-  c.plant.tip_mass = plant.GetDouble("tip_mass", c.plant.tip_mass);
-  RequireNonNegative(plant, "tip_mass", c.plant.tip_mass);
+// plant: the integrator's Options, then the perturbations of the robot.
+void ReadPlant(YamlMap& plant, PlantConfig& pc) {
+  YamlReadArchive(&plant).Read(&pc.options);
+  CheckSection(plant, [&] { pc.options.Validate(); });
+  pc.tip_mass = plant.GetDouble("tip_mass", pc.tip_mass);
+  RequireNonNegative(plant, "tip_mass", pc.tip_mass);
   {
     YamlMap scale = plant.GetMap("scale");
     YAML::Node sn = plant.Node("scale");
@@ -231,141 +216,129 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
         const std::string key = kv.first.as<std::string>();
         const double v = scale.GetDouble(key, 1.0);
         RequireNonNegative(scale, key, v);
-        c.plant.scale[key] = v;
+        pc.scale[key] = v;
       }
     }
     scale.Finish();
   }
-  c.plant.coulomb = plant.GetDoubles("coulomb", c.plant.coulomb);
-  for (size_t i = 0; i < c.plant.coulomb.size(); ++i) {
-    if (!(c.plant.coulomb[i] >= 0.0)) {
-      plant.Fail("coulomb",
-                 "expected friction >= 0 N m, got " + std::to_string(c.plant.coulomb[i]));
+  pc.coulomb = plant.GetDoubles("coulomb", pc.coulomb);
+  for (size_t i = 0; i < pc.coulomb.size(); ++i) {
+    if (!(pc.coulomb[i] >= 0.0)) {
+      plant.Fail("coulomb", "expected friction >= 0 N m, got " + std::to_string(pc.coulomb[i]));
     }
   }
   plant.Finish();
+}
 
-  YamlMap ctrl = m.GetMap("controller");
-  c.controller.type = ctrl.GetChoice(
-      "type", "operational", {"operational", "joint_space", "point_to_point", "excitation"});
-  const bool ptp = c.controller.type == "point_to_point";
-  const bool excitation = c.controller.type == "excitation";
-  if (excitation) YamlReadArchive(&ctrl).Read(&c.controller.excitation);
-  if (ctrl.Has("model")) c.controller.model = ReadRobot(ctrl.GetMap("model"), base_dir);
-  c.controller.coordinates = ctrl.GetStrings("coordinates", c.controller.coordinates);
-  c.controller.controlled = ctrl.GetStrings("controlled", c.controller.type == "operational"
-                                                              ? std::vector<std::string>{"y"}
-                                                              : std::vector<std::string>{});
-  YamlReadArchive(&ctrl).Read(&c.controller.feedback);
-  RequirePositive(ctrl, "pole", c.controller.feedback.pole);
-  if (!(c.controller.feedback.integral_limit > 0.0)) {
-    ctrl.Fail("integral_limit",
-              "expected a bound > 0, got " + std::to_string(c.controller.feedback.integral_limit));
+// controller.adaptation (docs/adaptive.md).
+void ReadAdaptation(YamlMap& a, AdaptationConfig& ad) {
+  ad.estimator = a.GetChoice("estimator", "rls", {"rls", "gradient", "off"});
+  ad.set = a.GetChoice("set", ad.set, {"rod", "standard"});
+  ad.parameters = a.GetStrings("parameters", ad.parameters);
+  if (ad.parameters.empty())
+    a.Fail("parameters", "expected the adapted entries (e.g. [m2, JM1, D1]), got none");
+  ReadPositive(a, "filter_bandwidth", ad.filter_bandwidth);
+  ReadNonNegative(a, "settle", ad.settle);
+  ad.forgetting = a.GetDouble("forgetting", ad.forgetting);
+  if (!(ad.forgetting > 0.0 && ad.forgetting <= 1.0))
+    a.Fail("forgetting", "expected a factor in (0, 1], got " + std::to_string(ad.forgetting));
+  ReadPositive(a, "initial_covariance", ad.initial_covariance);
+  ReadNonNegative(a, "max_trace", ad.max_trace);
+  ReadNonNegative(a, "min_trace", ad.min_trace);
+  ReadPositive(a, "gain", ad.gain);
+  ReadPositive(a, "normalization", ad.normalization);
+  ReadNonNegative(a, "excitation_threshold", ad.excitation_threshold);
+  ad.passive_rows = a.GetBool("passive_rows", ad.passive_rows);
+  for (const char* which : {"lower", "upper"}) {
+    YamlMap b = a.GetMap(which);
+    auto& target = std::string(which) == "lower" ? ad.lower : ad.upper;
+    for (const std::string& name : ad.parameters) {
+      if (b.Has(name)) target[name] = b.GetDouble(name, 0.0);
+    }
+    b.Finish();
   }
-  c.controller.singularity_threshold =
-      ctrl.GetDouble("singularity_threshold", c.controller.singularity_threshold);
-  c.controller.kinematic_threshold =
-      ctrl.GetDouble("kinematic_threshold", c.controller.kinematic_threshold);
-  c.controller.braked_controlled =
-      ctrl.GetStrings("braked_controlled", c.controller.braked_controlled);
-  YamlReadArchive(&ctrl).Read(&c.controller.guard);
-  CheckSection(ctrl, [&] { c.controller.guard.Validate(); });
-  c.controller.predict = ctrl.GetBool("predict", c.controller.predict);
+  a.Finish();
+}
+
+// The point_to_point keys of the controller section.
+void ReadPointToPoint(YamlMap& ctrl, PointToPointConfig& p) {
+  p.goal = ctrl.GetDoubles("goal", p.goal);
+  p.goal_tip = ctrl.GetDoubles("goal_tip", p.goal_tip);
+  p.goal_elbow = ctrl.GetChoice("goal_elbow", p.goal_elbow, {"positive", "negative"});
+  if (p.goal.empty() == p.goal_tip.empty()) {
+    ctrl.Fail("goal", "expected either goal (joint angles) or goal_tip ([x, y]), got " +
+                          std::string(p.goal.empty() ? "neither" : "both"));
+  }
+  if (!p.goal_tip.empty() && p.goal_tip.size() != 2) {
+    ctrl.Fail("goal_tip", "expected [x, y], got " + std::to_string(p.goal_tip.size()) + " numbers");
+  }
+  ReadPositive(ctrl, "accelerate_time", p.accelerate_time);
+  ReadNonNegative(ctrl, "start_velocity", p.start_velocity);
+  ReadPositive(ctrl, "passive_time", p.passive_time);
+  ReadPositive(ctrl, "active_time", p.active_time);
+  p.sequential = ctrl.GetBool("sequential", p.sequential);
+  p.settle_fraction = ctrl.GetDouble("settle_fraction", p.settle_fraction);
+  if (!(p.settle_fraction >= 0.0 && p.settle_fraction < 1.0)) {
+    ctrl.Fail("settle_fraction",
+              "expected a share in [0, 1), got " + std::to_string(p.settle_fraction));
+  }
+}
+
+void ReadController(YamlMap& ctrl, const std::string& base_dir, ControllerConfig& cc) {
+  cc.type = ctrl.GetChoice("type", "operational",
+                           {"operational", "joint_space", "point_to_point", "excitation"});
+  const bool ptp = cc.type == "point_to_point";
+  const bool excitation = cc.type == "excitation";
+  if (excitation) YamlReadArchive(&ctrl).Read(&cc.excitation);
+  if (ctrl.Has("model")) cc.model = ReadRobot(ctrl.GetMap("model"), base_dir);
+  cc.coordinates = ctrl.GetStrings("coordinates", cc.coordinates);
+  cc.controlled =
+      ctrl.GetStrings("controlled", cc.type == "operational" ? std::vector<std::string>{"y"}
+                                                             : std::vector<std::string>{});
+  YamlReadArchive(&ctrl).Read(&cc.feedback);
+  RequirePositive(ctrl, "pole", cc.feedback.pole);
+  if (!(cc.feedback.integral_limit > 0.0)) {
+    ctrl.Fail("integral_limit",
+              "expected a bound > 0, got " + std::to_string(cc.feedback.integral_limit));
+  }
+  cc.singularity_threshold = ctrl.GetDouble("singularity_threshold", cc.singularity_threshold);
+  cc.kinematic_threshold = ctrl.GetDouble("kinematic_threshold", cc.kinematic_threshold);
+  cc.braked_controlled = ctrl.GetStrings("braked_controlled", cc.braked_controlled);
+  YamlReadArchive(&ctrl).Read(&cc.guard);
+  CheckSection(ctrl, [&] { cc.guard.Validate(); });
+  cc.predict = ctrl.GetBool("predict", cc.predict);
   if (ctrl.Has("adaptation")) {
     if (ptp) ctrl.Fail("adaptation", "expected no adaptation for point_to_point control");
     YamlMap a = ctrl.GetMap("adaptation");
-    AdaptationConfig& ad = c.controller.adaptation;
-    ad.estimator = a.GetChoice("estimator", "rls", {"rls", "gradient", "off"});
-    ad.set = a.GetChoice("set", ad.set, {"rod", "standard"});
-    ad.parameters = a.GetStrings("parameters", ad.parameters);
-    if (ad.parameters.empty())
-      a.Fail("parameters", "expected the adapted entries (e.g. [m2, JM1, D1]), got none");
-    ReadPositive(a, "filter_bandwidth", ad.filter_bandwidth);
-    ReadNonNegative(a, "settle", ad.settle);
-    ad.forgetting = a.GetDouble("forgetting", ad.forgetting);
-    if (!(ad.forgetting > 0.0 && ad.forgetting <= 1.0))
-      a.Fail("forgetting", "expected a factor in (0, 1], got " + std::to_string(ad.forgetting));
-    ReadPositive(a, "initial_covariance", ad.initial_covariance);
-    ReadNonNegative(a, "max_trace", ad.max_trace);
-    ReadNonNegative(a, "min_trace", ad.min_trace);
-    ReadPositive(a, "gain", ad.gain);
-    ReadPositive(a, "normalization", ad.normalization);
-    ReadNonNegative(a, "excitation_threshold", ad.excitation_threshold);
-    ad.passive_rows = a.GetBool("passive_rows", ad.passive_rows);
-    for (const char* which : {"lower", "upper"}) {
-      YamlMap b = a.GetMap(which);
-      auto& target = std::string(which) == "lower" ? ad.lower : ad.upper;
-      for (const std::string& name : ad.parameters) {
-        if (b.Has(name)) target[name] = b.GetDouble(name, 0.0);
-      }
-      b.Finish();
-    }
-    a.Finish();
+    ReadAdaptation(a, cc.adaptation);
   }
-  if (c.controller.guard.policy != SingularityGuard::Policy::kStop &&
-      c.controller.type != "operational") {
+  if (cc.guard.policy != SingularityGuard::Policy::kStop && cc.type != "operational") {
     ctrl.Fail("singularity_policy",
-              "expected stop for " + c.controller.type +
+              "expected stop for " + cc.type +
                   " control (switch and brake act on operational control), got " +
-                  NameOf(c.controller.guard.policy));
+                  NameOf(cc.guard.policy));
   }
-  if (ptp) {
-    PointToPointConfig& p = c.controller.ptp;
-    p.goal = ctrl.GetDoubles("goal", p.goal);
-    p.goal_tip = ctrl.GetDoubles("goal_tip", p.goal_tip);
-    p.goal_elbow = ctrl.GetChoice("goal_elbow", p.goal_elbow, {"positive", "negative"});
-    if (p.goal.empty() == p.goal_tip.empty()) {
-      ctrl.Fail("goal", "expected either goal (joint angles) or goal_tip ([x, y]), got " +
-                            std::string(p.goal.empty() ? "neither" : "both"));
-    }
-    if (!p.goal_tip.empty() && p.goal_tip.size() != 2) {
-      ctrl.Fail("goal_tip",
-                "expected [x, y], got " + std::to_string(p.goal_tip.size()) + " numbers");
-    }
-    ReadPositive(ctrl, "accelerate_time", p.accelerate_time);
-    ReadNonNegative(ctrl, "start_velocity", p.start_velocity);
-    ReadPositive(ctrl, "passive_time", p.passive_time);
-    ReadPositive(ctrl, "active_time", p.active_time);
-    p.sequential = ctrl.GetBool("sequential", p.sequential);
-    p.settle_fraction = ctrl.GetDouble("settle_fraction", p.settle_fraction);
-    if (!(p.settle_fraction >= 0.0 && p.settle_fraction < 1.0)) {
-      ctrl.Fail("settle_fraction",
-                "expected a share in [0, 1), got " + std::to_string(p.settle_fraction));
-    }
-  }
+  if (ptp) ReadPointToPoint(ctrl, cc.ptp);
   ctrl.Finish();
+}
 
-  YamlMap sens = m.GetMap("sensors");
-  YamlReadArchive(&sens).Read(&c.sensors);
-  sens.Finish();
-
-  YamlMap act = m.GetMap("actuator");
-  YamlReadArchive(&act).Read(&c.actuator.options);
-  c.actuator.delay = act.GetBool("delay", c.actuator.delay);
-  act.Finish();
-
-  for (auto& pm : m.GetMapList("reference")) c.reference.push_back(ReadProfile(pm));
-  if ((ptp || excitation) && !c.reference.empty()) {
-    m.Fail("reference", "expected no reference for " + c.controller.type + " control, got " +
-                            std::to_string(c.reference.size()) + " profiles");
-  }
-  if (!ptp && !excitation && c.reference.empty())
-    m.Fail("reference", "expected one profile per controlled coordinate, got none");
-
-  YamlMap init = m.GetMap("initial");
-  c.initial.q = init.GetDoubles("q", c.initial.q);
-  c.initial.qd = init.GetDoubles("qd", c.initial.qd);
-  c.initial.tip = init.GetDoubles("tip", c.initial.tip);
-  c.initial.elbow = init.GetChoice("elbow", c.initial.elbow, {"positive", "negative"});
-  if (c.initial.q.empty() == c.initial.tip.empty()) {
+void ReadInitial(YamlMap& init, InitialConfig& ic) {
+  ic.q = init.GetDoubles("q", ic.q);
+  ic.qd = init.GetDoubles("qd", ic.qd);
+  ic.tip = init.GetDoubles("tip", ic.tip);
+  ic.elbow = init.GetChoice("elbow", ic.elbow, {"positive", "negative"});
+  if (ic.q.empty() == ic.tip.empty()) {
     init.Fail("q", "expected either q (joint angles) or tip ([x, y]), got " +
-                       std::string(c.initial.q.empty() ? "neither" : "both"));
+                       std::string(ic.q.empty() ? "neither" : "both"));
   }
-  if (!c.initial.tip.empty() && c.initial.tip.size() != 2) {
-    init.Fail("tip", "expected [x, y], got " + std::to_string(c.initial.tip.size()) + " numbers");
+  if (!ic.tip.empty() && ic.tip.size() != 2) {
+    init.Fail("tip", "expected [x, y], got " + std::to_string(ic.tip.size()) + " numbers");
   }
   init.Finish();
+}
 
+// brakes (not for point_to_point: its plan sets them) and events, in time order.
+void ReadBrakesAndEvents(YamlMap& m, bool ptp, ExperimentConfig& c) {
   std::vector<YamlMap> brake_list = m.GetMapList("brakes");
   if (ptp && !brake_list.empty()) {
     m.Fail("brakes", "expected no brakes for point_to_point (the plan sets them), got a schedule");
@@ -392,6 +365,10 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
     e.Finish();
     c.events.push_back(ev);
   }
+}
+
+// sample_time, sample_jitter, duration, seed.
+void ReadTiming(YamlMap& m, ExperimentConfig& c) {
   c.sample_time = m.GetDouble("sample_time", c.sample_time);
   RequirePositive(m, "sample_time", c.sample_time);
   c.sample_jitter = m.GetDouble("sample_jitter", c.sample_jitter);
@@ -406,6 +383,55 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
                            " s, got " + std::to_string(c.duration));
   }
   c.seed = m.GetUint64("seed", c.seed);
+}
+
+}  // namespace
+
+LoadedConfig LoadExperimentText(const std::string& text, const std::string& file,
+                                const std::string& base_dir) {
+  LoadedConfig out{ExperimentConfig{}, SourceMap(file)};
+  const YAML::Node root = ParseYaml(text, file);
+  if (!root.IsMap()) {
+    throw ConfigError("config", file + ":1: config: expected a map of sections, got " +
+                                    (root.IsNull() ? std::string("an empty file")
+                                                   : std::string("something else")));
+  }
+  YamlMap m(root, "", &out.source);
+  ExperimentConfig& c = out.config;
+  c.name = m.RequireString("name");
+  if (c.name.empty() || c.name.find_first_of("/\\ ") != std::string::npos) {
+    m.Fail("name", "expected a file-name-safe name (no spaces or slashes), got '" + c.name + "'");
+  }
+  c.description = m.GetString("description", c.description);
+  c.robot = ReadRobot(m.GetMap("robot"), base_dir);
+  YamlMap plant = m.GetMap("plant");
+  ReadPlant(plant, c.plant);
+  YamlMap ctrl = m.GetMap("controller");
+  ReadController(ctrl, base_dir, c.controller);
+  const bool ptp = c.controller.type == "point_to_point";
+  const bool excitation = c.controller.type == "excitation";
+
+  YamlMap sens = m.GetMap("sensors");
+  YamlReadArchive(&sens).Read(&c.sensors);
+  sens.Finish();
+
+  YamlMap act = m.GetMap("actuator");
+  YamlReadArchive(&act).Read(&c.actuator.options);
+  c.actuator.delay = act.GetBool("delay", c.actuator.delay);
+  act.Finish();
+
+  for (auto& pm : m.GetMapList("reference")) c.reference.push_back(ReadProfile(pm));
+  if ((ptp || excitation) && !c.reference.empty()) {
+    m.Fail("reference", "expected no reference for " + c.controller.type + " control, got " +
+                            std::to_string(c.reference.size()) + " profiles");
+  }
+  if (!ptp && !excitation && c.reference.empty())
+    m.Fail("reference", "expected one profile per controlled coordinate, got none");
+
+  YamlMap init = m.GetMap("initial");
+  ReadInitial(init, c.initial);
+  ReadBrakesAndEvents(m, ptp, c);
+  ReadTiming(m, c);
   YamlMap met = m.GetMap("metrics");
   YamlReadArchive(&met).Read(&c.metrics);
   RequirePositive(met, "final_window", c.metrics.final_window);
