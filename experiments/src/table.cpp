@@ -111,6 +111,133 @@ SummaryCsv ReadSummaryCsv(const std::string& input) {
   return s;
 }
 
+namespace {
+
+// A table column: one metric, or one merged from several coordinates' columns.
+struct MetricColumn {
+  std::string name;
+  std::vector<std::string> sources;  // summary columns, first non-empty wins
+};
+
+// Each selected metric prefix is a column; a prefix whose runs each have at most one coordinate
+// (e.g. y in one step and x in another) is one merged column, otherwise one per coordinate.
+std::vector<MetricColumn> SelectMetricColumns(const std::vector<SummaryCsv>& summaries,
+                                              const std::set<std::string>& metric_set,
+                                              const std::vector<std::string>& prefixes) {
+  std::vector<MetricColumn> metrics;
+  for (const std::string& p : prefixes) {
+    std::vector<std::string> matching;
+    for (const std::string& m : metric_set) {
+      if (m == p || m.rfind(p + "[", 0) == 0) matching.push_back(m);
+    }
+    if (matching.empty()) {
+      std::string names;
+      for (const auto& m : metric_set) names += (names.empty() ? "" : ", ") + m;
+      ThrowExpected("--metrics", "metrics of the summary (" + names + ")", "'" + p + "'");
+    }
+    bool single = true;
+    for (const SummaryCsv& s : summaries) {
+      for (const auto& row : s.rows) {
+        int present = 0;
+        for (const std::string& m : matching) {
+          const int c = s.Column(m);
+          present += c >= 0 && !row[c].empty();
+        }
+        single = single && present <= 1;
+      }
+    }
+    if (single && matching.size() > 1) {
+      metrics.push_back({p, matching});
+    } else {
+      for (const std::string& m : matching) metrics.push_back({m, {m}});
+    }
+  }
+  return metrics;
+}
+
+// The runs sorted into cells: (row key, column key, metric) -> values, with the paper's values
+// and the run counts per row.
+struct TableCells {
+  struct Cell {
+    std::vector<double> v;
+    int failed = 0;
+  };
+  std::vector<std::string> row_keys, col_keys;
+  std::map<std::string, std::map<std::string, std::string>> paper;  // row -> metric -> value
+  std::map<std::tuple<std::string, std::string, std::string>, Cell> cells;
+  std::map<std::string, std::pair<int, int>> runs_of_row;  // runs, failed
+};
+
+TableCells CollectCells(const std::vector<SummaryCsv>& summaries,
+                        const std::vector<std::string>& by,
+                        const std::vector<std::string>& variant_axes,
+                        const std::vector<MetricColumn>& metrics) {
+  TableCells t;
+  auto key_of = [](const SummaryCsv& s, const std::vector<std::string>& row,
+                   const std::vector<std::string>& axes) {
+    std::string k;
+    for (const std::string& a : axes) {
+      const int c = s.Column("axis:" + a);
+      k += (k.empty() ? "" : " / ") + (c >= 0 ? row[c] : std::string("-"));
+    }
+    return k.empty() ? std::string("all") : k;
+  };
+  for (const SummaryCsv& s : summaries) {
+    const int status = s.Column("status");
+    for (const auto& row : s.rows) {
+      const std::string rk = key_of(s, row, by), ck = key_of(s, row, variant_axes);
+      if (std::find(t.row_keys.begin(), t.row_keys.end(), rk) == t.row_keys.end())
+        t.row_keys.push_back(rk);
+      if (std::find(t.col_keys.begin(), t.col_keys.end(), ck) == t.col_keys.end())
+        t.col_keys.push_back(ck);
+      for (size_t c = 0; c < s.header.size(); ++c) {
+        if (s.header[c].rfind("paper:", 0) == 0 && !row[c].empty())
+          t.paper[rk][s.header[c].substr(6)] = row[c];
+      }
+      const bool ok = row[status] == "ok";
+      t.runs_of_row[rk].first += 1;
+      t.runs_of_row[rk].second += !ok;
+      for (const MetricColumn& m : metrics) {
+        TableCells::Cell& cell = t.cells[{rk, ck, m.name}];
+        if (!ok) {
+          ++cell.failed;
+          continue;
+        }
+        for (const std::string& src : m.sources) {
+          const int c = s.Column(src);
+          if (c >= 0 && !row[c].empty()) {
+            cell.v.push_back(std::strtod(row[c].c_str(), nullptr));
+            break;
+          }
+        }
+      }
+    }
+  }
+  return t;
+}
+
+// One table row, as Markdown or as CSV (quoted where needed).
+void EmitRow(std::ostream& os, const std::vector<std::string>& cells_out, bool md) {
+  if (md) {
+    os << "|";
+    for (const auto& c : cells_out) os << " " << c << " |";
+    os << "\n";
+  } else {
+    for (size_t i = 0; i < cells_out.size(); ++i) {
+      std::string c = cells_out[i];
+      if (c.find_first_of(",\"") != std::string::npos) {
+        std::string q = "\"";
+        for (char ch : c) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+        c = q + "\"";
+      }
+      os << (i ? "," : "") << c;
+    }
+    os << "\n";
+  }
+}
+
+}  // namespace
+
 std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const TableOptions& o) {
   Require(o.format == "md" || o.format == "csv", "--format", "md or csv", o.format);
   // Grid axes (in the first summary's order) and metric columns present anywhere.
@@ -143,138 +270,43 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
       o.metrics.empty() ? std::vector<std::string>{"steady_state_error_true", "rms_tracking_error",
                                                    "max_abs_torque", "drift_velocity"}
                         : o.metrics;
-  // Each selected metric is a column; a prefix whose runs each have at most one coordinate
-  // (e.g. y in one step and x in another) is one merged column, otherwise one per coordinate.
-  struct MetricColumn {
-    std::string name;
-    std::vector<std::string> sources;  // summary columns, first non-empty wins
-  };
-  std::vector<MetricColumn> metrics;
-  for (const std::string& p : prefixes) {
-    std::vector<std::string> matching;
-    for (const std::string& m : metric_set) {
-      if (m == p || m.rfind(p + "[", 0) == 0) matching.push_back(m);
-    }
-    if (matching.empty()) {
-      std::string names;
-      for (const auto& m : metric_set) names += (names.empty() ? "" : ", ") + m;
-      ThrowExpected("--metrics", "metrics of the summary (" + names + ")", "'" + p + "'");
-    }
-    bool single = true;
-    for (const SummaryCsv& s : summaries) {
-      for (const auto& row : s.rows) {
-        int present = 0;
-        for (const std::string& m : matching) {
-          const int c = s.Column(m);
-          present += c >= 0 && !row[c].empty();
-        }
-        single = single && present <= 1;
-      }
-    }
-    if (single && matching.size() > 1) {
-      metrics.push_back({p, matching});
-    } else {
-      for (const std::string& m : matching) metrics.push_back({m, {m}});
-    }
-  }
-  // Cells: (row key, column key, metric) -> values; runs per (row key, column key).
-  struct Cell {
-    std::vector<double> v;
-    int failed = 0;
-  };
-  std::vector<std::string> row_keys, col_keys;
-  std::map<std::string, std::map<std::string, std::string>> paper;  // row -> metric -> value
-  std::map<std::tuple<std::string, std::string, std::string>, Cell> cells;
-  std::map<std::string, std::pair<int, int>> runs_of_row;  // runs, failed
-  auto key_of = [](const SummaryCsv& s, const std::vector<std::string>& row,
-                   const std::vector<std::string>& axes) {
-    std::string k;
-    for (const std::string& a : axes) {
-      const int c = s.Column("axis:" + a);
-      k += (k.empty() ? "" : " / ") + (c >= 0 ? row[c] : std::string("-"));
-    }
-    return k.empty() ? std::string("all") : k;
-  };
-  for (const SummaryCsv& s : summaries) {
-    const int status = s.Column("status");
-    for (const auto& row : s.rows) {
-      const std::string rk = key_of(s, row, by), ck = key_of(s, row, variant_axes);
-      if (std::find(row_keys.begin(), row_keys.end(), rk) == row_keys.end()) row_keys.push_back(rk);
-      if (std::find(col_keys.begin(), col_keys.end(), ck) == col_keys.end()) col_keys.push_back(ck);
-      for (size_t c = 0; c < s.header.size(); ++c) {
-        if (s.header[c].rfind("paper:", 0) == 0 && !row[c].empty())
-          paper[rk][s.header[c].substr(6)] = row[c];
-      }
-      const bool ok = row[status] == "ok";
-      runs_of_row[rk].first += 1;
-      runs_of_row[rk].second += !ok;
-      for (const MetricColumn& m : metrics) {
-        Cell& cell = cells[{rk, ck, m.name}];
-        if (!ok) {
-          ++cell.failed;
-          continue;
-        }
-        for (const std::string& src : m.sources) {
-          const int c = s.Column(src);
-          if (c >= 0 && !row[c].empty()) {
-            cell.v.push_back(std::strtod(row[c].c_str(), nullptr));
-            break;
-          }
-        }
-      }
-    }
-  }
+  const std::vector<MetricColumn> metrics = SelectMetricColumns(summaries, metric_set, prefixes);
+  const TableCells t = CollectCells(summaries, by, variant_axes, metrics);
   const bool md = o.format == "md";
   std::ostringstream os;
   std::string by_name;
   for (const auto& b : by) by_name += (by_name.empty() ? "" : " / ") + b;
-  const bool has_paper = !paper.empty();
+  const bool has_paper = !t.paper.empty();
   std::vector<std::string> header = {by_name.empty() ? "scenario" : by_name};
   if (has_paper) header.push_back("paper");
-  for (const std::string& ck : col_keys) {
+  for (const std::string& ck : t.col_keys) {
     for (const MetricColumn& m : metrics)
-      header.push_back((col_keys.size() > 1 || ck != "all" ? ck + ": " : "") + m.name);
+      header.push_back((t.col_keys.size() > 1 || ck != "all" ? ck + ": " : "") + m.name);
   }
   header.push_back("runs");
-  auto emit = [&](const std::vector<std::string>& cells_out) {
-    if (md) {
-      os << "|";
-      for (const auto& c : cells_out) os << " " << c << " |";
-      os << "\n";
-    } else {
-      for (size_t i = 0; i < cells_out.size(); ++i) {
-        std::string c = cells_out[i];
-        if (c.find_first_of(",\"") != std::string::npos) {
-          std::string q = "\"";
-          for (char ch : c) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-          c = q + "\"";
-        }
-        os << (i ? "," : "") << c;
-      }
-      os << "\n";
-    }
-  };
-  emit(header);
+  EmitRow(os, header, md);
   if (md) {
     os << "|";
     for (size_t i = 0; i < header.size(); ++i) os << "---|";
     os << "\n";
   }
-  for (const std::string& rk : row_keys) {
+  for (const std::string& rk : t.row_keys) {
     std::vector<std::string> out = {rk};
     if (has_paper) {
       std::string p;
-      for (const auto& [m, v] : paper[rk]) p += (p.empty() ? "" : "; ") + m + " " + v;
+      if (const auto row = t.paper.find(rk); row != t.paper.end()) {
+        for (const auto& [m, v] : row->second) p += (p.empty() ? "" : "; ") + m + " " + v;
+      }
       out.push_back(p.empty() ? "-" : p);
     }
-    for (const std::string& ck : col_keys) {
+    for (const std::string& ck : t.col_keys) {
       for (size_t mi = 0; mi < metrics.size(); ++mi) {
-        const auto it = cells.find({rk, ck, metrics[mi].name});
-        if (it == cells.end()) {
+        const auto it = t.cells.find({rk, ck, metrics[mi].name});
+        if (it == t.cells.end()) {
           out.push_back("");
           continue;
         }
-        const Cell& c = it->second;
+        const TableCells::Cell& c = it->second;
         double mean = 0, var = 0;
         for (double v : c.v) mean += v / c.v.size();
         for (double v : c.v) var += (v - mean) * (v - mean) / std::max<size_t>(1, c.v.size() - 1);
@@ -283,10 +315,10 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
         out.push_back(text);
       }
     }
-    const auto [runs, failed] = runs_of_row[rk];
+    const auto [runs, failed] = t.runs_of_row.at(rk);
     out.push_back(std::to_string(runs) +
                   (failed ? " (" + std::to_string(failed) + " failed)" : ""));
-    emit(out);
+    EmitRow(os, out, md);
   }
   return os.str();
 }
