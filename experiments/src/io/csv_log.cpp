@@ -162,11 +162,22 @@ CsvMap LoadCsvMap(const std::string& path) {
   return map;
 }
 
-ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) {
-  if (files.empty()) throw InvalidInput("CSV", "expected at least one CSV file, got none");
-  const int n = static_cast<int>(map.joints.size());
+namespace {
+
+// The mapped columns of every file, in SI, before they become a LogData.
+struct ImportedColumns {
+  explicit ImportedColumns(int n) : q(n), qd(n), tau(n), mtau(n), brake(n) {}
+  std::vector<double> time;
+  std::vector<int> segment;
+  std::vector<std::vector<double>> q, qd, tau, mtau;  // per joint
+  std::vector<std::vector<std::uint8_t>> brake;       // per joint
+};
+
+// The map's columns in the order a row is read: time, then per joint position, velocity,
+// torque and measured torque where mapped.
+std::vector<Wanted> WantedColumns(const CsvMap& map) {
   std::vector<Wanted> wanted = {{&map.time, "time"}};
-  for (int i = 0; i < n; ++i) {
+  for (size_t i = 0; i < map.joints.size(); ++i) {
     const CsvJoint& j = map.joints[i];
     const std::string p = "joints[" + std::to_string(i) + "].";
     wanted.push_back({&j.position, p + "position"});
@@ -174,112 +185,131 @@ ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) 
     if (j.torque) wanted.push_back({&*j.torque, p + "torque"});
     if (j.measured_torque) wanted.push_back({&*j.measured_torque, p + "measured_torque"});
   }
-  std::vector<double> time;
-  std::vector<std::vector<double>> q(n), qd(n), tau(n), mtau(n);
-  std::vector<std::vector<std::uint8_t>> brake(n);
-  ImportedLog out;
-  double last_time = -INFINITY;
-  std::vector<int> segment;
-  for (const std::string& file : files) {
-    // Each file is one segment with its own clock: time increases within it.
-    last_time = -INFINITY;
-    const std::string text = ReadFile(file);
-    out.files.push_back(fs::path(file).filename().string());
-    out.sha256.push_back(Sha256Hex(text));
+  return wanted;
+}
+
+// One CSV file, one segment with its own clock (time increases within it); errors name the
+// file, line and column.
+class CsvFileReader {
+ public:
+  CsvFileReader(const std::string& file, const CsvMap& map, const std::vector<Wanted>& wanted)
+      : file_(file),
+        map_(map),
+        wanted_(wanted),
+        index_(wanted.size(), -1),
+        brake_index_(map.joints.size(), -1) {}
+
+  void Read(const std::string& text, int segment, ImportedColumns& cols) {
     std::istringstream in(text);
     std::string line;
-    int line_no = 0;
-    std::vector<std::string> header;
-    std::vector<int> index(wanted.size(), -1);
-    std::vector<int> brake_index(n, -1);
-    auto fail = [&](int line, int column, const std::string& what) {
-      throw InvalidInput("csv", file + ":" + std::to_string(line) +
-                                    (column > 0 ? ":" + std::to_string(column) : "") + ": " + what);
-    };
     int rows = 0;
     while (std::getline(in, line)) {
-      ++line_no;
+      ++line_no_;
       const std::string trimmed = Trim(line);
       if (trimmed.empty()) continue;
-      if (!map.comment.empty() && trimmed.rfind(map.comment, 0) == 0) continue;
-      std::vector<std::string> fields = SplitFields(line, map.delimiter);
-      if (header.empty()) {
-        header = fields;
-        auto find = [&](const std::string& name, const std::string& role) {
-          for (size_t c = 0; c < header.size(); ++c) {
-            if (header[c] == name) return static_cast<int>(c);
-          }
-          std::string names;
-          for (const auto& h : header) names += (names.empty() ? "" : ", ") + h;
-          fail(line_no, 0,
-               "expected a column '" + name + "' (" + role + " in " + map.file +
-                   "), got header: " + names);
-          return -1;
-        };
-        for (size_t w = 0; w < wanted.size(); ++w)
-          index[w] = find(wanted[w].column->column, wanted[w].role);
-        for (int i = 0; i < n; ++i) {
-          if (map.joints[i].brake_column)
-            brake_index[i] =
-                find(*map.joints[i].brake_column, "joints[" + std::to_string(i) + "].brake");
-        }
+      if (!map_.comment.empty() && trimmed.rfind(map_.comment, 0) == 0) continue;
+      std::vector<std::string> fields = SplitFields(line, map_.delimiter);
+      if (header_.empty()) {
+        ReadHeader(std::move(fields));
         continue;
       }
-      if (fields.size() != header.size()) {
-        fail(line_no, 0,
-             "expected " + std::to_string(header.size()) + " fields like the header, got " +
-                 std::to_string(fields.size()));
-      }
-      auto number = [&](int c, const std::string& role) {
-        const std::string& cell = fields[c];
-        char* end = nullptr;
-        const double v = std::strtod(cell.c_str(), &end);
-        if (cell.empty() || *end != '\0')
-          fail(line_no, c + 1,
-               "column '" + header[c] + "' (" + role + "): expected a number, got '" + cell + "'");
-        if (!std::isfinite(v))
-          fail(line_no, c + 1,
-               "column '" + header[c] + "' (" + role + "): expected a finite number, got '" + cell +
-                   "'");
-        return v;
-      };
-      std::vector<double> v(wanted.size());
-      for (size_t w = 0; w < wanted.size(); ++w)
-        v[w] = wanted[w].column->ToSI(number(index[w], wanted[w].role));
-      if (!(v[0] > last_time)) {
-        fail(line_no, index[0] + 1,
-             "column '" + header[index[0]] + "' (time): expected increasing time, got " +
-                 std::to_string(v[0]) + " s after " + std::to_string(last_time) + " s");
-      }
-      last_time = v[0];
-      time.push_back(v[0]);
-      segment.push_back(static_cast<int>(out.files.size()) - 1);
-      size_t w = 1;
-      for (int i = 0; i < n; ++i) {
-        const CsvJoint& j = map.joints[i];
-        q[i].push_back(v[w++]);
-        if (j.velocity) qd[i].push_back(v[w++]);
-        const double commanded = j.torque ? v[w++] : NAN;
-        if (j.measured_torque) mtau[i].push_back(v[w++]);
-        // Without a commanded column the measured torque stands in for it (what acted).
-        tau[i].push_back(j.torque ? commanded : (j.measured_torque ? mtau[i].back() : 0.0));
-        std::uint8_t b = 0;
-        if (brake_index[i] >= 0) {
-          b = number(brake_index[i], "joints[" + std::to_string(i) + "].brake") ==
-              j.brake_engaged_value;
-        }
-        brake[i].push_back(b);
-      }
+      AppendRow(fields, segment, cols);
       ++rows;
     }
-    if (header.empty()) fail(line_no, 0, "expected a header line and rows, got no header");
-    if (rows == 0) fail(line_no, 0, "expected rows after the header, got none");
+    if (header_.empty()) Fail(0, "expected a header line and rows, got no header");
+    if (rows == 0) Fail(0, "expected rows after the header, got none");
   }
-  const Eigen::Index N = static_cast<Eigen::Index>(time.size());
+
+ private:
+  [[noreturn]] void Fail(int column, const std::string& what) const {
+    throw InvalidInput("csv", file_ + ":" + std::to_string(line_no_) +
+                                  (column > 0 ? ":" + std::to_string(column) : "") + ": " + what);
+  }
+
+  void ReadHeader(std::vector<std::string> fields) {
+    header_ = std::move(fields);
+    auto find = [&](const std::string& name, const std::string& role) {
+      for (size_t c = 0; c < header_.size(); ++c) {
+        if (header_[c] == name) return static_cast<int>(c);
+      }
+      std::string names;
+      for (const auto& h : header_) names += (names.empty() ? "" : ", ") + h;
+      Fail(0, "expected a column '" + name + "' (" + role + " in " + map_.file +
+                  "), got header: " + names);
+    };
+    for (size_t w = 0; w < wanted_.size(); ++w)
+      index_[w] = find(wanted_[w].column->column, wanted_[w].role);
+    for (size_t i = 0; i < map_.joints.size(); ++i) {
+      if (map_.joints[i].brake_column)
+        brake_index_[i] =
+            find(*map_.joints[i].brake_column, "joints[" + std::to_string(i) + "].brake");
+    }
+  }
+
+  double Number(const std::vector<std::string>& fields, int c, const std::string& role) const {
+    const std::string& cell = fields[c];
+    char* end = nullptr;
+    const double v = std::strtod(cell.c_str(), &end);
+    if (cell.empty() || *end != '\0')
+      Fail(c + 1,
+           "column '" + header_[c] + "' (" + role + "): expected a number, got '" + cell + "'");
+    if (!std::isfinite(v))
+      Fail(c + 1, "column '" + header_[c] + "' (" + role + "): expected a finite number, got '" +
+                      cell + "'");
+    return v;
+  }
+
+  void AppendRow(const std::vector<std::string>& fields, int segment, ImportedColumns& cols) {
+    if (fields.size() != header_.size()) {
+      Fail(0, "expected " + std::to_string(header_.size()) + " fields like the header, got " +
+                  std::to_string(fields.size()));
+    }
+    std::vector<double> v(wanted_.size());
+    for (size_t w = 0; w < wanted_.size(); ++w)
+      v[w] = wanted_[w].column->ToSI(Number(fields, index_[w], wanted_[w].role));
+    if (!(v[0] > last_time_)) {
+      Fail(index_[0] + 1, "column '" + header_[index_[0]] +
+                              "' (time): expected increasing time, got " + std::to_string(v[0]) +
+                              " s after " + std::to_string(last_time_) + " s");
+    }
+    last_time_ = v[0];
+    cols.time.push_back(v[0]);
+    cols.segment.push_back(segment);
+    size_t w = 1;
+    for (size_t i = 0; i < map_.joints.size(); ++i) {
+      const CsvJoint& j = map_.joints[i];
+      cols.q[i].push_back(v[w++]);
+      if (j.velocity) cols.qd[i].push_back(v[w++]);
+      const double commanded = j.torque ? v[w++] : NAN;
+      if (j.measured_torque) cols.mtau[i].push_back(v[w++]);
+      // Without a commanded column the measured torque stands in for it (what acted).
+      cols.tau[i].push_back(j.torque ? commanded : (j.measured_torque ? cols.mtau[i].back() : 0.0));
+      std::uint8_t b = 0;
+      if (brake_index_[i] >= 0) {
+        b = Number(fields, brake_index_[i], "joints[" + std::to_string(i) + "].brake") ==
+            j.brake_engaged_value;
+      }
+      cols.brake[i].push_back(b);
+    }
+  }
+
+  const std::string& file_;
+  const CsvMap& map_;
+  const std::vector<Wanted>& wanted_;
+  std::vector<std::string> header_;
+  std::vector<int> index_, brake_index_;
+  int line_no_ = 0;
+  double last_time_ = -INFINITY;
+};
+
+// The columns as a log (one segment per file when there are several).
+void AssembleLog(ImportedColumns& cols, const CsvMap& map, size_t files, ImportedLog& out) {
+  const int n = static_cast<int>(map.joints.size());
+  const Eigen::Index N = static_cast<Eigen::Index>(cols.time.size());
   LogData& log = out.log;
   log.schema = kSchema;
-  log.time = Eigen::Map<Eigen::VectorXd>(time.data(), N);
-  if (files.size() > 1) log.segment = Eigen::Map<Eigen::VectorXi>(segment.data(), N);
+  log.time = Eigen::Map<Eigen::VectorXd>(cols.time.data(), N);
+  if (files > 1) log.segment = Eigen::Map<Eigen::VectorXi>(cols.segment.data(), N);
   log.measured_q.resize(N, n);
   log.tau.resize(N, n);
   log.brake.resize(N, n);
@@ -290,15 +320,31 @@ ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) 
   if (has_mtau) log.measured_tau = RowMatrix::Zero(N, n);
   for (int i = 0; i < n; ++i) {
     for (Eigen::Index k = 0; k < N; ++k) {
-      log.measured_q(k, i) = q[i][k];
-      log.tau(k, i) = tau[i][k];
-      log.brake(k, i) = brake[i][k];
-      if (has_qd) (*log.measured_qd)(k, i) = qd[i][k];
-      if (map.joints[i].measured_torque) (*log.measured_tau)(k, i) = mtau[i][k];
+      log.measured_q(k, i) = cols.q[i][k];
+      log.tau(k, i) = cols.tau[i][k];
+      log.brake(k, i) = cols.brake[i][k];
+      if (has_qd) (*log.measured_qd)(k, i) = cols.qd[i][k];
+      if (map.joints[i].measured_torque) (*log.measured_tau)(k, i) = cols.mtau[i][k];
     }
     out.joint_names.push_back(map.joints[i].name);
     out.active.push_back(map.joints[i].active);
   }
+}
+
+}  // namespace
+
+ImportedLog ImportCsv(const std::vector<std::string>& files, const CsvMap& map) {
+  if (files.empty()) throw InvalidInput("CSV", "expected at least one CSV file, got none");
+  const std::vector<Wanted> wanted = WantedColumns(map);
+  ImportedColumns cols(static_cast<int>(map.joints.size()));
+  ImportedLog out;
+  for (const std::string& file : files) {
+    const std::string text = ReadFile(file);
+    out.files.push_back(fs::path(file).filename().string());
+    out.sha256.push_back(Sha256Hex(text));
+    CsvFileReader(file, map, wanted).Read(text, static_cast<int>(out.files.size()) - 1, cols);
+  }
+  AssembleLog(cols, map, files.size(), out);
   return out;
 }
 
