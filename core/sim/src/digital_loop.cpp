@@ -39,6 +39,51 @@ int LoopOptions::num_samples() const {
   return static_cast<int>(std::llround(duration / sample_time)) + 1;
 }
 
+namespace {
+
+// Sample k of the record: the plant's and the measured state, the commanded and applied torque,
+// the brakes, the operational coordinates, the law's reference, diagnostics and energies.
+void RecordSample(int k, double t, const Plant& plant, const Vector& qm, const Vector& qdm,
+                  const Vector& applied, const ControlOutput& out, bool all_braked,
+                  const OperationalCoordinates& coordinates, Recording& rec) {
+  const int n = plant.model().dof();
+  const int r = static_cast<int>(rec.ref_p.cols());
+  Vector p;
+  rec.time[k] = t;
+  rec.state_q.row(k) = plant.q().transpose();
+  rec.state_qd.row(k) = plant.qd().transpose();
+  rec.measured_q.row(k) = qm.transpose();
+  rec.measured_qd.row(k) = qdm.transpose();
+  rec.tau.row(k) = out.tau.transpose();
+  rec.tau_applied.row(k) = applied.transpose();
+  for (int i = 0; i < n; ++i) rec.brake(k, i) = (plant.engaged() >> i) & 1u;
+  coordinates.Evaluate(plant.q(), plant.qd(), &p, nullptr, nullptr);
+  rec.p.row(k) = p.transpose();
+  coordinates.Evaluate(qm, qdm, &p, nullptr, nullptr);
+  rec.measured_p.row(k) = p.transpose();
+  for (int c = 0; c < r && c < out.reference.size(); ++c) {
+    rec.ref_p(k, c) = out.reference[c];
+    rec.ref_pd(k, c) = out.reference_velocity[c];
+    rec.ref_pdd(k, c) = out.reference_acceleration[c];
+    rec.ref_coordinate(k, c) = out.coordinate[c];
+  }
+  if (all_braked) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    rec.singularity[k] = rec.det_m2h1[k] = rec.det_j[k] = nan;
+  } else {
+    rec.singularity[k] = out.singularity.coupling_measure;
+    rec.det_m2h1[k] = out.singularity.det_coupling;
+    rec.det_j[k] = out.singularity.det_jacobian;
+  }
+  rec.control_status[k] = static_cast<int>(out.status);
+  rec.kinetic_energy[k] = plant.KineticEnergy();
+  rec.work_in[k] = plant.work_in();
+  rec.work_loss[k] = plant.work_loss();
+  rec.lock_loss[k] = plant.lock_loss();
+}
+
+}  // namespace
+
 DigitalLoop::DigitalLoop(const LoopOptions& options, LoopParts parts)
     : options_(options), parts_(std::move(parts)) {
   options_.Validate();
@@ -52,7 +97,6 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
   const int n = structure.dof(), r = parts_.num_controlled;
   const int N = options_.num_samples();
   const double T = options_.sample_time;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   Supervisor supervisor(structure, parts_.brakes, parts_.released, parts_.braked);
   const JointMask passive = supervisor.passive();
   const JointMask active = ((JointMask{1} << n) - 1) & ~passive;
@@ -67,7 +111,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
   };
   double t_next = 0.0;
   LoopResult result;
-  Vector qm, qdm, applied, previous = Vector::Zero(n), p;
+  Vector qm, qdm, applied, previous = Vector::Zero(n);
   size_t next_event = 0;
   const int progress_every = std::max(1, N / 100);
 
@@ -91,37 +135,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     const Vector& command = out.tau;
     parts_.actuator->Apply(options_.delay_one_sample ? previous : command, active, rng, applied);
 
-    // Record sample k.
-    rec.time[k] = t;
-    rec.state_q.row(k) = plant.q().transpose();
-    rec.state_qd.row(k) = plant.qd().transpose();
-    rec.measured_q.row(k) = qm.transpose();
-    rec.measured_qd.row(k) = qdm.transpose();
-    rec.tau.row(k) = command.transpose();
-    rec.tau_applied.row(k) = applied.transpose();
-    for (int i = 0; i < n; ++i) rec.brake(k, i) = (plant.engaged() >> i) & 1u;
-    parts_.coordinates->Evaluate(plant.q(), plant.qd(), &p, nullptr, nullptr);
-    rec.p.row(k) = p.transpose();
-    parts_.coordinates->Evaluate(qm, qdm, &p, nullptr, nullptr);
-    rec.measured_p.row(k) = p.transpose();
-    for (int c = 0; c < r && c < out.reference.size(); ++c) {
-      rec.ref_p(k, c) = out.reference[c];
-      rec.ref_pd(k, c) = out.reference_velocity[c];
-      rec.ref_pdd(k, c) = out.reference_acceleration[c];
-      rec.ref_coordinate(k, c) = out.coordinate[c];
-    }
-    if (all_braked) {
-      rec.singularity[k] = rec.det_m2h1[k] = rec.det_j[k] = nan;
-    } else {
-      rec.singularity[k] = out.singularity.coupling_measure;
-      rec.det_m2h1[k] = out.singularity.det_coupling;
-      rec.det_j[k] = out.singularity.det_jacobian;
-    }
-    rec.control_status[k] = static_cast<int>(out.status);
-    rec.kinetic_energy[k] = plant.KineticEnergy();
-    rec.work_in[k] = plant.work_in();
-    rec.work_loss[k] = plant.work_loss();
-    rec.lock_loss[k] = plant.lock_loss();
+    RecordSample(k, t, plant, qm, qdm, applied, out, all_braked, *parts_.coordinates, rec);
     result.samples = k + 1;
     if (parts_.on_sample) parts_.on_sample(k, rec);
 
