@@ -540,102 +540,92 @@ std::string EmitRobot(const RobotConfig& robot) {
   return e.c_str();
 }
 
-std::string EmitExperiment(const ExperimentConfig& c) {
-  YAML::Emitter e;
-  e.SetDoublePrecision(17);
-  e << YAML::BeginMap;
-  e << YAML::Key << "name" << YAML::Value << c.name;
-  e << YAML::Key << "description" << YAML::Value << c.description;
-  e << YAML::Key << "robot" << YAML::Value;
-  EmitRobotBody(e, c.robot);
-  e << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
-  YamlWriteArchive(&e).Write(c.plant.options);
-  e << YAML::Key << "tip_mass" << YAML::Value << c.plant.tip_mass;
+namespace {
+
+void EmitPlant(YAML::Emitter& e, const PlantConfig& pc) {
+  YamlWriteArchive(&e).Write(pc.options);
+  e << YAML::Key << "tip_mass" << YAML::Value << pc.tip_mass;
   e << YAML::Key << "scale" << YAML::Value << YAML::BeginMap;
-  for (const auto& [k, v] : c.plant.scale) e << YAML::Key << k << YAML::Value << v;
+  for (const auto& [k, v] : pc.scale) e << YAML::Key << k << YAML::Value << v;
   e << YAML::EndMap;
   e << YAML::Key << "coulomb" << YAML::Value;
-  EmitDoubles(e, c.plant.coulomb);
-  e << YAML::EndMap;
-  e << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "type" << YAML::Value << c.controller.type;
-  if (c.controller.model) {
-    e << YAML::Key << "model" << YAML::Value;
-    EmitRobotBody(e, *c.controller.model);
-  }
-  e << YAML::Key << "coordinates" << YAML::Value << YAML::Flow << c.controller.coordinates;
-  e << YAML::Key << "controlled" << YAML::Value << YAML::Flow << c.controller.controlled;
-  YamlWriteArchive(&e).Write(c.controller.feedback);
-  e << YAML::Key << "singularity_threshold" << YAML::Value << c.controller.singularity_threshold;
-  e << YAML::Key << "kinematic_threshold" << YAML::Value << c.controller.kinematic_threshold;
-  e << YAML::Key << "braked_controlled" << YAML::Value << YAML::Flow
-    << c.controller.braked_controlled;
-  YamlWriteArchive(&e).Write(c.controller.guard);
-  e << YAML::Key << "predict" << YAML::Value << c.controller.predict;
-  if (c.controller.adaptation.enabled()) {
-    const AdaptationConfig& a = c.controller.adaptation;
-    e << YAML::Key << "adaptation" << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "estimator" << YAML::Value << a.estimator;
-    e << YAML::Key << "set" << YAML::Value << a.set;
-    e << YAML::Key << "parameters" << YAML::Value << YAML::Flow << a.parameters;
-    e << YAML::Key << "filter_bandwidth" << YAML::Value << a.filter_bandwidth;
-    e << YAML::Key << "settle" << YAML::Value << a.settle;
-    e << YAML::Key << "forgetting" << YAML::Value << a.forgetting;
-    e << YAML::Key << "initial_covariance" << YAML::Value << a.initial_covariance;
-    e << YAML::Key << "max_trace" << YAML::Value << a.max_trace;
-    e << YAML::Key << "min_trace" << YAML::Value << a.min_trace;
-    e << YAML::Key << "gain" << YAML::Value << a.gain;
-    e << YAML::Key << "normalization" << YAML::Value << a.normalization;
-    e << YAML::Key << "excitation_threshold" << YAML::Value << a.excitation_threshold;
-    e << YAML::Key << "passive_rows" << YAML::Value << a.passive_rows;
-    for (const auto& [key, bounds] : {std::pair{"lower", &a.lower}, std::pair{"upper", &a.upper}}) {
-      e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
-      for (const auto& [name, v] : *bounds) e << YAML::Key << name << YAML::Value << v;
-      e << YAML::EndMap;
-    }
+  EmitDoubles(e, pc.coulomb);
+}
+
+void EmitAdaptation(YAML::Emitter& e, const AdaptationConfig& a) {
+  e << YAML::Key << "adaptation" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "estimator" << YAML::Value << a.estimator;
+  e << YAML::Key << "set" << YAML::Value << a.set;
+  e << YAML::Key << "parameters" << YAML::Value << YAML::Flow << a.parameters;
+  e << YAML::Key << "filter_bandwidth" << YAML::Value << a.filter_bandwidth;
+  e << YAML::Key << "settle" << YAML::Value << a.settle;
+  e << YAML::Key << "forgetting" << YAML::Value << a.forgetting;
+  e << YAML::Key << "initial_covariance" << YAML::Value << a.initial_covariance;
+  e << YAML::Key << "max_trace" << YAML::Value << a.max_trace;
+  e << YAML::Key << "min_trace" << YAML::Value << a.min_trace;
+  e << YAML::Key << "gain" << YAML::Value << a.gain;
+  e << YAML::Key << "normalization" << YAML::Value << a.normalization;
+  e << YAML::Key << "excitation_threshold" << YAML::Value << a.excitation_threshold;
+  e << YAML::Key << "passive_rows" << YAML::Value << a.passive_rows;
+  for (const auto& [key, bounds] : {std::pair{"lower", &a.lower}, std::pair{"upper", &a.upper}}) {
+    e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& [name, v] : *bounds) e << YAML::Key << name << YAML::Value << v;
     e << YAML::EndMap;
   }
-  if (c.controller.type == "excitation") YamlWriteArchive(&e).Write(c.controller.excitation);
-  if (c.controller.type == "point_to_point") {
-    const PointToPointConfig& p = c.controller.ptp;
-    if (!p.goal.empty()) {
-      e << YAML::Key << "goal" << YAML::Value;
-      EmitDoubles(e, p.goal);
-    } else {
-      e << YAML::Key << "goal_tip" << YAML::Value;
-      EmitDoubles(e, p.goal_tip);
-      e << YAML::Key << "goal_elbow" << YAML::Value << p.goal_elbow;
-    }
-    e << YAML::Key << "accelerate_time" << YAML::Value << p.accelerate_time;
-    e << YAML::Key << "start_velocity" << YAML::Value << p.start_velocity;
-    e << YAML::Key << "passive_time" << YAML::Value << p.passive_time;
-    e << YAML::Key << "active_time" << YAML::Value << p.active_time;
-    e << YAML::Key << "sequential" << YAML::Value << p.sequential;
-    e << YAML::Key << "settle_fraction" << YAML::Value << p.settle_fraction;
+  e << YAML::EndMap;
+}
+
+void EmitPointToPoint(YAML::Emitter& e, const PointToPointConfig& p) {
+  if (!p.goal.empty()) {
+    e << YAML::Key << "goal" << YAML::Value;
+    EmitDoubles(e, p.goal);
+  } else {
+    e << YAML::Key << "goal_tip" << YAML::Value;
+    EmitDoubles(e, p.goal_tip);
+    e << YAML::Key << "goal_elbow" << YAML::Value << p.goal_elbow;
   }
-  e << YAML::EndMap;
-  e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
-  YamlWriteArchive(&e).Write(c.sensors);
-  e << YAML::EndMap;
-  e << YAML::Key << "actuator" << YAML::Value << YAML::BeginMap;
-  YamlWriteArchive(&e).Write(c.actuator.options);
-  e << YAML::Key << "delay" << YAML::Value << c.actuator.delay;
-  e << YAML::EndMap;
-  e << YAML::Key << "reference" << YAML::Value << YAML::BeginSeq;
-  for (const auto& p : c.reference) EmitProfile(e, p);
-  e << YAML::EndSeq;
-  e << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
-  if (!c.initial.q.empty()) {
+  e << YAML::Key << "accelerate_time" << YAML::Value << p.accelerate_time;
+  e << YAML::Key << "start_velocity" << YAML::Value << p.start_velocity;
+  e << YAML::Key << "passive_time" << YAML::Value << p.passive_time;
+  e << YAML::Key << "active_time" << YAML::Value << p.active_time;
+  e << YAML::Key << "sequential" << YAML::Value << p.sequential;
+  e << YAML::Key << "settle_fraction" << YAML::Value << p.settle_fraction;
+}
+
+void EmitController(YAML::Emitter& e, const ControllerConfig& cc) {
+  e << YAML::Key << "type" << YAML::Value << cc.type;
+  if (cc.model) {
+    e << YAML::Key << "model" << YAML::Value;
+    EmitRobotBody(e, *cc.model);
+  }
+  e << YAML::Key << "coordinates" << YAML::Value << YAML::Flow << cc.coordinates;
+  e << YAML::Key << "controlled" << YAML::Value << YAML::Flow << cc.controlled;
+  YamlWriteArchive(&e).Write(cc.feedback);
+  e << YAML::Key << "singularity_threshold" << YAML::Value << cc.singularity_threshold;
+  e << YAML::Key << "kinematic_threshold" << YAML::Value << cc.kinematic_threshold;
+  e << YAML::Key << "braked_controlled" << YAML::Value << YAML::Flow << cc.braked_controlled;
+  YamlWriteArchive(&e).Write(cc.guard);
+  e << YAML::Key << "predict" << YAML::Value << cc.predict;
+  if (cc.adaptation.enabled()) EmitAdaptation(e, cc.adaptation);
+  if (cc.type == "excitation") YamlWriteArchive(&e).Write(cc.excitation);
+  if (cc.type == "point_to_point") EmitPointToPoint(e, cc.ptp);
+}
+
+void EmitInitial(YAML::Emitter& e, const InitialConfig& ic) {
+  if (!ic.q.empty()) {
     e << YAML::Key << "q" << YAML::Value;
-    EmitDoubles(e, c.initial.q);
+    EmitDoubles(e, ic.q);
   } else {
     e << YAML::Key << "tip" << YAML::Value;
-    EmitDoubles(e, c.initial.tip);
-    e << YAML::Key << "elbow" << YAML::Value << c.initial.elbow;
+    EmitDoubles(e, ic.tip);
+    e << YAML::Key << "elbow" << YAML::Value << ic.elbow;
   }
   e << YAML::Key << "qd" << YAML::Value;
-  EmitDoubles(e, c.initial.qd);
-  e << YAML::EndMap;
+  EmitDoubles(e, ic.qd);
+}
+
+// brakes and events.
+void EmitTimeline(YAML::Emitter& e, const ExperimentConfig& c) {
   e << YAML::Key << "brakes" << YAML::Value << YAML::BeginSeq;
   for (const auto& b : c.brakes) {
     e << YAML::Flow << YAML::BeginMap << YAML::Key << "time" << YAML::Value << b.time;
@@ -649,6 +639,38 @@ std::string EmitExperiment(const ExperimentConfig& c) {
     e << YAML::Key << "mass" << YAML::Value << ev.mass << YAML::EndMap;
   }
   e << YAML::EndSeq;
+}
+
+}  // namespace
+
+std::string EmitExperiment(const ExperimentConfig& c) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << c.name;
+  e << YAML::Key << "description" << YAML::Value << c.description;
+  e << YAML::Key << "robot" << YAML::Value;
+  EmitRobotBody(e, c.robot);
+  e << YAML::Key << "plant" << YAML::Value << YAML::BeginMap;
+  EmitPlant(e, c.plant);
+  e << YAML::EndMap;
+  e << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
+  EmitController(e, c.controller);
+  e << YAML::EndMap;
+  e << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
+  YamlWriteArchive(&e).Write(c.sensors);
+  e << YAML::EndMap;
+  e << YAML::Key << "actuator" << YAML::Value << YAML::BeginMap;
+  YamlWriteArchive(&e).Write(c.actuator.options);
+  e << YAML::Key << "delay" << YAML::Value << c.actuator.delay;
+  e << YAML::EndMap;
+  e << YAML::Key << "reference" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : c.reference) EmitProfile(e, p);
+  e << YAML::EndSeq;
+  e << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
+  EmitInitial(e, c.initial);
+  e << YAML::EndMap;
+  EmitTimeline(e, c);
   e << YAML::Key << "sample_time" << YAML::Value << c.sample_time;
   e << YAML::Key << "sample_jitter" << YAML::Value << c.sample_jitter;
   e << YAML::Key << "duration" << YAML::Value << c.duration;
