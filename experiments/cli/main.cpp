@@ -72,52 +72,53 @@ int Run(const std::vector<std::string>& configs, const std::string& out, bool ov
   return failures ? 1 : 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // Under mpirun (2+ ranks) MPI is initialised for `sweep`; a plain start stays a plain process.
-  const bool mpi = MpiInit(&argc, &argv);
-  struct Finalize {
-    ~Finalize() { MpiFinalize(); }
-  } finalize;
-  CLI::App app{"passivearm: manipulators with passive joints (Arai & Tachi 1991 and beyond)"};
-  app.set_version_flag("--version", Version());
-  app.require_subcommand(1);
-
+// Every subcommand's options, filled by CLI11.
+struct Commands {
+  CLI::App *run, *reproduce, *singularity, *fit, *import, *export_, *sweep, *table;
   std::vector<std::string> configs;
-  std::string out = "out";
-  bool overwrite = false;
-  CLI::App* run = app.add_subcommand("run", "Run experiment configs; one HDF5 result per config");
-  run->add_option("CONFIG", configs, "Experiment YAML files")->required()->check(CLI::ExistingFile);
-  run->add_option("-o,--output", out, "Output folder")->capture_default_str();
-  run->add_flag("--overwrite", overwrite, "Replace existing result files");
-
-  std::string reproduce_out = "out/reproduce";
-  std::string configs_dir;
-  bool skip_plots = false;
-  CLI::App* reproduce =
-      app.add_subcommand("reproduce", "Run the paper's experiments and write report.md");
-  reproduce->add_option("-o,--output", reproduce_out, "Output folder")->capture_default_str();
-  reproduce->add_option("--configs", configs_dir,
-                        "Folder of the paper's configs (default: the shipped ones)");
-  reproduce->add_flag("--no-plots", skip_plots, "Do not call the plotting script");
-  reproduce->add_flag("--overwrite", overwrite, "Replace existing results");
-
+  std::string out = "out", reproduce_out = "out/reproduce", configs_dir;
+  bool overwrite = false, skip_plots = false, no_plot = false;
   SingularityCommand sing;
-  CLI::App* singularity = app.add_subcommand(
+  FitCommand fit_command;
+  ImportCommand import_command;
+  ExportCommand export_command;
+  SweepCommand sweep_command;
+  TableCommand table_command;
+};
+
+void AddRunAndReproduce(CLI::App& app, Commands& c) {
+  c.run = app.add_subcommand("run", "Run experiment configs; one HDF5 result per config");
+  c.run->add_option("CONFIG", c.configs, "Experiment YAML files")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c.run->add_option("-o,--output", c.out, "Output folder")->capture_default_str();
+  c.run->add_flag("--overwrite", c.overwrite, "Replace existing result files");
+  c.reproduce = app.add_subcommand("reproduce", "Run the paper's experiments and write report.md");
+  c.reproduce->add_option("-o,--output", c.reproduce_out, "Output folder")->capture_default_str();
+  c.reproduce->add_option("--configs", c.configs_dir,
+                          "Folder of the paper's configs (default: the shipped ones)");
+  c.reproduce->add_flag("--no-plots", c.skip_plots, "Do not call the plotting script");
+  c.reproduce->add_flag("--overwrite", c.overwrite, "Replace existing results");
+}
+
+void AddSingularity(CLI::App& app, Commands& c) {
+  SingularityCommand& sing = c.sing;
+  c.singularity = app.add_subcommand(
       "singularity",
       "Dynamic-singularity maps (Fig. 8) for every choice of controlled coordinates");
-  singularity->add_option("CONFIG", sing.config, "Experiment config (default: the paper's arm)")
+  c.singularity->add_option("CONFIG", sing.config, "Experiment config (default: the paper's arm)")
       ->check(CLI::ExistingFile);
-  singularity->add_option("-o,--output", sing.output, "Output .h5 file")->required();
-  singularity->add_option("--grid", sing.grid, "Points per joint axis")->capture_default_str();
-  singularity->add_flag("--overwrite", sing.overwrite, "Replace an existing file");
-  bool no_plot = false;
-  singularity->add_flag("--no-plot", no_plot, "Do not call the plotting script");
+  c.singularity->add_option("-o,--output", sing.output, "Output .h5 file")->required();
+  c.singularity->add_option("--grid", sing.grid, "Points per joint axis")->capture_default_str();
+  c.singularity->add_flag("--overwrite", sing.overwrite, "Replace an existing file");
+  c.singularity->add_flag("--no-plot", c.no_plot, "Do not call the plotting script");
+}
 
-  FitCommand fit;
+void AddFit(CLI::App& app, Commands& c) {
+  FitCommand& fit = c.fit_command;
   CLI::App* fit_cmd =
       app.add_subcommand("fit", "Identify dynamic parameters from logs (equation error, Ceres)");
+  c.fit = fit_cmd;
   fit_cmd->add_option("LOG", fit.logs, "HDF5 logs (passivearm/1)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -185,10 +186,13 @@ int main(int argc, char** argv) {
       "Standard set: refit a physically inconsistent estimate with I >= (mx^2+my^2)/m");
   fit_cmd->add_flag("--plot", fit.plot,
                     "Also draw OUTPUT.png: held-out torque, residuals, estimates with 2 sigma");
+}
 
-  ImportCommand import;
+void AddImportAndExport(CLI::App& app, Commands& c) {
+  ImportCommand& import = c.import_command;
   CLI::App* import_cmd = app.add_subcommand(
       "import", "Convert CSV recordings into a passivearm/1 log with a column map");
+  c.import = import_cmd;
   import_cmd->add_option("CSV", import.files, "CSV files, read in order as one recording")
       ->required()
       ->check(CLI::ExistingFile);
@@ -198,19 +202,23 @@ int main(int argc, char** argv) {
   import_cmd->add_option("-o,--output", import.output, "Output .h5 (default: first CSV's name)");
   import_cmd->add_flag("--overwrite", import.overwrite, "Replace an existing file");
 
-  ExportCommand export_;
+  ExportCommand& export_ = c.export_command;
   CLI::App* export_cmd =
       app.add_subcommand("export", "Write a log as CSV the way a map describes (import's inverse)");
+  c.export_ = export_cmd;
   export_cmd->add_option("LOG", export_.log, "HDF5 log")->required()->check(CLI::ExistingFile);
   export_cmd->add_option("--map", export_.map, "Map YAML")->required()->check(CLI::ExistingFile);
   export_cmd->add_option("-o,--output", export_.output, "Output .csv")->required();
   export_cmd->add_option("--digits", export_.digits, "Significant digits per value")
       ->capture_default_str();
   export_cmd->add_flag("--overwrite", export_.overwrite, "Replace an existing file");
+}
 
-  SweepCommand sweep;
+void AddSweepAndTable(CLI::App& app, Commands& c) {
+  SweepCommand& sweep = c.sweep_command;
   CLI::App* sweep_cmd = app.add_subcommand(
       "sweep", "Parameter sweeps and Monte Carlo runs in parallel (also under mpirun)");
+  c.sweep = sweep_cmd;
   sweep_cmd->add_option("SWEEP", sweep.file, "Sweep YAML (base config + axes)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -218,9 +226,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   sweep_cmd->add_option("-o,--output", sweep.output, "Output folder (default: out/<sweep name>)");
 
-  TableCommand table;
+  TableCommand& table = c.table_command;
   CLI::App* table_cmd =
       app.add_subcommand("table", "Robustness comparison table from sweep summaries");
+  c.table = table_cmd;
   table_cmd->add_option("RESULTS", table.inputs, "summary.csv files or sweep folders")->required();
   table_cmd->add_option("--by", table.by, "Row axes, comma-separated (default: the first axis)");
   table_cmd->add_option("--metrics", table.metrics,
@@ -228,7 +237,52 @@ int main(int argc, char** argv) {
                         "max torque, drift)");
   table_cmd->add_option("--format", table.format, "md or csv")->capture_default_str();
   table_cmd->add_option("-o,--output", table.output, "Write to a file instead of stdout");
+}
 
+// The parsed subcommand, run; its exit status.
+int Dispatch(Commands& c, bool mpi) {
+  if (*c.run) return Run(c.configs, c.out, c.overwrite);
+  if (*c.fit) return RunFitCommand(c.fit_command, std::cout, std::cerr);
+  if (*c.import) return RunImportCommand(c.import_command, std::cout);
+  if (*c.table) return RunTableCommand(c.table_command, std::cout);
+  if (*c.sweep) {
+    c.sweep_command.mpi = mpi;
+    c.sweep_command.progress = SweepProgressBar(c.sweep_command.file);
+    return RunSweepCommand(c.sweep_command, std::cout);
+  }
+  if (*c.export_) return RunExportCommand(c.export_command, std::cout);
+  if (*c.singularity) {
+    c.sing.plot = !c.no_plot;
+    return RunSingularityCommand(c.sing, std::cout, std::cerr);
+  }
+  if (*c.reproduce) {
+    ReproduceOptions o;
+    o.output_dir = c.reproduce_out;
+    o.configs_dir = c.configs_dir;
+    o.plots = !c.skip_plots;
+    o.overwrite = c.overwrite;
+    return Reproduce(o, std::cout, std::cerr);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Under mpirun (2+ ranks) MPI is initialised for `sweep`; a plain start stays a plain process.
+  const bool mpi = MpiInit(&argc, &argv);
+  struct Finalize {
+    ~Finalize() { MpiFinalize(); }
+  } finalize;
+  CLI::App app{"passivearm: manipulators with passive joints (Arai & Tachi 1991 and beyond)"};
+  app.set_version_flag("--version", Version());
+  app.require_subcommand(1);
+  Commands commands;
+  AddRunAndReproduce(app, commands);
+  AddSingularity(app, commands);
+  AddFit(app, commands);
+  AddImportAndExport(app, commands);
+  AddSweepAndTable(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -236,28 +290,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    if (*run) return Run(configs, out, overwrite);
-    if (*fit_cmd) return RunFitCommand(fit, std::cout, std::cerr);
-    if (*import_cmd) return RunImportCommand(import, std::cout);
-    if (*table_cmd) return RunTableCommand(table, std::cout);
-    if (*sweep_cmd) {
-      sweep.mpi = mpi;
-      sweep.progress = SweepProgressBar(sweep.file);
-      return RunSweepCommand(sweep, std::cout);
-    }
-    if (*export_cmd) return RunExportCommand(export_, std::cout);
-    if (*singularity) {
-      sing.plot = !no_plot;
-      return RunSingularityCommand(sing, std::cout, std::cerr);
-    }
-    if (*reproduce) {
-      ReproduceOptions o;
-      o.output_dir = reproduce_out;
-      o.configs_dir = configs_dir;
-      o.plots = !skip_plots;
-      o.overwrite = overwrite;
-      return Reproduce(o, std::cout, std::cerr);
-    }
+    return Dispatch(commands, mpi);
   } catch (const passivearm::InvalidInput& e) {
     std::fprintf(stderr, "passivearm: error: %s\n", e.what());
     return 2;
@@ -265,5 +298,4 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "passivearm: failed: %s\n", e.what());
     return 1;
   }
-  return 0;
 }
