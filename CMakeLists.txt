@@ -69,6 +69,10 @@ if(PASSIVEARM_SANITIZE)
   add_compile_options(-fsanitize=${_passivearm_sanitizers} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${_passivearm_sanitizers})
+  # Under ASan, Eigen switches to its own aligned allocator (Memory.h), while Ceres' library,
+  # built without it, frees the same inline Eigen code's blocks with plain free(): a "bad-free"
+  # in Ceres' covariance. glibc's malloc is 16-byte aligned on x86-64, so keep Eigen on it.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 add_library(passivearm_warnings INTERFACE)
