@@ -137,6 +137,11 @@ add_test(NAME cli.fit_bad_encoder_offset_exit_2 COMMAND ${CMAKE_COMMAND}
   -DCMD=${PA}|fit|${CLI_WORK}/fit/excite_ideal.h5|--model|${PROJECT_SOURCE_DIR}/experiments/configs/excite_ideal.yaml|--params|m2|--encoder-offset|q7|-o|${CLI_WORK}/fit/bad_offset
   -DEXPECT=2 -DNO_FILE=${CLI_WORK}/fit/bad_offset.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(cli.fit_bad_encoder_offset_exit_2 PROPERTIES DEPENDS cli.fit_log PASS_REGULAR_EXPRESSION "encoder-offset")
+add_test(NAME cli.fit_smoothing_with_output_error_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|fit|${CLI_WORK}/fit/excite_ideal.h5|--model|${PROJECT_SOURCE_DIR}/experiments/configs/excite_ideal.yaml|--params|m2|--estimate-coulomb-smoothing|--method|output|-o|${CLI_WORK}/fit/smoothing_oe
+  -DEXPECT=2 -DNO_FILE=${CLI_WORK}/fit/smoothing_oe.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.fit_smoothing_with_output_error_exit_2 PROPERTIES DEPENDS cli.fit_log
+                     PASS_REGULAR_EXPRESSION "estimate-coulomb-smoothing")
 passivearm_test(adaptive_tests
   SOURCES adaptive/estimator_test.cpp adaptive/adaptive_controller_test.cpp
   LIBS passivearm::adaptive)

@@ -164,6 +164,8 @@ void AddFit(CLI::App& app, Commands& c) {
       ->capture_default_str();
   fit_cmd->add_flag("--torque-offset", fit.torque_offset,
                     "Also fit a constant torque offset per active joint (tau0_1, ...)");
+  fit_cmd->add_flag("--estimate-coulomb-smoothing", fit.estimate_coulomb_smoothing,
+                    "Also fit the Coulomb smoothing velocity v_s (into the model file)");
   fit_cmd->add_flag("--estimate-delay", fit.estimate_delay,
                     "Also estimate the delay between logged torque and position");
   fit_cmd->add_option("--encoder-offset", fit.encoder_offset,

@@ -135,6 +135,9 @@ void WriteFit(const std::string& path, const FitResult& r, const std::string& se
     h5::NumberAttribute(res, "variance_inflation", r.inflation);
     H5::Group cg = file.MakeGroup("/corrections");
     h5::NumberAttribute(cg, "delay", r.corrections.delay);
+    if (r.corrections.coulomb_smoothing_velocity > 0.0)
+      h5::NumberAttribute(cg, "coulomb_smoothing_velocity",
+                          r.corrections.coulomb_smoothing_velocity);
     const Eigen::VectorXd offsets = r.corrections.encoder_offset.size()
                                         ? r.corrections.encoder_offset
                                         : Eigen::VectorXd::Zero(r.torque_offset.size());
@@ -338,6 +341,7 @@ identification::EquationErrorOptions FitOptionsOf(const FitCommand& cmd, const M
   o.filter.max_gap = cmd.max_gap;
   o.torque_offset = cmd.torque_offset;
   o.estimate_delay = cmd.estimate_delay;
+  o.estimate_coulomb_smoothing = cmd.estimate_coulomb_smoothing;
   for (const auto& name : Split(cmd.encoder_offset, ',')) {
     int j = -1;
     if (name.size() >= 2 && name[0] == 'q') j = std::atoi(name.c_str() + 1) - 1;
@@ -371,10 +375,11 @@ identification::EquationErrorOptions FitOptionsOf(const FitCommand& cmd, const M
                       ParseNumber(p.substr(pm + 2), "--prior " + name)};
   }
   if (cmd.method == "output" &&
-      (o.torque_offset || o.estimate_delay || !o.estimate_encoder_offset.empty())) {
+      (o.torque_offset || o.estimate_delay || !o.estimate_encoder_offset.empty() ||
+       o.estimate_coulomb_smoothing)) {
     ThrowExpected("--method",
-                  "equation with --torque-offset, --estimate-delay or "
-                  "--encoder-offset (output error does not model them)",
+                  "equation with --torque-offset, --estimate-delay, --encoder-offset or "
+                  "--estimate-coulomb-smoothing (output error does not model them)",
                   "output");
   }
   return o;
@@ -525,6 +530,8 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
   } else {
     fitted = WithRodParameters(robot, r.full);
   }
+  if (r.corrections.coulomb_smoothing_velocity > 0.0)
+    fitted.chain.coulomb_smoothing_velocity = r.corrections.coulomb_smoothing_velocity;
   fitted.model_file.clear();
   FitSetup setup;
   setup.rows = o.filter.method;

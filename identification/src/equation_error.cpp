@@ -142,11 +142,14 @@ void EquationErrorOptions::Validate() const {
 
 namespace {
 
-// The stacked rows with one torque-offset column per joint in `offset_joints` appended (a
-// constant passes the filter unchanged).
 // Priors as (parameter index, (mean, std)).
 using Priors = std::vector<std::pair<int, std::pair<double, double>>>;
 
+// log v_s bounds when the Coulomb smoothing velocity is estimated (rad/s).
+constexpr double kMinSmoothing = 1e-4, kMaxSmoothing = 10.0;
+
+// The stacked rows with one torque-offset column per joint in `offset_joints` appended (a
+// constant passes the filter unchanged).
 RegressionRows BuildSystem(const Model& model, const Parametrization& set,
                            const std::vector<IdentificationLog>& logs, const FilterOptions& filter,
                            const SignalCorrections& corrections, bool passive_rows,
@@ -206,12 +209,15 @@ class ProjectedResidual {
     if (!o_.estimate_encoder_offset.empty() && c.encoder_offset.size() == 0)
       c.encoder_offset = Eigen::VectorXd::Zero(model_.dof());
     for (int j : o_.estimate_encoder_offset) c.encoder_offset[j] = phi[k++];
+    if (o_.estimate_coulomb_smoothing) c.coulomb_smoothing_velocity = std::exp(phi[k++]);
     return c;
   }
 
   bool operator()(double const* const* parameters, double* residuals) const {
     const SignalCorrections c = Apply(parameters[0]);
-    if (!std::isfinite(c.delay)) return false;
+    if (!std::isfinite(c.delay) || !std::isfinite(c.coulomb_smoothing_velocity) ||
+        c.coulomb_smoothing_velocity < 0.0)
+      return false;
     RegressionRows rs =
         BuildSystem(model_, set_, logs_, o_.filter, c, o_.passive_rows, offset_joints_);
     if (rs.A.rows() != rows_) return false;
@@ -242,8 +248,9 @@ bool EstimateCorrections(const Model& model, const Parametrization& set,
                          const std::vector<IdentificationLog>& logs,
                          const EquationErrorOptions& options, const std::vector<int>& offset_joints,
                          const Priors& priors, int p, int rows, FitResult& res) {
-  const int nc =
-      (options.estimate_delay ? 1 : 0) + static_cast<int>(options.estimate_encoder_offset.size());
+  const int nc = (options.estimate_delay ? 1 : 0) +
+                 static_cast<int>(options.estimate_encoder_offset.size()) +
+                 (options.estimate_coulomb_smoothing ? 1 : 0);
   const int residuals = rows + static_cast<int>(priors.size());
   auto* functor = new ProjectedResidual(model, set, logs, options, offset_joints, priors, rows);
   auto* cost = new ceres::DynamicNumericDiffCostFunction<ProjectedResidual, ceres::CENTRAL>(
@@ -257,11 +264,22 @@ bool EstimateCorrections(const Model& model, const Parametrization& set,
     phi[k++] =
         options.corrections.encoder_offset.size() ? options.corrections.encoder_offset[j] : 0.0;
   }
+  const int smoothing = options.estimate_coulomb_smoothing ? k : -1;  // index in phi
+  if (options.estimate_coulomb_smoothing) {
+    const double v = options.corrections.coulomb_smoothing_velocity > 0.0
+                         ? options.corrections.coulomb_smoothing_velocity
+                         : model.coulomb_smoothing_velocity();
+    phi[k++] = std::log(std::clamp(v, kMinSmoothing, kMaxSmoothing));
+  }
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, phi.data());
   if (options.estimate_delay) {
     problem.SetParameterLowerBound(phi.data(), 0, -options.max_delay);
     problem.SetParameterUpperBound(phi.data(), 0, options.max_delay);
+  }
+  if (smoothing >= 0) {
+    problem.SetParameterLowerBound(phi.data(), smoothing, std::log(kMinSmoothing));
+    problem.SetParameterUpperBound(phi.data(), smoothing, std::log(kMaxSmoothing));
   }
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
@@ -279,6 +297,7 @@ bool EstimateCorrections(const Model& model, const Parametrization& set,
   if (options.estimate_delay) res.estimated.names.push_back("delay");
   for (int j : options.estimate_encoder_offset)
     res.estimated.names.push_back("offset_q" + std::to_string(j + 1));
+  if (smoothing >= 0) res.estimated.names.push_back("coulomb_smoothing_velocity");
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
   co.null_space_rank = -1;
@@ -294,6 +313,10 @@ bool EstimateCorrections(const Model& model, const Parametrization& set,
   } else {
     res.estimated.stddev = Eigen::VectorXd::Constant(nc, NAN);
     res.estimated.identifiable = false;
+  }
+  if (smoothing >= 0) {  // from log v_s to v_s (first order for the std)
+    res.estimated.value[smoothing] = std::exp(phi[smoothing]);
+    res.estimated.stddev[smoothing] *= res.estimated.value[smoothing];
   }
   return true;
 }
@@ -575,7 +598,8 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
                                   "edge)");
   }
   // Nonlinear corrections first (variable projection), then the linear fit with them.
-  if (options.estimate_delay || !options.estimate_encoder_offset.empty()) {
+  if (options.estimate_delay || !options.estimate_encoder_offset.empty() ||
+      options.estimate_coulomb_smoothing) {
     if (!EstimateCorrections(model, set, logs, options, offset_joints, priors, p,
                              static_cast<int>(rs.A.rows()), res))
       return res;
@@ -725,9 +749,11 @@ std::string FitResult::Report() const {
        << (estimated.identifiable ? "" : " -- NOT identifiable from this data and parametrisation")
        << ":\n";
     for (size_t k = 0; k < estimated.names.size(); ++k) {
-      std::snprintf(buf, sizeof(buf), "  %-10s = %.6g +- %.3g %s\n", estimated.names[k].c_str(),
-                    estimated.value[k], estimated.stddev[k],
-                    k == 0 && estimated.names[0] == "delay" ? "s" : "rad");
+      const std::string& name = estimated.names[k];
+      const char* unit =
+          name == "delay" ? "s" : (name == "coulomb_smoothing_velocity" ? "rad/s" : "rad");
+      std::snprintf(buf, sizeof(buf), "  %-10s = %.6g +- %.3g %s\n", name.c_str(),
+                    estimated.value[k], estimated.stddev[k], unit);
       os << buf;
     }
   }

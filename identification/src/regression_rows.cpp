@@ -327,10 +327,13 @@ std::vector<RegressionSample> BuildRegressionSamples(const Model& model,
   return out;
 }
 
-RegressionRows BuildRegressionRows(const Model& model, const Parametrization& set,
+RegressionRows BuildRegressionRows(const Model& given, const Parametrization& set,
                                    const std::vector<IdentificationLog>& logs,
                                    const FilterOptions& options,
                                    const SignalCorrections& corrections, bool passive_rows) {
+  const Model model = corrections.coulomb_smoothing_velocity > 0.0
+                          ? given.WithCoulombSmoothing(corrections.coulomb_smoothing_velocity)
+                          : given;
   const int n = model.dof(), p = set.size();
   Require(set.to_standard.rows() == model.num_params(), "parametrisation",
           std::to_string(model.num_params()) + " standard rows", set.to_standard.rows());

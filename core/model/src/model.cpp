@@ -97,4 +97,12 @@ Model Model::WithTheta(const Eigen::Ref<const Eigen::VectorXd>& theta) const {
   return copy;
 }
 
+Model Model::WithCoulombSmoothing(double velocity) const {
+  Require(std::isfinite(velocity) && velocity > 0.0, "coulomb_smoothing_velocity", "a velocity > 0",
+          velocity);
+  Model copy = *this;
+  copy.coulomb_smoothing_velocity_ = velocity;
+  return copy;
+}
+
 }  // namespace passivearm

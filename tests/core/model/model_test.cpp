@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "passivearm/model/error.hpp"
 
 namespace passivearm {
@@ -65,6 +67,16 @@ TEST(Model, MessagesSayExpectedAndGot) {
   } catch (const InvalidInput& e) {
     EXPECT_STREQ(e.what(), "links[1].mass: expected a value >= 0, got -1");
   }
+}
+
+TEST(Model, WithCoulombSmoothingChangesOnlyTheSmoothingVelocity) {
+  const Model m = Model::FromDescription(PaperArm());
+  const Model c = m.WithCoulombSmoothing(0.02);
+  EXPECT_EQ(c.coulomb_smoothing_velocity(), 0.02);
+  EXPECT_TRUE(c.theta().cwiseEqual(m.theta()).all());
+  EXPECT_EQ(m.coulomb_smoothing_velocity(), PaperArm().coulomb_smoothing_velocity);
+  for (double bad : {0.0, -1.0, std::nan("")})
+    EXPECT_THROW(m.WithCoulombSmoothing(bad), InvalidInput);
 }
 
 TEST(Model, WithThetaChecksSize) {

@@ -132,6 +132,28 @@ TEST(GeneralArm, EncoderOffsetsAreEstimatedInTheRodSet) {
   ExpectRodTruth(v, r, 5e-3);
 }
 
+// The fitting model's Coulomb smoothing velocity 5x the arm's (0.05 vs 0.01 rad/s): with it
+// fixed the friction entries are biased; fitted, v_s comes back near 0.01 and the rod entries
+// to the tolerance of the other tests.
+TEST(GeneralArm, CoulombSmoothingVelocityIsEstimated) {
+  VerticalFit v;
+  ChainDescription wrong = v.truth;
+  wrong.coulomb_smoothing_velocity = 0.05;
+  v.model = Model::FromDescription(wrong);
+  const IdentificationLog log = SimulatedLog("excite_vertical");
+  EquationErrorOptions o;
+  o.free = kRodFree;
+  const FitResult fixed = FitEquationError(v.model, v.rod, v.Start(), {log}, o);
+  o.estimate_coulomb_smoothing = true;
+  const FitResult r = FitEquationError(v.model, v.rod, v.Start(), {log}, o);
+  ASSERT_EQ(r.estimated.names, std::vector<std::string>{"coulomb_smoothing_velocity"});
+  EXPECT_TRUE(r.estimated.identifiable);
+  EXPECT_NEAR(r.corrections.coulomb_smoothing_velocity / 0.01, 1.0, 0.1);  // measured -5%
+  EXPECT_EQ(r.estimated.value[0], r.corrections.coulomb_smoothing_velocity);
+  ExpectRodTruth(v, r, 5e-3);
+  EXPECT_GT(std::abs(fixed.estimate[7] / 0.1 - 1.0), 5e-3);  // C2 off with v_s fixed wrong
+}
+
 TEST(Validation, HeldBackTorquePredictionHasTheKnownError) {
   // The paper's arm (no Coulomb friction). The true model predicts a held-back noise-free log
   // almost perfectly; a model whose D1 is 0.5 N m s/rad too high is off by 0.5 q̇1 exactly, so

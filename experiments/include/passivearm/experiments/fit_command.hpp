@@ -18,19 +18,20 @@ struct FitCommand {
   // "base": the standard set, its identifiable combinations fitted (the default: it works on
   // every model); or rod-set names (m1,m2,D1,JM,...).
   std::string params = "base";
-  std::vector<std::string> fix;       // NAME=VALUE
-  std::vector<std::string> prior;     // NAME=MEAN+-STD
-  std::string output = "out/fit";     // writes OUTPUT.h5 and OUTPUT.yaml
-  std::string method = "equation";    // equation | output (output error, started from equation)
-  double cutoff = 8.0;                // Hz, zero-phase low-pass (parallel filter)
-  std::string rows = "parallel";      // parallel | prefilter (identification/regression_rows.hpp)
-  double position_cutoff = -1.0;      // Hz, smoothing before differentiation; -1 4 x cutoff
-  int reversal_guard = 0;             // samples around velocity reversals left out; 0 none
-  std::string torque = "auto";        // auto | commanded | measured
-  double max_gap = 3.0;               // an interval > max_gap median intervals splits a log
-  bool torque_offset = false;         // fit a constant torque offset per active joint
-  bool estimate_delay = false;        // estimate the torque-to-position delay
-  std::string encoder_offset;         // joints whose encoder offset is estimated ("q1,q2")
+  std::vector<std::string> fix;     // NAME=VALUE
+  std::vector<std::string> prior;   // NAME=MEAN+-STD
+  std::string output = "out/fit";   // writes OUTPUT.h5 and OUTPUT.yaml
+  std::string method = "equation";  // equation | output (output error, started from equation)
+  double cutoff = 8.0;              // Hz, zero-phase low-pass (parallel filter)
+  std::string rows = "parallel";    // parallel | prefilter (identification/regression_rows.hpp)
+  double position_cutoff = -1.0;    // Hz, smoothing before differentiation; -1 4 x cutoff
+  int reversal_guard = 0;           // samples around velocity reversals left out; 0 none
+  std::string torque = "auto";      // auto | commanded | measured
+  double max_gap = 3.0;             // an interval > max_gap median intervals splits a log
+  bool torque_offset = false;       // fit a constant torque offset per active joint
+  bool estimate_delay = false;      // estimate the torque-to-position delay
+  bool estimate_coulomb_smoothing = false;  // also fit the Coulomb smoothing velocity v_s
+  std::string encoder_offset;               // joints whose encoder offset is estimated ("q1,q2")
   std::vector<double> gear_ratio;     // per joint: also report J_M / N² (motor-side rotor inertia)
   std::vector<std::string> validate;  // held-back logs: torque prediction on them
   double holdout = 0.0;               // hold back this final share of every fitted log

@@ -50,13 +50,16 @@ struct EquationErrorOptions {
   bool estimate_delay = false;               // estimate the torque-to-position delay
   double max_delay = 0.02;                   // s, |delay| bound when estimated
   std::vector<int> estimate_encoder_offset;  // joints (0-based) whose encoder offset is estimated
+  // Also estimate the Coulomb smoothing velocity v_s (on log v_s, within [1e-4, 10] rad/s),
+  // starting from corrections.coulomb_smoothing_velocity or else the model's.
+  bool estimate_coulomb_smoothing = false;
   void Validate() const;
 };
 
 // The corrections' names ("delay", "offset_q1", ...) and values after a fit.
 struct CorrectionEstimate {
   std::vector<std::string> names;
-  Eigen::VectorXd value, stddev;  // s or rad
+  Eigen::VectorXd value, stddev;  // s, rad or rad/s
   bool identifiable = true;       // the corrections' Jacobian has full rank
 };
 

@@ -80,6 +80,9 @@ struct FilterOptions {
 struct SignalCorrections {
   double delay = 0.0;              // s, torque-to-position delay d
   Eigen::VectorXd encoder_offset;  // rad per joint (empty: none)
+  // rad/s; > 0 replaces the model's Coulomb smoothing velocity v_s in the rows (a correction
+  // of the model rather than of a signal, found the same way); 0: the model's.
+  double coulomb_smoothing_velocity = 0.0;
 };
 
 // One state and torque sample, before any row is formed (kPrefilter: filtered signals).

@@ -43,6 +43,8 @@ class Model {
   // Copy with other parameters. Throws InvalidInput on a size mismatch or non-finite entries;
   // allocation-free (all storage is bounded).
   Model WithTheta(const Eigen::Ref<const Eigen::VectorXd>& theta) const;
+  // A copy with another Coulomb smoothing velocity v_s (> 0, rad/s); throws InvalidInput.
+  Model WithCoulombSmoothing(double velocity) const;
 
  private:
   int dof_ = 0;
