@@ -83,25 +83,22 @@ class WindowResiduals final : public ceres::CostFunction {
                 double** jacobians) const override {
     if (!Simulate(parameters[0], parameters[1], residuals)) return false;
     if (!jacobians) return true;
-    // Central differences, block by block.
+    // Forward differences, block by block (the residuals at x are already there).
     const int R = num_residuals();
-    std::vector<double> plus(R), minus(R);
+    std::vector<double> plus(R);
     for (int b = 0; b < 2; ++b) {
       if (!jacobians[b]) continue;
       const int size = b == 0 ? set_.size() : 2 * n_;
       std::vector<double> x(parameters[b], parameters[b] + size);
       for (int j = 0; j < size; ++j) {
-        const double step = 1e-6 * std::max(1.0, std::abs(x[j]));
+        const double step = 1e-7 * std::max(1.0, std::abs(x[j]));
         const double keep = x[j];
         x[j] = keep + step;
-        const bool ok1 = b == 0 ? Simulate(x.data(), parameters[1], plus.data())
-                                : Simulate(parameters[0], x.data(), plus.data());
-        x[j] = keep - step;
-        const bool ok2 = b == 0 ? Simulate(x.data(), parameters[1], minus.data())
-                                : Simulate(parameters[0], x.data(), minus.data());
+        const bool ok = b == 0 ? Simulate(x.data(), parameters[1], plus.data())
+                               : Simulate(parameters[0], x.data(), plus.data());
         x[j] = keep;
-        if (!ok1 || !ok2) return false;
-        for (int r = 0; r < R; ++r) jacobians[b][r * size + j] = (plus[r] - minus[r]) / (2 * step);
+        if (!ok) return false;
+        for (int r = 0; r < R; ++r) jacobians[b][r * size + j] = (plus[r] - residuals[r]) / step;
       }
     }
     return true;
@@ -211,7 +208,14 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
     problem.AddResidualBlock(cost, nullptr, pi.data());
   }
   ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
+  // Every window's residuals see π and that window's own state only (the structure of bundle
+  // adjustment): the Schur complement eliminates the states, leaving a p x p system, where a
+  // dense QR of the whole Jacobian (rows x (p + 2n windows)) took nearly all the time.
+  so.linear_solver_type = ceres::DENSE_SCHUR;
+  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+  for (auto& x : states) ordering->AddElementToGroup(x.data(), 0);
+  ordering->AddElementToGroup(pi.data(), 1);
+  so.linear_solver_ordering = ordering;
   so.max_num_iterations = options.max_iterations;
   so.function_tolerance = 1e-15;
   so.parameter_tolerance = 1e-14;
