@@ -2,6 +2,7 @@
 # metrics, the report, and the passivearm CLI. The only module that knows YAML, HDF5 and CLI11.
 add_library(passivearm_experiments
   src/adaptive_study.cpp
+  src/io/atomic_write.cpp
   src/io/config_yaml.cpp
   src/io/csv_log.cpp
   src/experiment.cpp

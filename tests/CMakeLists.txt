@@ -31,6 +31,7 @@ passivearm_test(experiments_tests
   SOURCES experiments/io/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
           experiments/io/csv_log_test.cpp experiments/sweep_test.cpp
           experiments/metrics_test.cpp experiments/adaptive_runs_test.cpp
+          experiments/io/atomic_write_test.cpp
   LIBS passivearm::experiments)
 target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
@@ -156,6 +157,11 @@ set_tests_properties(cli.sweep PROPERTIES PASS_REGULAR_EXPRESSION "8 runs")
 add_test(NAME cli.table COMMAND ${PA} table ${CLI_WORK}/sweep --by plant.tip_mass)
 set_tests_properties(cli.table PROPERTIES DEPENDS cli.sweep
                      PASS_REGULAR_EXPRESSION "\\| nominal \\|.*\\| tipload \\|")
+add_test(NAME cli.table_existing_output_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|table|${CLI_WORK}/sweep|-o|${CLI_WORK}/sweep/summary.csv -DEXPECT=2
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.table_existing_output_exit_2 PROPERTIES DEPENDS cli.sweep
+                     PASS_REGULAR_EXPRESSION "overwrite")
 add_test(NAME cli.table_bad_by_exit_2 COMMAND ${CMAKE_COMMAND}
   -DCMD=${PA}|table|${CLI_WORK}/sweep|--by|nope -DEXPECT=2
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -239,6 +239,7 @@ void AddSweepAndTable(CLI::App& app, Commands& c) {
                         "max torque, drift)");
   table_cmd->add_option("--format", table.format, "md or csv")->capture_default_str();
   table_cmd->add_option("-o,--output", table.output, "Write to a file instead of stdout");
+  table_cmd->add_flag("--overwrite", table.overwrite, "Replace an existing output file");
 }
 
 // The parsed subcommand, run; its exit status.

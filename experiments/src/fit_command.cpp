@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "io/h5_writer.hpp"
+#include "passivearm/experiments/io/atomic_write.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/experiments/io/result_file.hpp"
@@ -250,16 +251,6 @@ std::string ModelYamlText(const FitCommand& cmd, const FitResult& r, const std::
   }
   os << ModelFileText(fitted, "");
   return os.str();
-}
-
-void WriteTextAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw InvalidInput("output", path + ": expected a writable path");
-    out << text;
-  }
-  fs::rename(tmp, path);
 }
 
 TorqueSource ParseTorqueSource(const std::string& s) {
@@ -543,7 +534,8 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
   if (cmd.plot) PlotFit(cmd, report, problems);
   const std::string yaml_path = cmd.output + ".yaml";
   if (unphysical.empty()) {
-    WriteTextAtomically(yaml_path, ModelYamlText(cmd, r, set.name, fitted, from_model, yaml_path));
+    WriteFileAtomically(yaml_path, ModelYamlText(cmd, r, set.name, fitted, from_model, yaml_path),
+                        /*overwrite=*/true);  // checked before any work
     report << Format("model -> %s\n", yaml_path.c_str());
   } else {
     problems << Format(

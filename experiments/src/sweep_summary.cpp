@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "io/h5_writer.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/atomic_write.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/experiments/io/result_file.hpp"
@@ -52,7 +54,7 @@ void WriteSweepSummary(const std::string& dir, const SweepSummary& summary) {
     }
     const fs::path csv_path = fs::path(dir) / "summary.csv";
     {
-      std::ofstream os(csv_path.string() + ".tmp");
+      std::ostringstream os;
       os << "index,name,status,message,sample,skipped,wall_seconds";
       for (size_t a = 0; a < summary.axis_names.size(); ++a)
         os << ","
@@ -79,8 +81,8 @@ void WriteSweepSummary(const std::string& dir, const SweepSummary& summary) {
         }
         os << "\n";
       }
+      WriteFileAtomically(csv_path.string(), os.str(), /*overwrite=*/true);
     }
-    fs::rename(csv_path.string() + ".tmp", csv_path);
     h5::AtomicFile file((fs::path(dir) / "summary.h5").string(), /*overwrite=*/true);
     H5::Group root = file.Root();
     h5::StringAttribute(root, "schema", "passivearm-sweep/1");

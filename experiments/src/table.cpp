@@ -9,6 +9,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "passivearm/experiments/io/atomic_write.hpp"
 #include "passivearm/model/error.hpp"
 #include "text_format.hpp"
 
@@ -331,11 +332,12 @@ int RunTableCommand(const TableCommand& cmd, std::ostream& report) {
   o.by = SplitList(cmd.by);
   o.metrics = SplitList(cmd.metrics);
   o.format = cmd.format;
+  if (!cmd.output.empty()) RequireNewOrOverwrite(cmd.output, cmd.overwrite);
   const std::string table = RobustnessTable(s, o);
   if (cmd.output.empty()) {
     report << Format("%s", table.c_str());
   } else {
-    std::ofstream(cmd.output) << table;
+    WriteFileAtomically(cmd.output, table, cmd.overwrite);
     report << Format("table -> %s\n", cmd.output.c_str());
   }
   return 0;

@@ -10,6 +10,7 @@
 #include "../sha256.hpp"
 #include "../text_format.hpp"
 #include "h5_writer.hpp"
+#include "passivearm/experiments/io/atomic_write.hpp"
 #include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/experiments/io/yaml_archive.hpp"
 #include "passivearm/experiments/runner.hpp"
@@ -465,17 +466,10 @@ int RunImportCommand(const ImportCommand& cmd, std::ostream& report) {
 int RunExportCommand(const ExportCommand& cmd, std::ostream& report) {
   const CsvMap map = LoadCsvMap(cmd.map);
   const LogData log = ReadLog(cmd.log);
-  if (fs::exists(cmd.output) && !cmd.overwrite) {
-    throw InvalidInput("output",
-                       cmd.output + ": expected a new file (or --overwrite), got an existing one");
-  }
-  const std::string tmp = cmd.output + ".tmp";
-  {
-    std::ofstream os(tmp);
-    if (!os) throw InvalidInput("output", cmd.output + ": expected a writable path");
-    ExportCsv(log, map, os, cmd.digits);
-  }
-  fs::rename(tmp, cmd.output);
+  RequireNewOrOverwrite(cmd.output, cmd.overwrite);
+  std::ostringstream os;
+  ExportCsv(log, map, os, cmd.digits);
+  WriteFileAtomically(cmd.output, os.str(), cmd.overwrite);
   report << Format("exported %lld samples -> %s\n", static_cast<long long>(log.time.size()),
                    cmd.output.c_str());
   return 0;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "passivearm/experiments/io/atomic_write.hpp"
 #include "passivearm/model/error.hpp"
 
 namespace passivearm::experiments::h5 {
@@ -12,18 +13,17 @@ namespace passivearm::experiments::h5 {
 namespace fs = std::filesystem;
 
 AtomicFile::AtomicFile(const std::string& path, bool overwrite) : path_(path) {
-  if (fs::exists(path) && !overwrite) {
-    throw InvalidInput("output",
-                       path + ": expected a new file (or --overwrite), got an existing one");
-  }
+  RequireNewOrOverwrite(path, overwrite);
   const fs::path target(path);
   if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
-  tmp_ = path + ".tmp." + std::to_string(::getpid());
+  RemoveStaleTemporaries(path);
+  tmp_ = TemporaryPathFor(path);
   H5::Exception::dontPrint();
   hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
   H5Pset_obj_track_times(fcpl, false);
   H5::FileCreatPropList fcp(fcpl);
-  file_ = new H5::H5File(tmp_, H5F_ACC_TRUNC, fcp);
+  // H5F_ACC_EXCL opens with O_CREAT | O_EXCL: never through a link planted at that name.
+  file_ = new H5::H5File(tmp_, H5F_ACC_EXCL, fcp);
 }
 
 AtomicFile::~AtomicFile() {

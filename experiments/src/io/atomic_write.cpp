@@ -1,0 +1,86 @@
+#include "passivearm/experiments/io/atomic_write.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <random>
+
+#include "passivearm/experiments/io/io_error.hpp"
+#include "passivearm/model/error.hpp"
+
+namespace passivearm::experiments {
+
+namespace fs = std::filesystem;
+
+std::string TemporaryPathFor(const std::string& path) {
+  static thread_local std::mt19937_64 rng{std::random_device{}()};
+  char suffix[64];
+  std::snprintf(suffix, sizeof(suffix), ".tmp.%ld.%016llx", static_cast<long>(::getpid()),
+                static_cast<unsigned long long>(rng()));
+  return path + suffix;
+}
+
+void RemoveStaleTemporaries(const std::string& path) {
+  const fs::path target(path);
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string prefix = target.filename().string() + ".tmp.";
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    char* rest = nullptr;
+    const long pid = std::strtol(name.c_str() + prefix.size(), &rest, 10);
+    if (rest == name.c_str() + prefix.size() || *rest != '.') continue;
+    if (pid > 0 && pid <= 0x7fffffffL && ::kill(static_cast<pid_t>(pid), 0) == 0) continue;
+    if (pid > 0 && pid <= 0x7fffffffL && errno == EPERM) continue;  // alive, another user's
+    std::error_code remove_error;
+    fs::remove(it->path(), remove_error);  // a link itself, not its target
+  }
+}
+
+void RequireNewOrOverwrite(const std::string& path, bool overwrite) {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(path, ec)) && !overwrite) {
+    throw InvalidInput("output",
+                       path + ": expected a new file (or --overwrite), got an existing one");
+  }
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text, bool overwrite) {
+  RequireNewOrOverwrite(path, overwrite);
+  const fs::path target(path);
+  if (!target.parent_path().empty()) {
+    std::error_code ec;
+    fs::create_directories(target.parent_path(), ec);
+  }
+  RemoveStaleTemporaries(path);
+  const std::string tmp = TemporaryPathFor(path);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw IoError(path + ": cannot create a file there (" + std::strerror(errno) + ")");
+  size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t w = ::write(fd, text.data() + written, text.size() - written);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw IoError(path + ": writing failed (" + why + ")");
+    }
+    written += static_cast<size_t>(w);
+  }
+  if (::close(fd) != 0 || ::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw IoError(path + ": writing failed (" + why + ")");
+  }
+}
+
+}  // namespace passivearm::experiments

@@ -1,0 +1,102 @@
+// Writes that appear whole or not at all, and never through a link planted next to the output.
+#include "passivearm/experiments/io/atomic_write.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "passivearm/experiments/runner.hpp"
+#include "passivearm/model/error.hpp"
+
+namespace passivearm::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("passivearm_atomic_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string Text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A killed run's temporary that someone replaced by a link to a file outside the folder: the
+// next write removes the link, leaves its target alone and writes the file.
+TEST(AtomicWrite, AStaleTemporaryLinkIsRemovedNotFollowed) {
+  const fs::path dir = FreshDir("link");
+  const fs::path outside = dir / "outside.txt";
+  std::ofstream(outside) << "keep";
+  fs::create_directory(dir / "out");
+  const fs::path target = dir / "out" / "r.txt";
+  const fs::path planted = dir / "out" / "r.txt.tmp.2147483647.0123456789abcdef";  // no such pid
+  fs::create_symlink(outside, planted);
+  WriteFileAtomically(target.string(), "new", false);
+  EXPECT_EQ(Text(target), "new");
+  EXPECT_EQ(Text(outside), "keep");
+  EXPECT_FALSE(fs::exists(fs::symlink_status(planted)));
+}
+
+TEST(AtomicWrite, ATemporaryOfARunningProcessIsKept) {
+  const fs::path dir = FreshDir("alive");
+  const fs::path own = dir / ("r.txt.tmp." + std::to_string(::getpid()) + ".00");
+  std::ofstream(own) << "in progress";
+  WriteFileAtomically((dir / "r.txt").string(), "done", false);
+  EXPECT_TRUE(fs::exists(own));
+}
+
+TEST(AtomicWrite, AnExistingFileOrLinkNeedsOverwrite) {
+  const fs::path dir = FreshDir("exists");
+  std::ofstream(dir / "a.txt") << "old";
+  fs::create_symlink(dir / "nowhere", dir / "b.txt");  // dangling: still an entry
+  for (const char* name : {"a.txt", "b.txt"}) {
+    try {
+      WriteFileAtomically((dir / name).string(), "new", false);
+      ADD_FAILURE() << name << " was overwritten";
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("--overwrite"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(Text(dir / "a.txt"), "old");
+  WriteFileAtomically((dir / "a.txt").string(), "new", true);
+  EXPECT_EQ(Text(dir / "a.txt"), "new");
+  for (const auto& entry : fs::directory_iterator(dir))  // no temporary left behind
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos);
+}
+
+TEST(AtomicWrite, TemporaryNamesAreNotPredictable) {
+  const std::string a = TemporaryPathFor("x.h5"), b = TemporaryPathFor("x.h5");
+  EXPECT_NE(a, b);
+  EXPECT_EQ(a.rfind("x.h5.tmp." + std::to_string(::getpid()) + ".", 0), 0u) << a;
+}
+
+// The HDF5 result goes the same way.
+TEST(AtomicWrite, AResultFileIsNotWrittenThroughAPlantedLink) {
+  const fs::path dir = FreshDir("result");
+  const fs::path outside = dir / "outside.h5";
+  std::ofstream(outside) << "keep";
+  fs::create_directory(dir / "out");
+  fs::create_symlink(outside, dir / "out" / "fig5b_ideal.h5.tmp.2147483647.ffff");
+  RunOptions o;
+  o.output_dir = (dir / "out").string();
+  const RunReport r = RunExperimentFile(
+      std::string(PASSIVEARM_SOURCE_DIR) + "/experiments/configs/fig5b_ideal.yaml", o);
+  EXPECT_EQ(r.status, RunStatus::kOk);
+  EXPECT_EQ(Text(outside), "keep");
+  EXPECT_TRUE(fs::is_regular_file(dir / "out" / "fig5b_ideal.h5"));
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir / "out")) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+}  // namespace
+}  // namespace passivearm::experiments
