@@ -45,6 +45,29 @@ void RemoveStaleTemporaries(const std::string& path) {
   }
 }
 
+std::string ReadTextFile(const std::string& path, const std::string& field, std::size_t max_bytes) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st))
+    throw InvalidInput(field, path + ": expected a readable file, got none");
+  if (!fs::is_regular_file(st))
+    throw InvalidInput(field, path + ": expected a regular file, got " +
+                                  (fs::is_directory(st) ? "a directory" : "a device or pipe"));
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec || size > max_bytes) {
+    throw InvalidInput(field, path + ": expected at most " + std::to_string(max_bytes >> 20) +
+                                  " MiB, got " + std::to_string(size >> 20) + " MiB");
+  }
+  std::string text(static_cast<std::size_t>(size), '\0');
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f)
+    throw InvalidInput(field, path + ": expected a readable file, got " + std::strerror(errno));
+  const std::size_t got = std::fread(text.data(), 1, text.size(), f);
+  std::fclose(f);
+  text.resize(got);
+  return text;
+}
+
 void RequireNewOrOverwrite(const std::string& path, bool overwrite) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(path, ec)) && !overwrite) {

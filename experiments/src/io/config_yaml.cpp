@@ -1,9 +1,12 @@
 #include "passivearm/experiments/io/config_yaml.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "passivearm/experiments/io/atomic_write.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -165,12 +168,32 @@ ProfileConfig ReadProfile(YamlMap& m) {
 
 }  // namespace
 
-RobotConfig ReadRobot(YamlMap m, const std::string& base_dir) {
+namespace {
+
+RobotConfig LoadRobotFileIn(const std::string& path, std::vector<std::string> chain);
+
+// `chain`: the model files that led here (each names the next), to refuse a cycle.
+RobotConfig ReadRobotIn(YamlMap m, const std::string& base_dir, std::vector<std::string> chain) {
   RobotConfig r;
   if (m.Has("model_file")) {
     r.model_file = Resolve(base_dir, m.GetString("model_file", ""));
+    std::error_code ec;
+    const std::string canonical = fs::weakly_canonical(r.model_file, ec).string();
+    if (std::find(chain.begin(), chain.end(), canonical) != chain.end() || chain.size() >= 8) {
+      std::string names;
+      for (const std::string& c : chain) names += c + " -> ";
+      m.Fail("model_file", "expected a chain of model files without a cycle (at most 8), got " +
+                               names + canonical);
+    }
     m.Finish();
-    RobotConfig loaded = LoadRobotFile(r.model_file);
+    chain.push_back(canonical);
+    RobotConfig loaded;
+    try {
+      loaded = LoadRobotFileIn(r.model_file, chain);
+    } catch (const ConfigError& e) {
+      if (e.field() != "file") throw;  // an error inside the file names its own line
+      m.Fail("model_file", e.message());
+    }
     loaded.model_file = r.model_file;
     return loaded;
   }
@@ -186,18 +209,29 @@ RobotConfig ReadRobot(YamlMap m, const std::string& base_dir) {
   return r;
 }
 
-RobotConfig LoadRobotFile(const std::string& path) {
+RobotConfig LoadRobotFileIn(const std::string& path, std::vector<std::string> chain) {
   SourceMap source(path);
   const YAML::Node root = LoadYamlFile(path);
   YamlMap m(root, "", &source);
   YamlMap robot = m.GetMap("model");
-  RobotConfig r = ReadRobot(robot, fs::path(path).parent_path().string());
+  RobotConfig r = ReadRobotIn(robot, fs::path(path).parent_path().string(), std::move(chain));
   m.GetString("parametrization", "");  // written by fit, informational
   m.GetMap("identified");              // written by fit, informational
   m.GetStrings("from_model", {});      // written by fit (standard set), informational
   m.Node("combinations");              // written by fit (standard set), informational
   m.Finish();
   return r;
+}
+
+}  // namespace
+
+RobotConfig ReadRobot(YamlMap m, const std::string& base_dir) {
+  return ReadRobotIn(std::move(m), base_dir, {});
+}
+
+RobotConfig LoadRobotFile(const std::string& path) {
+  std::error_code ec;
+  return LoadRobotFileIn(path, {fs::weakly_canonical(path, ec).string()});
 }
 
 namespace {
@@ -442,11 +476,13 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
 }
 
 LoadedConfig LoadExperimentFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError("file", path + ": expected a readable config file, got none");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return LoadExperimentText(ss.str(), path, fs::path(path).parent_path().string());
+  std::string text;
+  try {
+    text = ReadTextFile(path, "file", kMaxConfigBytes);
+  } catch (const InvalidInput& e) {
+    throw ConfigError("file", e.message());
+  }
+  return LoadExperimentText(text, path, fs::path(path).parent_path().string());
 }
 
 namespace {

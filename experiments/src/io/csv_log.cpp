@@ -64,11 +64,7 @@ CsvColumn ReadColumn(YamlMap m, const std::string& kind, const std::string& defa
 }
 
 std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput("csv", path + ": expected a readable file, got none");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return ReadTextFile(path, "csv", kMaxRecordingBytes);
 }
 
 std::string Trim(const std::string& s) {

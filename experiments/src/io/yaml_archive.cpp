@@ -3,7 +3,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
+
+#include "passivearm/experiments/io/atomic_write.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -12,8 +15,12 @@ std::string Describe(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Null:
       return "nothing";
-    case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Scalar: {
+      // The offending token only: up to its first blank, at most 40 characters (never a file).
+      std::string s = node.Scalar().substr(0, node.Scalar().find_first_of(" \t\n"));
+      if (s.size() > 40) s = s.substr(0, 40) + "...";
+      return "'" + s + "'";
+    }
     case YAML::NodeType::Sequence:
       return "a list";
     case YAML::NodeType::Map:
@@ -237,21 +244,52 @@ void YamlMap::Finish() const {
   }
 }
 
+namespace {
+
+// yaml-cpp keeps both entries of a repeated key and finds the first: refuse it instead.
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& file) {
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) RejectDuplicateKeys(item, file);
+  } else if (node.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+      if (kv.first.IsScalar() && !seen.insert(key).second) {
+        throw ConfigError("yaml", file + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
+                                      key + ": expected each key once, got it again");
+      }
+      RejectDuplicateKeys(kv.second, file);
+    }
+  }
+}
+
+}  // namespace
+
 YAML::Node ParseYaml(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError("yaml",
                       file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
+  if (documents.size() > 1) {
+    throw ConfigError("yaml", file + ":" + std::to_string(documents[1].Mark().line + 1) +
+                                  ": expected one YAML document, got a second one");
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
+  RejectDuplicateKeys(root, file);
+  return root;
 }
 
 YAML::Node LoadYamlFile(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError("file", file + ": expected a readable file, got none");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseYaml(ss.str(), file);
+  std::string text;
+  try {
+    text = ReadTextFile(file, "file", kMaxConfigBytes);
+  } catch (const InvalidInput& e) {
+    throw ConfigError("file", e.message());
+  }
+  return ParseYaml(text, file);
 }
 
 }  // namespace passivearm::experiments

@@ -4,6 +4,7 @@
 // temporaries of killed runs are removed by the next write of the same file.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace passivearm::experiments {
@@ -17,6 +18,13 @@ void RemoveStaleTemporaries(const std::string& path);
 
 // Throws InvalidInput("output", ...) if `path` exists and !overwrite.
 void RequireNewOrOverwrite(const std::string& path, bool overwrite);
+
+// The whole of a regular file of at most `max_bytes` (a config, a map, a CSV recording);
+// throws InvalidInput(field, ...) naming the file for anything else (missing, a directory, a
+// device, too large), before reading it.
+std::string ReadTextFile(const std::string& path, const std::string& field, std::size_t max_bytes);
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{16} << 20;    // YAML: 16 MiB
+inline constexpr std::size_t kMaxRecordingBytes = std::size_t{4} << 30;  // a CSV: 4 GiB
 
 // Writes `text` to `path` through an exclusive temporary; throws RequireNewOrOverwrite's error
 // or IoError naming the file (the temporary removed, `path` untouched).

@@ -1,0 +1,2 @@
+model:
+  model_file: cycle_b.yaml
