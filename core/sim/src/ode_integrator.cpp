@@ -414,6 +414,14 @@ bool OdeIntegrator::Advance(double t_out, double* y_out) {
   s.solver_message.text[0] = '\0';
   int f;
   if (s.rk4) {
+    // The same step budget as the adaptive methods: a tiny fixed step fails, it does not hang.
+    const double steps = s.options.fixed_step > 0.0 ? (t_out - s.t) / s.options.fixed_step : 1.0;
+    if (steps > static_cast<double>(s.options.max_steps) + 0.5) {
+      s.error = "rk4: " + std::to_string(steps) + " steps of fixed_step " +
+                std::to_string(s.options.fixed_step) + " s in one interval, more than max_steps " +
+                std::to_string(s.options.max_steps);
+      return false;
+    }
     double* y = N_VGetArrayPointer(s.y.get());
     f = s.rk4->Integrate(s.t, t_out, s.options.fixed_step, y, s.rk_steps, s.rk_rhs);
     if (f != 0) return s.Fail("rk4 right-hand side", f);

@@ -466,6 +466,16 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   ReadInitial(init, c.initial);
   ReadBrakesAndEvents(m, ptp, c);
   ReadTiming(m, c);
+  // A fixed step so small that one sample takes more than max_steps steps would only fail at
+  // run time (or, before, hang): refuse it here, at its key.
+  const IntegratorOptions& integrator = c.plant.options.integrator;
+  if (integrator.fixed_step > 0.0 &&
+      c.sample_time / integrator.fixed_step > static_cast<double>(integrator.max_steps) + 0.5) {
+    out.source.Fail("plant.fixed_step",
+                    "expected at most max_steps = " + std::to_string(integrator.max_steps) +
+                        " steps per sample of " + std::to_string(c.sample_time) +
+                        " s, got a step of " + std::to_string(integrator.fixed_step) + " s");
+  }
   YamlMap met = m.GetMap("metrics");
   YamlReadArchive(&met).Read(&c.metrics);
   RequirePositive(met, "final_window", c.metrics.final_window);

@@ -131,6 +131,26 @@ TEST(OdeIntegrator, ASolverFailureIsAMessageNotStderr) {
   }
 }
 
+// A fixed step far below the sample interval fails at the step budget instead of running for
+// hours (rk4 had no budget; 1e-12 s hung).
+TEST(OdeIntegrator, Rk4StopsAtMaxStepsPerInterval) {
+  IntegratorOptions o;
+  o.method = IntegratorMethod::kRk4;
+  o.fixed_step = 1e-9;
+  o.max_steps = 1000;
+  Oscillator rhs;
+  OdeIntegrator integrator(2, &rhs, o);
+  double y[2] = {0.2, -0.1};
+  ASSERT_TRUE(integrator.Reset(0.0, y));
+  EXPECT_FALSE(integrator.Advance(kSample, y));
+  EXPECT_NE(integrator.error().find("max_steps"), std::string::npos) << integrator.error();
+  EXPECT_EQ(y[0], 0.2);  // nothing integrated
+  o.fixed_step = kSample / 1000;  // exactly the budget
+  OdeIntegrator enough(2, &rhs, o);
+  ASSERT_TRUE(enough.Reset(0.0, y));
+  EXPECT_TRUE(enough.Advance(kSample, y)) << enough.error();
+}
+
 TEST(OdeIntegrator, RejectsAnUnknownRestartMode) {
   EXPECT_EQ(ParseRestartMode("cold", "plant.restart"), RestartMode::kCold);
   EXPECT_EQ(ParseRestartMode("continued", "plant.restart"), RestartMode::kContinued);
