@@ -120,9 +120,9 @@ SweepSpec LoadSweepFile(const std::string& path) {
   const YAML::Node root = LoadYamlFile(path);
   YamlMap m(root, "", &source);
   spec.name = m.RequireString("name");
-  for (char c : spec.name) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
-      m.Fail("name", "expected letters, digits, _ or - only, got '" + spec.name + "'");
+  if (!IsSafeName(spec.name)) {
+    m.Fail("name", std::string("expected a file name of ") + kSafeNameRule + ", got '" +
+                       spec.name.substr(0, 40) + (spec.name.size() > 40 ? "...'" : "'"));
   }
   const std::string base = m.RequireString("base");
   const fs::path base_path = fs::path(path).parent_path() / base;

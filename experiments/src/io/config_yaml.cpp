@@ -433,8 +433,9 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
   YamlMap m(root, "", &out.source);
   ExperimentConfig& c = out.config;
   c.name = m.RequireString("name");
-  if (c.name.empty() || c.name.find_first_of("/\\ ") != std::string::npos) {
-    m.Fail("name", "expected a file-name-safe name (no spaces or slashes), got '" + c.name + "'");
+  if (!IsSafeName(c.name)) {
+    m.Fail("name", std::string("expected a file name of ") + kSafeNameRule + ", got '" +
+                       c.name.substr(0, 40) + (c.name.size() > 40 ? "...'" : "'"));
   }
   c.description = m.GetString("description", c.description);
   c.robot = ReadRobot(m.GetMap("robot"), base_dir);

@@ -167,6 +167,20 @@ struct MetricsConfig {
   double settling_band = 1e-3;  // |y_d - y| band of the settling time (coordinate unit)
 };
 
+// Names that become file names (an experiment's, a sweep's): 1 to 100 letters, digits, '_',
+// '-' or '.', not starting with '.' (so no hidden file, no '..', no control or bidi characters).
+inline bool IsSafeName(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name[0] == '.') return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return true;
+}
+inline constexpr const char* kSafeNameRule =
+    "1 to 100 letters, digits, _, - or ., not starting with .";
+
 struct ExperimentConfig {
   std::string name;
   std::string description;

@@ -1,0 +1,7 @@
+# expect: expected a file name of
+name: aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa #<<
+reference:
+  - {type: step, final: 0.05}
+initial:
+  tip: [0.4, 0.0]
+duration: 0.1
