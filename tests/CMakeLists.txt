@@ -130,6 +130,11 @@ add_test(NAME data.real_arm_walkthrough COMMAND ${CMAKE_COMMAND} -DPA=${PA}
   -DDATA=${PROJECT_SOURCE_DIR}/data/double_pendulum_c0 -DWORK=${CLI_WORK}/real_arm
   -P ${CMAKE_CURRENT_SOURCE_DIR}/data_real_arm.cmake)
 file(WRITE ${CLI_WORK}/bad_import.csv "t_ms,shoulder_deg,shoulder_current_A,elbow_deg,elbow_brake\n0,0,0,0,1\n2,0,x,0,1\n")
+file(WRITE ${CLI_WORK}/half_brake.csv "t_ms,shoulder_deg,shoulder_current_A,elbow_deg,elbow_brake\n0,0,0,0,1\n2,0,0,0,0.5\n")
+add_test(NAME cli.import_half_brake_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DCMD=${PA}|import|${CLI_WORK}/half_brake.csv|--map|${PROJECT_SOURCE_DIR}/data/lab_arm/map.yaml|-o|${CLI_WORK}/half_brake.h5
+  -DEXPECT=2 -DNO_FILE=${CLI_WORK}/half_brake.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(cli.import_half_brake_exit_2 PROPERTIES PASS_REGULAR_EXPRESSION "half_brake.csv:3:5: .*got 0.5")
 add_test(NAME cli.import_bad_cell_exit_2 COMMAND ${CMAKE_COMMAND}
   -DCMD=${PA}|import|${CLI_WORK}/bad_import.csv|--map|${PROJECT_SOURCE_DIR}/data/lab_arm/map.yaml|-o|${CLI_WORK}/bad_import.h5
   -DEXPECT=2 -DNO_FILE=${CLI_WORK}/bad_import.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

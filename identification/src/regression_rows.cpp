@@ -15,8 +15,9 @@ const char* ToString(RowMethod method) {
 }
 
 void FilterOptions::Validate(double sample_time) const {
-  Require(std::isfinite(sample_time) && sample_time > 0.0, "sample interval",
-          "a median sample interval > 0 s", sample_time);
+  // Below 1 µs (a recording at over 1 MHz) the filters' lengths in samples no longer fit.
+  Require(std::isfinite(sample_time) && sample_time >= 1e-6, "sample interval",
+          "a median sample interval of at least 1e-6 s", sample_time);
   Require(std::isfinite(cutoff) && cutoff > 0.0 && cutoff < 0.5 / sample_time, "cutoff",
           "a frequency in (0, " + std::to_string(0.5 / sample_time) + ") Hz", cutoff);
   Require(position_cutoff == -1.0 || position_cutoff == 0.0 ||
@@ -55,8 +56,9 @@ Eigen::VectorXd Biquad(const Eigen::VectorXd& x, double cutoff, double T) {
 
 Eigen::VectorXd ZeroPhaseLowPass(const Eigen::VectorXd& x, double cutoff, double T) {
   const Eigen::Index N = x.size();
-  const Eigen::Index pad = std::min<Eigen::Index>(
-      N - 1, static_cast<Eigen::Index>(std::ceil(3.0 / (2 * M_PI * cutoff * T))) * 3);
+  // In double first: for a short interval the padding would overflow an index.
+  const Eigen::Index pad = static_cast<Eigen::Index>(
+      std::min(static_cast<double>(N - 1), std::ceil(3.0 / (2 * M_PI * cutoff * T)) * 3));
   Eigen::VectorXd ext(N + 2 * pad);
   for (Eigen::Index k = 0; k < pad; ++k) {
     ext[k] = 2 * x[0] - x[pad - k];  // odd reflection at the start
@@ -175,8 +177,10 @@ double InterpolateLinear(const Eigen::VectorXd& t, const Eigen::VectorXd& x, Eig
   return (1.0 - w) * x[hint] + w * x[hint + 1];
 }
 
+// factor / (2π f T) samples, rounded up; at most 1e8 (a piece that short is skipped anyway).
 int DefaultSamples(double factor, double cutoff, double T) {
-  return static_cast<int>(std::ceil(factor / (2 * M_PI * cutoff * T)));
+  const double samples = std::ceil(factor / (2 * M_PI * cutoff * T));
+  return samples < 1e8 ? static_cast<int>(samples) : 100000000;
 }
 
 }  // namespace

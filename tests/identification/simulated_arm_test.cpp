@@ -91,3 +91,30 @@ TEST(SimulatedArm, ALogWithTheBrakeAlwaysOnCannotSeparateM2FromJM) {
 
 }  // namespace
 }  // namespace passivearm::identification
+
+namespace passivearm::identification {
+namespace {
+
+// Timestamps 1e-11 s apart used to overflow the filters' lengths (a crash); now the log is
+// refused with the interval, and a piece much shorter than its filter is skipped, not indexed.
+TEST(SimulatedArm, AnImplausibleSampleIntervalIsRefusedNotACrash) {
+  const PaperSet s;
+  IdentificationLog log = ExcitationLog(kOnOff, 1.0);
+  log.time *= 5e-9;  // 2 ms -> 1e-11 s
+  EquationErrorOptions o;
+  o.free = {"m2", "D1", "JM1"};
+  try {
+    FitEquationError(s.model, s.set, s.values, {log}, o);
+    ADD_FAILURE() << "accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("at least 1e-6 s, got 1e-11"), std::string::npos)
+        << e.what();
+  }
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(50, 0.0, 1.0);
+  const Eigen::VectorXd y = ZeroPhaseLowPass(x, 1e-9, 0.002);  // a filter far longer than x
+  EXPECT_EQ(y.size(), x.size());
+  EXPECT_TRUE(y.allFinite());
+}
+
+}  // namespace
+}  // namespace passivearm::identification

@@ -283,8 +283,16 @@ class CsvFileReader {
       cols.tau[i].push_back(j.torque ? commanded : (j.measured_torque ? cols.mtau[i].back() : 0.0));
       std::uint8_t b = 0;
       if (brake_index_[i] >= 0) {
-        b = Number(fields, brake_index_[i], "joints[" + std::to_string(i) + "].brake") ==
-            j.brake_engaged_value;
+        const std::string role = "joints[" + std::to_string(i) + "].brake";
+        const double cell = Number(fields, brake_index_[i], role);
+        const double released = j.brake_engaged_value == 0 ? 1 : 0;  // as export writes it
+        if (cell != j.brake_engaged_value && cell != released) {
+          Fail(brake_index_[i] + 1, "column '" + header_[brake_index_[i]] + "' (" + role +
+                                        "): expected " + Format("%g", j.brake_engaged_value) +
+                                        " (engaged) or " + Format("%g", released) +
+                                        " (released), got " + Format("%g", cell));
+        }
+        b = cell == j.brake_engaged_value;
       }
       cols.brake[i].push_back(b);
     }
