@@ -148,6 +148,14 @@ add_test(NAME cli.fit_smoothing_with_output_error_exit_2 COMMAND ${CMAKE_COMMAND
   -DEXPECT=2 -DNO_FILE=${CLI_WORK}/fit/smoothing_oe.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(cli.fit_smoothing_with_output_error_exit_2 PROPERTIES DEPENDS cli.fit_log
                      PASS_REGULAR_EXPRESSION "estimate-coulomb-smoothing")
+add_test(NAME cli.fit_failed_run_log_log COMMAND ${PA} run
+  ${PROJECT_SOURCE_DIR}/experiments/configs/singular_crossing_stop.yaml -o ${CLI_WORK}/fit --overwrite)
+set_tests_properties(cli.fit_failed_run_log_log PROPERTIES WILL_FAIL TRUE)  # exit 1: the run stops
+add_test(NAME cli.fit_warns_on_a_failed_run_log COMMAND ${PA} fit
+  ${CLI_WORK}/fit/singular_crossing_stop.h5 --model ${PROJECT_SOURCE_DIR}/experiments/configs/singular_crossing_stop.yaml
+  --params m2 -o ${CLI_WORK}/fit/from_failed --overwrite)
+set_tests_properties(cli.fit_warns_on_a_failed_run_log PROPERTIES DEPENDS cli.fit_failed_run_log_log
+  PASS_REGULAR_EXPRESSION "warning: .*singular_crossing_stop.h5: the run that wrote it ended with status 'dynamic singularity'")
 passivearm_test(adaptive_tests
   SOURCES adaptive/estimator_test.cpp adaptive/adaptive_controller_test.cpp
   LIBS passivearm::adaptive)

@@ -293,12 +293,18 @@ TorqueSource CheckFitCommand(const FitCommand& cmd) {
 struct FitLogs {
   std::vector<identification::IdentificationLog> fit, held_back;
   std::vector<std::string> held_back_names;
+  std::vector<std::string> warnings;  // logs whose run did not end ok
 };
 
 FitLogs LoadFitLogs(const FitCommand& cmd, const Model& model, TorqueSource torque) {
   FitLogs out;
   auto to_log = [&](const std::string& path) {
-    return ToIdentificationLog(ReadLog(path, /*extras=*/false), path, torque);
+    const LogData data = ReadLog(path, /*extras=*/false);
+    if (!data.status.empty() && data.status != "ok") {
+      out.warnings.push_back(path + ": the run that wrote it ended with status '" + data.status +
+                             "'; its samples up to there are used");
+    }
+    return ToIdentificationLog(data, path, torque);
   };
   for (const auto& path : cmd.logs) {
     identification::IdentificationLog log = to_log(path);
@@ -464,6 +470,7 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
   const RobotConfig robot = LoadModel(cmd.model);
   const Model model = Model::FromDescription(robot.chain);
   const FitLogs logs = LoadFitLogs(cmd, model, torque);
+  for (const std::string& w : logs.warnings) problems << "passivearm: warning: " << w << "\n";
   if (!cmd.gear_ratio.empty() && static_cast<int>(cmd.gear_ratio.size()) != model.dof()) {
     ThrowExpected("--gear-ratio", "one ratio per joint (" + std::to_string(model.dof()) + ")",
                   std::to_string(cmd.gear_ratio.size()) + " values");

@@ -118,3 +118,20 @@ TEST(SimulatedArm, AnImplausibleSampleIntervalIsRefusedNotACrash) {
 
 }  // namespace
 }  // namespace passivearm::identification
+
+namespace passivearm::identification {
+namespace {
+
+TEST(SimulatedArm, ALogWithoutTorqueIsNotIdentifiable) {
+  const PaperSet s;
+  IdentificationLog log = ExcitationLog(kOnOff, 4.0);
+  log.tau.setZero();
+  EquationErrorOptions o;
+  o.free = {"m2", "D1", "JM1"};
+  const FitResult r = FitEquationError(s.model, s.set, s.Start(), {log}, o);
+  EXPECT_EQ(r.status, FitStatus::kNotIdentifiable);
+  EXPECT_NE(r.message.find("zero throughout"), std::string::npos) << r.message;
+}
+
+}  // namespace
+}  // namespace passivearm::identification
