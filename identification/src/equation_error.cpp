@@ -598,18 +598,12 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
                                   "edge)");
   }
   // A log whose driven joints' torque is zero throughout: the estimate would be whatever the
-  // bounds and fixed entries make of "no torque" (m2 = 0, J_M = 0): refuse it.
+  // bounds and fixed entries make of "no torque" (m2 = 0, J_M = 0); the fit runs for its
+  // diagnostics and is then refused.
   bool any_torque = false;
   for (const IdentificationLog& log : logs) {
     for (int i = 0; i < n; ++i)
       any_torque = any_torque || (model.is_active(i) && log.tau.col(i).cwiseAbs().maxCoeff() > 0.0);
-  }
-  if (!any_torque) {
-    res.status = FitStatus::kNotIdentifiable;
-    res.message =
-        "the logged torque of every driven joint is zero throughout: nothing in the logs sets the "
-        "parameters' scale (an arm at rest, or a log without its torque column)";
-    return res;
   }
   // Nonlinear corrections first (variable projection), then the linear fit with them.
   if (options.estimate_delay || !options.estimate_encoder_offset.empty() ||
@@ -682,6 +676,13 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   if (fit.termination() == ceres::NO_CONVERGENCE) {
     res.status = FitStatus::kNoConvergence;
     res.message = "the solver stopped before convergence: " + res.solver_message;
+  }
+  if (!any_torque) {
+    res.status = FitStatus::kNotIdentifiable;
+    res.message =
+        "the logged torque of every driven joint is zero throughout: nothing in the logs sets the "
+        "parameters' scale (an arm at rest, or a log without its torque column)";
+    return res;
   }
   if (unresolved) {
     res.status = FitStatus::kNotIdentifiable;
