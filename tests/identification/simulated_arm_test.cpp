@@ -89,12 +89,6 @@ TEST(SimulatedArm, ALogWithTheBrakeAlwaysOnCannotSeparateM2FromJM) {
   EXPECT_EQ(r.identifiability.rank, 2);
 }
 
-}  // namespace
-}  // namespace passivearm::identification
-
-namespace passivearm::identification {
-namespace {
-
 // Timestamps 1e-11 s apart used to overflow the filters' lengths (a crash); now the log is
 // refused with the interval, and a piece much shorter than its filter is skipped, not indexed.
 TEST(SimulatedArm, AnImplausibleSampleIntervalIsRefusedNotACrash) {
@@ -115,12 +109,6 @@ TEST(SimulatedArm, AnImplausibleSampleIntervalIsRefusedNotACrash) {
   EXPECT_EQ(y.size(), x.size());
   EXPECT_TRUE(y.allFinite());
 }
-
-}  // namespace
-}  // namespace passivearm::identification
-
-namespace passivearm::identification {
-namespace {
 
 TEST(SimulatedArm, ALogWithoutTorqueIsNotIdentifiable) {
   const PaperSet s;

@@ -10,6 +10,7 @@
 
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/model/error.hpp"
+#include "read_text.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -23,12 +24,7 @@ fs::path FreshDir(const std::string& name) {
   return dir;
 }
 
-std::string Text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using passivearm::testing::ReadText;
 
 // A killed run's temporary that someone replaced by a link to a file outside the folder: the
 // next write removes the link, leaves its target alone and writes the file.
@@ -41,8 +37,8 @@ TEST(AtomicWrite, AStaleTemporaryLinkIsRemovedNotFollowed) {
   const fs::path planted = dir / "out" / "r.txt.tmp.2147483647.0123456789abcdef";  // no such pid
   fs::create_symlink(outside, planted);
   WriteFileAtomically(target.string(), "new", false);
-  EXPECT_EQ(Text(target), "new");
-  EXPECT_EQ(Text(outside), "keep");
+  EXPECT_EQ(ReadText(target), "new");
+  EXPECT_EQ(ReadText(outside), "keep");
   EXPECT_FALSE(fs::exists(fs::symlink_status(planted)));
 }
 
@@ -66,9 +62,9 @@ TEST(AtomicWrite, AnExistingFileOrLinkNeedsOverwrite) {
       EXPECT_NE(std::string(e.what()).find("--overwrite"), std::string::npos) << e.what();
     }
   }
-  EXPECT_EQ(Text(dir / "a.txt"), "old");
+  EXPECT_EQ(ReadText(dir / "a.txt"), "old");
   WriteFileAtomically((dir / "a.txt").string(), "new", true);
-  EXPECT_EQ(Text(dir / "a.txt"), "new");
+  EXPECT_EQ(ReadText(dir / "a.txt"), "new");
   for (const auto& entry : fs::directory_iterator(dir))  // no temporary left behind
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos);
 }
@@ -91,7 +87,7 @@ TEST(AtomicWrite, AResultFileIsNotWrittenThroughAPlantedLink) {
   const RunReport r = RunExperimentFile(
       std::string(PASSIVEARM_SOURCE_DIR) + "/experiments/configs/fig5b_ideal.yaml", o);
   EXPECT_EQ(r.status, RunStatus::kOk);
-  EXPECT_EQ(Text(outside), "keep");
+  EXPECT_EQ(ReadText(outside), "keep");
   EXPECT_TRUE(fs::is_regular_file(dir / "out" / "fig5b_ideal.h5"));
   int entries = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir / "out")) ++entries;

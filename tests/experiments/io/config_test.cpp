@@ -11,18 +11,14 @@
 #include "passivearm/experiments/io/yaml_archive.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
+#include "read_text.hpp"
 
 namespace passivearm::experiments {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using passivearm::testing::ReadText;
 
 TEST(BadConfigs, EachIsRejectedWithKeyAndLineAndNoOutput) {
   const fs::path dir = fs::path(PASSIVEARM_TEST_DATA) / "bad_configs";
