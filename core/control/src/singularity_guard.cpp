@@ -25,6 +25,23 @@ OperationalController::Options Alternate(const Model& model, const OperationalCo
   return o;
 }
 
+// The law on the alternate coordinates; a bad choice is reported as `alternate` (given or by
+// default), not as the primary law's `controlled`.
+OperationalController AlternateLaw(const Model& model, const OperationalCoordinates& coords,
+                                   const OperationalController::Options& primary,
+                                   const std::vector<std::string>& alternate) {
+  const OperationalController::Options o = Alternate(model, coords, primary, alternate);
+  try {
+    return OperationalController(model, coords, o, nullptr);
+  } catch (const InvalidInput& e) {
+    std::string names;
+    for (const auto& c : o.controlled) names += (names.empty() ? "" : ", ") + c;
+    throw InvalidInput("alternate", std::string("the alternate coordinates [") + names + "] (" +
+                                        (alternate.empty() ? "by default" : "as given") +
+                                        "): " + e.message());
+  }
+}
+
 std::shared_ptr<const Reference> Hold(int r) {
   std::vector<std::shared_ptr<const ScalarProfile>> p;
   for (int k = 0; k < r; ++k) p.push_back(std::make_shared<StepProfile>(0.0, 0.0, 0.0));
@@ -56,8 +73,7 @@ SingularityGuard::SingularityGuard(const Model& model, const OperationalCoordina
       coords_(coordinates),
       reference_(std::move(reference)),
       primary_(model, coordinates, law, reference_),
-      alternate_(model, coordinates, Alternate(model, coordinates, law, options.alternate),
-                 nullptr),
+      alternate_(AlternateLaw(model, coordinates, law, options.alternate)),
       primary_coupling_(model, primary_.controlled()),
       alternate_coupling_(model, alternate_.controlled()) {
   Require(

@@ -56,8 +56,19 @@ std::string SourceMap::Where(const std::string& path) const {
 }
 
 void SourceMap::Fail(const std::string& path, const std::string& message) const {
-  throw ConfigError(path,
-                    Where(path).substr(0, Where(path).size() - 2) + ": " + path + ": " + message);
+  // A key the file does not write holds its default: say so, rather than blame the file.
+  // An entry of a list the file writes (path[k]) counts as written.
+  std::string written = path;
+  while (!Knows(written) && !written.empty() && written.back() == ']')
+    written = written.substr(0, written.rfind('['));
+  const std::string note =
+      Knows(written) || path.empty() || path == "config"
+          ? ""
+          : " (" + path +
+                " is not in the file: that is its default; set it, or change what it "
+                "is checked against)";
+  throw ConfigError(
+      path, Where(path).substr(0, Where(path).size() - 2) + ": " + path + ": " + message + note);
 }
 
 YamlMap::YamlMap(const YAML::Node& node, std::string path, SourceMap* source)
