@@ -76,6 +76,12 @@ add_test(NAME experiments.result_digests
           ${CMAKE_CURRENT_BINARY_DIR}/result_digests_work
           ${CMAKE_CURRENT_SOURCE_DIR}/experiments/fixtures/result_digests.json)
 
+# Issue 18: the same sweep at -j 1, -j 2 and resumed gives the same run files.
+add_test(NAME experiments.sweep_determinism
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweep_determinism.py
+          $<TARGET_FILE:passivearm> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_determinism_work)
+
 # No option default written twice: config.hpp takes the library's defaults by reference.
 add_test(NAME experiments.defaults_written_once
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/defaults_once.py
