@@ -82,6 +82,12 @@ add_test(NAME experiments.sweep_determinism
           $<TARGET_FILE:passivearm> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/sweep_determinism_work)
 
+# Issue 18: kill -9 at random moments never leaves a half-written result or a stale temporary.
+add_test(NAME experiments.kill_run
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/kill_run.py
+          $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR}/experiments/configs/excite_realistic.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/kill_run_work 30)
+
 # No option default written twice: config.hpp takes the library's defaults by reference.
 add_test(NAME experiments.defaults_written_once
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/defaults_once.py

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/atomic_write.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/prediction.hpp"
@@ -32,6 +33,7 @@ RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
   RunReport report;
   report.config_path = source.file();
   report.output_path = (std::filesystem::path(options.output_dir) / (config.name + ".h5")).string();
+  RemoveStaleTemporaries(report.output_path);  // a killed run's leftovers, even when refusing
   if (std::filesystem::exists(report.output_path) && !options.overwrite) {
     throw InvalidInput(
         "output",
