@@ -235,6 +235,10 @@ std::vector<YamlMap> YamlMap::GetMapList(const std::string& key) {
   std::vector<YamlMap> out;
   if (!n.IsDefined() || n.IsNull()) return out;
   if (!n.IsSequence()) Fail(key, "expected a list, got " + Describe(n));
+  if (n.size() > kMaxListEntries) {
+    Fail(key, "expected at most " + std::to_string(kMaxListEntries) + " entries, got " +
+                  std::to_string(n.size()));
+  }
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string p = PathOf(key) + "[" + std::to_string(i) + "]";
     if (!n[i].IsMap()) source_->Fail(p, "expected a map, got " + Describe(n[i]));
@@ -257,10 +261,21 @@ void YamlMap::Finish() const {
 
 namespace {
 
-// yaml-cpp keeps both entries of a repeated key and finds the first: refuse it instead.
-void RejectDuplicateKeys(const YAML::Node& node, const std::string& file) {
+// A document's shape: no repeated key (yaml-cpp keeps both entries and finds the first), no
+// nesting deeper than kMaxDepth, at most kMaxNodes nodes with aliases counted where they are
+// used (so an alias bomb is refused instead of walked).
+constexpr int kMaxDepth = 64;
+constexpr long kMaxNodes = 1000000;
+
+void CheckShape(const YAML::Node& node, const std::string& file, int depth, long& nodes) {
+  if (++nodes > kMaxNodes || depth > kMaxDepth) {
+    throw ConfigError("yaml", file + ":" + std::to_string(node.Mark().line + 1) +
+                                  ": expected at most " + std::to_string(kMaxNodes) +
+                                  " values nested at most " + std::to_string(kMaxDepth) +
+                                  " deep (aliases expanded), got more");
+  }
   if (node.IsSequence()) {
-    for (const YAML::Node& item : node) RejectDuplicateKeys(item, file);
+    for (const YAML::Node& item : node) CheckShape(item, file, depth + 1, nodes);
   } else if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& kv : node) {
@@ -269,7 +284,7 @@ void RejectDuplicateKeys(const YAML::Node& node, const std::string& file) {
         throw ConfigError("yaml", file + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
                                       key + ": expected each key once, got it again");
       }
-      RejectDuplicateKeys(kv.second, file);
+      CheckShape(kv.second, file, depth + 1, nodes);
     }
   }
 }
@@ -289,7 +304,8 @@ YAML::Node ParseYaml(const std::string& text, const std::string& file) {
                                   ": expected one YAML document, got a second one");
   }
   const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
-  RejectDuplicateKeys(root, file);
+  long nodes = 0;
+  CheckShape(root, file, 0, nodes);
   return root;
 }
 

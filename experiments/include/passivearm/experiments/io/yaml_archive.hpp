@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <cstddef>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -134,7 +135,12 @@ class YamlWriteArchive {
 // Converts a scalar node to a double, naming `path` in the error.
 double ScalarToDouble(const YAML::Node& node, const std::string& path, const SourceMap& source);
 
-// Parses YAML text; syntax errors become ConfigError with the line.
+// Lists of sections (reference profiles, brake phases, events, links) longer than this are
+// refused before they are read.
+inline constexpr std::size_t kMaxListEntries = 1000;
+
+// Parses YAML text; syntax errors become ConfigError with the line. Refused too: a repeated key,
+// a second document, nesting deeper than 64, more than 10^6 values (aliases expanded).
 YAML::Node ParseYaml(const std::string& text, const std::string& file);
 YAML::Node LoadYamlFile(const std::string& file);
 
