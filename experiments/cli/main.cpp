@@ -51,7 +51,8 @@ std::function<void(size_t, size_t, int)> SweepProgressBar(const std::string& nam
   };
 }
 
-int Run(const std::vector<std::string>& configs, const std::string& out, bool overwrite) {
+int Run(const std::vector<std::string>& configs, const std::string& out, bool overwrite,
+        bool allow_large) {
   // Load every config first: a bad one stops everything before anything runs.
   std::vector<LoadedConfig> loaded;
   for (const auto& path : configs) loaded.push_back(LoadExperimentFile(path));
@@ -60,6 +61,7 @@ int Run(const std::vector<std::string>& configs, const std::string& out, bool ov
     RunOptions o;
     o.output_dir = out;
     o.overwrite = overwrite;
+    o.allow_large = allow_large;
     o.progress = [&](double f) { ProgressBar(lc.config.name, f); };
     const RunReport r = RunExperiment(lc.config, lc.source, o);
     std::printf("%s: %s (%d samples, %.3f s) -> %s\n", lc.config.name.c_str(), ToString(r.status),
@@ -77,7 +79,7 @@ struct Commands {
   CLI::App *run, *reproduce, *singularity, *fit, *import, *export_, *sweep, *table;
   std::vector<std::string> configs;
   std::string out = "out", reproduce_out = "out/reproduce", configs_dir;
-  bool overwrite = false, skip_plots = false, no_plot = false;
+  bool overwrite = false, skip_plots = false, no_plot = false, allow_large = false;
   SingularityCommand sing;
   FitCommand fit_command;
   ImportCommand import_command;
@@ -93,6 +95,8 @@ void AddRunAndReproduce(CLI::App& app, Commands& c) {
       ->check(CLI::ExistingFile);
   c.run->add_option("-o,--output", c.out, "Output folder")->capture_default_str();
   c.run->add_flag("--overwrite", c.overwrite, "Replace existing result files");
+  c.run->add_flag("--allow-large", c.allow_large,
+                  "Allow a recording over 2 GiB (refused by default, before the run)");
   c.reproduce = app.add_subcommand("reproduce", "Run the paper's experiments and write report.md");
   c.reproduce->add_option("-o,--output", c.reproduce_out, "Output folder")->capture_default_str();
   c.reproduce->add_option("--configs", c.configs_dir,
@@ -227,6 +231,8 @@ void AddSweepAndTable(CLI::App& app, Commands& c) {
   sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Worker threads (0: all cores)")
       ->capture_default_str();
   sweep_cmd->add_option("-o,--output", sweep.output, "Output folder (default: out/<sweep name>)");
+  sweep_cmd->add_flag("--allow-large", sweep.allow_large,
+                      "Allow runs whose recording is over 2 GiB (refused by default)");
 
   TableCommand& table = c.table_command;
   CLI::App* table_cmd =
@@ -244,7 +250,7 @@ void AddSweepAndTable(CLI::App& app, Commands& c) {
 
 // The parsed subcommand, run; its exit status.
 int Dispatch(Commands& c, bool mpi) {
-  if (*c.run) return Run(c.configs, c.out, c.overwrite);
+  if (*c.run) return Run(c.configs, c.out, c.overwrite, c.allow_large);
   if (*c.fit) return RunFitCommand(c.fit_command, std::cout, std::cerr);
   if (*c.import) return RunImportCommand(c.import_command, std::cout);
   if (*c.table) return RunTableCommand(c.table_command, std::cout);

@@ -1,6 +1,8 @@
 #include "passivearm/experiments/runner.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "passivearm/experiments/experiment.hpp"
@@ -28,6 +30,20 @@ ResultAttributes ResultAttributesOf(const ExperimentConfig& config, const LoopRe
   return attr;
 }
 
+void CheckRecordingSize(const ExperimentConfig& config, const Experiment& experiment,
+                        const SourceMap& source, bool allow_large) {
+  const double samples = std::floor(config.duration / config.sample_time + 0.5) + 1;
+  const double bytes = Recording::BytesFor(samples, experiment.plant_model().dof(),
+                                           experiment.controller_model().num_active());
+  if (allow_large || bytes <= kMaxRecordingMemory) return;
+  char what[200];
+  std::snprintf(what, sizeof(what),
+                "expected a recording of at most %.0f MiB (--allow-large lifts it), got %.0f "
+                "samples taking %.0f MiB: shorten duration or lengthen sample_time",
+                kMaxRecordingMemory / 1048576, samples, bytes / 1048576);
+  source.Fail("duration", what);
+}
+
 RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
                         const RunOptions& options) {
   RunReport report;
@@ -40,6 +56,7 @@ RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
         report.output_path + ": expected a new file (or --overwrite), got an existing result");
   }
   Experiment experiment(config, source);
+  CheckRecordingSize(config, experiment, source, options.allow_large);
   if (config.controller.predict) report.warnings = PredictRun(config).warnings;
   Recording rec;
   const auto start = std::chrono::steady_clock::now();

@@ -35,6 +35,7 @@ int RunSweepCommand(const SweepCommand& cmd, std::ostream& report) {
   o.jobs = cmd.jobs;
   o.output_dir = cmd.output.empty() ? "out/" + spec.name : cmd.output;
   o.progress = cmd.progress;
+  o.allow_large = cmd.allow_large;
   o.Validate();
   const SweepSummary s = cmd.mpi ? RunSweepMpi(spec, runs, o) : RunSweep(spec, runs, o);
   if (s.rows.empty() && cmd.mpi) return 0;  // a worker rank

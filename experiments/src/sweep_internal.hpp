@@ -52,7 +52,8 @@ struct Finished {
   bool write = false;
 };
 // Builds and runs one run; never throws (a failure is the row's status).
-Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const std::string& dir);
+Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const std::string& dir,
+                  bool allow_large);
 // Writes a finished run's file (the one thread that calls HDF5); errors become the row's.
 void WriteFinished(Finished& f);
 SweepSummary EmptySummary(const SweepSpec& spec, size_t runs);

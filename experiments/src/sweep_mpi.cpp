@@ -133,7 +133,8 @@ SweepSummary RunSweepMpi(const SweepSpec& spec, const std::vector<SweepRun>& run
       MPI_Status st;
       MPI_Recv(&index, 1, MPI_LONG, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
       if (st.MPI_TAG == kTagStop) break;
-      Finished f = Simulate(spec, runs[index], static_cast<size_t>(index), options.output_dir);
+      Finished f = Simulate(spec, runs[index], static_cast<size_t>(index), options.output_dir,
+                            options.allow_large);
       WriteFinished(f);
       message = EncodeRow(index, f.row);
     }

@@ -50,7 +50,8 @@ std::map<std::string, double> DecodeMetrics(const std::string& text) {
 }
 
 // Builds and runs one run; never throws (a failure is the row's status).
-Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const std::string& dir) {
+Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const std::string& dir,
+                  bool allow_large) {
   Finished f;
   f.slot = slot;
   f.row.run = run;
@@ -69,6 +70,7 @@ Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const
       return f;
     }
     Experiment e(lc.config, lc.source);
+    CheckRecordingSize(lc.config, e, lc.source, allow_large);
     f.loop = e.Run(f.rec);
     const LoopResult& lr = f.loop;
     f.metrics = MetricsOf(e, f.rec);
@@ -159,7 +161,7 @@ SweepSummary RunSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
   for (int w = 0; w < jobs; ++w) {
     workers.emplace_back([&] {
       for (size_t i = next++; i < runs.size(); i = next++) {
-        Finished f = Simulate(spec, runs[i], i, options.output_dir);
+        Finished f = Simulate(spec, runs[i], i, options.output_dir, options.allow_large);
         std::unique_lock<std::mutex> lock(mutex);
         space.wait(lock, [&] { return queue.size() < max_pending; });
         queue.push_back(std::move(f));

@@ -36,6 +36,31 @@ fs::path TempDir(const std::string& name) {
   return d;
 }
 
+// The recording's size is estimated before anything is allocated: 2e7 samples of the paper's
+// arm (about 4.3 GiB) are refused, unless allowed; the estimate counts what Allocate takes.
+TEST(RecordingSize, ALargeRunIsRefusedUnlessAllowed) {
+  LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/fig5a_ideal.yaml");
+  lc.config.sample_time = 1e-4;
+  lc.config.duration = 2000.0;
+  const Experiment e(lc.config, lc.source);
+  EXPECT_THROW(CheckRecordingSize(lc.config, e, lc.source, false), InvalidInput);
+  EXPECT_NO_THROW(CheckRecordingSize(lc.config, e, lc.source, true));
+  lc.config.duration = 3.0;
+  EXPECT_NO_THROW(CheckRecordingSize(lc.config, e, lc.source, false));
+  Recording rec;
+  rec.Allocate(1000, 2, 1);
+  const double bytes = 8.0 * (rec.time.size() + rec.state_q.size() + rec.state_qd.size() +
+                              rec.measured_q.size() + rec.measured_qd.size() + rec.tau.size() +
+                              rec.tau_applied.size() + rec.p.size() + rec.measured_p.size() +
+                              rec.ref_p.size() + rec.ref_pd.size() + rec.ref_pdd.size() +
+                              rec.singularity.size() + rec.det_m2h1.size() + rec.det_j.size() +
+                              rec.kinetic_energy.size() + rec.work_in.size() +
+                              rec.work_loss.size() + rec.lock_loss.size()) +
+                       rec.brake.size() + 4.0 * rec.ref_coordinate.size() +
+                       4.0 * rec.control_status.size();
+  EXPECT_DOUBLE_EQ(Recording::BytesFor(1000, 2, 1), bytes);
+}
+
 TEST(EndToEnd, Fig5aIdealConverges) {
   LoopResult r;
   const Recording rec = Simulate(Shipped("fig5a_ideal"), &r);

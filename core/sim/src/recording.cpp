@@ -23,6 +23,13 @@ void Recording::Allocate(int samples, int n, int r) {
   for (RecordedSeries& s : series) s.values.setConstant(samples, s.values.cols(), nan);
 }
 
+double Recording::BytesFor(double samples, int n, int r) {
+  // time, 8 n-wide double fields, 3 r-wide, 7 scalars; brake (u8) n, ref_coordinate (i32) r,
+  // control_status (int).
+  const double per_sample = 8.0 * (1 + 8 * n + 3 * r + 7) + n + 4.0 * r + 4.0;
+  return samples * per_sample;
+}
+
 int Recording::AddSeries(const std::string& path, const std::string& unit,
                          std::vector<std::string> columns) {
   int index = 0;

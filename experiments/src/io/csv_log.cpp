@@ -64,7 +64,7 @@ CsvColumn ReadColumn(YamlMap m, const std::string& kind, const std::string& defa
 }
 
 std::string ReadFile(const std::string& path) {
-  return ReadTextFile(path, "csv", kMaxRecordingBytes);
+  return ReadTextFile(path, "csv", kMaxCsvBytes);
 }
 
 std::string Trim(const std::string& s) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "passivearm/experiments/config.hpp"
+#include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/metrics.hpp"
 #include "passivearm/experiments/source_map.hpp"
@@ -13,9 +14,13 @@
 
 namespace passivearm::experiments {
 
+// Runs whose recording would take more than this are refused unless allowed (--allow-large).
+inline constexpr double kMaxRecordingMemory = 2.0 * 1024 * 1024 * 1024;  // 2 GiB
+
 struct RunOptions {
   std::string output_dir = "out";
   bool overwrite = false;
+  bool allow_large = false;              // no limit on the recording's size
   std::function<void(double)> progress;  // fraction done, may be empty
 };
 
@@ -39,6 +44,11 @@ RunReport RunExperimentFile(const std::string& config_path, const RunOptions& op
 // The root attributes of a run's result file: its resolved config, version, seed, integrator
 // and the loop's status and message.
 ResultAttributes ResultAttributesOf(const ExperimentConfig& config, const LoopResult& result);
+
+// Throws ConfigError at `duration` if the run's recording would exceed kMaxRecordingMemory and
+// !allow_large (before anything is allocated).
+void CheckRecordingSize(const ExperimentConfig& config, const Experiment& experiment,
+                        const SourceMap& source, bool allow_large);
 
 RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
                         const RunOptions& options);

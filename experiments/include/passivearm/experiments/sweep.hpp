@@ -90,7 +90,8 @@ struct SweepRowResult {
 };
 
 struct SweepOptions {
-  int jobs = 0;  // worker threads (0: all cores)
+  int jobs = 0;              // worker threads (0: all cores)
+  bool allow_large = false;  // no limit on a run's recording (RunOptions::allow_large)
   std::string output_dir = "out/sweep";
   // Called after each finished run with (done, total, failures) on the writing thread (rank 0
   // under MPI); empty: nothing.
@@ -130,6 +131,7 @@ struct SweepCommand {
   int jobs = 0;
   std::string output;  // default out/<sweep name>
   bool mpi = false;    // set by main when started under mpirun with more than one rank
+  bool allow_large = false;
   std::function<void(size_t, size_t, int)> progress;  // SweepOptions::progress
 };
 int RunSweepCommand(const SweepCommand& command, std::ostream& out);

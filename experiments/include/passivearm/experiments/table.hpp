@@ -40,7 +40,7 @@ struct TableCommand {
   std::vector<std::string> inputs;
   std::string by, metrics;  // comma-separated
   std::string format = "md";
-  std::string output;  // file (default: standard output)
+  std::string output;      // file (default: standard output)
   bool overwrite = false;  // replace an existing output file
 };
 int RunTableCommand(const TableCommand& command, std::ostream& out);

@@ -45,6 +45,8 @@ struct Recording {
 
   // Sizes every field, the series' included, for `samples`, all NaN (brake 0, status 0).
   void Allocate(int samples, int n, int r);
+  // The bytes Allocate takes for the core fields (extensions not counted).
+  static double BytesFor(double samples, int n, int r);
   void Truncate(int samples);  // keeps the first `samples`
   // Adds a series (or starts afresh the one at the same path), sized like `time`; returns its
   // index in `series`.
