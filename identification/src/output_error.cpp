@@ -196,6 +196,14 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
   for (size_t k = 0; k < windows.size(); ++k) {
     problem.AddResidualBlock(new WindowResiduals(model, set, windows[k], options.substep), nullptr,
                              pi.data(), states[k].data());
+    // A braked joint's velocity is zero, not a parameter: held constant, it leaves no empty
+    // column in the Jacobian (which would make the covariance's sparse QR fail).
+    std::vector<int> locked;
+    for (int i = 0; i < n; ++i) {
+      if ((windows[k].locked >> i) & 1u) locked.push_back(n + i);
+    }
+    if (!locked.empty())
+      problem.SetManifold(states[k].data(), new ceres::SubsetManifold(2 * n, locked));
   }
   for (int k = 0; k < p; ++k) {
     if (!SignFreeParameter(set.names[k])) problem.SetParameterLowerBound(pi.data(), k, 0.0);
@@ -236,14 +244,20 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
     return res;
   }
   // Covariance of π (states marginalised), scaled by the residual variance.
-  ceres::Covariance::Options co;
-  co.algorithm_type = ceres::DENSE_SVD;
-  co.null_space_rank = -1;
-  ceres::Covariance covariance(co);
-  res.covariance.setConstant(p, p, NAN);
+  // A sparse QR of the whole Jacobian keeps the covariance near linear in the log (its block
+  // structure: each window's states touch only that window); a rank-deficient Jacobian, which
+  // sparse QR refuses, falls back to the dense SVD's pseudo-inverse.
   std::vector<std::pair<const double*, const double*>> blocks = {{pi.data(), pi.data()}};
-  if (covariance.Compute(blocks, &problem))
-    covariance.GetCovarianceBlock(pi.data(), pi.data(), res.covariance.data());
+  for (const ceres::CovarianceAlgorithmType algorithm : {ceres::SPARSE_QR, ceres::DENSE_SVD}) {
+    ceres::Covariance::Options co;
+    co.algorithm_type = algorithm;
+    if (algorithm == ceres::DENSE_SVD) co.null_space_rank = -1;
+    ceres::Covariance covariance(co);
+    res.covariance.setConstant(p, p, NAN);
+    if (covariance.Compute(blocks, &problem) &&
+        covariance.GetCovarianceBlock(pi.data(), pi.data(), res.covariance.data()))
+      break;
+  }
   const double sigma2 = 2.0 * summary.final_cost /
                         std::max(1, summary.num_residuals - summary.num_effective_parameters);
   res.covariance *= sigma2;
