@@ -18,9 +18,11 @@
 namespace passivearm::identification {
 namespace {
 
-std::vector<IdentificationLog> Log() {
-  const experiments::LoadedConfig lc =
+// The excite_ideal log, `duration` seconds long (0: as shipped, 10 s).
+std::vector<IdentificationLog> Log(double duration = 0.0) {
+  experiments::LoadedConfig lc =
       experiments::LoadExperimentFile(experiments::DefaultConfigsDir() + "/excite_ideal.yaml");
+  if (duration > 0.0) lc.config.duration = duration;
   experiments::Experiment e(lc.config, lc.source);
   Recording rec;
   e.Run(rec);
@@ -41,8 +43,9 @@ void BM_EquationError10s(benchmark::State& state) {
   }
 }
 
-void BM_OutputError10s(benchmark::State& state) {
-  const auto logs = Log();
+// Output error against the log's length: state.range(0) seconds (issue 17: growth <= L^1.2).
+void BM_OutputError(benchmark::State& state) {
+  const auto logs = Log(static_cast<double>(state.range(0)));
   const Model model = Model::FromDescription(PaperArm());
   const Parametrization set = RodStructuredSet(model);
   EquationErrorOptions o;
@@ -109,7 +112,8 @@ void BM_OutputErrorFiveRealRecordings(benchmark::State& state) {
 }
 
 BENCHMARK(BM_EquationError10s)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_OutputError10s)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_OutputError)->Unit(benchmark::kMillisecond)->Arg(10)->Iterations(3);
+BENCHMARK(BM_OutputError)->Unit(benchmark::kMillisecond)->Arg(5)->Arg(25)->Arg(125)->Iterations(1);
 BENCHMARK(BM_EquationErrorFiveRealRecordings)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OutputErrorFiveRealRecordings)->Unit(benchmark::kMillisecond)->Iterations(1);
 
