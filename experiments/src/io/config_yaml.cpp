@@ -294,18 +294,25 @@ void ReadAdaptation(YamlMap& a, AdaptationConfig& ad) {
   a.Finish();
 }
 
+// A pose given either as joint angles (`angles_key`) or as a 2-link arm's tip [x, y]
+// (`tip_key`) with the side of its elbow (`elbow_key`): exactly one of the two.
+void ReadPose(YamlMap& m, const std::string& angles_key, const std::string& tip_key,
+              const std::string& elbow_key, std::vector<double>& angles, std::vector<double>& tip,
+              std::string& elbow) {
+  angles = m.GetDoubles(angles_key, angles);
+  tip = m.GetDoubles(tip_key, tip);
+  elbow = m.GetChoice(elbow_key, elbow, {"positive", "negative"});
+  if (angles.empty() == tip.empty()) {
+    m.Fail(angles_key, "expected either " + angles_key + " (joint angles) or " + tip_key +
+                           " ([x, y]), got " + std::string(angles.empty() ? "neither" : "both"));
+  }
+  if (!tip.empty() && tip.size() != 2)
+    m.Fail(tip_key, "expected [x, y], got " + std::to_string(tip.size()) + " numbers");
+}
+
 // The point_to_point keys of the controller section.
 void ReadPointToPoint(YamlMap& ctrl, PointToPointConfig& p) {
-  p.goal = ctrl.GetDoubles("goal", p.goal);
-  p.goal_tip = ctrl.GetDoubles("goal_tip", p.goal_tip);
-  p.goal_elbow = ctrl.GetChoice("goal_elbow", p.goal_elbow, {"positive", "negative"});
-  if (p.goal.empty() == p.goal_tip.empty()) {
-    ctrl.Fail("goal", "expected either goal (joint angles) or goal_tip ([x, y]), got " +
-                          std::string(p.goal.empty() ? "neither" : "both"));
-  }
-  if (!p.goal_tip.empty() && p.goal_tip.size() != 2) {
-    ctrl.Fail("goal_tip", "expected [x, y], got " + std::to_string(p.goal_tip.size()) + " numbers");
-  }
+  ReadPose(ctrl, "goal", "goal_tip", "goal_elbow", p.goal, p.goal_tip, p.goal_elbow);
   ReadPositive(ctrl, "accelerate_time", p.accelerate_time);
   ReadNonNegative(ctrl, "start_velocity", p.start_velocity);
   ReadPositive(ctrl, "passive_time", p.passive_time);
@@ -357,17 +364,8 @@ void ReadController(YamlMap& ctrl, const std::string& base_dir, ControllerConfig
 }
 
 void ReadInitial(YamlMap& init, InitialConfig& ic) {
-  ic.q = init.GetDoubles("q", ic.q);
   ic.qd = init.GetDoubles("qd", ic.qd);
-  ic.tip = init.GetDoubles("tip", ic.tip);
-  ic.elbow = init.GetChoice("elbow", ic.elbow, {"positive", "negative"});
-  if (ic.q.empty() == ic.tip.empty()) {
-    init.Fail("q", "expected either q (joint angles) or tip ([x, y]), got " +
-                       std::string(ic.q.empty() ? "neither" : "both"));
-  }
-  if (!ic.tip.empty() && ic.tip.size() != 2) {
-    init.Fail("tip", "expected [x, y], got " + std::to_string(ic.tip.size()) + " numbers");
-  }
+  ReadPose(init, "q", "tip", "elbow", ic.q, ic.tip, ic.elbow);
   init.Finish();
 }
 
