@@ -620,15 +620,22 @@ void EmitAdaptation(YAML::Emitter& e, const AdaptationConfig& a) {
   e << YAML::EndMap;
 }
 
-void EmitPointToPoint(YAML::Emitter& e, const PointToPointConfig& p) {
-  if (!p.goal.empty()) {
-    e << YAML::Key << "goal" << YAML::Value;
-    EmitDoubles(e, p.goal);
+// ReadPose's inverse: the joint angles if given, else the tip and the elbow's side.
+void EmitPose(YAML::Emitter& e, const char* angles_key, const char* tip_key, const char* elbow_key,
+              const std::vector<double>& angles, const std::vector<double>& tip,
+              const std::string& elbow) {
+  if (!angles.empty()) {
+    e << YAML::Key << angles_key << YAML::Value;
+    EmitDoubles(e, angles);
   } else {
-    e << YAML::Key << "goal_tip" << YAML::Value;
-    EmitDoubles(e, p.goal_tip);
-    e << YAML::Key << "goal_elbow" << YAML::Value << p.goal_elbow;
+    e << YAML::Key << tip_key << YAML::Value;
+    EmitDoubles(e, tip);
+    e << YAML::Key << elbow_key << YAML::Value << elbow;
   }
+}
+
+void EmitPointToPoint(YAML::Emitter& e, const PointToPointConfig& p) {
+  EmitPose(e, "goal", "goal_tip", "goal_elbow", p.goal, p.goal_tip, p.goal_elbow);
   e << YAML::Key << "accelerate_time" << YAML::Value << p.accelerate_time;
   e << YAML::Key << "start_velocity" << YAML::Value << p.start_velocity;
   e << YAML::Key << "passive_time" << YAML::Value << p.passive_time;
@@ -657,14 +664,7 @@ void EmitController(YAML::Emitter& e, const ControllerConfig& cc) {
 }
 
 void EmitInitial(YAML::Emitter& e, const InitialConfig& ic) {
-  if (!ic.q.empty()) {
-    e << YAML::Key << "q" << YAML::Value;
-    EmitDoubles(e, ic.q);
-  } else {
-    e << YAML::Key << "tip" << YAML::Value;
-    EmitDoubles(e, ic.tip);
-    e << YAML::Key << "elbow" << YAML::Value << ic.elbow;
-  }
+  EmitPose(e, "q", "tip", "elbow", ic.q, ic.tip, ic.elbow);
   e << YAML::Key << "qd" << YAML::Value;
   EmitDoubles(e, ic.qd);
 }
