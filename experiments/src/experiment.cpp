@@ -24,7 +24,13 @@ auto InSection(const SourceMap& source, const std::string& section, F&& build)
   } catch (const ConfigError&) {
     throw;
   } catch (const InvalidInput& e) {
-    source.Fail(section.empty() ? e.field() : section + "." + e.field(), e.message());
+    // Building checks values the file may not write: then the value is a default, and the
+    // message says so rather than blame the file.
+    const std::string path = section.empty() ? e.field() : section + "." + e.field();
+    source.Fail(path, source.Written(path) ? e.message()
+                                           : e.message() + " (" + path +
+                                                 " is not in the file: that is its default; set "
+                                                 "it, or change what it is checked against)");
   }
 }
 

@@ -56,19 +56,15 @@ std::string SourceMap::Where(const std::string& path) const {
 }
 
 void SourceMap::Fail(const std::string& path, const std::string& message) const {
-  // A key the file does not write holds its default: say so, rather than blame the file.
+  throw ConfigError(path,
+                    Where(path).substr(0, Where(path).size() - 2) + ": " + path + ": " + message);
+}
+
+bool SourceMap::Written(const std::string& path) const {
   // An entry of a list the file writes (path[k]) counts as written.
-  std::string written = path;
-  while (!Knows(written) && !written.empty() && written.back() == ']')
-    written = written.substr(0, written.rfind('['));
-  const std::string note =
-      Knows(written) || path.empty() || path == "config"
-          ? ""
-          : " (" + path +
-                " is not in the file: that is its default; set it, or change what it "
-                "is checked against)";
-  throw ConfigError(
-      path, Where(path).substr(0, Where(path).size() - 2) + ": " + path + ": " + message + note);
+  std::string p = path;
+  while (!Knows(p) && !p.empty() && p.back() == ']') p = p.substr(0, p.rfind('['));
+  return Knows(p);
 }
 
 YamlMap::YamlMap(const YAML::Node& node, std::string path, SourceMap* source)

@@ -22,6 +22,8 @@ class SourceMap {
   explicit SourceMap(std::string file = "") : file_(std::move(file)) {}
   void Note(const std::string& path, int line) { lines_[path] = line; }
   bool Knows(const std::string& path) const { return lines_.count(path) > 0; }
+  // The file writes this key (or the list it is an entry of).
+  bool Written(const std::string& path) const;
   // The line of `path` or of its closest recorded ancestor; 0 if none.
   int LineOf(const std::string& path) const;
   const std::string& file() const { return file_; }
