@@ -49,15 +49,14 @@ TEST(RecordingSize, ALargeRunIsRefusedUnlessAllowed) {
   EXPECT_NO_THROW(CheckRecordingSize(lc.config, e, lc.source, false));
   Recording rec;
   rec.Allocate(1000, 2, 1);
-  const double bytes = 8.0 * (rec.time.size() + rec.state_q.size() + rec.state_qd.size() +
-                              rec.measured_q.size() + rec.measured_qd.size() + rec.tau.size() +
-                              rec.tau_applied.size() + rec.p.size() + rec.measured_p.size() +
-                              rec.ref_p.size() + rec.ref_pd.size() + rec.ref_pdd.size() +
-                              rec.singularity.size() + rec.det_m2h1.size() + rec.det_j.size() +
-                              rec.kinetic_energy.size() + rec.work_in.size() +
-                              rec.work_loss.size() + rec.lock_loss.size()) +
-                       rec.brake.size() + 4.0 * rec.ref_coordinate.size() +
-                       4.0 * rec.control_status.size();
+  const double bytes =
+      8.0 * (rec.time.size() + rec.state_q.size() + rec.state_qd.size() + rec.measured_q.size() +
+             rec.measured_qd.size() + rec.tau.size() + rec.tau_applied.size() + rec.p.size() +
+             rec.measured_p.size() + rec.ref_p.size() + rec.ref_pd.size() + rec.ref_pdd.size() +
+             rec.singularity.size() + rec.det_m2h1.size() + rec.det_j.size() +
+             rec.kinetic_energy.size() + rec.work_in.size() + rec.work_loss.size() +
+             rec.lock_loss.size()) +
+      rec.brake.size() + 4.0 * rec.ref_coordinate.size() + 4.0 * rec.control_status.size();
   EXPECT_DOUBLE_EQ(Recording::BytesFor(1000, 2, 1), bytes);
 }
 

@@ -63,9 +63,7 @@ CsvColumn ReadColumn(YamlMap m, const std::string& kind, const std::string& defa
   return c;
 }
 
-std::string ReadFile(const std::string& path) {
-  return ReadTextFile(path, "csv", kMaxCsvBytes);
-}
+std::string ReadFile(const std::string& path) { return ReadTextFile(path, "csv", kMaxCsvBytes); }
 
 std::string Trim(const std::string& s) {
   size_t a = 0, b = s.size();

@@ -144,7 +144,7 @@ TEST(OdeIntegrator, Rk4StopsAtMaxStepsPerInterval) {
   ASSERT_TRUE(integrator.Reset(0.0, y));
   EXPECT_FALSE(integrator.Advance(kSample, y));
   EXPECT_NE(integrator.error().find("max_steps"), std::string::npos) << integrator.error();
-  EXPECT_EQ(y[0], 0.2);  // nothing integrated
+  EXPECT_EQ(y[0], 0.2);           // nothing integrated
   o.fixed_step = kSample / 1000;  // exactly the budget
   OdeIntegrator enough(2, &rhs, o);
   ASSERT_TRUE(enough.Reset(0.0, y));

@@ -23,8 +23,8 @@ void RequireNewOrOverwrite(const std::string& path, bool overwrite);
 // throws InvalidInput(field, ...) naming the file for anything else (missing, a directory, a
 // device, too large), before reading it.
 std::string ReadTextFile(const std::string& path, const std::string& field, std::size_t max_bytes);
-inline constexpr std::size_t kMaxConfigBytes = std::size_t{16} << 20;    // YAML: 16 MiB
-inline constexpr std::size_t kMaxCsvBytes = std::size_t{4} << 30;  // a CSV: 4 GiB
+inline constexpr std::size_t kMaxConfigBytes = std::size_t{16} << 20;  // YAML: 16 MiB
+inline constexpr std::size_t kMaxCsvBytes = std::size_t{4} << 30;      // a CSV: 4 GiB
 
 // Writes `text` to `path` through an exclusive temporary; throws RequireNewOrOverwrite's error
 // or IoError naming the file (the temporary removed, `path` untouched).

@@ -7,10 +7,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <set>
-#include <cstddef>
 #include <string>
 #include <type_traits>
 #include <vector>
