@@ -73,6 +73,21 @@ TEST(EndToEnd, Fig5aIdealConverges) {
   EXPECT_LT(std::abs(drift), 8e-3);
 }
 
+// With no threshold the law would divide all the way onto the singular curve; it still never
+// reports ok while the torque grows like 1/measure: the arm crosses det M2H1 = 0 between two
+// samples and the run stops there with the singularity status, at a few hundred N m.
+TEST(EndToEnd, WithoutAThresholdTheCrossingIsStillASingularity) {
+  LoadedConfig lc = Shipped("singular_crossing_stop");
+  lc.config.controller.singularity_threshold = 0.0;
+  LoopResult r;
+  const Recording rec = Simulate(lc, &r);
+  EXPECT_EQ(r.status, RunStatus::kDynamicSingularity);
+  EXPECT_NE(r.message.find("det M2H1 changed sign"), std::string::npos) << r.message;
+  EXPECT_TRUE(rec.tau.allFinite() && rec.state_qd.allFinite());
+  EXPECT_LT(rec.tau.cwiseAbs().maxCoeff(), 1e3);
+  EXPECT_LT(rec.state_qd.cwiseAbs().maxCoeff(), 20.0);
+}
+
 TEST(EndToEnd, Fig5aTipLoadConvergesWithTheNominalModel) {
   LoopResult r;
   const Recording rec = Simulate(Shipped("fig5a_tipload"), &r);

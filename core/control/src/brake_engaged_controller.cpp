@@ -53,8 +53,7 @@ const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vect
   out_.SetReference(y_desired, yd_desired, ydd_desired);
   out_.singularity = SingularityReport{nan, nan, nan, nan};
   if (!IsUsableState(q, qd, n)) {
-    out_.status = ControlStatus::kInvalidMeasurement;
-    return out_;
+    return Refuse(ControlStatus::kInvalidMeasurement, "q or qd is not finite");
   }
   // The brakes hold the passive joints: their measured velocity is noise, use zero.
   qd_locked_ = qd;
@@ -74,8 +73,12 @@ const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vect
     edot[k] = yd_desired[k] - J_.row(controlled_[k]).dot(qd_locked_);
   }
   if (!(out_.singularity.jacobian_measure > options_.kinematic_threshold)) {
-    out_.status = ControlStatus::kKinematicSingularity;
-    return out_;
+    return Refuse(ControlStatus::kKinematicSingularity,
+                  "the braked arm's Jacobian measure is not above kinematic_threshold");
+  }
+  if (CheckCrossing(det, 1.0) != ControlStatus::kOk) {
+    return Refuse(ControlStatus::kKinematicSingularity,
+                  "the braked arm's det J changed sign since the last sample");
   }
   pid_.Command(out_.error, edot, ydd_desired, dt, out_.command);
   Vector rhs(r);
@@ -86,12 +89,17 @@ const ControlOutput& BrakeEngagedController::Compute(const Vector& q, const Vect
   for (int k = 0; k < r; ++k) qdd_[model_.active_joints()[k]] = qdd_active[k];
   for (int k = 0; k < r; ++k) {
     const int i = model_.active_joints()[k];
-    const double tau = M_.row(i).dot(qdd_) + b_[i];
-    out_.tau[i] = std::isfinite(tau) ? tau : 0.0;
+    out_.tau[i] = M_.row(i).dot(qdd_) + b_[i];
+  }
+  if (Diverges(qdd_, out_.tau)) {
+    return Refuse(ControlStatus::kKinematicSingularity,
+                  "the braked law diverges: joint acceleration above max_joint_acceleration or "
+                  "torque above divergence_factor x torque_limit");
   }
   out_.saturated = ClipTorques(torque_limits_, out_.tau);
   CommitFeedback();
   out_.status = ControlStatus::kOk;
+  out_.refusal = "";
   return out_;
 }
 

@@ -1,5 +1,6 @@
 #include "passivearm/control/controller.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "passivearm/model/error.hpp"
@@ -42,6 +43,8 @@ void TrackingController::SetUpFeedback(const Model& model, const FeedbackOptions
   const int r = static_cast<int>(coordinate.size());
   out_.coordinate = coordinate;
   torque_limits_ = feedback.TorqueLimits(model);
+  max_joint_acceleration_ = feedback.max_joint_acceleration;
+  divergence_factor_ = feedback.divergence_factor;
   pid_ = PidLaw(feedback.Gains(r), feedback.integral_limit);
   out_.Resize(model.dof(), r);
 }
@@ -50,6 +53,26 @@ void TrackingController::Reset() {
   pid_.Reset();
   out_.integral = pid_.integral();
   clock_.Reset();
+  last_det_jacobian_ = last_det_coupling_ = 0.0;
+}
+
+ControlStatus TrackingController::CheckCrossing(double det_jacobian, double det_coupling) {
+  const bool crossed_j = det_jacobian * last_det_jacobian_ < 0.0;
+  const bool crossed_c = det_coupling * last_det_coupling_ < 0.0;
+  last_det_jacobian_ = det_jacobian;
+  last_det_coupling_ = det_coupling;
+  if (crossed_j) return ControlStatus::kKinematicSingularity;
+  return crossed_c ? ControlStatus::kDynamicSingularity : ControlStatus::kOk;
+}
+
+bool TrackingController::Diverges(const Vector& qdd, const Vector& tau) const {
+  for (int i = 0; i < qdd.size(); ++i) {
+    if (!(std::abs(qdd[i]) <= max_joint_acceleration_)) return true;
+  }
+  for (int i = 0; i < tau.size(); ++i) {
+    if (!(std::abs(tau[i]) <= divergence_factor_ * torque_limits_[i])) return true;
+  }
+  return false;
 }
 
 void TrackingController::TakeOver(const ControlOutput& previous) {

@@ -11,6 +11,9 @@ void FeedbackOptions::ValidateFeedback(const Model& model, int r) const {
   Gains(r);  // validates pole, kp, kv, ki
   Require(integral_limit > 0.0, "integral_limit", "a bound > 0", integral_limit);
   ValidatePerJoint(torque_limit, model.dof(), "torque_limit", 0.0, true, "a limit > 0 N m");
+  Require(max_joint_acceleration > 0.0, "max_joint_acceleration", "a bound > 0 rad/s^2",
+          max_joint_acceleration);
+  Require(divergence_factor >= 1.0, "divergence_factor", "a factor >= 1", divergence_factor);
 }
 
 Vector FeedbackOptions::TorqueLimits(const Model& model) const {

@@ -107,8 +107,7 @@ const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector
   out_.SetReference(psi_desired, psid_desired, psidd_desired);
   out_.singularity = SingularityReport{nan, 1.0, nan, 1.0};
   if (!IsUsableState(q, qd, n)) {
-    out_.status = ControlStatus::kInvalidMeasurement;
-    return out_;
+    return Refuse(ControlStatus::kInvalidMeasurement, "q or qd is not finite");
   }
   qd_locked_ = qd;
   for (int i = 0; i < n; ++i) {
@@ -136,8 +135,11 @@ const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector
     edot[k] = psid_desired[k] - qd_locked_[psi_[k]];
   }
   if (!(out_.singularity.coupling_measure > options_.singularity_threshold)) {
-    out_.status = ControlStatus::kDynamicSingularity;
-    return out_;
+    return Refuse(ControlStatus::kDynamicSingularity,
+                  "the coupling measure is not above singularity_threshold");
+  }
+  if (CheckCrossing(1.0, out_.singularity.det_coupling) != ControlStatus::kOk) {
+    return Refuse(ControlStatus::kDynamicSingularity, "det M21 changed sign since the last sample");
   }
   pid_.Command(out_.error, edot, psidd_desired, dt, out_.command);
   qdd_.setZero(n);
@@ -154,17 +156,17 @@ const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector
   }
   for (int k = 0; k < r; ++k) {
     const int i = model_.active_joints()[k];
-    const double tau = M_.row(i).dot(qdd_) + b_[i];
-    if (!std::isfinite(tau)) {
-      out_.tau.setZero(n);
-      out_.status = ControlStatus::kDynamicSingularity;
-      return out_;
-    }
-    out_.tau[i] = tau;
+    out_.tau[i] = M_.row(i).dot(qdd_) + b_[i];
+  }
+  if (Diverges(qdd_, out_.tau)) {
+    return Refuse(ControlStatus::kDynamicSingularity,
+                  "the law diverges: joint acceleration above max_joint_acceleration or "
+                  "torque above divergence_factor x torque_limit");
   }
   out_.saturated = ClipTorques(torque_limits_, out_.tau);
   CommitFeedback();
   out_.status = ControlStatus::kOk;
+  out_.refusal = "";
   return out_;
 }
 

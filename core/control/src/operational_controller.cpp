@@ -48,17 +48,23 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
   out_.singularity =
       EvaluateCoupling(model_, coords_, q, qd, options_.kinematic_threshold, &coupling_);
   if (!IsUsableState(q, qd, n)) {
-    out_.status = ControlStatus::kInvalidMeasurement;
-    return out_;
+    return Refuse(ControlStatus::kInvalidMeasurement, "q or qd is not finite");
   }
   for (int k = 0; k < r; ++k) out_.error[k] = y_desired[k] - c.p[c.controlled[k]];
   if (!(out_.singularity.jacobian_measure > options_.kinematic_threshold)) {
-    out_.status = ControlStatus::kKinematicSingularity;
-    return out_;
+    return Refuse(ControlStatus::kKinematicSingularity,
+                  "the Jacobian measure is not above kinematic_threshold");
   }
   if (!(out_.singularity.coupling_measure > options_.singularity_threshold)) {
-    out_.status = ControlStatus::kDynamicSingularity;
-    return out_;
+    return Refuse(ControlStatus::kDynamicSingularity,
+                  "the coupling measure is not above singularity_threshold");
+  }
+  const ControlStatus crossed =
+      CheckCrossing(out_.singularity.det_jacobian, out_.singularity.det_coupling);
+  if (crossed != ControlStatus::kOk) {
+    return Refuse(crossed, crossed == ControlStatus::kKinematicSingularity
+                               ? "det J changed sign since the last sample"
+                               : "det M2H1 changed sign since the last sample");
   }
 
   // Eq. 15: PID on the controlled coordinates, ẏ = (J q̇)_y.
@@ -83,16 +89,15 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
     const int i = model_.active_joints()[k];
     out_.tau[i] = c.M.row(i).dot(qdd_) + c.b[i];
   }
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(out_.tau[i])) {
-      out_.tau.setZero(n);
-      out_.status = ControlStatus::kDynamicSingularity;
-      return out_;
-    }
+  if (Diverges(qdd_, out_.tau)) {
+    return Refuse(ControlStatus::kDynamicSingularity,
+                  "the law diverges: joint acceleration above max_joint_acceleration or "
+                  "torque above divergence_factor x torque_limit");
   }
   out_.saturated = ClipTorques(torque_limits_, out_.tau);
   CommitFeedback();
   out_.status = ControlStatus::kOk;
+  out_.refusal = "";
   return out_;
 }
 

@@ -161,35 +161,41 @@ const ControlOutput& SingularityGuard::Step(double t, const Vector& q, const Vec
   }
   if (mode_ == Mode::kRejoin && t >= mode_since_ + options_.replan_time) mode_ = Mode::kPrimary;
 
-  const double measure = Measure(primary_, q, qd, &primary_coupling_);
-  if (measure < options_.act_threshold && options_.policy != Policy::kStop) {
-    if (options_.policy == Policy::kSwitch &&
-        Measure(alternate_, q, qd, &alternate_coupling_) > options_.act_threshold) {
-      mode_ = Mode::kAlternate;
-      mode_since_ = t;
-      ++switches_;
-      alternate_.Reset();
-      replan(alternate_.controlled(), t + options_.replan_time, false);
-      out_ = follow(alternate_);
-      out_.request_brakes = false;
-      return out_;
-    }
-    if (options_.policy == Policy::kBrake) {
-      mode_ = Mode::kHold;
-      hold_->Reset();
-      hold_q_.resize(r);
-      hold_p_.resize(r);
-      coords_.Evaluate(q, qd, &p_, nullptr, nullptr);
-      for (int k = 0; k < r; ++k) {
-        hold_q_[k] = q[hold_->model().active_joints()[k]];
-        hold_p_[k] = p_[primary_.controlled()[k]];
-      }
-      return Step(t, q, qd, engaged);
-    }
+  // The policy acts where the primary measure is low, and where the primary law refuses
+  // although it is not (it diverges, or the arm crossed a singular set between samples).
+  auto primary_step = [&]() -> const ControlOutput& {
+    out_ = mode_ == Mode::kRejoin ? follow(primary_) : primary_.Step(t, q, qd, engaged);
+    out_.request_brakes = false;
+    return out_;
+  };
+  const bool low = Measure(primary_, q, qd, &primary_coupling_) < options_.act_threshold;
+  if (options_.policy == Policy::kStop) return primary_step();
+  if (!low && !IsSingularity(primary_step().status)) return out_;
+  if (options_.policy == Policy::kSwitch &&
+      Measure(alternate_, q, qd, &alternate_coupling_) > options_.act_threshold) {
+    mode_ = Mode::kAlternate;
+    mode_since_ = t;
+    ++switches_;
+    alternate_.Reset();
+    replan(alternate_.controlled(), t + options_.replan_time, false);
+    out_ = follow(alternate_);
+    out_.request_brakes = false;
+    return out_;
   }
-  out_ = mode_ == Mode::kRejoin ? follow(primary_) : primary_.Step(t, q, qd, engaged);
-  out_.request_brakes = false;
-  return out_;
+  if (options_.policy == Policy::kBrake) {
+    mode_ = Mode::kHold;
+    hold_->Reset();
+    hold_q_.resize(r);
+    hold_p_.resize(r);
+    coords_.Evaluate(q, qd, &p_, nullptr, nullptr);
+    for (int k = 0; k < r; ++k) {
+      hold_q_[k] = q[hold_->model().active_joints()[k]];
+      hold_p_[k] = p_[primary_.controlled()[k]];
+    }
+    return Step(t, q, qd, engaged);
+  }
+  // No way out (the alternate coordinates are singular too): the primary law decides.
+  return low ? primary_step() : out_;
 }
 
 }  // namespace passivearm

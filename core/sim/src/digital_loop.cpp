@@ -145,6 +145,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
                        " law refused at t = " + std::to_string(t) + " s (" + ToString(out.status) +
                        ", normalised measure " + std::to_string(out.singularity.coupling_measure) +
                        ")";
+      if (*out.refusal) result.message += std::string(": ") + out.refusal;
       break;
     }
     if (progress && (k % progress_every == 0)) progress(static_cast<double>(k) / N);

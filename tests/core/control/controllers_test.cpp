@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include "passivearm/control/brake_engaged_controller.hpp"
 #include "passivearm/control/joint_space_controller.hpp"
@@ -46,6 +49,7 @@ TEST(OperationalController, Equation14GivesTheCommandedAcceleration) {
         std::swap(names[k], names[static_cast<int>(rng.Uniform() * (k + 1))]);
       OperationalController::Options opt;
       opt.controlled.assign(names.begin(), names.begin() + r);
+      opt.max_joint_acceleration = std::numeric_limits<double>::infinity();  // eq. 14 everywhere
       OperationalController law(model, oc, opt, nullptr);
       const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 1.5);
       const Vector yd = RandomVector(rng, r, 0.3), ydv = RandomVector(rng, r, 0.5),
@@ -138,6 +142,85 @@ TEST(OperationalController, RefusesAtTheKinematicSingularity) {
   EXPECT_TRUE(out.tau.allFinite());
 }
 
+// Between two samples the arm can jump over a singular set without any sample near it: the law
+// must not divide on the far side as if nothing happened (the torque there is finite but
+// belongs to the other branch). Each side alone is a good state.
+TEST(OperationalController, ACrossingBetweenSamplesIsASingularity) {
+  const Model model = Model::FromDescription(PaperArm());
+  const auto coords = OperationalCoordinates::Cartesian(model);
+  Vector yd(1), z(1), qd = Vector::Zero(2);
+  yd << 0.1;
+  z << 0.0;
+  struct Case {
+    Vector before, after;
+    ControlStatus status;
+    std::string why;
+  };
+  std::vector<Case> cases;
+  Vector a(2), b(2);
+  a << 0.3, 0.4;  // either side of the stretched pose ψ = 0 (det J = l1 l2 sin ψ)
+  b << 0.3, -0.4;
+  cases.push_back({a, b, ControlStatus::kKinematicSingularity, "det J"});
+  const double phi = SingularPhiYControlled(1.0);  // either side of det M2H1 = 0 at ψ = 1
+  a << phi - 0.3, 1.0;
+  b << phi + 0.3, 1.0;
+  cases.push_back({a, b, ControlStatus::kDynamicSingularity, "det M2H1"});
+  for (const Case& c : cases) {
+    OperationalController law(model, coords, {}, nullptr);
+    for (const Vector* q : {&c.before, &c.after}) {
+      law.Reset();
+      ASSERT_EQ(law.Compute(*q, qd, yd, z, z, 0.002).status, ControlStatus::kOk) << c.why;
+    }
+    law.Reset();
+    ASSERT_EQ(law.Compute(c.before, qd, yd, z, z, 0.002).status, ControlStatus::kOk);
+    const ControlOutput& out = law.Compute(c.after, qd, yd, z, z, 0.002);
+    EXPECT_EQ(out.status, c.status) << c.why;
+    EXPECT_NE(std::string(out.refusal).find(c.why + " changed sign"), std::string::npos)
+        << out.refusal;
+    EXPECT_EQ(out.tau.cwiseAbs().maxCoeff(), 0.0);
+    // Reset forgets the side: the same state is then a good start.
+    law.Reset();
+    EXPECT_EQ(law.Compute(c.after, qd, yd, z, z, 0.002).status, ControlStatus::kOk);
+  }
+}
+
+// Far beyond the drive: the unclipped torque above divergence_factor × torque_limit, or a joint
+// acceleration above max_joint_acceleration, is refused instead of clipped.
+TEST(OperationalController, ADivergingStepIsRefusedNotClipped) {
+  const Model model = Model::FromDescription(PaperArm());
+  const auto coords = OperationalCoordinates::Cartesian(model);
+  Vector q(2), qd = Vector::Zero(2), yd(1), z(1);
+  q << -0.5, 1.4;
+  z << 0.0;
+  yd << 0.3;  // far away: about 70 N m and 130 rad/s² unclipped
+  OperationalController::Options o;
+  OperationalController free_law(model, coords, o, nullptr);
+  const ControlOutput& free_out = free_law.Compute(q, qd, yd, z, z, 0.01);
+  ASSERT_EQ(free_out.status, ControlStatus::kOk);
+  const double tau = std::abs(free_out.tau[0]);
+  o.torque_limit = {tau / 5};
+  o.divergence_factor = 10.0;  // 5 x the limit: clipped
+  OperationalController clipping(model, coords, o, nullptr);
+  EXPECT_EQ(clipping.Compute(q, qd, yd, z, z, 0.01).status, ControlStatus::kOk);
+  EXPECT_TRUE(clipping.Compute(q, qd, yd, z, z, 0.01).saturated);
+  o.divergence_factor = 4.0;  // 5 x the limit: refused
+  OperationalController refusing(model, coords, o, nullptr);
+  const ControlOutput& out = refusing.Compute(q, qd, yd, z, z, 0.01);
+  EXPECT_EQ(out.status, ControlStatus::kDynamicSingularity);
+  EXPECT_NE(std::string(out.refusal).find("diverges"), std::string::npos);
+  EXPECT_EQ(out.tau.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(refusing.pid().integral()[0], 0.0);  // nothing committed
+  o = {};
+  o.max_joint_acceleration = 1.0;  // rad/s²
+  OperationalController slow(model, coords, o, nullptr);
+  EXPECT_EQ(slow.Compute(q, qd, yd, z, z, 0.01).status, ControlStatus::kDynamicSingularity);
+  Vector p;
+  coords.Evaluate(q, qd, &p, nullptr, nullptr);
+  Vector on(1);
+  on << p[1];  // on the reference, at rest, in the horizontal plane: q̈ = 0
+  EXPECT_EQ(slow.Compute(q, qd, on, z, z, 0.01).status, ControlStatus::kOk);
+}
+
 TEST(OperationalController, NonFiniteOrMisSizedMeasurementIsAStatus) {
   const Model model = Model::FromDescription(PaperArm());
   OperationalController law(model, OperationalCoordinates::Cartesian(model), {}, nullptr);
@@ -154,6 +237,7 @@ TEST(OperationalController, TorqueLimitClipsAndFreezesTheIntegrator) {
   const Model model = Model::FromDescription(PaperArm());
   OperationalController::Options opt;
   opt.torque_limit = {0.5};
+  opt.divergence_factor = std::numeric_limits<double>::infinity();  // clip, never refuse
   OperationalController law(model, OperationalCoordinates::Cartesian(model), opt, nullptr);
   Vector q(2), qd = Vector::Zero(2), yd(1), z(1);
   q << -0.5, 1.4;
@@ -226,6 +310,12 @@ TEST(OperationalController, OptionsNameTheBadField) {
   o = {};
   o.singularity_threshold = 2.0;
   EXPECT_EQ(field_of(o), "singularity_threshold");
+  o = {};
+  o.max_joint_acceleration = 0.0;
+  EXPECT_EQ(field_of(o), "max_joint_acceleration");
+  o = {};
+  o.divergence_factor = 0.5;
+  EXPECT_EQ(field_of(o), "divergence_factor");
 }
 
 TEST(JointSpaceController, Equation6GivesTheDesiredPassiveAcceleration) {

@@ -75,6 +75,32 @@ TEST(SingularityGuard, BrakePolicyRequestsTheBrakesAndHolds) {
   EXPECT_EQ(out.tau[1], 0.0);
 }
 
+// The policy also acts where the measure is fine but the primary law refuses: here it diverges
+// (a joint acceleration above its bound); under "stop" the refusal is the run's status.
+TEST(SingularityGuard, PolicyActsWhenThePrimaryLawDiverges) {
+  const Model model = Model::FromDescription(PaperArm());
+  const auto coords = OperationalCoordinates::Cartesian(model);
+  OperationalController::Options law;
+  law.controlled = {"y"};
+  law.max_joint_acceleration = 1.0;  // rad/s²: the 0.1 m step asks for far more
+  Vector good(2);
+  good << -0.84, 1.68;  // the Fig. 5 start, far from both singular sets
+  const Vector qd = Vector::Zero(2);
+  SingularityGuard::Options o;
+  o.policy = SingularityGuard::Policy::kBrake;
+  SingularityGuard brake(model, coords, law, YReference(), o);
+  const ControlOutput& held = brake.Step(0.0, good, qd, 0);
+  EXPECT_EQ(held.status, ControlStatus::kOk);
+  EXPECT_TRUE(held.request_brakes);
+  EXPECT_TRUE(brake.holding());
+  o.policy = SingularityGuard::Policy::kStop;
+  SingularityGuard stop(model, coords, law, YReference(), o);
+  const ControlOutput& refused = stop.Step(0.0, good, qd, 0);
+  EXPECT_EQ(refused.status, ControlStatus::kDynamicSingularity);
+  EXPECT_FALSE(refused.request_brakes);
+  EXPECT_EQ(refused.tau.cwiseAbs().maxCoeff(), 0.0);
+}
+
 TEST(SingularityGuard, OptionsNameTheBadField) {
   SingularityGuard::Options o;
   o.return_threshold = 0.01;  // below act_threshold

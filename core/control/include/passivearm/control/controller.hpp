@@ -29,6 +29,10 @@ constexpr std::array<NamedValue<ControlStatus>, 4> EnumNames(ControlStatus) {
            {ControlStatus::kInvalidMeasurement, "invalid measurement"}}};
 }
 const char* ToString(ControlStatus status);
+inline bool IsSingularity(ControlStatus status) {
+  return status == ControlStatus::kDynamicSingularity ||
+         status == ControlStatus::kKinematicSingularity;
+}
 
 struct ControlOutput {
   ControlStatus status = ControlStatus::kOk;
@@ -42,6 +46,8 @@ struct ControlOutput {
   SingularityReport singularity;
   bool saturated = false;       // a torque limit clipped the output this step
   bool request_brakes = false;  // the law asks for every brake to be engaged from now on
+  // Why the law refused (a static string; empty while status is kOk).
+  const char* refusal = "";
 
   // Sizes every vector once (n joints, r controlled coordinates), all zero; coordinate -1 unless
   // the law set it.
@@ -134,6 +140,21 @@ class TrackingController : public Controller, public ModelBasedLaw {
     if (!out_.saturated) pid_.Commit();
     out_.integral = pid_.integral();
   }
+  // Ends a step without torque: zero torque, `status` and why.
+  const ControlOutput& Refuse(ControlStatus status, const char* why) {
+    out_.tau.setZero();
+    out_.status = status;
+    out_.refusal = why;
+    return out_;
+  }
+  // The sign of det J and of the coupling determinant at the last step that passed the
+  // thresholds is remembered until Reset(): a sign change means the arm crossed a singular set
+  // between two samples, where no measure was ever small. Returns the status to refuse with
+  // (kOk: no crossing) and records this step's signs.
+  ControlStatus CheckCrossing(double det_jacobian, double det_coupling);
+  // True if the joint accelerations `qdd` or the unclipped torques `tau` are beyond
+  // FeedbackOptions::max_joint_acceleration or divergence_factor times the torque limits.
+  bool Diverges(const Vector& qdd, const Vector& tau) const;
 
   Model model_;
   ControlOutput out_;
@@ -143,6 +164,8 @@ class TrackingController : public Controller, public ModelBasedLaw {
  private:
   std::shared_ptr<const Reference> reference_;
   SampleClock clock_;
+  double max_joint_acceleration_ = 0.0, divergence_factor_ = 0.0;
+  double last_det_jacobian_ = 0.0, last_det_coupling_ = 0.0;  // 0: no step since Reset()
   Vector yd_, ydv_, ydd_;
 };
 

@@ -21,6 +21,13 @@ struct FeedbackOptions {
   // Torque limit per joint (N m), indexed by joint; entries of passive joints are ignored.
   // Empty: unlimited. A single entry applies to every active joint.
   std::vector<double> torque_limit;
+  // A law diverging near a singular set (the torque growing like 1/measure, or the arm crossing
+  // the set between two samples) must not pass for a working one: a step whose joint
+  // accelerations exceed `max_joint_acceleration` (rad/s²), or whose torque exceeds
+  // `divergence_factor` times a joint's torque_limit, refuses with the singularity status.
+  // The defaults leave a margin of 10 over every shipped experiment (at most 1e3 rad/s²).
+  double max_joint_acceleration = 1e4;
+  double divergence_factor = 100.0;
 
   // Every field by its config key (experiments' YAML reader and writer; Drake's pattern).
   template <typename Archive>
@@ -31,6 +38,8 @@ struct FeedbackOptions {
     a->Visit("ki", &ki);
     a->Visit("integral_limit", &integral_limit);
     a->Visit("torque_limit", &torque_limit);
+    a->Visit("max_joint_acceleration", &max_joint_acceleration);
+    a->Visit("divergence_factor", &divergence_factor);
   }
 
   // Throws InvalidInput naming the field (pole, kp[k], torque_limit[i], ...).
