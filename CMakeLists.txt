@@ -22,6 +22,11 @@ option(PASSIVEARM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PASSIVEARM_BUILD_BENCHMARKS "Build the Google Benchmark targets (when found)" ON)
 set(PASSIVEARM_SANITIZE "" CACHE STRING
     "Sanitizers for every target, e.g. address;undefined (empty: none)")
+option(PASSIVEARM_FUZZ "Build tests/fuzz as libFuzzer binaries (clang; add PASSIVEARM_SANITIZE)" OFF)
+if(PASSIVEARM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PASSIVEARM_FUZZ: expected the clang compiler (CXX=clang++), got "
+                      "${CMAKE_CXX_COMPILER_ID}")
+endif()
 if(PASSIVEARM_BUILD_EXPERIMENTS AND NOT (PASSIVEARM_BUILD_SIM AND PASSIVEARM_BUILD_IDENTIFICATION
                                          AND PASSIVEARM_BUILD_ADAPTIVE))
   message(FATAL_ERROR "PASSIVEARM_BUILD_EXPERIMENTS: expected sim, identification and adaptive "
@@ -73,6 +78,10 @@ if(PASSIVEARM_SANITIZE)
   # built without it, frees the same inline Eigen code's blocks with plain free(): a "bad-free"
   # in Ceres' covariance. glibc's malloc is 16-byte aligned on x86-64, so keep Eigen on it.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+if(PASSIVEARM_FUZZ)
+  # Coverage for libFuzzer in every library; only the fuzz_* executables link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_library(passivearm_warnings INTERFACE)

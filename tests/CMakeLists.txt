@@ -88,6 +88,13 @@ add_test(NAME experiments.kill_run
           $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR}/experiments/configs/excite_realistic.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/kill_run_work 30)
 
+# Issue 18: the malformed-input corpus (configs, HDF5 logs, CSVs, sweeps): each case's exit
+# code and message, no crash, no hang, nothing written on exit 2.
+add_test(NAME experiments.malformed_corpus
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/corpus.py
+          $<TARGET_FILE:passivearm> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/corpus
+          ${CMAKE_CURRENT_BINARY_DIR}/corpus_work)
+
 # No option default written twice: config.hpp takes the library's defaults by reference.
 add_test(NAME experiments.defaults_written_once
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/defaults_once.py
@@ -203,3 +210,4 @@ add_test(NAME cli.fit_validate COMMAND ${PA} fit ${CLI_WORK}/fit/excite_ideal.h5
                                         -o ${CLI_WORK}/fit/validated --overwrite)
 set_tests_properties(cli.fit_validate PROPERTIES DEPENDS cli.fit_log
                      PASS_REGULAR_EXPRESSION "validation on held-back data.*tau1")
+add_subdirectory(fuzz)

@@ -357,6 +357,11 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
     controlled_names =
         InSection(source, "controller", [&] { return o.ResolvedPsi(controller_model_); });
   }
+  if (static_cast<int>(controlled_names.size()) != r) {
+    source.Fail("controller.controlled", "expected " + std::to_string(r) +
+                                             " coordinates (one per active joint), got " +
+                                             std::to_string(controlled_names.size()));
+  }
   if (static_cast<int>(c.reference.size()) != r) {
     source.Fail("reference", "expected " + std::to_string(r) +
                                  " profiles (one per controlled coordinate), got " +
@@ -391,6 +396,8 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
     o.singularity_threshold = c.controller.singularity_threshold;
     o.kinematic_threshold = c.controller.kinematic_threshold;
     if (c.controller.guard.policy == SingularityGuard::Policy::kStop) {
+      InSection(source, "controller",
+                [&] { c.controller.guard.ValidateAlternate(*coordinates_, controlled_names, r); });
       released_ = InSection(source, "controller", [&] {
         return std::make_unique<OperationalController>(controller_model_, *coordinates_, o,
                                                        reference_);
@@ -435,6 +442,11 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
     braked_reference_ = ref;
     braked_ = InSection(source, "controller", [&] {
       return std::make_unique<BrakeEngagedController>(controller_model_, *coordinates_, o, ref);
+    });
+  } else if (!c.controller.braked_controlled.empty()) {
+    // Not used without a fully braked phase, but a wrong name is still wrong.
+    InSection(source, "controller", [&] {
+      CoordinateIndices(*coordinates_, c.controller.braked_controlled, r, "braked_controlled");
     });
   }
 }

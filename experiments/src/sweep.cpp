@@ -30,7 +30,9 @@ int RunSweepCommand(const SweepCommand& cmd, std::ostream& report) {
                        "mpirun, got one without: run it without mpirun (-j N for threads)");
   }
   const SweepSpec spec = LoadSweepFile(cmd.file);
+  CheckSweepSize(spec, cmd.allow_large);
   const std::vector<SweepRun> runs = ExpandSweep(spec);
+  CheckSweepRuns(spec, runs, cmd.allow_large);
   SweepOptions o;
   o.jobs = cmd.jobs;
   o.output_dir = cmd.output.empty() ? "out/" + spec.name : cmd.output;

@@ -1,5 +1,7 @@
 // Expansion of a sweep into runs: grid axes crossed, seeded draws per run, one config text each.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "io/h5_writer.hpp"
@@ -19,6 +21,35 @@ namespace passivearm::experiments {
 using namespace sweep_internal;
 namespace fs = std::filesystem;
 
+size_t SweepRunCount(const SweepSpec& spec) {
+  size_t total = static_cast<size_t>(std::max(spec.samples, 0));
+  for (const SweepAxis& axis : spec.axes) {
+    if (axis.random) continue;
+    const size_t n = axis.options.size();
+    if (n != 0 && total > SIZE_MAX / n) return SIZE_MAX;
+    total *= n;
+  }
+  return total;
+}
+
+void CheckSweepSize(const SweepSpec& spec, bool allow_large) {
+  const size_t total = SweepRunCount(spec);
+  if (allow_large || total <= kMaxSweepRuns) return;
+  throw InvalidInput("samples", spec.file + ": samples: expected at most " +
+                                    std::to_string(kMaxSweepRuns) +
+                                    " runs (grid points x samples) unless --allow-large, got " +
+                                    (total == SIZE_MAX ? "more" : std::to_string(total)));
+}
+
+void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bool allow_large) {
+  for (const SweepRun& run : runs) {
+    const LoadedConfig lc =
+        LoadExperimentText(run.config, spec.file + " (run " + run.name + ")", spec.base_dir);
+    Experiment e(lc.config, lc.source);
+    CheckRecordingSize(lc.config, e, lc.source, allow_large);
+  }
+}
+
 std::vector<SweepRun> ExpandSweep(const SweepSpec& spec) {
   std::vector<size_t> grid_axes;
   size_t points = 1;
@@ -34,6 +65,7 @@ std::vector<SweepRun> ExpandSweep(const SweepSpec& spec) {
   const std::uint64_t base_seed =
       base["seed"] ? base["seed"].as<std::uint64_t>() : std::uint64_t{1};
   std::vector<SweepRun> runs;
+  std::vector<bool> matched(spec.paper.size(), false);
   for (size_t g = 0; g < points; ++g) {
     // Mixed-radix digits of g, the first grid axis slowest.
     std::vector<size_t> choice(spec.axes.size(), 0);
@@ -85,17 +117,35 @@ std::vector<SweepRun> ExpandSweep(const SweepSpec& spec) {
       e.SetDoublePrecision(17);
       e << cfg;
       run.config = e.c_str();
-      for (const PaperValue& pv : spec.paper) {
+      for (size_t i = 0; i < spec.paper.size(); ++i) {
+        const PaperValue& pv = spec.paper[i];
         bool match = true;
-        for (const auto& [axis_name, label] : pv.where) {
+        for (const auto& [axis_name, wanted] : pv.where) {
           for (size_t a = 0; a < spec.axes.size(); ++a) {
-            if (spec.axes[a].name == axis_name && run.labels[a] != label) match = false;
+            if (spec.axes[a].name != axis_name) continue;
+            // By label, or by value: "0.0" matches the value 0 whatever its label.
+            const double number = NumberOf(FromText(wanted));
+            match = match &&
+                    (run.labels[a] == wanted || (std::isfinite(number) && run.values[a] == number));
           }
         }
-        if (match) run.paper[pv.metric] = pv.value;
+        if (match) {
+          run.paper[pv.metric] = pv.value;
+          matched[i] = true;
+        }
       }
       runs.push_back(std::move(run));
     }
+  }
+  for (size_t i = 0; i < spec.paper.size(); ++i) {
+    if (matched[i]) continue;
+    std::string where;
+    for (const auto& [axis_name, wanted] : spec.paper[i].where)
+      where += (where.empty() ? "" : ", ") + axis_name + " = " + wanted;
+    throw InvalidInput("paper[" + std::to_string(i) + "].where",
+                       spec.file + ": paper[" + std::to_string(i) +
+                           "].where: expected axis labels or values some run has, got " + where +
+                           " (matches no run)");
   }
   return runs;
 }

@@ -31,9 +31,13 @@ void IdentificationLog::Validate(int n) const {
          std::to_string(q.cols()));
   }
   for (Eigen::Index k = 0; k < N; ++k) {
-    if (!std::isfinite(time[k]) || !q.row(k).allFinite() || !tau.row(k).allFinite()) {
-      fail("expected finite samples, got NaN or Inf at sample " + std::to_string(k) +
-           " (t = " + std::to_string(time[k]) + " s)");
+    const char* bad = !std::isfinite(time[k])   ? "time"
+                      : !q.row(k).allFinite()   ? "joint angle (/measured/q)"
+                      : !tau.row(k).allFinite() ? "torque"
+                                                : nullptr;
+    if (bad) {
+      fail(std::string("expected finite samples, got NaN or Inf in the ") + bad + " at sample " +
+           std::to_string(k) + " (t = " + std::to_string(time[k]) + " s)");
     }
     if (k > 0 && SegmentOf(k) < SegmentOf(k - 1)) {
       fail("expected non-decreasing segment indices, got " + std::to_string(SegmentOf(k)) +

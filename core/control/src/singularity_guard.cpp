@@ -29,7 +29,9 @@ OperationalController::Options Alternate(const Model& model, const OperationalCo
 // default), not as the primary law's `controlled`.
 OperationalController AlternateLaw(const Model& model, const OperationalCoordinates& coords,
                                    const OperationalController::Options& primary,
-                                   const std::vector<std::string>& alternate) {
+                                   const SingularityGuard::Options& guard) {
+  guard.ValidateAlternate(coords, primary.controlled, model.num_active());
+  const std::vector<std::string>& alternate = guard.alternate;
   const OperationalController::Options o = Alternate(model, coords, primary, alternate);
   try {
     return OperationalController(model, coords, o, nullptr);
@@ -65,6 +67,19 @@ void SingularityGuard::Options::Validate() const {
           replan_time);
 }
 
+void SingularityGuard::Options::ValidateAlternate(const OperationalCoordinates& coordinates,
+                                                  const std::vector<std::string>& controlled,
+                                                  int r) const {
+  if (alternate.empty()) return;
+  CoordinateIndices(coordinates, alternate, r, "alternate");
+  for (size_t k = 0; k < alternate.size(); ++k) {
+    for (const std::string& c : controlled) {
+      Require(alternate[k] != c, "alternate[" + std::to_string(k) + "]",
+              "a coordinate that is not controlled already", alternate[k]);
+    }
+  }
+}
+
 SingularityGuard::SingularityGuard(const Model& model, const OperationalCoordinates& coordinates,
                                    const OperationalController::Options& law,
                                    std::shared_ptr<const Reference> reference,
@@ -73,7 +88,7 @@ SingularityGuard::SingularityGuard(const Model& model, const OperationalCoordina
       coords_(coordinates),
       reference_(std::move(reference)),
       primary_(model, coordinates, law, reference_),
-      alternate_(AlternateLaw(model, coordinates, law, options.alternate)),
+      alternate_(AlternateLaw(model, coordinates, law, options)),
       primary_coupling_(model, primary_.controlled()),
       alternate_coupling_(model, alternate_.controlled()) {
   Require(

@@ -32,7 +32,8 @@ void LoopOptions::Validate() const {
           "a time >= sample_time (" + std::to_string(sample_time) + " s)", duration);
   Require(std::isfinite(jitter) && jitter >= 0.0 && jitter < 0.5 * sample_time, "sample_jitter",
           "a time in [0, sample_time / 2) s", jitter);
-  Require(duration / sample_time <= 1e8, "duration", "at most 1e8 samples", duration / sample_time);
+  Require(duration / sample_time <= 1e8, "duration", "at most 1e8 samples (duration / sample_time)",
+          duration / sample_time);
 }
 
 int LoopOptions::num_samples() const {

@@ -9,6 +9,11 @@ namespace passivearm {
 
 void SensorOptions::Validate(int n, double sample_time) const {
   ValidatePerJoint(encoder_counts, n, "encoder_counts", 0.0, false, "a count >= 0");
+  for (size_t i = 0; i < encoder_counts.size(); ++i) {
+    Require(encoder_counts[i] == std::floor(encoder_counts[i]),
+            "encoder_counts[" + std::to_string(i) + "]",
+            "a whole number of counts per revolution (0: ideal)", encoder_counts[i]);
+  }
   ValidatePerJoint(position_noise, n, "position_noise", 0.0, false, "a standard deviation >= 0");
   ValidatePerJoint(velocity_noise, n, "velocity_noise", 0.0, false, "a standard deviation >= 0");
   Require(std::isfinite(velocity_cutoff) && velocity_cutoff > 0.0, "velocity_cutoff",

@@ -198,16 +198,32 @@ std::string ReadStringAttribute(const H5::H5Object& obj, const std::string& name
   return s;
 }
 
-std::vector<hsize_t> Dims(const H5::DataSet& ds) {
+// A dataset's dimensions, refusing one that claims more values than any log holds (a damaged
+// or crafted file would otherwise make the reader allocate what it claims).
+constexpr hsize_t kMaxDatasetValues = hsize_t{1} << 27;  // 1 GiB of doubles
+
+std::vector<hsize_t> Dims(const H5::DataSet& ds, const std::string& name, const std::string& file) {
   H5::DataSpace sp = ds.getSpace();
   std::vector<hsize_t> d(sp.getSimpleExtentNdims());
   sp.getSimpleExtentDims(d.data());
+  hsize_t values = 1;
+  for (hsize_t n : d) {
+    if (n != 0 && values > kMaxDatasetValues / n) {
+      values = kMaxDatasetValues + 1;
+      break;
+    }
+    values *= n;
+  }
+  if (values > kMaxDatasetValues) {
+    throw InvalidInput(name, file + ": " + name + ": expected at most " +
+                                 std::to_string(kMaxDatasetValues) + " values, got more");
+  }
   return d;
 }
 
 RowMatrix ReadMatrix(H5::H5File& f, const std::string& name, const std::string& file) {
   H5::DataSet ds = f.openDataSet(name);
-  const auto d = Dims(ds);
+  const auto d = Dims(ds, name, file);
   if (d.size() != 2)
     throw InvalidInput(name, file + ": " + name + ": expected an N x n dataset, got rank " +
                                  std::to_string(d.size()));
@@ -238,10 +254,14 @@ LogData ReadLog(const std::string& path, bool extras) {
       if (!f.nameExists(req) && !H5Lexists(f.getId(), req, H5P_DEFAULT)) {
         throw InvalidInput(req, path + ": expected dataset " + std::string(req) + ", got none");
       }
+      if (f.childObjType(req) != H5O_TYPE_DATASET) {
+        throw InvalidInput(req, path + ": expected dataset " + std::string(req) +
+                                    ", got another kind of object (a group?)");
+      }
     }
     {
       H5::DataSet ds = f.openDataSet("/time");
-      const auto d = Dims(ds);
+      const auto d = Dims(ds, "/time", path);
       if (d.size() != 1)
         throw InvalidInput(
             "/time", path + ": /time: expected a vector, got rank " + std::to_string(d.size()));
@@ -251,12 +271,18 @@ LogData ReadLog(const std::string& path, bool extras) {
     log.measured_q = ReadMatrix(f, "/measured/q", path);
     log.tau = ReadMatrix(f, "/control/tau", path);
     {
-      H5::DataSet ds = f.openDataSet("/control/brake");
-      const auto d = Dims(ds);
-      if (d.size() != 2)
-        throw InvalidInput("/control/brake", path + ": /control/brake: expected N x n");
-      log.brake.resize(d[0], d[1]);
-      if (log.brake.size()) ds.read(log.brake.data(), H5::PredType::NATIVE_UINT8);
+      // Read as numbers, so that a 0.5 or a 2 is refused rather than converted.
+      const RowMatrix values = ReadMatrix(f, "/control/brake", path);
+      log.brake.resize(values.rows(), values.cols());
+      for (Eigen::Index k = 0; k < values.size(); ++k) {
+        const double v = values.data()[k];
+        if (v != 0.0 && v != 1.0) {
+          throw InvalidInput("/control/brake",
+                             path + ": /control/brake: expected 0 (released) or 1 (engaged), got " +
+                                 std::to_string(v) + " at entry " + std::to_string(k));
+        }
+        log.brake.data()[k] = static_cast<uint8_t>(v);
+      }
     }
     const Eigen::Index N = log.time.size();
     auto check = [&](const char* name, Eigen::Index rows, Eigen::Index cols) {
@@ -275,7 +301,7 @@ LogData ReadLog(const std::string& path, bool extras) {
     check("/control/brake", log.brake.rows(), log.brake.cols());
     if (H5Lexists(f.getId(), "/segment", H5P_DEFAULT) > 0) {
       H5::DataSet ds = f.openDataSet("/segment");
-      const auto d = Dims(ds);
+      const auto d = Dims(ds, "/segment", path);
       if (d.size() != 1 || static_cast<Eigen::Index>(d[0]) != N)
         throw InvalidInput(
             "/segment", path + ": /segment: expected " + std::to_string(N) + " indices like /time");
@@ -312,11 +338,17 @@ LogData ReadLog(const std::string& path, bool extras) {
       if (ds.attrExists("coordinates")) {
         H5::Attribute a = ds.openAttribute("coordinates");
         const hssize_t count = a.getSpace().getSimpleExtentNpoints();
-        std::vector<char*> ptrs(count);
+        if (count < 0 || count > 64) {
+          throw InvalidInput("/operational/p", path +
+                                                   ": /operational/p: expected at most 64 "
+                                                   "coordinate names, got " +
+                                                   std::to_string(count));
+        }
+        std::vector<char*> ptrs(count, nullptr);
         H5::StrType t = Utf8String();
         a.read(t, ptrs.data());
         for (char* p : ptrs) {
-          log.coordinate_names.emplace_back(p);
+          log.coordinate_names.emplace_back(p ? p : "");
           free(p);
         }
       }
@@ -326,7 +358,12 @@ LogData ReadLog(const std::string& path, bool extras) {
       for (hsize_t i = 0; i < g.getNumObjs(); ++i) {
         const std::string name = g.getObjnameByIdx(i);
         H5::DataSet ds = g.openDataSet(name);
-        const auto d = Dims(ds);
+        const auto d = Dims(ds, "/metrics/" + name, path);
+        if (d.size() > 1) {
+          throw InvalidInput("/metrics/" + name, path + ": /metrics/" + name +
+                                                     ": expected a number or a vector, got rank " +
+                                                     std::to_string(d.size()));
+        }
         Eigen::VectorXd v(d.empty() ? 1 : d[0]);
         if (v.size()) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
         log.metrics[name] = v;

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "passivearm/experiments/io/atomic_write.hpp"
+#include "yaml-cpp/eventhandler.h"
+#include "yaml-cpp/parser.h"
 
 namespace passivearm::experiments {
 namespace {
@@ -285,21 +287,81 @@ void CheckShape(const YAML::Node& node, const std::string& file, int depth, long
   }
 }
 
+// Notes, per document, whether it holds anything and where its first event is.
+class DocumentScan : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  bool content = false;  // of the last document
+  YAML::Mark first;      // of the last document
+
+  void OnDocumentStart(const YAML::Mark&) override {
+    ++documents;
+    content = false;
+    seen_ = false;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Note(mark, false); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Note(mark, true); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    Note(mark, true);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Note(mark, true);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Note(mark, true);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Note(const YAML::Mark& mark, bool is_content) {
+    if (!seen_) first = mark;
+    seen_ = true;
+    content = content || is_content;
+  }
+  bool seen_ = false;
+};
+
+// The number of documents in `text`, at most 2. yaml-cpp 0.7's LoadAll never returns on a token
+// that starts no node (a ',' outside brackets): its parser reports an empty document at the
+// same place again and again. Such a repeat is refused as invalid YAML at its line.
+int CountDocuments(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentScan scan;
+  YAML::Mark previous;
+  bool previous_empty = false;
+  while (scan.documents < 2 && parser.HandleNextDocument(scan)) {
+    if (!scan.content && previous_empty && scan.first.pos == previous.pos) break;
+    previous = scan.first;
+    previous_empty = !scan.content;
+  }
+  if (scan.documents == 2 && !scan.content && previous_empty && scan.first.pos == previous.pos) {
+    throw ConfigError("yaml", file + ":" + std::to_string(scan.first.line + 1) +
+                                  ": not valid YAML: expected a value, got a token that starts "
+                                  "none (a ',' outside brackets?)");
+  }
+  if (scan.documents == 2) {
+    throw ConfigError("yaml", file + ":" + std::to_string(scan.first.line + 1) +
+                                  ": expected one YAML document, got a second one");
+  }
+  return scan.documents;
+}
+
 }  // namespace
 
 YAML::Node ParseYaml(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    if (CountDocuments(text, file) == 1) root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError("yaml",
                       file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  if (documents.size() > 1) {
-    throw ConfigError("yaml", file + ":" + std::to_string(documents[1].Mark().line + 1) +
-                                  ": expected one YAML document, got a second one");
-  }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
   long nodes = 0;
   CheckShape(root, file, 0, nodes);
   return root;

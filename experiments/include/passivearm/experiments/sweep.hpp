@@ -76,6 +76,18 @@ struct SweepRun {
 // Grid × samples runs, in a fixed order (grid axes vary slowest-first, then samples).
 std::vector<SweepRun> ExpandSweep(const SweepSpec& spec);
 
+// More runs than this are refused before expansion unless allowed (SweepOptions::allow_large):
+// each run's config text is held in memory.
+constexpr size_t kMaxSweepRuns = 100000;
+// The number of runs (grid points × samples), saturating at SIZE_MAX.
+size_t SweepRunCount(const SweepSpec& spec);
+// Throws InvalidInput at `samples` for more than kMaxSweepRuns runs unless `allow_large`.
+void CheckSweepSize(const SweepSpec& spec, bool allow_large);
+// Builds every run's experiment (config, models, laws, recording size) before any runs, so
+// that a bad value on an axis is refused with exit 2 and nothing written; throws InvalidInput
+// naming the run.
+void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bool allow_large);
+
 // The summary's metric columns of a run: "steady_state_error_measured[y]",
 // "steady_state_error_true[y]", "rms_tracking_error[y]", "settling_time[y]",
 // "max_abs_torque[q1]", "drift_velocity[x]", "adaptation_time_to_5_percent", ...

@@ -38,6 +38,11 @@ class SingularityGuard final : public Controller, public ModelBasedLaw {
     // are not primary.
     std::vector<std::string> alternate;
     void Validate() const;  // throws InvalidInput naming the field
+    // A given `alternate` names r operational coordinates, none of them among `controlled`
+    // (InvalidInput naming alternate[k]); the guard checks it, and so may a caller whose policy
+    // is stop (where it is not used, but still wrong).
+    void ValidateAlternate(const OperationalCoordinates& coordinates,
+                           const std::vector<std::string>& controlled, int r) const;
     // Config keys (the controller section): singularity_policy, alternate, act_threshold, ...
     template <typename Archive>
     void Serialize(Archive* a) {
