@@ -4,7 +4,7 @@
 # then each target is fuzzed for FUZZ_SECONDS (default 30) seconds from the seeds. A finding is
 # written to build-fuzz/findings/TARGET/ and fails the script: add it to
 # tests/fuzz/findings/TARGET/ with its fix, and every build replays it from then on.
-# Usage: scripts/fuzz.sh [TARGET...]   (after scripts/build.sh: the log seed is made with build/)
+# Usage: scripts/fuzz.sh [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-30}"
@@ -21,10 +21,7 @@ seeds_model_file=(data/lab_arm/nominal.yaml data/double_pendulum_c0/lab_model.ya
                   tests/experiments/bad_configs/models)
 seeds_sweep=(experiments/sweeps tests/experiments/sweeps)
 seeds_csv_import=(tests/fuzz/seeds/csv_import)
-mkdir -p build-fuzz/log_seed
-build/experiments/passivearm run tests/fuzz/log_seed.yaml -o build-fuzz/log_seed --overwrite \
-  > /dev/null
-seeds_log=(build-fuzz/log_seed)
+seeds_log=(tests/fuzz/seeds/log)
 
 status=0
 for t in "${targets[@]}"; do

@@ -95,6 +95,16 @@ add_test(NAME experiments.malformed_corpus
           $<TARGET_FILE:passivearm> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/corpus
           ${CMAKE_CURRENT_BINARY_DIR}/corpus_work)
 
+# Issue 18: sweeps killed with SIGKILL at random moments resume to what an uninterrupted sweep
+# gives; outputs on a read-only folder or a full disk fail cleanly.
+add_test(NAME experiments.kill_sweep
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/kill_sweep.py
+          $<TARGET_FILE:passivearm> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/kill_sweep_work 30)
+add_test(NAME experiments.output_faults
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/output_faults.py
+          $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_faults_work)
+
 # No option default written twice: config.hpp takes the library's defaults by reference.
 add_test(NAME experiments.defaults_written_once
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/defaults_once.py

@@ -286,6 +286,7 @@ TorqueSource CheckFitCommand(const FitCommand& cmd) {
                          path + ": expected a new file (or --overwrite), got an existing one");
     }
   }
+  RequireWritableFolderFor(cmd.output + ".h5");
   return torque;
 }
 

@@ -57,6 +57,7 @@ RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
   }
   Experiment experiment(config, source);
   CheckRecordingSize(config, experiment, source, options.allow_large);
+  RequireWritableFolderFor(report.output_path);
   if (config.controller.predict) report.warnings = PredictRun(config).warnings;
   Recording rec;
   const auto start = std::chrono::steady_clock::now();

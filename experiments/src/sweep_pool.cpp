@@ -12,6 +12,7 @@
 
 #include "io/h5_writer.hpp"
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/atomic_write.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/experiments/io/result_file.hpp"
@@ -145,7 +146,7 @@ void SweepOptions::Validate() const {
 SweepSummary RunSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
                       const SweepOptions& options) {
   options.Validate();
-  fs::create_directories(options.output_dir);
+  RequireWritableFolderFor((fs::path(options.output_dir) / "summary.csv").string());
   const int jobs = options.jobs > 0
                        ? options.jobs
                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

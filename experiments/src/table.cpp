@@ -332,7 +332,10 @@ int RunTableCommand(const TableCommand& cmd, std::ostream& report) {
   o.by = SplitList(cmd.by);
   o.metrics = SplitList(cmd.metrics);
   o.format = cmd.format;
-  if (!cmd.output.empty()) RequireNewOrOverwrite(cmd.output, cmd.overwrite);
+  if (!cmd.output.empty()) {
+    RequireNewOrOverwrite(cmd.output, cmd.overwrite);
+    RequireWritableFolderFor(cmd.output);
+  }
   const std::string table = RobustnessTable(s, o);
   if (cmd.output.empty()) {
     report << Format("%s", table.c_str());

@@ -3,7 +3,6 @@
 # shipped files) and its past findings (findings/TARGET/) as an ordinary test. With
 # -DPASSIVEARM_FUZZ=ON (clang) they are libFuzzer binaries instead; scripts/fuzz.sh runs each for
 # a bounded time.
-set(FUZZ_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(FUZZ_SEEDS_config ${PROJECT_SOURCE_DIR}/experiments/configs
     ${PROJECT_SOURCE_DIR}/tests/experiments/bad_configs)
 set(FUZZ_SEEDS_model_file ${PROJECT_SOURCE_DIR}/data/lab_arm/nominal.yaml
@@ -12,7 +11,7 @@ set(FUZZ_SEEDS_model_file ${PROJECT_SOURCE_DIR}/data/lab_arm/nominal.yaml
 set(FUZZ_SEEDS_sweep ${PROJECT_SOURCE_DIR}/experiments/sweeps
     ${PROJECT_SOURCE_DIR}/tests/experiments/sweeps)
 set(FUZZ_SEEDS_csv_import ${CMAKE_CURRENT_SOURCE_DIR}/seeds/csv_import)
-set(FUZZ_SEEDS_log ${FUZZ_WORK}/log_seed)  # made by fuzz.log_seed
+set(FUZZ_SEEDS_log ${CMAKE_CURRENT_SOURCE_DIR}/seeds/log)
 
 foreach(t config model_file sweep csv_import log)
   if(PASSIVEARM_FUZZ)
@@ -26,11 +25,7 @@ foreach(t config model_file sweep csv_import log)
   target_link_libraries(fuzz_${t} PRIVATE passivearm::experiments ${PASSIVEARM_WARNINGS})
   target_compile_definitions(fuzz_${t} PRIVATE PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+target_link_libraries(fuzz_log PRIVATE hdf5::hdf5)  # writes the log it then reads
 if(PASSIVEARM_FUZZ)
   return()  # scripts/fuzz.sh replays and fuzzes
 endif()
-add_test(NAME fuzz.log_seed
-         COMMAND passivearm run ${CMAKE_CURRENT_SOURCE_DIR}/log_seed.yaml -o ${FUZZ_WORK}/log_seed
-                 --overwrite)
-set_tests_properties(fuzz.log_seed PROPERTIES FIXTURES_SETUP fuzz_log_seed)
-set_tests_properties(fuzz.replay_log PROPERTIES FIXTURES_REQUIRED fuzz_log_seed)

@@ -76,6 +76,26 @@ void RequireNewOrOverwrite(const std::string& path, bool overwrite) {
   }
 }
 
+void RequireWritableFolderFor(const std::string& path) {
+  const fs::path folder =
+      fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) {
+    throw InvalidInput(
+        "output", folder.string() + ": expected a folder that can be made, got " + ec.message());
+  }
+  const std::string probe = TemporaryPathFor(path);
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw InvalidInput("output", folder.string() +
+                                     ": expected a folder files can be written to, got " +
+                                     std::strerror(errno));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& text, bool overwrite) {
   RequireNewOrOverwrite(path, overwrite);
   const fs::path target(path);

@@ -444,9 +444,11 @@ void ExportCsv(const LogData& log, const CsvMap& map, std::ostream& out, int dig
 
 int RunImportCommand(const ImportCommand& cmd, std::ostream& report) {
   const CsvMap map = LoadCsvMap(cmd.map);
-  const ImportedLog im = ImportCsv(cmd.files, map);
   const std::string out =
       cmd.output.empty() ? fs::path(cmd.files[0]).replace_extension(".h5").string() : cmd.output;
+  RequireNewOrOverwrite(out, cmd.overwrite);
+  RequireWritableFolderFor(out);
+  const ImportedLog im = ImportCsv(cmd.files, map);
   WriteImported(out, im, map, cmd.overwrite);
   double span = 0.0;
   Eigen::Index first = 0;
@@ -469,6 +471,7 @@ int RunExportCommand(const ExportCommand& cmd, std::ostream& report) {
   const CsvMap map = LoadCsvMap(cmd.map);
   const LogData log = ReadLog(cmd.log);
   RequireNewOrOverwrite(cmd.output, cmd.overwrite);
+  RequireWritableFolderFor(cmd.output);
   std::ostringstream os;
   ExportCsv(log, map, os, cmd.digits);
   WriteFileAtomically(cmd.output, os.str(), cmd.overwrite);

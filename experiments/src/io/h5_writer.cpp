@@ -1,38 +1,32 @@
 #include "h5_writer.hpp"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <stdexcept>
 
 #include "passivearm/experiments/io/atomic_write.hpp"
+#include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/model/error.hpp"
 
 namespace passivearm::experiments::h5 {
 
 namespace fs = std::filesystem;
 
-AtomicFile::AtomicFile(const std::string& path, bool overwrite) : path_(path) {
-  RequireNewOrOverwrite(path, overwrite);
-  const fs::path target(path);
-  if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
-  RemoveStaleTemporaries(path);
-  tmp_ = TemporaryPathFor(path);
+AtomicFile::AtomicFile(const std::string& path, bool overwrite)
+    : path_(path), overwrite_(overwrite) {
+  RequireNewOrOverwrite(path, overwrite);  // before any work
   H5::Exception::dontPrint();
   hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
   H5Pset_obj_track_times(fcpl, false);
   H5::FileCreatPropList fcp(fcpl);
-  // H5F_ACC_EXCL opens with O_CREAT | O_EXCL: never through a link planted at that name.
-  file_ = new H5::H5File(tmp_, H5F_ACC_EXCL, fcp);
+  // The file is built in memory (HDF5's core driver, no backing store) and written out in one
+  // piece at Commit(): a full disk or a failing device is then an ordinary write error, never
+  // an HDF5 flush that fails inside a close (HDF5 1.10 crashes closing such a file again).
+  H5::FileAccPropList fap;
+  fap.setCore(16 << 20, false);
+  file_ = new H5::H5File(path, H5F_ACC_TRUNC, fcp, fap);
 }
 
-AtomicFile::~AtomicFile() {
-  delete file_;
-  if (!committed_) {
-    std::error_code ec;
-    fs::remove(tmp_, ec);
-  }
-}
+AtomicFile::~AtomicFile() { delete file_; }
 
 H5::Group AtomicFile::MakeGroup(const std::string& name) {
   hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
@@ -53,11 +47,22 @@ H5::Group AtomicFile::OpenOrMakeGroup(const std::string& name) {
 }
 
 void AtomicFile::Commit() {
-  file_->close();
+  std::string image;
+  try {
+    file_->flush(H5F_SCOPE_GLOBAL);
+    const ssize_t size = H5Fget_file_image(file_->getId(), nullptr, 0);
+    if (size < 0) throw IoError(path_ + ": HDF5 could not give the file's image");
+    image.resize(static_cast<size_t>(size));
+    if (H5Fget_file_image(file_->getId(), image.data(), image.size()) != size)
+      throw IoError(path_ + ": HDF5 could not give the file's image");
+    file_->close();
+  } catch (const H5::Exception& e) {
+    throw IoError(path_ + ": HDF5 failed while finishing the file: " + e.getDetailMsg());
+  }
   delete file_;
   file_ = nullptr;
-  fs::rename(tmp_, path_);
-  committed_ = true;
+  // An exclusive temporary in the target folder (never through a planted link), then a rename.
+  WriteFileAtomically(path_, image, overwrite_);
 }
 
 H5::StrType Utf8String() {

@@ -10,8 +10,9 @@
 
 namespace passivearm::experiments::h5 {
 
-// Creates `<path>.tmp.<pid>`; Commit() closes and renames it to `path`. Destroyed without
-// Commit(), it removes the temporary file. Throws InvalidInput if `path` exists and !overwrite.
+// A new HDF5 file for `path`, built in memory; Commit() writes it through an exclusive
+// temporary `<path>.tmp.<pid>.*` renamed to `path` (WriteFileAtomically). Destroyed without
+// Commit(), nothing is written. Throws InvalidInput if `path` exists and !overwrite.
 class AtomicFile {
  public:
   AtomicFile(const std::string& path, bool overwrite);
@@ -24,9 +25,9 @@ class AtomicFile {
   void Commit();
 
  private:
-  std::string path_, tmp_;
+  std::string path_;
+  bool overwrite_ = false;
   H5::H5File* file_ = nullptr;
-  bool committed_ = false;
 };
 
 H5::StrType Utf8String();

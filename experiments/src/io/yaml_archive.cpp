@@ -277,8 +277,12 @@ void CheckShape(const YAML::Node& node, const std::string& file, int depth, long
   } else if (node.IsMap()) {
     std::set<std::string> seen;
     for (const auto& kv : node) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
-      if (kv.first.IsScalar() && !seen.insert(key).second) {
+      if (!kv.first.IsScalar()) {
+        throw ConfigError("yaml", file + ":" + std::to_string(kv.first.Mark().line + 1) +
+                                      ": expected a name as key, got " + Describe(kv.first));
+      }
+      const std::string key = kv.first.Scalar();
+      if (!seen.insert(key).second) {
         throw ConfigError("yaml", file + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
                                       key + ": expected each key once, got it again");
       }

@@ -19,6 +19,12 @@ void RemoveStaleTemporaries(const std::string& path);
 // Throws InvalidInput("output", ...) if `path` exists and !overwrite.
 void RequireNewOrOverwrite(const std::string& path, bool overwrite);
 
+// Makes `path`'s folder if it is missing and checks, by creating and removing an exclusive
+// temporary there, that a file can be written in it; throws InvalidInput("output", ...) with the
+// system's reason (a read-only folder, no permission) otherwise. Called before the work whose
+// result goes there, so that nothing is computed for nothing.
+void RequireWritableFolderFor(const std::string& path);
+
 // The whole of a regular file of at most `max_bytes` (a config, a map, a CSV recording);
 // throws InvalidInput(field, ...) naming the file for anything else (missing, a directory, a
 // device, too large), before reading it.
