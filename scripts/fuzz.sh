@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The fuzz targets of tests/fuzz as libFuzzer binaries, with AddressSanitizer and
-# UndefinedBehaviorSanitizer (clang), in build-fuzz/: every seed and past finding is replayed,
-# then each target is fuzzed for FUZZ_SECONDS (default 30) seconds from the seeds. A finding is
-# written to build-fuzz/findings/TARGET/ and fails the script: add it to
+# UndefinedBehaviorSanitizer (clang), in build-sanitize/: every seed and past finding is
+# replayed, then each target is fuzzed for FUZZ_SECONDS (default 30) seconds from the seeds. A
+# finding is written to build-sanitize/findings/TARGET/ and fails the script: add it to
 # tests/fuzz/findings/TARGET/ with its fix, and every build replays it from then on.
 # Usage: scripts/fuzz.sh [TARGET...]
 set -euo pipefail
@@ -11,10 +11,8 @@ seconds="${FUZZ_SECONDS:-30}"
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(config model_file sweep csv_import log)
 
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g" -DPASSIVEARM_SANITIZE="address;undefined" \
-  -DPASSIVEARM_FUZZ=ON -DPASSIVEARM_BUILD_BENCHMARKS=OFF > /dev/null
-cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
+bash scripts/configure-sanitize.sh
+cmake --build build-sanitize -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 
 seeds_config=(experiments/configs tests/experiments/bad_configs)
 seeds_model_file=(data/lab_arm/nominal.yaml data/double_pendulum_c0/lab_model.yaml
@@ -25,8 +23,8 @@ seeds_log=(tests/fuzz/seeds/log)
 
 status=0
 for t in "${targets[@]}"; do
-  corpus="build-fuzz/corpus/$t"
-  findings="build-fuzz/findings/$t"
+  corpus="build-sanitize/corpus/$t"
+  findings="build-sanitize/findings/$t"
   rm -rf "$corpus" "$findings"
   mkdir -p "$corpus" "$findings"
   declare -n seeds="seeds_$t"
@@ -36,14 +34,14 @@ for t in "${targets[@]}"; do
   echo "== fuzz_$t: $(ls "$corpus" | wc -l) seeds, ${seconds} s"
   # -timeout: one input taking 10 s is a finding (a hang); -rss_limit_mb: so is 2 GB.
   if ! ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-      "build-fuzz/tests/fuzz/fuzz_$t" "$corpus" -max_total_time="$seconds" -timeout=10 \
+      "build-sanitize/tests/fuzz/fuzz_$t" "$corpus" -max_total_time="$seconds" -timeout=10 \
       -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 \
-      2> "build-fuzz/fuzz_$t.log"; then
-    echo "fuzz_$t: FINDING (build-fuzz/fuzz_$t.log, $findings/)"
-    tail -40 "build-fuzz/fuzz_$t.log"
+      2> "build-sanitize/fuzz_$t.log"; then
+    echo "fuzz_$t: FINDING (build-sanitize/fuzz_$t.log, $findings/)"
+    tail -40 "build-sanitize/fuzz_$t.log"
     status=1
   fi
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build-fuzz/fuzz_$t.log" | tr '\n' ' '
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build-sanitize/fuzz_$t.log" | tr '\n' ' '
   echo
 done
 exit $status

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libceres-dev libsundials-dev libhdf5-dev
   libyaml-cpp-dev libcli11-dev libbenchmark-dev openmpi-bin libopenmpi-dev libgtest-dev libgmock-dev
   python3 python3-numpy python3-matplotlib python3-h5py python3-yaml
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -166,6 +166,8 @@ void AddFit(CLI::App& app, Commands& c) {
       ->add_option("--max-gap", fit.max_gap,
                    "An interval longer than this many median intervals splits a log")
       ->capture_default_str();
+  fit_cmd->add_flag("--allow-large", fit.allow_large,
+                    "Fit logs whose regression would take more than 4 GiB");
   fit_cmd->add_flag("--torque-offset", fit.torque_offset,
                     "Also fit a constant torque offset per active joint (tau0_1, ...)");
   fit_cmd->add_flag("--estimate-coulomb-smoothing", fit.estimate_coulomb_smoothing,

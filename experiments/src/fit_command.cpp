@@ -466,6 +466,23 @@ void PlotFit(const FitCommand& cmd, std::ostream& report, std::ostream& problems
 
 }  // namespace
 
+double FitMemoryEstimate(long long samples, int n, int p, bool output_error) {
+  // Per sample and joint: a regressor row of p and its torque, raw and filtered, and a QR
+  // workspace of the same size; output error: the states (2n) enter every row's Jacobian.
+  const double columns = p + 1.0 + (output_error ? 2.0 * n : 0.0);
+  return 4.0 * 8.0 * static_cast<double>(samples) * n * columns;
+}
+
+void CheckFitSize(long long samples, int n, int p, bool output_error, bool allow_large) {
+  const double bytes = FitMemoryEstimate(samples, n, p, output_error);
+  if (allow_large || bytes <= kMaxFitMemory) return;
+  ThrowExpected(
+      "logs",
+      Format("a regression of at most %.0f MiB (--allow-large lifts it)", kMaxFitMemory / 1048576),
+      Format("%lld samples x %d joints x %d parameters, about %.0f MiB", samples, n, p,
+             bytes / 1048576));
+}
+
 int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& problems) {
   const TorqueSource torque = CheckFitCommand(cmd);
   const RobotConfig robot = LoadModel(cmd.model);
@@ -487,6 +504,9 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
   } else {
     values = RodParametersOf(robot.chain);  // throws for a link that is not a uniform rod
   }
+  long long samples = 0;
+  for (const auto& log : logs.fit) samples += log.time.size();
+  CheckFitSize(samples, model.dof(), set.size(), cmd.method == "output", cmd.allow_large);
   identification::EquationErrorOptions o = FitOptionsOf(cmd, model, set, base, values);
   const Eigen::VectorXd start_values = values;
   std::vector<std::string> from_model;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "paper_arm_closed_form.hpp"
 #include "passivearm/model/error.hpp"
 
 namespace passivearm {
@@ -32,6 +33,26 @@ TEST(ExcitationController, IsTheSchroederMultiSineOnActiveJointsOnly) {
   }
   EXPECT_LE(largest, 2.0);
   EXPECT_GT(largest, 1.0);  // it does excite
+}
+
+// Its diagnostics are the joint-space coupling of eq. 5 on the paper's arm: det M21 = M(ψ, φ)
+// and the measure |M21| / ‖M's passive row‖, against the closed form of eq. 17; NaN while braked.
+TEST(ExcitationController, DiagnosticsAreTheJointSpaceCouplingOfTheArm) {
+  const Model model = Model::FromDescription(PaperArm());
+  ExcitationController law(model, {});
+  Matrix M;
+  Vector b;
+  for (double psi : {0.3, 1.2, 2.0, -0.7}) {
+    Vector q(2), qd(2);
+    q << 0.4, psi;
+    qd << 0.2, -0.1;
+    testing::PaperClosedForm(qd[0], psi, qd[1], 0.0, M, b);
+    const SingularityReport& s = law.Step(0.1, q, qd, 0).singularity;
+    EXPECT_NEAR(s.det_coupling, M(1, 0), 1e-12) << psi;
+    EXPECT_NEAR(s.coupling_measure, std::abs(M(1, 0)) / M.row(1).norm(), 1e-12) << psi;
+    EXPECT_EQ(s.jacobian_measure, 1.0);
+    EXPECT_TRUE(std::isnan(law.Step(0.1, q, qd, JointMask{1} << 1).singularity.coupling_measure));
+  }
 }
 
 TEST(ExcitationController, OptionsNameTheBadField) {

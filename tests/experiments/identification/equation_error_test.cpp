@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/fit_command.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/reproduce.hpp"
@@ -115,6 +116,24 @@ TEST(EquationError, BadLogsAreRejectedWithAMessage) {
   EXPECT_EQ(r.excitation[0], 0.0);
   EXPECT_THROW(FitEquationError(s.model, s.set, s.values, {good}, EquationErrorOptions{}),
                InvalidInput);
+}
+
+// The fit's memory is estimated from the samples before any row is made: 32 bytes per regressor
+// entry (raw, filtered, workspace) on n (p + 1) columns per sample, plus 2n state columns for
+// output error. Five real recordings (24 938 samples, 2 joints, 11 combinations) take 19 MB;
+// a log of 10^8 samples is refused unless allowed.
+TEST(FitSize, EstimatedBeforeAnyRowAndRefusedAboveTheLimit) {
+  EXPECT_DOUBLE_EQ(experiments::FitMemoryEstimate(24938, 2, 11, false), 32.0 * 24938 * 2 * 12);
+  EXPECT_DOUBLE_EQ(experiments::FitMemoryEstimate(1000, 2, 11, true), 32.0 * 1000 * 2 * 16);
+  EXPECT_NO_THROW(experiments::CheckFitSize(24938, 2, 11, true, false));
+  try {
+    experiments::CheckFitSize(100000000, 2, 11, false, false);
+    ADD_FAILURE() << "10^8 samples accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "logs");
+    EXPECT_NE(std::string(e.what()).find("--allow-large"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(experiments::CheckFitSize(100000000, 2, 11, false, true));
 }
 
 TEST(ZeroPhaseLowPass, PassesSlowSignalsWithoutLag) {

@@ -42,7 +42,16 @@ struct FitCommand {
   // Standard set: if the free estimate is not physically consistent, fit again keeping every
   // fitted link inertia at least (mx^2 + my^2) / m (EquationErrorOptions::physical).
   bool physical = false;
+  bool allow_large = false;  // lift the kMaxFitMemory limit
 };
+
+// The regression's memory (rows of the regressor and the torque, their filtered copies, the
+// solver's workspace), estimated from the samples before any row is made: `samples` over the
+// fitted logs, n joints, p parameters; output error adds each window's state and Jacobian.
+double FitMemoryEstimate(long long samples, int n, int p, bool output_error);
+inline constexpr double kMaxFitMemory = 4.0 * 1024 * 1024 * 1024;  // 4 GiB
+// Throws InvalidInput("logs", ...) above kMaxFitMemory unless `allow_large`.
+void CheckFitSize(long long samples, int n, int p, bool output_error, bool allow_large);
 
 // The robot with the values of a rod-set vector π (masses, rotor inertias, viscous and Coulomb
 // friction, tip mass); inertias given explicitly scale with their link's mass.

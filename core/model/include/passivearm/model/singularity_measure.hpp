@@ -21,8 +21,9 @@ struct SingularityReport {
   double jacobian_measure = 0.0;
 };
 
-// σ_min(D_A A B D_B) for the coupling matrix AB = M2 H1, where D_A scales every row of A and
-// D_B every column of B to unit length; 1 for an empty product.
+// σ_min(D_A A B D_B) for the coupling matrix AB = M2 H1 (m x c, c >= m: the m-th singular
+// value), where D_A scales every row of A and D_B every column of B to unit length; 1 for an
+// empty product, 0 for c < m.
 double CouplingMeasure(const Matrix& A, const Matrix& B, const Matrix& AB);
 
 // |det J| / Π_k ‖J_k‖ over the rows J_k; 0 if a row is zero.
