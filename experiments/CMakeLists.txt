@@ -63,4 +63,6 @@ install(TARGETS passivearm_experiments EXPORT passivearm-experiments
 install(TARGETS passivearm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/passivearm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/configs)
+install(DIRECTORY sweeps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/sweeps)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/data)
 install(DIRECTORY python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/python)

@@ -105,6 +105,17 @@ add_test(NAME experiments.output_faults
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/output_faults.py
           $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_faults_work)
 
+# Issue 14 (discoverable): `list` names every shipped config and sweep with its description;
+# `run --dump-config` prints each config resolved, writes nothing, and round-trips.
+add_test(NAME cli.list COMMAND $<TARGET_FILE:passivearm> list)
+set_tests_properties(cli.list PROPERTIES PASS_REGULAR_EXPRESSION
+                     "fig5a_ideal +Step response.*three_link_xy.*sweeps.*fig5a_payload")
+add_test(NAME cli.run_dump_config
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/dump_config.py
+          $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR}/experiments/configs
+          ${CMAKE_CURRENT_SOURCE_DIR}/experiments/bad_configs/11_negative_pole.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/dump_config_work)
+
 # No option default written twice: config.hpp takes the library's defaults by reference.
 add_test(NAME experiments.defaults_written_once
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/defaults_once.py
@@ -113,7 +124,7 @@ add_test(NAME experiments.defaults_written_once
 # CLI smoke tests: every subcommand answers --help, runs, and maps errors to exit status 2.
 set(PA $<TARGET_FILE:passivearm>)
 set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-foreach(sub run reproduce singularity fit import export sweep table)
+foreach(sub run reproduce singularity fit import export sweep table list)
   add_test(NAME cli.help_${sub} COMMAND ${PA} ${sub} --help)
   set_tests_properties(cli.help_${sub} PROPERTIES PASS_REGULAR_EXPRESSION "Usage|OPTIONS")
 endforeach()

@@ -4,12 +4,16 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 
+#include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/fit_command.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/io/csv_log.hpp"
@@ -51,6 +55,56 @@ std::function<void(size_t, size_t, int)> SweepProgressBar(const std::string& nam
   };
 }
 
+// The first comment line of a file (a sweep's description), without its '#'.
+std::string FirstComment(const std::string& path) {
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("#", 0) != 0) break;
+    const size_t text = line.find_first_not_of("# ");
+    if (text != std::string::npos) return line.substr(text);
+  }
+  return "";
+}
+
+// `passivearm list`: the shipped configs and sweeps, each with its description.
+int List() {
+  namespace fs = std::filesystem;
+  auto sorted = [](const std::string& dir) {
+    std::vector<fs::path> files;
+    if (fs::is_directory(dir)) {
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".yaml") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+  };
+  const std::string configs = DefaultConfigsDir(), sweeps = DefaultSweepsDir();
+  std::printf("configs (%s; passivearm run FILE):\n", configs.c_str());
+  for (const fs::path& f : sorted(configs)) {
+    const LoadedConfig lc = LoadExperimentFile(f.string());
+    std::printf("  %-28s %s\n", f.stem().c_str(), lc.config.description.c_str());
+  }
+  std::printf("sweeps (%s; passivearm sweep FILE):\n", sweeps.c_str());
+  for (const fs::path& f : sorted(sweeps))
+    std::printf("  %-28s %s\n", f.stem().c_str(), FirstComment(f.string()).c_str());
+  return 0;
+}
+
+// `run --dump-config`: every config loaded and built as a run would be (models, laws, sizes),
+// then printed fully resolved, defaults filled in; nothing is simulated or written.
+int DumpConfigs(const std::vector<std::string>& configs, bool allow_large) {
+  std::vector<std::string> texts;
+  for (const auto& path : configs) {
+    const LoadedConfig lc = LoadExperimentFile(path);
+    const passivearm::experiments::Experiment e(lc.config, lc.source);
+    CheckRecordingSize(lc.config, e, lc.source, allow_large);
+    texts.push_back(EmitExperiment(lc.config));
+  }
+  for (size_t i = 0; i < texts.size(); ++i)
+    std::printf("%s%s\n", i ? "---\n" : "", texts[i].c_str());
+  return 0;
+}
+
 int Run(const std::vector<std::string>& configs, const std::string& out, bool overwrite,
         bool allow_large) {
   // Load every config first: a bad one stops everything before anything runs.
@@ -76,10 +130,11 @@ int Run(const std::vector<std::string>& configs, const std::string& out, bool ov
 
 // Every subcommand's options, filled by CLI11.
 struct Commands {
-  CLI::App *run, *reproduce, *singularity, *fit, *import, *export_, *sweep, *table;
+  CLI::App *run, *reproduce, *singularity, *fit, *import, *export_, *sweep, *table, *list;
   std::vector<std::string> configs;
   std::string out = "out", reproduce_out = "out/reproduce", configs_dir;
   bool overwrite = false, skip_plots = false, no_plot = false, allow_large = false;
+  bool dump_config = false;
   SingularityCommand sing;
   FitCommand fit_command;
   ImportCommand import_command;
@@ -97,6 +152,10 @@ void AddRunAndReproduce(CLI::App& app, Commands& c) {
   c.run->add_flag("--overwrite", c.overwrite, "Replace existing result files");
   c.run->add_flag("--allow-large", c.allow_large,
                   "Allow a recording over 2 GiB (refused by default, before the run)");
+  c.run->add_flag("--dump-config", c.dump_config,
+                  "Check the configs and print them fully resolved (defaults filled in); "
+                  "run nothing, write nothing");
+  c.list = app.add_subcommand("list", "The shipped configs and sweeps with their descriptions");
   c.reproduce = app.add_subcommand("reproduce", "Run the paper's experiments and write report.md");
   c.reproduce->add_option("-o,--output", c.reproduce_out, "Output folder")->capture_default_str();
   c.reproduce->add_option("--configs", c.configs_dir,
@@ -252,7 +311,9 @@ void AddSweepAndTable(CLI::App& app, Commands& c) {
 
 // The parsed subcommand, run; its exit status.
 int Dispatch(Commands& c, bool mpi) {
+  if (*c.run && c.dump_config) return DumpConfigs(c.configs, c.allow_large);
   if (*c.run) return Run(c.configs, c.out, c.overwrite, c.allow_large);
+  if (*c.list) return List();
   if (*c.fit) return RunFitCommand(c.fit_command, std::cout, std::cerr);
   if (*c.import) return RunImportCommand(c.import_command, std::cout);
   if (*c.table) return RunTableCommand(c.table_command, std::cout);

@@ -63,6 +63,10 @@ std::string DefaultConfigsDir() {
   return "experiments/configs";
 }
 
+std::string DefaultSweepsDir() {
+  return (fs::path(DefaultConfigsDir()).parent_path() / "sweeps").string();
+}
+
 namespace {
 
 // Paper §2.2: the final passive angle of repeated point-to-point runs (seeds 1..N).

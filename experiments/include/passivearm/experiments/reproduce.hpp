@@ -22,6 +22,8 @@ const std::vector<std::string>& PaperSet();
 
 // Folder of the shipped configs (source tree, or the installed share folder).
 std::string DefaultConfigsDir();
+// The shipped sweep files: `sweeps` beside the configs folder (source tree or installed).
+std::string DefaultSweepsDir();
 
 // Runs everything and writes <output_dir>/report.md; returns the exit status (0, or 1 if a run
 // failed). Bad input throws.
