@@ -15,24 +15,7 @@ import subprocess
 import sys
 import time
 
-import h5py
-
-
-def complete(path):
-    try:
-        with h5py.File(path, "r") as f:
-            if "status" not in f.attrs:
-                return False
-            ok = [True]
-
-            def visit(name, obj):
-                if isinstance(obj, h5py.Dataset):
-                    obj[()]
-
-            f.visititems(visit)
-            return ok[0]
-    except Exception:
-        return False
+from h5_checks import complete_result
 
 
 def main():
@@ -57,7 +40,7 @@ def main():
             p.send_signal(signal.SIGKILL)
             killed += 1
         p.wait()
-        if os.path.exists(result) and not complete(result):
+        if os.path.exists(result) and not complete_result(result):
             problems.append(f"trial {trial}: an incomplete {result}")
             continue
         existed = os.path.exists(result)
@@ -66,7 +49,7 @@ def main():
         if existed and (rerun.returncode != 2 or open(result, "rb").read() != before):
             problems.append(f"trial {trial}: the rerun over an existing result gave "
                             f"{rerun.returncode} or changed it")
-        if not existed and (rerun.returncode != 0 or not complete(result)):
+        if not existed and (rerun.returncode != 0 or not complete_result(result)):
             problems.append(f"trial {trial}: the rerun gave {rerun.returncode}: {rerun.stderr}")
         left = [n for n in os.listdir(work) if ".tmp." in n]
         if left:

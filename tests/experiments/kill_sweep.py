@@ -22,19 +22,8 @@ import time
 
 import yaml
 
-import h5py
-
+from h5_checks import readable
 from sweep_determinism import digest, runs, summary
-
-
-def complete(path):
-    """Opens, and every dataset reads."""
-    try:
-        with h5py.File(path, "r") as f:
-            f.visititems(lambda name, obj: obj[()] if isinstance(obj, h5py.Dataset) else None)
-        return True
-    except Exception:
-        return False
 
 
 def main():
@@ -78,7 +67,7 @@ def main():
         if os.path.isdir(folder):
             for name in os.listdir(folder):
                 path = os.path.join(folder, name)
-                if name.endswith(".h5") and not complete(path):
+                if name.endswith(".h5") and not readable(path):
                     problems.append(f"trial {trial}: an incomplete {name}")
         resumed = subprocess.run(command + [folder], capture_output=True, text=True)
         if resumed.returncode != 0:

@@ -18,16 +18,7 @@ import stat
 import subprocess
 import sys
 
-import h5py
-
-
-def complete(path):
-    try:
-        with h5py.File(path, "r") as f:
-            f.visititems(lambda n, o: o[()] if isinstance(o, h5py.Dataset) else None)
-        return True
-    except Exception:
-        return False
+from h5_checks import readable
 
 
 def as_nobody():
@@ -92,7 +83,7 @@ def main():
                 path = os.path.join(out, entry)
                 if ".tmp." in entry:
                     problems.append(f"{label}: temporary left: {entry}")
-                elif entry.endswith(".h5") and not complete(path):
+                elif entry.endswith(".h5") and not readable(path):
                     problems.append(f"{label}: incomplete {entry}")
                 elif fault == "full disk" and name != "sweep":
                     problems.append(f"{label}: {entry} written although the write failed")
