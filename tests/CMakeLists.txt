@@ -131,7 +131,8 @@ endforeach()
 add_test(NAME cli.version COMMAND ${PA} --version)
 add_test(NAME cli.run COMMAND ${PA} run ${PROJECT_SOURCE_DIR}/experiments/configs/fig5b_ideal.yaml
                                -o ${CLI_WORK}/run --overwrite)
-set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION "fig5b_ideal: ok")
+set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION
+                     "fig5b_ideal: ok.*s wall time.*error [-0-9.e]+ m \\(measured\\).*drift [-0-9.e]+ m/s")
 add_test(NAME cli.reproduce COMMAND ${PA} reproduce -o ${CLI_WORK}/reproduce --overwrite)
 set_tests_properties(cli.reproduce PROPERTIES PASS_REGULAR_EXPRESSION "report: ")
 add_test(NAME cli.bad_config_exit_2 COMMAND ${CMAKE_COMMAND}

@@ -118,8 +118,8 @@ int Run(const std::vector<std::string>& configs, const std::string& out, bool ov
     o.allow_large = allow_large;
     o.progress = [&](double f) { ProgressBar(lc.config.name, f); };
     const RunReport r = RunExperiment(lc.config, lc.source, o);
-    std::printf("%s: %s (%d samples, %.3f s) -> %s\n", lc.config.name.c_str(), ToString(r.status),
-                r.samples, r.wall_seconds, r.output_path.c_str());
+    std::printf("%s: %s (%d samples, %.3f s wall time) -> %s\n", lc.config.name.c_str(),
+                ToString(r.status), r.samples, r.wall_seconds, r.output_path.c_str());
     if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
     for (const auto& w : r.warnings) std::fprintf(stderr, "  warning: %s\n", w.c_str());
     std::printf("%s", FormatMetrics(r.metrics).c_str());

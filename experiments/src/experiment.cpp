@@ -86,9 +86,9 @@ void ApplyScale(ChainDescription& chain, const std::map<std::string, double>& sc
     const auto digit = key.find_first_of("0123456789");
     const std::string kind = key.substr(0, digit);
     int index = -1;
-    if (digit != std::string::npos &&
+    if (digit != std::string::npos && key.size() - digit <= 3 &&
         key.find_first_not_of("0123456789", digit) == std::string::npos) {
-      index = std::stoi(key.substr(digit)) - 1;
+      index = std::stoi(key.substr(digit)) - 1;  // at most three digits: no overflow
     }
     const bool known = kind == "mass" || kind == "inertia" || kind == "rotor" ||
                        kind == "viscous" || kind == "coulomb";

@@ -19,6 +19,7 @@
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/identification/equation_error.hpp"
 #include "passivearm/identification/output_error.hpp"
+#include "passivearm/model/operational_coordinates.hpp"
 #include "text_format.hpp"
 
 namespace passivearm::experiments {
@@ -341,9 +342,8 @@ identification::EquationErrorOptions FitOptionsOf(const FitCommand& cmd, const M
   o.estimate_delay = cmd.estimate_delay;
   o.estimate_coulomb_smoothing = cmd.estimate_coulomb_smoothing;
   for (const auto& name : Split(cmd.encoder_offset, ',')) {
-    int j = -1;
-    if (name.size() >= 2 && name[0] == 'q') j = std::atoi(name.c_str() + 1) - 1;
-    if (j < 0 || j >= model.dof() || name != "q" + std::to_string(j + 1)) {
+    const int j = JointNumber(name) - 1;
+    if (j < 0 || j >= model.dof()) {
       ThrowExpected("--encoder-offset", "joint names q1..q" + std::to_string(model.dof()),
                     "'" + name + "'");
     }

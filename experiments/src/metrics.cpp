@@ -83,20 +83,30 @@ Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
   return m;
 }
 
+std::string CoordinateUnit(const std::string& name, bool rate, bool accel) {
+  const std::string base = (name == "x" || name == "y") ? "m" : "rad";
+  if (accel) return base + "/s^2";
+  if (rate) return base + "/s";
+  return base;
+}
+
 std::string FormatMetrics(const Metrics& m) {
   std::string out;
-  char buf[256];
+  char buf[320];
   for (size_t k = 0; k < m.controlled.size(); ++k) {
-    std::snprintf(
-        buf, sizeof(buf),
-        "  %-6s steady-state error %.3g (measured) / %.3g (true), rms %.3g, settled at %.3g s\n",
-        m.controlled[k].c_str(), m.steady_state_error_measured[k], m.steady_state_error_true[k],
-        m.rms_tracking_error[k], m.settling_time[k]);
+    const std::string unit = CoordinateUnit(m.controlled[k]);
+    std::snprintf(buf, sizeof(buf),
+                  "  %-6s steady-state error %.3g %s (measured) / %.3g %s (true), rms %.3g %s, "
+                  "settled at %.3g s\n",
+                  m.controlled[k].c_str(), m.steady_state_error_measured[k], unit.c_str(),
+                  m.steady_state_error_true[k], unit.c_str(), m.rms_tracking_error[k], unit.c_str(),
+                  m.settling_time[k]);
     out += buf;
   }
   for (size_t k = 0; k < m.compensating.size(); ++k) {
-    std::snprintf(buf, sizeof(buf), "  %-6s drift %.3g /s over the final %.3g s\n",
-                  m.compensating[k].c_str(), m.drift_velocity[k], m.final_window);
+    std::snprintf(buf, sizeof(buf), "  %-6s drift %.3g %s over the final %.3g s\n",
+                  m.compensating[k].c_str(), m.drift_velocity[k],
+                  CoordinateUnit(m.compensating[k], true).c_str(), m.final_window);
     out += buf;
   }
   std::string torques;

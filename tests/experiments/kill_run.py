@@ -24,10 +24,15 @@ def main():
     os.makedirs(work, exist_ok=True)
     name = os.path.splitext(os.path.basename(config))[0]
     result = os.path.join(work, name + ".h5")
-    start = time.monotonic()
-    subprocess.run([cli, "run", config, "-o", work, "--overwrite"], check=True,
-                   stdout=subprocess.DEVNULL)
-    length = time.monotonic() - start
+    # The shortest of three runs: kill delays drawn against a run slowed by other tests would
+    # mostly fall after the end.
+    lengths = []
+    for _ in range(3):
+        start = time.monotonic()
+        subprocess.run([cli, "run", config, "-o", work, "--overwrite"], check=True,
+                       stdout=subprocess.DEVNULL)
+        lengths.append(time.monotonic() - start)
+    length = min(lengths)
     rng = random.Random(18)
     problems, killed = [], 0
     for trial in range(trials):
@@ -35,7 +40,7 @@ def main():
             os.remove(result)  # half the trials start without a result
         p = subprocess.Popen([cli, "run", config, "-o", work, "--overwrite"],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        time.sleep(rng.uniform(0.0, 1.2 * length))
+        time.sleep(rng.uniform(0.0, 1.1 * length))
         if p.poll() is None:
             p.send_signal(signal.SIGKILL)
             killed += 1

@@ -20,18 +20,22 @@ std::string Coordinate::Name() const {
   return "?";
 }
 
+int JointNumber(const std::string& name) {
+  if (name.size() < 2 || name.size() > 4 || name[0] != 'q' || name[1] == '0') return -1;
+  int k = 0;
+  for (size_t i = 1; i < name.size(); ++i) {
+    if (name[i] < '0' || name[i] > '9') return -1;
+    k = 10 * k + (name[i] - '0');
+  }
+  return k;
+}
+
 Coordinate Coordinate::Parse(const std::string& name, const std::string& field) {
   if (name == "x") return TipX();
   if (name == "y") return TipY();
   if (name == "theta") return TipAngle();
-  if (name.size() >= 2 && name[0] == 'q') {
-    bool digits = true;
-    for (size_t k = 1; k < name.size(); ++k) digits = digits && std::isdigit(name[k]);
-    if (digits) {
-      const int j = std::stoi(name.substr(1));
-      if (j >= 1) return Joint(j - 1);
-    }
-  }
+  const int j = JointNumber(name);
+  if (j >= 1) return Joint(j - 1);
   ThrowExpected(field, "a coordinate name (x, y, theta, q1, q2, ...)", "'" + name + "'");
 }
 

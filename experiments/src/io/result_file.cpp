@@ -42,13 +42,6 @@ std::string JointUnits(int n, const char* unit) {
   return s;
 }
 
-std::string CoordinateUnit(const std::string& name, bool rate, bool accel) {
-  std::string base = (name == "x" || name == "y") ? "m" : "rad";
-  if (accel) return base + "/s^2";
-  if (rate) return base + "/s";
-  return base;
-}
-
 std::string CoordinateUnits(const std::vector<std::string>& names, bool rate = false,
                             bool accel = false) {
   std::string s;

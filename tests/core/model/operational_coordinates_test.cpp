@@ -63,6 +63,18 @@ TEST(OperationalCoordinates, JacobianAndDriftMatchFiniteDifferences) {
   }
 }
 
+// Joint names are user input: bounded, digits only, no leading zero (a name of 80 digits once
+// made std::stoi throw out of a config reader).
+TEST(JointNumber, AcceptsQkOnly) {
+  EXPECT_EQ(JointNumber("q1"), 1);
+  EXPECT_EQ(JointNumber("q12"), 12);
+  EXPECT_EQ(JointNumber("q999"), 999);
+  for (const char* bad : {"q", "q0", "q01", "q1000", "q1a", "x", "Q1", "q-1", "q 1", "q\xff"})
+    EXPECT_EQ(JointNumber(bad), -1) << bad;
+  EXPECT_EQ(JointNumber("q" + std::string(80, '8')), -1);
+  EXPECT_THROW(Coordinate::Parse("q" + std::string(80, '8'), "controlled[0]"), InvalidInput);
+}
+
 TEST(OperationalCoordinates, RejectsBadLists) {
   const Model model = Model::FromDescription(PaperArm());
   EXPECT_THROW(OperationalCoordinates(model, {Coordinate::TipX()}), InvalidInput);

@@ -56,4 +56,8 @@ Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
 // A short human-readable summary, one line per coordinate.
 std::string FormatMetrics(const Metrics& m);
 
+// The unit of an operational coordinate by its name (x, y: m; theta, q1..: rad), of its rate or
+// of its acceleration.
+std::string CoordinateUnit(const std::string& name, bool rate = false, bool accel = false);
+
 }  // namespace passivearm::experiments

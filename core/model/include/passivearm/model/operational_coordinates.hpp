@@ -30,6 +30,10 @@ struct Coordinate {
   static Coordinate Parse(const std::string& name, const std::string& field);
 };
 
+// The number k of a joint named "qk" (k from 1, at most three digits, no leading zero), or -1
+// for any other name. Bounded on purpose: a name is user input.
+int JointNumber(const std::string& name);
+
 class OperationalCoordinates {
  public:
   // Throws InvalidInput if the list does not have n entries, repeats one, or names a joint
