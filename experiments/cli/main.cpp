@@ -97,7 +97,7 @@ int DumpConfigs(const std::vector<std::string>& configs, bool allow_large) {
   for (const auto& path : configs) {
     const LoadedConfig lc = LoadExperimentFile(path);
     const passivearm::experiments::Experiment e(lc.config, lc.source);
-    CheckRecordingSize(lc.config, e, lc.source, allow_large);
+    CheckRunSize(lc.config, e, lc.source, allow_large);
     texts.push_back(EmitExperiment(lc.config));
   }
   for (size_t i = 0; i < texts.size(); ++i)

@@ -473,9 +473,22 @@ double FitMemoryEstimate(long long samples, int n, int p, bool output_error) {
   return 4.0 * 8.0 * static_cast<double>(samples) * n * columns;
 }
 
+double FitSecondsEstimate(long long samples, int n, bool output_error) {
+  return static_cast<double>(samples) * (output_error ? 1.9e-3 : 8.6e-6) * (n / 2.0) * (n / 2.0);
+}
+
 void CheckFitSize(long long samples, int n, int p, bool output_error, bool allow_large) {
+  if (allow_large) return;
+  const double seconds = FitSecondsEstimate(samples, n, output_error);
+  if (seconds > kMaxFitSeconds) {
+    ThrowExpected(
+        "logs",
+        Format("a fit of at most %.0f s estimated (--allow-large lifts it)", kMaxFitSeconds),
+        Format("%lld samples x %d joints by %s error, about %.3g s", samples, n,
+               output_error ? "output" : "equation", seconds));
+  }
   const double bytes = FitMemoryEstimate(samples, n, p, output_error);
-  if (allow_large || bytes <= kMaxFitMemory) return;
+  if (bytes <= kMaxFitMemory) return;
   ThrowExpected(
       "logs",
       Format("a regression of at most %.0f MiB (--allow-large lifts it)", kMaxFitMemory / 1048576),

@@ -30,12 +30,32 @@ ResultAttributes ResultAttributesOf(const ExperimentConfig& config, const LoopRe
   return attr;
 }
 
-void CheckRecordingSize(const ExperimentConfig& config, const Experiment& experiment,
-                        const SourceMap& source, bool allow_large) {
+double EstimateRunSeconds(const ExperimentConfig& config, const Experiment& experiment) {
+  const double samples = std::floor(config.duration / config.sample_time + 0.5) + 1;
+  const IntegratorOptions& integrator = config.plant.options.integrator;
+  double per_sample = integrator.method == IntegratorMethod::kCvodeBdf ? 17e-6 : 5.5e-6;
+  if (integrator.fixed_step > 0.0)
+    per_sample = std::ceil(config.sample_time / integrator.fixed_step) * 0.9e-6;
+  const double n = experiment.plant_model().dof();
+  return samples * per_sample * (n / 2) * (n / 2);
+}
+
+void CheckRunSize(const ExperimentConfig& config, const Experiment& experiment,
+                  const SourceMap& source, bool allow_large) {
+  if (allow_large) return;
+  const double seconds = EstimateRunSeconds(config, experiment);
+  if (seconds > kMaxRunSeconds) {
+    char what[240];
+    std::snprintf(what, sizeof(what),
+                  "expected a run of at most %.0f s estimated (--allow-large lifts it), got about "
+                  "%.3g s: shorten duration or lengthen sample_time or plant.fixed_step",
+                  kMaxRunSeconds, seconds);
+    source.Fail("duration", what);
+  }
   const double samples = std::floor(config.duration / config.sample_time + 0.5) + 1;
   const double bytes = Recording::BytesFor(samples, experiment.plant_model().dof(),
                                            experiment.controller_model().num_active());
-  if (allow_large || bytes <= kMaxRecordingMemory) return;
+  if (bytes <= kMaxRecordingMemory) return;
   char what[200];
   std::snprintf(what, sizeof(what),
                 "expected a recording of at most %.0f MiB (--allow-large lifts it), got %.0f "
@@ -56,7 +76,7 @@ RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
         report.output_path + ": expected a new file (or --overwrite), got an existing result");
   }
   Experiment experiment(config, source);
-  CheckRecordingSize(config, experiment, source, options.allow_large);
+  CheckRunSize(config, experiment, source, options.allow_large);
   RequireWritableFolderFor(report.output_path);
   if (config.controller.predict) report.warnings = PredictRun(config).warnings;
   Recording rec;

@@ -42,11 +42,19 @@ void CheckSweepSize(const SweepSpec& spec, bool allow_large) {
 }
 
 void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bool allow_large) {
+  double seconds = 0.0;
   for (const SweepRun& run : runs) {
     const LoadedConfig lc =
         LoadExperimentText(run.config, spec.file + " (run " + run.name + ")", spec.base_dir);
     Experiment e(lc.config, lc.source);
-    CheckRecordingSize(lc.config, e, lc.source, allow_large);
+    CheckRunSize(lc.config, e, lc.source, allow_large);
+    seconds += EstimateRunSeconds(lc.config, e);
+  }
+  if (!allow_large && seconds > kMaxSweepSeconds) {
+    throw InvalidInput("samples", spec.file + ": samples: expected a sweep of at most " +
+                                      std::to_string(static_cast<long>(kMaxSweepSeconds)) +
+                                      " s of runs estimated (--allow-large lifts it), got about " +
+                                      std::to_string(static_cast<long>(seconds)) + " s");
   }
 }
 

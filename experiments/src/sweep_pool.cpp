@@ -71,7 +71,7 @@ Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const
       return f;
     }
     Experiment e(lc.config, lc.source);
-    CheckRecordingSize(lc.config, e, lc.source, allow_large);
+    CheckRunSize(lc.config, e, lc.source, allow_large);
     f.loop = e.Run(f.rec);
     const LoopResult& lr = f.loop;
     f.metrics = MetricsOf(e, f.rec);

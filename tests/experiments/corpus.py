@@ -212,8 +212,8 @@ def sweep_case(cli, work, number, base, edit, code, fragment):
     folder = os.path.join(work, f"sweeps_{number}")
     os.makedirs(folder)
     path = os.path.join(folder, "sweep.yaml")
-    if edit.startswith("text: "):
-        text = edited_text(base, edit, folder)
+    if edit.startswith("text: "):  # {CONFIGS} stands for experiments/configs
+        text = edited_text(base, edit, folder).replace(b"{CONFIGS}", CONFIGS.encode())
     else:
         with open(os.path.join(ROOT, "tests", "experiments", "sweeps", base + ".yaml")) as f:
             doc = yaml.safe_load(f)

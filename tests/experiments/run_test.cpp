@@ -36,6 +36,27 @@ fs::path TempDir(const std::string& name) {
   return d;
 }
 
+// The run's time is estimated before it starts: fig5a_ideal (3 s at CVODE's 5.5 µs a sample)
+// is far below the hour; rk4 at a 20 ns fixed step for 3000 s (1.5e11 steps) is refused,
+// unless allowed.
+TEST(RunSize, ARunOfDaysIsRefusedUnlessAllowed) {
+  LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/fig5a_ideal.yaml");
+  const Experiment e(lc.config, lc.source);
+  EXPECT_NEAR(EstimateRunSeconds(lc.config, e), 1501 * 5.5e-6, 1e-9);
+  lc.config.plant.options.integrator.method = IntegratorMethod::kRk4;
+  lc.config.plant.options.integrator.fixed_step = 2e-8;
+  lc.config.duration = 3000.0;
+  const Experiment slow(lc.config, lc.source);
+  EXPECT_GT(EstimateRunSeconds(lc.config, slow), 1e5);
+  try {
+    CheckRunSize(lc.config, slow, lc.source, false);
+    ADD_FAILURE() << "a run of days accepted";
+  } catch (const InvalidInput& err) {
+    EXPECT_NE(std::string(err.what()).find("estimated"), std::string::npos) << err.what();
+  }
+  EXPECT_NO_THROW(CheckRunSize(lc.config, slow, lc.source, true));
+}
+
 // The recording's size is estimated before anything is allocated: 2e7 samples of the paper's
 // arm (about 4.3 GiB) are refused, unless allowed; the estimate counts what Allocate takes.
 TEST(RecordingSize, ALargeRunIsRefusedUnlessAllowed) {
@@ -43,10 +64,10 @@ TEST(RecordingSize, ALargeRunIsRefusedUnlessAllowed) {
   lc.config.sample_time = 1e-4;
   lc.config.duration = 2000.0;
   const Experiment e(lc.config, lc.source);
-  EXPECT_THROW(CheckRecordingSize(lc.config, e, lc.source, false), InvalidInput);
-  EXPECT_NO_THROW(CheckRecordingSize(lc.config, e, lc.source, true));
+  EXPECT_THROW(CheckRunSize(lc.config, e, lc.source, false), InvalidInput);
+  EXPECT_NO_THROW(CheckRunSize(lc.config, e, lc.source, true));
   lc.config.duration = 3.0;
-  EXPECT_NO_THROW(CheckRecordingSize(lc.config, e, lc.source, false));
+  EXPECT_NO_THROW(CheckRunSize(lc.config, e, lc.source, false));
   Recording rec;
   rec.Allocate(1000, 2, 1);
   const double bytes =

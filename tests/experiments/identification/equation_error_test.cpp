@@ -134,6 +134,16 @@ TEST(FitSize, EstimatedBeforeAnyRowAndRefusedAboveTheLimit) {
     EXPECT_NE(std::string(e.what()).find("--allow-large"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(experiments::CheckFitSize(100000000, 2, 11, false, true));
+  // Time: output error at about 1.9 ms a sample (bench_fit's five recordings: 46.5 s for
+  // 24 938 samples) passes those recordings and refuses 10⁷ samples (about 5 h).
+  EXPECT_NEAR(experiments::FitSecondsEstimate(24938, 2, true), 46.5, 2.0);
+  EXPECT_NO_THROW(experiments::CheckFitSize(24938, 2, 11, true, false));
+  try {
+    experiments::CheckFitSize(10000000, 2, 11, true, false);
+    ADD_FAILURE() << "a five-hour output-error fit accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("estimated"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ZeroPhaseLowPass, PassesSlowSignalsWithoutLag) {

@@ -50,7 +50,12 @@ struct FitCommand {
 // fitted logs, n joints, p parameters; output error adds each window's state and Jacobian.
 double FitMemoryEstimate(long long samples, int n, int p, bool output_error);
 inline constexpr double kMaxFitMemory = 4.0 * 1024 * 1024 * 1024;  // 4 GiB
-// Throws InvalidInput("logs", ...) above kMaxFitMemory unless `allow_large`.
+// The fit's wall time, estimated from bench_fit's rates (five real recordings: equation error
+// 8.6 µs a sample, output error 1.9 ms a sample on 2 joints), times (n / 2)²; an order of
+// magnitude.
+double FitSecondsEstimate(long long samples, int n, bool output_error);
+inline constexpr double kMaxFitSeconds = 3600.0;
+// Throws InvalidInput("logs", ...) above kMaxFitMemory or kMaxFitSeconds unless `allow_large`.
 void CheckFitSize(long long samples, int n, int p, bool output_error, bool allow_large);
 
 // The robot with the values of a rod-set vector π (masses, rotor inertias, viscous and Coulomb

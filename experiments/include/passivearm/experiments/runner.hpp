@@ -45,10 +45,18 @@ RunReport RunExperimentFile(const std::string& config_path, const RunOptions& op
 // and the loop's status and message.
 ResultAttributes ResultAttributesOf(const ExperimentConfig& config, const LoopResult& result);
 
-// Throws ConfigError at `duration` if the run's recording would exceed kMaxRecordingMemory and
-// !allow_large (before anything is allocated).
-void CheckRecordingSize(const ExperimentConfig& config, const Experiment& experiment,
-                        const SourceMap& source, bool allow_large);
+// The run's wall time, estimated from its config before it starts: samples × the plant's cost
+// per sample, from bench_plant's rates on the paper's arm (fixed steps: 0.9 µs a step,
+// sample_time / fixed_step steps a sample; adaptive: 5.5 µs a sample, cvode_bdf 17 µs), times
+// (n / 2)² for n joints. An order of magnitude, meant to catch a config that would run for
+// days, not to predict.
+double EstimateRunSeconds(const ExperimentConfig& config, const Experiment& experiment);
+inline constexpr double kMaxRunSeconds = 3600.0;
+
+// Throws ConfigError at `duration` if the run's recording would exceed kMaxRecordingMemory or
+// its estimated time kMaxRunSeconds, unless allow_large (before anything is allocated).
+void CheckRunSize(const ExperimentConfig& config, const Experiment& experiment,
+                  const SourceMap& source, bool allow_large);
 
 RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
                         const RunOptions& options);

@@ -83,9 +83,11 @@ constexpr size_t kMaxSweepRuns = 100000;
 size_t SweepRunCount(const SweepSpec& spec);
 // Throws InvalidInput at `samples` for more than kMaxSweepRuns runs unless `allow_large`.
 void CheckSweepSize(const SweepSpec& spec, bool allow_large);
-// Builds every run's experiment (config, models, laws, recording size) before any runs, so
-// that a bad value on an axis is refused with exit 2 and nothing written; throws InvalidInput
-// naming the run.
+// Builds every run's experiment (config, models, laws, recording size and estimated time)
+// before any runs, so that a bad value on an axis is refused with exit 2 and nothing written;
+// throws InvalidInput naming the run, or at `samples` when the runs' estimated times add up
+// to more than kMaxSweepSeconds (one worker's time; `-j` divides it), unless allowed.
+inline constexpr double kMaxSweepSeconds = 86400.0;
 void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bool allow_large);
 
 // The summary's metric columns of a run: "steady_state_error_measured[y]",
