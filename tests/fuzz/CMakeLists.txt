@@ -26,6 +26,3 @@ foreach(t config model_file sweep csv_import log)
   target_compile_definitions(fuzz_${t} PRIVATE PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 target_link_libraries(fuzz_log PRIVATE hdf5::hdf5)  # writes the log it then reads
-if(PASSIVEARM_FUZZ)
-  return()  # scripts/fuzz.sh replays and fuzzes
-endif()

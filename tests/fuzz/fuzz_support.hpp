@@ -28,6 +28,14 @@ inline const std::filesystem::path& WorkDir() {
     std::filesystem::create_directories(d);
     return d;
   }();
+  // Removed at exit (a replay in every test run would otherwise leave one folder per run);
+  // registered after `dir` is made, so it runs before `dir` is destroyed.
+  static const bool removed_at_exit = (std::atexit([] {
+                                         std::error_code ec;
+                                         std::filesystem::remove_all(WorkDir(), ec);
+                                       }),
+                                       true);
+  (void)removed_at_exit;
   return dir;
 }
 
