@@ -10,6 +10,7 @@ add_library(passivearm_experiments
   src/io/h5_writer.cpp
   src/log_conversion.cpp
   src/metrics.cpp
+  src/plot_command.cpp
   src/prediction.cpp
   src/reproduce.cpp
   src/io/result_file.cpp
@@ -51,8 +52,8 @@ target_compile_definitions(passivearm_experiments PRIVATE
   PASSIVEARM_VERSION="${PROJECT_VERSION}"
   PASSIVEARM_SOURCE_CONFIGS="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PASSIVEARM_INSTALLED_CONFIGS="${CMAKE_INSTALL_FULL_DATADIR}/passivearm/configs"
-  PASSIVEARM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/python/plot_results.py"
-  PASSIVEARM_PYTHON_DIR="${CMAKE_CURRENT_SOURCE_DIR}/python")
+  PASSIVEARM_PYTHON_DIR="${CMAKE_CURRENT_SOURCE_DIR}/python"
+  PASSIVEARM_INSTALLED_PYTHON="${CMAKE_INSTALL_FULL_DATADIR}/passivearm/python")
 
 add_executable(passivearm cli/main.cpp)
 target_link_libraries(passivearm PRIVATE passivearm::experiments CLI11::CLI11 hdf5::hdf5_cpp hdf5::hdf5 ${PASSIVEARM_WARNINGS})

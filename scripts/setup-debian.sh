@@ -7,7 +7,7 @@ packages=(
   build-essential cmake git
   libeigen3-dev libceres-dev libsundials-dev libhdf5-dev
   libyaml-cpp-dev libcli11-dev libbenchmark-dev openmpi-bin libopenmpi-dev libgtest-dev libgmock-dev
-  python3 python3-numpy python3-matplotlib python3-h5py python3-yaml
+  python3 python3-numpy python3-matplotlib python3-h5py python3-yaml python3-pil ffmpeg
   clang libclang-rt-14-dev
 )
 

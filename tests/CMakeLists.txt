@@ -124,7 +124,7 @@ add_test(NAME experiments.defaults_written_once
 # CLI smoke tests: every subcommand answers --help, runs, and maps errors to exit status 2.
 set(PA $<TARGET_FILE:passivearm>)
 set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-foreach(sub run reproduce singularity fit import export sweep table list)
+foreach(sub run reproduce singularity fit import export sweep table list plot animate)
   add_test(NAME cli.help_${sub} COMMAND ${PA} ${sub} --help)
   set_tests_properties(cli.help_${sub} PROPERTIES PASS_REGULAR_EXPRESSION "Usage|OPTIONS")
 endforeach()
@@ -134,7 +134,13 @@ add_test(NAME cli.run COMMAND ${PA} run ${PROJECT_SOURCE_DIR}/experiments/config
 set_tests_properties(cli.run PROPERTIES PASS_REGULAR_EXPRESSION
                      "fig5b_ideal: ok.*s wall time.*error [-0-9.e]+ m \\(measured\\).*drift [-0-9.e]+ m/s")
 add_test(NAME cli.reproduce COMMAND ${PA} reproduce -o ${CLI_WORK}/reproduce --overwrite)
-set_tests_properties(cli.reproduce PROPERTIES PASS_REGULAR_EXPRESSION "report: ")
+set_tests_properties(cli.reproduce PROPERTIES PASS_REGULAR_EXPRESSION "report: "
+                     FIXTURES_SETUP reproduced)
+# Issue 14: the paper's figures as reproduce wrote them, checked on what they drew.
+add_test(NAME cli.reproduce_figures
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/paper_figures.py
+          ${CLI_WORK}/reproduce ${PROJECT_SOURCE_DIR}/experiments/configs)
+set_tests_properties(cli.reproduce_figures PROPERTIES FIXTURES_REQUIRED reproduced)
 add_test(NAME cli.bad_config_exit_2 COMMAND ${CMAKE_COMMAND}
   -DCMD=${PA}|run|${CMAKE_CURRENT_SOURCE_DIR}/experiments/bad_configs/11_negative_pole.yaml|-o|${CLI_WORK}/bad
   -DEXPECT=2 -DNO_FILE=${CLI_WORK}/bad/bad.h5 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
@@ -233,3 +239,15 @@ add_test(NAME cli.fit_validate COMMAND ${PA} fit ${CLI_WORK}/fit/excite_ideal.h5
 set_tests_properties(cli.fit_validate PROPERTIES DEPENDS cli.fit_log
                      PASS_REGULAR_EXPRESSION "validation on held-back data.*tau1")
 add_subdirectory(fuzz)
+
+# Issue 14: `plot` on every shipped config's result, a fit, a sweep, a table and a map, and
+# `animate` on one run; each figure's record checked against the file's data.
+add_test(NAME cli.plot_everything
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/plots.py
+          $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR}/experiments/configs
+          ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/plots_work)
+add_test(NAME experiments.resume_older_file
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/resume_older_file.py
+          $<TARGET_FILE:passivearm> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/resume_older_work)

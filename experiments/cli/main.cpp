@@ -18,6 +18,7 @@
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/io/csv_log.hpp"
 #include "passivearm/experiments/io/yaml_archive.hpp"
+#include "passivearm/experiments/plot_command.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
@@ -130,7 +131,8 @@ int Run(const std::vector<std::string>& configs, const std::string& out, bool ov
 
 // Every subcommand's options, filled by CLI11.
 struct Commands {
-  CLI::App *run, *reproduce, *singularity, *fit, *import, *export_, *sweep, *table, *list;
+  CLI::App *run, *reproduce, *singularity, *fit, *import, *export_, *sweep, *table, *list, *plot,
+      *animate;
   std::vector<std::string> configs;
   std::string out = "out", reproduce_out = "out/reproduce", configs_dir;
   bool overwrite = false, skip_plots = false, no_plot = false, allow_large = false;
@@ -141,6 +143,8 @@ struct Commands {
   ExportCommand export_command;
   SweepCommand sweep_command;
   TableCommand table_command;
+  PlotCommand plot_command;
+  AnimateCommand animate_command;
 };
 
 void AddRunAndReproduce(CLI::App& app, Commands& c) {
@@ -305,8 +309,35 @@ void AddSweepAndTable(CLI::App& app, Commands& c) {
                         "Metric columns or prefixes, comma-separated (default: steady-state, rms, "
                         "max torque, drift)");
   table_cmd->add_option("--format", table.format, "md or csv")->capture_default_str();
+  table_cmd->add_option("--units", table.units, "si, or mm for the x and y errors and drift")
+      ->capture_default_str();
   table_cmd->add_option("-o,--output", table.output, "Write to a file instead of stdout");
   table_cmd->add_flag("--overwrite", table.overwrite, "Replace an existing output file");
+}
+
+void AddPlotAndAnimate(CLI::App& app, Commands& c) {
+  PlotCommand& plot = c.plot_command;
+  c.plot = app.add_subcommand(
+      "plot", "Figures chosen from what each file holds: runs, logs, fits, maps, sweeps, tables");
+  c.plot
+      ->add_option("INPUT", plot.inputs,
+                   "Results or logs (.h5), fits, singularity maps, sweep folders or summary.csv, "
+                   "table CSVs")
+      ->required()
+      ->check(CLI::ExistingPath);
+  c.plot->add_option("-o,--output", plot.output, "Folder for <name>.png (and .png.json)")
+      ->capture_default_str();
+
+  AnimateCommand& animate = c.animate_command;
+  c.animate = app.add_subcommand("animate", "The arm of a result moving, as a GIF or an MP4");
+  c.animate->add_option("RESULT", animate.input, "A simulated result (.h5)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c.animate->add_option("-o,--output", animate.output, "FILE.gif (Pillow) or FILE.mp4 (ffmpeg)")
+      ->required();
+  c.animate->add_option("--speed", animate.speed, "Times real time")->capture_default_str();
+  c.animate->add_option("--fps", animate.fps, "Frames per second of video")->capture_default_str();
+  c.animate->add_flag("--overwrite", animate.overwrite, "Replace an existing file");
 }
 
 // The parsed subcommand, run; its exit status.
@@ -323,6 +354,8 @@ int Dispatch(Commands& c, bool mpi) {
     return RunSweepCommand(c.sweep_command, std::cout);
   }
   if (*c.export_) return RunExportCommand(c.export_command, std::cout);
+  if (*c.plot) return RunPlotCommand(c.plot_command, std::cout, std::cerr);
+  if (*c.animate) return RunAnimateCommand(c.animate_command, std::cout, std::cerr);
   if (*c.singularity) {
     c.sing.plot = !c.no_plot;
     return RunSingularityCommand(c.sing, std::cout, std::cerr);
@@ -355,6 +388,7 @@ int main(int argc, char** argv) {
   AddFit(app, commands);
   AddImportAndExport(app, commands);
   AddSweepAndTable(app, commands);
+  AddPlotAndAnimate(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

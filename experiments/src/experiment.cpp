@@ -501,13 +501,62 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
       InSection(source, "", [&] { return std::make_unique<DigitalLoop>(lo, std::move(parts)); });
 }
 
+namespace {
+
+// One sentence per switch of controlled coordinates that a singularity policy made, read from
+// the recording (the law itself says nothing: it runs inside the control step).
+std::string PolicyActions(const Recording& rec, const SingularityGuard::Options& guard) {
+  std::string out;
+  const int r = static_cast<int>(rec.ref_coordinate.cols());
+  auto names = [&](int s) {
+    std::string text;
+    for (int k = 0; k < r; ++k)
+      text += (k ? "," : "") + rec.coordinate_names[rec.ref_coordinate(s, k)];
+    return text;
+  };
+  const std::string primary =
+      rec.size && (rec.ref_coordinate.row(0).array() >= 0).all() ? names(0) : "";
+  char buf[320];
+  for (int s = 1; s < rec.size; ++s) {
+    if ((rec.ref_coordinate.row(s).array() == rec.ref_coordinate.row(s - 1).array()).all() ||
+        (rec.ref_coordinate.row(s).array() < 0).any() ||
+        (rec.ref_coordinate.row(s - 1).array() < 0).any())
+      continue;
+    const std::string to = names(s), from = names(s - 1);
+    const double measure = rec.singularity[s - 1];
+    if (to == primary) {
+      std::snprintf(buf, sizeof(buf),
+                    "t = %.3f s: switched back from %s to %s (the primary measure rose above "
+                    "return_threshold %g)",
+                    rec.time[s], from.c_str(), to.c_str(), guard.return_threshold);
+    } else {
+      std::snprintf(buf, sizeof(buf),
+                    "t = %.3f s: policy switch: controlling %s instead of %s (normalised measure "
+                    "%.3g, acts below %g)",
+                    rec.time[s], to.c_str(), from.c_str(), measure, guard.act_threshold);
+    }
+    out += (out.empty() ? "" : "; ") + std::string(buf);
+  }
+  return out;
+}
+
+}  // namespace
+
 LoopResult Experiment::Run(Recording& recording, const std::function<void(double)>& progress) {
   if (adaptive_) {
     series_estimate_ = recording.AddSeries(kAdaptationEstimate, "SI, per name", adaptive_->names());
     series_trace_ = recording.AddSeries(kAdaptationTrace, "1 (normalised covariance or gain)");
     series_excitation_ = recording.AddSeries(kAdaptationExcitation, "N m");
   }
-  return loop_->Run(recording, progress);
+  LoopResult result = loop_->Run(recording, progress);
+  // A switch policy changes the controlled coordinates; a plan (sequential point-to-point) does
+  // too, as designed, and is not reported.
+  const std::string actions = config_.controller.guard.policy == SingularityGuard::Policy::kSwitch
+                                  ? PolicyActions(recording, config_.controller.guard)
+                                  : "";
+  if (!actions.empty())
+    result.message = actions + (result.message.empty() ? "" : "; " + result.message);
+  return result;
 }
 
 Metrics MetricsOf(const Experiment& experiment, const Recording& recording) {

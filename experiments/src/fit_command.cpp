@@ -2,6 +2,7 @@
 
 #include <Eigen/QR>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
+#include "passivearm/experiments/plot_command.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/identification/equation_error.hpp"
 #include "passivearm/identification/output_error.hpp"
@@ -89,11 +91,19 @@ struct FitSetup {
   identification::RowMethod rows = identification::RowMethod::kParallel;
   std::vector<std::string> torque_timing;
   std::vector<std::string> from_model;
+  const Parametrization* set = nullptr;
+  Eigen::VectorXd start;  // the set's values before the fit
 };
 
 void WriteFit(const std::string& path, const FitResult& r, const std::string& set_name,
               const std::vector<std::string>& logs, const std::optional<Validation>& validation,
               const FitSetup& setup, bool overwrite) {
+  // The starting value of every estimated entry (NaN for one not in the set, e.g. tau0_1).
+  Eigen::VectorXd start = Eigen::VectorXd::Constant(r.names.size(), NAN);
+  for (size_t k = 0; k < r.names.size(); ++k) {
+    const int i = setup.set->IndexOf(r.names[k]);
+    if (i >= 0) start[k] = setup.start[i];
+  }
   try {
     h5::AtomicFile file(path, overwrite);
     H5::Group root = file.Root();
@@ -116,6 +126,7 @@ void WriteFit(const std::string& path, const FitResult& r, const std::string& se
     H5::Group g = file.MakeGroup("/estimates");
     h5::WriteDoubles(g, "value", r.estimate.data(), r.estimate.size(), 0, "SI, per name");
     h5::WriteDoubles(g, "std", r.stddev.data(), r.stddev.size(), 0, "SI, per name");
+    h5::WriteDoubles(g, "start", start.data(), start.size(), 0, "SI, per name");
     const RowMatrix cov = r.covariance, corr = r.correlation;
     h5::WriteMatrix(g, "covariance", cov.data(), cov.rows(), cov.cols(), "SI");
     h5::WriteMatrix(g, "correlation", corr.data(), corr.rows(), corr.cols(), "1");
@@ -452,15 +463,12 @@ void ReportMotorSideInertia(const FitCommand& cmd, const FitResult& r, std::ostr
 
 // --plot: the fit's figure, with Debian's Python.
 void PlotFit(const FitCommand& cmd, std::ostream& report, std::ostream& problems) {
-  const std::string png = cmd.output + ".png";
-  const std::string script = std::string(PASSIVEARM_PYTHON_DIR) + "/plot_fit.py";
-  const std::string run = "/usr/bin/python3 '" + script + "' '" + cmd.output + ".h5' '" + png +
-                          "' > '" + cmd.output + ".plot.log' 2>&1";
-  if (fs::exists(script) && std::system(run.c_str()) == 0) {
-    fs::remove(cmd.output + ".plot.log");
+  const std::string png = cmd.output + ".png", log = cmd.output + ".plot.log";
+  if (RunPythonScript("plot.py", {"--to", png, "--", cmd.output + ".h5"}, log, problems) == 0) {
+    fs::remove(log);
     report << Format("plot -> %s\n", png.c_str());
   } else {
-    problems << Format("passivearm: the plot was not made (see %s.plot.log)\n", cmd.output.c_str());
+    problems << Format("passivearm: the plot was not made (see %s)\n", log.c_str());
   }
 }
 
@@ -570,6 +578,8 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
   for (const auto& log : logs.fit)
     setup.torque_timing.push_back(identification::ToString(log.timing));
   setup.from_model = from_model;
+  setup.set = &set;
+  setup.start = start_values;
   WriteFit(cmd.output + ".h5", r, set.name, cmd.logs, validation, setup, cmd.overwrite);
   report << Format("fit -> %s.h5\n", cmd.output.c_str());
   if (cmd.plot) PlotFit(cmd, report, problems);

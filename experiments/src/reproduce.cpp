@@ -1,5 +1,6 @@
 #include "passivearm/experiments/reproduce.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include "passivearm/experiments/fit_command.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
+#include "passivearm/experiments/plot_command.hpp"
 #include "passivearm/experiments/robustness_study.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/singularity_file.hpp"
@@ -25,9 +27,6 @@
 #endif
 #ifndef PASSIVEARM_INSTALLED_CONFIGS
 #define PASSIVEARM_INSTALLED_CONFIGS ""
-#endif
-#ifndef PASSIVEARM_PLOT_SCRIPT
-#define PASSIVEARM_PLOT_SCRIPT ""
 #endif
 
 namespace passivearm::experiments {
@@ -122,7 +121,8 @@ SingularityCheck CheckSingularityMaps(const std::string& output_dir) {
   const SingularityMap map =
       ComputeSingularityMap(paper, OperationalCoordinates::Cartesian(paper), Vector::Zero(2), so);
   out.map_path = (fs::path(output_dir) / "fig8_singularity.h5").string();
-  WriteSingularityMap(out.map_path, map, "paper_arm", true);
+  WriteSingularityMap(out.map_path, map, "paper_arm", true, Vector::Zero(2), so.joint_a,
+                      so.joint_b);
   for (const CoordinateChoiceMap& c : map.choices) {
     const bool y = c.name == "y";
     for (int j = 0; j < so.joint_grid; ++j) {
@@ -179,9 +179,11 @@ std::string IdentificationSection(const std::string& dir) {
                   truth[set.IndexOf(fit.names[k])], fit.estimate[k], fit.stddev[k]);
     md += row;
   }
+  // Steps are judged by overshoot, settling and the final error (a whole-run rms of a step is
+  // mostly the step itself).
   md +=
-      "\n| run | controller model | rms error of the controlled coordinate | steady-state error "
-      "|\n|---|---|---|---|\n";
+      "\n| run | controller model | overshoot | settling time (1 mm band) | steady-state error "
+      "|\n|---|---|---|---|---|\n";
   for (const char* name : {"fig5a_tipload", "fig5b_tipload"}) {
     LoadedConfig lc = LoadExperimentFile((fs::path(dir) / (std::string(name) + ".yaml")).string());
     for (int variant = 0; variant < 2; ++variant) {
@@ -190,8 +192,8 @@ std::string IdentificationSection(const std::string& dir) {
       Recording r2;
       run.Run(r2);
       const Metrics m = MetricsOf(run, r2);
-      std::snprintf(row, sizeof(row), "| %s | %s | %.4g mm | %.3g mm |\n", name,
-                    variant ? "identified" : "nominal", m.rms_tracking_error[0] * 1e3,
+      std::snprintf(row, sizeof(row), "| %s | %s | %.4g mm | %.3g s | %.3g mm |\n", name,
+                    variant ? "identified" : "nominal", m.overshoot[0] * 1e3, m.settling_time[0],
                     m.steady_state_error_true[0] * 1e3);
       md += row;
     }
@@ -199,21 +201,55 @@ std::string IdentificationSection(const std::string& dir) {
   return md;
 }
 
-// The figures, with Debian's Python; false (and a line on `problems`) if any failed.
-bool MakePlots(const std::string& output_dir, const std::map<std::string, RunReport>& reports,
-               const std::string& map_path, std::ostream& problems) {
-  std::string cmd =
-      "/usr/bin/python3 '" + std::string(PASSIVEARM_PLOT_SCRIPT) + "' --out '" + output_dir + "'";
-  for (const auto& [name, r] : reports) cmd += " '" + r.output_path + "'";
-  cmd += " > '" + output_dir + "/plots.log' 2>&1";
-  bool plotted = fs::exists(PASSIVEARM_PLOT_SCRIPT) && std::system(cmd.c_str()) == 0;
-  const std::string sing = "/usr/bin/python3 '" +
-                           fs::path(PASSIVEARM_PLOT_SCRIPT).parent_path().string() +
-                           "/plot_singularity.py' '" + map_path + "' '" + output_dir +
-                           "/fig8_singularity.png' >> '" + output_dir + "/plots.log' 2>&1";
-  plotted = plotted && std::system(sing.c_str()) == 0;
+// The paper's figures (paper_figures.py, each run by its role) and one content figure of every
+// run (plot.py) into plots/; false (and a line on `problems`) if any failed.
+bool MakePlots(const std::string& output_dir, const std::vector<LoadedConfig>& loaded,
+               const std::map<std::string, RunReport>& reports, const std::string& map_path,
+               std::ostream& problems) {
+  auto runs = [&](const std::vector<std::string>& names) {
+    std::vector<std::string> out;
+    for (const auto& n : names) out.push_back(reports.at(n).output_path);
+    return out;
+  };
+  std::vector<std::string> args = {"--out", output_dir};
+  const std::vector<std::pair<std::string, std::vector<std::string>>> roles = {
+      {"--fig5a", {"fig5a_ideal", "fig5a_realistic", "fig5a_tipload"}},
+      {"--fig5b", {"fig5b_ideal", "fig5b_realistic", "fig5b_tipload"}},
+      {"--fig6", {"fig6_ideal", "fig6_realistic"}},
+      {"--fig2", {"fig2_ptp_ideal", "fig2_ptp_realistic"}}};
+  for (const auto& [flag, names] : roles) {
+    args.push_back(flag);
+    for (const auto& path : runs(names)) args.push_back(path);
+  }
+  args.insert(args.end(), {"--map", map_path});
+  // The experiments' start poses on Fig. 8 (joints 1 and 2), runs that share one named together.
+  std::vector<std::pair<std::string, Vector>> poses;
+  for (const LoadedConfig& lc : loaded) {
+    if (lc.config.name.find("_ideal") == std::string::npos) continue;
+    const Model model = Model::FromDescription(lc.config.robot.chain);
+    const Vector q = InitialJointAngles(lc.config, model, lc.source);
+    auto same = std::find_if(poses.begin(), poses.end(),
+                             [&](const auto& p) { return (p.second - q).norm() < 1e-12; });
+    if (same == poses.end()) {
+      poses.emplace_back(lc.config.name, q);
+    } else {
+      same->first += "," + lc.config.name;
+    }
+  }
+  for (const auto& [names, q] : poses) {
+    args.push_back("--pose");
+    args.push_back(Format("%s=%.17g,%.17g", names.c_str(), q[0], q[1]));
+  }
+  const std::string log = (fs::path(output_dir) / "plots.log").string();
+  bool plotted = RunPythonScript("paper_figures.py", args, log, problems) == 0;
+  std::vector<std::string> each = {"-o", (fs::path(output_dir) / "plots").string(), "--"};
+  for (const auto& [name, r] : reports) each.push_back(r.output_path);
+  const std::string each_log = (fs::path(output_dir) / "plots" / "plots.log").string();
+  fs::create_directories(fs::path(output_dir) / "plots");
+  plotted = RunPythonScript("plot.py", each, each_log, problems) == 0 && plotted;
   if (!plotted)
-    problems << Format("passivearm: plots not made (see %s/plots.log)\n", output_dir.c_str());
+    problems << Format("passivearm: plots not made (see %s and %s)\n", log.c_str(),
+                       each_log.c_str());
   return plotted;
 }
 
@@ -229,67 +265,141 @@ struct ReportInputs {
   bool plotted = false;
 };
 
-// The results table against the paper's numbers.
+const LoadedConfig& ConfigNamed(const ReportInputs& in, const std::string& name) {
+  for (const LoadedConfig& lc : *in.loaded) {
+    if (lc.config.name == name) return lc;
+  }
+  PASSIVEARM_CHECK(false);  // PaperSet() has every name asked for
+  return in.loaded->front();
+}
+
+// One count of joint j's encoder in rad (0 for an ideal sensor).
+double EncoderCount(const ExperimentConfig& c, int j) {
+  const auto& counts = c.sensors.encoder_counts;
+  if (counts.empty()) return 0.0;
+  const double n = counts.size() == 1 ? counts[0] : counts[j];
+  return n > 0 ? 2.0 * M_PI / n : 0.0;
+}
+
+// The largest |y_d - y| of a tracking run and when it happens, and the reference's velocity
+// jumps (the corners of the ramp), from a rerun of the config.
+struct TrackingPeak {
+  double error = 0.0, time = 0.0, nearest_jump = NAN;
+};
+TrackingPeak PeakOf(const LoadedConfig& lc) {
+  Experiment e(lc.config, lc.source);
+  Recording rec;
+  e.Run(rec);
+  TrackingPeak p;
+  const int c = e.controlled()[0];
+  for (int s = 0; s < rec.size; ++s) {
+    const double err = std::abs(rec.ref_p(s, 0) - rec.p(s, c));
+    if (err > p.error) p.error = err, p.time = rec.time[s];
+  }
+  for (int s = 1; s < rec.size; ++s) {
+    if (std::abs(rec.ref_pd(s, 0) - rec.ref_pd(s - 1, 0)) > 1e-6 &&
+        !(std::abs(rec.time[s] - p.time) >= std::abs(p.nearest_jump - p.time)))
+      p.nearest_jump = rec.time[s];
+  }
+  return p;
+}
+
+// The results table against the paper's numbers; every row says in its last column why the
+// number is what it is, with figures measured from the runs.
 std::string ResultsTable(const ReportInputs& in) {
-  auto sse = [&](const std::string& name) {
-    return in.reports.at(name).metrics.steady_state_error_measured[0];
+  auto metrics = [&](const std::string& name) -> const Metrics& {
+    return in.reports.at(name).metrics;
   };
-  auto sse_true = [&](const std::string& name) {
-    return in.reports.at(name).metrics.steady_state_error_true[0];
-  };
+  auto sse = [&](const std::string& name) { return metrics(name).steady_state_error_measured[0]; };
+  auto sse_true = [&](const std::string& name) { return metrics(name).steady_state_error_true[0]; };
+  const ExperimentConfig& realistic = ConfigNamed(in, "fig5a_realistic").config;
+  const double count2 = EncoderCount(realistic, 1);
+  const double tip_count = count2 * realistic.robot.chain.links[1].length;  // m at the tip
+  char row[1024];
   std::ostringstream md;
   md << "## Results table\n\n";
-  md << "| experiment | paper | simulated | sensor model | run |\n|---|---|---|---|---|\n";
-  md << "| step, y controlled (Fig. 5a): error after convergence | 0.14 mm | "
-     << Mm(sse("fig5a_realistic")) << " measured (" << Mm(sse_true("fig5a_realistic"))
-     << " true) | realistic | fig5a_realistic |\n";
-  md << "| step, y controlled (Fig. 5a): error after convergence | 0.14 mm | "
-     << Mm(sse("fig5a_ideal")) << " | ideal | fig5a_ideal |\n";
-  md << "| step, x controlled (Fig. 5b): error after convergence | 0.08 mm | "
-     << Mm(sse("fig5b_realistic")) << " measured (" << Mm(sse_true("fig5b_realistic"))
-     << " true) | realistic | fig5b_realistic |\n";
-  md << "| step, x controlled (Fig. 5b): error after convergence | 0.08 mm | "
-     << Mm(sse("fig5b_ideal")) << " | ideal | fig5b_ideal |\n";
-  md << "| robustness, 0.5 kg at the tip, nominal model, y step | 0.24 mm | "
-     << Mm(sse("fig5a_tipload")) << " | ideal | fig5a_tipload |\n";
-  md << "| robustness, 0.5 kg at the tip, nominal model, x step | 0.18 mm | "
-     << Mm(sse("fig5b_tipload")) << " | ideal | fig5b_tipload |\n";
+  md << "| experiment | paper | simulated | sensor model | run | why |\n"
+        "|---|---|---|---|---|---|\n";
+  for (const auto& [name, label, paper] :
+       {std::tuple{"fig5a", "step, y controlled (Fig. 5a): error after convergence", "0.14 mm"},
+        std::tuple{"fig5b", "step, x controlled (Fig. 5b): error after convergence", "0.08 mm"}}) {
+    const std::string r = std::string(name) + "_realistic", i = std::string(name) + "_ideal";
+    std::snprintf(row, sizeof(row),
+                  "| %s | %s | %s measured (%s true) | realistic | %s | one count of joint 2's "
+                  "encoder moves the tip by up to %s: the measured error is %.2g counts and the "
+                  "true one %.2g, so the encoder, not the law, sets this number |\n",
+                  label, paper, Mm(sse(r)).c_str(), Mm(sse_true(r)).c_str(), r.c_str(),
+                  Mm(tip_count).c_str(), sse(r) / tip_count, sse_true(r) / tip_count);
+    md << row;
+    std::snprintf(row, sizeof(row),
+                  "| %s | %s | %s | ideal | %s | differs in kind: exact sensors and model, the "
+                  "integral term converges to zero error (%.2g of the realistic run's) |\n",
+                  label, paper, Mm(sse(i)).c_str(), i.c_str(), sse(i) / sse(r));
+    md << row;
+  }
+  for (const auto& [name, coordinate, paper] :
+       {std::tuple{"fig5a", "y", "0.24 mm"}, std::tuple{"fig5b", "x", "0.18 mm"}}) {
+    const std::string t = std::string(name) + "_tipload", i = std::string(name) + "_ideal";
+    std::snprintf(row, sizeof(row),
+                  "| robustness, 0.5 kg at the tip, nominal model, %s step | %s | %s | ideal | %s "
+                  "| differs in kind: the arm is horizontal, so at rest the load is a constant "
+                  "torque error that the integral term removes (%s without the load); the "
+                  "hardware's rise with load is compared under realistic sensors in the "
+                  "robustness table |\n",
+                  coordinate, paper, Mm(sse(t)).c_str(), t.c_str(), Mm(sse(i)).c_str());
+    md << row;
+  }
   for (const char* name : {"fig6_ideal", "fig6_realistic"}) {
-    const Metrics& m = in.reports.at(name).metrics;
-    md << "| tracking (Fig. 6, 7): rms error of y over the run | follows except just after "
-          "velocity jumps | "
-       << Mm(m.rms_tracking_error[0]) << " (max |tau| " << Num(m.max_abs_torque[0], "N m") << ") | "
-       << (std::string(name).find("ideal") != std::string::npos ? "ideal" : "realistic") << " | "
-       << name << " |\n";
+    const Metrics& m = metrics(name);
+    const TrackingPeak peak = PeakOf(ConfigNamed(in, name));
+    std::snprintf(row, sizeof(row),
+                  "| tracking (Fig. 6, 7): rms error of y over the run | follows except just "
+                  "after velocity jumps | %s (max |tau| %s commanded, %s applied) | %s | %s | "
+                  "the largest error, %s, is at t = %.3f s, %.0f ms after the velocity jump at "
+                  "%.2f s: as in the paper |\n",
+                  Mm(m.rms_tracking_error[0]).c_str(), Num(m.max_abs_torque[0], "N m").c_str(),
+                  Num(m.max_abs_torque_applied[0], "N m").c_str(),
+                  std::string(name).find("ideal") != std::string::npos ? "ideal" : "realistic",
+                  name, Mm(peak.error).c_str(), peak.time, 1e3 * (peak.time - peak.nearest_jump),
+                  peak.nearest_jump);
+    md << row;
   }
   {
-    char row[512];
+    const Repeatability& rep = in.repeatability;
+    double mean = 0.0;
+    for (double e : rep.errors) mean += e / std::max<size_t>(1, rep.errors.size());
+    const double count = EncoderCount(ConfigNamed(in, "fig2_ptp_realistic").config, 1);
     std::snprintf(
         row, sizeof(row),
         "| point-to-point (Fig. 2): largest passive-joint positioning error over %zu runs | < "
-        "1.3e-3 rad | %.3g rad | realistic + position noise, seeds 1..%zu | fig2_ptp_realistic |\n"
+        "1.3e-3 rad | %.3g rad | realistic + position noise, seeds 1..%zu | fig2_ptp_realistic | "
+        "all runs share a bias of %.3g rad (the mean error, %.2g counts of joint 2's encoder, "
+        "one count = %.3g rad) with a scatter of %.2g rad: the bias, not the scatter, sets the "
+        "largest error |\n"
         "| point-to-point (Fig. 2): std of the final passive angle over %zu runs | 1.7e-4 rad | "
-        "%.3g rad | realistic + position noise | fig2_ptp_realistic |\n",
-        in.repeatability.errors.size(), in.repeatability.worst, in.repeatability.errors.size(),
-        in.repeatability.errors.size(), in.repeatability.stddev);
+        "%.3g rad | realistic + position noise | fig2_ptp_realistic | %.1f times below the "
+        "paper's: the simulation's only run-to-run variation is the position noise, the "
+        "hardware's also friction and backlash |\n",
+        rep.errors.size(), rep.worst, rep.errors.size(), mean, count > 0 ? mean / count : NAN,
+        count, rep.stddev, rep.errors.size(), rep.stddev, 1.7e-4 / rep.stddev);
     md << row;
-    for (const LoadedConfig& lc : *in.loaded) {
-      if (lc.config.name != "fig2_ptp_ideal") continue;
-      Experiment e(lc.config, lc.source);
-      Recording rec;
-      e.Run(rec);
-      const int j = e.plant_model().passive_joints()[0];
-      std::snprintf(row, sizeof(row),
-                    "| point-to-point (Fig. 2): passive-joint positioning error | < 1.3e-3 rad | "
-                    "%.3g rad | ideal | fig2_ptp_ideal |\n",
-                    std::abs(rec.state_q(rec.size - 1, j) - e.goal()[j]));
-      md << row;
-    }
+    const LoadedConfig& lc = ConfigNamed(in, "fig2_ptp_ideal");
+    Experiment e(lc.config, lc.source);
+    Recording rec;
+    e.Run(rec);
+    const int j = e.plant_model().passive_joints()[0];
+    std::snprintf(row, sizeof(row),
+                  "| point-to-point (Fig. 2): passive-joint positioning error | < 1.3e-3 rad | "
+                  "%.3g rad | ideal | fig2_ptp_ideal | differs in kind: exact sensors, the "
+                  "passive joint converges to its goal |\n",
+                  std::abs(rec.state_q(rec.size - 1, j) - e.goal()[j]));
+    md << row;
     std::snprintf(row, sizeof(row),
                   "| dynamic singularity (Fig. 8): det(M2H1) = 0 for y and for x controlled | the "
                   "two sets alternate | %d zero crossings on a %d x %d grid, all within %.2g rad "
                   "of the analytic curve (M21 - M22) L2 cos(phi+psi) = M22 L1 cos(phi) (sin for "
-                  "x); the sets alternate (fig8_singularity.png) | model | fig8_singularity.h5 |\n",
+                  "x); the sets alternate (fig8_singularity.png) | model | fig8_singularity.h5 | "
+                  "the same in kind: a property of the model, no sensor involved |\n",
                   in.singularity.crossings, in.singularity.grid, in.singularity.grid,
                   in.singularity.worst_phi);
     md << row;
@@ -332,11 +442,14 @@ std::string ReportMarkdown(const ReproduceOptions& options, const ReportInputs& 
         "tip, each with the nominal model, a model identified from an excitation run on the same "
         "plant (mt, m2, D1, J_M by equation error), and the adaptive law (RLS on mt). "
      << options.robustness_samples
-     << " runs per cell, the second link's mass drawn within ±5% in each; mean ± std in SI (m). "
+     << " runs per cell, the second link's mass drawn within ±5% in each; mean ± std, lengths in "
+        "mm. "
         "The paper's values are from hardware and are the measured steady-state error. Produced by "
         "the sweep files in robustness/ (rerun one with `passivearm sweep robustness/<file>.yaml`) "
-        "and `passivearm table robustness/nominal robustness/tipload --by step,scenario`.\n\n"
-     << in.robustness.table;
+        "and `passivearm table robustness/nominal robustness/tipload --by step,scenario --units "
+        "mm`.\n\n"
+     << in.robustness.table << "\n"
+     << in.robustness.trend << "\n";
   md << "\n## Runs\n\n| run | status | samples | wall time |\n|---|---|---|---|\n";
   for (const std::string& name : PaperSet()) {
     const RunReport& r = in.reports.at(name);
@@ -346,12 +459,13 @@ std::string ReportMarkdown(const ReproduceOptions& options, const ReportInputs& 
   }
   if (in.plotted) {
     md << "\n## Figures\n\n";
-    for (const char* fig :
-         {"fig5_steps.png", "fig6_tracking.png", "fig7_stick.png", "stick_fig2_ptp_ideal.png",
-          "stick_fig2_ptp_realistic.png", "fig8_singularity.png", "torque_singularity.png"}) {
+    for (const char* fig : {"fig2_ptp.png", "fig5_steps.png", "fig6_tracking.png", "fig7_stick.png",
+                            "fig8_singularity.png"}) {
       if (fs::exists(fs::path(options.output_dir) / fig))
         md << "![" << fig << "](" << fig << ")\n\n";
     }
+    md << "Every run on its own (angles, coordinates, error, torque, singularity measure): "
+          "plots/<run>.png.\n";
   }
   return md.str();
 }
@@ -398,7 +512,8 @@ int Reproduce(const ReproduceOptions& options, std::ostream& report, std::ostrea
   report << Format("robustness: %d runs, %d failed, %.1f s\n", in.robustness.runs,
                    in.robustness.failures, in.robustness.wall_seconds);
   if (options.plots)
-    in.plotted = MakePlots(options.output_dir, in.reports, in.singularity.map_path, problems);
+    in.plotted =
+        MakePlots(options.output_dir, loaded, in.reports, in.singularity.map_path, problems);
   std::ofstream(fs::path(options.output_dir) / "report.md") << ReportMarkdown(options, in);
   report << Format("report: %s\n", (fs::path(options.output_dir) / "report.md").string().c_str());
   return failures ? 1 : 0;

@@ -1,7 +1,11 @@
 #include "passivearm/experiments/robustness_study.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/fit_command.hpp"
@@ -10,6 +14,7 @@
 #include "passivearm/experiments/sweep.hpp"
 #include "passivearm/experiments/table.hpp"
 #include "passivearm/identification/equation_error.hpp"
+#include "text_format.hpp"
 
 namespace passivearm::experiments {
 namespace fs = std::filesystem;
@@ -35,6 +40,54 @@ std::string IdentifiedModel(const std::string& configs_dir, double tip_mass, con
       "# Identified by passivearm reproduce from excite_realistic with a " +
           std::to_string(tip_mass) + " kg tip load (equation error: mt, m2, D1, JM1)\n");
   return path.string();
+}
+
+// Mean of a metric over the ok runs whose grid labels match `where` (axis -> label).
+double MeanOf(const std::vector<SummaryCsv>& summaries, const std::string& metric,
+              const std::map<std::string, std::string>& where) {
+  double sum = 0.0;
+  int n = 0;
+  for (const SummaryCsv& s : summaries) {
+    const int m = s.Column(metric), status = s.Column("status");
+    if (m < 0) continue;
+    for (const auto& row : s.rows) {
+      bool match = row[status] == "ok" && !row[m].empty();
+      for (const auto& [axis, label] : where) {
+        const int c = s.Column("axis:" + axis);
+        match = match && c >= 0 && row[c] == label;
+      }
+      if (match) sum += std::strtod(row[m].c_str(), nullptr), ++n;
+    }
+  }
+  return n ? sum / n : NAN;
+}
+
+// The nominal model's measured error without and with the load, against the paper's trend and
+// one count of joint 2's encoder at the tip (`tip_count`, m).
+std::string Trend(const std::vector<SummaryCsv>& summaries, double tip_count) {
+  auto mean = [&](const char* step, const char* scenario, const char* c) {
+    return 1e3 * MeanOf(summaries, std::string("steady_state_error_measured[") + c + "]",
+                        {{"step", step}, {"scenario", scenario}, {"model", "nominal"}});
+  };
+  const double a0 = mean("5a", "nominal", "y"), a1 = mean("5a", "tipload", "y"),
+               b0 = mean("5b", "nominal", "x"), b1 = mean("5b", "tipload", "x");
+  const double largest = std::max({a0, a1, b0, b1}), count = 1e3 * tip_count;
+  const std::string resolution =
+      largest < count
+          ? Format(
+                "Every one of these means is below one count of joint 2's encoder at the tip "
+                "(%.3g mm).",
+                count)
+          : Format("The largest, %.3g mm, is %.2g counts of joint 2's encoder at the tip.", largest,
+                   largest / count);
+  return Format(
+      "With the nominal model the measured error goes from %.3g to %.3g mm for y (5a) and from "
+      "%.3g to %.3g mm for x (5b) with 0.5 kg at the tip, against the paper's 0.14 to 0.24 and "
+      "0.08 to 0.18 mm. %s The load's constant torque is removed by the integral term (the "
+      "ideal-sensor tip-load rows of the results table), so what remains is where the arm comes "
+      "to rest within the encoders' resolution, which the load can move either way; the "
+      "hardware's increase is not reproduced by this sensor model.\n",
+      a0, a1, b0, b1, resolution.c_str());
 }
 
 }  // namespace
@@ -89,8 +142,15 @@ RobustnessStudy RunRobustnessStudy(const std::string& configs_dir, const std::st
   }
   TableOptions t;
   t.by = {"step", "scenario"};
-  t.metrics = {"steady_state_error_measured", "rms_tracking_error"};
+  t.metrics = {"steady_state_error_measured", "overshoot", "settling_time"};
+  t.units = "mm";
   study.table = RobustnessTable(summaries, t);
+  // One count of joint 2's encoder at the tip, for the realistic sensors of the base config.
+  const LoadedConfig lc = LoadExperimentFile(base);
+  const auto& counts = lc.config.sensors.encoder_counts;
+  const double n2 = counts.empty() ? 0.0 : counts.size() == 1 ? counts[0] : counts[1];
+  study.trend =
+      Trend(summaries, n2 > 0 ? 2 * M_PI / n2 * lc.config.robot.chain.links[1].length : NAN);
   return study;
 }
 

@@ -8,19 +8,17 @@
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/io/io_error.hpp"
+#include "passivearm/experiments/plot_command.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "text_format.hpp"
-
-#ifndef PASSIVEARM_PYTHON_DIR
-#define PASSIVEARM_PYTHON_DIR ""
-#endif
 
 namespace passivearm::experiments {
 
 namespace fs = std::filesystem;
 
 void WriteSingularityMap(const std::string& path, const SingularityMap& map,
-                         const std::string& config, bool overwrite) {
+                         const std::string& config, bool overwrite, const Vector& rest, int joint_a,
+                         int joint_b) {
   try {
     h5::AtomicFile file(path, overwrite);
     H5::Group root = file.Root();
@@ -32,6 +30,9 @@ void WriteSingularityMap(const std::string& path, const SingularityMap& map,
     for (const auto& c : map.choices) names.push_back(c.name);
     h5::StringListAttribute(root, "choices", names);
     H5::Group js = file.MakeGroup("/joint_space");
+    h5::StringListAttribute(js, "joints",
+                            {"q" + std::to_string(joint_a + 1), "q" + std::to_string(joint_b + 1)});
+    h5::WriteDoubles(js, "rest", rest.data(), rest.size(), 0, "rad");
     h5::WriteDoubles(js, "axis_a", map.axis_a.data(), map.axis_a.size(), 0, "rad");
     h5::WriteDoubles(js, "axis_b", map.axis_b.data(), map.axis_b.size(), 0, "rad");
     for (const auto& c : map.choices) {
@@ -95,21 +96,31 @@ int RunSingularityCommand(const SingularityCommand& cmd, std::ostream& report,
     coords = std::make_unique<OperationalCoordinates>(model, c);
   }
   SingularityMapOptions o;
+  // Vary the first passive joint against an active one (joints 1 and 2 of the paper's arm), so
+  // that the map shows how the passive angle moves the singular set.
+  int passive = -1, active = -1;
+  for (int j = 0; j < model.dof(); ++j) {
+    if (!model.is_active(j) && passive < 0) passive = j;
+    if (model.is_active(j) && active < 0) active = j;
+  }
+  if (passive >= 0 && active >= 0) {
+    o.joint_a = std::min(active, passive);
+    o.joint_b = std::max(active, passive);
+  }
   o.joint_grid = cmd.grid;
   o.workspace_grid = std::max(3, cmd.grid * 5 / 6);
   const Vector rest = InitialJointAngles(config, model, source);
   const SingularityMap map = ComputeSingularityMap(model, *coords, rest, o);
-  WriteSingularityMap(cmd.output, map, EmitExperiment(config), cmd.overwrite);
+  WriteSingularityMap(cmd.output, map, EmitExperiment(config), cmd.overwrite, rest, o.joint_a,
+                      o.joint_b);
   report << Format("singularity maps (%zu choices of controlled coordinates) -> %s\n",
                    map.choices.size(), cmd.output.c_str());
   if (cmd.plot) {
     const std::string png = (fs::path(cmd.output).replace_extension(".png")).string();
-    const std::string script = std::string(PASSIVEARM_PYTHON_DIR) + "/plot_singularity.py";
-    const std::string run = "/usr/bin/python3 '" + script + "' '" + cmd.output + "' '" + png + "'";
-    if (fs::exists(script) && std::system(run.c_str()) == 0) {
+    if (RunPythonScript("plot.py", {"--to", png, "--", cmd.output}, "", problems) == 0) {
       report << Format("plot -> %s\n", png.c_str());
     } else {
-      problems << Format("passivearm: the plot was not made (%s)\n", run.c_str());
+      problems << Format("passivearm: the plot %s was not made\n", png.c_str());
     }
   }
   return 0;

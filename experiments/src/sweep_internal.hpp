@@ -38,6 +38,9 @@ std::string Number(double v);           // %.10g, empty for NaN
 // The summary metrics as "name=value" lines (the sweep_metrics attribute) and back.
 std::string EncodeMetrics(const std::map<std::string, double>& m);
 std::map<std::string, double> DecodeMetrics(const std::string& text);
+// True when a stored row holds every metric MetricColumns writes (a file from an older
+// passivearm may lack one; resume reruns it).
+bool HasEveryMetric(const std::map<std::string, double>& metrics);
 
 // A run simulated, waiting to be written.
 struct Finished {

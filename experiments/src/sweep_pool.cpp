@@ -64,11 +64,16 @@ Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const
     f.config = EmitExperiment(lc.config);
     f.hash = Sha256Hex(f.config);
     if (fs::exists(f.path) && ReadRootAttribute(f.path, "config_hash") == f.hash) {
-      f.row.skipped = true;
-      f.row.status = ReadRootAttribute(f.path, "status");
-      f.row.message = ReadRootAttribute(f.path, "message");
-      f.row.metrics = DecodeMetrics(ReadRootAttribute(f.path, "sweep_metrics"));
-      return f;
+      std::map<std::string, double> metrics =
+          DecodeMetrics(ReadRootAttribute(f.path, "sweep_metrics"));
+      // A file from an older passivearm whose row lacks a metric this one writes is rerun.
+      if (HasEveryMetric(metrics)) {
+        f.row.skipped = true;
+        f.row.status = ReadRootAttribute(f.path, "status");
+        f.row.message = ReadRootAttribute(f.path, "message");
+        f.row.metrics = std::move(metrics);
+        return f;
+      }
     }
     Experiment e(lc.config, lc.source);
     CheckRunSize(lc.config, e, lc.source, allow_large);
@@ -120,6 +125,16 @@ SweepSummary EmptySummary(const SweepSpec& spec, size_t runs) {
 using namespace sweep_internal;
 namespace fs = std::filesystem;
 
+bool sweep_internal::HasEveryMetric(const std::map<std::string, double>& metrics) {
+  for (const char* prefix :
+       {"steady_state_error_measured[", "steady_state_error_true[", "rms_tracking_error[",
+        "settling_time[", "overshoot[", "max_abs_torque[", "max_abs_torque_applied["}) {
+    const auto it = metrics.lower_bound(prefix);
+    if (it == metrics.end() || it->first.rfind(prefix, 0) != 0) return false;
+  }
+  return true;
+}
+
 std::map<std::string, double> MetricColumns(const Metrics& m) {
   std::map<std::string, double> out;
   for (size_t k = 0; k < m.controlled.size(); ++k) {
@@ -128,9 +143,12 @@ std::map<std::string, double> MetricColumns(const Metrics& m) {
     out["steady_state_error_true" + c] = m.steady_state_error_true[k];
     out["rms_tracking_error" + c] = m.rms_tracking_error[k];
     out["settling_time" + c] = m.settling_time[k];
+    out["overshoot" + c] = m.overshoot[k];
   }
-  for (size_t k = 0; k < m.joints.size(); ++k)
+  for (size_t k = 0; k < m.joints.size(); ++k) {
     out["max_abs_torque[" + m.joints[k] + "]"] = m.max_abs_torque[k];
+    out["max_abs_torque_applied[" + m.joints[k] + "]"] = m.max_abs_torque_applied[k];
+  }
   for (size_t k = 0; k < m.compensating.size(); ++k)
     out["drift_velocity[" + m.compensating[k] + "]"] = m.drift_velocity[k];
   if (!std::isnan(m.adaptation_final_error)) {

@@ -156,6 +156,29 @@ std::vector<MetricColumn> SelectMetricColumns(const std::vector<SummaryCsv>& sum
   return metrics;
 }
 
+// The factor a summary column's values are shown with: with units "mm", the metrics of a
+// Cartesian coordinate (x, y) in mm (mm/s for the drift); everything else as stored (SI).
+double ShownScale(const std::string& column, const std::string& units) {
+  if (units != "mm") return 1.0;
+  const size_t open = column.find('[');
+  if (open == std::string::npos) return 1.0;
+  const std::string base = column.substr(0, open), coordinate = column.substr(open + 1);
+  const bool length = coordinate == "x]" || coordinate == "y]";
+  for (const char* m : {"steady_state_error_measured", "steady_state_error_true",
+                        "rms_tracking_error", "overshoot", "drift_velocity"}) {
+    if (base == m) return length ? 1e3 : 1.0;
+  }
+  return 1.0;
+}
+
+// The unit shown after a column's name, or "" for SI.
+std::string ShownUnit(const std::vector<std::string>& sources, const std::string& units) {
+  for (const std::string& src : sources) {
+    if (ShownScale(src, units) == 1.0) return "";
+  }
+  return sources.empty() ? "" : sources[0].rfind("drift_velocity", 0) == 0 ? " [mm/s]" : " [mm]";
+}
+
 // The runs sorted into cells: (row key, column key, metric) -> values, with the paper's values
 // and the run counts per row.
 struct TableCells {
@@ -172,7 +195,7 @@ struct TableCells {
 TableCells CollectCells(const std::vector<SummaryCsv>& summaries,
                         const std::vector<std::string>& by,
                         const std::vector<std::string>& variant_axes,
-                        const std::vector<MetricColumn>& metrics) {
+                        const std::vector<MetricColumn>& metrics, const std::string& units) {
   TableCells t;
   auto key_of = [](const SummaryCsv& s, const std::vector<std::string>& row,
                    const std::vector<std::string>& axes) {
@@ -192,8 +215,16 @@ TableCells CollectCells(const std::vector<SummaryCsv>& summaries,
       if (std::find(t.col_keys.begin(), t.col_keys.end(), ck) == t.col_keys.end())
         t.col_keys.push_back(ck);
       for (size_t c = 0; c < s.header.size(); ++c) {
-        if (s.header[c].rfind("paper:", 0) == 0 && !row[c].empty())
-          t.paper[rk][s.header[c].substr(6)] = row[c];
+        if (s.header[c].rfind("paper:", 0) == 0 && !row[c].empty()) {
+          const std::string metric = s.header[c].substr(6);
+          const double scale = ShownScale(metric, units);
+          std::string unit = ShownUnit({metric}, units);  // " [mm]" -> " mm"
+          if (!unit.empty()) unit = " " + unit.substr(2, unit.size() - 3);
+          t.paper[rk][metric] =
+              scale == 1.0
+                  ? row[c]
+                  : Format(std::strtod(row[c].c_str(), nullptr) * scale, 0, 1, "md") + unit;
+        }
       }
       const bool ok = row[status] == "ok";
       t.runs_of_row[rk].first += 1;
@@ -207,7 +238,7 @@ TableCells CollectCells(const std::vector<SummaryCsv>& summaries,
         for (const std::string& src : m.sources) {
           const int c = s.Column(src);
           if (c >= 0 && !row[c].empty()) {
-            cell.v.push_back(std::strtod(row[c].c_str(), nullptr));
+            cell.v.push_back(std::strtod(row[c].c_str(), nullptr) * ShownScale(src, units));
             break;
           }
         }
@@ -272,7 +303,8 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
                                                    "max_abs_torque", "drift_velocity"}
                         : o.metrics;
   const std::vector<MetricColumn> metrics = SelectMetricColumns(summaries, metric_set, prefixes);
-  const TableCells t = CollectCells(summaries, by, variant_axes, metrics);
+  Require(o.units == "si" || o.units == "mm", "--units", "si or mm", o.units);
+  const TableCells t = CollectCells(summaries, by, variant_axes, metrics, o.units);
   const bool md = o.format == "md";
   std::ostringstream os;
   std::string by_name;
@@ -282,7 +314,8 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
   if (has_paper) header.push_back("paper");
   for (const std::string& ck : t.col_keys) {
     for (const MetricColumn& m : metrics)
-      header.push_back((t.col_keys.size() > 1 || ck != "all" ? ck + ": " : "") + m.name);
+      header.push_back((t.col_keys.size() > 1 || ck != "all" ? ck + ": " : "") + m.name +
+                       ShownUnit(m.sources, o.units));
   }
   header.push_back("runs");
   EmitRow(os, header, md);
@@ -296,7 +329,7 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
     if (has_paper) {
       std::string p;
       if (const auto row = t.paper.find(rk); row != t.paper.end()) {
-        for (const auto& [m, v] : row->second) p += (p.empty() ? "" : "; ") + m + " " + v;
+        for (const auto& [m, v] : row->second) p += (p.empty() ? "" : "; ") + m + " = " + v;
       }
       out.push_back(p.empty() ? "-" : p);
     }
@@ -317,8 +350,12 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
       }
     }
     const auto [runs, failed] = t.runs_of_row.at(rk);
-    out.push_back(std::to_string(runs) +
-                  (failed ? " (" + std::to_string(failed) + " failed)" : ""));
+    // The row's runs, and (Markdown) how many fall in each column when they split evenly.
+    const int columns = static_cast<int>(t.col_keys.size());
+    std::string count = std::to_string(runs);
+    if (md && columns > 1 && runs % columns == 0)
+      count += " (" + std::to_string(runs / columns) + " per column)";
+    out.push_back(count + (failed ? " (" + std::to_string(failed) + " failed)" : ""));
     EmitRow(os, out, md);
   }
   return os.str();
@@ -332,6 +369,7 @@ int RunTableCommand(const TableCommand& cmd, std::ostream& report) {
   o.by = SplitList(cmd.by);
   o.metrics = SplitList(cmd.metrics);
   o.format = cmd.format;
+  o.units = cmd.units;
   if (!cmd.output.empty()) {
     RequireNewOrOverwrite(cmd.output, cmd.overwrite);
     RequireWritableFolderFor(cmd.output);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace passivearm::experiments {
@@ -54,6 +55,59 @@ TEST(Metrics, ClosedFormsOfAnExponentialApproach) {
   EXPECT_EQ(m.max_abs_torque[0], 3.5);
   EXPECT_EQ(m.max_abs_torque[1], 0.0);
   EXPECT_TRUE(std::isnan(m.adaptation_final_error));
+}
+
+TEST(Metrics, OvershootOfAnUnderdampedStepAndTheAppliedTorque) {
+  // y = 1 - e^{-2t} cos(8t) towards 1 peaks where tan(8t) = -1/4, at t_p = (pi - atan(1/4)) / 8
+  // = 0.362 s, going past the goal by e^{-2 t_p} |cos(8 t_p)|.
+  Recording rec = ExponentialApproach();
+  for (int k = 0; k < rec.size; ++k) {
+    const double t = 0.002 * k;
+    rec.time[k] = t;  // 0.6 s at 2 ms: the sampled peak is within 30 (1e-3)^2 / 2 of the true one
+    rec.p(k, 0) = rec.measured_p(k, 0) = 1.0 - std::exp(-2.0 * t) * std::cos(8.0 * t);
+    rec.tau_applied(k, 0) = std::max(-2.0, std::min(2.0, rec.tau(k, 0)));  // a 2 N m drive limit
+  }
+  const Metrics m = ComputeMetrics(rec, One(0), One(1), 0.05, 1e-3);
+  const double tp = (M_PI - std::atan(0.25)) / 8.0;
+  EXPECT_NEAR(m.overshoot[0], std::exp(-2.0 * tp) * std::abs(std::cos(8.0 * tp)), 2e-5);
+  EXPECT_EQ(m.max_abs_torque[0], 3.5);
+  EXPECT_EQ(m.max_abs_torque_applied[0], 2.0);
+  // Not a step: the coordinate starts at its goal.
+  for (int k = 0; k < rec.size; ++k) rec.p(k, 0) = 1.0;
+  EXPECT_TRUE(std::isnan(ComputeMetrics(rec, One(0), One(1), 0.05, 1e-3).overshoot[0]));
+}
+
+TEST(Metrics, PhasesAfterASwitchNameTheCoordinateControlledInEach) {
+  // y controlled until 1 s, then x (its reference 0.1 + 0.02 t, so x's error is 0 there and y
+  // becomes the compensating coordinate).
+  Recording rec = ExponentialApproach();
+  for (int k = 0; k < rec.size; ++k) {
+    if (rec.time[k] >= 1.0 - 1e-9) {
+      rec.ref_coordinate(k, 0) = 1;
+      rec.ref_p(k, 0) = 0.1 + 0.02 * rec.time[k];
+    }
+  }
+  const Metrics m = ComputeMetrics(rec, One(0), One(1), 0.5, 1e-3);
+  ASSERT_EQ(m.phases.size(), 2u);
+  EXPECT_EQ(m.phases[0].controlled, std::vector<std::string>{"y"});
+  EXPECT_EQ(m.phases[1].controlled, std::vector<std::string>{"x"});
+  EXPECT_NEAR(m.phases[0].start, 0.0, 1e-12);
+  EXPECT_NEAR(m.phases[0].end, 0.99, 1e-12);
+  EXPECT_NEAR(m.phases[1].start, 1.0, 1e-12);
+  // Phase 1: e^{-5t} over t = 0..0.99; its final error over [0.49, 0.99].
+  double sq = 0.0, fin = 0.0;
+  for (int k = 0; k < 100; ++k) sq += std::exp(-10.0 * 0.01 * k);
+  for (int k = 49; k < 100; ++k) fin += std::exp(-5.0 * 0.01 * k) / 51.0;
+  EXPECT_NEAR(m.phases[0].rms_error[0], std::sqrt(sq / 100.0), 1e-14);
+  EXPECT_NEAR(m.phases[0].final_error[0], fin, 1e-15);
+  EXPECT_NEAR(m.phases[1].rms_error[0], 0.0, 1e-15);
+  // The run's metrics are x's, the coordinate controlled at the end; y is compensating and
+  // its drift is the slope of 1 - e^{-5t} over [2.5, 3] (small, positive).
+  EXPECT_EQ(m.controlled, std::vector<std::string>{"x"});
+  EXPECT_EQ(m.compensating, std::vector<std::string>{"y"});
+  EXPECT_NEAR(m.steady_state_error_true[0], 0.0, 1e-15);
+  EXPECT_GT(m.drift_velocity[0], 0.0);
+  EXPECT_LT(m.drift_velocity[0], 5.0 * std::exp(-12.5));
 }
 
 TEST(Metrics, NeverSettlingIsNaN) {

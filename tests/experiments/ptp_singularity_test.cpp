@@ -1,6 +1,8 @@
 // Point-to-point control with brakes, the 3-link cases, and control near dynamic singularities.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "passivearm/experiments/experiment.hpp"
@@ -105,6 +107,7 @@ TEST(SingularityPolicy, SwitchingCompletesContinuouslyWithoutNaN) {
   EXPECT_TRUE(rec.tau.allFinite());
   EXPECT_TRUE(rec.p.allFinite());
   int switches = 0;
+  std::vector<std::string> expected;  // the start of one sentence per switch, from the recording
   for (int k = 1; k < rec.size; ++k) {
     // The coordinates move continuously: no sample-to-sample jump beyond the motion's speed.
     EXPECT_LT((rec.p.row(k) - rec.p.row(k - 1)).cwiseAbs().maxCoeff(), 2e-3) << "t " << rec.time[k];
@@ -113,6 +116,10 @@ TEST(SingularityPolicy, SwitchingCompletesContinuouslyWithoutNaN) {
       // Bumpless: the new reference starts where the newly controlled coordinate is.
       const int c = rec.ref_coordinate(k, 0);
       EXPECT_LT(std::abs(rec.ref_p(k, 0) - rec.measured_p(k, c)), 1e-9) << "t " << rec.time[k];
+      char when[96];
+      std::snprintf(when, sizeof(when), "t = %.3f s: %s", rec.time[k],
+                    c == 0 ? "policy switch: controlling x instead of y" : "switched back");
+      expected.push_back(when);
     }
   }
   EXPECT_GE(switches, 1);
@@ -120,7 +127,13 @@ TEST(SingularityPolicy, SwitchingCompletesContinuouslyWithoutNaN) {
   const int last = rec.size - 1, c = rec.ref_coordinate(last, 0);
   EXPECT_LT(std::abs(rec.ref_p(last, 0) - rec.p(last, c)), 1e-4);
   EXPECT_GT(rec.singularity[last], 0.05);
-  EXPECT_EQ(run.result.message, "");
+  // The message records every switch, in order, at the sample where the coordinate changed.
+  size_t at = 0;
+  for (const std::string& sentence : expected) {
+    at = run.result.message.find(sentence, at);
+    EXPECT_NE(at, std::string::npos) << sentence << " in " << run.result.message;
+  }
+  EXPECT_EQ(std::count(run.result.message.begin(), run.result.message.end(), ';'), switches - 1);
 }
 
 TEST(SingularityPolicy, BrakeAndHold) {

@@ -36,7 +36,11 @@ def digest(path):
                 data = np.ascontiguousarray(obj[()])
                 h = hashlib.sha256()
                 h.update(f"{data.dtype.str}{data.shape}".encode())
-                h.update(data.tobytes())
+                if data.dtype == object:  # variable-length strings: their text, not pointers
+                    h.update("\0".join(v.decode() if isinstance(v, bytes) else str(v)
+                                        for v in data.ravel()).encode())
+                else:
+                    h.update(data.tobytes())
                 out["/" + name] = h.hexdigest()
 
         f.visititems(visit)

@@ -257,15 +257,14 @@ TEST(Table, AggregatesKnownInputs) {
   o.metrics = {"rms_tracking_error"};
   const std::string md = RobustnessTable({ReadSummaryCsv(dir.string())}, o);
   // nominal/fixed: mean 2, sample std 1; nominal/adaptive: 10 ± 0 with one failure.
-  EXPECT_NE(
-      md.find(
-          "| nominal | rms_tracking_error[y] 0.14 | 2 ± 1 | 10 ± 0 (1 failed) | 6 (1 failed) |"),
-      std::string::npos)
+  EXPECT_NE(md.find("| nominal | rms_tracking_error[y] = 0.14 | 2 ± 1 | 10 ± 0 (1 failed) | 6 (3 "
+                    "per column) (1 failed) |"),
+            std::string::npos)
       << md;
-  EXPECT_NE(md.find("| load | - | 4 | 5 | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| load | - | 4 | 5 | 2 (1 per column) |"), std::string::npos) << md;
   o.format = "csv";
   const std::string csv = RobustnessTable({ReadSummaryCsv((dir / "summary.csv").string())}, o);
-  EXPECT_NE(csv.find("nominal,rms_tracking_error[y] 0.14,2 +- 1,10 +- 0 (1 failed),6 (1 failed)"),
+  EXPECT_NE(csv.find("nominal,rms_tracking_error[y] = 0.14,2 +- 1,10 +- 0 (1 failed),6 (1 failed)"),
             std::string::npos)
       << csv;
   o.by = {"nope"};
@@ -282,6 +281,30 @@ TEST(Table, AggregatesKnownInputs) {
   EXPECT_NE(steps.find("| step | rms_tracking_error | runs |"), std::string::npos) << steps;
   EXPECT_NE(steps.find("| 5a | 2 ± 1.4 | 2 |"), std::string::npos) << steps;
   EXPECT_NE(steps.find("| 5b | 7 | 1 |"), std::string::npos) << steps;
+  // --units mm: x and y errors and the paper's value in mm (the values above are in m: 1 m is
+  // 1000 mm), the unit in the column's name; angles and torques stay SI.
+  std::ofstream(dir / "units.csv")
+      << "index,name,status,message,sample,skipped,wall_seconds,axis:step,paper:"
+         "steady_state_error_measured[y],steady_state_error_measured[y],settling_time[y],"
+         "max_abs_torque[q1],drift_velocity[x],steady_state_error_measured[q1]\n"
+      << "0,a,ok,,0,0,1,5a,0.00014,0.0001,0.8,25,0.002,0.003\n"
+      << "1,b,ok,,0,0,1,5a,0.00014,0.0003,0.9,26,0.004,0.005\n";
+  TableOptions mm;
+  mm.units = "mm";
+  mm.metrics = {"steady_state_error_measured[y]", "settling_time", "max_abs_torque",
+                "drift_velocity", "steady_state_error_measured[q1]"};
+  const std::string shown = RobustnessTable({ReadSummaryCsv((dir / "units.csv").string())}, mm);
+  EXPECT_NE(shown.find("| step | paper | steady_state_error_measured[y] [mm] | settling_time[y] | "
+                       "max_abs_torque[q1] | drift_velocity[x] [mm/s] | "
+                       "steady_state_error_measured[q1] | runs |"),
+            std::string::npos)
+      << shown;
+  EXPECT_NE(shown.find("| 5a | steady_state_error_measured[y] = 0.14 mm | 0.2 ± 0.14 | 0.85 ± "
+                       "0.071 | 25.5 ± 0.71 | 3 ± 1.4 | 0.004 ± 0.0014 | 2 |"),
+            std::string::npos)
+      << shown;
+  mm.units = "inch";
+  EXPECT_THROW(RobustnessTable({ReadSummaryCsv((dir / "units.csv").string())}, mm), InvalidInput);
   o.by = {"scenario"};
   o.metrics = {"nope"};
   EXPECT_THROW(RobustnessTable({ReadSummaryCsv(dir.string())}, o), InvalidInput);

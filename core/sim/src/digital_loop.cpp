@@ -130,8 +130,9 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     const bool all_braked = supervisor.braked_law_active();
     if (supervisor.brakes_just_requested()) {
       plant.SetBrakes(supervisor.brakes());
-      result.message =
-          "every brake engaged at t = " + std::to_string(t) + " s by the law (singularity policy)";
+      result.message += std::string(result.message.empty() ? "" : "; ") +
+                        "every brake engaged at t = " + std::to_string(t) +
+                        " s by the law (singularity policy)";
     }
     const Vector& command = out.tau;
     parts_.actuator->Apply(options_.delay_one_sample ? previous : command, active, rng, applied);
@@ -142,10 +143,11 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
 
     if (out.status != ControlStatus::kOk) {
       result.status = RunStatusOf(out.status);
-      result.message = std::string("the ") + (all_braked ? "brake-engaged" : "released") +
-                       " law refused at t = " + std::to_string(t) + " s (" + ToString(out.status) +
-                       ", normalised measure " + std::to_string(out.singularity.coupling_measure) +
-                       ")";
+      result.message += std::string(result.message.empty() ? "" : "; ") + "the " +
+                        (all_braked ? "brake-engaged" : "released") +
+                        " law refused at t = " + std::to_string(t) + " s (" + ToString(out.status) +
+                        ", normalised measure " + std::to_string(out.singularity.coupling_measure) +
+                        ")";
       if (*out.refusal) result.message += std::string(": ") + out.refusal;
       break;
     }
@@ -154,7 +156,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     plant.SetTorque(applied);
     if (!plant.Advance(t_next)) {
       result.status = RunStatus::kIntegratorFailure;
-      result.message = plant.error();
+      result.message += std::string(result.message.empty() ? "" : "; ") + plant.error();
       break;
     }
     previous = command;

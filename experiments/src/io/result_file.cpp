@@ -86,10 +86,37 @@ void WriteMetrics(h5::AtomicFile& file, const Metrics& m) {
   put("settling_time", m.settling_time, "s",
       "first time after which |y_d - y_true| <= settling_band to the end; NaN if never",
       m.controlled);
+  put("overshoot", m.overshoot, CoordinateUnits(m.controlled),
+      "for a step (final reference more than settling_band from the start of the last phase): "
+      "max(0, max sign(step) (y_true - y_d,end)) in the last phase; NaN otherwise",
+      m.controlled);
   put("max_abs_torque", m.max_abs_torque, "N m", "max |tau| commanded, per joint", m.joints);
+  put("max_abs_torque_applied", m.max_abs_torque_applied, "N m",
+      "max |tau| that acted on the plant (after delay, limits, quantisation, noise), per joint",
+      m.joints);
   put("drift_velocity", m.drift_velocity, CoordinateUnits(m.compensating, true),
       "least-squares slope of the true compensating coordinate over the final window",
       m.compensating);
+  // The phases: one row per interval with the same controlled coordinates.
+  const size_t P = m.phases.size(), r = m.controlled.size();
+  std::vector<double> start(P), end(P), rms(P * r), final(P * r);
+  std::vector<std::string> names(P);
+  for (size_t i = 0; i < P; ++i) {
+    const PhaseMetrics& ph = m.phases[i];
+    start[i] = ph.start;
+    end[i] = ph.end;
+    for (size_t k = 0; k < ph.controlled.size(); ++k) {
+      names[i] += (k ? "," : "") + ph.controlled[k];
+      rms[i * r + k] = ph.rms_error[k];
+      final[i * r + k] = ph.final_error[k];
+    }
+  }
+  H5::Group pg = file.MakeGroup("/phases");  // beside /metrics: readers iterate its datasets
+  h5::WriteDoubles(pg, "start", start.data(), P, 0, "s");
+  h5::WriteDoubles(pg, "end", end.data(), P, 0, "s");
+  h5::WriteStrings(pg, "controlled", names, "");
+  h5::WriteMatrix(pg, "rms_error", rms.data(), P, r, "unit of each phase's coordinate");
+  h5::WriteMatrix(pg, "final_error", final.data(), P, r, "unit of each phase's coordinate");
   if (!std::isnan(m.adaptation_final_error)) {
     put("adaptation_time_to_5_percent",
         Eigen::VectorXd::Constant(1, m.adaptation_time_to_5_percent), "s",

@@ -36,7 +36,7 @@ struct FitCommand {
   std::vector<std::string> validate;  // held-back logs: torque prediction on them
   double holdout = 0.0;               // hold back this final share of every fitted log
   bool overwrite = false;
-  // Also draw OUTPUT.png (experiments/python/plot_fit.py with Debian's /usr/bin/python3): the
+  // Also draw OUTPUT.png (experiments/python/plot.py with Debian's /usr/bin/python3): the
   // held-out torque measured and predicted, the residuals, the estimates with ±2σ.
   bool plot = false;
   // Standard set: if the free estimate is not physically consistent, fit again keeping every

@@ -11,9 +11,21 @@
 
 namespace passivearm::experiments {
 
+// One interval of a run in which the same coordinates are controlled (a singularity policy's
+// switch starts a new one).
+struct PhaseMetrics {
+  double start = 0.0, end = 0.0;        // s, first and last sample of the phase
+  std::vector<std::string> controlled;  // the coordinates the reference columns drive here
+  Eigen::VectorXd rms_error;            // per column: sqrt(mean (y_d - y_true)^2) in the phase
+  Eigen::VectorXd final_error;          // per column: mean |y_d - y_true| over the phase's last
+                                        // min(final_window, phase length)
+};
+
 struct Metrics {
   double final_window = 0.5;    // s
   double settling_band = 1e-3;  // coordinate unit
+  // The coordinates controlled at the end of the run (after any switch) and the others; the
+  // per-coordinate metrics below refer to these.
   std::vector<std::string> controlled, compensating, joints;
   // Per controlled coordinate: mean |y_d - y| over the final window, from the measured and from
   // the true coordinate.
@@ -23,8 +35,15 @@ struct Metrics {
   // Per controlled coordinate: first time after which |y_d - y_true| stays within the band;
   // NaN if it never settles.
   Eigen::VectorXd settling_time;
-  // Per joint: max |τ| commanded.
-  Eigen::VectorXd max_abs_torque;
+  // Per controlled coordinate, for a step (the final reference differs from where the last
+  // phase starts by more than settling_band): how far the coordinate went past the final
+  // reference, max(0, max sign(step) (y - y_d,end)), in its unit; NaN when not a step.
+  Eigen::VectorXd overshoot;
+  // Per joint: max |τ| commanded, and max |τ| that acted on the plant (after delay, limits,
+  // quantisation, noise; the commanded one may exceed the drive's limit).
+  Eigen::VectorXd max_abs_torque, max_abs_torque_applied;
+  // Every phase, in time order (one when no switch happened).
+  std::vector<PhaseMetrics> phases;
   // Per compensating coordinate: least-squares slope of the true coordinate over the final
   // window (unit/s).
   Eigen::VectorXd drift_velocity;

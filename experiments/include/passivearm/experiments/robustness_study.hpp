@@ -11,6 +11,9 @@ namespace passivearm::experiments {
 
 struct RobustnessStudy {
   std::string table;  // markdown, from `passivearm table`'s aggregation
+  // One paragraph measured from the runs: how the nominal model's measured error changes with
+  // the tip load, against the paper's trend and one encoder count at the tip.
+  std::string trend;
   int runs = 0, failures = 0;
   double wall_seconds = 0.0;
   std::string folder;  // the sweeps' output (one folder per scenario)

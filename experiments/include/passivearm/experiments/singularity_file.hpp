@@ -21,7 +21,9 @@ struct SingularityCommand {
 // Computes and writes the maps; returns 0. Bad input throws.
 int RunSingularityCommand(const SingularityCommand& command, std::ostream& out, std::ostream& err);
 
+// `rest` holds the joints that are not varied; joint_a and joint_b (0-based) are the map's axes.
 void WriteSingularityMap(const std::string& path, const SingularityMap& map,
-                         const std::string& config, bool overwrite);
+                         const std::string& config, bool overwrite, const Vector& rest, int joint_a,
+                         int joint_b);
 
 }  // namespace passivearm::experiments

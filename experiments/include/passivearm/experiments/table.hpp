@@ -30,6 +30,9 @@ struct TableOptions {
   std::vector<std::string> by;       // row axes (default: the first grid axis)
   std::vector<std::string> metrics;  // metric columns or prefixes (default below)
   std::string format = "md";         // md | csv
+  // si: every value as stored; mm: errors, rms, overshoot of x and y in mm, their drift in mm/s
+  // (the paper's value too; the column's name says the unit).
+  std::string units = "si";
 };
 
 // Default metrics: steady_state_error_true, rms_tracking_error, max_abs_torque, drift_velocity
@@ -40,8 +43,9 @@ struct TableCommand {
   std::vector<std::string> inputs;
   std::string by, metrics;  // comma-separated
   std::string format = "md";
-  std::string output;      // file (default: standard output)
-  bool overwrite = false;  // replace an existing output file
+  std::string units = "si";  // si | mm (TableOptions::units)
+  std::string output;        // file (default: standard output)
+  bool overwrite = false;    // replace an existing output file
 };
 int RunTableCommand(const TableCommand& command, std::ostream& out);
 
