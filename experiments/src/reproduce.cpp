@@ -325,9 +325,9 @@ std::string ResultsTable(const ReportInputs& in) {
         std::tuple{"fig5b", "step, x controlled (Fig. 5b): error after convergence", "0.08 mm"}}) {
     const std::string r = std::string(name) + "_realistic", i = std::string(name) + "_ideal";
     std::snprintf(row, sizeof(row),
-                  "| %s | %s | %s measured (%s true) | realistic | %s | one count of joint 2's "
-                  "encoder moves the tip by up to %s: the measured error is %.2g counts and the "
-                  "true one %.2g, so the encoder, not the law, sets this number |\n",
+                  "| %s | %s | %s measured (%s true) | realistic | %s | the arm comes to rest "
+                  "within one count of joint 2's encoder (up to %s at the tip): %.2g counts "
+                  "measured, %.2g true; the encoder's resolution, not the law, bounds it |\n",
                   label, paper, Mm(sse(r)).c_str(), Mm(sse_true(r)).c_str(), r.c_str(),
                   Mm(tip_count).c_str(), sse(r) / tip_count, sse_true(r) / tip_count);
     md << row;
@@ -354,7 +354,7 @@ std::string ResultsTable(const ReportInputs& in) {
     const TrackingPeak peak = PeakOf(ConfigNamed(in, name));
     std::snprintf(row, sizeof(row),
                   "| tracking (Fig. 6, 7): rms error of y over the run | follows except just "
-                  "after velocity jumps | %s (max |tau| %s commanded, %s applied) | %s | %s | "
+                  "after velocity jumps | %s (max \\|tau\\| %s commanded, %s applied) | %s | %s | "
                   "the largest error, %s, is at t = %.3f s, %.0f ms after the velocity jump at "
                   "%.2f s: as in the paper |\n",
                   Mm(m.rms_tracking_error[0]).c_str(), Num(m.max_abs_torque[0], "N m").c_str(),
@@ -378,8 +378,8 @@ std::string ResultsTable(const ReportInputs& in) {
         "largest error |\n"
         "| point-to-point (Fig. 2): std of the final passive angle over %zu runs | 1.7e-4 rad | "
         "%.3g rad | realistic + position noise | fig2_ptp_realistic | %.1f times below the "
-        "paper's: the simulation's only run-to-run variation is the position noise, the "
-        "hardware's also friction and backlash |\n",
+        "paper's: the runs differ only in their seed (the random draws of the noise), so this "
+        "scatter is the noise's effect alone |\n",
         rep.errors.size(), rep.worst, rep.errors.size(), mean, count > 0 ? mean / count : NAN,
         count, rep.stddev, rep.errors.size(), rep.stddev, 1.7e-4 / rep.stddev);
     md << row;
