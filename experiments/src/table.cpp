@@ -171,12 +171,21 @@ double ShownScale(const std::string& column, const std::string& units) {
   return 1.0;
 }
 
-// The unit shown after a column's name, or "" for SI.
+// The unit shown after a column's name: with units "mm" every column says its unit; with "si"
+// none does (docs/results.md has them).
 std::string ShownUnit(const std::vector<std::string>& sources, const std::string& units) {
+  if (units != "mm" || sources.empty()) return "";
+  const std::string& m = sources[0];
+  bool scaled = true;
+  for (const std::string& src : sources) scaled = scaled && ShownScale(src, units) != 1.0;
+  if (scaled) return m.rfind("drift_velocity", 0) == 0 ? " [mm/s]" : " [mm]";
+  if (m.rfind("settling_time", 0) == 0 || m.rfind("adaptation_time", 0) == 0) return " [s]";
+  if (m.rfind("max_abs_torque", 0) == 0) return " [N m]";
+  if (m.rfind("adaptation_final_error", 0) == 0) return " [1]";
   for (const std::string& src : sources) {
-    if (ShownScale(src, units) == 1.0) return "";
+    if (src.find("[x]") != std::string::npos || src.find("[y]") != std::string::npos) return "";
   }
-  return sources.empty() ? "" : sources[0].rfind("drift_velocity", 0) == 0 ? " [mm/s]" : " [mm]";
+  return m.rfind("drift_velocity", 0) == 0 ? " [rad/s]" : " [rad]";
 }
 
 // The runs sorted into cells: (row key, column key, metric) -> values, with the paper's values

@@ -294,9 +294,9 @@ TEST(Table, AggregatesKnownInputs) {
   mm.metrics = {"steady_state_error_measured[y]", "settling_time", "max_abs_torque",
                 "drift_velocity", "steady_state_error_measured[q1]"};
   const std::string shown = RobustnessTable({ReadSummaryCsv((dir / "units.csv").string())}, mm);
-  EXPECT_NE(shown.find("| step | paper | steady_state_error_measured[y] [mm] | settling_time[y] | "
-                       "max_abs_torque[q1] | drift_velocity[x] [mm/s] | "
-                       "steady_state_error_measured[q1] | runs |"),
+  EXPECT_NE(shown.find("| step | paper | steady_state_error_measured[y] [mm] | settling_time[y] "
+                       "[s] | max_abs_torque[q1] [N m] | drift_velocity[x] [mm/s] | "
+                       "steady_state_error_measured[q1] [rad] | runs |"),
             std::string::npos)
       << shown;
   EXPECT_NE(shown.find("| 5a | steady_state_error_measured[y] = 0.14 mm | 0.2 ± 0.14 | 0.85 ± "
