@@ -179,6 +179,22 @@ def main():
         check(titles[:len(want)] == want and len(titles) == len(want) + 1,
               f"map: expected {want} and the workspace, got {titles}")
 
+    # A 3-link map varies the passive joint (joint 3 of three_link_xy) against an active one and
+    # names them; phi and psi belong to the paper's 2-link arm only.
+    map3 = os.path.join(work, "map3.h5")
+    run(cli, "singularity", os.path.join(config_dir, "three_link_xy.yaml"), "-o", map3,
+        "--grid", "31", "--no-plot")
+    run(cli, "plot", map3, "-o", plots)
+    _, record = figure(os.path.join(plots, "map3.png"))
+    if record:
+        with h5py.File(map3, "r") as f:
+            joints = [j.decode() if isinstance(j, bytes) else j
+                      for j in f["/joint_space"].attrs["joints"]]
+        p0 = record["panels"][0]
+        check(joints == ["q1", "q3"], f"map3: expected joints q1 and q3 varied, got {joints}")
+        check(p0["xlabel"] == "q3 [rad]" and p0["ylabel"] == "q1 [rad]",
+              f"map3: expected axes q3 and q1, got {p0['xlabel']!r}, {p0['ylabel']!r}")
+
     # Bad input: a file that is none of the kinds is refused with its name, nothing written.
     bad = os.path.join(work, "notes.txt")
     with open(bad, "w") as f:
