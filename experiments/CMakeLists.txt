@@ -58,6 +58,25 @@ target_compile_definitions(passivearm_experiments PRIVATE
 add_executable(passivearm cli/main.cpp)
 target_link_libraries(passivearm PRIVATE passivearm::experiments CLI11::CLI11 hdf5::hdf5_cpp hdf5::hdf5 ${PASSIVEARM_WARNINGS})
 
+# The Python module (on when Debian's python3-dev and pybind11-dev are found; off under the
+# sanitizers, whose runtime an ordinary interpreter does not load).
+# Debian's interpreter (the one with numpy and h5py), not whichever python3 is first on PATH.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+set(_passivearm_python_default OFF)
+if(Python3_FOUND AND pybind11_FOUND AND NOT PASSIVEARM_SANITIZE AND NOT PASSIVEARM_FUZZ)
+  set(_passivearm_python_default ON)
+endif()
+option(PASSIVEARM_PYTHON "Build the passivearm Python module (pybind11)" ${_passivearm_python_default})
+if(PASSIVEARM_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
+
 install(TARGETS passivearm_experiments EXPORT passivearm-experiments
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -66,4 +85,6 @@ install(DIRECTORY include/passivearm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/configs)
 install(DIRECTORY sweeps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/sweeps)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/data)
-install(DIRECTORY python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/python)
+install(DIRECTORY python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/passivearm/python
+        FILES_MATCHING PATTERN "*.py"
+        PATTERN "bindings" EXCLUDE PATTERN "passivearm" EXCLUDE PATTERN "__pycache__" EXCLUDE)

@@ -7,7 +7,8 @@ packages=(
   build-essential cmake git
   libeigen3-dev libceres-dev libsundials-dev libhdf5-dev
   libyaml-cpp-dev libcli11-dev libbenchmark-dev openmpi-bin libopenmpi-dev libgtest-dev libgmock-dev
-  python3 python3-numpy python3-matplotlib python3-h5py python3-yaml python3-pil ffmpeg
+  python3 python3-dev python3-numpy python3-matplotlib python3-h5py python3-yaml python3-pil ffmpeg
+  pybind11-dev python3-pybind11 python3-pytest
   clang libclang-rt-14-dev
 )
 

@@ -251,3 +251,11 @@ add_test(NAME experiments.resume_older_file
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/resume_older_file.py
           $<TARGET_FILE:passivearm> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/resume_older_work)
+
+# Issue 19: the Python module's tests (pytest, Debian's python3-pytest) against the CLI's files.
+if(PASSIVEARM_PYTHON)
+  add_test(NAME python.pytest
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/experiments/python:${CMAKE_CURRENT_SOURCE_DIR}/python;PASSIVEARM_CLI=$<TARGET_FILE:passivearm>;PASSIVEARM_CONFIGS=${PROJECT_SOURCE_DIR}/experiments/configs;PASSIVEARM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

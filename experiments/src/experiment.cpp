@@ -481,6 +481,7 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
   parts.coordinates = coordinates_.get();
   parts.num_controlled = r;
   parts.brakes = schedule;
+  brakes_ = schedule;
   ChainDescription chain = PlantChain(c, source);
   std::vector<EventConfig> events = c.events;
   std::stable_sort(events.begin(), events.end(),
@@ -557,6 +558,13 @@ LoopResult Experiment::Run(Recording& recording, const std::function<void(double
   if (!actions.empty())
     result.message = actions + (result.message.empty() ? "" : "; " + result.message);
   return result;
+}
+
+std::unique_ptr<Supervisor> Experiment::MakeSupervisor() {
+  // The laws' reset state, as at the start of Run.
+  released_->Reset();
+  if (braked_) braked_->Reset();
+  return std::make_unique<Supervisor>(plant_model_, brakes_, released_.get(), braked_.get());
 }
 
 Metrics MetricsOf(const Experiment& experiment, const Recording& recording) {

@@ -75,24 +75,34 @@ RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
         "output",
         report.output_path + ": expected a new file (or --overwrite), got an existing result");
   }
-  Experiment experiment(config, source);
-  CheckRunSize(config, experiment, source, options.allow_large);
   RequireWritableFolderFor(report.output_path);
-  if (config.controller.predict) report.warnings = PredictRun(config).warnings;
-  Recording rec;
-  const auto start = std::chrono::steady_clock::now();
-  const LoopResult result = experiment.Run(rec, options.progress);
-  report.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  report.status = result.status;
-  report.message = result.message;
-  report.samples = result.samples;
-  report.metrics = MetricsOf(experiment, rec);
-  ResultAttributes attr = ResultAttributesOf(config, result);
-  attr.adaptation = experiment.adaptation();
-  for (const auto& w : report.warnings) attr.warnings += (attr.warnings.empty() ? "" : "\n") + w;
-  WriteResult(report.output_path, rec, report.metrics, attr, options.overwrite);
+  SimulatedRun run = SimulateExperiment(config, source, options.allow_large, options.progress);
+  report.wall_seconds = run.wall_seconds;
+  report.status = run.result.status;
+  report.message = run.result.message;
+  report.samples = run.result.samples;
+  report.metrics = run.metrics;
+  report.warnings = run.warnings;
+  WriteResult(report.output_path, run.recording, run.metrics, run.attributes, options.overwrite);
   return report;
+}
+
+SimulatedRun SimulateExperiment(const ExperimentConfig& config, const SourceMap& source,
+                                bool allow_large, const std::function<void(double)>& progress) {
+  SimulatedRun run;
+  Experiment experiment(config, source);
+  CheckRunSize(config, experiment, source, allow_large);
+  if (config.controller.predict) run.warnings = PredictRun(config).warnings;
+  const auto start = std::chrono::steady_clock::now();
+  run.result = experiment.Run(run.recording, progress);
+  run.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.metrics = MetricsOf(experiment, run.recording);
+  run.attributes = ResultAttributesOf(config, run.result);
+  run.attributes.adaptation = experiment.adaptation();
+  for (const auto& w : run.warnings)
+    run.attributes.warnings += (run.attributes.warnings.empty() ? "" : "\n") + w;
+  return run;
 }
 
 RunReport RunExperimentFile(const std::string& config_path, const RunOptions& options) {

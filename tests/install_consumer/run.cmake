@@ -41,3 +41,18 @@ foreach(program consumer sample_loop)
     message(FATAL_ERROR "${program} failed: ${rc}")
   endif()
 endforeach()
+
+# The Python module from the install prefix (when built): importable there, and it runs a config.
+file(GLOB installed_module ${WORK_DIR}/prefix/lib/python3/dist-packages/passivearm/_passivearm*.so)
+if(installed_module)
+  get_filename_component(source_dir ${README} DIRECTORY)
+  execute_process(
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${WORK_DIR}/prefix/lib/python3/dist-packages
+            /usr/bin/python3 -c
+            "import passivearm, sys; assert passivearm.__file__.startswith(sys.argv[1]), passivearm.__file__; r = passivearm.run(sys.argv[2]); assert r.status == 'ok', r.status; print('installed module ok')"
+            ${WORK_DIR}/prefix ${source_dir}/experiments/configs/fig5a_ideal.yaml
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the installed Python module failed: ${rc}\n${out}")
+  endif()
+endif()

@@ -11,6 +11,7 @@
 #include "passivearm/adaptive/adaptive_controller.hpp"
 #include "passivearm/control/controller.hpp"
 #include "passivearm/control/feedback_options.hpp"
+#include "passivearm/control/supervisor.hpp"
 #include "passivearm/experiments/config.hpp"
 #include "passivearm/experiments/metrics.hpp"
 #include "passivearm/experiments/source_map.hpp"
@@ -32,6 +33,13 @@ class Experiment {
 
   // Runs the loop into `recording`.
   LoopResult Run(Recording& recording, const std::function<void(double)>& progress = {});
+
+  // The config's control side alone, for a loop closed elsewhere (a user's simulator or robot):
+  // the brake schedule with the released and braked laws, reset. The experiment must outlive
+  // it, and Run and a supervisor share the laws (use one at a time).
+  std::unique_ptr<Supervisor> MakeSupervisor();
+  // The plant, in its initial state until Run or a caller advances it.
+  Plant& plant() { return *plant_; }
 
   const ExperimentConfig& config() const { return config_; }
   const Model& plant_model() const { return plant_model_; }
@@ -68,6 +76,7 @@ class Experiment {
   std::unique_ptr<Sensors> sensors_;
   std::unique_ptr<Actuator> actuator_;
   std::unique_ptr<DigitalLoop> loop_;
+  BrakeSchedule brakes_;
   adaptive::AdaptiveController* adaptive_ = nullptr;  // owned by released_
   AdaptationTruth adaptation_;
   int series_estimate_ = -1, series_trace_ = -1, series_excitation_ = -1;  // in the Recording

@@ -61,4 +61,18 @@ void CheckRunSize(const ExperimentConfig& config, const Experiment& experiment,
 RunReport RunExperiment(const ExperimentConfig& config, const SourceMap& source,
                         const RunOptions& options);
 
+// A run held in memory: what RunExperiment writes, before it is written (the Python module's
+// `run`). WriteResult(path, recording, metrics, attributes, overwrite) makes the same file.
+struct SimulatedRun {
+  Recording recording;
+  LoopResult result;
+  Metrics metrics;
+  ResultAttributes attributes;
+  std::vector<std::string> warnings;
+  double wall_seconds = 0.0;
+};
+// Checks the size as RunExperiment does (ConfigError), predicts when the config asks, runs.
+SimulatedRun SimulateExperiment(const ExperimentConfig& config, const SourceMap& source,
+                                bool allow_large, const std::function<void(double)>& progress = {});
+
 }  // namespace passivearm::experiments
