@@ -12,3 +12,14 @@ add_executable(bench_sweep bench_sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE passivearm::experiments benchmark::benchmark ${PASSIVEARM_WARNINGS})
 add_executable(bench_plot bench_plot.cpp)
 target_link_libraries(bench_plot PRIVATE passivearm::experiments benchmark::benchmark ${PASSIVEARM_WARNINGS})
+find_package(Python3 COMPONENTS Interpreter Development.Embed QUIET)
+if(PASSIVEARM_PYTHON AND Python3_Development.Embed_FOUND)
+  # Steps the bound law from an embedded interpreter; needs the module built.
+  find_package(pybind11 CONFIG REQUIRED)
+  add_executable(bench_python bench_python.cpp)
+  target_link_libraries(bench_python PRIVATE passivearm::experiments pybind11::embed
+                        benchmark::benchmark ${PASSIVEARM_WARNINGS})
+  target_compile_definitions(bench_python PRIVATE
+    PASSIVEARM_PYTHON_BUILD_DIR="${PROJECT_BINARY_DIR}/experiments/python")
+  add_dependencies(bench_python _passivearm)
+endif()

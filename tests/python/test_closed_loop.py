@@ -1,5 +1,6 @@
-"""A loop closed in Python: the bound controller of fig5a_ideal stepping the bound plant sample by
-sample reproduces the C++ run (ideal sensors and drive: measured = true state, applied = command)."""
+"""A loop closed in Python: the bound controller of fig5a_ideal (10 s) stepping the bound plant
+sample by sample reproduces the C++ run (ideal sensors and drive: measured = true state, applied =
+command)."""
 import os
 
 import numpy as np
@@ -34,8 +35,12 @@ def plant_dof(e):
 
 
 def test_python_loop_equals_the_cpp_run(configs):
-    config = os.path.join(configs, "fig5a_ideal.yaml")
+    import yaml
+    with open(os.path.join(configs, "fig5a_ideal.yaml")) as f:
+        config = yaml.safe_load(f)
+    config["duration"] = 10.0  # the 3 s step held for 10 s: 5001 samples
     q, tau = closed_loop(config)
+    assert q.shape[0] == 5001
     reference = pa.run(config).datasets
     assert np.abs(q - reference["/state/q"]).max() <= 1e-12
     assert np.abs(tau - reference["/control/tau"]).max() <= 1e-12

@@ -90,6 +90,7 @@ struct PyController {
   std::shared_ptr<PyExperiment> owner;
   std::unique_ptr<Supervisor> supervisor;
   int n = 0;
+  Vector q, qd;  // the last step's measurement, in the law's bounded vectors
 };
 
 std::vector<int> JointsOf(JointMask mask, int n) {
@@ -200,13 +201,23 @@ brakes_at(t), then step(t, q, qd, engaged) with the measured state; send step's 
           py::arg("t"), "Joints whose brakes the schedule engages at t.")
       .def(
           "step",
-          [](PyController& c, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-             const std::vector<int>& engaged) {
-            return c.supervisor->Step(t, JointVector(q, c.n, "q"), JointVector(qd, c.n, "qd"),
-                                      MaskOf(engaged, c.n, "engaged"));
+          // q and qd by reference (no copy of a float64 numpy array); the step is returned by
+          // reference too: it is the law's own output, valid until the next step.
+          [](PyController& c, double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+             const Eigen::Ref<const Eigen::VectorXd>& qd,
+             const std::vector<int>& engaged) -> const ControlOutput& {
+            Require(q.size() == c.n, "q", std::to_string(c.n) + " values (one per joint)",
+                    std::to_string(q.size()));
+            Require(qd.size() == c.n, "qd", std::to_string(c.n) + " values (one per joint)",
+                    std::to_string(qd.size()));
+            c.q = q;
+            c.qd = qd;
+            return c.supervisor->Step(t, c.q, c.qd, MaskOf(engaged, c.n, "engaged"));
           },
           py::arg("t"), py::arg("q"), py::arg("qd"), py::arg("engaged"),
-          py::return_value_policy::copy, "One sample: the torque for the measured q, qd.")
+          py::return_value_policy::reference_internal,
+          "One sample: the torque for the measured q, qd. The ControlStep is the law's own, "
+          "overwritten by the next step (copy its tau to keep it).")
       .def_property_readonly(
           "brakes", [](const PyController& c) { return JointsOf(c.supervisor->brakes(), c.n); },
           "The brakes to command after the last step (a law may ask for all).")
