@@ -15,6 +15,8 @@
 #include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/runner.hpp"
+#include "passivearm/experiments/sweep.hpp"
+#include "passivearm/experiments/table.hpp"
 #include "passivearm/sim/plant.hpp"
 
 namespace py = pybind11;
@@ -309,6 +311,43 @@ controller() share the experiment (use them, or Result-producing run(), not both
         return Simulate(experiments::LoadExperimentText(text, name, base_dir), allow_large);
       },
       py::arg("text"), py::arg("name"), py::arg("base_dir"), py::arg("allow_large") = false);
+
+  m.def(
+      "_sweep",
+      [](const std::string& file, const std::string& output, int jobs, bool allow_large) {
+        experiments::SweepCommand cmd;
+        cmd.file = file;
+        cmd.output = output;
+        cmd.jobs = jobs;
+        cmd.allow_large = allow_large;
+        std::ostringstream report;
+        int status = 0;
+        {
+          py::gil_scoped_release unlocked;
+          status = experiments::RunSweepCommand(cmd, report);
+        }
+        return py::make_tuple(status, report.str());
+      },
+      py::arg("file"), py::arg("output"), py::arg("jobs"), py::arg("allow_large"));
+  m.def(
+      "table",
+      [](const std::vector<std::string>& inputs, const std::vector<std::string>& by,
+         const std::vector<std::string>& metrics, const std::string& format,
+         const std::string& units) {
+        std::vector<experiments::SummaryCsv> summaries;
+        for (const auto& in : inputs) summaries.push_back(experiments::ReadSummaryCsv(in));
+        experiments::TableOptions o;
+        o.by = by;
+        o.metrics = metrics;
+        o.format = format;
+        o.units = units;
+        return experiments::RobustnessTable(summaries, o);
+      },
+      py::arg("inputs"), py::arg("by") = std::vector<std::string>{},
+      py::arg("metrics") = std::vector<std::string>{}, py::arg("format") = "md",
+      py::arg("units") = "si",
+      "The robustness table of sweep summaries (folders or summary.csv), as `passivearm table` "
+      "prints it (docs/sweeps.md).");
 
   m.def(
       "_fit",

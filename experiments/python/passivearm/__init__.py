@@ -15,11 +15,12 @@ import os
 import tempfile
 
 from ._passivearm import (ConfigError, Controller, ControlStep, Experiment,  # noqa: F401
-                          Model, OperationalCoordinates, Plant, Result, __version__)
+                          Model, OperationalCoordinates, Plant, Result, __version__, table)
 from . import _passivearm
 
 __all__ = ["ConfigError", "ControlStep", "Controller", "Experiment", "FitError", "FitResult",
-           "Model", "OperationalCoordinates", "Plant", "Result", "experiment", "fit", "run"]
+           "Model", "OperationalCoordinates", "Plant", "Result", "experiment", "fit", "run",
+           "sweep", "table"]
 
 
 def _load(config, from_file, from_text, *extra):
@@ -115,3 +116,23 @@ def fit(logs, *, model, params="base", method="equation", holdout=0.0, validate=
     if status != 0:
         raise FitError(problems.strip() or report.strip(), report, status)
     return FitResult(os.fspath(output) + ".h5", report)
+
+
+def sweep(file, *, output=None, jobs=0, allow_large=False):
+    """Runs a sweep file as `passivearm sweep` does (docs/sweeps.md; resumable, jobs = 0: every
+    core) into `output` (default out/<sweep name>) and returns its summary rows, one dict per
+    run with the summary.csv columns (numbers as floats where they are numbers)."""
+    import csv
+    status, report = _passivearm._sweep(os.fspath(file), os.fspath(output or ""), int(jobs),
+                                        allow_large)
+    folder = output or report.rsplit("-> ", 1)[-1].strip().rsplit("/summary.csv", 1)[0]
+    with open(os.path.join(folder, "summary.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+
+    def value(text):
+        try:
+            return float(text)
+        except ValueError:
+            return text
+    return [{k: (value(v) if k not in ("name", "status", "message") and not
+                 k.startswith(("axis:", "draw:")) else v) for k, v in r.items()} for r in rows]
