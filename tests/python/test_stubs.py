@@ -21,7 +21,8 @@ def test_stubs_cover_the_module():
     for name, node in stubbed.items():
         if not isinstance(node, ast.ClassDef) or name == "ConfigError":
             continue
-        members = {m.name for m in node.body if isinstance(m, ast.FunctionDef)}
+        members = {m.name for m in node.body
+                   if isinstance(m, ast.FunctionDef) and not m.name.startswith("_")}
         members |= {m.target.id for m in node.body if isinstance(m, ast.AnnAssign)}
         bound = {m for m in dir(getattr(_passivearm, name)) if not m.startswith("_")}
         assert bound == members, name

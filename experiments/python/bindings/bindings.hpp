@@ -13,6 +13,7 @@ namespace passivearm::python {
 Vector JointVector(const Eigen::VectorXd& v, int n, const char* name);
 
 void BindModel(pybind11::module_& m);        // Model, OperationalCoordinates
+void BindControl(pybind11::module_& m);      // OperationalController
 void BindExperiments(pybind11::module_& m);  // run, Result, fit, ConfigError
 
 }  // namespace passivearm::python

@@ -183,6 +183,8 @@ attributes; write(path) writes the same file as `passivearm run`.
                              [](const ControlOutput& o) { return std::string(o.refusal); })
       .def_property_readonly("error",
                              [](const ControlOutput& o) { return Eigen::VectorXd(o.error); })
+      .def_property_readonly("command",
+                             [](const ControlOutput& o) { return Eigen::VectorXd(o.command); })
       .def_property_readonly("reference",
                              [](const ControlOutput& o) { return Eigen::VectorXd(o.reference); })
       .def_property_readonly("coordinate",

@@ -8,5 +8,6 @@ PYBIND11_MODULE(_passivearm, m) {
   m.doc() = "passivearm: manipulators with passive joints (Arai & Tachi 1991 and beyond)";
   m.attr("__version__") = passivearm::experiments::Version();
   passivearm::python::BindModel(m);
+  passivearm::python::BindControl(m);
   passivearm::python::BindExperiments(m);
 }

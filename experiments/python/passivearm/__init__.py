@@ -15,11 +15,12 @@ import os
 import tempfile
 
 from ._passivearm import (ConfigError, Controller, ControlStep, Experiment,  # noqa: F401
-                          Model, OperationalCoordinates, Plant, Result, __version__, table)
+                          Model, OperationalController, OperationalCoordinates, Plant, Result,
+                          __version__, table)
 from . import _passivearm
 
 __all__ = ["ConfigError", "ControlStep", "Controller", "Experiment", "FitError", "FitResult",
-           "Model", "OperationalCoordinates", "Plant", "Result", "experiment", "fit", "run",
+           "Model", "OperationalController", "OperationalCoordinates", "Plant", "Result", "experiment", "fit", "run",
            "sweep", "table"]
 
 

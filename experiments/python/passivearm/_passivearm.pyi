@@ -50,9 +50,21 @@ class ControlStep:
     ok: bool
     refusal: str
     error: NDArray[np.float64]
+    command: NDArray[np.float64]
     reference: NDArray[np.float64]
     coordinate: List[int]
     coupling_measure: float
+
+class OperationalController:
+    def __init__(self, model: Model, controlled: List[str] = ..., coordinates: str = "cartesian",
+                 **options: Any) -> None: ...
+    @property
+    def controlled(self) -> List[int]: ...
+    @property
+    def compensating(self) -> List[int]: ...
+    def compute(self, q: ArrayLike, qd: ArrayLike, y_d: ArrayLike, yd_d: ArrayLike,
+                ydd_d: ArrayLike, dt: float) -> ControlStep: ...
+    def reset(self) -> None: ...
 
 class Controller:
     def brakes_at(self, t: float) -> List[int]: ...
