@@ -22,6 +22,14 @@ def test_run_writes_the_clis_file(cli, configs, tmp_path, name):
     assert differences(str(tmp_path / "cli" / (name + ".h5")), str(tmp_path / "py.h5")) == []
     assert result.status == "ok"
     d = result.datasets
+    # The binding lists every per-sample dataset the file has (the two lists cannot drift apart).
+    import h5py
+    with h5py.File(tmp_path / "py.h5", "r") as f:
+        in_file = set()
+        f.visititems(lambda k, o: in_file.add("/" + k) if isinstance(o, h5py.Dataset) else None)
+    per_sample = {k for k in in_file if not k.startswith(("/metrics/", "/phases/"))
+                  and k != "/adaptation/truth"}
+    assert set(d) == per_sample
     assert d["/time"].shape == (result.samples,)
     assert d["/operational/p"].shape[1] == len(result.coordinates)
 
