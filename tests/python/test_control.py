@@ -48,3 +48,37 @@ def test_options_are_the_config_keys():
         pa.OperationalController(arm, pole=-1)
     with pytest.raises(ValueError, match="y_d"):
         law.compute([0.3, 1.2], [0.0, 0.0], [0.6, 0.1], [0.0], [0.0], 0.002)
+
+
+def test_joint_space_law_moves_the_passive_joint_as_commanded():
+    # Eq. 5-7: psi = q2 (passive) follows psi_d through the coupling; tau_2 = 0.
+    arm = pa.Model.paper_arm()
+    law = pa.JointSpaceController(arm, pole=10)
+    assert law.controlled == [1]
+    checked = 0
+    for _ in range(30):
+        q, qd = np.array([rng.uniform(-1, 1), rng.uniform(0.4, 2.6)]), rng.normal(size=2)
+        law.reset()
+        out = law.compute(q, qd, [q[1] + 1e-3], [0.1], [0.5], 0.0)
+        if not out.ok:
+            continue
+        assert out.tau[1] == 0.0
+        qdd = arm.forward_dynamics(q, qd, out.tau)
+        assert qdd[1] == pytest.approx(out.command[0], rel=1e-9, abs=1e-9)
+        assert out.command[0] == pytest.approx(0.5 + 30 * (0.1 - qd[1]) + 300 * 1e-3, rel=1e-12)
+        checked += 1
+    assert checked >= 20
+
+
+def test_brake_engaged_law_with_the_passive_joint_locked():
+    # Joint 2 braked (qd2 = 0): the active joint angle q1 gets exactly its commanded acceleration.
+    arm = pa.Model.paper_arm()
+    law = pa.BrakeEngagedController(arm, pole=10)
+    assert law.controlled == [0]
+    for _ in range(20):
+        q, qd = rng.uniform(-2, 2, 2), np.array([rng.normal(), 0.0])
+        out = law.compute(q, qd, [q[0] + 1e-3], [0.2], [1.0], 0.0)
+        assert out.ok
+        qdd = arm.forward_dynamics(q, qd, out.tau, locked=[1])
+        assert qdd[1] == 0.0
+        assert qdd[0] == pytest.approx(out.command[0], rel=1e-9, abs=1e-9)

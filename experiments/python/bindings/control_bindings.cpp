@@ -1,14 +1,18 @@
-// The control layer for Python: the operational law of eq. 13-15 on its own, its options as
-// keyword arguments (the config keys of FeedbackOptions and the law's own), stepped with an
-// explicit desired trajectory, so that a user brings her reference, simulator or robot.
+// The control layer for Python: the tracking laws (operational, joint-space, brake-engaged) on
+// their own, their options as keyword arguments (the config keys of FeedbackOptions and the
+// law's own), stepped with an explicit desired trajectory, so that a user brings her reference,
+// simulator or robot.
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <memory>
 #include <set>
 
 #include "bindings.hpp"
+#include "passivearm/control/brake_engaged_controller.hpp"
+#include "passivearm/control/joint_space_controller.hpp"
 #include "passivearm/control/operational_controller.hpp"
 
 namespace py = pybind11;
@@ -49,9 +53,12 @@ class KwargsArchive {
   std::set<std::string> known_;
 };
 
-struct PyOperationalController {
+// A tracking law with its own model and the buffers its bounded vectors need.
+struct PyLaw {
   Model model;
-  std::unique_ptr<OperationalController> law;
+  std::unique_ptr<TrackingController> law;
+  int r = 0;
+  std::vector<int> controlled, compensating;
   Vector q, qd, y, yd, ydd;
 };
 
@@ -62,68 +69,146 @@ Vector SizedVector(const Eigen::Ref<const Eigen::VectorXd>& v, int n, const char
   return Vector(v);
 }
 
-}  // namespace
+OperationalCoordinates CoordinatesNamed(const Model& model, const std::string& name) {
+  Require(name == "cartesian" || name == "joint_angles", "coordinates", "cartesian or joint_angles",
+          name);
+  return name == "cartesian" ? OperationalCoordinates::Cartesian(model)
+                             : OperationalCoordinates::JointAngles(model);
+}
 
-void BindControl(py::module_& m) {
-  py::class_<PyOperationalController>(m, "OperationalController", R"doc(
-The operational law (eq. 13-15): active-joint torques that make the controlled coordinates
-follow y_d through the coupling, with PID feedback. Keyword options are the config's
-(docs/config.md): pole, kp, kv, ki, integral_limit, torque_limit, max_joint_acceleration,
-divergence_factor, singularity_threshold, kinematic_threshold. coordinates: "cartesian" or
-"joint_angles". compute(q, qd, y_d, yd_d, ydd_d, dt) returns the law's ControlStep, overwritten
-by the next call.
-)doc")
-      .def(py::init([](const Model& model, const std::vector<std::string>& controlled,
-                       const std::string& coordinates, const py::kwargs& kwargs) {
-             Require(coordinates == "cartesian" || coordinates == "joint_angles", "coordinates",
-                     "cartesian or joint_angles", coordinates);
-             const OperationalCoordinates coords = coordinates == "cartesian"
-                                                       ? OperationalCoordinates::Cartesian(model)
-                                                       : OperationalCoordinates::JointAngles(model);
-             OperationalController::Options o;
-             o.controlled = controlled;
-             KwargsArchive a(kwargs);
-             o.Serialize(&a);
-             a.Visit("singularity_threshold", &o.singularity_threshold);
-             a.Visit("kinematic_threshold", &o.kinematic_threshold);
-             a.RefuseUnknown();
-             o.Validate(model, coords);
-             auto c = std::make_unique<PyOperationalController>();
-             c->model = model;
-             c->law = std::make_unique<OperationalController>(c->model, coords, o, nullptr);
-             return c;
-           }),
-           py::arg("model"), py::arg("controlled") = std::vector<std::string>{"y"},
-           py::arg("coordinates") = "cartesian")
-      .def_property_readonly("controlled",
-                             [](const PyOperationalController& c) {
-                               const IndexList& k = c.law->controlled();
-                               return std::vector<int>(k.begin(), k.end());
-                             })
-      .def_property_readonly("compensating",
-                             [](const PyOperationalController& c) {
-                               const IndexList& k = c.law->compensating();
-                               return std::vector<int>(k.begin(), k.end());
-                             })
+std::vector<int> Indices(const IndexList& k) { return std::vector<int>(k.begin(), k.end()); }
+
+// One Python class per law needs one C++ type per law.
+struct OperationalLaw : PyLaw {};
+struct JointSpaceLaw : PyLaw {};
+struct BrakeEngagedLaw : PyLaw {};
+
+// compute(), reset(), controlled, compensating: the same for every tracking law.
+template <typename Law>
+void DefineTracking(py::class_<Law>& c) {
+  c.def_property_readonly("controlled", [](const Law& l) { return l.controlled; })
+      .def_property_readonly("compensating", [](const Law& l) { return l.compensating; })
       .def(
           "compute",
-          [](PyOperationalController& c, const Eigen::Ref<const Eigen::VectorXd>& q,
+          [](Law& l, const Eigen::Ref<const Eigen::VectorXd>& q,
              const Eigen::Ref<const Eigen::VectorXd>& qd,
              const Eigen::Ref<const Eigen::VectorXd>& y_d,
              const Eigen::Ref<const Eigen::VectorXd>& yd_d,
              const Eigen::Ref<const Eigen::VectorXd>& ydd_d, double dt) -> const ControlOutput& {
-            const int n = c.model.dof(), r = static_cast<int>(c.law->controlled().size());
-            c.q = SizedVector(q, n, "q", "one per joint");
-            c.qd = SizedVector(qd, n, "qd", "one per joint");
-            c.y = SizedVector(y_d, r, "y_d", "one per controlled coordinate");
-            c.yd = SizedVector(yd_d, r, "yd_d", "one per controlled coordinate");
-            c.ydd = SizedVector(ydd_d, r, "ydd_d", "one per controlled coordinate");
+            const int n = l.model.dof();
+            l.q = SizedVector(q, n, "q", "one per joint");
+            l.qd = SizedVector(qd, n, "qd", "one per joint");
+            l.y = SizedVector(y_d, l.r, "y_d", "one per controlled coordinate");
+            l.yd = SizedVector(yd_d, l.r, "yd_d", "one per controlled coordinate");
+            l.ydd = SizedVector(ydd_d, l.r, "ydd_d", "one per controlled coordinate");
             Require(dt >= 0.0, "dt", "a step >= 0 s", std::to_string(dt));
-            return c.law->Compute(c.q, c.qd, c.y, c.yd, c.ydd, dt);
+            return l.law->Compute(l.q, l.qd, l.y, l.yd, l.ydd, dt);
           },
           py::arg("q"), py::arg("qd"), py::arg("y_d"), py::arg("yd_d"), py::arg("ydd_d"),
-          py::arg("dt"), py::return_value_policy::reference_internal)
-      .def("reset", [](PyOperationalController& c) { c.law->Reset(); });
+          py::arg("dt"), py::return_value_policy::reference_internal,
+          "One step towards y_d, yd_d, ydd_d (one per controlled coordinate); dt advances the "
+          "integral. The ControlStep is the law's own, overwritten by the next call.")
+      .def("reset", [](Law& l) { l.law->Reset(); });
+}
+
+}  // namespace
+
+void BindControl(py::module_& m) {
+  py::class_<OperationalLaw> operational(m, "OperationalController", R"doc(
+The operational law (eq. 13-15): active-joint torques that make the controlled coordinates
+follow y_d through the coupling, with PID feedback. Keyword options are the config's
+(docs/config.md): pole, kp, kv, ki, integral_limit, torque_limit, max_joint_acceleration,
+divergence_factor, singularity_threshold, kinematic_threshold. coordinates: "cartesian" or
+"joint_angles".
+)doc");
+  operational.def(py::init([](const Model& model, const std::vector<std::string>& controlled,
+                              const std::string& coordinates, const py::kwargs& kwargs) {
+                    const OperationalCoordinates coords = CoordinatesNamed(model, coordinates);
+                    OperationalController::Options o;
+                    o.controlled = controlled;
+                    KwargsArchive a(kwargs);
+                    o.Serialize(&a);
+                    a.Visit("singularity_threshold", &o.singularity_threshold);
+                    a.Visit("kinematic_threshold", &o.kinematic_threshold);
+                    a.RefuseUnknown();
+                    o.Validate(model, coords);
+                    auto l = std::make_unique<OperationalLaw>();
+                    l->model = model;
+                    auto law =
+                        std::make_unique<OperationalController>(l->model, coords, o, nullptr);
+                    l->controlled = Indices(law->controlled());
+                    l->compensating = Indices(law->compensating());
+                    l->r = static_cast<int>(l->controlled.size());
+                    l->law = std::move(law);
+                    return l;
+                  }),
+                  py::arg("model"), py::arg("controlled") = std::vector<std::string>{"y"},
+                  py::arg("coordinates") = "cartesian");
+  DefineTracking(operational);
+
+  py::class_<JointSpaceLaw> joint_space(m, "JointSpaceController", R"doc(
+The joint-space law (eq. 5-7): the joints psi (default: the free passive joints, plus active
+ones to make r) follow psi_d through the coupling. Options: psi (joint names), locked (passive
+joints held by their brakes), singularity_threshold and the feedback keys of
+OperationalController.
+)doc");
+  joint_space.def(py::init([](const Model& model, const std::vector<std::string>& psi,
+                              const std::vector<int>& locked, const py::kwargs& kwargs) {
+                    JointSpaceController::Options o;
+                    o.psi = psi;
+                    for (int j : locked) {
+                      Require(j >= 0 && j < model.dof(), "locked",
+                              "joint indices in 0.." + std::to_string(model.dof() - 1),
+                              std::to_string(j));
+                      o.locked |= JointMask{1} << j;
+                    }
+                    KwargsArchive a(kwargs);
+                    o.Serialize(&a);
+                    a.Visit("singularity_threshold", &o.singularity_threshold);
+                    a.RefuseUnknown();
+                    o.Validate(model);
+                    auto l = std::make_unique<JointSpaceLaw>();
+                    l->model = model;
+                    auto law = std::make_unique<JointSpaceController>(l->model, o, nullptr);
+                    l->controlled = Indices(law->psi());
+                    l->r = static_cast<int>(l->controlled.size());
+                    l->law = std::move(law);
+                    return l;
+                  }),
+                  py::arg("model"), py::arg("psi") = std::vector<std::string>{},
+                  py::arg("locked") = std::vector<int>{});
+  DefineTracking(joint_space);
+
+  py::class_<BrakeEngagedLaw> braked(m, "BrakeEngagedController", R"doc(
+Computed torque on the arm with every passive joint braked: the controlled coordinates (default
+the active joint angles) follow y_d by the active joints alone. Options: kinematic_threshold and
+the feedback keys of OperationalController.
+)doc");
+  braked.def(py::init([](const Model& model, const std::vector<std::string>& controlled,
+                         const std::string& coordinates, const py::kwargs& kwargs) {
+               const OperationalCoordinates coords = CoordinatesNamed(model, coordinates);
+               BrakeEngagedController::Options o;
+               o.controlled = controlled;
+               KwargsArchive a(kwargs);
+               o.Serialize(&a);
+               a.Visit("kinematic_threshold", &o.kinematic_threshold);
+               a.RefuseUnknown();
+               o.Validate(model, coords);
+               auto l = std::make_unique<BrakeEngagedLaw>();
+               l->model = model;
+               const std::vector<std::string> names = o.ResolvedControlled(model);
+               const std::vector<std::string> all = coords.Names();
+               for (const std::string& name : names) {
+                 l->controlled.push_back(
+                     static_cast<int>(std::find(all.begin(), all.end(), name) - all.begin()));
+               }
+               l->r = static_cast<int>(names.size());
+               l->law = std::make_unique<BrakeEngagedController>(l->model, coords, o, nullptr);
+               return l;
+             }),
+             py::arg("model"), py::arg("controlled") = std::vector<std::string>{},
+             py::arg("coordinates") = "joint_angles");
+  DefineTracking(braked);
 }
 
 }  // namespace passivearm::python

@@ -14,12 +14,13 @@ The compiled part is `_passivearm` (pybind11); docs/python.md describes every na
 import os
 import tempfile
 
-from ._passivearm import (ConfigError, Controller, ControlStep, Experiment,  # noqa: F401
-                          Model, OperationalController, OperationalCoordinates, Plant, Result,
+from ._passivearm import (BrakeEngagedController, ConfigError, Controller,  # noqa: F401
+                          ControlStep, Experiment, JointSpaceController, Model,
+                          OperationalController, OperationalCoordinates, Plant, Result,
                           __version__, table)
 from . import _passivearm
 
-__all__ = ["ConfigError", "ControlStep", "Controller", "Experiment", "FitError", "FitResult",
+__all__ = ["BrakeEngagedController", "ConfigError", "ControlStep", "JointSpaceController", "Controller", "Experiment", "FitError", "FitResult",
            "Model", "OperationalController", "OperationalCoordinates", "Plant", "Result", "experiment", "fit", "run",
            "sweep", "table"]
 
