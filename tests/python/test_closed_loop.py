@@ -54,3 +54,36 @@ def test_controller_refuses_wrong_shapes(configs):
         law.step(0.0, np.zeros(3), np.zeros(2), [])
     with pytest.raises(ValueError, match="engaged"):
         law.step(0.0, np.zeros(2), np.zeros(2), [7])
+
+
+def test_point_to_point_law_on_the_bound_plant_is_the_cpp_run(configs):
+    # The Fig. 2 plan built from keyword options (the config's values) stepping the config's
+    # plant: the same trajectory as `run`, and the passive joint at its goal.
+    import yaml
+    path = os.path.join(configs, "fig2_ptp_ideal.yaml")
+    with open(path) as f:
+        c = yaml.safe_load(f)
+    ctl = c["controller"]
+    e = pa.experiment(path)
+    plant = e.plant()
+    law = pa.PointToPointController(
+        e.controller_model, np.array(c["initial"]["q"]), goal=ctl["goal"], pole=ctl["pole"],
+        accelerate_time=ctl["accelerate_time"], start_velocity=ctl["start_velocity"],
+        passive_time=ctl["passive_time"], active_time=ctl["active_time"])
+    assert law.period_at(0.1) == 1 and law.period_at(0.5) == 2 and law.period_at(2.5) == 3
+    T, N = e.sample_time, int(round(e.duration / e.sample_time)) + 1
+    q = np.empty((N, 2))
+    for k in range(N):
+        t = k * T
+        if law.brakes_at(t) != plant.engaged:
+            plant.set_brakes(law.brakes_at(t))
+        q[k] = plant.q
+        out = law.step(t, plant.q, plant.qd, plant.engaged)
+        assert out.ok, out.refusal
+        if k == N - 1:
+            break
+        plant.set_torque(out.tau)
+        assert plant.advance((k + 1) * T), plant.error
+    reference = pa.run(path).datasets["/state/q"]
+    assert np.abs(q - reference).max() <= 1e-12
+    assert abs(q[-1, 1] - ctl["goal"][1]) < 1e-3

@@ -14,6 +14,7 @@
 #include "passivearm/control/brake_engaged_controller.hpp"
 #include "passivearm/control/joint_space_controller.hpp"
 #include "passivearm/control/operational_controller.hpp"
+#include "passivearm/control/point_to_point.hpp"
 
 namespace py = pybind11;
 
@@ -77,6 +78,21 @@ OperationalCoordinates CoordinatesNamed(const Model& model, const std::string& n
 }
 
 std::vector<int> Indices(const IndexList& k) { return std::vector<int>(k.begin(), k.end()); }
+
+// The point-to-point plan (paper §2.2) with its model and measurement buffers.
+struct PointToPointLaw {
+  Model model;
+  std::unique_ptr<PointToPointController> law;
+  Vector q, qd;
+};
+
+std::vector<int> JointsIn(JointMask mask, int n) {
+  std::vector<int> out;
+  for (int j = 0; j < n; ++j) {
+    if ((mask >> j) & 1u) out.push_back(j);
+  }
+  return out;
+}
 
 // One Python class per law needs one C++ type per law.
 struct OperationalLaw : PyLaw {};
@@ -209,6 +225,73 @@ the feedback keys of OperationalController.
              py::arg("model"), py::arg("controlled") = std::vector<std::string>{},
              py::arg("coordinates") = "joint_angles");
   DefineTracking(braked);
+
+  py::class_<PointToPointLaw>(m, "PointToPointController", R"doc(
+Point-to-point control with brakes (paper §2.2, Fig. 2): (i) brakes on, the active joints
+accelerate; (ii) brakes off, the passive joints go to their goal through the coupling; (iii)
+brakes on, the active joints go to theirs. q0: the start, goal: the joint angles to reach.
+Options as the config's controller section: accelerate_time, start_velocity, passive_time,
+active_time, sequential, settle_fraction, singularity_threshold and the feedback keys. Each
+sample: engage brakes_at(t), then step(t, q, qd, engaged).
+)doc")
+      .def(py::init([](const Model& model, const Eigen::VectorXd& q0, const py::kwargs& kwargs) {
+             PointToPointController::Options o;
+             KwargsArchive a(kwargs);
+             o.Serialize(&a);
+             a.Visit("goal", &o.goal);
+             a.Visit("accelerate_time", &o.accelerate_time);
+             a.Visit("start_velocity", &o.start_velocity);
+             a.Visit("passive_time", &o.passive_time);
+             a.Visit("active_time", &o.active_time);
+             a.Visit("sequential", &o.sequential);
+             a.Visit("settle_fraction", &o.settle_fraction);
+             a.Visit("singularity_threshold", &o.singularity_threshold);
+             a.RefuseUnknown();
+             o.Validate(model);
+             auto l = std::make_unique<PointToPointLaw>();
+             l->model = model;
+             l->law = std::make_unique<PointToPointController>(l->model, o,
+                                                               JointVector(q0, model.dof(), "q0"));
+             return l;
+           }),
+           py::arg("model"), py::arg("q0"))
+      .def_property_readonly("end_time", [](const PointToPointLaw& l) { return l.law->end_time(); })
+      .def(
+          "brakes_at",
+          [](const PointToPointLaw& l, double t) {
+            return JointsIn(l.law->brake_schedule().EngagedAt(t), l.model.dof());
+          },
+          py::arg("t"))
+      .def(
+          "period_at", [](const PointToPointLaw& l, double t) { return l.law->PeriodAt(t); },
+          py::arg("t"))
+      .def(
+          "desired_at",
+          [](const PointToPointLaw& l, double t) {
+            Vector q;
+            l.law->DesiredAt(t, q);
+            return Eigen::VectorXd(q);
+          },
+          py::arg("t"))
+      .def(
+          "step",
+          [](PointToPointLaw& l, double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+             const Eigen::Ref<const Eigen::VectorXd>& qd,
+             const std::vector<int>& engaged) -> const ControlOutput& {
+            const int n = l.model.dof();
+            l.q = SizedVector(q, n, "q", "one per joint");
+            l.qd = SizedVector(qd, n, "qd", "one per joint");
+            JointMask mask = 0;
+            for (int j : engaged) {
+              Require(j >= 0 && j < n, "engaged", "joint indices in 0.." + std::to_string(n - 1),
+                      std::to_string(j));
+              mask |= JointMask{1} << j;
+            }
+            return l.law->Step(t, l.q, l.qd, mask);
+          },
+          py::arg("t"), py::arg("q"), py::arg("qd"), py::arg("engaged"),
+          py::return_value_policy::reference_internal)
+      .def("reset", [](PointToPointLaw& l) { l.law->Reset(); });
 }
 
 }  // namespace passivearm::python

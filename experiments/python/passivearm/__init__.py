@@ -16,12 +16,13 @@ import tempfile
 
 from ._passivearm import (BrakeEngagedController, ConfigError, Controller,  # noqa: F401
                           ControlStep, Experiment, JointSpaceController, Model,
-                          OperationalController, OperationalCoordinates, Plant, Result,
-                          __version__, table)
+                          OperationalController, OperationalCoordinates, Plant,
+                          PointToPointController, Result, __version__, table)
 from . import _passivearm
 
 __all__ = ["BrakeEngagedController", "ConfigError", "ControlStep", "JointSpaceController", "Controller", "Experiment", "FitError", "FitResult",
-           "Model", "OperationalController", "OperationalCoordinates", "Plant", "Result", "experiment", "fit", "run",
+           "Model", "OperationalController", "OperationalCoordinates", "Plant",
+           "PointToPointController", "Result", "experiment", "fit", "run",
            "sweep", "table"]
 
 
