@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "passivearm/experiments/io/atomic_write.hpp"
+#include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/model/error.hpp"
 #include "text_format.hpp"
 
@@ -28,8 +29,11 @@ namespace passivearm::experiments {
 namespace fs = std::filesystem;
 
 std::string PythonDir() {
-  for (const char* dir : {PASSIVEARM_PYTHON_DIR, PASSIVEARM_INSTALLED_PYTHON}) {
-    if (*dir && fs::exists(fs::path(dir) / "plot.py")) return dir;
+  const std::string installed = InstalledDataDir();
+  const std::string own = installed.empty() ? "" : installed + "/python";
+  for (const std::string& dir :
+       {own, std::string(PASSIVEARM_PYTHON_DIR), std::string(PASSIVEARM_INSTALLED_PYTHON)}) {
+    if (!dir.empty() && fs::exists(fs::path(dir) / "plot.py")) return dir;
   }
   return PASSIVEARM_PYTHON_DIR;
 }

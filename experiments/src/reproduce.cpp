@@ -55,9 +55,22 @@ const std::vector<std::string>& PaperSet() {
   return kSet;
 }
 
+std::string InstalledDataDir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  const fs::path share = exe.parent_path().parent_path() / "share" / "passivearm";
+  return fs::is_directory(share, ec) ? share.string() : "";
+}
+
 std::string DefaultConfigsDir() {
-  for (const char* dir : {PASSIVEARM_SOURCE_CONFIGS, PASSIVEARM_INSTALLED_CONFIGS}) {
-    if (*dir && fs::exists(fs::path(dir) / "fig5a_ideal.yaml")) return dir;
+  // An installed binary's own prefix first (whatever --prefix it was installed with), then the
+  // source tree it was built from, then the prefix it was configured for.
+  const std::string installed = InstalledDataDir();
+  const std::string own = installed.empty() ? "" : installed + "/configs";
+  for (const std::string& dir :
+       {own, std::string(PASSIVEARM_SOURCE_CONFIGS), std::string(PASSIVEARM_INSTALLED_CONFIGS)}) {
+    if (!dir.empty() && fs::exists(fs::path(dir) / "fig5a_ideal.yaml")) return dir;
   }
   return "experiments/configs";
 }

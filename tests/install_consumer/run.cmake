@@ -56,3 +56,23 @@ if(installed_module)
     message(FATAL_ERROR "the installed Python module failed: ${rc}\n${out}")
   endif()
 endif()
+
+# The installed CLI finds its own configs, sweeps and plotting scripts under the prefix it was
+# installed to (not the configure-time prefix, not the source tree).
+execute_process(COMMAND ${WORK_DIR}/prefix/bin/passivearm list RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE out)
+string(FIND "${out}" "configs (${WORK_DIR}/prefix/share/passivearm/configs" configs_at)
+string(FIND "${out}" "sweeps (${WORK_DIR}/prefix/share/passivearm/sweeps" sweeps_at)
+if(NOT rc EQUAL 0 OR configs_at LESS 0 OR sweeps_at LESS 0)
+  message(FATAL_ERROR "installed passivearm list: expected the prefix's configs and sweeps, got "
+                      "${rc}\n${out}")
+endif()
+execute_process(COMMAND ${WORK_DIR}/prefix/bin/passivearm run
+                        ${WORK_DIR}/prefix/share/passivearm/configs/fig2_ptp_ideal.yaml
+                        -o ${WORK_DIR}/runs RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+execute_process(COMMAND ${WORK_DIR}/prefix/bin/passivearm plot ${WORK_DIR}/runs/fig2_ptp_ideal.h5
+                        -o ${WORK_DIR}/plots RESULT_VARIABLE plot_rc OUTPUT_VARIABLE out
+                        ERROR_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT plot_rc EQUAL 0 OR NOT EXISTS ${WORK_DIR}/plots/fig2_ptp_ideal.png)
+  message(FATAL_ERROR "the installed passivearm could not run and plot: ${rc} ${plot_rc}\n${out}")
+endif()

@@ -8,7 +8,8 @@
 
 namespace passivearm::experiments {
 
-// The folder of the plotting scripts: the source tree's, else the installed one.
+// The folder of the plotting scripts: an installed binary's own (share/passivearm/python of its
+// prefix), else the source tree's, else the configured install prefix's.
 std::string PythonDir();
 
 // Runs `/usr/bin/python3 DIR/SCRIPT ARGS...` without a shell (so no argument is ever parsed

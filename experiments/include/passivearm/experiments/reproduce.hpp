@@ -22,6 +22,8 @@ const std::vector<std::string>& PaperSet();
 
 // Folder of the shipped configs (source tree, or the installed share folder).
 std::string DefaultConfigsDir();
+// share/passivearm beside the running binary's bin/ (an installed binary), or "".
+std::string InstalledDataDir();
 // The shipped sweep files: `sweeps` beside the configs folder (source tree or installed).
 std::string DefaultSweepsDir();
 
