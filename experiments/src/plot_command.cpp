@@ -29,13 +29,9 @@ namespace passivearm::experiments {
 namespace fs = std::filesystem;
 
 std::string PythonDir() {
-  const std::string installed = InstalledDataDir();
-  const std::string own = installed.empty() ? "" : installed + "/python";
-  for (const std::string& dir :
-       {own, std::string(PASSIVEARM_PYTHON_DIR), std::string(PASSIVEARM_INSTALLED_PYTHON)}) {
-    if (!dir.empty() && fs::exists(fs::path(dir) / "plot.py")) return dir;
-  }
-  return PASSIVEARM_PYTHON_DIR;
+  const std::string dir =
+      DataDir("python", "plot.py", PASSIVEARM_PYTHON_DIR, PASSIVEARM_INSTALLED_PYTHON);
+  return dir.empty() ? PASSIVEARM_PYTHON_DIR : dir;
 }
 
 int RunPythonScript(const std::string& script, const std::vector<std::string>& args,

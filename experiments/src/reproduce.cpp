@@ -63,16 +63,22 @@ std::string InstalledDataDir() {
   return fs::is_directory(share, ec) ? share.string() : "";
 }
 
-std::string DefaultConfigsDir() {
+std::string DataDir(const std::string& sub, const std::string& marker, const std::string& source,
+                    const std::string& configured) {
   // An installed binary's own prefix first (whatever --prefix it was installed with), then the
   // source tree it was built from, then the prefix it was configured for.
   const std::string installed = InstalledDataDir();
-  const std::string own = installed.empty() ? "" : installed + "/configs";
   for (const std::string& dir :
-       {own, std::string(PASSIVEARM_SOURCE_CONFIGS), std::string(PASSIVEARM_INSTALLED_CONFIGS)}) {
-    if (!dir.empty() && fs::exists(fs::path(dir) / "fig5a_ideal.yaml")) return dir;
+       {installed.empty() ? "" : installed + "/" + sub, source, configured}) {
+    if (!dir.empty() && fs::exists(fs::path(dir) / marker)) return dir;
   }
-  return "experiments/configs";
+  return "";
+}
+
+std::string DefaultConfigsDir() {
+  const std::string dir = DataDir("configs", "fig5a_ideal.yaml", PASSIVEARM_SOURCE_CONFIGS,
+                                  PASSIVEARM_INSTALLED_CONFIGS);
+  return dir.empty() ? "experiments/configs" : dir;
 }
 
 std::string DefaultSweepsDir() {

@@ -24,6 +24,9 @@ const std::vector<std::string>& PaperSet();
 std::string DefaultConfigsDir();
 // share/passivearm beside the running binary's bin/ (an installed binary), or "".
 std::string InstalledDataDir();
+// The first folder holding `marker` among InstalledDataDir()/sub, `source` and `configured`, or "".
+std::string DataDir(const std::string& sub, const std::string& marker, const std::string& source,
+                    const std::string& configured);
 // The shipped sweep files: `sweeps` beside the configs folder (source tree or installed).
 std::string DefaultSweepsDir();
 
