@@ -1,6 +1,7 @@
 # passivearm::experiments — everything a user touches: YAML configs, HDF5 results, the runner,
 # metrics, the report, and the passivearm CLI. The only module that knows YAML, HDF5 and CLI11.
 add_library(passivearm_experiments
+  src/adaptive_law.cpp
   src/adaptive_study.cpp
   src/io/atomic_write.cpp
   src/io/config_yaml.cpp

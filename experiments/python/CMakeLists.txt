@@ -6,6 +6,7 @@ pybind11_add_module(_passivearm MODULE NO_EXTRAS  # no LTO: the link stays fast 
   bindings/module.cpp
   bindings/model_bindings.cpp
   bindings/control_bindings.cpp
+  bindings/adaptive_bindings.cpp
   bindings/experiment_bindings.cpp)
 target_link_libraries(_passivearm PRIVATE passivearm::experiments ${PASSIVEARM_WARNINGS})
 set(PASSIVEARM_PYTHON_STAGE ${CMAKE_CURRENT_BINARY_DIR}/passivearm)

@@ -2,14 +2,13 @@
 
 #include <cmath>
 
-#include "passivearm/adaptive/gradient_estimator.hpp"
-#include "passivearm/adaptive/recursive_least_squares.hpp"
 #include "passivearm/control/brake_engaged_controller.hpp"
 #include "passivearm/control/excitation.hpp"
 #include "passivearm/control/joint_space_controller.hpp"
 #include "passivearm/control/operational_controller.hpp"
 #include "passivearm/control/point_to_point.hpp"
 #include "passivearm/control/singularity_guard.hpp"
+#include "passivearm/experiments/adaptive_law.hpp"
 #include "passivearm/model/parameters.hpp"
 
 namespace passivearm::experiments {
@@ -282,48 +281,13 @@ void Experiment::WrapAdaptive(const ExperimentConfig& c, const SourceMap& source
   auto values_of = [&](const ChainDescription& chain, const Model& model) -> Eigen::VectorXd {
     return rod ? RodParametersOf(chain) : Eigen::VectorXd(model.theta());
   };
-  const Parametrization base =
-      rod ? RodStructuredSet(controller_model_) : StandardSet(controller_model_.dof());
   const Eigen::VectorXd values =
       InSection(source, section, [&] { return values_of(controller_chain, controller_model_); });
-  const Parametrization set = InSection(source, section + ".parameters", [&] {
-    return SelectParameters(base, values, a.parameters);
-  });
-  Eigen::VectorXd start(set.size());
-  for (int k = 0; k < set.size(); ++k) start[k] = values[base.IndexOf(set.names[k])];
-  adaptive::ParameterBounds bounds = adaptive::DefaultBounds(set, start, base.names, values);
-  for (int k = 0; k < set.size(); ++k) {
-    if (a.lower.count(set.names[k])) bounds.lower[k] = a.lower.at(set.names[k]);
-    if (a.upper.count(set.names[k])) bounds.upper[k] = a.upper.at(set.names[k]);
-  }
-  std::unique_ptr<adaptive::Estimator> estimator;
-  InSection(source, section, [&] {
-    if (a.estimator == "gradient") {
-      adaptive::GradientEstimator::Options o;
-      o.gain = a.gain;
-      o.normalization = a.normalization;
-      o.excitation_threshold = a.excitation_threshold;
-      estimator = std::make_unique<adaptive::GradientEstimator>(start, bounds, o, c.sample_time);
-    } else {
-      adaptive::RecursiveLeastSquares::Options o;
-      o.forgetting = a.forgetting;
-      o.initial_covariance = a.initial_covariance;
-      o.max_trace = a.max_trace;
-      o.min_trace = a.min_trace;
-      o.excitation_threshold = a.excitation_threshold;
-      estimator = std::make_unique<adaptive::RecursiveLeastSquares>(start, bounds, o);
-    }
-    return 0;
-  });
-  adaptive::FilteredRegression::Options fo;
-  fo.bandwidth = a.filter_bandwidth;
-  fo.settle = a.settle;
-  adaptive::AdaptiveController::Options ao;
-  ao.adapt = a.estimator != "off";
-  ao.passive_rows = a.passive_rows;
+  const AdaptedSet adapted = InSection(source, section + ".parameters",
+                                       [&] { return SelectAdapted(a, controller_model_, values); });
   auto wrapper = InSection(source, section, [&] {
-    return std::make_unique<adaptive::AdaptiveController>(
-        controller_model_, set, start, std::move(released_), std::move(estimator), fo, ao);
+    return MakeAdaptiveController(a, controller_model_, adapted, std::move(released_),
+                                  c.sample_time);
   });
   adaptive_ = wrapper.get();
   released_ = std::move(wrapper);
@@ -336,9 +300,10 @@ void Experiment::WrapAdaptive(const ExperimentConfig& c, const SourceMap& source
   const Model plant_model = Model::FromDescription(plant);
   const Eigen::VectorXd truth =
       InSection(source, "robot", [&] { return values_of(plant, plant_model); });
-  adaptation_.names = set.names;
-  adaptation_.values.resize(set.size());
-  for (int k = 0; k < set.size(); ++k) adaptation_.values[k] = truth[base.IndexOf(set.names[k])];
+  adaptation_.names = adapted.set.names;
+  adaptation_.values.resize(adapted.set.size());
+  for (int k = 0; k < adapted.set.size(); ++k)
+    adaptation_.values[k] = truth[adapted.base.IndexOf(adapted.set.names[k])];
 }
 
 void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, const Vector& q0,

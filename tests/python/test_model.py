@@ -66,3 +66,67 @@ def test_wrong_sizes_are_value_errors_naming_the_argument():
         arm.forward_dynamics(np.zeros(2), np.zeros(2), np.zeros(2), locked=[5])
     with pytest.raises(ValueError):
         arm.with_theta(np.zeros(3))
+
+
+def test_a_description_builds_the_presets_model():
+    # Table 1 typed in by hand: the same theta as the preset.
+    d = pa.ChainDescription(
+        [pa.LinkDescription(2.0, 0.3), pa.LinkDescription(1.0, 0.3)],
+        [pa.JointDescription(True, rotor_inertia=0.24, viscous=2.2), pa.JointDescription(False)])
+    assert np.array_equal(pa.Model(d).theta, pa.Model.paper_arm().theta)
+    assert np.array_equal(pa.Model(pa.paper_arm(0.5)).theta, pa.Model.paper_arm(0.5).theta)
+    chain = pa.Model(pa.uniform_chain([True, False, True], mass=2.0, length=0.5))
+    assert chain.passive_joints == [1] and list(chain.lengths) == [0.5] * 3
+    # A uniform rod's inertia about its joint is m L^2 / 3 (theta entry I, 4th of 7).
+    assert chain.theta[3] == pytest.approx(2.0 * 0.25 / 3)
+    with pytest.raises(ValueError, match=r"links\[1\].mass"):
+        pa.Model(pa.ChainDescription([pa.LinkDescription(), pa.LinkDescription(-1.0)],
+                                     [pa.JointDescription(), pa.JointDescription(False)]))
+    with pytest.raises(ValueError, match="links: expected between 2 and 8 links, got 1"):
+        pa.Model(pa.ChainDescription([pa.LinkDescription()], [pa.JointDescription()]))
+
+
+def test_rod_parameters_map_onto_theta():
+    arm = pa.Model.paper_arm(tip_mass=0.4)
+    rod = pa.Parametrization.rod(arm)
+    assert rod.names == ["m1", "m2", "JM1", "JM2", "D1", "D2", "C1", "C2", "mt"]
+    pi = rod.of_theta(arm.theta)
+    assert pi[rod.names.index("m2")] == pytest.approx(1.0)
+    assert pi[rod.names.index("mt")] == pytest.approx(0.4)
+    assert pi[rod.names.index("JM1")] == pytest.approx(0.24)
+    assert np.abs(rod.theta(pi) - arm.theta).max() < 1e-14
+    std = pa.Parametrization.standard(2)
+    assert std.size == 14 and np.array_equal(std.theta(arm.theta), arm.theta)
+
+
+def test_base_parameters_leave_the_dynamics_unchanged():
+    arm = pa.Model.paper_arm()
+    base = pa.base_parameters(arm)
+    # Horizontal: m1, mx1, my1 never act; JM1, I1 and m2 enter together (docs/equations.md).
+    assert {"m1", "mx1", "my1"} <= set(base.no_effect)
+    assert base.rank == len(base.combinations) == base.base_map.shape[0]
+    assert any("JM1" in c and "I1" in c for c in base.combinations)
+    # A null-space direction of theta changes no torque at any state.
+    for q, qd, qdd in states(2, 5):
+        Y = arm.regressor(q, qd, qdd)
+        assert np.abs(Y @ base.null_space).max() < 1e-12
+    rod = pa.base_parameters(arm, pa.Parametrization.rod(arm))
+    assert rod.parametrization == "rod" and "JM1 + " in str(rod)
+
+
+def test_coupling_measure_is_the_angle_between_m2_and_h1():
+    # One passive joint: det M2H1 = M2 . H1 and the measure |cos| of their angle (eq. 13).
+    arm = pa.Model.paper_arm()
+    xy = pa.OperationalCoordinates.cartesian(arm)
+    for q, qd, _ in states(2, 10):
+        M2 = arm.mass_matrix(q)[1]
+        H1 = np.linalg.inv(xy.jacobian(q))[:, 0]  # x compensates when y is controlled
+        r = xy.coupling(q, qd, ["y"])
+        assert r.det_coupling == pytest.approx(M2 @ H1, rel=1e-10)
+        assert r.coupling_measure == pytest.approx(
+            abs(M2 @ H1) / np.linalg.norm(M2) / np.linalg.norm(H1), rel=1e-10)
+        J = xy.jacobian(q)
+        assert r.jacobian_measure == pytest.approx(
+            abs(np.linalg.det(J)) / np.prod(np.linalg.norm(J, axis=1)), rel=1e-10)
+    with pytest.raises(ValueError, match="controlled"):
+        xy.coupling(np.zeros(2), np.zeros(2), ["z"])

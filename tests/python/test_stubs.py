@@ -1,6 +1,7 @@
 """The hand-written stubs name every class and function of the compiled module, and every
 method and property of each class (so editors complete what exists, and nothing that does not).
-Stub-only bases (a leading underscore, e.g. _TrackingLaw) hold what several classes share."""
+A class has what its bases have: the bound base Law, or a stub-only base (a leading underscore,
+e.g. _TrackingLaw) that holds what several classes share."""
 import ast
 import os
 
@@ -20,6 +21,14 @@ def own_members(node):
     return members | {m.target.id for m in node.body if isinstance(m, ast.AnnAssign)}
 
 
+def members_with_bases(node, stubbed):
+    members = own_members(node)
+    for base in node.bases:
+        if isinstance(base, ast.Name) and base.id in stubbed:
+            members |= members_with_bases(stubbed[base.id], stubbed)
+    return members
+
+
 def test_stubs_cover_the_module():
     tree = stub_tree()
     stubbed = {n.name: n for n in tree.body if isinstance(n, (ast.ClassDef, ast.FunctionDef))}
@@ -30,9 +39,6 @@ def test_stubs_cover_the_module():
     for name, node in stubbed.items():
         if not isinstance(node, ast.ClassDef) or name == "ConfigError" or name in bases:
             continue
-        members = own_members(node)
-        for base in node.bases:
-            if isinstance(base, ast.Name) and base.id in bases:
-                members |= own_members(stubbed[base.id])
+        members = members_with_bases(node, stubbed)
         bound = {m for m in dir(getattr(_passivearm, name)) if not m.startswith("_")}
         assert bound == members, name

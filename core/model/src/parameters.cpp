@@ -1,5 +1,6 @@
 #include "passivearm/model/parameters.hpp"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -161,6 +162,18 @@ Eigen::VectorXd RodParametersOf(const ChainDescription& d) {
     pi[3 * n + i] = d.joints[i].coulomb;
   }
   pi[4 * n] = d.tip_mass;
+  return pi;
+}
+
+Eigen::VectorXd ParametersOfTheta(const Parametrization& set, const Eigen::VectorXd& theta) {
+  Require(theta.size() == set.offset.size(), "theta",
+          std::to_string(set.offset.size()) + " standard parameters", theta.size());
+  const Eigen::VectorXd target = theta - set.offset;
+  const Eigen::VectorXd pi = set.to_standard.colPivHouseholderQr().solve(target);
+  const double residual = (set.to_standard * pi - target).norm();
+  Require(residual <= 1e-9 * (1.0 + theta.norm()), "theta",
+          "parameters the " + set.name + " set expresses",
+          "a residual of " + std::to_string(residual) + " (a link the set cannot describe)");
   return pi;
 }
 

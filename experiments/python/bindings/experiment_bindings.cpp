@@ -95,24 +95,6 @@ struct PyController {
   Vector q, qd;  // the last step's measurement, in the law's bounded vectors
 };
 
-std::vector<int> JointsOf(JointMask mask, int n) {
-  std::vector<int> out;
-  for (int j = 0; j < n; ++j) {
-    if ((mask >> j) & 1u) out.push_back(j);
-  }
-  return out;
-}
-
-JointMask MaskOf(const std::vector<int>& joints, int n, const char* name) {
-  JointMask mask = 0;
-  for (int j : joints) {
-    Require(j >= 0 && j < n, name, "joint indices in 0.." + std::to_string(n - 1),
-            std::to_string(j));
-    mask |= JointMask{1} << j;
-  }
-  return mask;
-}
-
 SimulatedRun Simulate(const experiments::LoadedConfig& lc, bool allow_large) {
   py::gil_scoped_release unlocked;
   return experiments::SimulateExperiment(lc.config, lc.source, allow_large);
@@ -173,26 +155,6 @@ attributes; write(path) writes the same file as `passivearm run`.
           },
           py::arg("path"), py::arg("overwrite") = false,
           "Writes the result file (refuses an existing one without overwrite).");
-
-  py::class_<ControlOutput>(m, "ControlStep", "One step of a law: torque, status and what it used.")
-      .def_property_readonly("tau", [](const ControlOutput& o) { return Eigen::VectorXd(o.tau); })
-      .def_property_readonly("status", [](const ControlOutput& o) { return ToString(o.status); })
-      .def_property_readonly("ok",
-                             [](const ControlOutput& o) { return o.status == ControlStatus::kOk; })
-      .def_property_readonly("refusal",
-                             [](const ControlOutput& o) { return std::string(o.refusal); })
-      .def_property_readonly("error",
-                             [](const ControlOutput& o) { return Eigen::VectorXd(o.error); })
-      .def_property_readonly("command",
-                             [](const ControlOutput& o) { return Eigen::VectorXd(o.command); })
-      .def_property_readonly("reference",
-                             [](const ControlOutput& o) { return Eigen::VectorXd(o.reference); })
-      .def_property_readonly("coordinate",
-                             [](const ControlOutput& o) {
-                               return std::vector<int>(o.coordinate.begin(), o.coordinate.end());
-                             })
-      .def_property_readonly("coupling_measure",
-                             [](const ControlOutput& o) { return o.singularity.coupling_measure; });
 
   py::class_<PyController>(m, "Controller", R"doc(
 The control side of a config (brake schedule, released and braked laws, singularity policy,

@@ -9,5 +9,6 @@ PYBIND11_MODULE(_passivearm, m) {
   m.attr("__version__") = passivearm::experiments::Version();
   passivearm::python::BindModel(m);
   passivearm::python::BindControl(m);
+  passivearm::python::BindAdaptive(m);
   passivearm::python::BindExperiments(m);
 }

@@ -14,16 +14,25 @@ The compiled part is `_passivearm` (pybind11); docs/python.md describes every na
 import os
 import tempfile
 
-from ._passivearm import (BrakeEngagedController, ConfigError, Controller,  # noqa: F401
-                          ControlStep, Experiment, JointSpaceController, Model,
-                          OperationalController, OperationalCoordinates, Plant,
-                          PointToPointController, Result, __version__, table)
+from ._passivearm import (  # noqa: F401
+    AdaptiveController, BaseParameters, BrakeEngagedController, ChainDescription, ConfigError,
+    Controller, ControlStep, Experiment, JointDescription, JointSpaceController, Law,
+    LinkDescription, Model, OperationalController, OperationalCoordinates, Parametrization,
+    PiecewiseLinearProfile, Plant, PointToPointController, PolynomialProfile, Profile, Reference,
+    Result, SingularityGuard, SingularityReport, SinusoidProfile, StepProfile, TrapezoidalProfile,
+    base_parameters, paper_arm, table, uniform_chain, __version__)
 from . import _passivearm
 
-__all__ = ["BrakeEngagedController", "ConfigError", "ControlStep", "JointSpaceController", "Controller", "Experiment", "FitError", "FitResult",
-           "Model", "OperationalController", "OperationalCoordinates", "Plant",
-           "PointToPointController", "Result", "experiment", "fit", "run",
-           "sweep", "table"]
+__all__ = [
+    "AdaptiveController", "base_parameters", "BaseParameters", "BrakeEngagedController",
+    "ChainDescription", "ConfigError", "Controller", "ControlStep", "Experiment", "experiment",
+    "fit", "FitError", "FitResult", "JointDescription", "JointSpaceController", "Law",
+    "LinkDescription", "Model", "OperationalController", "OperationalCoordinates", "paper_arm",
+    "Parametrization", "PiecewiseLinearProfile", "Plant", "PointToPointController",
+    "PolynomialProfile", "Profile", "Reference", "Result", "run", "SingularityGuard",
+    "SingularityReport", "SinusoidProfile", "StepProfile", "sweep", "table", "TrapezoidalProfile",
+    "uniform_chain",
+]
 
 
 def _load(config, from_file, from_text, *extra):

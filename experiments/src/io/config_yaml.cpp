@@ -494,6 +494,19 @@ LoadedConfig LoadExperimentFile(const std::string& path) {
   return LoadExperimentText(text, path, fs::path(path).parent_path().string());
 }
 
+AdaptationConfig LoadAdaptationText(const std::string& text, const std::string& file) {
+  SourceMap source(file);
+  const YAML::Node root = ParseYaml(text, file);
+  if (!root.IsMap()) {
+    throw ConfigError("adaptation", file + ":1: adaptation: expected a map of options, got " +
+                                        std::string(root.IsNull() ? "nothing" : "something else"));
+  }
+  YamlMap m(root, "", &source);
+  AdaptationConfig a;
+  ReadAdaptation(m, a);
+  return a;
+}
+
 namespace {
 
 void EmitDoubles(YAML::Emitter& e, const std::vector<double>& v) {

@@ -67,6 +67,27 @@ TEST(Parameters, RodSetRejectsNonRodLinks) {
   EXPECT_THROW(RodParametersOf(d), InvalidInput);
 }
 
+TEST(Parameters, ThetaOfARodChainGivesBackItsRodParameters) {
+  // The description's own π (an independent path: per-field copies) from θ alone.
+  Random rng(23);
+  for (int n = 2; n <= 5; ++n) {
+    ChainDescription d = RandomChain(rng, n, true);
+    for (auto& l : d.links) {
+      l.com_along.reset();
+      l.com_across = 0.0;
+      l.inertia_com.reset();
+    }
+    d.tip_mass = 0.4;
+    const Model model = Model::FromDescription(d);
+    const Eigen::VectorXd pi = ParametersOfTheta(RodStructuredSet(model), model.theta());
+    EXPECT_LT((pi - RodParametersOf(d)).cwiseAbs().maxCoeff(), 1e-12) << "n = " << n;
+  }
+  ChainDescription off = PaperArm();
+  off.links[1].inertia_com = 0.02;  // not a uniform rod: no π reaches its θ
+  const Model model = Model::FromDescription(off);
+  EXPECT_THROW(ParametersOfTheta(RodStructuredSet(model), model.theta()), InvalidInput);
+}
+
 TEST(Parameters, SelectFixesTheOthersInTheOffset) {
   const ChainDescription d = PaperArm(0.5);
   const Model model = Model::FromDescription(d);

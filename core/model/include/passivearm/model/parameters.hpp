@@ -72,6 +72,12 @@ Parametrization RodStructuredSet(const Model& model);
 // rod on its axis (such a link is not expressible in this set).
 Eigen::VectorXd RodParametersOf(const ChainDescription& description);
 
+// π of `set` for a standard θ: the least-squares solution of offset + to_standard π = θ, for a
+// caller that has a Model but not its description (a uniform-rod arm has an exact π in the rod
+// set). Throws InvalidInput("theta") when θ is not in the set's range (relative residual above
+// 1e-9: a link that is not a uniform rod, for the rod set).
+Eigen::VectorXd ParametersOfTheta(const Parametrization& set, const Eigen::VectorXd& theta);
+
 // A sub-parametrisation: the entries named in `free` stay free; every other entry is fixed at
 // its value in `values` (a full π of `base`) and moves into the offset.
 // Throws InvalidInput for an unknown or repeated name.

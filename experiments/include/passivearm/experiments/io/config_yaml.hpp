@@ -25,6 +25,10 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
 RobotConfig LoadRobotFile(const std::string& path);
 RobotConfig ReadRobot(YamlMap map, const std::string& base_dir);
 
+// A controller.adaptation section on its own (the Python AdaptiveController's keywords), with
+// the same checks; `file` names it in errors.
+AdaptationConfig LoadAdaptationText(const std::string& text, const std::string& file);
+
 // The fully resolved config as YAML text.
 std::string EmitExperiment(const ExperimentConfig& config);
 std::string EmitRobot(const RobotConfig& robot);
