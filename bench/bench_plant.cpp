@@ -1,6 +1,8 @@
 // A 10 s fig5a_ideal run (5001 samples at 2 ms) through the digital loop, for each integrator
-// path at settings that meet the 1e-8 rad accuracy of the plant tests. Reports wall time per
-// run; the real-time factor is 10 s divided by it (also given as a counter).
+// path at settings that meet the 1e-8 rad accuracy of the plant tests; and the 3 s
+// fig5a_stiction run (realistic sensors, LuGre stiction on both joints) on both CVODE paths.
+// Reports wall time per run; the real-time factor (simulated seconds per wall second) is a
+// counter.
 #include <benchmark/benchmark.h>
 
 #include "passivearm/experiments/experiment.hpp"
@@ -10,10 +12,10 @@
 namespace passivearm::experiments {
 namespace {
 
-void RunFig5a(benchmark::State& state, const char* integrator, double rtol, double atol,
-              double fixed_step, const char* restart = "continued") {
-  LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/fig5a_ideal.yaml");
-  lc.config.duration = 10.0;
+void RunConfig(benchmark::State& state, const char* name, double duration, const char* integrator,
+               double rtol, double atol, double fixed_step, const char* restart = "continued") {
+  LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/" + name + ".yaml");
+  lc.config.duration = duration;
   lc.config.plant.options.integrator.method = ParseIntegratorMethod(integrator, "integrator");
   lc.config.plant.options.integrator.rtol = rtol;
   lc.config.plant.options.integrator.atol = atol;
@@ -29,7 +31,12 @@ void RunFig5a(benchmark::State& state, const char* integrator, double rtol, doub
     benchmark::DoNotOptimize(rec.state_q.data());
   }
   state.counters["realtime_factor"] = benchmark::Counter(
-      10.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+      duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void RunFig5a(benchmark::State& state, const char* integrator, double rtol, double atol,
+              double fixed_step, const char* restart = "continued") {
+  RunConfig(state, "fig5a_ideal", 10.0, integrator, rtol, atol, fixed_step, restart);
 }
 
 void BM_Fig5a10s_CvodeAdams(benchmark::State& s) { RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0); }
@@ -44,6 +51,14 @@ void BM_Fig5a10s_Rk4(benchmark::State& s) { RunFig5a(s, "rk4", 1e-6, 1e-8, 0.001
 void BM_Fig5a10s_ArkodeErkAdaptive(benchmark::State& s) {
   RunFig5a(s, "arkode_erk", 1e-9, 1e-11, 0.0);
 }
+// The shipped config's integrator and tolerances (cvode_bdf: the bristles are stiff), and the
+// reference integrator at its default tolerances.
+void BM_Fig5aStiction3s_CvodeBdf(benchmark::State& s) {
+  RunConfig(s, "fig5a_stiction", 3.0, "cvode_bdf", 1e-10, 1e-10, 0.0, "cold");
+}
+void BM_Fig5aStiction3s_CvodeAdams(benchmark::State& s) {
+  RunConfig(s, "fig5a_stiction", 3.0, "cvode_adams", 1e-12, 1e-12, 0.0);
+}
 
 BENCHMARK(BM_Fig5a10s_CvodeAdams)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);
@@ -51,6 +66,8 @@ BENCHMARK(BM_Fig5a10s_CvodeBdf)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ArkodeErkFixed2ms)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ArkodeErkAdaptive)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_Rk4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5aStiction3s_CvodeBdf)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5aStiction3s_CvodeAdams)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace passivearm::experiments

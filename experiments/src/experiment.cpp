@@ -152,6 +152,16 @@ ChainDescription PlantChain(const ExperimentConfig& c, const SourceMap& source) 
     }
     for (int i = 0; i < n; ++i) chain.joints[i].coulomb += c.plant.coulomb[i];
   }
+  for (const auto& [name, stiction] : c.plant.stiction) {
+    const std::string path = "plant.stiction." + name;
+    const Coordinate joint = InSection(source, "", [&] { return Coordinate::Parse(name, path); });
+    if (joint.kind != Coordinate::Kind::kJointAngle || joint.joint >= n)
+      source.Fail(path,
+                  "expected a joint's name (q1 to q" + std::to_string(n) + "), got '" + name + "'");
+    JointDescription& j = chain.joints[joint.joint];
+    InSection(source, "", [&] { ValidateStiction(stiction, j.coulomb, path, path); });
+    j.stiction = stiction;
+  }
   return chain;
 }
 

@@ -130,3 +130,20 @@ def test_coupling_measure_is_the_angle_between_m2_and_h1():
             abs(np.linalg.det(J)) / np.prod(np.linalg.norm(J, axis=1)), rel=1e-10)
     with pytest.raises(ValueError, match="controlled"):
         xy.coupling(np.zeros(2), np.zeros(2), ["z"])
+
+
+def test_a_joint_with_stiction_holds_on_the_plant():
+    # The description's stiction reaches the model (validated: static below the sliding level
+    # is refused), and the laws' dynamics stay the rigid model's.
+    d = pa.paper_arm()
+    joints = d.joints
+    joints[1].coulomb = 0.01
+    joints[1].stiction = pa.StictionDescription(0.02, stiffness=1000.0, damping=2.0)
+    d.joints = joints
+    arm = pa.Model(d)
+    q, qd = np.array([0.3, 1.0]), np.array([0.2, -0.4])
+    assert np.array_equal(arm.bias(q, qd), pa.Model(pa.paper_arm()).with_theta(arm.theta).bias(q, qd))
+    joints[1].stiction = pa.StictionDescription(0.005)
+    d.joints = joints
+    with pytest.raises(ValueError, match=r"joints\[1\].stiction.static"):
+        pa.Model(d)

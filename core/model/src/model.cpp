@@ -45,6 +45,8 @@ Model Model::FromDescription(const ChainDescription& d, bool sequential_release)
     RequireNonNegative(j.rotor_inertia, JointField(i, "rotor_inertia"));
     RequireNonNegative(j.viscous, JointField(i, "viscous"));
     RequireNonNegative(j.coulomb, JointField(i, "coulomb"));
+    if (j.stiction)
+      ValidateStiction(*j.stiction, j.coulomb, JointField(i, "stiction"), JointField(i, "coulomb"));
   }
   RequireNonNegative(d.tip_mass, "tip_mass");
   RequireFinite(d.gravity.x(), "gravity[0]");
@@ -81,6 +83,12 @@ Model Model::FromDescription(const ChainDescription& d, bool sequential_release)
   m.gravity_ = d.gravity;
   m.coulomb_smoothing_velocity_ = d.coulomb_smoothing_velocity;
   m.coulomb_shape_ = d.coulomb_shape;
+  for (int i = 0; i < n; ++i) {
+    if (d.joints[i].stiction) {
+      m.stiction_joints_ |= JointMask{1} << i;
+      m.stiction_[i] = *d.joints[i].stiction;
+    }
+  }
   m.theta_ = StandardParametersOf(d);
   return m;
 }

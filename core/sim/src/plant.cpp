@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "passivearm/model/error.hpp"
+#include "passivearm/model/parameters.hpp"
 #include "passivearm/model/small_lu.hpp"
 
 namespace passivearm {
@@ -18,12 +19,23 @@ void PlantOptions::Validate() const {
           "a velocity > 0 rad/s", lock_velocity);
 }
 
+namespace {
+
+int CountJoints(JointMask mask) {
+  int count = 0;
+  for (; mask; mask &= mask - 1) ++count;
+  return count;
+}
+
+}  // namespace
+
 Plant::Plant(const Model& model, const PlantOptions& options, double t0, const Vector& q0,
              const Vector& qd0, JointMask engaged)
     : model_(model),
       options_(options),
       n_(model.dof()),
-      size_(2 * model.dof() + (options.track_energy ? 1 : 0)),
+      nz_(CountJoints(model.stiction_joints())),
+      size_(2 * model.dof() + nz_ + (options.track_energy ? 1 : 0)),
       t_(t0),
       integrator_(size_, this, (options.Validate(), options.integrator)) {
   if (!options.track_energy) work_loss_ = std::numeric_limits<double>::quiet_NaN();
@@ -37,6 +49,9 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
   q_ = q0;
   qd_ = qd0;
   u_.setZero(n_);
+  z_.setZero(n_);
+  for (int i = 0, k = 0; i < n_; ++i)
+    bristle_of_[i] = (model.stiction_joints() >> i) & 1u ? 2 * n_ + k++ : -1;
   engaged_ = engaged;
   for (int i = 0; i < n_; ++i) {
     if (engaged & (JointMask{1} << i)) {
@@ -127,6 +142,7 @@ void Plant::SetBrakes(JointMask engaged) {
 
 void Plant::SetModel(const Model& model) {
   PASSIVEARM_CHECK(model.dof() == n_);
+  PASSIVEARM_CHECK(model.stiction_joints() == model_.stiction_joints());
   model_ = model;
   restart_ = true;
 }
@@ -135,8 +151,9 @@ void Plant::PackState(double* y) const {
   for (int i = 0; i < n_; ++i) {
     y[i] = q_[i];
     y[n_ + i] = qd_[i];
+    if (bristle_of_[i] >= 0) y[bristle_of_[i]] = z_[i];
   }
-  if (options_.track_energy) y[2 * n_] = work_loss_;
+  if (options_.track_energy) y[2 * n_ + nz_] = work_loss_;
 }
 
 bool Plant::Advance(double t_next) {
@@ -168,9 +185,10 @@ bool Plant::Advance(double t_next) {
     work_in_ += u_[i] * (state_[i] - q_[i]);  // u is held, so ∫ q̇ᵀu dt = uᵀ Δq
     q_[i] = state_[i];
     qd_[i] = (locked_ & (JointMask{1} << i)) ? 0.0 : state_[n_ + i];
+    if (bristle_of_[i] >= 0) z_[i] = state_[bristle_of_[i]];
   }
-  if (options_.track_energy) work_loss_ = state_[2 * n_];
-  if (!q_.allFinite() || !qd_.allFinite()) {
+  if (options_.track_energy) work_loss_ = state_[2 * n_ + nz_];
+  if (!q_.allFinite() || !qd_.allFinite() || !z_.allFinite()) {
     error_ = "the plant state became non-finite at t = " + std::to_string(t_next);
     return false;
   }
@@ -190,6 +208,7 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
   const Eigen::Map<const Vector> qd(locked_ ? qd_free_.data() : y + n, n);
   InertiaAndBias(model_, q, qd, links_, M_, b_);
   if (options_.track_energy) FrictionTorques(model_, qd, f_);
+  if (nz_ > 0) Stiction(y, qd, ydot);
   double brake_power = 0.0;
   const JointMask slipping = engaged_ & ~locked_;
   if (slipping) {
@@ -209,11 +228,31 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
     ydot[n + i] = qdd_[i];
     if (options_.track_energy) power_loss += qd[i] * f_[i];
   }
-  if (options_.track_energy) ydot[2 * n] = power_loss;
+  if (options_.track_energy) ydot[2 * n + nz_] = power_loss;
   for (int i = 0; i < size_; ++i) {
     if (!std::isfinite(ydot[i])) return 1;  // recoverable: the integrator retries smaller
   }
   return 0;
+}
+
+void Plant::Stiction(const double* y, const Eigen::Ref<const Vector>& qd, double* ydot) {
+  const double vs = model_.coulomb_smoothing_velocity();
+  for (int i = 0; i < n_; ++i) {
+    const int k = bristle_of_[i];
+    if (k < 0) continue;
+    const StictionDescription& st = model_.stiction(i);
+    const double c = model_.theta()[StandardIndex(i, StandardParam::kCoulomb)];
+    const double v = qd[i], z = y[k];  // v = 0 on a braked joint: z is held
+    const double s = v / st.stribeck_velocity;
+    const double g = c + (st.static_torque - c) * std::exp(-s * s);
+    const double zd = v - st.stiffness * std::abs(v) * z / g;
+    // The rigid model's regularised Coulomb term out, the bristles' force in.
+    const double change =
+        st.stiffness * z + st.damping * zd - c * CoulombFactor(model_.coulomb_shape(), v / vs);
+    b_[i] += change;
+    if (options_.track_energy) f_[i] += change;
+    ydot[k] = zd;
+  }
 }
 
 double Plant::KineticEnergy() const { return passivearm::KineticEnergy(model_, q_, qd_); }

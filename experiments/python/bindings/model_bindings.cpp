@@ -79,15 +79,33 @@ uniform rod).
       .def_readwrite("com_along", &LinkDescription::com_along)
       .def_readwrite("com_across", &LinkDescription::com_across)
       .def_readwrite("inertia_com", &LinkDescription::inertia_com);
+  py::class_<StictionDescription>(m, "StictionDescription", R"doc(
+Friction that sticks on the simulated joint (LuGre; docs/config.md): static_torque F_s (N m,
+>= the joint's coulomb), stribeck_velocity (rad/s), stiffness sigma0 (N m/rad), damping sigma1
+(N m s/rad).
+)doc")
+      .def(py::init([](double static_torque, double stribeck_velocity, double stiffness,
+                       double damping) {
+             return StictionDescription{static_torque, stribeck_velocity, stiffness, damping};
+           }),
+           py::arg("static_torque"), py::arg("stribeck_velocity") = 0.01,
+           py::arg("stiffness") = 1e4, py::arg("damping") = 0.0)
+      .def_readwrite("static_torque", &StictionDescription::static_torque)
+      .def_readwrite("stribeck_velocity", &StictionDescription::stribeck_velocity)
+      .def_readwrite("stiffness", &StictionDescription::stiffness)
+      .def_readwrite("damping", &StictionDescription::damping);
   py::class_<JointDescription>(m, "JointDescription", R"doc(
 One joint: active (False: passive, with a brake and an encoder), rotor_inertia J_M (kg m^2),
-viscous D (N m s/rad), coulomb C (N m).
+viscous D (N m s/rad), coulomb C (N m), stiction (None, or a StictionDescription: the plant's
+joint sticks).
 )doc")
-      .def(py::init([](bool active, double rotor_inertia, double viscous, double coulomb) {
-             return JointDescription{active, rotor_inertia, viscous, coulomb};
+      .def(py::init([](bool active, double rotor_inertia, double viscous, double coulomb,
+                       std::optional<StictionDescription> stiction) {
+             return JointDescription{active, rotor_inertia, viscous, coulomb, stiction};
            }),
            py::arg("active") = true, py::arg("rotor_inertia") = 0.0, py::arg("viscous") = 0.0,
-           py::arg("coulomb") = 0.0)
+           py::arg("coulomb") = 0.0, py::arg("stiction") = std::nullopt)
+      .def_readwrite("stiction", &JointDescription::stiction)
       .def_readwrite("active", &JointDescription::active)
       .def_readwrite("rotor_inertia", &JointDescription::rotor_inertia)
       .def_readwrite("viscous", &JointDescription::viscous)

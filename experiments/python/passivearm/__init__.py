@@ -19,8 +19,8 @@ from ._passivearm import (  # noqa: F401
     Controller, ControlStep, Experiment, JointDescription, JointSpaceController, Law,
     LinkDescription, Model, OperationalController, OperationalCoordinates, Parametrization,
     PiecewiseLinearProfile, Plant, PointToPointController, PolynomialProfile, Profile, Reference,
-    Result, SingularityGuard, SingularityReport, SinusoidProfile, StepProfile, TrapezoidalProfile,
-    base_parameters, paper_arm, table, uniform_chain, __version__)
+    Result, SingularityGuard, SingularityReport, SinusoidProfile, StepProfile, StictionDescription,
+    TrapezoidalProfile, base_parameters, paper_arm, table, uniform_chain, __version__)
 from . import _passivearm
 
 __all__ = [
@@ -30,8 +30,8 @@ __all__ = [
     "LinkDescription", "Model", "OperationalController", "OperationalCoordinates", "paper_arm",
     "Parametrization", "PiecewiseLinearProfile", "Plant", "PointToPointController",
     "PolynomialProfile", "Profile", "Reference", "Result", "run", "SingularityGuard",
-    "SingularityReport", "SinusoidProfile", "StepProfile", "sweep", "table", "TrapezoidalProfile",
-    "uniform_chain",
+    "SingularityReport", "SinusoidProfile", "StepProfile", "StictionDescription", "sweep",
+    "table", "TrapezoidalProfile", "uniform_chain",
 ]
 
 

@@ -20,13 +20,22 @@ class LinkDescription:
     def __init__(self, mass: float = 1.0, length: float = 0.3, com_along: Optional[float] = None,
                  com_across: float = 0.0, inertia_com: Optional[float] = None) -> None: ...
 
+class StictionDescription:
+    static_torque: float
+    stribeck_velocity: float
+    stiffness: float
+    damping: float
+    def __init__(self, static_torque: float, stribeck_velocity: float = 0.01,
+                 stiffness: float = 1e4, damping: float = 0.0) -> None: ...
+
 class JointDescription:
     active: bool
     rotor_inertia: float
     viscous: float
     coulomb: float
+    stiction: Optional[StictionDescription]
     def __init__(self, active: bool = True, rotor_inertia: float = 0.0, viscous: float = 0.0,
-                 coulomb: float = 0.0) -> None: ...
+                 coulomb: float = 0.0, stiction: Optional[StictionDescription] = None) -> None: ...
 
 class ChainDescription:
     links: List[LinkDescription]

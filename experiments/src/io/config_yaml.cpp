@@ -84,6 +84,14 @@ void ReadChainFields(YamlMap& m, ChainDescription& chain) {
       RequireNonNegative(j, "viscous", d.viscous);
       d.coulomb = j.GetDouble("coulomb", d.coulomb);
       RequireNonNegative(j, "coulomb", d.coulomb);
+      const bool sticks = j.Has("stiction");
+      YamlMap st = j.GetMap("stiction");  // ranges: Model::FromDescription, with the key's line
+      if (sticks) {
+        StictionDescription sd;
+        YamlReadArchive(&st).Read(&sd);
+        d.stiction = sd;
+      }
+      st.Finish();
       j.Finish();
       chain.joints.push_back(d);
     }
@@ -254,6 +262,21 @@ void ReadPlant(YamlMap& plant, PlantConfig& pc) {
       }
     }
     scale.Finish();
+  }
+  {
+    YamlMap stiction = plant.GetMap("stiction");
+    const YAML::Node sn = plant.Node("stiction");
+    if (sn.IsMap()) {
+      for (const auto& kv : sn) {
+        const std::string joint = kv.first.as<std::string>();
+        YamlMap one = stiction.GetMap(joint);
+        StictionDescription st;
+        YamlReadArchive(&one).Read(&st);
+        one.Finish();
+        pc.stiction[joint] = st;
+      }
+    }
+    stiction.Finish();
   }
   pc.coulomb = plant.GetDoubles("coulomb", pc.coulomb);
   for (size_t i = 0; i < pc.coulomb.size(); ++i) {
@@ -509,6 +532,12 @@ AdaptationConfig LoadAdaptationText(const std::string& text, const std::string& 
 
 namespace {
 
+void EmitStiction(YAML::Emitter& e, const StictionDescription& st) {
+  e << YAML::Flow << YAML::BeginMap;
+  YamlWriteArchive(&e).Write(st);
+  e << YAML::EndMap;
+}
+
 void EmitDoubles(YAML::Emitter& e, const std::vector<double>& v) {
   e << YAML::Flow << YAML::BeginSeq;
   for (double x : v) e << x;
@@ -539,6 +568,10 @@ void EmitRobotBody(YAML::Emitter& e, const RobotConfig& r) {
     e << YAML::Key << "rotor_inertia" << YAML::Value << j.rotor_inertia;
     e << YAML::Key << "viscous" << YAML::Value << j.viscous;
     e << YAML::Key << "coulomb" << YAML::Value << j.coulomb;
+    if (j.stiction) {
+      e << YAML::Key << "stiction" << YAML::Value;
+      EmitStiction(e, *j.stiction);
+    }
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
@@ -608,6 +641,14 @@ void EmitPlant(YAML::Emitter& e, const PlantConfig& pc) {
   e << YAML::EndMap;
   e << YAML::Key << "coulomb" << YAML::Value;
   EmitDoubles(e, pc.coulomb);
+  if (!pc.stiction.empty()) {  // only when given: older results' configs stay as they were
+    e << YAML::Key << "stiction" << YAML::Value << YAML::BeginMap;
+    for (const auto& [joint, st] : pc.stiction) {
+      e << YAML::Key << joint << YAML::Value;
+      EmitStiction(e, st);
+    }
+    e << YAML::EndMap;
+  }
 }
 
 void EmitAdaptation(YAML::Emitter& e, const AdaptationConfig& a) {

@@ -58,6 +58,28 @@ TEST(Model, RejectsInvalidDescriptions) {
   EXPECT_EQ(FieldOf(d), "links[0].inertia_com");
 }
 
+TEST(Model, RejectsStictionThatCannotHold) {
+  auto with = [](double coulomb, StictionDescription st) {
+    ChainDescription d = PaperArm();
+    d.joints[1].coulomb = coulomb;
+    d.joints[1].stiction = st;
+    return FieldOf(d);
+  };
+  EXPECT_EQ(with(0.03, {0.05, 0.01, 1e4, 10.0}), "");
+  EXPECT_EQ(with(0.0, {0.05, 0.01, 1e4, 10.0}), "joints[1].coulomb");  // g(q̇) would reach 0
+  EXPECT_EQ(with(0.03, {0.02, 0.01, 1e4, 10.0}), "joints[1].stiction.static");
+  EXPECT_EQ(with(0.03, {0.05, 0.0, 1e4, 10.0}), "joints[1].stiction.stribeck_velocity");
+  EXPECT_EQ(with(0.03, {0.05, 0.01, 0.0, 10.0}), "joints[1].stiction.stiffness");
+  EXPECT_EQ(with(0.03, {0.05, 0.01, 1e4, -1.0}), "joints[1].stiction.damping");
+  EXPECT_EQ(with(0.03, {NAN, 0.01, 1e4, 1.0}), "joints[1].stiction.static");
+  ChainDescription d = PaperArm();
+  d.joints[1].coulomb = 0.03;
+  d.joints[1].stiction = StictionDescription{0.05, 0.01, 1e4, 10.0};
+  const Model m = Model::FromDescription(d);
+  EXPECT_EQ(m.stiction_joints(), 0b10u);
+  EXPECT_EQ(m.stiction(1).static_torque, 0.05);
+}
+
 TEST(Model, MessagesSayExpectedAndGot) {
   ChainDescription d = PaperArm();
   d.links[1].mass = -1.0;

@@ -1,8 +1,12 @@
 // The plant: energy balance with friction and brakes, momentum kept by an instantaneous lock,
-// locked joints held, and the finite-torque brake.
+// locked joints held, the finite-torque brake, and stiction (LuGre) against its closed forms.
 #include "passivearm/sim/plant.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
 
 #include "passivearm/model/error.hpp"
 #include "random_chain.hpp"
@@ -102,6 +106,94 @@ TEST(Plant, RejectsBadInitialState) {
   PlantOptions bad;
   bad.integrator.rtol = -1.0;
   EXPECT_THROW(Plant(model, bad, 0.0, q, Vector::Zero(2), 0), InvalidInput);
+}
+
+// The paper's arm with joint 2 braked and LuGre stiction on joint 1: C = 0.03 N m sliding,
+// F_s = 0.05 N m static, bristles stiff (1000 N m/rad) and damped beyond critical, so that a
+// constant torque u from rest loads them monotonically.
+struct StictionRig {
+  static constexpr double kCoulomb = 0.03, kStatic = 0.05, kStribeck = 0.01, kStiffness = 1000.0;
+  Model model;
+  explicit StictionRig(double stiffness = kStiffness) {
+    ChainDescription d = PaperArm();
+    d.joints[0].coulomb = kCoulomb;
+    d.joints[0].stiction = StictionDescription{kStatic, kStribeck, stiffness, 100.0};
+    model = Model::FromDescription(d);
+  }
+  // Joint 1 under u from rest for `seconds`, sampled every 2 ms; q1 at the sample times asked.
+  std::vector<double> Run(double u, double seconds, const std::vector<double>& at,
+                          Plant** out = nullptr) {
+    static PlantOptions options = EnergyOptions();
+    plant = std::make_unique<Plant>(model, options, 0.0, Vector::Zero(2), Vector::Zero(2), 0b10);
+    Vector tau(2);
+    tau << u, 0.0;
+    plant->SetTorque(tau);
+    std::vector<double> q;
+    const int samples = static_cast<int>(std::lround(seconds / 0.002));
+    size_t next = 0;
+    for (int k = 1; k <= samples; ++k) {
+      EXPECT_TRUE(plant->Advance(0.002 * k)) << plant->error();
+      if (next < at.size() && std::abs(0.002 * k - at[next]) < 1e-9) {
+        q.push_back(plant->q()[0]);
+        ++next;
+      }
+    }
+    if (out) *out = plant.get();
+    return q;
+  }
+  std::unique_ptr<Plant> plant;
+};
+
+TEST(Stiction, HoldsBelowTheStaticLevelAfterItsPresliding) {
+  // Between the Coulomb and the static level (a tanh Coulomb joint would slide here) and below
+  // both. From rest the bristles load with ż = q̇ (1 − σ0 z / g) and g ≈ F_s at presliding
+  // speeds, so the joint settles at Δq = −(F_s / σ0) ln(1 − u / F_s) where σ0 z = u.
+  for (const double u : {0.04, 0.02}) {
+    StictionRig rig;
+    Plant* plant = nullptr;
+    const std::vector<double> q = rig.Run(u, 20.0, {10.0, 20.0}, &plant);
+    ASSERT_EQ(q.size(), 2u);
+    const double presliding = -(rig.kStatic / rig.kStiffness) * std::log(1.0 - u / rig.kStatic);
+    EXPECT_NEAR(q[0], presliding, 0.005 * presliding) << "u " << u;
+    EXPECT_LE(std::abs(q[1] - q[0]), 1e-9) << "u " << u;         // held for the next 10 s
+    EXPECT_NEAR(rig.kStiffness * plant->bristle()[0], u, 1e-9);  // the bristles carry u
+    EXPECT_LT(std::abs(plant->qd()[0]), 1e-9);
+  }
+}
+
+TEST(Stiction, BreaksAwayAboveTheStaticLevelAndSlidesAtTheStribeckCurve) {
+  // Above F_s the joint slides; at the steady speed v the bristles are at σ0 z = g(v), so
+  // u = g(v) + D v, which bisection solves here independently of the plant.
+  StictionRig rig;
+  const double u = 0.06, D = PaperArm().joints[0].viscous;
+  auto residual = [&](double v) {
+    const double s = v / rig.kStribeck;
+    return rig.kCoulomb + (rig.kStatic - rig.kCoulomb) * std::exp(-s * s) + D * v - u;
+  };
+  // With D = 2.2 N m s/rad the curve g(v) + D v rises monotonically (its slope is at least
+  // D − 0.02 √2 e^(−1/2) / v_S ≈ 0.48), from F_s − u < 0 at rest: one root, bisected.
+  double lo = 0.0, hi = 1.0;
+  ASSERT_LT(residual(lo), 0.0);
+  ASSERT_GT(residual(hi), 0.0);
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (residual(mid) > 0.0 ? hi : lo) = mid;
+  }
+  Plant* plant = nullptr;
+  const std::vector<double> q = rig.Run(u, 10.0, {10.0}, &plant);
+  EXPECT_GT(q[0], 0.05);  // it moved
+  EXPECT_NEAR(plant->qd()[0], lo, 1e-6 * lo);
+}
+
+TEST(Stiction, EnergyBalanceIncludesTheBristles) {
+  // W_in − W_loss = ΔT (no gravity, no lock after the start): the bristles' force is part of
+  // the friction work, and while it holds, that work is the bristles' stored ½ σ0 z².
+  StictionRig rig;
+  Plant* plant = nullptr;
+  rig.Run(0.04, 10.0, {}, &plant);
+  EXPECT_NEAR(plant->work_in() - plant->work_loss(), plant->KineticEnergy(), 1e-12);
+  const double stored = 0.5 * rig.kStiffness * plant->bristle()[0] * plant->bristle()[0];
+  EXPECT_GE(plant->work_loss(), stored - 1e-12);  // the damping lost the rest
 }
 
 }  // namespace

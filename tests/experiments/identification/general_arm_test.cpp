@@ -15,8 +15,8 @@ ChainDescription VerticalArm() {
   ChainDescription d = UniformChain({true, true});
   d.links[0].mass = 2.0;
   d.links[1].mass = 1.0;
-  d.joints[0] = {true, 0.05, 0.8, 0.3};
-  d.joints[1] = {true, 0.01, 0.2, 0.1};
+  d.joints[0] = {true, 0.05, 0.8, 0.3, std::nullopt};
+  d.joints[1] = {true, 0.01, 0.2, 0.1, std::nullopt};
   d.gravity = Vector2(0.0, -9.81);
   d.coulomb_smoothing_velocity = 0.01;
   return d;

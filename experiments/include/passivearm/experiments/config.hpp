@@ -48,6 +48,9 @@ struct PlantConfig {
   // mass), rotor<i>, viscous<i>, coulomb<i> (joints and links from 1).
   std::map<std::string, double> scale;
   std::vector<double> coulomb;  // N m of unmodelled Coulomb friction per joint
+  // Unmodelled stiction by joint name (q1, ...): the plant's joint sticks (LuGre,
+  // chain_description.hpp) with its coulomb (robot + plant.coulomb) as the sliding level.
+  std::map<std::string, StictionDescription> stiction;
 };
 
 // controller.type: point_to_point (paper §2.2): the goal and the length of each period.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "passivearm/model/types.hpp"
@@ -22,11 +23,40 @@ struct LinkDescription {
   std::optional<double> inertia_com;  // kg m^2
 };
 
+// Friction that sticks, for the simulated arm only (the LuGre bristle model, Canudas de Wit et
+// al. 1995): the joint's regularised Coulomb term C φ(q̇ / v_s) is replaced by σ0 z + σ1 ż, the
+// bristle deflection z (rad) following
+//   ż = q̇ − σ0 |q̇| z / g(q̇),   g(q̇) = C + (F_s − C) exp(−(q̇ / v_S)²),
+// with C the joint's `coulomb` (the sliding level, > 0) and F_s >= C the static level; the
+// viscous D q̇ stays. At rest under a torque below F_s the joint holds (after a presliding
+// displacement); above it the joint breaks away and slides at the Coulomb level. The laws and
+// identification use the rigid model (C φ): stiction is a plant-side error source.
+struct StictionDescription {
+  double static_torque = 0.0;       // F_s, N m, >= the joint's coulomb (config key: static)
+  double stribeck_velocity = 0.01;  // v_S, rad/s
+  double stiffness = 1e4;           // σ0, N m/rad, of the bristles
+  double damping = 0.0;             // σ1, N m s/rad, of the bristles
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("static", &static_torque);
+    a->Visit("stribeck_velocity", &stribeck_velocity);
+    a->Visit("stiffness", &stiffness);
+    a->Visit("damping", &damping);
+  }
+};
+
+// Throws InvalidInput unless the joint can stick: coulomb (the sliding level, named
+// `coulomb_field`) > 0, static >= coulomb, stribeck_velocity > 0, stiffness > 0, damping >= 0,
+// each named `stiction_field`.<key>.
+void ValidateStiction(const StictionDescription& stiction, double coulomb,
+                      const std::string& stiction_field, const std::string& coulomb_field);
+
 struct JointDescription {
   bool active = true;          // false: passive joint with a holding brake and an encoder
   double rotor_inertia = 0.0;  // J_M, kg m^2, adds to M_ii only (high-ratio drive)
   double viscous = 0.0;        // D, N m s/rad
   double coulomb = 0.0;        // C, N m; regularised as C φ(qd / coulomb_smoothing_velocity)
+  std::optional<StictionDescription> stiction;  // the plant's LuGre friction on this joint
 };
 
 struct ChainDescription {

@@ -7,6 +7,8 @@
 // regressor, and WithTheta() makes a copy with new parameters without touching the heap.
 #pragma once
 
+#include <array>
+
 #include "passivearm/model/chain_description.hpp"
 #include "passivearm/model/types.hpp"
 
@@ -36,6 +38,10 @@ class Model {
   double coulomb_smoothing_velocity() const { return coulomb_smoothing_velocity_; }
   CoulombShape coulomb_shape() const { return coulomb_shape_; }
 
+  // Joints with the plant's stiction (chain_description.hpp) and its parameters there.
+  JointMask stiction_joints() const { return stiction_joints_; }
+  const StictionDescription& stiction(int joint) const { return stiction_[joint]; }
+
   // Standard inertial parameters, 7 per joint (parameters.hpp).
   const ParamVector& theta() const { return theta_; }
   int num_params() const { return kParamsPerJoint * dof_; }
@@ -55,6 +61,8 @@ class Model {
   Vector2 gravity_ = Vector2::Zero();
   double coulomb_smoothing_velocity_ = 1e-3;
   CoulombShape coulomb_shape_ = CoulombShape::kTanh;
+  JointMask stiction_joints_ = 0;
+  std::array<StictionDescription, kMaxJoints> stiction_{};
   ParamVector theta_;
 };
 

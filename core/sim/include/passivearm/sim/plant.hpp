@@ -1,11 +1,13 @@
 // The simulated arm: a Model integrated by SUNDIALS, with a holding brake on every passive joint.
 //
-// State: q and q̇, and with track_energy the friction loss W_loss = ∫ q̇ᵀ f dt (friction,
-// including a finite brake while it slips). The work of the torques, W_in = ∫ q̇ᵀ u dt, needs
-// no state: u is constant over each interval, so W_in grows by uᵀ Δq exactly. Then
-// T(t) - T(0) + V(t) - V(0) = W_in - W_loss - (kinetic energy lost in instantaneous locks).
-// The torque u is held between Advance() calls; every change of torque, brakes or model
-// restarts the integrator at the current sample (known discontinuity times).
+// State: q and q̇, the bristle deflection z of every joint with stiction (LuGre,
+// chain_description.hpp), and with track_energy the friction work W_loss = ∫ q̇ᵀ f dt
+// (friction, stiction's σ0 z + σ1 ż included, and a finite brake while it slips; with stiction
+// part of it is stored in the bristles, ½ σ0 z², rather than lost). A braked joint's z is held. The
+// work of the torques, W_in = ∫ q̇ᵀ u dt, needs no state: u is constant over each interval, so W_in
+// grows by uᵀ Δq exactly. Then T(t) - T(0) + V(t) - V(0) = W_in - W_loss - (kinetic energy lost in
+// instantaneous locks). The torque u is held between Advance() calls; every change of torque,
+// brakes or model restarts the integrator at the current sample (known discontinuity times).
 #pragma once
 
 #include <string>
@@ -60,6 +62,8 @@ class Plant final : public OdeRhs {
   const Vector& q() const { return q_; }
   const Vector& qd() const { return qd_; }
   const Model& model() const { return model_; }
+  // Bristle deflection per joint, rad (0 on joints without stiction).
+  const Vector& bristle() const { return z_; }
   JointMask engaged() const { return engaged_; }
   JointMask locked() const { return locked_; }
 
@@ -67,7 +71,8 @@ class Plant final : public OdeRhs {
   void SetTorque(const Vector& u);
   // Brake command at the current instant; only passive joints can be engaged.
   void SetBrakes(JointMask engaged);
-  // Replace the plant's parameters (e.g. a payload attached) at the current instant.
+  // Replace the plant's parameters (e.g. a payload attached) at the current instant; the joints
+  // with stiction stay those of the first model.
   void SetModel(const Model& model);
   // Integrate to t_next. On failure returns false and error() says why.
   bool Advance(double t_next);
@@ -85,21 +90,25 @@ class Plant final : public OdeRhs {
  private:
   void LockJoints(JointMask joints);
   void PackState(double* y) const;
+  // Stiction's bristle rates into ydot and its force into b_ (and f_), at the state y.
+  void Stiction(const double* y, const Eigen::Ref<const Vector>& qd, double* ydot);
 
   Model model_;
   PlantOptions options_;
   int n_;
-  int size_;  // ODE state: 2n, plus W_loss
+  int nz_;                           // joints with stiction
+  int size_;                         // ODE state: 2n, nz bristles, plus W_loss
+  int bristle_of_[kMaxJoints] = {};  // state offset of joint i's z (past 2n), -1: none
   JointMask passive_mask_ = 0;
   JointMask engaged_ = 0;  // brake commanded on
   JointMask locked_ = 0;   // joint held (q̇ = 0)
   double t_;
-  Vector q_, qd_, u_;
+  Vector q_, qd_, u_, z_;
   double work_in_ = 0.0, work_loss_ = 0.0, lock_loss_ = 0.0;
   bool restart_ = true;
   std::string error_;
   OdeIntegrator integrator_;
-  double state_[2 * kMaxJoints + 1] = {};
+  double state_[3 * kMaxJoints + 1] = {};
   // Right-hand-side workspace.
   LinkStates links_;
   Matrix M_;
