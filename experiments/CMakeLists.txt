@@ -3,6 +3,7 @@
 add_library(passivearm_experiments
   src/adaptive_law.cpp
   src/adaptive_study.cpp
+  src/budget.cpp
   src/io/atomic_write.cpp
   src/io/config_yaml.cpp
   src/io/csv_log.cpp

@@ -31,7 +31,7 @@ passivearm_test(experiments_tests
   SOURCES experiments/io/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
           experiments/io/csv_log_test.cpp experiments/sweep_test.cpp
           experiments/metrics_test.cpp experiments/adaptive_runs_test.cpp
-          experiments/io/atomic_write_test.cpp
+          experiments/io/atomic_write_test.cpp experiments/budget_test.cpp
   LIBS passivearm::experiments)
 target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
@@ -247,6 +247,10 @@ add_test(NAME cli.plot_everything
           $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR}/experiments/configs
           ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml
           ${CMAKE_CURRENT_BINARY_DIR}/plots_work)
+add_test(NAME cli.budget
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/budget_cli.py
+          $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR}/experiments/configs
+          ${CMAKE_CURRENT_BINARY_DIR}/budget_work)
 add_test(NAME experiments.resume_older_file
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/resume_older_file.py
           $<TARGET_FILE:passivearm> ${CMAKE_CURRENT_SOURCE_DIR}/experiments/sweeps/mpi_small.yaml

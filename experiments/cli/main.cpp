@@ -13,6 +13,7 @@
 #include <functional>
 #include <iostream>
 
+#include "passivearm/experiments/budget.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/fit_command.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
@@ -132,7 +133,7 @@ int Run(const std::vector<std::string>& configs, const std::string& out, bool ov
 // Every subcommand's options, filled by CLI11.
 struct Commands {
   CLI::App *run, *reproduce, *singularity, *fit, *import, *export_, *sweep, *table, *list, *plot,
-      *animate;
+      *animate, *budget;
   std::vector<std::string> configs;
   std::string out = "out", reproduce_out = "out/reproduce", configs_dir;
   bool overwrite = false, skip_plots = false, no_plot = false, allow_large = false;
@@ -143,6 +144,7 @@ struct Commands {
   ExportCommand export_command;
   SweepCommand sweep_command;
   TableCommand table_command;
+  BudgetCommand budget_command;
   PlotCommand plot_command;
   AnimateCommand animate_command;
 };
@@ -315,6 +317,28 @@ void AddSweepAndTable(CLI::App& app, Commands& c) {
   table_cmd->add_flag("--overwrite", table.overwrite, "Replace an existing output file");
 }
 
+void AddBudget(CLI::App& app, Commands& c) {
+  BudgetCommand& b = c.budget_command;
+  c.budget = app.add_subcommand(
+      "budget", "Which error source sets the steady-state error: each alone, all, all but one");
+  c.budget->add_option("CONFIG", b.config, "An experiment config with error sources")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c.budget
+      ->add_option("--sources", b.sources,
+                   "Sources to study, comma-separated (default: every one the config has)")
+      ->capture_default_str();
+  c.budget->add_option("--seeds", b.options.seeds, "Runs per variant and load")
+      ->capture_default_str();
+  c.budget->add_option("--load", b.options.load, "kg at the plant's tip for the second column")
+      ->capture_default_str();
+  c.budget->add_option("-j,--jobs", b.options.jobs, "Worker threads (0: all cores)")
+      ->capture_default_str();
+  c.budget->add_option("-o,--output", b.output, "Folder (default: out/budget_<name>)");
+  c.budget->add_flag("--overwrite", b.overwrite, "Replace existing budget files");
+  c.budget->add_flag("!--no-plot", b.plot, "Skip budget.png");
+}
+
 void AddPlotAndAnimate(CLI::App& app, Commands& c) {
   PlotCommand& plot = c.plot_command;
   c.plot = app.add_subcommand(
@@ -355,6 +379,7 @@ int Dispatch(Commands& c, bool mpi) {
   }
   if (*c.export_) return RunExportCommand(c.export_command, std::cout);
   if (*c.plot) return RunPlotCommand(c.plot_command, std::cout, std::cerr);
+  if (*c.budget) return RunBudgetCommand(c.budget_command, std::cout, std::cerr);
   if (*c.animate) return RunAnimateCommand(c.animate_command, std::cout, std::cerr);
   if (*c.singularity) {
     c.sing.plot = !c.no_plot;
@@ -389,6 +414,7 @@ int main(int argc, char** argv) {
   AddImportAndExport(app, commands);
   AddSweepAndTable(app, commands);
   AddPlotAndAnimate(app, commands);
+  AddBudget(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

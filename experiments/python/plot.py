@@ -16,6 +16,7 @@ INPUT is any of
   a sweep folder or its summary.csv              -> one box plot per cell and metric, the paper's
       value beside
   a table written by `passivearm table --format csv` -> mean ± std per cell and metric
+  an error budget (`passivearm budget`, budget.csv) -> one bar per variant and load, ± std
 Every PNG has a JSON twin (<png>.json, figure_data.py) with the data drawn. Exit 2 names an
 input that is none of these.
 """
@@ -423,6 +424,44 @@ def table_figure(path):
     return fig, {"kind": "table", "metrics": metrics}
 
 
+def budget_figure(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise BadInput(f"{path}: expected an error budget with rows, got none")
+    coordinates = list(dict.fromkeys(r["coordinate"] for r in rows))
+    variants = list(dict.fromkeys(r["variant"] for r in rows))
+    loads = list(dict.fromkeys(r["load_kg"] for r in rows))
+    metres = all(c in ("x", "y") for c in coordinates)
+    scale, unit = (1e3, "mm") if metres else (1.0, "")
+    fig, axes = plt.subplots(1, len(coordinates), figsize=(5.5 * len(coordinates),
+                                                          0.32 * len(variants) * len(loads) + 1.4),
+                             squeeze=False)
+    drawn = {}
+    for ax, c in zip(axes[0], coordinates):
+        height = 0.8 / len(loads)
+        for k, load in enumerate(loads):
+            mean, std = [], []
+            for v in variants:
+                match = [r for r in rows if r["coordinate"] == c and r["variant"] == v and
+                         r["load_kg"] == load]
+                mean.append(scale * number(match[0]["mean"]) if match else np.nan)
+                std.append(scale * number(match[0]["std"]) if match else 0.0)
+            y = np.arange(len(variants)) + height * (k - (len(loads) - 1) / 2)
+            label = "nominal" if number(load) == 0 else f"+{load} kg at the tip"
+            ax.barh(y, mean, height=height, xerr=std, capsize=2, label=label)
+            drawn[f"{c} {label}"] = mean
+        ax.set_yticks(np.arange(len(variants)))
+        ax.set_yticklabels(variants, fontsize=8)
+        ax.invert_yaxis()
+        ax.set_xlabel(f"steady-state error of {c} ({unit})" if unit else f"steady-state error of {c}",
+                      fontsize=8)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"{path}: error budget (mean ± std over seeds)", fontsize=9)
+    fig.tight_layout()
+    return fig, {"kind": "budget", "variants": variants, "bars": drawn}
+
+
 def name_of(path):
     return os.path.splitext(os.path.basename(os.path.normpath(path)))[0]
 
@@ -447,10 +486,12 @@ def kind_of(path):
         first = f.readline()
     if first.startswith("index,name,status"):
         return "sweep", path
+    if first.startswith("variant,sources,load_kg"):
+        return "budget", path
     if first.rstrip().endswith(",runs"):
         return "table", path
-    raise BadInput(f"{path}: expected an HDF5 result, fit or map, a sweep summary.csv or a table "
-                   f"CSV, got neither")
+    raise BadInput(f"{path}: expected an HDF5 result, fit or map, a sweep summary.csv, a table "
+                   f"or a budget CSV, got neither")
 
 
 def figure_for(path):
@@ -463,6 +504,8 @@ def figure_for(path):
         return singularity_figure(source)
     if kind == "sweep":
         return sweep_figure(source)
+    if kind == "budget":
+        return budget_figure(source)
     return table_figure(source)
 
 
