@@ -48,6 +48,9 @@ const std::vector<ErrorSource>& ErrorSources() {
       {"position_noise", "sensors.position_noise",
        [](const ExperimentConfig& c) { return AnyNonZero(c.sensors.position_noise); },
        [](ExperimentConfig& c) { c.sensors.position_noise = SensorOptions{}.position_noise; }},
+      {"eccentricity", "sensors.eccentricity",
+       [](const ExperimentConfig& c) { return AnyNonZero(c.sensors.eccentricity); },
+       [](ExperimentConfig& c) { c.sensors.eccentricity.clear(); }},
       {"velocity_estimate", "sensors.velocity (filtered difference)",
        [](const ExperimentConfig& c) {
          return c.sensors.velocity != SensorOptions::Velocity::kIdeal;
@@ -62,6 +65,12 @@ const std::vector<ErrorSource>& ErrorSources() {
       {"torque_noise", "actuator.noise",
        [](const ExperimentConfig& c) { return AnyNonZero(c.actuator.options.noise); },
        [](ExperimentConfig& c) { c.actuator.options.noise = ActuatorOptions{}.noise; }},
+      {"ripple", "actuator.ripple (cogging)",
+       [](const ExperimentConfig& c) { return AnyNonZero(c.actuator.dynamics.ripple); },
+       [](ExperimentConfig& c) { c.actuator.dynamics.ripple.clear(); }},
+      {"current_loop", "actuator.current_bandwidth",
+       [](const ExperimentConfig& c) { return c.actuator.dynamics.current_bandwidth > 0.0; },
+       [](ExperimentConfig& c) { c.actuator.dynamics.current_bandwidth = 0.0; }},
       {"delay", "actuator.delay (one sample)",
        [](const ExperimentConfig& c) { return c.actuator.delay; },
        [](ExperimentConfig& c) { c.actuator.delay = false; }},

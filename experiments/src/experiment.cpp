@@ -430,7 +430,9 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
                             const Vector& qd0, const BrakeSchedule& schedule) {
   const int n = plant_model_.dof(), r = controller_model_.num_active();
   // Plant, sensors, actuator.
-  const PlantOptions& po = c.plant.options;
+  PlantOptions po = c.plant.options;
+  po.drive = c.actuator.dynamics;  // keys of the actuator section, realised by the plant
+  InSection(source, "actuator", [&] { po.drive.Validate(plant_model_); });
   const JointMask engaged0 = schedule.EngagedAt(0.0);
   plant_ = InSection(source, "plant", [&] {
     return std::make_unique<Plant>(plant_model_, po, 0.0, q0, qd0, engaged0);

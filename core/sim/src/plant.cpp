@@ -5,9 +5,25 @@
 
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/parameters.hpp"
+#include "passivearm/model/per_joint.hpp"
 #include "passivearm/model/small_lu.hpp"
 
 namespace passivearm {
+
+void DriveDynamics::Validate(const Model& model) const {
+  const int n = model.dof();
+  ValidatePerJoint(ripple, n, "ripple", 0.0, false, "an amplitude >= 0 N m");
+  ValidatePerJoint(ripple_cycles, n, "ripple_cycles", 0.0, true, "periods per revolution > 0");
+  ValidatePerJoint(ripple_phase, n, "ripple_phase", -INFINITY, false, "a phase");
+  if (ripple.size() == static_cast<size_t>(n)) {
+    for (int i = 0; i < n; ++i) {
+      Require(model.is_active(i) || ripple[i] == 0.0, "ripple[" + std::to_string(i) + "]",
+              "0 on a passive joint (no motor)", ripple[i]);
+    }
+  }
+  Require(std::isfinite(current_bandwidth) && current_bandwidth >= 0.0, "current_bandwidth",
+          "a bandwidth >= 0 Hz (0: ideal)", current_bandwidth);
+}
 
 void PlantOptions::Validate() const {
   integrator.Validate();
@@ -35,7 +51,8 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
       options_(options),
       n_(model.dof()),
       nz_(CountJoints(model.stiction_joints())),
-      size_(2 * model.dof() + nz_ + (options.track_energy ? 1 : 0)),
+      nl_(options.drive.current_bandwidth > 0.0 ? model.num_active() : 0),
+      size_(2 * model.dof() + nz_ + nl_ + (nl_ > 0 ? 1 : 0) + (options.track_energy ? 1 : 0)),
       t_(t0),
       integrator_(size_, this, (options.Validate(), options.integrator)) {
   if (!options.track_energy) work_loss_ = std::numeric_limits<double>::quiet_NaN();
@@ -50,8 +67,19 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
   qd_ = qd0;
   u_.setZero(n_);
   z_.setZero(n_);
+  tau_.setZero(n_);
   for (int i = 0, k = 0; i < n_; ++i)
     bristle_of_[i] = (model.stiction_joints() >> i) & 1u ? 2 * n_ + k++ : -1;
+  options.drive.Validate(model);
+  ExpandPerJoint(options.drive.ripple, n_, 0.0, ripple_);
+  ExpandPerJoint(options.drive.ripple_cycles, n_, 1.0, cycles_);
+  ExpandPerJoint(options.drive.ripple_phase, n_, 0.0, phase_);
+  for (int i = 0, k = 0; i < n_; ++i) {
+    if (!model.is_active(i)) ripple_[i] = 0.0;  // one entry for every joint: the active ones
+    torque_of_[i] = nl_ > 0 && model.is_active(i) ? 2 * n_ + nz_ + k++ : -1;
+  }
+  if (nl_ > 0) work_in_state_ = 2 * n_ + nz_ + nl_;
+  drive_dynamics_ = nl_ > 0 || ripple_.cwiseAbs().maxCoeff() > 0.0;
   engaged_ = engaged;
   for (int i = 0; i < n_; ++i) {
     if (engaged & (JointMask{1} << i)) {
@@ -152,8 +180,10 @@ void Plant::PackState(double* y) const {
     y[i] = q_[i];
     y[n_ + i] = qd_[i];
     if (bristle_of_[i] >= 0) y[bristle_of_[i]] = z_[i];
+    if (torque_of_[i] >= 0) y[torque_of_[i]] = tau_[i];
   }
-  if (options_.track_energy) y[2 * n_ + nz_] = work_loss_;
+  if (work_in_state_ >= 0) y[work_in_state_] = work_in_;
+  if (options_.track_energy) y[size_ - 1] = work_loss_;
 }
 
 bool Plant::Advance(double t_next) {
@@ -182,12 +212,15 @@ bool Plant::Advance(double t_next) {
   }
   t_ = t_next;
   for (int i = 0; i < n_; ++i) {
-    work_in_ += u_[i] * (state_[i] - q_[i]);  // u is held, so ∫ q̇ᵀu dt = uᵀ Δq
+    // Without a current loop u is held, so ∫ q̇ᵀu dt = uᵀ Δq; with one it is a state.
+    if (work_in_state_ < 0) work_in_ += u_[i] * (state_[i] - q_[i]);
     q_[i] = state_[i];
     qd_[i] = (locked_ & (JointMask{1} << i)) ? 0.0 : state_[n_ + i];
     if (bristle_of_[i] >= 0) z_[i] = state_[bristle_of_[i]];
+    tau_[i] = torque_of_[i] >= 0 ? state_[torque_of_[i]] : u_[i];
   }
-  if (options_.track_energy) work_loss_ = state_[2 * n_ + nz_];
+  if (work_in_state_ >= 0) work_in_ = state_[work_in_state_];
+  if (options_.track_energy) work_loss_ = state_[size_ - 1];
   if (!q_.allFinite() || !qd_.allFinite() || !z_.allFinite()) {
     error_ = "the plant state became non-finite at t = " + std::to_string(t_next);
     return false;
@@ -209,11 +242,19 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
   InertiaAndBias(model_, q, qd, links_, M_, b_);
   if (options_.track_energy) FrictionTorques(model_, qd, f_);
   if (nz_ > 0) Stiction(y, qd, ydot);
-  double brake_power = 0.0;
+  double brake_power = 0.0, drive_power = 0.0;
   const JointMask slipping = engaged_ & ~locked_;
-  if (slipping) {
+  const bool dynamics = drive_dynamics_;
+  if (slipping || dynamics) {
     drive_ = u_;
     for (int i = 0; i < n; ++i) {
+      if (torque_of_[i] >= 0) {
+        const double tau = y[torque_of_[i]];
+        ydot[torque_of_[i]] = 2.0 * M_PI * options_.drive.current_bandwidth * (u_[i] - tau);
+        drive_[i] = tau;
+      }
+      drive_power += qd[i] * drive_[i];
+      if (ripple_[i] != 0.0) drive_[i] += ripple_[i] * std::sin(cycles_[i] * q[i] + phase_[i]);
       if (slipping & (JointMask{1} << i)) {
         const double tb = options_.brake_torque * std::tanh(qd[i] / options_.brake_smoothing);
         drive_[i] -= tb;
@@ -221,14 +262,15 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
       }
     }
   }
-  if (!SolveFreeAccelerations(M_, b_, slipping ? drive_ : u_, locked_, qdd_)) return -1;
+  if (work_in_state_ >= 0) ydot[work_in_state_] = drive_power;
+  if (!SolveFreeAccelerations(M_, b_, slipping || dynamics ? drive_ : u_, locked_, qdd_)) return -1;
   double power_loss = brake_power;
   for (int i = 0; i < n; ++i) {
     ydot[i] = qd[i];
     ydot[n + i] = qdd_[i];
     if (options_.track_energy) power_loss += qd[i] * f_[i];
   }
-  if (options_.track_energy) ydot[2 * n + nz_] = power_loss;
+  if (options_.track_energy) ydot[size_ - 1] = power_loss;
   for (int i = 0; i < size_; ++i) {
     if (!std::isfinite(ydot[i])) return 1;  // recoverable: the integrator retries smaller
   }
@@ -253,6 +295,13 @@ void Plant::Stiction(const double* y, const Eigen::Ref<const Vector>& qd, double
     if (options_.track_energy) f_[i] += change;
     ydot[k] = zd;
   }
+}
+
+double Plant::CoggingEnergy() const {
+  double e = 0.0;
+  for (int i = 0; i < n_; ++i)
+    if (ripple_[i] != 0.0) e += ripple_[i] / cycles_[i] * std::cos(cycles_[i] * q_[i] + phase_[i]);
+  return e;
 }
 
 double Plant::KineticEnergy() const { return passivearm::KineticEnergy(model_, q_, qd_); }

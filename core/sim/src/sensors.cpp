@@ -16,6 +16,13 @@ void SensorOptions::Validate(int n, double sample_time) const {
   }
   ValidatePerJoint(position_noise, n, "position_noise", 0.0, false, "a standard deviation >= 0");
   ValidatePerJoint(velocity_noise, n, "velocity_noise", 0.0, false, "a standard deviation >= 0");
+  // Below 1 rad the reading stays monotonic in q (its slope is 1 + e cos(q + φ) > 0).
+  ValidatePerJoint(eccentricity, n, "eccentricity", 0.0, false, "an amplitude >= 0 rad");
+  for (size_t i = 0; i < eccentricity.size(); ++i) {
+    Require(eccentricity[i] < 1.0, "eccentricity[" + std::to_string(i) + "]",
+            "an amplitude below 1 rad", eccentricity[i]);
+  }
+  ValidatePerJoint(eccentricity_phase, n, "eccentricity_phase", -INFINITY, false, "a phase");
   Require(std::isfinite(velocity_cutoff) && velocity_cutoff > 0.0, "velocity_cutoff",
           "a frequency > 0 Hz", velocity_cutoff);
   Require(velocity_cutoff < 0.5 / sample_time, "velocity_cutoff",
@@ -31,7 +38,7 @@ bool SensorOptions::ideal() const {
     return true;
   };
   return zero(encoder_counts) && zero(position_noise) && zero(velocity_noise) &&
-         velocity == Velocity::kIdeal;
+         zero(eccentricity) && velocity == Velocity::kIdeal;
 }
 
 Sensors::Sensors(int n, const SensorOptions& options, double sample_time)
@@ -44,6 +51,8 @@ Sensors::Sensors(int n, const SensorOptions& options, double sample_time)
   for (int i = 0; i < n; ++i) step_[i] = counts[i] > 0.0 ? 2.0 * M_PI / counts[i] : 0.0;
   ExpandPerJoint(options.position_noise, n, 0.0, noise_);
   ExpandPerJoint(options.velocity_noise, n, 0.0, vnoise_);
+  ExpandPerJoint(options.eccentricity, n, 0.0, eccentricity_);
+  ExpandPerJoint(options.eccentricity_phase, n, 0.0, phase_);
   last_q_.setZero(n);
   velocity_.setZero(n);
 }
@@ -54,6 +63,7 @@ void Sensors::Measure(const Vector& q_true, const Vector& qd_true, Random& rng, 
   qd.resize(n_);
   for (int i = 0; i < n_; ++i) {
     double v = q_true[i];
+    if (eccentricity_[i] > 0.0) v += eccentricity_[i] * std::sin(q_true[i] + phase_[i]);
     if (noise_[i] > 0.0) v += noise_[i] * rng.Normal();
     if (step_[i] > 0.0) v = std::round(v / step_[i]) * step_[i];
     q[i] = v;

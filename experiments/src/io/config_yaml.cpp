@@ -473,6 +473,7 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
 
   YamlMap act = m.GetMap("actuator");
   YamlReadArchive(&act).Read(&c.actuator.options);
+  YamlReadArchive(&act).Read(&c.actuator.dynamics);
   c.actuator.delay = act.GetBool("delay", c.actuator.delay);
   act.Finish();
 
@@ -761,6 +762,7 @@ std::string EmitExperiment(const ExperimentConfig& c) {
   e << YAML::EndMap;
   e << YAML::Key << "actuator" << YAML::Value << YAML::BeginMap;
   YamlWriteArchive(&e).Write(c.actuator.options);
+  YamlWriteArchive(&e).Write(c.actuator.dynamics);
   e << YAML::Key << "delay" << YAML::Value << c.actuator.delay;
   e << YAML::EndMap;
   e << YAML::Key << "reference" << YAML::Value << YAML::BeginSeq;

@@ -196,5 +196,75 @@ TEST(Stiction, EnergyBalanceIncludesTheBristles) {
   EXPECT_GE(plant->work_loss(), stored - 1e-12);  // the damping lost the rest
 }
 
+TEST(DriveDynamics, CoggingIsConservative) {
+  // A frictionless arm coasting with ripple A sin(N q1 + φ) on joint 1: T + (A/N) cos(N q1 + φ)
+  // stays constant, while T alone swings by the ripple's work.
+  ChainDescription d = PaperArm();
+  d.joints[0].viscous = 0.0;
+  const Model model = Model::FromDescription(d);
+  PlantOptions o = EnergyOptions();
+  const double A = 0.2, N = 50.0, phi = 0.4;
+  o.drive.ripple = {A};
+  o.drive.ripple_cycles = {N};
+  o.drive.ripple_phase = {phi};
+  Vector q(2), qd(2);
+  q << 0.1, 0.8;
+  qd << 0.5, -0.3;
+  Plant plant(model, o, 0.0, q, qd, 0);
+  auto cogging = [&](const Vector& angles) { return A / N * std::cos(N * angles[0] + phi); };
+  const double t0 = plant.KineticEnergy(), v0 = cogging(plant.q());
+  EXPECT_DOUBLE_EQ(plant.CoggingEnergy(), v0);
+  double swing = 0.0;
+  for (int k = 1; k <= 1000; ++k) {
+    ASSERT_TRUE(plant.Advance(0.002 * k)) << plant.error();
+    swing = std::max(swing, std::abs(plant.KineticEnergy() - t0));
+    EXPECT_NEAR(plant.KineticEnergy() + cogging(plant.q()), t0 + v0, 1e-9) << k;
+  }
+  EXPECT_GT(swing, 1e-3);  // the ripple did move energy between T and its potential
+  EXPECT_EQ(plant.work_in(), 0.0);
+}
+
+TEST(DriveDynamics, CurrentLoopLagsTheTorqueAsAFirstOrderSystem) {
+  // Joint 2 braked: joint 1 is J q̈ = τ − D q̇ with τ̇ = ω (u − τ) from rest, whose solution is
+  // q̇ = (u / D) [1 − (ω e^(−a t) − a e^(−ω t)) / (ω − a)], a = D / J, τ = u (1 − e^(−ω t)).
+  const Model model = Model::FromDescription(PaperArm());
+  PlantOptions o = EnergyOptions();
+  o.drive.current_bandwidth = 5.0;
+  Vector q(2);
+  q << 0.0, 0.8;
+  Plant plant(model, o, 0.0, q, Vector::Zero(2), 0b10);
+  Matrix M;
+  InertiaMatrix(model, q, M);
+  const double u = 1.0, D = PaperArm().joints[0].viscous, J = M(0, 0), a = D / J,
+               w = 2 * M_PI * 5.0;
+  Vector tau(2);
+  tau << u, 0.0;
+  plant.SetTorque(tau);
+  for (int k = 1; k <= 500; ++k) {
+    ASSERT_TRUE(plant.Advance(0.002 * k)) << plant.error();
+    const double t = 0.002 * k;
+    EXPECT_NEAR(plant.drive_torque()[0], u * (1 - std::exp(-w * t)), 1e-9) << t;
+    const double v = u / D * (1 - (w * std::exp(-a * t) - a * std::exp(-w * t)) / (w - a));
+    EXPECT_NEAR(plant.qd()[0], v, 1e-9) << t;
+  }
+  // The drive's work with the lagging torque: ΔT = W_in − W_loss.
+  EXPECT_NEAR(plant.KineticEnergy(), plant.work_in() - plant.work_loss(),
+              1e-8 * (1.0 + plant.work_in()));          // the integrator tolerance, as above
+  EXPECT_LT(plant.work_in(), u * plant.q()[0] - 1e-6);  // less than u Δq: the torque lagged
+}
+
+TEST(DriveDynamics, RejectsBadOptions) {
+  const Model model = Model::FromDescription(PaperArm());
+  PlantOptions o;
+  o.drive.ripple = {0.1, 0.1};  // joint 2 is passive: no motor
+  EXPECT_THROW(Plant(model, o, 0.0, Vector::Zero(2), Vector::Zero(2), 0), InvalidInput);
+  o.drive = {};
+  o.drive.ripple_cycles = {0.0};
+  EXPECT_THROW(Plant(model, o, 0.0, Vector::Zero(2), Vector::Zero(2), 0), InvalidInput);
+  o.drive = {};
+  o.drive.current_bandwidth = -1.0;
+  EXPECT_THROW(Plant(model, o, 0.0, Vector::Zero(2), Vector::Zero(2), 0), InvalidInput);
+}
+
 }  // namespace
 }  // namespace passivearm

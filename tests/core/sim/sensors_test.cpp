@@ -66,6 +66,36 @@ TEST(Sensors, FilteredDifferenceConvergesToAConstantVelocity) {
   EXPECT_NEAR(qdm[1], -1.0, 1e-9);
 }
 
+TEST(Sensors, EccentricityIsOncePerRevolutionBeforeTheCounts) {
+  // An eccentric disc: q + e sin(q + φ), then rounded to the counts; a whole revolution later
+  // the same reading (one period per revolution), and zero error where q + φ = 0.
+  SensorOptions o;
+  o.eccentricity = {0.002, 0.0};
+  o.eccentricity_phase = {0.3, 0.0};
+  o.encoder_counts = {0, 4096};
+  Sensors s(2, o, 0.002);
+  Random rng(1);
+  Vector q(2), qd(2), mq, mqd;
+  q << 1.2, 0.7;
+  qd.setZero();
+  s.Measure(q, qd, rng, mq, mqd);
+  EXPECT_DOUBLE_EQ(mq[0], 1.2 + 0.002 * std::sin(1.5));
+  const double count = 2 * M_PI / 4096;
+  EXPECT_DOUBLE_EQ(mq[1], std::round(0.7 / count) * count);
+  q[0] = 1.2 + 2 * M_PI;
+  s.Measure(q, qd, rng, mq, mqd);
+  EXPECT_NEAR(mq[0] - 2 * M_PI, 1.2 + 0.002 * std::sin(1.5), 1e-15);
+  q[0] = -0.3;
+  s.Measure(q, qd, rng, mq, mqd);
+  EXPECT_DOUBLE_EQ(mq[0], -0.3);
+  EXPECT_FALSE(o.ideal());
+  SensorOptions bad;
+  bad.eccentricity = {1.5};
+  EXPECT_THROW(bad.Validate(2, 0.002), InvalidInput);
+  bad.eccentricity = {-0.1};
+  EXPECT_THROW(bad.Validate(2, 0.002), InvalidInput);
+}
+
 TEST(Sensors, RejectsBadOptions) {
   SensorOptions o;
   o.encoder_counts = {100, 200, 300};

@@ -32,6 +32,30 @@ constexpr std::array<NamedValue<BrakeEngageMode>, 2> EnumNames(BrakeEngageMode) 
   return {{{BrakeEngageMode::kInstantLock, "lock"}, {BrakeEngageMode::kFiniteTorque, "torque"}}};
 }
 
+// What a DC motor and its current loop add to the commanded torque u of an active joint, inside
+// the plant (continuous in time), beyond the sampled drive of actuator.hpp:
+//   cogging / torque ripple  A sin(N q + φ): periodic in the motor angle, N periods per joint
+//                            revolution (the motor's per revolution times the gear ratio); it is
+//                            conservative, with the potential (A / N) cos(N q + φ);
+//   current loop             the torque follows u through a first-order lag of `bandwidth` Hz,
+//                            τ̇ = 2π f (u − τ), one more state per active joint (0: ideal).
+// Per-joint lists: empty (none), one entry (every active joint) or one per joint (0 on
+// passive ones).
+struct DriveDynamics {
+  std::vector<double> ripple;               // A, N m
+  std::vector<double> ripple_cycles;        // N, periods per joint revolution (default 1)
+  std::vector<double> ripple_phase;         // φ, rad
+  double current_bandwidth = 0.0;           // f, Hz (0: the torque is u at once)
+  void Validate(const Model& model) const;  // throws InvalidInput naming the field
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit("ripple", &ripple);
+    a->Visit("ripple_cycles", &ripple_cycles);
+    a->Visit("ripple_phase", &ripple_phase);
+    a->Visit("current_bandwidth", &current_bandwidth);
+  }
+};
+
 struct PlantOptions {
   IntegratorOptions integrator;
   BrakeEngageMode engage = BrakeEngageMode::kInstantLock;
@@ -39,6 +63,7 @@ struct PlantOptions {
   double brake_smoothing = 1e-3;  // rad/s, tanh regularisation of the slipping brake
   double lock_velocity = 1e-3;    // rad/s, kFiniteTorque: slower than this locks
   bool track_energy = false;      // integrate W_loss (one more state, a little slower)
+  DriveDynamics drive;            // the config's actuator section (not keys of plant)
   void Validate() const;          // throws InvalidInput naming the field
   // The integrator's keys, then these (config key of `engage`: brake_engage).
   template <typename Archive>
@@ -77,9 +102,13 @@ class Plant final : public OdeRhs {
   // Integrate to t_next. On failure returns false and error() says why.
   bool Advance(double t_next);
 
+  // ∫ q̇ᵀ τ of the drive (u, or the current loop's τ), cogging excluded: its work is the change
+  // of CoggingEnergy().
   double work_in() const { return work_in_; }
-  double work_loss() const { return work_loss_; }  // NaN without track_energy
-  double lock_loss() const { return lock_loss_; }  // kinetic energy lost in instantaneous locks
+  double CoggingEnergy() const;  // Σ (A/N) cos(N q + φ) over the rippling joints
+  const Vector& drive_torque() const { return tau_; }  // the current loop's τ (u without one)
+  double work_loss() const { return work_loss_; }      // NaN without track_energy
+  double lock_loss() const { return lock_loss_; }      // kinetic energy lost in instantaneous locks
   double KineticEnergy() const;
   double PotentialEnergy() const;
   IntegratorStats stats() const { return integrator_.stats(); }
@@ -96,19 +125,25 @@ class Plant final : public OdeRhs {
   Model model_;
   PlantOptions options_;
   int n_;
-  int nz_;                           // joints with stiction
-  int size_;                         // ODE state: 2n, nz bristles, plus W_loss
+  int nz_;  // joints with stiction
+  int nl_;  // active joints with a current loop (all of them, or none)
+  // ODE state: q, q̇ (2n), nz bristles, nl drive torques, W_in with a loop, W_loss if tracked.
+  int size_;
   int bristle_of_[kMaxJoints] = {};  // state offset of joint i's z (past 2n), -1: none
+  int torque_of_[kMaxJoints] = {};   // state offset of joint i's τ, -1: none
+  int work_in_state_ = -1;           // state offset of W_in (with a current loop), -1: none
+  Vector ripple_, cycles_, phase_;   // per joint
+  bool drive_dynamics_ = false;      // a current loop or ripple on some joint
   JointMask passive_mask_ = 0;
   JointMask engaged_ = 0;  // brake commanded on
   JointMask locked_ = 0;   // joint held (q̇ = 0)
   double t_;
-  Vector q_, qd_, u_, z_;
+  Vector q_, qd_, u_, z_, tau_;
   double work_in_ = 0.0, work_loss_ = 0.0, lock_loss_ = 0.0;
   bool restart_ = true;
   std::string error_;
   OdeIntegrator integrator_;
-  double state_[3 * kMaxJoints + 1] = {};
+  double state_[4 * kMaxJoints + 2] = {};
   // Right-hand-side workspace.
   LinkStates links_;
   Matrix M_;

@@ -26,6 +26,10 @@ struct SensorOptions {
   double velocity_cutoff = 50.0;
   // Standard deviation of noise on the ideal velocity, rad/s (empty: none).
   std::vector<double> velocity_noise;
+  // Encoder eccentricity: a disc mounted off its axis reads q + e sin(q + φ) (e the offset over
+  // the track radius), once per revolution, before the counts. Amplitude e in rad per joint
+  // (empty: none; one entry: every joint) and phase φ in rad.
+  std::vector<double> eccentricity, eccentricity_phase;
 
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -34,6 +38,8 @@ struct SensorOptions {
     a->Visit("velocity", &velocity);
     a->Visit("velocity_cutoff", &velocity_cutoff);
     a->Visit("velocity_noise", &velocity_noise);
+    a->Visit("eccentricity", &eccentricity);
+    a->Visit("eccentricity_phase", &eccentricity_phase);
   }
   void Validate(int n, double sample_time) const;  // throws InvalidInput naming the field
   bool ideal() const;
@@ -54,7 +60,7 @@ class Sensors {
   int n_;
   SensorOptions options_;
   double sample_time_, alpha_;
-  Vector step_, noise_, vnoise_, last_q_, velocity_;
+  Vector step_, noise_, vnoise_, eccentricity_, phase_, last_q_, velocity_;
   bool started_ = false;
 };
 
