@@ -273,14 +273,74 @@ bool MakePlots(const std::string& output_dir, const std::vector<LoadedConfig>& l
 }
 
 // Everything the report is made of.
+// The calibrated hardware profile (docs/hardware_profile.md) against the paper's measured
+// numbers: the Fig. 5 steps nominal and with 0.5 kg at the tip (mean over seeds 1-5, as the
+// calibration averaged them) and the point-to-point scatter of the passive joint (seeds 1-10).
+std::string HardwareSection(const std::string& dir, int* failures) {
+  auto run = [&](const std::string& name, double tip, std::uint64_t seed) {
+    LoadedConfig lc = LoadExperimentFile((fs::path(dir) / (name + ".yaml")).string());
+    lc.config.plant.tip_mass += tip;
+    lc.config.seed = seed;
+    lc.config.controller.predict = false;
+    SimulatedRun r = SimulateExperiment(lc.config, lc.source, false);
+    if (!r.result.ok()) ++*failures;
+    return r;
+  };
+  std::string md =
+      "## The calibrated hardware profile\n\n"
+      "`hardware_fig5a`, `hardware_fig5b`, `hardware_fig2_ptp`: the realistic configs with error "
+      "sources whose magnitudes a seeded search chose to meet the paper's numbers together "
+      "(docs/hardware_profile.md: the procedure, and how sensitive each number is). Steps: mean "
+      "steady-state error over seeds 1-5; point to point: the passive joint's final error over "
+      "seeds 1-10.\n\n| quantity | paper (hardware) | this profile | ratio |\n|---|---|---|---|\n";
+  char row[256];
+  const struct {
+    const char* name;
+    const char* label;
+    double tip, paper;
+  } steps[] = {{"hardware_fig5a", "y, nominal", 0.0, 0.14},
+               {"hardware_fig5a", "y, 0.5 kg at the tip", 0.5, 0.24},
+               {"hardware_fig5b", "x, nominal", 0.0, 0.08},
+               {"hardware_fig5b", "x, 0.5 kg at the tip", 0.5, 0.18}};
+  for (const auto& st : steps) {
+    double sum = 0.0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed)
+      sum += run(st.name, st.tip, seed).metrics.steady_state_error_true[0];
+    const double mm = 1e3 * sum / 5.0;
+    std::snprintf(row, sizeof(row), "| steady-state error of %s | %.2f mm | %.3f mm | %.2f |\n",
+                  st.label, st.paper, mm, mm / st.paper);
+    md += row;
+  }
+  std::vector<double> e;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const SimulatedRun r = run("hardware_fig2_ptp", 0.0, seed);
+    const LoadedConfig lc = LoadExperimentFile((fs::path(dir) / "hardware_fig2_ptp.yaml").string());
+    e.push_back(r.recording.state_q(r.recording.size - 1, 1) - lc.config.controller.ptp.goal[1]);
+  }
+  double mean = 0.0, ss = 0.0, worst = 0.0;
+  for (double x : e) mean += x / e.size();
+  for (double x : e) {
+    ss += (x - mean) * (x - mean);
+    worst = std::max(worst, std::abs(x));
+  }
+  const double std_dev = std::sqrt(ss / (e.size() - 1));
+  std::snprintf(row, sizeof(row),
+                "| point-to-point scatter of the passive joint (std) | 1.7e-4 rad | %.2g rad | "
+                "%.2f |\n| point-to-point error of the passive joint (largest) | below 1.3e-3 "
+                "rad | %.2g rad | |\n",
+                std_dev, std_dev / 1.7e-4, worst);
+  md += row;
+  return md;
+}
+
 struct ReportInputs {
   const std::vector<LoadedConfig>* loaded = nullptr;
   std::map<std::string, RunReport> reports;
   Repeatability repeatability;
   SingularityCheck singularity;
-  std::string identification;
+  std::string identification, hardware;
   std::vector<AdaptiveRow> adaptive;
-  RobustnessStudy robustness;
+  RobustnessStudy robustness, hardware_robustness;
   bool plotted = false;
 };
 
@@ -455,6 +515,7 @@ std::string ReportMarkdown(const ReproduceOptions& options, const ReportInputs& 
   }
   md << "\n" << in.identification;
   md << "\n" << AdaptiveSection(in.adaptive);
+  md << "\n" << in.hardware;
   md << "\n## Robustness table (Monte Carlo, Fig. 5 steps)\n\n"
      << "The paper's robustness test (0.5 kg at the tip, nominal model), extended: the Fig. 5a "
         "(y) and 5b (x) steps with realistic sensors, on the nominal arm and with 0.5 kg at the "
@@ -469,6 +530,12 @@ std::string ReportMarkdown(const ReproduceOptions& options, const ReportInputs& 
         "mm`.\n\n"
      << in.robustness.table << "\n"
      << in.robustness.trend << "\n";
+  md << "\n## Robustness table on the calibrated hardware profile\n\n"
+     << "The same study with `hardware_fig5a` as the base (its 5b rows are that config with x "
+        "controlled, as `hardware_fig5b` is), the identification's excitation run on the same "
+        "plant (the profile's friction, sensors and drive); in robustness_hardware/.\n\n"
+     << in.hardware_robustness.table << "\n"
+     << in.hardware_robustness.trend << "\n";
   md << "\n## Runs\n\n| run | status | samples | wall time |\n|---|---|---|---|\n";
   for (const std::string& name : PaperSet()) {
     const RunReport& r = in.reports.at(name);
@@ -521,15 +588,22 @@ int Reproduce(const ReproduceOptions& options, std::ostream& report, std::ostrea
                    in.repeatability.errors.size(), in.repeatability.worst, in.repeatability.stddev);
   in.singularity = CheckSingularityMaps(options.output_dir);
   in.identification = IdentificationSection(dir);
+  in.hardware = HardwareSection(dir, &failures);
   // Adaptive control: fixed, adaptive and true models on the three adaptive experiments.
   in.adaptive = RunAdaptiveStudy(dir, options.output_dir, options.overwrite);
   for (const AdaptiveRow& r : in.adaptive) failures += r.status != "ok";
   report << Format("adaptive: %zu runs\n", in.adaptive.size());
   // The robustness table, extended: a Monte Carlo sweep of the Fig. 5 steps.
   in.robustness = RunRobustnessStudy(dir, options.output_dir, options.robustness_samples, 0);
-  failures += in.robustness.failures;
+  in.hardware_robustness =
+      RunRobustnessStudy(dir, options.output_dir, options.robustness_samples, 0, "hardware_fig5a",
+                         "robustness_hardware", /*excite_on_base=*/true);
+  failures += in.robustness.failures + in.hardware_robustness.failures;
   report << Format("robustness: %d runs, %d failed, %.1f s\n", in.robustness.runs,
                    in.robustness.failures, in.robustness.wall_seconds);
+  report << Format("robustness on the hardware profile: %d runs, %d failed, %.1f s\n",
+                   in.hardware_robustness.runs, in.hardware_robustness.failures,
+                   in.hardware_robustness.wall_seconds);
   if (options.plots)
     in.plotted =
         MakePlots(options.output_dir, loaded, in.reports, in.singularity.map_path, problems);

@@ -21,10 +21,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Fits mt, m2, D1, J_M (m1 held) from excite_realistic run on a plant with `tip_mass`, and
-// writes the model file.
-std::string IdentifiedModel(const std::string& configs_dir, double tip_mass, const fs::path& path) {
+// Fits mt, m2, D1, J_M (m1 held) from excite_realistic run on a plant with `tip_mass` (and, if
+// given, the error sources of `plant_of`), and writes the model file.
+std::string IdentifiedModel(const std::string& configs_dir, double tip_mass, const fs::path& path,
+                            const ExperimentConfig* plant_of) {
   LoadedConfig ex = LoadExperimentFile((fs::path(configs_dir) / "excite_realistic.yaml").string());
+  if (plant_of) {
+    ex.config.plant.coulomb = plant_of->plant.coulomb;
+    ex.config.plant.stiction = plant_of->plant.stiction;
+    ex.config.sensors = plant_of->sensors;
+    ex.config.actuator.options.quantization = plant_of->actuator.options.quantization;
+    ex.config.actuator.options.noise = plant_of->actuator.options.noise;
+    ex.config.actuator.dynamics = plant_of->actuator.dynamics;
+  }
   ex.config.plant.tip_mass = tip_mass;
   Experiment e(ex.config, ex.source);
   Recording rec;
@@ -80,29 +89,34 @@ std::string Trend(const std::vector<SummaryCsv>& summaries, double tip_count) {
                 count)
           : Format("The largest, %.3g mm, is %.2g counts of joint 2's encoder at the tip.", largest,
                    largest / count);
+  const bool rises = a1 > a0 && b1 > b0;
   return Format(
       "With the nominal model the measured error goes from %.3g to %.3g mm for y (5a) and from "
       "%.3g to %.3g mm for x (5b) with 0.5 kg at the tip, against the paper's 0.14 to 0.24 and "
       "0.08 to 0.18 mm. %s The load's constant torque is removed by the integral term (the "
       "ideal-sensor tip-load rows of the results table), so what remains is where the arm comes "
-      "to rest within the encoders' resolution, which the load can move either way; the "
-      "hardware's increase is not reproduced by this sensor model.\n",
-      a0, a1, b0, b1, resolution.c_str());
+      "to rest within the error sources' reach, which the load can move either way; %s\n",
+      a0, a1, b0, b1, resolution.c_str(),
+      rises ? "here it raises both, as on the hardware."
+            : "the hardware's increase of both is not reproduced here.");
 }
 
 }  // namespace
 
 RobustnessStudy RunRobustnessStudy(const std::string& configs_dir, const std::string& output_dir,
-                                   int samples, int jobs) {
+                                   int samples, int jobs, const std::string& base_name,
+                                   const std::string& folder, bool excite_on_base) {
   RobustnessStudy study;
-  const fs::path dir = fs::path(output_dir) / "robustness";
+  const fs::path dir = fs::path(output_dir) / folder;
   fs::create_directories(dir);
   study.folder = dir.string();
-  const std::string base = fs::absolute(fs::path(configs_dir) / "fig5a_realistic.yaml").string();
+  const std::string base = fs::absolute(fs::path(configs_dir) / (base_name + ".yaml")).string();
+  const LoadedConfig base_config = LoadExperimentFile(base);
   std::vector<SummaryCsv> summaries;
   for (const auto& [scenario, mass] : {std::pair{"nominal", 0.0}, std::pair{"tipload", 0.5}}) {
     const std::string model = IdentifiedModel(
-        configs_dir, mass, fs::absolute(dir / ("identified_" + std::string(scenario) + ".yaml")));
+        configs_dir, mass, fs::absolute(dir / ("identified_" + std::string(scenario) + ".yaml")),
+        excite_on_base ? &base_config.config : nullptr);
     const fs::path sweep = dir / (std::string(scenario) + ".yaml");
     {
       std::ofstream os(sweep);
@@ -146,11 +160,10 @@ RobustnessStudy RunRobustnessStudy(const std::string& configs_dir, const std::st
   t.units = "mm";
   study.table = RobustnessTable(summaries, t);
   // One count of joint 2's encoder at the tip, for the realistic sensors of the base config.
-  const LoadedConfig lc = LoadExperimentFile(base);
-  const auto& counts = lc.config.sensors.encoder_counts;
+  const auto& counts = base_config.config.sensors.encoder_counts;
   const double n2 = counts.empty() ? 0.0 : counts.size() == 1 ? counts[0] : counts[1];
-  study.trend =
-      Trend(summaries, n2 > 0 ? 2 * M_PI / n2 * lc.config.robot.chain.links[1].length : NAN);
+  study.trend = Trend(
+      summaries, n2 > 0 ? 2 * M_PI / n2 * base_config.config.robot.chain.links[1].length : NAN);
   return study;
 }
 

@@ -44,6 +44,18 @@ def test_text_and_dict_give_the_files_result(configs):
             assert np.array_equal(value, other.datasets[key], equal_nan=True), key
 
 
+def test_a_dict_may_hold_numpy_numbers(configs):
+    # Values computed with numpy (a search, a sweep in a notebook) go in as they are.
+    with open(os.path.join(configs, "fig5a_ideal.yaml")) as f:
+        c = yaml.safe_load(f)
+    c["duration"] = 0.5
+    plain = pa.run(c)
+    c["controller"]["pole"] = np.float64(c["controller"]["pole"])
+    c["initial"]["tip"] = np.array(c["initial"]["tip"])
+    c["seed"] = np.int64(1)
+    assert np.array_equal(pa.run(c).datasets["/state/q"], plain.datasets["/state/q"])
+
+
 def test_metrics_match_the_datasets(configs):
     r = pa.run(os.path.join(configs, "fig5a_ideal.yaml"))
     d, m = r.datasets, r.metrics

@@ -35,11 +35,23 @@ __all__ = [
 ]
 
 
+def _yaml_of(config):
+    """A dict as YAML text; numpy scalars and arrays are written as numbers and lists."""
+    import numpy as np
+    import yaml  # Debian's python3-yaml
+
+    class Dumper(yaml.SafeDumper):
+        pass
+
+    Dumper.add_multi_representer(np.generic, lambda d, v: d.represent_data(v.item()))
+    Dumper.add_multi_representer(np.ndarray, lambda d, v: d.represent_data(v.tolist()))
+    return yaml.dump(config, Dumper=Dumper, sort_keys=False)
+
+
 def _load(config, from_file, from_text, *extra):
     """A config given as a path, YAML text or a dict, to one of the module's loaders."""
     if isinstance(config, dict):
-        import yaml  # Debian's python3-yaml
-        return from_text(yaml.safe_dump(config, sort_keys=False), "(dict)", os.getcwd(), *extra)
+        return from_text(_yaml_of(config), "(dict)", os.getcwd(), *extra)
     if isinstance(config, os.PathLike) or (isinstance(config, str) and "\n" not in config):
         return from_file(os.fspath(config), *extra)
     if isinstance(config, str):

@@ -19,7 +19,14 @@ struct RobustnessStudy {
   std::string folder;  // the sweeps' output (one folder per scenario)
 };
 
+// `base`: the step config the sweeps vary (fig5a_realistic, or hardware_fig5a for the
+// calibrated profile, docs/hardware_profile.md), written into OUTPUT/`folder`. With
+// `excite_on_base` the identification's excitation run gets the base's unmodelled friction,
+// sensors and drive (the same plant as the steps); otherwise excite_realistic's own.
 RobustnessStudy RunRobustnessStudy(const std::string& configs_dir, const std::string& output_dir,
-                                   int samples, int jobs);
+                                   int samples, int jobs,
+                                   const std::string& base = "fig5a_realistic",
+                                   const std::string& folder = "robustness",
+                                   bool excite_on_base = false);
 
 }  // namespace passivearm::experiments
