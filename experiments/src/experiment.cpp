@@ -152,7 +152,10 @@ ChainDescription PlantChain(const ExperimentConfig& c, const SourceMap& source) 
     }
     for (int i = 0; i < n; ++i) chain.joints[i].coulomb += c.plant.coulomb[i];
   }
-  for (const auto& [name, stiction] : c.plant.stiction) {
+  for (const auto& entry : c.plant.stiction) {
+    // Not a structured binding: clang 14 (the sanitizer build) cannot capture one in a lambda.
+    const std::string& name = entry.first;
+    const StictionDescription& stiction = entry.second;
     const std::string path = "plant.stiction." + name;
     const Coordinate joint = InSection(source, "", [&] { return Coordinate::Parse(name, path); });
     if (joint.kind != Coordinate::Kind::kJointAngle || joint.joint >= n)
