@@ -77,6 +77,16 @@ class KwargsArchive {
   std::set<std::string> known_;
 };
 
+// `o` from the keywords: the keys its own Serialize names, then those `more` visits on the same
+// archive; any other keyword is refused, naming the keys there are.
+template <typename Options, typename More>
+void ReadKeywords(const py::dict& kwargs, Options& o, More&& more) {
+  KwargsArchive a(kwargs);
+  o.Serialize(&a);
+  more(a);
+  a.RefuseUnknown();
+}
+
 // A tracking law: compute() with an explicit y_d, or step() on its reference.
 struct TrackingLaw : BoundLaw {
   TrackingController* tracking = nullptr;
@@ -252,11 +262,10 @@ divergence_factor, singularity_threshold, kinematic_threshold. coordinates: "car
         const OperationalCoordinates coords = CoordinatesNamed(model, coordinates);
         OperationalController::Options o;
         o.controlled = controlled;
-        KwargsArchive a(kwargs);
-        o.Serialize(&a);
-        a.Visit("singularity_threshold", &o.singularity_threshold);
-        a.Visit("kinematic_threshold", &o.kinematic_threshold);
-        a.RefuseUnknown();
+        ReadKeywords(kwargs, o, [&](KwargsArchive& a) {
+          a.Visit("singularity_threshold", &o.singularity_threshold);
+          a.Visit("kinematic_threshold", &o.kinematic_threshold);
+        });
         o.Validate(model, coords);
         auto l = std::make_unique<OperationalLaw>();
         l->model = model;
@@ -284,10 +293,9 @@ OperationalController.
         JointSpaceController::Options o;
         o.psi = psi;
         o.locked = MaskOf(locked, model.dof(), "locked");
-        KwargsArchive a(kwargs);
-        o.Serialize(&a);
-        a.Visit("singularity_threshold", &o.singularity_threshold);
-        a.RefuseUnknown();
+        ReadKeywords(kwargs, o, [&](KwargsArchive& a) {
+          a.Visit("singularity_threshold", &o.singularity_threshold);
+        });
         o.Validate(model);
         auto l = std::make_unique<JointSpaceLaw>();
         l->model = model;
@@ -312,10 +320,9 @@ kinematic_threshold and the feedback keys of OperationalController.
                const OperationalCoordinates coords = CoordinatesNamed(model, coordinates);
                BrakeEngagedController::Options o;
                o.controlled = controlled;
-               KwargsArchive a(kwargs);
-               o.Serialize(&a);
-               a.Visit("kinematic_threshold", &o.kinematic_threshold);
-               a.RefuseUnknown();
+               ReadKeywords(kwargs, o, [&](KwargsArchive& a) {
+                 a.Visit("kinematic_threshold", &o.kinematic_threshold);
+               });
                o.Validate(model, coords);
                auto l = std::make_unique<BrakeEngagedLaw>();
                l->model = model;
@@ -351,12 +358,11 @@ required (the guard re-plans from it).
              OperationalController::Options o;
              o.controlled = controlled;
              SingularityGuard::Options g;
-             KwargsArchive a(kwargs);
-             o.Serialize(&a);
-             g.Serialize(&a);
-             a.Visit("singularity_threshold", &o.singularity_threshold);
-             a.Visit("kinematic_threshold", &o.kinematic_threshold);
-             a.RefuseUnknown();
+             ReadKeywords(kwargs, o, [&](KwargsArchive& a) {
+               g.Serialize(&a);
+               a.Visit("singularity_threshold", &o.singularity_threshold);
+               a.Visit("kinematic_threshold", &o.kinematic_threshold);
+             });
              o.Validate(model, coords);
              g.Validate();
              auto l = std::make_unique<GuardLaw>();
@@ -391,17 +397,16 @@ sample: engage brakes_at(t), then step(t, q, qd, engaged).
 )doc")
       .def(py::init([](const Model& model, const Eigen::VectorXd& q0, const py::kwargs& kwargs) {
              PointToPointController::Options o;
-             KwargsArchive a(kwargs);
-             o.Serialize(&a);
-             a.Visit("goal", &o.goal);
-             a.Visit("accelerate_time", &o.accelerate_time);
-             a.Visit("start_velocity", &o.start_velocity);
-             a.Visit("passive_time", &o.passive_time);
-             a.Visit("active_time", &o.active_time);
-             a.Visit("sequential", &o.sequential);
-             a.Visit("settle_fraction", &o.settle_fraction);
-             a.Visit("singularity_threshold", &o.singularity_threshold);
-             a.RefuseUnknown();
+             ReadKeywords(kwargs, o, [&](KwargsArchive& a) {
+               a.Visit("goal", &o.goal);
+               a.Visit("accelerate_time", &o.accelerate_time);
+               a.Visit("start_velocity", &o.start_velocity);
+               a.Visit("passive_time", &o.passive_time);
+               a.Visit("active_time", &o.active_time);
+               a.Visit("sequential", &o.sequential);
+               a.Visit("settle_fraction", &o.settle_fraction);
+               a.Visit("singularity_threshold", &o.singularity_threshold);
+             });
              o.Validate(model);
              auto l = std::make_unique<PointToPointLaw>();
              l->model = model;
