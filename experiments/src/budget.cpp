@@ -38,6 +38,12 @@ bool Sticks(const ExperimentConfig& c, size_t i) {
   return c.plant.stiction.count("q" + std::to_string(i + 1)) > 0;
 }
 
+void ClearGear(ExperimentConfig& c) {
+  c.actuator.dynamics.gear_stiffness.clear();
+  c.actuator.dynamics.gear_damping.clear();
+  c.actuator.dynamics.backlash.clear();
+}
+
 }  // namespace
 
 const std::vector<ErrorSource>& ErrorSources() {
@@ -71,6 +77,17 @@ const std::vector<ErrorSource>& ErrorSources() {
       {"current_loop", "actuator.current_bandwidth",
        [](const ExperimentConfig& c) { return c.actuator.dynamics.current_bandwidth > 0.0; },
        [](ExperimentConfig& c) { c.actuator.dynamics.current_bandwidth = 0.0; }},
+      // The play needs the gear's spring to act through: a gear with play is one source,
+      // backlash, which carries its spring (as stiction carries its sliding level).
+      {"compliance", "actuator.gear_stiffness and gear_damping of a gear without play",
+       [](const ExperimentConfig& c) {
+         return AnyNonZero(c.actuator.dynamics.gear_stiffness) &&
+                !AnyNonZero(c.actuator.dynamics.backlash);
+       },
+       ClearGear},
+      {"backlash", "actuator.backlash, with its gear_stiffness and gear_damping",
+       [](const ExperimentConfig& c) { return AnyNonZero(c.actuator.dynamics.backlash); },
+       ClearGear},
       {"delay", "actuator.delay (one sample)",
        [](const ExperimentConfig& c) { return c.actuator.delay; },
        [](ExperimentConfig& c) { c.actuator.delay = false; }},

@@ -74,6 +74,31 @@ TEST(Budget, StictionCarriesItsSlidingLevel) {
   EXPECT_GT(Row(r, "only stiction", 0.0).mean, 10.0 * Row(r, "none", 0.0).mean);
 }
 
+TEST(Budget, AGearWithPlayIsOneSourceCarryingItsSpring) {
+  // fig5a_ideal with a compliant gear: compliance is a source; add play and the gear becomes
+  // the backlash source (no variant may keep play without its spring), and switching it off
+  // gives back the ideal run to the bit.
+  LoadedConfig lc = LoadExperimentFile(ConfigPath("fig5a_ideal"));
+  lc.config.duration = 1.0;
+  lc.config.actuator.dynamics.gear_stiffness = {5000.0};
+  lc.config.actuator.dynamics.gear_damping = {5.0};
+  BudgetOptions o;
+  o.seeds = 1;
+  o.load = 0.0;
+  BudgetResult r = RunBudget(lc.config, lc.source, o);
+  EXPECT_EQ(r.sources, (std::vector<std::string>{"compliance"}));
+  lc.config.actuator.dynamics.backlash = {0.002};
+  r = RunBudget(lc.config, lc.source, o);
+  ASSERT_EQ(r.sources, (std::vector<std::string>{"backlash"}));
+  for (const BudgetRow& row : r.rows) EXPECT_EQ(row.failed, 0) << row.variant;
+  LoadedConfig ideal = LoadExperimentFile(ConfigPath("fig5a_ideal"));
+  ideal.config.duration = 1.0;
+  const double none =
+      SimulateExperiment(ideal.config, ideal.source, false).metrics.steady_state_error_true[0];
+  EXPECT_EQ(Row(r, "none", 0.0).mean, none);
+  EXPECT_NE(Row(r, "only backlash", 0.0).mean, none);
+}
+
 TEST(Budget, NoiseMakesTheSeedsDiffer) {
   LoadedConfig lc = LoadExperimentFile(ConfigPath("fig5a_realistic"));
   lc.config.actuator.options.noise = {0.05};

@@ -23,6 +23,34 @@ void DriveDynamics::Validate(const Model& model) const {
   }
   Require(std::isfinite(current_bandwidth) && current_bandwidth >= 0.0, "current_bandwidth",
           "a bandwidth >= 0 Hz (0: ideal)", current_bandwidth);
+  ValidatePerJoint(gear_stiffness, n, "gear_stiffness", 0.0, false, "a stiffness >= 0 N m/rad");
+  ValidatePerJoint(gear_damping, n, "gear_damping", 0.0, false, "a damping >= 0 N m s/rad");
+  ValidatePerJoint(backlash, n, "backlash", 0.0, false, "a play >= 0 rad");
+  Vector k, d, play;
+  ExpandPerJoint(gear_stiffness, n, 0.0, k);
+  ExpandPerJoint(gear_damping, n, 0.0, d);
+  ExpandPerJoint(backlash, n, 0.0, play);
+  for (int i = 0; i < n; ++i) {
+    const std::string at = "[" + std::to_string(i) + "]";
+    if (!model.is_active(i)) {
+      // One entry stands for every active joint; a list of n must say 0 on passive ones.
+      if (gear_stiffness.size() == static_cast<size_t>(n)) {
+        Require(k[i] == 0.0, "gear_stiffness" + at, "0 on a passive joint (no gear)", k[i]);
+      }
+      continue;
+    }
+    if (k[i] == 0.0) {
+      Require(d[i] == 0.0, "gear_damping" + at, "0 on a joint with a rigid gear (gear_stiffness 0)",
+              d[i]);
+      Require(play[i] == 0.0, "backlash" + at, "0 on a joint with a rigid gear (gear_stiffness 0)",
+              play[i]);
+      continue;
+    }
+    const double rotor = model.theta()[StandardIndex(i, StandardParam::kRotor)];
+    Require(rotor > 0.0, "gear_stiffness" + at,
+            "a joint whose rotor_inertia is > 0 (the rotor sits behind the spring)",
+            "rotor_inertia " + std::to_string(rotor));
+  }
 }
 
 void PlantOptions::Validate() const {
@@ -43,6 +71,16 @@ int CountJoints(JointMask mask) {
   return count;
 }
 
+// Active joints with gear_stiffness > 0 (validates the drive first: it sizes the state).
+int CompliantJoints(const Model& model, const DriveDynamics& drive) {
+  drive.Validate(model);
+  Vector k;
+  ExpandPerJoint(drive.gear_stiffness, model.dof(), 0.0, k);
+  int count = 0;
+  for (int i = 0; i < model.dof(); ++i) count += model.is_active(i) && k[i] > 0.0;
+  return count;
+}
+
 }  // namespace
 
 Plant::Plant(const Model& model, const PlantOptions& options, double t0, const Vector& q0,
@@ -52,7 +90,9 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
       n_(model.dof()),
       nz_(CountJoints(model.stiction_joints())),
       nl_(options.drive.current_bandwidth > 0.0 ? model.num_active() : 0),
-      size_(2 * model.dof() + nz_ + nl_ + (nl_ > 0 ? 1 : 0) + (options.track_energy ? 1 : 0)),
+      nc_(CompliantJoints(model, options.drive)),
+      size_(2 * model.dof() + nz_ + nl_ + 2 * nc_ + (nl_ > 0 ? 1 : 0) +
+            (options.track_energy ? 1 : 0)),
       t_(t0),
       integrator_(size_, this, (options.Validate(), options.integrator)) {
   if (!options.track_energy) work_loss_ = std::numeric_limits<double>::quiet_NaN();
@@ -70,16 +110,24 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
   tau_.setZero(n_);
   for (int i = 0, k = 0; i < n_; ++i)
     bristle_of_[i] = (model.stiction_joints() >> i) & 1u ? 2 * n_ + k++ : -1;
-  options.drive.Validate(model);
   ExpandPerJoint(options.drive.ripple, n_, 0.0, ripple_);
   ExpandPerJoint(options.drive.ripple_cycles, n_, 1.0, cycles_);
   ExpandPerJoint(options.drive.ripple_phase, n_, 0.0, phase_);
-  for (int i = 0, k = 0; i < n_; ++i) {
-    if (!model.is_active(i)) ripple_[i] = 0.0;  // one entry for every joint: the active ones
+  ExpandPerJoint(options.drive.gear_stiffness, n_, 0.0, stiffness_);
+  ExpandPerJoint(options.drive.gear_damping, n_, 0.0, gear_damping_);
+  ExpandPerJoint(options.drive.backlash, n_, 0.0, play_);
+  play_ *= 0.5;
+  for (int i = 0, k = 0, c = 0; i < n_; ++i) {
+    if (!model.is_active(i)) {  // one entry for every joint: the active ones
+      ripple_[i] = stiffness_[i] = gear_damping_[i] = play_[i] = 0.0;
+    }
     torque_of_[i] = nl_ > 0 && model.is_active(i) ? 2 * n_ + nz_ + k++ : -1;
+    rotor_of_[i] = stiffness_[i] > 0.0 ? 2 * n_ + nz_ + nl_ + 2 * c++ : -1;
   }
-  if (nl_ > 0) work_in_state_ = 2 * n_ + nz_ + nl_;
-  drive_dynamics_ = nl_ > 0 || ripple_.cwiseAbs().maxCoeff() > 0.0;
+  if (nl_ > 0) work_in_state_ = 2 * n_ + nz_ + nl_ + 2 * nc_;
+  drive_dynamics_ = nl_ > 0 || nc_ > 0 || ripple_.cwiseAbs().maxCoeff() > 0.0;
+  theta_ = q0;
+  thetad_ = qd0;
   engaged_ = engaged;
   for (int i = 0; i < n_; ++i) {
     if (engaged & (JointMask{1} << i)) {
@@ -107,6 +155,7 @@ void Plant::LockJoints(JointMask joints) {
   // Impulse on the newly locked joints only: the momentum of the rows that stay free is kept.
   Matrix M;
   InertiaMatrix(model_, q_, M);
+  TakeRotorsOff(M);  // a compliant joint's rotor is behind its spring: no impulse reaches it
   const double before = 0.5 * qd_.dot(M * qd_);
   const JointMask now_locked = locked_ | joints;
   int free_joints[kMaxJoints], nf = 0;
@@ -181,6 +230,10 @@ void Plant::PackState(double* y) const {
     y[n_ + i] = qd_[i];
     if (bristle_of_[i] >= 0) y[bristle_of_[i]] = z_[i];
     if (torque_of_[i] >= 0) y[torque_of_[i]] = tau_[i];
+    if (rotor_of_[i] >= 0) {
+      y[rotor_of_[i]] = theta_[i];
+      y[rotor_of_[i] + 1] = thetad_[i];
+    }
   }
   if (work_in_state_ >= 0) y[work_in_state_] = work_in_;
   if (options_.track_energy) y[size_ - 1] = work_loss_;
@@ -212,16 +265,19 @@ bool Plant::Advance(double t_next) {
   }
   t_ = t_next;
   for (int i = 0; i < n_; ++i) {
-    // Without a current loop u is held, so ∫ q̇ᵀu dt = uᵀ Δq; with one it is a state.
-    if (work_in_state_ < 0) work_in_ += u_[i] * (state_[i] - q_[i]);
+    const int r = rotor_of_[i];
+    // Without a current loop u is held, so ∫ θ̇ᵀu dt = uᵀ Δθ; with one it is a state.
+    if (work_in_state_ < 0) work_in_ += u_[i] * (state_[r >= 0 ? r : i] - theta_[i]);
     q_[i] = state_[i];
     qd_[i] = (locked_ & (JointMask{1} << i)) ? 0.0 : state_[n_ + i];
+    theta_[i] = r >= 0 ? state_[r] : q_[i];
+    thetad_[i] = r >= 0 ? state_[r + 1] : qd_[i];
     if (bristle_of_[i] >= 0) z_[i] = state_[bristle_of_[i]];
     tau_[i] = torque_of_[i] >= 0 ? state_[torque_of_[i]] : u_[i];
   }
   if (work_in_state_ >= 0) work_in_ = state_[work_in_state_];
   if (options_.track_energy) work_loss_ = state_[size_ - 1];
-  if (!q_.allFinite() || !qd_.allFinite() || !z_.allFinite()) {
+  if (!q_.allFinite() || !qd_.allFinite() || !z_.allFinite() || !thetad_.allFinite()) {
     error_ = "the plant state became non-finite at t = " + std::to_string(t_next);
     return false;
   }
@@ -240,9 +296,10 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
   }
   const Eigen::Map<const Vector> qd(locked_ ? qd_free_.data() : y + n, n);
   InertiaAndBias(model_, q, qd, links_, M_, b_);
+  if (nc_ > 0) TakeRotorsOff(M_);
   if (options_.track_energy) FrictionTorques(model_, qd, f_);
   if (nz_ > 0) Stiction(y, qd, ydot);
-  double brake_power = 0.0, drive_power = 0.0;
+  double brake_power = 0.0, drive_power = 0.0, gear_power = 0.0;
   const JointMask slipping = engaged_ & ~locked_;
   const bool dynamics = drive_dynamics_;
   if (slipping || dynamics) {
@@ -253,8 +310,17 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
         ydot[torque_of_[i]] = 2.0 * M_PI * options_.drive.current_bandwidth * (u_[i] - tau);
         drive_[i] = tau;
       }
-      drive_power += qd[i] * drive_[i];
-      if (ripple_[i] != 0.0) drive_[i] += ripple_[i] * std::sin(cycles_[i] * q[i] + phase_[i]);
+      const int r = rotor_of_[i];
+      const double motor = r >= 0 ? y[r] : q[i], motor_speed = r >= 0 ? y[r + 1] : qd[i];
+      drive_power += motor_speed * drive_[i];
+      if (ripple_[i] != 0.0) drive_[i] += ripple_[i] * std::sin(cycles_[i] * motor + phase_[i]);
+      if (r >= 0) {
+        // The rotor takes the motor's torque; the link gets the gear's.
+        const double gear = GearTorque(i, motor - q[i], motor_speed - qd[i], &gear_power);
+        ydot[r] = motor_speed;
+        ydot[r + 1] = (drive_[i] - gear) / model_.theta()[StandardIndex(i, StandardParam::kRotor)];
+        drive_[i] = gear;
+      }
       if (slipping & (JointMask{1} << i)) {
         const double tb = options_.brake_torque * std::tanh(qd[i] / options_.brake_smoothing);
         drive_[i] -= tb;
@@ -264,7 +330,7 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
   }
   if (work_in_state_ >= 0) ydot[work_in_state_] = drive_power;
   if (!SolveFreeAccelerations(M_, b_, slipping || dynamics ? drive_ : u_, locked_, qdd_)) return -1;
-  double power_loss = brake_power;
+  double power_loss = brake_power + gear_power;
   for (int i = 0; i < n; ++i) {
     ydot[i] = qd[i];
     ydot[n + i] = qdd_[i];
@@ -297,14 +363,47 @@ void Plant::Stiction(const double* y, const Eigen::Ref<const Vector>& qd, double
   }
 }
 
+double Plant::GearTorque(int i, double x, double xd, double* damping_power) const {
+  const double play = play_[i];
+  if (std::abs(x) <= play) return 0.0;  // the teeth are apart
+  const double damping = gear_damping_[i] * xd;
+  *damping_power += damping * xd;
+  return stiffness_[i] * (x > 0.0 ? x - play : x + play) + damping;
+}
+
+void Plant::TakeRotorsOff(Matrix& M) const {
+  for (int i = 0; i < n_; ++i)
+    if (rotor_of_[i] >= 0) M(i, i) -= model_.theta()[StandardIndex(i, StandardParam::kRotor)];
+}
+
 double Plant::CoggingEnergy() const {
   double e = 0.0;
-  for (int i = 0; i < n_; ++i)
-    if (ripple_[i] != 0.0) e += ripple_[i] / cycles_[i] * std::cos(cycles_[i] * q_[i] + phase_[i]);
+  for (int i = 0; i < n_; ++i) {
+    if (ripple_[i] != 0.0)
+      e += ripple_[i] / cycles_[i] * std::cos(cycles_[i] * theta_[i] + phase_[i]);
+  }
   return e;
 }
 
-double Plant::KineticEnergy() const { return passivearm::KineticEnergy(model_, q_, qd_); }
+double Plant::GearEnergy() const {
+  double e = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    if (rotor_of_[i] < 0) continue;
+    const double x = theta_[i] - q_[i], s = std::max(0.0, std::abs(x) - play_[i]);
+    e += 0.5 * stiffness_[i] * s * s;
+  }
+  return e;
+}
+
+double Plant::KineticEnergy() const {
+  double e = passivearm::KineticEnergy(model_, q_, qd_);
+  for (int i = 0; i < n_; ++i) {
+    if (rotor_of_[i] < 0) continue;
+    const double rotor = model_.theta()[StandardIndex(i, StandardParam::kRotor)];
+    e += 0.5 * rotor * (thetad_[i] * thetad_[i] - qd_[i] * qd_[i]);
+  }
+  return e;
+}
 double Plant::PotentialEnergy() const { return passivearm::PotentialEnergy(model_, q_); }
 
 }  // namespace passivearm

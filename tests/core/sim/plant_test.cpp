@@ -266,5 +266,161 @@ TEST(DriveDynamics, RejectsBadOptions) {
   EXPECT_THROW(Plant(model, o, 0.0, Vector::Zero(2), Vector::Zero(2), 0), InvalidInput);
 }
 
+// The paper's arm without friction, joint 2 braked: joint 1's link (inertia I = M11 − J_M at
+// the braked q2) and its rotor (J_M) form a linear two-mass system, since the braked joint
+// leaves neither Coriolis nor centrifugal terms on joint 1.
+struct TwoMass {
+  Model model;
+  double rotor, link;
+  Vector q0;
+};
+
+TwoMass GearedArm() {
+  ChainDescription d = PaperArm();
+  d.joints[0].viscous = 0.0;
+  TwoMass s{Model::FromDescription(d), d.joints[0].rotor_inertia, 0.0, Vector(2)};
+  s.q0 << 0.3, 0.8;
+  Matrix M;
+  InertiaMatrix(s.model, s.q0, M);
+  s.link = M(0, 0) - s.rotor;
+  return s;
+}
+
+TEST(GearCompliance, RotorAndLinkFollowTheTwoMassClosedForm) {
+  // J θ̈ = u − k x, I q̈ = k x, x = θ − q: the centre c = (J θ + I q) / (J + I) accelerates
+  // uniformly, c̈ = u / (J + I), and x = (u / J) / Ω² (1 − cos Ω t), Ω² = k (J + I) / (J I).
+  const TwoMass s = GearedArm();
+  PlantOptions o = EnergyOptions();
+  const double k = 300.0, u = 0.5;
+  o.drive.gear_stiffness = {k};
+  Plant plant(s.model, o, 0.0, s.q0, Vector::Zero(2), 0b10);
+  Vector tau(2);
+  tau << u, 0.0;
+  plant.SetTorque(tau);
+  const double J = s.rotor, I = s.link, W = std::sqrt(k * (J + I) / (J * I));
+  double largest = 0.0;
+  for (int j = 1; j <= 500; ++j) {
+    ASSERT_TRUE(plant.Advance(0.002 * j)) << plant.error();
+    const double t = 0.002 * j;
+    const double c = s.q0[0] + 0.5 * u / (J + I) * t * t;
+    const double x = u / J / (W * W) * (1.0 - std::cos(W * t));
+    EXPECT_NEAR(plant.rotor_angle()[0], c + I / (J + I) * x, 1e-9) << t;
+    EXPECT_NEAR(plant.q()[0], c - J / (J + I) * x, 1e-9) << t;
+    EXPECT_EQ(plant.q()[1], s.q0[1]);
+    largest = std::max(largest, std::abs(plant.rotor_angle()[0] - plant.q()[0]));
+    // Every joule the motor put in is kinetic or in the spring.
+    EXPECT_NEAR(plant.KineticEnergy() + plant.GearEnergy(), plant.work_in(), 1e-9) << t;
+  }
+  EXPECT_NEAR(largest, 2.0 * u / J / (W * W), 1e-6);  // the spring did wind up
+}
+
+TEST(GearCompliance, BacklashLeavesTheLinkAtRestUntilTheTeethMeet) {
+  // Within the play the rotor alone accelerates, θ − θ0 = ½ (u / J) t², so the teeth meet at
+  // t_c = sqrt(2 δ J / u); the link does not move before. Throughout (impacts included) the
+  // joint's angular momentum J θ̇ + I q̇ grows as u t: no external torque but u acts on it.
+  const TwoMass s = GearedArm();
+  PlantOptions o = EnergyOptions();
+  const double k = 2000.0, d = 5.0, play = 0.01, u = 0.4;
+  o.drive.gear_stiffness = {k};
+  o.drive.gear_damping = {d};
+  o.drive.backlash = {play};
+  Plant plant(s.model, o, 0.0, s.q0, Vector::Zero(2), 0b10);
+  Vector tau(2);
+  tau << u, 0.0;
+  plant.SetTorque(tau);
+  const double J = s.rotor, I = s.link, contact = std::sqrt(2.0 * (play / 2) * J / u);
+  bool moved_early = false, moved_after = false;
+  for (int j = 1; j <= 600; ++j) {
+    const double t = 0.001 * j;
+    ASSERT_TRUE(plant.Advance(t)) << plant.error();
+    if (t < contact) {
+      moved_early |= plant.q()[0] != s.q0[0];
+      EXPECT_NEAR(plant.rotor_angle()[0] - s.q0[0], 0.5 * u / J * t * t, 1e-10) << t;
+    } else if (t > contact + 0.01) {
+      moved_after |= plant.q()[0] > s.q0[0] + 1e-6;
+    }
+    EXPECT_NEAR(J * plant.rotor_velocity()[0] + I * plant.qd()[0], u * t, 1e-9) << t;
+    // The gear's damping works only while the teeth touch: W_in = T + V_gear + W_loss.
+    EXPECT_NEAR(plant.KineticEnergy() + plant.GearEnergy() + plant.work_loss(), plant.work_in(),
+                1e-9)
+        << t;
+  }
+  EXPECT_FALSE(moved_early);
+  EXPECT_TRUE(moved_after);
+  EXPECT_GT(plant.work_loss(), 1e-6);  // the damper did dissipate at the impacts
+}
+
+TEST(GearCompliance, EnergyBalanceWithEverySourceOnAMovingArm) {
+  // Both joints free, gravity, friction, stiction on the passive joint, ripple on the motor
+  // angle, a current loop, a damped gear with play, brakes on and off: T + V + V_cogging +
+  // V_gear − (W_in − W_loss − lock loss) stays at its start.
+  ChainDescription d = PaperArm();
+  d.gravity = Vector2(0.0, -9.81);
+  d.joints[1].coulomb = 0.05;
+  d.joints[1].stiction = StictionDescription{0.08, 0.02, 2e3, 1.0};
+  const Model model = Model::FromDescription(d);
+  PlantOptions o = EnergyOptions();
+  o.integrator.method = IntegratorMethod::kCvodeBdf;
+  o.drive.gear_stiffness = {800.0};
+  o.drive.gear_damping = {2.0};
+  o.drive.backlash = {0.004};
+  o.drive.ripple = {0.05};
+  o.drive.ripple_cycles = {30.0};
+  o.drive.current_bandwidth = 40.0;
+  Vector q(2), qd(2);
+  q << 0.2, -0.5;
+  qd << 0.3, 0.6;
+  Plant plant(model, o, 0.0, q, qd, 0);
+  auto balance = [&] {
+    return plant.KineticEnergy() + plant.PotentialEnergy() + plant.CoggingEnergy() +
+           plant.GearEnergy() - (plant.work_in() - plant.work_loss() - plant.lock_loss());
+  };
+  const double e0 = balance();
+  Random rng(17);
+  for (int j = 1; j <= 600; ++j) {
+    if (j % 50 == 1) plant.SetTorque(RandomVector(rng, 2, 3.0));
+    if (j == 200) plant.SetBrakes(0b10);
+    if (j == 400) plant.SetBrakes(0);
+    ASSERT_TRUE(plant.Advance(0.002 * j)) << plant.error();
+    EXPECT_NEAR(balance(), e0, 1e-7) << j;
+  }
+  EXPECT_GT(plant.work_loss(), 1e-3);
+  EXPECT_GT(std::abs(plant.rotor_angle()[0] - plant.q()[0]), 0.0);
+}
+
+TEST(GearCompliance, RejectsBadOptions) {
+  const Model model = Model::FromDescription(PaperArm());
+  auto build = [&](DriveDynamics drive) {
+    PlantOptions o;
+    o.drive = drive;
+    Plant(model, o, 0.0, Vector::Zero(2), Vector::Zero(2), 0);
+  };
+  DriveDynamics drive;
+  drive.gear_stiffness = {100.0, 100.0};  // joint 2 is passive
+  EXPECT_THROW(build(drive), InvalidInput);
+  drive = {};
+  drive.backlash = {0.01};  // play without a spring
+  EXPECT_THROW(build(drive), InvalidInput);
+  drive = {};
+  drive.gear_stiffness = {-1.0};
+  EXPECT_THROW(build(drive), InvalidInput);
+  drive.gear_stiffness = {100.0};
+  drive.gear_damping = {-1.0};
+  EXPECT_THROW(build(drive), InvalidInput);
+  drive.gear_damping = {1.0};
+  EXPECT_NO_THROW(build(drive));
+  ChainDescription d = PaperArm();
+  d.joints[0].rotor_inertia = 0.0;  // nothing behind the spring
+  const Model bare = Model::FromDescription(d);
+  PlantOptions o;
+  o.drive = drive;
+  try {
+    Plant(bare, o, 0.0, Vector::Zero(2), Vector::Zero(2), 0);
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("gear_stiffness[0]"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace passivearm

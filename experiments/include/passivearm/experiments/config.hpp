@@ -123,7 +123,7 @@ struct ControllerConfig {
 // actuator: the drive (ActuatorOptions) and the loop's one-sample computation delay.
 struct ActuatorConfig {
   ActuatorOptions options;  // torque_limit, quantization, noise
-  DriveDynamics dynamics;   // ripple, ripple_cycles, ripple_phase, current_bandwidth (plant.hpp)
+  DriveDynamics dynamics;   // ripple*, current_bandwidth, gear_* and backlash (plant.hpp)
   bool delay = LoopOptions{}.delay_one_sample;
 };
 

@@ -1,13 +1,15 @@
 // The simulated arm: a Model integrated by SUNDIALS, with a holding brake on every passive joint.
 //
 // State: q and q̇, the bristle deflection z of every joint with stiction (LuGre,
-// chain_description.hpp), and with track_energy the friction work W_loss = ∫ q̇ᵀ f dt
-// (friction, stiction's σ0 z + σ1 ż included, and a finite brake while it slips; with stiction
-// part of it is stored in the bristles, ½ σ0 z², rather than lost). A braked joint's z is held. The
-// work of the torques, W_in = ∫ q̇ᵀ u dt, needs no state: u is constant over each interval, so W_in
-// grows by uᵀ Δq exactly. Then T(t) - T(0) + V(t) - V(0) = W_in - W_loss - (kinetic energy lost in
-// instantaneous locks). The torque u is held between Advance() calls; every change of torque,
-// brakes or model restarts the integrator at the current sample (known discontinuity times).
+// chain_description.hpp), the drive's states (DriveDynamics), and with track_energy the friction
+// work W_loss = ∫ q̇ᵀ f dt (friction, stiction's σ0 z + σ1 ż included, a gear's damping, and a
+// finite brake while it slips; with stiction part of it is stored in the bristles, ½ σ0 z²,
+// rather than lost). A braked joint's z is held. The work of the torques, W_in = ∫ θ̇ᵀ u dt
+// (θ the motor angle, q with a rigid gear), needs no state without a current loop: u is constant
+// over each interval, so W_in grows by uᵀ Δθ exactly. Then T + V + V_cogging + V_gear changes by
+// W_in − W_loss − (kinetic energy lost in instantaneous locks). The torque u is held between
+// Advance() calls; every change of torque, brakes or model restarts the integrator at the current
+// sample (known discontinuity times).
 #pragma once
 
 #include <string>
@@ -32,13 +34,22 @@ constexpr std::array<NamedValue<BrakeEngageMode>, 2> EnumNames(BrakeEngageMode) 
   return {{{BrakeEngageMode::kInstantLock, "lock"}, {BrakeEngageMode::kFiniteTorque, "torque"}}};
 }
 
-// What a DC motor and its current loop add to the commanded torque u of an active joint, inside
-// the plant (continuous in time), beyond the sampled drive of actuator.hpp:
-//   cogging / torque ripple  A sin(N q + φ): periodic in the motor angle, N periods per joint
-//                            revolution (the motor's per revolution times the gear ratio); it is
-//                            conservative, with the potential (A / N) cos(N q + φ);
+// What a DC motor, its current loop and its gear add to the commanded torque u of an active
+// joint, inside the plant (continuous in time), beyond the sampled drive of actuator.hpp:
+//   cogging / torque ripple  A sin(N θ + φ): periodic in the motor angle θ (the joint angle q
+//                            with a rigid gear), N periods per joint revolution (the motor's per
+//                            revolution times the gear ratio); conservative, with the potential
+//                            (A / N) cos(N θ + φ);
 //   current loop             the torque follows u through a first-order lag of `bandwidth` Hz,
-//                            τ̇ = 2π f (u − τ), one more state per active joint (0: ideal).
+//                            τ̇ = 2π f (u − τ), one more state per active joint (0: ideal);
+//   gear compliance          a spring k and damper d between the rotor (angle θ, inertia the
+//                            joint's rotor_inertia J_M, taken off M_ii) and the link:
+//                              J_M θ̈ = τ + ripple − τ_g,   M_link q̈ + b = τ_g on that joint,
+//                              τ_g = k s(θ − q) + d (θ̇ − q̇) while the teeth touch,
+//                            two more states per compliant joint (θ, θ̇); the rotor starts at
+//                            θ = q, θ̇ = q̇. The link's friction stays on the link side;
+//   backlash                 a play of total width 2δ in that spring: s(x) = x − δ sgn x for
+//                            |x| > δ, else 0 (and no damping: the teeth are apart).
 // Per-joint lists: empty (none), one entry (every active joint) or one per joint (0 on
 // passive ones).
 struct DriveDynamics {
@@ -46,6 +57,9 @@ struct DriveDynamics {
   std::vector<double> ripple_cycles;        // N, periods per joint revolution (default 1)
   std::vector<double> ripple_phase;         // φ, rad
   double current_bandwidth = 0.0;           // f, Hz (0: the torque is u at once)
+  std::vector<double> gear_stiffness;       // k, N m/rad (0: a rigid gear)
+  std::vector<double> gear_damping;         // d, N m s/rad (needs k > 0)
+  std::vector<double> backlash;             // 2δ, rad, the total play (needs k > 0)
   void Validate(const Model& model) const;  // throws InvalidInput naming the field
   template <typename Archive>
   void Serialize(Archive* a) {
@@ -53,6 +67,9 @@ struct DriveDynamics {
     a->Visit("ripple_cycles", &ripple_cycles);
     a->Visit("ripple_phase", &ripple_phase);
     a->Visit("current_bandwidth", &current_bandwidth);
+    a->Visit("gear_stiffness", &gear_stiffness);
+    a->Visit("gear_damping", &gear_damping);
+    a->Visit("backlash", &backlash);
   }
 };
 
@@ -102,13 +119,19 @@ class Plant final : public OdeRhs {
   // Integrate to t_next. On failure returns false and error() says why.
   bool Advance(double t_next);
 
-  // ∫ q̇ᵀ τ of the drive (u, or the current loop's τ), cogging excluded: its work is the change
-  // of CoggingEnergy().
+  // Motor angle and velocity per joint: the rotor's with gear compliance, else q and q̇.
+  const Vector& rotor_angle() const { return theta_; }
+  const Vector& rotor_velocity() const { return thetad_; }
+
+  // ∫ θ̇ᵀ τ of the drive (u, or the current loop's τ; θ = q with rigid gears), cogging
+  // excluded: its work is the change of CoggingEnergy().
   double work_in() const { return work_in_; }
-  double CoggingEnergy() const;  // Σ (A/N) cos(N q + φ) over the rippling joints
+  double CoggingEnergy() const;  // Σ (A/N) cos(N θ + φ) over the rippling joints
+  double GearEnergy() const;     // Σ ½ k s(θ − q)² over the compliant joints
   const Vector& drive_torque() const { return tau_; }  // the current loop's τ (u without one)
   double work_loss() const { return work_loss_; }      // NaN without track_energy
   double lock_loss() const { return lock_loss_; }      // kinetic energy lost in instantaneous locks
+  // The links' ½ q̇ᵀ M q̇, with a compliant joint's rotor as ½ J_M θ̇² instead of ½ J_M q̇².
   double KineticEnergy() const;
   double PotentialEnergy() const;
   IntegratorStats stats() const { return integrator_.stats(); }
@@ -121,29 +144,37 @@ class Plant final : public OdeRhs {
   void PackState(double* y) const;
   // Stiction's bristle rates into ydot and its force into b_ (and f_), at the state y.
   void Stiction(const double* y, const Eigen::Ref<const Vector>& qd, double* ydot);
+  // The gear's torque τ_g of compliant joint i at x = θ − q, ẋ, and its damping power.
+  double GearTorque(int i, double x, double xd, double* damping_power) const;
+  // M without the rotor inertia of the compliant joints (their rotors sit behind a spring).
+  void TakeRotorsOff(Matrix& M) const;
 
   Model model_;
   PlantOptions options_;
   int n_;
   int nz_;  // joints with stiction
   int nl_;  // active joints with a current loop (all of them, or none)
-  // ODE state: q, q̇ (2n), nz bristles, nl drive torques, W_in with a loop, W_loss if tracked.
+  int nc_;  // active joints with a compliant gear
+  // ODE state: q, q̇ (2n), nz bristles, nl drive torques, (θ, θ̇) of the nc compliant joints,
+  // W_in with a loop, W_loss if tracked.
   int size_;
   int bristle_of_[kMaxJoints] = {};  // state offset of joint i's z (past 2n), -1: none
   int torque_of_[kMaxJoints] = {};   // state offset of joint i's τ, -1: none
+  int rotor_of_[kMaxJoints] = {};    // state offset of joint i's θ (θ̇ follows), -1: rigid
   int work_in_state_ = -1;           // state offset of W_in (with a current loop), -1: none
   Vector ripple_, cycles_, phase_;   // per joint
-  bool drive_dynamics_ = false;      // a current loop or ripple on some joint
+  Vector stiffness_, gear_damping_, play_;  // per joint; play_ = δ, half the backlash
+  bool drive_dynamics_ = false;             // a current loop or ripple on some joint
   JointMask passive_mask_ = 0;
   JointMask engaged_ = 0;  // brake commanded on
   JointMask locked_ = 0;   // joint held (q̇ = 0)
   double t_;
-  Vector q_, qd_, u_, z_, tau_;
+  Vector q_, qd_, u_, z_, tau_, theta_, thetad_;
   double work_in_ = 0.0, work_loss_ = 0.0, lock_loss_ = 0.0;
   bool restart_ = true;
   std::string error_;
   OdeIntegrator integrator_;
-  double state_[4 * kMaxJoints + 2] = {};
+  double state_[6 * kMaxJoints + 2] = {};
   // Right-hand-side workspace.
   LinkStates links_;
   Matrix M_;
