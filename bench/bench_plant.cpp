@@ -1,6 +1,7 @@
 // A 10 s fig5a_ideal run (5001 samples at 2 ms) through the digital loop, for each integrator
 // path at settings that meet the 1e-8 rad accuracy of the plant tests; and the 3 s
-// fig5a_stiction run (realistic sensors, LuGre stiction on both joints) on both CVODE paths.
+// fig5a_stiction run (realistic sensors, LuGre stiction on both joints) on both CVODE paths,
+// and the same with the switching stick/slip model.
 // Reports wall time per run; the real-time factor (simulated seconds per wall second) is a
 // counter.
 #include <benchmark/benchmark.h>
@@ -59,6 +60,10 @@ void BM_Fig5aStiction3s_CvodeBdf(benchmark::State& s) {
 void BM_Fig5aStiction3s_CvodeAdams(benchmark::State& s) {
   RunConfig(s, "fig5a_stiction", 3.0, "cvode_adams", 1e-12, 1e-12, 0.0);
 }
+// The same run with the stick/slip switching model (fig5a_switching), at the defaults.
+void BM_Fig5aSwitching3s_CvodeAdams(benchmark::State& s) {
+  RunConfig(s, "fig5a_switching", 3.0, "cvode_adams", 1e-12, 1e-12, 0.0);
+}
 
 BENCHMARK(BM_Fig5a10s_CvodeAdams)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);
@@ -68,6 +73,7 @@ BENCHMARK(BM_Fig5a10s_ArkodeErkAdaptive)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_Rk4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aStiction3s_CvodeBdf)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aStiction3s_CvodeAdams)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5aSwitching3s_CvodeAdams)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace passivearm::experiments

@@ -67,11 +67,26 @@ struct CvodeCallbackData {
   OdeRhs* rhs = nullptr;
   void* cvode = nullptr;
   long jacobian_rhs = 0;  // right-hand-side calls of the difference-quotient Jacobian
+  // Event functions: the original ODE's, so on continued pieces CVODE's deviation z is
+  // mapped back to the state y = z + P(t) first.
+  OdeRhs* events = nullptr;
+  const DeviationRhs* deviation = nullptr;  // null on cold pieces
+  double state[DeviationRhs::kMaxSize] = {};
 };
 
 int CvodeRhsTrampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* d = static_cast<CvodeCallbackData*>(user);
   return d->rhs->Evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+int CvodeRootTrampoline(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
+  auto* d = static_cast<CvodeCallbackData*>(user);
+  const double* state = N_VGetArrayPointer(y);
+  if (d->deviation) {
+    d->deviation->ToState(t, state, d->state);
+    state = d->state;
+  }
+  return d->events->EvaluateRoots(t, state, g);
 }
 
 // The dense difference-quotient Jacobian of CVODE's linear solver interface (cvLsDenseDQJac,
@@ -150,7 +165,10 @@ void IntegratorOptions::Validate() const {
 }
 
 struct OdeIntegrator::Impl {
+  static constexpr int kMaxRoots = 16;
   int size = 0;
+  int num_roots = 0;
+  int roots_found[kMaxRoots] = {};
   OdeRhs* rhs = nullptr;
   IntegratorOptions options;
   ContextPtr context;
@@ -272,11 +290,17 @@ struct OdeIntegrator::Impl {
   }
 };
 
-OdeIntegrator::OdeIntegrator(int size, OdeRhs* rhs, const IntegratorOptions& options)
+OdeIntegrator::OdeIntegrator(int size, OdeRhs* rhs, const IntegratorOptions& options, int num_roots)
     : impl_(std::make_unique<Impl>()) {
   options.Validate();
   Require(size > 0, "size", "a state size > 0", size);
   PASSIVEARM_CHECK(rhs != nullptr);
+  PASSIVEARM_CHECK(num_roots >= 0 && num_roots <= Impl::kMaxRoots);
+  Require(num_roots == 0 || options.method == IntegratorMethod::kCvodeAdams ||
+              options.method == IntegratorMethod::kCvodeBdf,
+          "integrator", "cvode_adams or cvode_bdf (events are located by CVODE's root finding)",
+          ToString(options.method));
+  impl_->num_roots = num_roots;
   impl_->size = size;
   impl_->rhs = rhs;
   impl_->options = options;
@@ -357,7 +381,17 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       if (f == 0) f = CVodeInit(mem, CvodeRhsTrampoline, t, s.y.get());
       s.callback.rhs = continued ? static_cast<OdeRhs*>(s.deviation.get()) : s.rhs;
       s.callback.cvode = mem;
+      s.callback.events = s.rhs;
+      s.callback.deviation = continued ? s.deviation.get() : nullptr;
       if (f == 0) f = CVodeSetUserData(mem, &s.callback);
+      if (f == 0 && s.num_roots > 0) {
+        // Only falls through zero are events (a function that starts at 0 and rises is not).
+        int directions[Impl::kMaxRoots];
+        for (int k = 0; k < s.num_roots; ++k) directions[k] = -1;
+        f = CVodeRootInit(mem, s.num_roots, CvodeRootTrampoline);
+        if (f == 0) f = CVodeSetRootDirection(mem, directions);
+        if (f == 0) f = CVodeSetNoInactiveRootWarn(mem);
+      }
       if (f == 0) {
         f = continued ? CVodeSVtolerances(mem, 0.0, s.abstol.get())
                       : CVodeSStolerances(mem, o.rtol, o.atol);
@@ -403,9 +437,16 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
   return true;
 }
 
-bool OdeIntegrator::Advance(double t_out, double* y_out) {
+bool OdeIntegrator::event(int k) const {
+  PASSIVEARM_CHECK(k >= 0 && k < impl_->num_roots);
+  return impl_->roots_found[k] != 0;
+}
+
+bool OdeIntegrator::AdvanceToEvent(double t_out, double* y_out, double* t_stop) {
   Impl& s = *impl_;
   PASSIVEARM_CHECK(s.initialised);
+  PASSIVEARM_CHECK(s.num_roots == 0 || t_stop != nullptr);
+  for (int k = 0; k < s.num_roots; ++k) s.roots_found[k] = 0;
   if (!(t_out > s.t)) {
     s.error = "Advance: t_out " + std::to_string(t_out) + " is not after t " + std::to_string(s.t);
     return false;
@@ -444,6 +485,11 @@ bool OdeIntegrator::Advance(double t_out, double* y_out) {
     if (f == 0) f = CVode(s.cvode.get(), t_out, s.y.get(), &t_reached, CV_NORMAL);
   }
   if (f < 0) return s.Fail(s.erk ? "ERKStepEvolve" : "CVode", f);
+  if (f == CV_ROOT_RETURN && s.cvode) {
+    if (CVodeGetRootInfo(s.cvode.get(), s.roots_found) != 0) return s.Fail("CVodeGetRootInfo", -1);
+    t_out = t_reached;  // the event, before (or at) the requested time
+  }
+  if (t_stop) *t_stop = t_out;
   s.last_span = t_out - s.t;
   s.t = t_out;
   const double* y = N_VGetArrayPointer(s.y.get());

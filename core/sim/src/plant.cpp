@@ -71,6 +71,16 @@ int CountJoints(JointMask mask) {
   return count;
 }
 
+// The joints whose stiction uses `kind`.
+JointMask StictionOf(const Model& model, StictionModel kind) {
+  JointMask mask = 0;
+  for (int i = 0; i < model.dof(); ++i) {
+    const JointMask bit = JointMask{1} << i;
+    if ((model.stiction_joints() & bit) && model.stiction(i).model == kind) mask |= bit;
+  }
+  return mask;
+}
+
 // Active joints with gear_stiffness > 0 (validates the drive first: it sizes the state).
 int CompliantJoints(const Model& model, const DriveDynamics& drive) {
   drive.Validate(model);
@@ -88,13 +98,14 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
     : model_(model),
       options_(options),
       n_(model.dof()),
-      nz_(CountJoints(model.stiction_joints())),
+      nz_(CountJoints(StictionOf(model, StictionModel::kLuGre))),
+      nsw_(CountJoints(StictionOf(model, StictionModel::kSwitching))),
       nl_(options.drive.current_bandwidth > 0.0 ? model.num_active() : 0),
       nc_(CompliantJoints(model, options.drive)),
       size_(2 * model.dof() + nz_ + nl_ + 2 * nc_ + (nl_ > 0 ? 1 : 0) +
             (options.track_energy ? 1 : 0)),
       t_(t0),
-      integrator_(size_, this, (options.Validate(), options.integrator)) {
+      integrator_(size_, this, (options.Validate(), options.integrator), nsw_) {
   if (!options.track_energy) work_loss_ = std::numeric_limits<double>::quiet_NaN();
   Require(q0.size() == n_, "initial.q", std::to_string(n_) + " joint angles", q0.size());
   Require(qd0.size() == n_, "initial.qd", std::to_string(n_) + " joint velocities", qd0.size());
@@ -108,8 +119,13 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
   u_.setZero(n_);
   z_.setZero(n_);
   tau_.setZero(n_);
-  for (int i = 0, k = 0; i < n_; ++i)
-    bristle_of_[i] = (model.stiction_joints() >> i) & 1u ? 2 * n_ + k++ : -1;
+  const JointMask lugre = StictionOf(model, StictionModel::kLuGre);
+  switching_ = StictionOf(model, StictionModel::kSwitching);
+  for (int i = 0, k = 0, e = 0; i < n_; ++i) {
+    bristle_of_[i] = (lugre >> i) & 1u ? 2 * n_ + k++ : -1;
+    if ((switching_ >> i) & 1u) switch_of_[e++] = i;
+    direction_[i] = qd0[i] < 0.0 ? -1.0 : 1.0;
+  }
   ExpandPerJoint(options.drive.ripple, n_, 0.0, ripple_);
   ExpandPerJoint(options.drive.ripple_cycles, n_, 1.0, cycles_);
   ExpandPerJoint(options.drive.ripple_phase, n_, 0.0, phase_);
@@ -136,6 +152,13 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
     }
   }
   locked_ = engaged;
+  // A sticking joint that starts at rest starts stuck (Advance lets it break away if the
+  // torque on it is above its static level).
+  for (int i = 0; i < n_; ++i) {
+    const JointMask bit = JointMask{1} << i;
+    if ((switching_ & bit) && !(locked_ & bit) && qd0[i] == 0.0) stuck_ |= bit;
+  }
+  hold_.setZero(n_);
 }
 
 void Plant::SetTorque(const Vector& u) {
@@ -149,15 +172,17 @@ void Plant::SetTorque(const Vector& u) {
   }
 }
 
-void Plant::LockJoints(JointMask joints) {
-  joints &= ~locked_;
+void Plant::HoldJoints(JointMask joints, JointMask* into) {
+  const JointMask held = locked_ | stuck_;
+  *into |= joints;
+  joints &= ~held;
   if (!joints) return;
   // Impulse on the newly locked joints only: the momentum of the rows that stay free is kept.
   Matrix M;
   InertiaMatrix(model_, q_, M);
   TakeRotorsOff(M);  // a compliant joint's rotor is behind its spring: no impulse reaches it
   const double before = 0.5 * qd_.dot(M * qd_);
-  const JointMask now_locked = locked_ | joints;
+  const JointMask now_locked = held | joints;
   int free_joints[kMaxJoints], nf = 0;
   for (int i = 0; i < n_; ++i) {
     if (!(now_locked & (JointMask{1} << i))) free_joints[nf++] = i;
@@ -186,7 +211,6 @@ void Plant::LockJoints(JointMask joints) {
       qd_[i] += dv[i];
     }
   }
-  locked_ = now_locked;
   lock_loss_ += before - 0.5 * qd_.dot(M * qd_);
   restart_ = true;
 }
@@ -198,11 +222,12 @@ void Plant::SetBrakes(JointMask engaged) {
   engaged_ = engaged;
   if (released) {
     locked_ &= ~released;
+    stuck_ |= released & switching_;  // at rest: stuck until the torque on it breaks it away
     restart_ = true;
   }
   if (newly) {
     if (options_.engage == BrakeEngageMode::kInstantLock) {
-      LockJoints(newly);
+      HoldJoints(newly, &locked_);
     } else {
       // A joint already at rest locks at once; a moving one slips until it is slow enough.
       JointMask slow = 0;
@@ -211,7 +236,7 @@ void Plant::SetBrakes(JointMask engaged) {
           slow |= JointMask{1} << i;
         }
       }
-      LockJoints(slow);
+      HoldJoints(slow, &locked_);
       restart_ = true;
     }
   }
@@ -249,27 +274,59 @@ bool Plant::Advance(double t_next) {
         slow |= bit;
       }
     }
-    LockJoints(slow);
+    HoldJoints(slow, &locked_);
   }
-  if (restart_) {
-    PackState(state_);
-    if (!integrator_.Reset(t_, state_)) {
+  constexpr int kMaxEvents = 1000;
+  for (int events = 0;; ++events) {
+    if (restart_) {
+      if (nsw_ > 0) BreakAway(0);
+      PackState(state_);
+      if (!integrator_.Reset(t_, state_)) {
+        error_ = integrator_.error();
+        return false;
+      }
+      restart_ = false;
+    }
+    double reached = t_next;
+    if (!integrator_.AdvanceToEvent(t_next, state_, &reached)) {
       error_ = integrator_.error();
       return false;
     }
-    restart_ = false;
+    if (!TakeState(reached)) return false;
+    if (nsw_ > 0) {
+      JointMask stopped = 0, breaking = 0;
+      for (int k = 0; k < nsw_; ++k) {
+        if (!integrator_.event(k)) continue;
+        const JointMask bit = JointMask{1} << switch_of_[k];
+        (stuck_ & bit ? breaking : stopped) |= bit;
+      }
+      if (stopped | breaking) {
+        // A sliding joint came to rest: held (it stays if the torque on it is below its
+        // static level, else it reverses); a stuck one reached its static level: it slides.
+        if (events >= kMaxEvents) {
+          error_ = "more than " + std::to_string(kMaxEvents) +
+                   " stick/slip events in one interval, at t = " + std::to_string(t_);
+          return false;
+        }
+        ++friction_events_;
+        last_friction_event_ = t_;
+        HoldJoints(stopped, &stuck_);
+        BreakAway(breaking);
+        restart_ = true;
+      }
+    }
+    if (reached >= t_next) return true;
   }
-  if (!integrator_.Advance(t_next, state_)) {
-    error_ = integrator_.error();
-    return false;
-  }
-  t_ = t_next;
+}
+
+bool Plant::TakeState(double t) {
+  const JointMask held = locked_ | stuck_;
   for (int i = 0; i < n_; ++i) {
     const int r = rotor_of_[i];
     // Without a current loop u is held, so ∫ θ̇ᵀu dt = uᵀ Δθ; with one it is a state.
     if (work_in_state_ < 0) work_in_ += u_[i] * (state_[r >= 0 ? r : i] - theta_[i]);
     q_[i] = state_[i];
-    qd_[i] = (locked_ & (JointMask{1} << i)) ? 0.0 : state_[n_ + i];
+    qd_[i] = (held & (JointMask{1} << i)) ? 0.0 : state_[n_ + i];
     theta_[i] = r >= 0 ? state_[r] : q_[i];
     thetad_[i] = r >= 0 ? state_[r + 1] : qd_[i];
     if (bristle_of_[i] >= 0) z_[i] = state_[bristle_of_[i]];
@@ -277,28 +334,86 @@ bool Plant::Advance(double t_next) {
   }
   if (work_in_state_ >= 0) work_in_ = state_[work_in_state_];
   if (options_.track_energy) work_loss_ = state_[size_ - 1];
+  t_ = t;
   if (!q_.allFinite() || !qd_.allFinite() || !z_.allFinite() || !thetad_.allFinite()) {
-    error_ = "the plant state became non-finite at t = " + std::to_string(t_next);
+    error_ = "the plant state became non-finite at t = " + std::to_string(t);
     return false;
   }
   return true;
 }
 
+void Plant::BreakAway(JointMask forced) {
+  // Release, one round at a time, the stuck joints whose holding torque exceeds their static
+  // level (and `forced`, which reached it at an event): each slides against that torque.
+  // Releasing one changes the others' holding torques, hence the rounds.
+  for (int round = 0; round <= nsw_; ++round) {
+    const JointMask candidates = stuck_ & ~locked_;
+    if (!candidates) return;
+    PackState(state_);
+    if (Evaluate(t_, state_, root_ydot_) < 0) return;  // singular: the integrator will say so
+    HoldingTorques(hold_);
+    JointMask release = 0;
+    for (int i = 0; i < n_; ++i) {
+      const JointMask bit = JointMask{1} << i;
+      if (!(candidates & bit)) continue;
+      if ((forced & bit) || std::abs(hold_[i]) > model_.stiction(i).static_torque) {
+        release |= bit;
+        direction_[i] = hold_[i] > 0.0 ? -1.0 : 1.0;
+      }
+    }
+    if (!release) return;
+    stuck_ &= ~release;
+    forced = 0;
+    restart_ = true;
+  }
+}
+
+void Plant::HoldingTorques(Vector& hold) const {
+  // M q̈ + b − τ on the held joints: what their brake or stiction must supply.
+  const Vector& applied = *applied_;
+  for (int i = 0; i < n_; ++i) {
+    double s = b_[i] - applied[i];
+    for (int j = 0; j < n_; ++j) s += M_(i, j) * qdd_[j];
+    hold[i] = s;
+  }
+}
+
+int Plant::EvaluateRoots(double t, const double* y, double* g) noexcept {
+  if (stuck_ & ~locked_) {
+    const int f = Evaluate(t, y, root_ydot_);
+    if (f < 0) return f;
+    HoldingTorques(hold_);
+  }
+  for (int k = 0; k < nsw_; ++k) {
+    const int i = switch_of_[k];
+    const JointMask bit = JointMask{1} << i;
+    if (locked_ & bit) {
+      g[k] = 1.0;  // braked: no event
+    } else if (stuck_ & bit) {
+      g[k] = model_.stiction(i).static_torque - std::abs(hold_[i]);
+    } else {
+      g[k] = direction_[i] * y[n_ + i];
+    }
+  }
+  return 0;
+}
+
 int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
   const int n = n_;
   const Eigen::Map<const Vector> q(y, n);
-  // Locked joints do not move, whatever the integrator's velocity state holds.
-  if (locked_) {
+  // Held joints (braked or stuck) do not move, whatever the integrator's velocity state holds.
+  const JointMask held = locked_ | stuck_;
+  if (held) {
     qd_free_ = Eigen::Map<const Vector>(y + n, n);
     for (int i = 0; i < n; ++i) {
-      if (locked_ & (JointMask{1} << i)) qd_free_[i] = 0.0;
+      if (held & (JointMask{1} << i)) qd_free_[i] = 0.0;
     }
   }
-  const Eigen::Map<const Vector> qd(locked_ ? qd_free_.data() : y + n, n);
+  const Eigen::Map<const Vector> qd(held ? qd_free_.data() : y + n, n);
   InertiaAndBias(model_, q, qd, links_, M_, b_);
   if (nc_ > 0) TakeRotorsOff(M_);
   if (options_.track_energy) FrictionTorques(model_, qd, f_);
-  if (nz_ > 0) Stiction(y, qd, ydot);
+  if (nz_ > 0 || nsw_ > 0) Stiction(y, qd, ydot);
   double brake_power = 0.0, drive_power = 0.0, gear_power = 0.0;
   const JointMask slipping = engaged_ & ~locked_;
   const bool dynamics = drive_dynamics_;
@@ -329,7 +444,8 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
     }
   }
   if (work_in_state_ >= 0) ydot[work_in_state_] = drive_power;
-  if (!SolveFreeAccelerations(M_, b_, slipping || dynamics ? drive_ : u_, locked_, qdd_)) return -1;
+  applied_ = slipping || dynamics ? &drive_ : &u_;
+  if (!SolveFreeAccelerations(M_, b_, *applied_, held, qdd_)) return -1;
   double power_loss = brake_power + gear_power;
   for (int i = 0; i < n; ++i) {
     ydot[i] = qd[i];
@@ -345,21 +461,27 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
 
 void Plant::Stiction(const double* y, const Eigen::Ref<const Vector>& qd, double* ydot) {
   const double vs = model_.coulomb_smoothing_velocity();
+  const JointMask sliding = switching_ & ~(locked_ | stuck_);
   for (int i = 0; i < n_; ++i) {
     const int k = bristle_of_[i];
-    if (k < 0) continue;
+    const JointMask bit = JointMask{1} << i;
+    if (k < 0 && !(sliding & bit)) continue;  // no stiction, or held (v = 0: no friction)
     const StictionDescription& st = model_.stiction(i);
     const double c = model_.theta()[StandardIndex(i, StandardParam::kCoulomb)];
-    const double v = qd[i], z = y[k];  // v = 0 on a braked joint: z is held
+    const double v = qd[i];  // v = 0 on a braked joint: z is held
     const double s = v / st.stribeck_velocity;
     const double g = c + (st.static_torque - c) * std::exp(-s * s);
-    const double zd = v - st.stiffness * std::abs(v) * z / g;
-    // The rigid model's regularised Coulomb term out, the bristles' force in.
-    const double change =
-        st.stiffness * z + st.damping * zd - c * CoulombFactor(model_.coulomb_shape(), v / vs);
+    // The rigid model's regularised Coulomb term out, the bristles' (or the sliding) force in.
+    double change = -c * CoulombFactor(model_.coulomb_shape(), v / vs);
+    if (k >= 0) {
+      const double zd = v - st.stiffness * std::abs(v) * y[k] / g;
+      change += st.stiffness * y[k] + st.damping * zd;
+      ydot[k] = zd;
+    } else {
+      change += direction_[i] * g;  // sliding in the direction it started (an event ends it)
+    }
     b_[i] += change;
     if (options_.track_energy) f_[i] += change;
-    ydot[k] = zd;
   }
 }
 

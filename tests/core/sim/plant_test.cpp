@@ -196,6 +196,165 @@ TEST(Stiction, EnergyBalanceIncludesTheBristles) {
   EXPECT_GE(plant->work_loss(), stored - 1e-12);  // the damping lost the rest
 }
 
+StictionDescription Switching(double static_torque, double stribeck_velocity = 0.01) {
+  StictionDescription st{static_torque, stribeck_velocity, 1e4, 0.0};
+  st.model = StictionModel::kSwitching;
+  return st;
+}
+
+TEST(SwitchingStiction, ASlidingJointStopsWhereCoulombFrictionStopsItAndStays) {
+  // Two uniform rods (m = 1 kg, l = 0.3 m), joint 1 unpowered, joint 2 braked straight: joint 1
+  // turns
+  // I = m l²/3 + m (l² + l²/3 + 2 l (l/2)) = 0.24 kg m² sliding with F_s = C: I q̈ = −C, so it
+  // stops at t_s = I q̇0 / C after q̇0² I / (2 C), and then, with no torque on it, stays there
+  // exactly.
+  ChainDescription d = UniformChain({true, false});
+  const double C = 0.2, I = 0.24, v0 = 1.0;
+  d.joints[0].coulomb = C;
+  d.joints[0].stiction = Switching(C);
+  const Model model = Model::FromDescription(d);
+  Vector q(2), qd(2);
+  q << 0.4, 0.0;
+  qd << v0, 0.0;
+  // CVODE locates the event on both paths: Adams with continued restarts (the deviation from
+  // a polynomial is what it integrates) and BDF with cold ones.
+  for (const bool bdf : {false, true}) {
+    PlantOptions o = EnergyOptions();
+    if (bdf) {
+      o.integrator.method = IntegratorMethod::kCvodeBdf;
+      o.integrator.restart = RestartMode::kCold;
+    }
+    Plant plant(model, o, 0.0, q, qd, 0b10);
+    const double stop = I * v0 / C, travel = v0 * v0 * I / (2.0 * C);
+    for (int k = 1; k <= 5000; ++k) {
+      const double t = 0.002 * k;
+      ASSERT_TRUE(plant.Advance(t)) << plant.error();
+      if (t < stop) {
+        EXPECT_EQ(plant.stuck(), 0u) << t;
+        EXPECT_NEAR(plant.qd()[0], v0 - C / I * t, 1e-9) << t;
+      } else {
+        EXPECT_EQ(plant.stuck(), 1u) << t;
+        EXPECT_EQ(plant.qd()[0], 0.0) << t;
+        EXPECT_NEAR(plant.q()[0], 0.4 + travel, 1e-9) << t;
+      }
+    }
+    EXPECT_EQ(plant.friction_events(), 1);
+    EXPECT_NEAR(plant.last_friction_event(), stop, 1e-9);
+    // All the kinetic energy went to friction; none was lost in the (speed-zero) stop.
+    EXPECT_NEAR(plant.work_loss(), 0.5 * I * v0 * v0, 1e-9);
+    EXPECT_LT(plant.lock_loss(), 1e-15);
+  }
+}
+
+TEST(SwitchingStiction, BreaksAwayWhereTheHoldingTorqueReachesTheStaticLevel) {
+  // The paper's arm without viscous friction, joint 2 stuck: joint 1 accelerates uniformly,
+  // q̇1 = u t / M11, and the torque that holds joint 2 is M21 u / M11 + m2 l1 c2 sin(q2) q̇1²
+  // (the two-link arm's closed form, c2 = l2 / 2, I2 = m2 l2² / 3 about the joint). It reaches
+  // F_s at t_e; joint 2 must not move before and must slide back (against it) after.
+  ChainDescription d = PaperArm();
+  d.joints[0].viscous = 0.0;
+  const double C = 0.1, Fs = 0.2, u = 1.0, q2 = 0.8;
+  d.joints[1].coulomb = C;
+  d.joints[1].stiction = Switching(Fs);
+  const Model model = Model::FromDescription(d);
+  const double m1 = 2.0, m2 = 1.0, l = 0.3, c = 0.15, JM = 0.24;
+  const double M11 = JM + m1 * l * l / 3 + m2 * (l * l + l * l / 3 + 2 * l * c * std::cos(q2));
+  const double M21 = m2 * (l * l / 3 + l * c * std::cos(q2));
+  const double k = m2 * l * c * std::sin(q2);
+  const double t_e = M11 / u * std::sqrt((Fs - M21 * u / M11) / k);
+  Vector q(2);
+  q << 0.0, q2;
+  Plant plant(model, EnergyOptions(), 0.0, q, Vector::Zero(2), 0);
+  EXPECT_EQ(plant.stuck(), 0b10u);
+  Vector tau(2);
+  tau << u, 0.0;
+  plant.SetTorque(tau);
+  for (int j = 1; j <= 500; ++j) {
+    const double t = 0.002 * j;
+    ASSERT_TRUE(plant.Advance(t)) << plant.error();
+    if (t < t_e) {
+      EXPECT_EQ(plant.q()[1], q2) << t;
+      EXPECT_NEAR(plant.qd()[0], u * t / M11, 1e-9) << t;
+    } else if (t > t_e + 0.05) {
+      EXPECT_LT(plant.q()[1], q2 - 1e-6) << t;  // the holding torque was positive
+    }
+  }
+  EXPECT_EQ(plant.friction_events(), 1);
+  EXPECT_NEAR(plant.last_friction_event(), t_e, 1e-8);
+  // At the located event the dense forward dynamics says the same holding torque.
+  Plant again(model, EnergyOptions(), 0.0, q, Vector::Zero(2), 0);
+  again.SetTorque(tau);
+  ASSERT_TRUE(again.Advance(plant.last_friction_event()));
+  Vector qdd, hold;
+  ForwardDynamics(model, again.q(), again.qd(), tau, 0b10, qdd, &hold);
+  EXPECT_NEAR(hold[1], Fs, 1e-8);
+}
+
+TEST(SwitchingStiction, HoldsBelowItsStaticLevelExactlyAndConservesMomentumAtTheStops) {
+  // Both joints stick (joint 1 active, joint 2 passive), gravity in the plane, random torques
+  // and a brake: the energy balance holds with every event, no energy is lost at the stops (the
+  // joint is at rest there), and a joint under less than F_s does not creep at all.
+  ChainDescription d = PaperArm();
+  d.gravity = Vector2(0.0, -9.81);
+  d.joints[0].coulomb = 0.3;
+  d.joints[0].stiction = Switching(0.5, 0.02);
+  d.joints[1].coulomb = 0.05;
+  d.joints[1].stiction = Switching(0.08, 0.02);
+  const Model model = Model::FromDescription(d);
+  Vector q(2), qd(2);
+  q << 0.2, -0.5;
+  qd << 0.3, 0.6;
+  Plant plant(model, EnergyOptions(), 0.0, q, qd, 0);
+  auto balance = [&] {
+    return plant.KineticEnergy() + plant.PotentialEnergy() -
+           (plant.work_in() - plant.work_loss() - plant.lock_loss());
+  };
+  const double e0 = balance();
+  Random rng(5);
+  double brake_loss = 0.0;
+  for (int j = 1; j <= 1500; ++j) {
+    if (j % 100 == 1) plant.SetTorque(RandomVector(rng, 2, 6.0));
+    if (j == 500) {
+      const double before = plant.lock_loss();
+      plant.SetBrakes(0b10);  // a moving joint locked: that loses energy
+      brake_loss = plant.lock_loss() - before;
+    }
+    if (j == 700) plant.SetBrakes(0);
+    ASSERT_TRUE(plant.Advance(0.002 * j)) << plant.error();
+    // The integrator's tolerance, relative to the work done (as in the tests above).
+    EXPECT_NEAR(balance(), e0, 1e-8 * (1.0 + std::abs(plant.work_in()) + plant.work_loss())) << j;
+  }
+  EXPECT_GT(plant.friction_events(), 4);
+  EXPECT_GT(brake_loss, 0.0);
+  EXPECT_LT(plant.lock_loss() - brake_loss, 1e-12);  // the stops themselves lose nothing
+  // Joint 1 under a torque below its static level from rest (gravity's torque on it included:
+  // joint 2 is braked straight along the gravity line's normal): 10 s without any creep.
+  Vector rest(2), hold(2);
+  rest << -M_PI / 2, 0.0;  // hanging down: gravity exerts no torque on either joint
+  Plant still(model, EnergyOptions(), 0.0, rest, Vector::Zero(2), 0b10);
+  hold << 0.45, 0.0;
+  still.SetTorque(hold);
+  for (int j = 1; j <= 5000; ++j) ASSERT_TRUE(still.Advance(0.002 * j)) << still.error();
+  EXPECT_EQ(still.q()[0], rest[0]);
+  EXPECT_EQ(still.friction_events(), 0);
+}
+
+TEST(SwitchingStiction, NeedsAnIntegratorThatLocatesEvents) {
+  ChainDescription d = PaperArm();
+  d.joints[1].coulomb = 0.05;
+  d.joints[1].stiction = Switching(0.08);
+  const Model model = Model::FromDescription(d);
+  PlantOptions o;
+  o.integrator.method = IntegratorMethod::kRk4;
+  try {
+    Plant(model, o, 0.0, Vector::Zero(2), Vector::Zero(2), 0);
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("integrator"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rk4"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DriveDynamics, CoggingIsConservative) {
   // A frictionless arm coasting with ripple A sin(N q1 + φ) on joint 1: T + (A/N) cos(N q1 + φ)
   // stays constant, while T alone swings by the ripple's work.

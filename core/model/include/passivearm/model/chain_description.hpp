@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "passivearm/model/named_enum.hpp"
 #include "passivearm/model/types.hpp"
 
 namespace passivearm {
@@ -23,21 +24,34 @@ struct LinkDescription {
   std::optional<double> inertia_com;  // kg m^2
 };
 
-// Friction that sticks, for the simulated arm only (the LuGre bristle model, Canudas de Wit et
-// al. 1995): the joint's regularised Coulomb term C φ(q̇ / v_s) is replaced by σ0 z + σ1 ż, the
-// bristle deflection z (rad) following
-//   ż = q̇ − σ0 |q̇| z / g(q̇),   g(q̇) = C + (F_s − C) exp(−(q̇ / v_S)²),
-// with C the joint's `coulomb` (the sliding level, > 0) and F_s >= C the static level; the
-// viscous D q̇ stays. At rest under a torque below F_s the joint holds (after a presliding
-// displacement); above it the joint breaks away and slides at the Coulomb level. The laws and
-// identification use the rigid model (C φ): stiction is a plant-side error source.
+// Friction that sticks, for the simulated arm only. Two models of the same Stribeck curve
+// g(q̇) = C + (F_s − C) exp(−(q̇ / v_S)²), with C the joint's `coulomb` (the sliding level, > 0)
+// and F_s >= C the static level; the viscous D q̇ stays.
+//   lugre      (Canudas de Wit et al. 1995) the joint's regularised Coulomb term C φ(q̇ / v_s)
+//              is replaced by σ0 z + σ1 ż, the bristle deflection z (rad) following
+//              ż = q̇ − σ0 |q̇| z / g(q̇). At rest under a torque below F_s the joint holds
+//              (after a presliding displacement); above it the joint breaks away.
+//   switching  a stick/slip machine on the plant's brake-lock machinery: a sliding joint feels
+//              g(q̇) sgn(q̇) (no regularisation); where its speed falls through zero (an event
+//              the integrator locates) it sticks, momentum-conserving, if the torque needed to
+//              hold it is at most F_s, else it reverses; a stuck joint is held exactly, and
+//              breaks away where that holding torque reaches F_s (another located event).
+//              Needs a CVODE integrator (its root finding); stiffness and damping are unused.
+// The laws and identification use the rigid model (C φ): stiction is a plant-side error source.
+enum class StictionModel { kLuGre, kSwitching };
+constexpr std::array<NamedValue<StictionModel>, 2> EnumNames(StictionModel) {
+  return {{{StictionModel::kLuGre, "lugre"}, {StictionModel::kSwitching, "switching"}}};
+}
+
 struct StictionDescription {
   double static_torque = 0.0;       // F_s, N m, >= the joint's coulomb (config key: static)
   double stribeck_velocity = 0.01;  // v_S, rad/s
-  double stiffness = 1e4;           // σ0, N m/rad, of the bristles
-  double damping = 0.0;             // σ1, N m s/rad, of the bristles
+  double stiffness = 1e4;           // σ0, N m/rad, of the bristles (lugre)
+  double damping = 0.0;             // σ1, N m s/rad, of the bristles (lugre)
+  StictionModel model = StictionModel::kLuGre;
   template <typename Archive>
   void Serialize(Archive* a) {
+    a->Visit("model", &model);
     a->Visit("static", &static_torque);
     a->Visit("stribeck_velocity", &stribeck_velocity);
     a->Visit("stiffness", &stiffness);

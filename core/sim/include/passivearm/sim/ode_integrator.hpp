@@ -33,6 +33,10 @@ class OdeRhs {
  public:
   virtual ~OdeRhs() = default;
   virtual int Evaluate(double t, const double* y, double* ydot) noexcept = 0;
+  // The event functions g_k(t, y), k below the integrator's num_roots: AdvanceToEvent stops
+  // where one falls through zero (from > 0 to <= 0). Called from C: returns 0, or non-zero
+  // to fail the step.
+  virtual int EvaluateRoots(double /*t*/, const double* /*y*/, double* /*g*/) noexcept { return 0; }
 };
 
 enum class IntegratorMethod { kCvodeAdams, kCvodeBdf, kArkodeErk, kRk4 };
@@ -94,8 +98,9 @@ struct IntegratorStats {
 
 class OdeIntegrator {
  public:
-  // `rhs` must outlive the integrator.
-  OdeIntegrator(int size, OdeRhs* rhs, const IntegratorOptions& options);
+  // `rhs` must outlive the integrator. With num_roots > 0 the method must be a CVODE one: its
+  // root finding locates the events of rhs->EvaluateRoots (InvalidInput naming `integrator`).
+  OdeIntegrator(int size, OdeRhs* rhs, const IntegratorOptions& options, int num_roots = 0);
   ~OdeIntegrator();
   OdeIntegrator(const OdeIntegrator&) = delete;
   OdeIntegrator& operator=(const OdeIntegrator&) = delete;
@@ -104,7 +109,13 @@ class OdeIntegrator {
   // Returns false with error() set on failure.
   bool Reset(double t, const double* y);
   // Integrates to exactly t_out and writes the state to y. Returns false with error() set.
-  bool Advance(double t_out, double* y);
+  // With event functions it stops at an event before t_out as AdvanceToEvent does, and
+  // fails if t_reached is not given.
+  bool Advance(double t_out, double* y) { return AdvanceToEvent(t_out, y, nullptr); }
+  // Integrates to t_out, or to the first event before it (located by CVODE to its tolerance):
+  // *t_reached is where it stopped and y the state there; event(k) says whether g_k fired.
+  bool AdvanceToEvent(double t_out, double* y, double* t_reached);
+  bool event(int k) const;
 
   const std::string& error() const;
   IntegratorStats stats() const;

@@ -12,6 +12,7 @@
 // sample (known discontinuity times).
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "passivearm/model/dynamics.hpp"
@@ -107,7 +108,12 @@ class Plant final : public OdeRhs {
   // Bristle deflection per joint, rad (0 on joints without stiction).
   const Vector& bristle() const { return z_; }
   JointMask engaged() const { return engaged_; }
-  JointMask locked() const { return locked_; }
+  JointMask locked() const { return locked_; }  // held by a brake
+  // Held by switching stiction (chain_description.hpp), and the events so far: a sliding joint
+  // coming to rest (sticking or reversing) or a stuck one breaking away.
+  JointMask stuck() const { return stuck_; }
+  long friction_events() const { return friction_events_; }
+  double last_friction_event() const { return last_friction_event_; }  // s, NaN before any
 
   // Torque over the next interval (size n; entries of passive joints are ignored).
   void SetTorque(const Vector& u);
@@ -138,9 +144,19 @@ class Plant final : public OdeRhs {
   const std::string& error() const { return error_; }
 
   int Evaluate(double t, const double* y, double* ydot) noexcept override;
+  // Per switching joint: its speed in the sliding direction while it slides, the margin
+  // F_s − |holding torque| while it is stuck (1 while braked).
+  int EvaluateRoots(double t, const double* y, double* g) noexcept override;
 
  private:
-  void LockJoints(JointMask joints);
+  // Adds `joints` to *into (locked_ or stuck_). Those not yet held stop at once: the impulse
+  // acts on them only, keeping the generalised momentum of the rows that stay free.
+  void HoldJoints(JointMask joints, JointMask* into);
+  // Releases the stuck joints whose holding torque exceeds their static level, and `forced`.
+  void BreakAway(JointMask forced);
+  // M q̈ + b − τ of the last Evaluate: on held joints, the torque that holds them.
+  void HoldingTorques(Vector& hold) const;
+  bool TakeState(double t);  // q, q̇, ... from state_ at t; false if non-finite
   void PackState(double* y) const;
   // Stiction's bristle rates into ydot and its force into b_ (and f_), at the state y.
   void Stiction(const double* y, const Eigen::Ref<const Vector>& qd, double* ydot);
@@ -152,22 +168,29 @@ class Plant final : public OdeRhs {
   Model model_;
   PlantOptions options_;
   int n_;
-  int nz_;  // joints with stiction
-  int nl_;  // active joints with a current loop (all of them, or none)
-  int nc_;  // active joints with a compliant gear
+  int nz_;   // joints with LuGre stiction
+  int nsw_;  // joints with switching stiction (one event function each)
+  int nl_;   // active joints with a current loop (all of them, or none)
+  int nc_;   // active joints with a compliant gear
   // ODE state: q, q̇ (2n), nz bristles, nl drive torques, (θ, θ̇) of the nc compliant joints,
   // W_in with a loop, W_loss if tracked.
   int size_;
-  int bristle_of_[kMaxJoints] = {};  // state offset of joint i's z (past 2n), -1: none
-  int torque_of_[kMaxJoints] = {};   // state offset of joint i's τ, -1: none
-  int rotor_of_[kMaxJoints] = {};    // state offset of joint i's θ (θ̇ follows), -1: rigid
-  int work_in_state_ = -1;           // state offset of W_in (with a current loop), -1: none
-  Vector ripple_, cycles_, phase_;   // per joint
+  int bristle_of_[kMaxJoints] = {};    // state offset of joint i's z (past 2n), -1: none
+  int torque_of_[kMaxJoints] = {};     // state offset of joint i's τ, -1: none
+  int rotor_of_[kMaxJoints] = {};      // state offset of joint i's θ (θ̇ follows), -1: rigid
+  int switch_of_[kMaxJoints] = {};     // joint of event function k
+  double direction_[kMaxJoints] = {};  // ±1: a switching joint's sliding direction
+  int work_in_state_ = -1;             // state offset of W_in (with a current loop), -1: none
+  Vector ripple_, cycles_, phase_;     // per joint
   Vector stiffness_, gear_damping_, play_;  // per joint; play_ = δ, half the backlash
   bool drive_dynamics_ = false;             // a current loop or ripple on some joint
   JointMask passive_mask_ = 0;
-  JointMask engaged_ = 0;  // brake commanded on
-  JointMask locked_ = 0;   // joint held (q̇ = 0)
+  JointMask engaged_ = 0;    // brake commanded on
+  JointMask locked_ = 0;     // joint held by its brake (q̇ = 0)
+  JointMask switching_ = 0;  // joints with switching stiction
+  JointMask stuck_ = 0;      // switching joints held by stiction (q̇ = 0)
+  long friction_events_ = 0;
+  double last_friction_event_ = std::numeric_limits<double>::quiet_NaN();
   double t_;
   Vector q_, qd_, u_, z_, tau_, theta_, thetad_;
   double work_in_ = 0.0, work_loss_ = 0.0, lock_loss_ = 0.0;
@@ -175,10 +198,12 @@ class Plant final : public OdeRhs {
   std::string error_;
   OdeIntegrator integrator_;
   double state_[6 * kMaxJoints + 2] = {};
+  double root_ydot_[6 * kMaxJoints + 2] = {};  // scratch of the event functions
   // Right-hand-side workspace.
   LinkStates links_;
   Matrix M_;
-  Vector b_, f_, qdd_, drive_, qd_free_;
+  Vector b_, f_, qdd_, drive_, qd_free_, hold_;
+  const Vector* applied_ = &u_;  // the joint torques of the last Evaluate (u_ or drive_)
 };
 
 }  // namespace passivearm
