@@ -147,3 +147,6 @@ def test_a_joint_with_stiction_holds_on_the_plant():
     d.joints = joints
     with pytest.raises(ValueError, match=r"joints\[1\].stiction.static"):
         pa.Model(d)
+    assert pa.StictionDescription(0.02, model="switching").model == "switching"
+    with pytest.raises(ValueError, match="model"):
+        pa.StictionDescription(0.02, model="bristles")

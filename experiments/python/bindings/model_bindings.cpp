@@ -80,20 +80,28 @@ uniform rod).
       .def_readwrite("com_across", &LinkDescription::com_across)
       .def_readwrite("inertia_com", &LinkDescription::inertia_com);
   py::class_<StictionDescription>(m, "StictionDescription", R"doc(
-Friction that sticks on the simulated joint (LuGre; docs/config.md): static_torque F_s (N m,
->= the joint's coulomb), stribeck_velocity (rad/s), stiffness sigma0 (N m/rad), damping sigma1
-(N m s/rad).
+Friction that sticks on the simulated joint (docs/config.md): static_torque F_s (N m, >= the
+joint's coulomb), stribeck_velocity (rad/s), stiffness sigma0 (N m/rad) and damping sigma1
+(N m s/rad) of LuGre's bristles, model "lugre" or "switching" (the stick/slip machine, whose
+events CVODE locates; stiffness and damping unused).
 )doc")
       .def(py::init([](double static_torque, double stribeck_velocity, double stiffness,
-                       double damping) {
-             return StictionDescription{static_torque, stribeck_velocity, stiffness, damping};
+                       double damping, const std::string& model) {
+             StictionDescription st{static_torque, stribeck_velocity, stiffness, damping};
+             st.model = ParseName<StictionModel>(model, "model");
+             return st;
            }),
            py::arg("static_torque"), py::arg("stribeck_velocity") = 0.01,
-           py::arg("stiffness") = 1e4, py::arg("damping") = 0.0)
+           py::arg("stiffness") = 1e4, py::arg("damping") = 0.0, py::arg("model") = "lugre")
       .def_readwrite("static_torque", &StictionDescription::static_torque)
       .def_readwrite("stribeck_velocity", &StictionDescription::stribeck_velocity)
       .def_readwrite("stiffness", &StictionDescription::stiffness)
-      .def_readwrite("damping", &StictionDescription::damping);
+      .def_readwrite("damping", &StictionDescription::damping)
+      .def_property(
+          "model", [](const StictionDescription& st) { return NameOf(st.model); },
+          [](StictionDescription& st, const std::string& name) {
+            st.model = ParseName<StictionModel>(name, "model");
+          });
   py::class_<JointDescription>(m, "JointDescription", R"doc(
 One joint: active (False: passive, with a brake and an encoder), rotor_inertia J_M (kg m^2),
 viscous D (N m s/rad), coulomb C (N m), stiction (None, or a StictionDescription: the plant's

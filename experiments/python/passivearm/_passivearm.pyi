@@ -25,8 +25,9 @@ class StictionDescription:
     stribeck_velocity: float
     stiffness: float
     damping: float
+    model: str
     def __init__(self, static_torque: float, stribeck_velocity: float = 0.01,
-                 stiffness: float = 1e4, damping: float = 0.0) -> None: ...
+                 stiffness: float = 1e4, damping: float = 0.0, model: str = "lugre") -> None: ...
 
 class JointDescription:
     active: bool
