@@ -42,7 +42,7 @@ passivearm_layer(control
 
 if(PASSIVEARM_BUILD_SIM)
   passivearm_layer(sim
-    SOURCES actuator.cpp deviation_rhs.cpp digital_loop.cpp ode_integrator.cpp plant.cpp
+    SOURCES actuator.cpp dense_solver_ops.cpp deviation_rhs.cpp digital_loop.cpp ode_integrator.cpp plant.cpp
             recording.cpp runge_kutta.cpp sensors.cpp serial_vector_ops.cpp
     COMPONENT sim
     PUBLIC passivearm::control

@@ -16,6 +16,7 @@
 #include <limits>
 #include <string>
 
+#include "dense_solver_ops.hpp"
 #include "passivearm/model/error.hpp"
 #include "passivearm/sim/deviation_rhs.hpp"
 #include "passivearm/sim/runge_kutta.hpp"
@@ -405,7 +406,10 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
         f = CVodeSetNonlinearSolver(mem, s.nonlinear_solver.get());
       } else {
         s.matrix.reset(SUNDenseMatrix(s.size, s.size, ctx));
+        // Before CVodeSetLinearSolver, which clones the matrix for the saved Jacobian.
+        InstallCompiledDenseMatrixOps(s.matrix.get());
         s.linear_solver.reset(SUNLinSol_Dense(s.y.get(), s.matrix.get(), ctx));
+        InstallCompiledDenseSolverOps(s.linear_solver.get());
         f = CVodeSetLinearSolver(mem, s.linear_solver.get(), s.matrix.get());
         if (f == 0) f = CVodeSetJacFn(mem, DifferenceJacobian);
         if (f == 0) {
