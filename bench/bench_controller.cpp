@@ -6,6 +6,7 @@
 
 #include "passivearm/control/operational_controller.hpp"
 #include "passivearm/model/random.hpp"
+#include "passivearm/model/recursive_operational.hpp"
 
 namespace passivearm {
 namespace {
@@ -16,30 +17,98 @@ std::shared_ptr<const Reference> StepReference(int r) {
   return std::make_shared<Reference>(p);
 }
 
-void RunSteps(benchmark::State& state, const Model& model, const std::vector<std::string>& ctrl) {
+void RunSteps(benchmark::State& state, const Model& model, const std::vector<std::string>& ctrl,
+              const OperationalCoordinates* coordinates = nullptr) {
   OperationalController::Options o;
   o.controlled = ctrl;
   o.torque_limit = {50.0};
-  OperationalController law(model, OperationalCoordinates::Cartesian(model), o,
-                            StepReference(static_cast<int>(ctrl.size())));
+  // The state stands still while the step reference waits: bound the integral term so that a
+  // long run does not wind it up into the divergence check.
+  o.integral_limit = 1.0;
+  OperationalController law(model,
+                            coordinates ? *coordinates : OperationalCoordinates::Cartesian(model),
+                            o, StepReference(static_cast<int>(ctrl.size())));
   const int n = model.dof();
   // A fixed, well-conditioned state: the first seeded draw that the law accepts.
   Random rng(3);
   Vector q(n), qd(n), zero = Vector::Zero(static_cast<int>(ctrl.size()));
+  int attempts = 0;
+  ControlStatus status;
   do {
     for (int i = 0; i < n; ++i) {
       q[i] = rng.Uniform(-2.0, 2.0);
       qd[i] = rng.Uniform(-0.5, 0.5);
     }
-  } while (law.Compute(q, qd, zero, zero, zero, 0.0).status != ControlStatus::kOk);
+    // Accepted at rest and for the first step of the reference (a large command near a
+    // singularity trips the divergence check).
+    status = law.Compute(q, qd, zero, zero, zero, 0.0).status;
+    if (status == ControlStatus::kOk) {
+      law.Reset();
+      status = law.Step(0.002, q, qd, 0).status;
+    }
+  } while (status != ControlStatus::kOk && ++attempts < 10000);
+  if (status != ControlStatus::kOk) {
+    state.SkipWithError(law.Compute(q, qd, zero, zero, zero, 0.0).refusal);
+    return;
+  }
   law.Reset();
   double t = 0.0;
   for (auto _ : state) {
     t += 0.002;
     const ControlOutput& out = law.Step(t, q, qd, 0);
     benchmark::DoNotOptimize(out.tau.data());
-    if (out.status != ControlStatus::kOk) state.SkipWithError("control step refused");
+    if (out.status != ControlStatus::kOk) {
+      state.SkipWithError(out.refusal);
+      break;
+    }
   }
+}
+
+// The recursive eq. 14 alone (recursive_operational.hpp) at the state RunSteps uses, for the
+// chains below and alternating chains of n = 4..8 (joint 1 active, r = ceil(n / 2),
+// controlled x, y and then the active joints' angles from the second one on; not theta: with
+// the last joint passive, x, y and theta together are structurally singular).
+void RunRecursive(benchmark::State& state, const Model& model, const std::vector<std::string>& ctrl,
+                  const OperationalCoordinates* coordinates = nullptr) {
+  const OperationalCoordinates set =
+      coordinates ? *coordinates : OperationalCoordinates::Cartesian(model);
+  const int n = model.dof(), r = static_cast<int>(ctrl.size());
+  const IndexList controlled = CoordinateIndices(set, ctrl, r, "controlled");
+  RecursiveOperationalData data(model, set, controlled);
+  Random rng(3);
+  Vector q(n), qd(n), a(r);
+  a.setConstant(0.1);
+  do {
+    for (int i = 0; i < n; ++i) {
+      q[i] = rng.Uniform(-2.0, 2.0);
+      qd[i] = rng.Uniform(-0.5, 0.5);
+    }
+  } while (SolveOperationalTorques(model, q, qd, a, 0, &data) != RecursiveStatus::kOk);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(SolveOperationalTorques(model, q, qd, a, 0, &data));
+    benchmark::DoNotOptimize(data.tau.data());
+  }
+}
+
+// Alternating chain of n joints (active, passive, active, ...) and its controlled set.
+Model AlternatingChain(int n) {
+  std::vector<bool> active(n);
+  for (int i = 0; i < n; ++i) active[i] = i % 2 == 0;
+  return Model::FromDescription(UniformChain(active));
+}
+// x, y and the angles of joints 3..n: square, and J invertible where the first two links are
+// not stretched out.
+OperationalCoordinates AlternatingCoordinates(const Model& model) {
+  std::vector<Coordinate> c = {Coordinate::TipX(), Coordinate::TipY()};
+  for (int j = 2; j < model.dof(); ++j) c.push_back(Coordinate::Joint(j));
+  return OperationalCoordinates(model, c);
+}
+std::vector<std::string> AlternatingControlled(int n) {
+  std::vector<std::string> c = {"x", "y"};
+  const int r = (n + 1) / 2;
+  for (int i = 2; static_cast<int>(c.size()) < r; i += 2) c.push_back("q" + std::to_string(i + 1));
+  c.resize(r);
+  return c;
 }
 
 void BM_ControlStepPaperArm(benchmark::State& state) {
@@ -57,10 +126,29 @@ void BM_ControlStepChain7(benchmark::State& state) {  // 4 active, 3 passive
            {"x", "y", "theta", "q1"});
 }
 
+void BM_ControlStepAlternating(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Model model = AlternatingChain(n);
+  const OperationalCoordinates coordinates = AlternatingCoordinates(model);
+  RunSteps(state, model, AlternatingControlled(n), &coordinates);
+}
+void BM_RecursiveTorquesPaperArm(benchmark::State& state) {
+  RunRecursive(state, Model::FromDescription(PaperArm()), {"y"});
+}
+void BM_RecursiveTorquesAlternating(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Model model = AlternatingChain(n);
+  const OperationalCoordinates coordinates = AlternatingCoordinates(model);
+  RunRecursive(state, model, AlternatingControlled(n), &coordinates);
+}
+
 BENCHMARK(BM_ControlStepPaperArm);
 BENCHMARK(BM_ControlStepChain3);
 BENCHMARK(BM_ControlStepChain4);
 BENCHMARK(BM_ControlStepChain7);
+BENCHMARK(BM_ControlStepAlternating)->DenseRange(4, 8);
+BENCHMARK(BM_RecursiveTorquesPaperArm);
+BENCHMARK(BM_RecursiveTorquesAlternating)->DenseRange(4, 8);
 
 }  // namespace
 }  // namespace passivearm

@@ -11,7 +11,7 @@ passivearm_test(core_model_tests
   SOURCES core/model/dynamics_test.cpp core/model/model_test.cpp
           core/model/momentum_regressor_test.cpp core/model/operational_coordinates_test.cpp
           core/model/operational_coupling_test.cpp core/model/regressor_test.cpp
-          core/model/singularity_measure_test.cpp
+          core/model/recursive_operational_test.cpp core/model/singularity_measure_test.cpp
           core/model/small_lu_test.cpp
   LIBS passivearm::model)
 passivearm_test(core_control_tests

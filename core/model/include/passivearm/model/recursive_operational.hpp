@@ -1,0 +1,89 @@
+// Eq. 14 by recursion: the active torques that give r controlled coordinates y their commanded
+// accelerations a while every free passive joint carries zero torque, without forming M, J or
+// H densely (docs/equations.md, "Eq. 14 in linear time", has the derivation and the operation
+// count beside the paper's).
+//
+// Eq. 14 is the unique solution of n linear conditions on q̈:
+//   ÿ = J_y q̈ + (J̇ q̇)_y = a            (r rows: the controlled coordinates)
+//   (M q̈ + b)_P = 0                      (n − r rows: the passive joints)
+// and τ_A = (M q̈ + b)_A; the compensating coordinates x do not enter. Here the joints split
+// into prescribed ones (a controlled joint angle, q̈_i = a; a braked joint, q̈_i = 0), free ones
+// with zero torque (the other passive joints) and free ones with unknown torque u (the other
+// active joints). The articulated-body recursion with prescribed joints (Featherstone's hybrid
+// dynamics) gives q̈, the tip's acceleration and the prescribed joints' torques as an affine
+// function of u: one pass with the velocities and gravity, and one unit pass per unknown,
+// which share the articulated inertias. The conditions left — the controlled tip coordinates
+// (at most 3) and zero torque on controlled passive joints — form a small system G u = d.
+// Cost O(n (1 + k)), k = the size of G: O(n) whenever few passive joint angles are controlled.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "passivearm/model/model.hpp"
+#include "passivearm/model/operational_coordinates.hpp"
+#include "passivearm/model/small_lu.hpp"
+#include "passivearm/model/types.hpp"
+
+namespace passivearm {
+
+enum class RecursiveStatus {
+  kOk,
+  kSingular,        // G is singular (|det G| <= 1e-12 Π ‖G_k‖ over its rows): a dynamic or
+                    // kinematic singularity
+  kOverconstrained  // a braked joint's angle is controlled, or the counts do not match
+};
+
+// The workspace of SolveOperationalTorques for one model and one choice of controlled
+// coordinates: sized once, nothing allocated per call.
+struct RecursiveOperationalData {
+  using Vector3 = Eigen::Vector3d;
+  using Matrix3 = Eigen::Matrix3d;
+  static constexpr int kMaxUnknowns = kMaxJoints;
+
+  RecursiveOperationalData() = default;
+  // `controlled`: indices into `coordinates` (as CoordinateIndices returns them).
+  RecursiveOperationalData(const Model& model, const OperationalCoordinates& coordinates,
+                           const IndexList& controlled);
+
+  // Outputs of the last solve.
+  Vector qdd;   // n joint accelerations
+  Vector tau;   // n joint torques: the active joints' law, 0 on free passive joints, the
+                // brake's holding torque on braked ones
+  Matrix gain;  // G, k x k: the conditions' response to the unknown torques
+  int unknowns = 0;
+  RecursiveStatus status = RecursiveStatus::kOk;
+
+  // Structure of the controlled set.
+  int tip_rows[3] = {};    // which tip coordinate each tip condition is (0 x, 1 y, 2 angle)
+  int tip_target[3] = {};  // its index in `a`
+  int num_tip = 0;
+  int joint_target[kMaxJoints] = {};  // per joint: index in `a` of its controlled angle, or -1
+
+  // Per-link workspace (link frames, origin at each joint).
+  double c[kMaxJoints] = {}, s[kMaxJoints] = {};  // cos, sin of q_i
+  double abs_c = 1.0, abs_s = 0.0;                // of the last link's absolute angle
+  Matrix3 inertia[kMaxJoints];                    // the link's spatial inertia
+  Matrix3 articulated[kMaxJoints];                // IA_i
+  Matrix3 reduced[kMaxJoints];                    // what joint i passes on to its parent
+  Vector3 bias[kMaxJoints];                       // pA_i of the current pass
+  Vector3 velocity[kMaxJoints], coriolis[kMaxJoints], accel[kMaxJoints];
+  Vector3 U[kMaxJoints];
+  double D[kMaxJoints] = {}, u[kMaxJoints] = {}, friction[kMaxJoints] = {};
+  int free_unknown[kMaxJoints] = {};  // unknown-torque joints, in order
+  JointMask prescribed = 0;
+  // Responses: pass 0 the base (velocities, gravity), pass j + 1 unit torque on unknown j.
+  Eigen::Matrix<double, kMaxJoints, kMaxUnknowns + 1> pass_qdd, pass_tau;
+  Eigen::Matrix<double, kMaxJoints, kMaxUnknowns + 1> pass_condition;
+  Vector rhs, solution;
+  SmallLu lu;
+};
+
+// Eq. 14 at (q, q̇) for commanded accelerations `a` (r entries, in the order of `controlled`)
+// with the passive joints in `held` braked (their q̇ must be given as 0). Writes data->qdd and
+// data->tau, and returns the status (also in data->status).
+RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<const Vector>& q,
+                                        const Eigen::Ref<const Vector>& qd,
+                                        const Eigen::Ref<const Vector>& a, JointMask held,
+                                        RecursiveOperationalData* data);
+
+}  // namespace passivearm

@@ -1,0 +1,192 @@
+// The recursive eq. 14 against the dense one: on random chains (n = 2..8, gravity, friction,
+// rotor inertia, a tip mass) with every kind of coordinate set, at random non-singular states,
+// the torques equal those of the n x n system [J_y; M_P] q̈ = [a − (J̇q̇)_y; −b_P],
+// τ_A = (M q̈ + b)_A, solved here with Eigen's full-pivoting LU; with the brakes on,
+// J_yA q̈_A = a − (J̇q̇)_y on the active columns.
+#include "passivearm/model/recursive_operational.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <vector>
+
+#include "passivearm/model/dynamics.hpp"
+#include "random_chain.hpp"
+
+namespace passivearm {
+namespace {
+
+using testing::RandomChain;
+using testing::RandomVector;
+
+// A random square coordinate set: some of the tip's x, y, angle, completed by joint angles.
+std::vector<Coordinate> RandomCoordinates(Random& rng, int n, int kind) {
+  std::vector<Coordinate> c;
+  if (kind == 0) {
+    const OperationalCoordinates cart = OperationalCoordinates::Cartesian(
+        Model::FromDescription(UniformChain(std::vector<bool>(n, true))));
+    for (int k = 0; k < n; ++k) c.push_back(cart.coordinate(k));
+    return c;
+  }
+  if (kind == 1) {
+    for (int j = 0; j < n; ++j) c.push_back(Coordinate::Joint(j));
+    return c;
+  }
+  // A mix: each tip coordinate with probability 1/2 (at most n), then random joints.
+  for (const Coordinate& t : {Coordinate::TipX(), Coordinate::TipY(), Coordinate::TipAngle()})
+    if (static_cast<int>(c.size()) < n && rng.Uniform() < 0.5) c.push_back(t);
+  std::vector<int> joints(n);
+  for (int j = 0; j < n; ++j) joints[j] = j;
+  for (int j = n - 1; j > 0; --j)
+    std::swap(joints[j], joints[static_cast<int>(rng.Uniform() * (j + 1))]);
+  for (int k = 0; static_cast<int>(c.size()) < n; ++k) c.push_back(Coordinate::Joint(joints[k]));
+  return c;
+}
+
+struct Case {
+  Model model;
+  OperationalCoordinates coordinates;
+  IndexList controlled;
+};
+
+// Dense eq. 14: returns false where the stacked system is too ill-conditioned to compare at
+// 1e-12 (a singularity nearby).
+bool DenseTorques(const Case& c, const Vector& q, const Vector& qd, const Vector& a, bool braked,
+                  Vector& tau) {
+  const Model& model = c.model;
+  const int n = model.dof(), r = model.num_active();
+  Matrix M, J;
+  Vector b, p, jdqd;
+  LinkStates links;
+  InertiaAndBias(model, q, qd, links, M, b);
+  c.coordinates.Evaluate(links, q, &p, &J, &jdqd);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < r; ++k) {
+    A.row(k) = J.row(c.controlled[k]);
+    rhs[k] = a[k] - jdqd[c.controlled[k]];
+  }
+  for (int k = 0; k < n - r; ++k) {
+    const int i = model.passive_joints()[k];
+    if (braked) {
+      A(r + k, i) = 1.0;  // q̈_P = 0
+    } else {
+      A.row(r + k) = M.row(i);
+      rhs[r + k] = -b[i];
+    }
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A);
+  const auto& sv = svd.singularValues();
+  if (!(sv[n - 1] > 1e-4 * sv[0])) return false;
+  const Eigen::VectorXd qdd = A.fullPivLu().solve(rhs);
+  tau = M * Vector(qdd) + b;
+  return true;
+}
+
+void CompareOnRandomCases(bool braked) {
+  Random rng(braked ? 2027 : 1991);
+  int compared = 0;
+  for (int n = 2; n <= 8; ++n) {
+    for (int trial = 0; trial < 60; ++trial) {
+      const Model model = Model::FromDescription(RandomChain(rng, n, true));
+      const int r = model.num_active();
+      const OperationalCoordinates coords(model, RandomCoordinates(rng, n, trial % 3));
+      // r controlled coordinates, chosen at random (with the brakes on, none a passive joint's
+      // angle: it is held).
+      std::vector<int> pick;
+      for (int k = 0; k < n; ++k) {
+        const Coordinate& co = coords.coordinate(k);
+        if (braked && co.kind == Coordinate::Kind::kJointAngle && !model.is_active(co.joint))
+          continue;
+        pick.push_back(k);
+      }
+      if (static_cast<int>(pick.size()) < r) continue;
+      for (int j = static_cast<int>(pick.size()) - 1; j > 0; --j)
+        std::swap(pick[j], pick[static_cast<int>(rng.Uniform() * (j + 1))]);
+      IndexList controlled(r);
+      for (int k = 0; k < r; ++k) controlled[k] = pick[k];
+      const Case c{model, coords, controlled};
+      Vector q = RandomVector(rng, n, 2.5), qd = RandomVector(rng, n, 1.5);
+      const Vector a = RandomVector(rng, r, 3.0);
+      JointMask held = 0;
+      if (braked) {
+        for (int k = 0; k < model.num_passive(); ++k) {
+          held |= JointMask{1} << model.passive_joints()[k];
+          qd[model.passive_joints()[k]] = 0.0;
+        }
+      }
+      Vector dense;
+      if (!DenseTorques(c, q, qd, a, braked, dense)) continue;
+      RecursiveOperationalData data(model, coords, controlled);
+      ASSERT_EQ(SolveOperationalTorques(model, q, qd, a, held, &data), RecursiveStatus::kOk)
+          << "n " << n << " trial " << trial;
+      const double scale = std::max(1.0, dense.cwiseAbs().maxCoeff());
+      for (int i = 0; i < n; ++i) {
+        if (!model.is_active(i) && !braked) {
+          EXPECT_EQ(data.tau[i], 0.0);
+          EXPECT_NEAR(dense[i], 0.0, 1e-9 * scale);  // the dense solve's own check
+          continue;
+        }
+        // Active joints: the law; braked passive joints: the brake's holding torque.
+        EXPECT_NEAR(data.tau[i], dense[i], 1e-12 * scale)
+            << "n " << n << " trial " << trial << " joint " << i;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 250);  // most random states are regular
+}
+
+TEST(RecursiveOperational, EqualsTheDenseLawOnRandomChainsAndCoordinateSets) {
+  CompareOnRandomCases(false);
+}
+
+TEST(RecursiveOperational, EqualsTheDenseBrakedLawWithThePassiveJointsHeld) {
+  CompareOnRandomCases(true);
+}
+
+TEST(RecursiveOperational, ReportsTheDynamicSingularityOfThePapersArm) {
+  // The paper's arm controlling y: M2 H1 = 0 where the passive link's inertial coupling to
+  // joint 1 cannot move y (docs/equations.md, eq. 17); the recursion's G is zero there too.
+  const Model model = Model::FromDescription(PaperArm());
+  const OperationalCoordinates coords = OperationalCoordinates::Cartesian(model);
+  IndexList controlled(1);
+  controlled[0] = 1;  // y
+  RecursiveOperationalData data(model, coords, controlled);
+  Vector q(2), qd = Vector::Zero(2), a(1);
+  a << 0.1;
+  // Scan q1 at fixed ψ for the sign change of G (the 1 x 1 gain).
+  q << 0.0, 1.2;
+  ASSERT_EQ(SolveOperationalTorques(model, q, qd, a, 0, &data), RecursiveStatus::kOk);
+  const double g0 = data.gain(0, 0);
+  bool crossed = false;
+  for (int k = 1; k <= 360 && !crossed; ++k) {
+    q[0] = k * M_PI / 180.0;
+    if (SolveOperationalTorques(model, q, qd, a, 0, &data) != RecursiveStatus::kOk) break;
+    crossed = data.gain(0, 0) * g0 < 0.0;
+  }
+  EXPECT_TRUE(crossed);
+  // Structurally singular: an alternating chain of 6 whose last (passive) link's angle is
+  // controlled beside x and y — that link's zero joint torque leaves no way to turn it with
+  // the tip held: the stacked system's smallest singular value is ~1e-17 of its largest.
+  const Model six = Model::FromDescription(UniformChain({true, false, true, false, true, false}));
+  IndexList xyt(3);
+  xyt << 0, 1, 2;
+  RecursiveOperationalData sd(six, OperationalCoordinates::Cartesian(six), xyt);
+  Vector q6(6), a3(3);
+  q6 << 0.3, -1.1, 0.7, 1.9, -0.4, 0.8;
+  a3 << 0.1, 0.1, 0.1;
+  EXPECT_EQ(SolveOperationalTorques(six, q6, Vector::Zero(6), a3, 0, &sd),
+            RecursiveStatus::kSingular);
+  // A braked joint's angle cannot be controlled.
+  IndexList angle(1);
+  const OperationalCoordinates joints = OperationalCoordinates::JointAngles(model);
+  angle[0] = 1;
+  RecursiveOperationalData braked(model, joints, angle);
+  EXPECT_EQ(SolveOperationalTorques(model, q, qd, a, 0b10, &braked),
+            RecursiveStatus::kOverconstrained);
+}
+
+}  // namespace
+}  // namespace passivearm
