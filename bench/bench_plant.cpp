@@ -3,9 +3,16 @@
 // fig5a_stiction run (realistic sensors, LuGre stiction on both joints) on both CVODE paths,
 // and the same with the switching stick/slip model.
 // Reports wall time per run; the real-time factor (simulated seconds per wall second) is a
-// counter.
+// counter, and so is each fig5a row's ratio to the hand-written closed-form loop of the same run
+// (closed_form_arm.hpp, timed in the same process just before: x_floor). One Recording is
+// reused across a benchmark's runs, as a sweep worker would: a fresh one per run adds the page
+// faults of touching new memory to every run.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <cmath>
+
+#include "closed_form_arm.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
@@ -14,7 +21,8 @@ namespace passivearm::experiments {
 namespace {
 
 void RunConfig(benchmark::State& state, const char* name, double duration, const char* integrator,
-               double rtol, double atol, double fixed_step, const char* restart = "continued") {
+               double rtol, double atol, double fixed_step, const char* restart = "continued",
+               bool floor = false) {
   LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/" + name + ".yaml");
   lc.config.duration = duration;
   lc.config.plant.options.integrator.method = ParseIntegratorMethod(integrator, "integrator");
@@ -22,22 +30,38 @@ void RunConfig(benchmark::State& state, const char* name, double duration, const
   lc.config.plant.options.integrator.atol = atol;
   lc.config.plant.options.integrator.fixed_step = fixed_step;
   lc.config.plant.options.integrator.restart = ParseRestartMode(restart, "restart");
+  const double floor_seconds = floor ? bench::ClosedFormArm::FloorSeconds(duration) : 0.0;
+  Recording rec;
+  double seconds = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     Experiment experiment(lc.config, lc.source);
-    Recording rec;
     state.ResumeTiming();
+    const auto start = std::chrono::steady_clock::now();
     const LoopResult r = experiment.Run(rec);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!r.ok()) state.SkipWithError(r.message.c_str());
     benchmark::DoNotOptimize(rec.state_q.data());
   }
   state.counters["realtime_factor"] = benchmark::Counter(
       duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  if (floor) {
+    state.counters["x_floor"] = seconds / static_cast<double>(state.iterations()) / floor_seconds;
+  }
 }
 
 void RunFig5a(benchmark::State& state, const char* integrator, double rtol, double atol,
               double fixed_step, const char* restart = "continued") {
-  RunConfig(state, "fig5a_ideal", 10.0, integrator, rtol, atol, fixed_step, restart);
+  RunConfig(state, "fig5a_ideal", 10.0, integrator, rtol, atol, fixed_step, restart, true);
+}
+
+// The floor itself: the same 10 s run, hand-written for the paper's arm (its final y checked).
+void BM_Fig5a10s_ClosedFormFloor(benchmark::State& state) {
+  for (auto _ : state) {
+    const double y = bench::ClosedFormArm::RunFig5a(10.0);
+    if (!(std::abs(y - 0.05) < 1e-6)) state.SkipWithError("the closed-form loop missed y = 0.05");
+    benchmark::DoNotOptimize(y);
+  }
 }
 
 void BM_Fig5a10s_CvodeAdams(benchmark::State& s) { RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0); }
@@ -65,6 +89,7 @@ void BM_Fig5aSwitching3s_CvodeAdams(benchmark::State& s) {
   RunConfig(s, "fig5a_switching", 3.0, "cvode_adams", 1e-12, 1e-12, 0.0);
 }
 
+BENCHMARK(BM_Fig5a10s_ClosedFormFloor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdams)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeBdf)->Unit(benchmark::kMillisecond);
