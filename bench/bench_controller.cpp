@@ -2,11 +2,17 @@
 // for the paper's arm and for planar chains of 3, 4 and 7 joints.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "passivearm/control/operational_controller.hpp"
 #include "passivearm/model/random.hpp"
 #include "passivearm/model/recursive_operational.hpp"
+#ifdef PASSIVEARM_WITH_MUJOCO
+#include <chrono>
+
+#include "mujoco_arm.hpp"
+#endif
 
 namespace passivearm {
 namespace {
@@ -111,8 +117,50 @@ std::vector<std::string> AlternatingControlled(int n) {
   return c;
 }
 
+#ifdef PASSIVEARM_WITH_MUJOCO
+// Nanoseconds per call of the MuJoCo user's eq. 14 (mujoco_arm.hpp) at a fixed state, median
+// of 5 timed batches.
+double MujocoLawNanoseconds() {
+  bench::MujocoArm arm;
+  arm.Reset();
+  arm.data()->qvel[0] = 0.3;
+  arm.data()->qvel[1] = -0.2;
+  double best[5];
+  volatile double sink = 0.0;
+  for (double& b : best) {
+    constexpr int kCalls = 20000;
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < kCalls; ++k) sink = sink + arm.Law(0.1);
+    b = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() /
+        kCalls;
+  }
+  std::sort(best, best + 5);
+  return best[2];
+}
+
+void BM_MujocoLawPaperArm(benchmark::State& state) {
+  bench::MujocoArm arm;
+  arm.Reset();
+  arm.data()->qvel[0] = 0.3;
+  arm.data()->qvel[1] = -0.2;
+  for (auto _ : state) benchmark::DoNotOptimize(arm.Law(0.1));
+}
+BENCHMARK(BM_MujocoLawPaperArm);
+#endif
+
 void BM_ControlStepPaperArm(benchmark::State& state) {
+#ifdef PASSIVEARM_WITH_MUJOCO
+  const double peer = MujocoLawNanoseconds();
+  const auto start = std::chrono::steady_clock::now();
+#endif
   RunSteps(state, Model::FromDescription(PaperArm()), {"y"});
+#ifdef PASSIVEARM_WITH_MUJOCO
+  // The peer's time over ours (ours includes the state search before the loop: a lower bound).
+  const double ours =
+      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() /
+      static_cast<double>(state.iterations());
+  state.counters["mujoco_over_ours"] = peer / ours;
+#endif
 }
 void BM_ControlStepChain3(benchmark::State& state) {  // 2 active, 1 passive
   RunSteps(state, Model::FromDescription(UniformChain({true, true, false})), {"x", "y"});

@@ -13,6 +13,9 @@
 #include <cmath>
 
 #include "closed_form_arm.hpp"
+#ifdef PASSIVEARM_WITH_MUJOCO
+#include "mujoco_arm.hpp"
+#endif
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
@@ -57,8 +60,10 @@ void RunFig5a(benchmark::State& state, const char* integrator, double rtol, doub
 
 // The floor itself: the same 10 s run, hand-written for the paper's arm (its final y checked).
 void BM_Fig5a10s_ClosedFormFloor(benchmark::State& state) {
+  double duration = 10.0;
   for (auto _ : state) {
-    const double y = bench::ClosedFormArm::RunFig5a(10.0);
+    benchmark::DoNotOptimize(duration);  // else the pure call is hoisted out of the loop
+    const double y = bench::ClosedFormArm::RunFig5a(duration);
     if (!(std::abs(y - 0.05) < 1e-6)) state.SkipWithError("the closed-form loop missed y = 0.05");
     benchmark::DoNotOptimize(y);
   }
@@ -89,6 +94,24 @@ void BM_Fig5aSwitching3s_CvodeAdams(benchmark::State& s) {
   RunConfig(s, "fig5a_switching", 3.0, "cvode_adams", 1e-12, 1e-12, 0.0);
 }
 
+#ifdef PASSIVEARM_WITH_MUJOCO
+// The MuJoCo user's loop (mujoco_arm.hpp): its final y checked against the floor's, and its
+// ratio to the floor.
+void BM_Fig5a10s_MujocoRk4(benchmark::State& state) {
+  const double floor_seconds = bench::ClosedFormArm::FloorSeconds(10.0);
+  const double floor_y = bench::ClosedFormArm::RunFig5a(10.0);
+  bench::MujocoArm arm;
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const double y = arm.RunFig5a(10.0);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!(std::abs(y - floor_y) < 1e-9)) state.SkipWithError("MuJoCo's loop left the floor's");
+  }
+  state.counters["x_floor"] = seconds / static_cast<double>(state.iterations()) / floor_seconds;
+}
+BENCHMARK(BM_Fig5a10s_MujocoRk4)->Unit(benchmark::kMillisecond);
+#endif
 BENCHMARK(BM_Fig5a10s_ClosedFormFloor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdams)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);

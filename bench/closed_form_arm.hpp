@@ -84,10 +84,10 @@ struct ClosedFormArm {
   // Median wall time of `runs` closed-form runs of `duration` s, in seconds.
   static double FloorSeconds(double duration, int runs = 7) {
     double times[16];
-    volatile double sink = 0.0;
+    volatile double sink = 0.0, length = duration;  // volatile: no run may be hoisted or elided
     for (int r = 0; r < runs && r < 16; ++r) {
       const auto start = std::chrono::steady_clock::now();
-      sink = sink + RunFig5a(duration);
+      sink = sink + RunFig5a(length);
       times[r] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     for (int i = 1; i < runs; ++i)

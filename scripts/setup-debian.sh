@@ -1,7 +1,17 @@
 #!/usr/bin/env bash
 # The one place that lists the Debian 12 packages passivearm needs. Installs only what is missing.
-# Usage (as root): scripts/setup-debian.sh
+# Usage (as root): scripts/setup-debian.sh [--peers]
+#   --peers  also the benchmarks' optional peer libraries (libmujoco-dev: bench_controller's and
+#            bench_plant's MuJoCo rows); neither the build nor the tests need them.
 set -euo pipefail
+
+peers=0
+for arg in "$@"; do
+  case "$arg" in
+    --peers) peers=1 ;;
+    *) echo "setup-debian: expected --peers or nothing, got '$arg'" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake git
@@ -11,6 +21,7 @@ packages=(
   pybind11-dev python3-pybind11 python3-pytest
   clang libclang-rt-14-dev
 )
+if [ "$peers" -eq 1 ]; then packages+=(libmujoco-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,120 @@
+// A peer for the benchmarks, built only where Debian's libmujoco-dev is installed
+// (PASSIVEARM_WITH_MUJOCO): the paper's arm as a MuJoCo 2.2 model, and the Fig. 5a law and loop
+// as a MuJoCo user writes them — mj_forward, the dense inertia from mj_fullM, the bias
+// qfrc_bias − qfrc_passive, the tip Jacobian from mj_jacSite, the tip's drift acceleration from
+// mj_objectAcceleration at q̈ = 0, eq. 14 for y as a 2 x 2 solve — and MuJoCo's own RK4 at
+// 1 ms for the plant. Uniform rods: inertia m l² / 12 about the centre (a tiny axial one, which
+// a planar arm never feels), the rotor as joint armature, D1 as joint damping.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace passivearm::bench {
+
+class MujocoArm {
+ public:
+  MujocoArm() {
+    const std::string path = "/tmp/passivearm_bench_mujoco_arm.xml";
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + path);
+    std::fputs(R"(<mujoco>
+  <option timestep="0.001" integrator="RK4" gravity="0 0 0"/>
+  <worldbody>
+    <body name="link1">
+      <joint name="q1" type="hinge" axis="0 0 1" armature="0.24" damping="2.2"/>
+      <inertial pos="0.15 0 0" mass="2" diaginertia="1e-6 0.015 0.015"/>
+      <body name="link2" pos="0.3 0 0">
+        <joint name="q2" type="hinge" axis="0 0 1"/>
+        <inertial pos="0.15 0 0" mass="1" diaginertia="1e-6 0.0075 0.0075"/>
+        <site name="tip" pos="0.3 0 0"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator><motor joint="q1"/></actuator>
+</mujoco>
+)",
+               f);
+    std::fclose(f);
+    char error[512] = "";
+    model_ = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+    if (!model_) throw std::runtime_error(std::string("MuJoCo: ") + error);
+    data_ = mj_makeData(model_);
+    tip_ = mj_name2id(model_, mjOBJ_SITE, "tip");
+  }
+  ~MujocoArm() {
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+  }
+  MujocoArm(const MujocoArm&) = delete;
+  MujocoArm& operator=(const MujocoArm&) = delete;
+
+  mjData* data() { return data_; }
+
+  // The tip at (0.4, 0) with ψ > 0, at rest.
+  void Reset() {
+    mj_resetData(model_, data_);
+    const double L = 0.3, x0 = 0.4;
+    data_->qpos[1] = std::acos((x0 * x0 - 2 * L * L) / (2 * L * L));
+    data_->qpos[0] = -std::atan2(L * std::sin(data_->qpos[1]), L + L * std::cos(data_->qpos[1]));
+  }
+
+  // Eq. 14 for y with the commanded ÿ = a at the current state: joint 1's torque.
+  double Law(double a) {
+    mj_forward(model_, data_);
+    mj_fullM(model_, M_, data_->qM);
+    mj_jacSite(model_, data_, jacp_, nullptr, tip_);
+    // The drift (J̇ q̇)_y: the tip's acceleration with q̈ = 0.
+    const double qacc[2] = {data_->qacc[0], data_->qacc[1]};
+    data_->qacc[0] = data_->qacc[1] = 0.0;
+    mj_rnePostConstraint(model_, data_);
+    double acc[6];
+    mj_objectAcceleration(model_, data_, mjOBJ_SITE, tip_, acc, 0);
+    data_->qacc[0] = qacc[0];
+    data_->qacc[1] = qacc[1];
+    const double drift = acc[4];  // (rot, lin): linear y
+    const double b1 = data_->qfrc_bias[0] - data_->qfrc_passive[0];
+    const double b2 = data_->qfrc_bias[1] - data_->qfrc_passive[1];
+    const double jy1 = jacp_[2], jy2 = jacp_[3];  // row y of the 3 x 2 Jacobian
+    const double r1 = a - drift, r2 = -b2, det = jy1 * M_[3] - jy2 * M_[2];
+    const double qdd1 = (M_[3] * r1 - jy2 * r2) / det, qdd2 = (jy1 * r2 - M_[2] * r1) / det;
+    return M_[0] * qdd1 + M_[1] * qdd2 + b1;
+  }
+
+  double TipY() const { return data_->site_xpos[3 * tip_ + 1]; }
+  double TipYRate() const { return jacp_[2] * data_->qvel[0] + jacp_[3] * data_->qvel[1]; }
+
+  // The 10 s Fig. 5a loop: law every 2 ms (PID of the triple pole at -10 rad/s), two RK4 steps
+  // of 1 ms under the held torque. Returns the final tip y.
+  double RunFig5a(double duration) {
+    Reset();
+    const double T = 0.002, y_goal = 0.05;
+    double integral = 0.0;
+    const long samples = std::lround(duration / T);
+    for (long k = 0; k < samples; ++k) {
+      mj_kinematics(model_, data_);
+      mj_comPos(model_, data_);
+      const double y = TipY();
+      mj_jacSite(model_, data_, jacp_, nullptr, tip_);
+      const double e = y_goal - y, edot = -TipYRate();
+      integral += e * (k > 0 ? T : 0.0);
+      data_->ctrl[0] = Law(300.0 * e + 30.0 * edot + 1000.0 * integral);
+      mj_step(model_, data_);
+      mj_step(model_, data_);
+    }
+    mj_kinematics(model_, data_);
+    return TipY();
+  }
+
+ private:
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  int tip_ = -1;
+  double M_[4] = {}, jacp_[6] = {};
+};
+
+}  // namespace passivearm::bench
