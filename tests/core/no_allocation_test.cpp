@@ -1,5 +1,6 @@
-// A control step, the dynamics, the regressor and a plant interval (with its restart, continued
-// or cold, on every integrator path) allocate nothing on the heap.
+// A control step, the dynamics, the recursive eq. 14, the regressor and a plant interval (with
+// its restart, continued or cold, on every integrator path; with stick/slip events and a
+// compliant gear) allocate nothing on the heap.
 #include <gtest/gtest.h>
 
 #include "alloc_counter.hpp"
@@ -7,6 +8,7 @@
 #include "passivearm/control/joint_space_controller.hpp"
 #include "passivearm/control/operational_controller.hpp"
 #include "passivearm/model/dynamics.hpp"
+#include "passivearm/model/recursive_operational.hpp"
 #include "passivearm/model/regressor.hpp"
 #include "passivearm/sim/plant.hpp"
 
@@ -104,6 +106,51 @@ TEST(NoAllocation, PlantIntervalWithRestartOnEveryPath) {
       EXPECT_EQ(testing::AllocationCount() - before, 0u) << ToString(m) << " " << ToString(r);
     }
   }
+}
+
+TEST(NoAllocation, RecursiveTorquesSevenJoints) {
+  const Model model =
+      Model::FromDescription(UniformChain({true, false, true, false, true, false, true}));
+  const OperationalCoordinates coords = OperationalCoordinates::Cartesian(model);
+  IndexList controlled(4);
+  controlled << 0, 1, 2, 3;  // x, y, theta, q1
+  RecursiveOperationalData data(model, coords, controlled);
+  Vector q(7), qd(7), a(4);
+  q << 0.8, 0.1, 1.0, 1.2, 1.4, 1.5, 0.1;
+  qd.setConstant(0.1);
+  a.setConstant(0.2);
+  ASSERT_EQ(SolveOperationalTorques(model, q, qd, a, 0, &data), RecursiveStatus::kOk);
+  const std::size_t before = testing::AllocationCount();
+  for (int k = 0; k < 20; ++k) SolveOperationalTorques(model, q, qd, a, 0, &data);
+  EXPECT_EQ(testing::AllocationCount() - before, 0u);
+}
+
+TEST(NoAllocation, PlantWithStickSlipEventsAndACompliantGear) {
+  ChainDescription d = PaperArm();
+  d.joints[1].coulomb = 0.05;
+  StictionDescription st{0.08, 0.01, 1e4, 0.0};
+  st.model = StictionModel::kSwitching;
+  d.joints[1].stiction = st;
+  const Model model = Model::FromDescription(d);
+  PlantOptions o;
+  o.drive.gear_stiffness = {2000.0};
+  o.drive.gear_damping = {2.0};
+  Vector q(2), u(2);
+  q << -0.6, 1.5;
+  Plant plant(model, o, 0.0, q, Vector::Zero(2), 0);
+  for (int k = 0; k < 3; ++k) {
+    u << 0.5, 0.0;
+    plant.SetTorque(u);
+    ASSERT_TRUE(plant.Advance(0.002 * (k + 1))) << plant.error();
+  }
+  const std::size_t before = testing::AllocationCount();
+  for (int k = 3; k < 400; ++k) {
+    u << (k / 40 % 2 ? 2.0 : -2.0), 0.0;  // back and forth: joint 2 sticks and slips
+    plant.SetTorque(u);
+    ASSERT_TRUE(plant.Advance(0.002 * (k + 1))) << plant.error();
+  }
+  EXPECT_EQ(testing::AllocationCount() - before, 0u);
+  EXPECT_GT(plant.friction_events(), 2);
 }
 
 }  // namespace

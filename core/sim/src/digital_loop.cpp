@@ -60,7 +60,8 @@ void RecordSample(int k, double t, const Plant& plant, const Vector& qm, const V
   for (int i = 0; i < n; ++i) rec.brake(k, i) = (plant.engaged() >> i) & 1u;
   coordinates.Evaluate(plant.q(), plant.qd(), &p, nullptr, nullptr);
   rec.p.row(k) = p.transpose();
-  coordinates.Evaluate(qm, qdm, &p, nullptr, nullptr);
+  // Ideal sensors measure the state itself: the same coordinates, without a second pass.
+  if (qm != plant.q() || qdm != plant.qd()) coordinates.Evaluate(qm, qdm, &p, nullptr, nullptr);
   rec.measured_p.row(k) = p.transpose();
   for (int c = 0; c < r && c < out.reference.size(); ++c) {
     rec.ref_p(k, c) = out.reference[c];
