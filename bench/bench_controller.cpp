@@ -70,17 +70,19 @@ void RunSteps(benchmark::State& state, const Model& model, const std::vector<std
   }
 }
 
-// The recursive eq. 14 alone (recursive_operational.hpp) at the state RunSteps uses, for the
+// The recursive eq. 14 alone (recursive_operational.hpp; with its coupling measure, or without)
+// at a state like RunSteps', for the
 // chains below and alternating chains of n = 4..8 (joint 1 active, r = ceil(n / 2),
 // controlled x, y and then the active joints' angles from the second one on; not theta: with
 // the last joint passive, x, y and theta together are structurally singular).
 void RunRecursive(benchmark::State& state, const Model& model, const std::vector<std::string>& ctrl,
-                  const OperationalCoordinates* coordinates = nullptr) {
+                  const OperationalCoordinates* coordinates = nullptr, bool measure = true) {
   const OperationalCoordinates set =
       coordinates ? *coordinates : OperationalCoordinates::Cartesian(model);
   const int n = model.dof(), r = static_cast<int>(ctrl.size());
   const IndexList controlled = CoordinateIndices(set, ctrl, r, "controlled");
   RecursiveOperationalData data(model, set, controlled);
+  data.measure = measure;
   Random rng(3);
   Vector q(n), qd(n), a(r);
   a.setConstant(0.1);
@@ -189,6 +191,12 @@ void BM_RecursiveTorquesAlternating(benchmark::State& state) {
   const OperationalCoordinates coordinates = AlternatingCoordinates(model);
   RunRecursive(state, model, AlternatingControlled(n), &coordinates);
 }
+void BM_RecursiveTorquesWithoutMeasureAlternating(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Model model = AlternatingChain(n);
+  const OperationalCoordinates coordinates = AlternatingCoordinates(model);
+  RunRecursive(state, model, AlternatingControlled(n), &coordinates, false);
+}
 
 BENCHMARK(BM_ControlStepPaperArm);
 BENCHMARK(BM_ControlStepChain3);
@@ -197,6 +205,7 @@ BENCHMARK(BM_ControlStepChain7);
 BENCHMARK(BM_ControlStepAlternating)->DenseRange(4, 8);
 BENCHMARK(BM_RecursiveTorquesPaperArm);
 BENCHMARK(BM_RecursiveTorquesAlternating)->DenseRange(4, 8);
+BENCHMARK(BM_RecursiveTorquesWithoutMeasureAlternating)->DenseRange(4, 8);
 
 }  // namespace
 }  // namespace passivearm

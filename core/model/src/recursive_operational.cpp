@@ -1,6 +1,7 @@
 #include "passivearm/model/recursive_operational.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/parameters.hpp"
@@ -146,28 +147,30 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
   }
 
   // One pass per column: 0 with velocities, gravity, friction and the prescribed
-  // accelerations; j + 1 with unit torque on unknown j and nothing else.
+  // accelerations; j + 1 with unit torque on unknown j and nothing else; and, for the coupling
+  // measure, one per condition with a unit tip force (or moment) or a unit acceleration of a
+  // controlled passive joint, nothing else.
   const double Ltip = model.length(n - 1);
   const Vector2& g = model.gravity();
-  for (int pass = 0; pass <= unknowns; ++pass) {
-    const bool base = pass == 0;
+  auto run_pass = [&](int column, int torque_joint, int accel_joint, const Vector3* tip_force) {
+    const bool base = column == 0;
     for (int i = 0; i < n; ++i) {
       d.bias[i] = base ? CrossForce(d.velocity[i], d.inertia[i] * d.velocity[i]) : Vector3::Zero();
     }
-    // A unit torque on joint j leaves every link beyond it without bias.
-    const int first = base ? n - 1 : d.free_unknown[pass - 1];
+    if (tip_force) d.bias[n - 1] -= *tip_force;
+    // A unit torque or acceleration on joint j leaves every link beyond it without bias.
+    const int first = torque_joint >= 0 ? torque_joint : accel_joint >= 0 ? accel_joint : n - 1;
     for (int i = first; i >= 0; --i) {
       const JointMask bit = JointMask{1} << i;
       Vector3 pa = d.bias[i];
       if (d.prescribed & bit) {
         const int k = d.joint_target[i];
-        const double alpha = base && k >= 0 ? a[k] : 0.0;
+        const double alpha = base && k >= 0 ? a[k] : (i == accel_joint ? 1.0 : 0.0);
         Vector3 acc = base ? d.coriolis[i] : Vector3::Zero();
         acc[0] += alpha;
         pa += d.articulated[i] * acc;
       } else {
-        double torque = 0.0;
-        if (!base && d.free_unknown[pass - 1] == i) torque = 1.0;
+        const double torque = i == torque_joint ? 1.0 : 0.0;
         d.u[i] = torque - (base ? d.friction[i] : 0.0) - pa[0];
         if (base) pa.noalias() += d.reduced[i] * d.coriolis[i];
         pa += d.U[i] * (d.u[i] / d.D[i]);
@@ -185,17 +188,17 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
       double qdd;
       if (d.prescribed & bit) {
         const int k = d.joint_target[i];
-        qdd = base && k >= 0 ? a[k] : 0.0;
+        qdd = base && k >= 0 ? a[k] : (i == accel_joint ? 1.0 : 0.0);
         acc[0] += qdd;
         const Vector3 f = d.articulated[i] * acc + d.bias[i];
-        d.pass_tau(i, pass) = f[0] + theta[StandardIndex(i, StandardParam::kRotor)] * qdd +
-                              (base ? d.friction[i] : 0.0);
+        d.pass_tau(i, column) = f[0] + theta[StandardIndex(i, StandardParam::kRotor)] * qdd +
+                                (base ? d.friction[i] : 0.0);
       } else {
         qdd = (d.u[i] - d.U[i].dot(acc)) / d.D[i];
         acc[0] += qdd;
-        d.pass_tau(i, pass) = !base && d.free_unknown[pass - 1] == i ? 1.0 : 0.0;
+        d.pass_tau(i, column) = i == torque_joint ? 1.0 : 0.0;
       }
-      d.pass_qdd(i, pass) = qdd;
+      d.pass_qdd(i, column) = qdd;
       d.accel[i] = acc;
       parent = acc;
     }
@@ -210,11 +213,14 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
     const double tip[3] = {d.abs_c * ax - d.abs_s * ay + (base ? g.x() : 0.0),
                            d.abs_s * ax + d.abs_c * ay + (base ? g.y() : 0.0), 0.0};
     double spin = 0.0;
-    for (int i = 0; i < n; ++i) spin += d.pass_qdd(i, pass);
+    for (int i = 0; i < n; ++i) spin += d.pass_qdd(i, column);
     for (int r = 0; r < d.num_tip; ++r)
-      d.pass_condition(r, pass) = d.tip_rows[r] == 2 ? spin : tip[d.tip_rows[r]];
+      d.pass_condition(r, column) = d.tip_rows[r] == 2 ? spin : tip[d.tip_rows[r]];
     for (int r = 0; r < num_passive_conditions; ++r)
-      d.pass_condition(d.num_tip + r, pass) = d.pass_tau(passive_conditions[r], pass);
+      d.pass_condition(d.num_tip + r, column) = d.pass_tau(passive_conditions[r], column);
+  };
+  for (int pass = 0; pass <= unknowns; ++pass) {
+    run_pass(pass, pass > 0 ? d.free_unknown[pass - 1] : -1, -1, nullptr);
   }
 
   // G u = target − base response.
@@ -239,6 +245,36 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
     }
     d.lu.Solve(d.rhs, d.solution);
   }
+  // The coupling measure |det G| / Π_r n_r, n_r the length of condition r's response to a
+  // unit torque on every free joint (what a fully actuated arm could do), obtained by
+  // reciprocity from one pass each: the free joints' q̈ under a unit tip force along the
+  // coordinate (M_ff⁻¹ is symmetric), or under a unit acceleration of the controlled passive
+  // joint (∂τ_p/∂τ_f = −(∂q̈_f/∂α_p)ᵀ). G's rows are parts of those responses, so the
+  // measure is in [0, 1] (Hadamard), 0 exactly at a singularity, and independent of units.
+  d.coupling_measure = unknowns == 0 ? 1.0 : std::abs(d.lu.determinant());
+  for (int r = 0; r < conditions && d.measure; ++r) {
+    const int column = unknowns + 1 + r;
+    if (r < d.num_tip) {
+      const int row = d.tip_rows[r];
+      Vector3 force(1.0, 0.0, 0.0);  // the tip angle: a unit moment
+      if (row < 2) {
+        // A unit base-frame force along x or y at the tip, in the last link's frame, about
+        // its joint: (L F'_y, F'_x, F'_y).
+        const double fx = row == 0 ? d.abs_c : d.abs_s, fy = row == 0 ? -d.abs_s : d.abs_c;
+        force = Vector3(Ltip * fy, fx, fy);
+      }
+      run_pass(column, -1, -1, &force);
+    } else {
+      run_pass(column, -1, passive_conditions[r - d.num_tip], nullptr);
+    }
+    double length = 0.0;
+    for (int i = 0; i < n; ++i) {
+      if (!(d.prescribed & (JointMask{1} << i)))
+        length += d.pass_qdd(i, column) * d.pass_qdd(i, column);
+    }
+    d.coupling_measure /= std::sqrt(length);
+  }
+  if (!d.measure) d.coupling_measure = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < n; ++i) {
     double qdd = d.pass_qdd(i, 0), tau = d.pass_tau(i, 0);
     for (int j = 0; j < unknowns; ++j) {

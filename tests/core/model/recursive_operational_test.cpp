@@ -132,6 +132,61 @@ void CompareOnRandomCases(bool braked) {
         EXPECT_NEAR(data.tau[i], dense[i], 1e-12 * scale)
             << "n " << n << " trial " << trial << " joint " << i;
       }
+      // The coupling measure against its dense definition: with F the free joints (neither
+      // prescribed nor held) and U ⊂ F the unknown-torque ones, each condition's full response
+      // row is J_r,F M_FF⁻¹ (a controlled tip coordinate) or M_p,F M_FF⁻¹ (a controlled passive
+      // angle p); G is those rows on U, and the measure |det G| / Π ‖row‖.
+      {
+        Matrix M, J;
+        Vector b, p, jdqd;
+        LinkStates links;
+        InertiaAndBias(model, q, qd, links, M, b);
+        coords.Evaluate(links, q, &p, &J, &jdqd);
+        std::vector<int> F, U, rows;
+        std::vector<bool> prescribed(n, false);
+        for (int k = 0; k < r; ++k) {
+          const Coordinate& co = coords.coordinate(controlled[k]);
+          if (co.kind == Coordinate::Kind::kJointAngle) prescribed[co.joint] = true;
+        }
+        for (int i = 0; i < n; ++i) {
+          if (held & (JointMask{1} << i)) prescribed[i] = true;
+          if (prescribed[i]) continue;
+          F.push_back(i);
+          if (model.is_active(i)) U.push_back(i);
+        }
+        Eigen::MatrixXd Mff(F.size(), F.size());
+        for (size_t a1 = 0; a1 < F.size(); ++a1)
+          for (size_t a2 = 0; a2 < F.size(); ++a2) Mff(a1, a2) = M(F[a1], F[a2]);
+        const Eigen::MatrixXd inverse = Mff.inverse();
+        std::vector<Eigen::RowVectorXd> full;
+        for (int k = 0; k < r; ++k) {
+          const Coordinate& co = coords.coordinate(controlled[k]);
+          Eigen::RowVectorXd row(F.size());
+          if (co.kind != Coordinate::Kind::kJointAngle) {
+            for (size_t a1 = 0; a1 < F.size(); ++a1) row[a1] = J(controlled[k], F[a1]);
+          } else if (!model.is_active(co.joint)) {
+            for (size_t a1 = 0; a1 < F.size(); ++a1) row[a1] = M(co.joint, F[a1]);
+          } else {
+            continue;
+          }
+          full.push_back(row * inverse);
+        }
+        ASSERT_EQ(full.size(), U.size());
+        Eigen::MatrixXd G(U.size(), U.size());
+        double lengths = 1.0;
+        for (size_t k = 0; k < full.size(); ++k) {
+          lengths *= full[k].norm();
+          for (size_t j = 0; j < U.size(); ++j) {
+            const size_t col = std::find(F.begin(), F.end(), U[j]) - F.begin();
+            G(k, j) = full[k][col];
+          }
+        }
+        const double expected = U.empty() ? 1.0 : std::abs(G.determinant()) / lengths;
+        EXPECT_NEAR(data.coupling_measure, expected, 1e-9 * std::max(1.0, expected))
+            << "n " << n << " trial " << trial;
+        EXPECT_GE(data.coupling_measure, 0.0);
+        EXPECT_LE(data.coupling_measure, 1.0 + 1e-12);
+      }
       ++compared;
     }
   }
@@ -167,6 +222,17 @@ TEST(RecursiveOperational, ReportsTheDynamicSingularityOfThePapersArm) {
     crossed = data.gain(0, 0) * g0 < 0.0;
   }
   EXPECT_TRUE(crossed);
+  // Towards that crossing the measure falls to zero: it is the share |G| / ‖∂ÿ/∂τ‖ of the
+  // fully actuated arm's authority over y that joint 1 has.
+  {
+    double smallest = 1.0;
+    for (int k = 0; k <= 3600; ++k) {
+      q[0] = k * M_PI / 1800.0;
+      if (SolveOperationalTorques(model, q, qd, a, 0, &data) == RecursiveStatus::kOk)
+        smallest = std::min(smallest, data.coupling_measure);
+    }
+    EXPECT_LT(smallest, 2e-3);
+  }
   // Structurally singular: an alternating chain of 6 whose last (passive) link's angle is
   // controlled beside x and y — that link's zero joint torque leaves no way to turn it with
   // the tip held: the stacked system's smallest singular value is ~1e-17 of its largest.

@@ -14,7 +14,8 @@
 // function of u: one pass with the velocities and gravity, and one unit pass per unknown,
 // which share the articulated inertias. The conditions left — the controlled tip coordinates
 // (at most 3) and zero torque on controlled passive joints — form a small system G u = d.
-// Cost O(n (1 + k)), k = the size of G: O(n) whenever few passive joint angles are controlled.
+// Cost O(n (1 + k)), k = the size of G: O(n) whenever few passive joint angles are controlled;
+// the coupling measure (no SVD) costs k more passes.
 #pragma once
 
 #include <Eigen/Core>
@@ -50,6 +51,13 @@ struct RecursiveOperationalData {
   Vector tau;   // n joint torques: the active joints' law, 0 on free passive joints, the
                 // brake's holding torque on braked ones
   Matrix gain;  // G, k x k: the conditions' response to the unknown torques
+  // |det G| / Π_r n_r, n_r the length of condition r's response to unit torques on all the free
+  // joints (a fully actuated arm's): in [0, 1], 0 at a singularity, unit-free; no SVD. For one
+  // condition it is the share of the fully actuated arm's authority over the coordinate that
+  // the active joints have. 1 with no conditions; NaN when `measure` is off, and not updated
+  // when the solve stops at a singular G.
+  double coupling_measure = 0.0;
+  bool measure = true;  // compute coupling_measure (one more pass per condition)
   int unknowns = 0;
   RecursiveStatus status = RecursiveStatus::kOk;
 
@@ -72,8 +80,9 @@ struct RecursiveOperationalData {
   int free_unknown[kMaxJoints] = {};  // unknown-torque joints, in order
   JointMask prescribed = 0;
   // Responses: pass 0 the base (velocities, gravity), pass j + 1 unit torque on unknown j.
-  Eigen::Matrix<double, kMaxJoints, kMaxUnknowns + 1> pass_qdd, pass_tau;
-  Eigen::Matrix<double, kMaxJoints, kMaxUnknowns + 1> pass_condition;
+  // Then one pass per condition for the coupling measure.
+  Eigen::Matrix<double, kMaxJoints, 2 * kMaxUnknowns + 1> pass_qdd, pass_tau;
+  Eigen::Matrix<double, kMaxJoints, 2 * kMaxUnknowns + 1> pass_condition;
   Vector rhs, solution;
   SmallLu lu;
 };
