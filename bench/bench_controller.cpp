@@ -176,26 +176,31 @@ void BM_ControlStepChain7(benchmark::State& state) {  // 4 active, 3 passive
            {"x", "y", "theta", "q1"});
 }
 
-void BM_ControlStepAlternating(benchmark::State& state) {
+// The alternating chain of state.range(0) joints, with the dense law or the recursion.
+enum class Alternating { kDenseStep, kRecursive, kRecursiveWithoutMeasure };
+void RunAlternating(benchmark::State& state, Alternating what) {
   const int n = static_cast<int>(state.range(0));
   const Model model = AlternatingChain(n);
   const OperationalCoordinates coordinates = AlternatingCoordinates(model);
-  RunSteps(state, model, AlternatingControlled(n), &coordinates);
+  if (what == Alternating::kDenseStep) {
+    RunSteps(state, model, AlternatingControlled(n), &coordinates);
+  } else {
+    RunRecursive(state, model, AlternatingControlled(n), &coordinates,
+                 what == Alternating::kRecursive);
+  }
+}
+
+void BM_ControlStepAlternating(benchmark::State& state) {
+  RunAlternating(state, Alternating::kDenseStep);
 }
 void BM_RecursiveTorquesPaperArm(benchmark::State& state) {
   RunRecursive(state, Model::FromDescription(PaperArm()), {"y"});
 }
 void BM_RecursiveTorquesAlternating(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const Model model = AlternatingChain(n);
-  const OperationalCoordinates coordinates = AlternatingCoordinates(model);
-  RunRecursive(state, model, AlternatingControlled(n), &coordinates);
+  RunAlternating(state, Alternating::kRecursive);
 }
 void BM_RecursiveTorquesWithoutMeasureAlternating(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const Model model = AlternatingChain(n);
-  const OperationalCoordinates coordinates = AlternatingCoordinates(model);
-  RunRecursive(state, model, AlternatingControlled(n), &coordinates, false);
+  RunAlternating(state, Alternating::kRecursiveWithoutMeasure);
 }
 
 BENCHMARK(BM_ControlStepPaperArm);
