@@ -132,7 +132,9 @@ std::vector<SweepRun> ExpandSweep(const SweepSpec& spec) {
           for (size_t a = 0; a < spec.axes.size(); ++a) {
             if (spec.axes[a].name != axis_name) continue;
             // By label, or by value: "0.0" matches the value 0 whatever its label.
-            const double number = NumberOf(FromText(wanted));
+            // `wanted` is a scalar's text, not YAML: read as a number directly (parsing it as
+            // YAML would throw on text such as "[1" or control characters; fuzz_sweep).
+            const double number = NumberOfText(wanted);
             match = match &&
                     (run.labels[a] == wanted || (std::isfinite(number) && run.values[a] == number));
           }

@@ -29,8 +29,9 @@ void SetPath(YAML::Node root, const std::string& path, const YAML::Node& value);
 // A value as YAML text and back: the spec keeps YAML out of its public header.
 std::string ToText(const YAML::Node& n);
 YAML::Node FromText(const std::string& text);
-std::string Scalar(const YAML::Node& n);  // a scalar's text, else flow YAML
-double NumberOf(const YAML::Node& n);     // NaN unless a number
+std::string Scalar(const YAML::Node& n);       // a scalar's text, else flow YAML
+double NumberOf(const YAML::Node& n);          // NaN unless a number
+double NumberOfText(const std::string& text);  // the same for a scalar's text
 
 std::string Csv(const std::string& s);  // quoted when it holds , " or a newline
 std::string Number(double v);           // %.10g, empty for NaN

@@ -101,11 +101,12 @@ std::string Scalar(const YAML::Node& n) {
   return e.c_str();
 }
 
-double NumberOf(const YAML::Node& n) {
-  if (!n.IsScalar()) return NAN;
+double NumberOf(const YAML::Node& n) { return n.IsScalar() ? NumberOfText(n.Scalar()) : NAN; }
+
+double NumberOfText(const std::string& text) {
   char* end = nullptr;
-  const double v = std::strtod(n.Scalar().c_str(), &end);
-  return (*end == '\0' && !n.Scalar().empty()) ? v : NAN;
+  const double v = std::strtod(text.c_str(), &end);
+  return (*end == '\0' && !text.empty()) ? v : NAN;
 }
 
 }  // namespace sweep_internal

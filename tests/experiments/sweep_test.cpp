@@ -188,6 +188,20 @@ TEST(Sweep, BadSweepFilesNameTheKey) {
   expect("name: x\nsamples: 0\n", "samples");
   expect("name: 'a b'\n", "name");
   expect("name: x\naxes:\n  - {key: a, values: [1], extra: 2}\n", "extra");
+  // A paper value's `where` text that is not YAML (found by fuzz_sweep: control characters;
+  // "[1" the same) matches no run: refused by key, not a YAML parser exception.
+  for (const std::string& wanted : {std::string("\"0.\\x0f0\""), std::string("'[1'")}) {
+    try {
+      ExpandSweep(LoadSweepFile(
+          WriteSweep(dir,
+                     "name: x\naxes:\n  - {key: plant.tip_mass, values: [0.0, 0.5]}\npaper:\n"
+                     "  - {where: {plant.tip_mass: " +
+                         wanted + "}, metric: m, value: 1}\n")));
+      FAIL() << wanted;
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("paper[0].where"), std::string::npos) << e.what();
+    }
+  }
 }
 
 // The summary's CSV, byte for byte: columns in their documented order (axes, values, paper
