@@ -109,8 +109,8 @@ class OdeIntegrator {
   // Returns false with error() set on failure.
   bool Reset(double t, const double* y);
   // Integrates to exactly t_out and writes the state to y. Returns false with error() set.
-  // With event functions it stops at an event before t_out as AdvanceToEvent does, and
-  // fails if t_reached is not given.
+  // With event functions use AdvanceToEvent (calling this one then is an internal error,
+  // checked).
   bool Advance(double t_out, double* y) { return AdvanceToEvent(t_out, y, nullptr); }
   // Integrates to t_out, or to the first event before it (located by CVODE to its tolerance):
   // *t_reached is where it stopped and y the state there; event(k) says whether g_k fired.
