@@ -327,8 +327,8 @@ TEST(SwitchingStiction, HoldsBelowItsStaticLevelExactlyAndConservesMomentumAtThe
   EXPECT_GT(plant.friction_events(), 4);
   EXPECT_GT(brake_loss, 0.0);
   EXPECT_LT(plant.lock_loss() - brake_loss, 1e-12);  // the stops themselves lose nothing
-  // Joint 1 under a torque below its static level from rest (gravity's torque on it included:
-  // joint 2 is braked straight along the gravity line's normal): 10 s without any creep.
+  // Joint 1 under 0.45 N m, below its static level of 0.5, from rest, the arm hanging straight
+  // down with joint 2 braked (gravity adds no torque there): 10 s without any creep.
   Vector rest(2), hold(2);
   rest << -M_PI / 2, 0.0;  // hanging down: gravity exerts no torque on either joint
   Plant still(model, EnergyOptions(), 0.0, rest, Vector::Zero(2), 0b10);
