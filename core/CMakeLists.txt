@@ -28,7 +28,7 @@ passivearm_layer(model
   SOURCES base_parameters.cpp chain_description.cpp dynamics.cpp error.cpp link_states.cpp
           model.cpp momentum_regressor.cpp operational_coordinates.cpp parameters.cpp
           operational_coupling.cpp per_joint.cpp random.cpp regressor.cpp singularity_measure.cpp
-          recursive_operational.cpp small_lu.cpp
+          recursive_operational.cpp small_lu.cpp articulated_dynamics.cpp
   COMPONENT core
   PUBLIC Eigen3::Eigen)
 

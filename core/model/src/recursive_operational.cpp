@@ -9,49 +9,13 @@
 namespace passivearm {
 namespace {
 
-using Vector3 = RecursiveOperationalData::Vector3;
+using planar::AddInertiaToParent;
+using planar::CrossForce;
+using planar::ForceToParent;
+using planar::Inertia;
+using planar::MotionToChild;
+using planar::Spatial;
 constexpr double kSingularRatio = 1e-12;
-using Matrix3 = RecursiveOperationalData::Matrix3;
-
-// Planar spatial vectors (ω, v_x, v_y) in a link frame whose origin is the link's joint.
-// X_i maps the parent's motion to link i's: ω' = ω, v' = R(q_i)ᵀ (v + ω × r), r = (L, 0) the
-// joint's position in the parent frame (ω × r = (0, ω L)). Its transpose maps link i's forces
-// to the parent's.
-Vector3 MotionToChild(double c, double s, double L, const Vector3& m) {
-  const double vx = m[1], vy = m[2] + m[0] * L;
-  return Vector3(m[0], c * vx + s * vy, -s * vx + c * vy);
-}
-
-Vector3 ForceToParent(double c, double s, double L, const Vector3& f) {
-  const double fx = c * f[1] - s * f[2], fy = s * f[1] + c * f[2];
-  return Vector3(f[0] + L * fy, fx, fy);
-}
-
-// Xᵀ I X for the same transform and a symmetric I: X = diag(1, Rᵀ) B with B = [1 0; r⊥ 1],
-// r⊥ = (0, L), so rotate the linear block and the coupling column by R, then shift by r⊥:
-// about 30 flops instead of two 3 x 3 products.
-void AddInertiaToParent(double c, double s, double L, const Matrix3& I, Matrix3& parent) {
-  const double a01 = c * I(0, 1) - s * I(0, 2), a02 = s * I(0, 1) + c * I(0, 2);
-  const double cc = c * c, ss = s * s, cs = c * s;
-  const double a11 = cc * I(1, 1) - 2.0 * cs * I(1, 2) + ss * I(2, 2);
-  const double a22 = ss * I(1, 1) + 2.0 * cs * I(1, 2) + cc * I(2, 2);
-  const double a12 = cs * (I(1, 1) - I(2, 2)) + (cc - ss) * I(1, 2);
-  const double b01 = a01 + L * a12, b02 = a02 + L * a22;
-  parent(0, 0) += I(0, 0) + 2.0 * L * a02 + L * L * a22;
-  parent(0, 1) += b01;
-  parent(1, 0) += b01;
-  parent(0, 2) += b02;
-  parent(2, 0) += b02;
-  parent(1, 1) += a11;
-  parent(1, 2) += a12;
-  parent(2, 1) += a12;
-  parent(2, 2) += a22;
-}
-
-// v ×* f and v ×_m (s q̇), s = (1, 0, 0).
-Vector3 CrossForce(const Vector3& v, const Vector3& f) {
-  return Vector3(v[1] * f[2] - v[2] * f[1], -v[0] * f[2], v[0] * f[1]);
-}
 
 }  // namespace
 
@@ -113,35 +77,33 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
   // Outward: link inertias, velocities and the velocity-product terms.
   double angle = 0.0;
   for (int i = 0; i < n; ++i) {
-    d.c[i] = std::cos(q[i]);
-    d.s[i] = std::sin(q[i]);
+    planar::SinCos(q[i], &d.s[i], &d.c[i]);
     angle += q[i];
     const int o = StandardIndex(i, StandardParam::kMass);
     const double m = theta[o], hx = theta[o + 1], hy = theta[o + 2], I = theta[o + 3];
-    d.inertia[i] << I, -hy, hx, -hy, m, 0.0, hx, 0.0, m;
+    d.inertia[i] = planar::LinkInertia(m, hx, hy, I);
     const double L = i > 0 ? model.length(i - 1) : 0.0;
-    Vector3 v = i > 0 ? MotionToChild(d.c[i], d.s[i], L, d.velocity[i - 1]) : Vector3::Zero();
-    v[0] += qd[i];
+    Spatial v = i > 0 ? MotionToChild(d.c[i], d.s[i], L, d.velocity[i - 1]) : Spatial{};
+    v.w += qd[i];
     d.velocity[i] = v;
-    d.coriolis[i] = Vector3(0.0, v[2] * qd[i], -v[1] * qd[i]);
+    d.coriolis[i] = planar::CrossJointRate(v, qd[i]);
     const double coulomb = theta[StandardIndex(i, StandardParam::kCoulomb)];
     d.friction[i] =
         theta[StandardIndex(i, StandardParam::kViscous)] * qd[i] +
         (coulomb != 0.0 ? coulomb * CoulombFactor(model.coulomb_shape(), qd[i] / vs) : 0.0);
   }
-  d.abs_c = std::cos(angle);
-  d.abs_s = std::sin(angle);
+  planar::SinCos(angle, &d.abs_s, &d.abs_c);
 
   // Inward, inertia only (shared by every pass): articulated inertias IA, U = IA s,
   // D = sᵀ IA s + J_M, and the inertia a free joint passes on, IA − U Uᵀ / D.
   for (int i = n - 1; i >= 0; --i) d.articulated[i] = d.inertia[i];
   for (int i = n - 1; i >= 0; --i) {
-    Matrix3& Ia = d.reduced[i];
+    Inertia& Ia = d.reduced[i];
     Ia = d.articulated[i];
     if (!(d.prescribed & (JointMask{1} << i))) {
-      d.U[i] = Ia.col(0);
-      d.D[i] = d.U[i][0] + theta[StandardIndex(i, StandardParam::kRotor)];
-      Ia.noalias() -= d.U[i] * (d.U[i].transpose() / d.D[i]);
+      d.U[i] = planar::Column0(Ia);
+      d.D[i] = d.U[i].w + theta[StandardIndex(i, StandardParam::kRotor)];
+      Ia = planar::MinusOuter(Ia, d.U[i], 1.0 / d.D[i]);
     }
     if (i > 0) AddInertiaToParent(d.c[i], d.s[i], model.length(i - 1), Ia, d.articulated[i - 1]);
   }
@@ -152,50 +114,50 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
   // controlled passive joint, nothing else.
   const double Ltip = model.length(n - 1);
   const Vector2& g = model.gravity();
-  auto run_pass = [&](int column, int torque_joint, int accel_joint, const Vector3* tip_force) {
+  auto run_pass = [&](int column, int torque_joint, int accel_joint, const Spatial* tip_force) {
     const bool base = column == 0;
     for (int i = 0; i < n; ++i) {
-      d.bias[i] = base ? CrossForce(d.velocity[i], d.inertia[i] * d.velocity[i]) : Vector3::Zero();
+      d.bias[i] = base ? CrossForce(d.velocity[i], d.inertia[i] * d.velocity[i]) : Spatial{};
     }
-    if (tip_force) d.bias[n - 1] -= *tip_force;
+    if (tip_force) d.bias[n - 1] = d.bias[n - 1] - *tip_force;
     // A unit torque or acceleration on joint j leaves every link beyond it without bias.
     const int first = torque_joint >= 0 ? torque_joint : accel_joint >= 0 ? accel_joint : n - 1;
     for (int i = first; i >= 0; --i) {
       const JointMask bit = JointMask{1} << i;
-      Vector3 pa = d.bias[i];
+      Spatial pa = d.bias[i];
       if (d.prescribed & bit) {
         const int k = d.joint_target[i];
         const double alpha = base && k >= 0 ? a[k] : (i == accel_joint ? 1.0 : 0.0);
-        Vector3 acc = base ? d.coriolis[i] : Vector3::Zero();
-        acc[0] += alpha;
-        pa += d.articulated[i] * acc;
+        Spatial acc = base ? d.coriolis[i] : Spatial{};
+        acc.w += alpha;
+        pa = pa + d.articulated[i] * acc;
       } else {
         const double torque = i == torque_joint ? 1.0 : 0.0;
-        d.u[i] = torque - (base ? d.friction[i] : 0.0) - pa[0];
-        if (base) pa.noalias() += d.reduced[i] * d.coriolis[i];
-        pa += d.U[i] * (d.u[i] / d.D[i]);
+        d.u[i] = torque - (base ? d.friction[i] : 0.0) - pa.w;
+        if (base) pa = pa + d.reduced[i] * d.coriolis[i];
+        pa = pa + (d.u[i] / d.D[i]) * d.U[i];
       }
-      if (i > 0) d.bias[i - 1] += ForceToParent(d.c[i], d.s[i], model.length(i - 1), pa);
+      if (i > 0)
+        d.bias[i - 1] = d.bias[i - 1] + ForceToParent(d.c[i], d.s[i], model.length(i - 1), pa);
     }
     for (int i = first + 1; i < n; ++i) d.u[i] = 0.0;
     // Outward: accelerations, free joints' q̈, prescribed joints' torques.
-    Vector3 parent = base ? Vector3(0.0, -g.x(), -g.y()) : Vector3::Zero();
+    Spatial parent = base ? Spatial{0.0, -g.x(), -g.y()} : Spatial{};
     for (int i = 0; i < n; ++i) {
       const JointMask bit = JointMask{1} << i;
-      Vector3 acc = i > 0 ? MotionToChild(d.c[i], d.s[i], model.length(i - 1), parent)
-                          : MotionToChild(d.c[i], d.s[i], 0.0, parent);
-      if (base) acc += d.coriolis[i];
+      Spatial acc = MotionToChild(d.c[i], d.s[i], i > 0 ? model.length(i - 1) : 0.0, parent);
+      if (base) acc = acc + d.coriolis[i];
       double qdd;
       if (d.prescribed & bit) {
         const int k = d.joint_target[i];
         qdd = base && k >= 0 ? a[k] : (i == accel_joint ? 1.0 : 0.0);
-        acc[0] += qdd;
-        const Vector3 f = d.articulated[i] * acc + d.bias[i];
-        d.pass_tau(i, column) = f[0] + theta[StandardIndex(i, StandardParam::kRotor)] * qdd +
+        acc.w += qdd;
+        const Spatial f = d.articulated[i] * acc + d.bias[i];
+        d.pass_tau(i, column) = f.w + theta[StandardIndex(i, StandardParam::kRotor)] * qdd +
                                 (base ? d.friction[i] : 0.0);
       } else {
-        qdd = (d.u[i] - d.U[i].dot(acc)) / d.D[i];
-        acc[0] += qdd;
+        qdd = (d.u[i] - planar::Dot(d.U[i], acc)) / d.D[i];
+        acc.w += qdd;
         d.pass_tau(i, column) = i == torque_joint ? 1.0 : 0.0;
       }
       d.pass_qdd(i, column) = qdd;
@@ -204,10 +166,10 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
     }
     // The tip's classical acceleration in the base frame: a_o + ω × v_o at the last joint,
     // plus α × r − ω² r to the tip, rotated by the last link's absolute angle.
-    const Vector3& v = d.velocity[n - 1];
-    const Vector3& acc = d.accel[n - 1];
-    double ax = acc[1] - (base ? v[0] * v[2] + v[0] * v[0] * Ltip : 0.0);
-    double ay = acc[2] + acc[0] * Ltip + (base ? v[0] * v[1] : 0.0);
+    const Spatial& v = d.velocity[n - 1];
+    const Spatial& acc = d.accel[n - 1];
+    double ax = acc.x - (base ? v.w * v.y + v.w * v.w * Ltip : 0.0);
+    double ay = acc.y + acc.w * Ltip + (base ? v.w * v.x : 0.0);
     // The base pass accelerates the base by −g (gravity for free): the tip's true
     // acceleration is g more than the recursion's.
     const double tip[3] = {d.abs_c * ax - d.abs_s * ay + (base ? g.x() : 0.0),
@@ -256,12 +218,12 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
     const int column = unknowns + 1 + r;
     if (r < d.num_tip) {
       const int row = d.tip_rows[r];
-      Vector3 force(1.0, 0.0, 0.0);  // the tip angle: a unit moment
+      Spatial force{1.0, 0.0, 0.0};  // the tip angle: a unit moment
       if (row < 2) {
         // A unit base-frame force along x or y at the tip, in the last link's frame, about
         // its joint: (L F'_y, F'_x, F'_y).
         const double fx = row == 0 ? d.abs_c : d.abs_s, fy = row == 0 ? -d.abs_s : d.abs_c;
-        force = Vector3(Ltip * fy, fx, fy);
+        force = Spatial{Ltip * fy, fx, fy};
       }
       run_pass(column, -1, -1, &force);
     } else {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "passivearm/model/articulated_dynamics.hpp"
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/parameters.hpp"
 #include "passivearm/model/per_joint.hpp"
@@ -139,6 +140,7 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
     }
     torque_of_[i] = nl_ > 0 && model.is_active(i) ? 2 * n_ + nz_ + k++ : -1;
     rotor_of_[i] = stiffness_[i] > 0.0 ? 2 * n_ + nz_ + nl_ + 2 * c++ : -1;
+    if (rotor_of_[i] >= 0) rotor_off_ |= JointMask{1} << i;
   }
   if (nl_ > 0) work_in_state_ = 2 * n_ + nz_ + nl_ + 2 * nc_;
   drive_dynamics_ = nl_ > 0 || nc_ > 0 || ripple_.cwiseAbs().maxCoeff() > 0.0;
@@ -368,15 +370,7 @@ void Plant::BreakAway(JointMask forced) {
   }
 }
 
-void Plant::HoldingTorques(Vector& hold) const {
-  // M q̈ + b − τ on the held joints: what their brake or stiction must supply.
-  const Vector& applied = *applied_;
-  for (int i = 0; i < n_; ++i) {
-    double s = b_[i] - applied[i];
-    for (int j = 0; j < n_; ++j) s += M_(i, j) * qdd_[j];
-    hold[i] = s;
-  }
-}
+void Plant::HoldingTorques(Vector& hold) const { hold = articulated_.holding; }
 
 int Plant::EvaluateRoots(double t, const double* y, double* g) noexcept {
   if (stuck_ & ~locked_) {
@@ -410,9 +404,7 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
     }
   }
   const Eigen::Map<const Vector> qd(held ? qd_free_.data() : y + n, n);
-  InertiaAndBias(model_, q, qd, links_, M_, b_);
-  if (nc_ > 0) TakeRotorsOff(M_);
-  if (options_.track_energy) FrictionTorques(model_, qd, f_);
+  FrictionTorques(model_, qd, f_);
   if (nz_ > 0 || nsw_ > 0) Stiction(y, qd, ydot);
   double brake_power = 0.0, drive_power = 0.0, gear_power = 0.0;
   const JointMask slipping = engaged_ & ~locked_;
@@ -445,11 +437,13 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
   }
   if (work_in_state_ >= 0) ydot[work_in_state_] = drive_power;
   applied_ = slipping || dynamics ? &drive_ : &u_;
-  if (!SolveFreeAccelerations(M_, b_, *applied_, held, qdd_)) return -1;
+  net_ = *applied_ - f_;
+  if (!ArticulatedForwardDynamics(model_, q, qd, net_, held, rotor_off_, &articulated_)) return -1;
+  const Vector& qdd = articulated_.qdd;
   double power_loss = brake_power + gear_power;
   for (int i = 0; i < n; ++i) {
     ydot[i] = qd[i];
-    ydot[n + i] = qdd_[i];
+    ydot[n + i] = qdd[i];
     if (options_.track_energy) power_loss += qd[i] * f_[i];
   }
   if (options_.track_energy) ydot[size_ - 1] = power_loss;
@@ -480,8 +474,7 @@ void Plant::Stiction(const double* y, const Eigen::Ref<const Vector>& qd, double
     } else {
       change += direction_[i] * g;  // sliding in the direction it started (an event ends it)
     }
-    b_[i] += change;
-    if (options_.track_energy) f_[i] += change;
+    f_[i] += change;
   }
 }
 

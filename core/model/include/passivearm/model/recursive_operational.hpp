@@ -22,6 +22,7 @@
 
 #include "passivearm/model/model.hpp"
 #include "passivearm/model/operational_coordinates.hpp"
+#include "passivearm/model/planar_spatial.hpp"
 #include "passivearm/model/small_lu.hpp"
 #include "passivearm/model/types.hpp"
 
@@ -37,8 +38,6 @@ enum class RecursiveStatus {
 // The workspace of SolveOperationalTorques for one model and one choice of controlled
 // coordinates: sized once, nothing allocated per call.
 struct RecursiveOperationalData {
-  using Vector3 = Eigen::Vector3d;
-  using Matrix3 = Eigen::Matrix3d;
   static constexpr int kMaxUnknowns = kMaxJoints;
 
   RecursiveOperationalData() = default;
@@ -70,12 +69,12 @@ struct RecursiveOperationalData {
   // Per-link workspace (link frames, origin at each joint).
   double c[kMaxJoints] = {}, s[kMaxJoints] = {};  // cos, sin of q_i
   double abs_c = 1.0, abs_s = 0.0;                // of the last link's absolute angle
-  Matrix3 inertia[kMaxJoints];                    // the link's spatial inertia
-  Matrix3 articulated[kMaxJoints];                // IA_i
-  Matrix3 reduced[kMaxJoints];                    // what joint i passes on to its parent
-  Vector3 bias[kMaxJoints];                       // pA_i of the current pass
-  Vector3 velocity[kMaxJoints], coriolis[kMaxJoints], accel[kMaxJoints];
-  Vector3 U[kMaxJoints];
+  planar::Inertia inertia[kMaxJoints];            // the link's spatial inertia
+  planar::Inertia articulated[kMaxJoints];        // IA_i
+  planar::Inertia reduced[kMaxJoints];            // what joint i passes on to its parent
+  planar::Spatial bias[kMaxJoints];               // pA_i of the current pass
+  planar::Spatial velocity[kMaxJoints], coriolis[kMaxJoints], accel[kMaxJoints];
+  planar::Spatial U[kMaxJoints];
   double D[kMaxJoints] = {}, u[kMaxJoints] = {}, friction[kMaxJoints] = {};
   int free_unknown[kMaxJoints] = {};  // unknown-torque joints, in order
   JointMask prescribed = 0;

@@ -15,6 +15,7 @@
 #include <limits>
 #include <string>
 
+#include "passivearm/model/articulated_dynamics.hpp"
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/model.hpp"
 #include "passivearm/model/types.hpp"
@@ -154,11 +155,12 @@ class Plant final : public OdeRhs {
   void HoldJoints(JointMask joints, JointMask* into);
   // Releases the stuck joints whose holding torque exceeds their static level, and `forced`.
   void BreakAway(JointMask forced);
-  // M q̈ + b − τ of the last Evaluate: on held joints, the torque that holds them.
+  // M q̈ + b − τ of the last Evaluate on held joints (the torque that holds them), 0 elsewhere.
   void HoldingTorques(Vector& hold) const;
   bool TakeState(double t);  // q, q̇, ... from state_ at t; false if non-finite
   void PackState(double* y) const;
-  // Stiction's bristle rates into ydot and its force into b_ (and f_), at the state y.
+  // Stiction's bristle rates into ydot and its force into f_ (in place of the rigid model's
+  // Coulomb term), at the state y.
   void Stiction(const double* y, const Eigen::Ref<const Vector>& qd, double* ydot);
   // The gear's torque τ_g of compliant joint i at x = θ − q, ẋ, and its damping power.
   double GearTorque(int i, double x, double xd, double* damping_power) const;
@@ -185,6 +187,7 @@ class Plant final : public OdeRhs {
   Vector stiffness_, gear_damping_, play_;  // per joint; play_ = δ, half the backlash
   bool drive_dynamics_ = false;             // a current loop or ripple on some joint
   JointMask passive_mask_ = 0;
+  JointMask rotor_off_ = 0;  // compliant joints: J_M is the rotor state's, not on M_ii
   JointMask engaged_ = 0;    // brake commanded on
   JointMask locked_ = 0;     // joint held by its brake (q̇ = 0)
   JointMask switching_ = 0;  // joints with switching stiction
@@ -200,9 +203,8 @@ class Plant final : public OdeRhs {
   double state_[6 * kMaxJoints + 2] = {};
   double root_ydot_[6 * kMaxJoints + 2] = {};  // scratch of the event functions
   // Right-hand-side workspace.
-  LinkStates links_;
-  Matrix M_;
-  Vector b_, f_, qdd_, drive_, qd_free_, hold_;
+  ArticulatedData articulated_;
+  Vector f_, net_, drive_, qd_free_, hold_;  // f_: friction with stiction's force
   const Vector* applied_ = &u_;  // the joint torques of the last Evaluate (u_ or drive_)
 };
 

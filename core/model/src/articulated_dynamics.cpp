@@ -1,0 +1,85 @@
+#include "passivearm/model/articulated_dynamics.hpp"
+
+#include "passivearm/model/parameters.hpp"
+
+namespace passivearm {
+bool ArticulatedForwardDynamics(const Model& model, const Eigen::Ref<const Vector>& q,
+                                const Eigen::Ref<const Vector>& qd,
+                                const Eigen::Ref<const Vector>& tau, JointMask held,
+                                JointMask rotor_off, ArticulatedData* data) {
+  using planar::Inertia;
+  using planar::Spatial;
+  ArticulatedData& d = *data;
+  const int n = model.dof();
+  const auto& theta = model.theta();
+  const Vector2& g = model.gravity();
+  const bool gravity = g.x() != 0.0 || g.y() != 0.0;
+  d.qdd.resize(n);
+  d.holding.resize(n);
+
+  // Link frames first, apart: a library call in the recursion would make every register spill.
+  // Link 1's frame matters only for gravity: without it the recursion is invariant to q_1, and
+  // its sine and cosine are not computed.
+  d.c[0] = 1.0;
+  d.s[0] = 0.0;
+  for (int i = gravity ? 0 : 1; i < n; ++i) planar::SinCos(q[i], &d.s[i], &d.c[i]);
+
+  // Outward: velocities, velocity-product terms, the links' own inertias and bias forces.
+  Spatial v;
+  for (int i = 0; i < n; ++i) {
+    const int o = StandardIndex(i, StandardParam::kMass);
+    d.articulated[i] = planar::LinkInertia(theta[o], theta[o + 1], theta[o + 2], theta[o + 3]);
+    v = i > 0 ? planar::MotionToChild(d.c[i], d.s[i], model.length(i - 1), v) : Spatial{};
+    v.w += qd[i];
+    d.velocity[i] = v;
+    d.coriolis[i] = planar::CrossJointRate(v, qd[i]);
+    d.bias[i] = planar::CrossForce(v, d.articulated[i] * v);
+  }
+
+  // Inward: articulated inertias and biases. A held joint is a weld: it passes its whole
+  // articulated body on (its q̇ is 0, so it adds no velocity-product term).
+  for (int i = n - 1; i >= 0; --i) {
+    const Inertia& Ia = d.articulated[i];
+    Spatial pa = d.bias[i];
+    Inertia passed = Ia;
+    if (!(held & (JointMask{1} << i))) {
+      d.U[i] = planar::Column0(Ia);
+      d.D[i] =
+          Ia.a00 + ((rotor_off >> i) & 1 ? 0.0 : theta[StandardIndex(i, StandardParam::kRotor)]);
+      if (!(d.D[i] > 0.0)) {
+        d.qdd.setZero(n);
+        return false;
+      }
+      d.inverse_D[i] = 1.0 / d.D[i];
+      d.u[i] = tau[i] - pa.w;
+      passed = planar::MinusOuter(Ia, d.U[i], d.inverse_D[i]);
+      pa = pa + passed * d.coriolis[i] + (d.u[i] * d.inverse_D[i]) * d.U[i];
+    }
+    if (i > 0) {
+      const double L = model.length(i - 1);
+      planar::AddInertiaToParent(d.c[i], d.s[i], L, passed, d.articulated[i - 1]);
+      d.bias[i - 1] = d.bias[i - 1] + planar::ForceToParent(d.c[i], d.s[i], L, pa);
+    }
+  }
+
+  // Outward: accelerations (the base accelerates by −g, gravity for free), q̈ of free joints,
+  // the hold's torque on held ones.
+  Spatial acc{0.0, -g.x(), -g.y()};
+  for (int i = 0; i < n; ++i) {
+    acc = planar::MotionToChild(d.c[i], d.s[i], i > 0 ? model.length(i - 1) : 0.0, acc) +
+          d.coriolis[i];
+    if (held & (JointMask{1} << i)) {
+      d.holding[i] = (d.articulated[i] * acc + d.bias[i]).w - tau[i];
+      d.qdd[i] = 0.0;
+    } else {
+      const double qdd = (d.u[i] - planar::Dot(d.U[i], acc)) * d.inverse_D[i];
+      acc.w += qdd;
+      d.qdd[i] = qdd;
+      d.holding[i] = 0.0;
+    }
+    d.accel[i] = acc;
+  }
+  return true;
+}
+
+}  // namespace passivearm
