@@ -1,5 +1,6 @@
 // One full control step (model terms M and b, J and J̇q̇, eq. 13-15 with PID, torque limits)
-// for the paper's arm and for planar chains of 3, 4 and 7 joints.
+// for the paper's arm and for planar chains of 3, 4 and 7 joints; the same step with the
+// recursive eq. 14 (algorithm: recursive) for the paper's arm and alternating chains n = 4..8.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -7,7 +8,6 @@
 
 #include "passivearm/control/operational_controller.hpp"
 #include "passivearm/model/random.hpp"
-#include "passivearm/model/recursive_operational.hpp"
 #ifdef PASSIVEARM_WITH_MUJOCO
 #include <chrono>
 
@@ -23,10 +23,14 @@ std::shared_ptr<const Reference> StepReference(int r) {
   return std::make_shared<Reference>(p);
 }
 
+// With `algorithm` kRecursive and `measure` false, singularity_threshold 0 skips the measure.
 void RunSteps(benchmark::State& state, const Model& model, const std::vector<std::string>& ctrl,
-              const OperationalCoordinates* coordinates = nullptr) {
+              const OperationalCoordinates* coordinates = nullptr,
+              OperationalAlgorithm algorithm = OperationalAlgorithm::kDense, bool measure = true) {
   OperationalController::Options o;
   o.controlled = ctrl;
+  o.algorithm = algorithm;
+  if (!measure) o.singularity_threshold = 0.0;
   o.torque_limit = {50.0};
   // The state stands still while the step reference waits: bound the integral term so that a
   // long run does not wind it up into the divergence check.
@@ -67,34 +71,6 @@ void RunSteps(benchmark::State& state, const Model& model, const std::vector<std
       state.SkipWithError(out.refusal);
       break;
     }
-  }
-}
-
-// The recursive eq. 14 alone (recursive_operational.hpp; with its coupling measure, or without)
-// at a state like RunSteps', for the
-// chains below and alternating chains of n = 4..8 (joint 1 active, r = ceil(n / 2),
-// controlled x, y and then the active joints' angles from the second one on; not theta: with
-// the last joint passive, x, y and theta together are structurally singular).
-void RunRecursive(benchmark::State& state, const Model& model, const std::vector<std::string>& ctrl,
-                  const OperationalCoordinates* coordinates = nullptr, bool measure = true) {
-  const OperationalCoordinates set =
-      coordinates ? *coordinates : OperationalCoordinates::Cartesian(model);
-  const int n = model.dof(), r = static_cast<int>(ctrl.size());
-  const IndexList controlled = CoordinateIndices(set, ctrl, r, "controlled");
-  RecursiveOperationalData data(model, set, controlled);
-  data.measure = measure;
-  Random rng(3);
-  Vector q(n), qd(n), a(r);
-  a.setConstant(0.1);
-  do {
-    for (int i = 0; i < n; ++i) {
-      q[i] = rng.Uniform(-2.0, 2.0);
-      qd[i] = rng.Uniform(-0.5, 0.5);
-    }
-  } while (SolveOperationalTorques(model, q, qd, a, 0, &data) != RecursiveStatus::kOk);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(SolveOperationalTorques(model, q, qd, a, 0, &data));
-    benchmark::DoNotOptimize(data.tau.data());
   }
 }
 
@@ -176,30 +152,36 @@ void BM_ControlStepChain7(benchmark::State& state) {  // 4 active, 3 passive
            {"x", "y", "theta", "q1"});
 }
 
-// The alternating chain of state.range(0) joints, with the dense law or the recursion.
+// The alternating chain of state.range(0) joints (joint 1 active, r = ceil(n / 2), controlled
+// x, y and then the active joints' angles from the second one on; not theta: with the last
+// joint passive, x, y and theta together are structurally singular), with the dense law or the
+// recursion (with its coupling measure, or without).
 enum class Alternating { kDenseStep, kRecursive, kRecursiveWithoutMeasure };
 void RunAlternating(benchmark::State& state, Alternating what) {
   const int n = static_cast<int>(state.range(0));
   const Model model = AlternatingChain(n);
   const OperationalCoordinates coordinates = AlternatingCoordinates(model);
-  if (what == Alternating::kDenseStep) {
-    RunSteps(state, model, AlternatingControlled(n), &coordinates);
-  } else {
-    RunRecursive(state, model, AlternatingControlled(n), &coordinates,
-                 what == Alternating::kRecursive);
-  }
+  RunSteps(state, model, AlternatingControlled(n), &coordinates,
+           what == Alternating::kDenseStep ? OperationalAlgorithm::kDense
+                                           : OperationalAlgorithm::kRecursive,
+           what != Alternating::kRecursiveWithoutMeasure);
 }
 
 void BM_ControlStepAlternating(benchmark::State& state) {
   RunAlternating(state, Alternating::kDenseStep);
 }
-void BM_RecursiveTorquesPaperArm(benchmark::State& state) {
-  RunRecursive(state, Model::FromDescription(PaperArm()), {"y"});
+void BM_ControlStepRecursivePaperArm(benchmark::State& state) {
+  RunSteps(state, Model::FromDescription(PaperArm()), {"y"}, nullptr,
+           OperationalAlgorithm::kRecursive);
 }
-void BM_RecursiveTorquesAlternating(benchmark::State& state) {
+void BM_ControlStepRecursiveWithoutMeasurePaperArm(benchmark::State& state) {
+  RunSteps(state, Model::FromDescription(PaperArm()), {"y"}, nullptr,
+           OperationalAlgorithm::kRecursive, false);
+}
+void BM_ControlStepRecursiveAlternating(benchmark::State& state) {
   RunAlternating(state, Alternating::kRecursive);
 }
-void BM_RecursiveTorquesWithoutMeasureAlternating(benchmark::State& state) {
+void BM_ControlStepRecursiveWithoutMeasureAlternating(benchmark::State& state) {
   RunAlternating(state, Alternating::kRecursiveWithoutMeasure);
 }
 
@@ -208,9 +190,10 @@ BENCHMARK(BM_ControlStepChain3);
 BENCHMARK(BM_ControlStepChain4);
 BENCHMARK(BM_ControlStepChain7);
 BENCHMARK(BM_ControlStepAlternating)->DenseRange(4, 8);
-BENCHMARK(BM_RecursiveTorquesPaperArm);
-BENCHMARK(BM_RecursiveTorquesAlternating)->DenseRange(4, 8);
-BENCHMARK(BM_RecursiveTorquesWithoutMeasureAlternating)->DenseRange(4, 8);
+BENCHMARK(BM_ControlStepRecursivePaperArm);
+BENCHMARK(BM_ControlStepRecursiveWithoutMeasurePaperArm);
+BENCHMARK(BM_ControlStepRecursiveAlternating)->DenseRange(4, 8);
+BENCHMARK(BM_ControlStepRecursiveWithoutMeasureAlternating)->DenseRange(4, 8);
 
 }  // namespace
 }  // namespace passivearm

@@ -371,6 +371,7 @@ void Experiment::BuildLaws(const ExperimentConfig& c, const SourceMap& source, c
     OperationalController::Options o;
     FeedbackInto(o);
     o.controlled = controlled_names;
+    o.algorithm = c.controller.algorithm;
     o.singularity_threshold = c.controller.singularity_threshold;
     o.kinematic_threshold = c.controller.kinematic_threshold;
     if (c.controller.guard.policy == SingularityGuard::Policy::kStop) {

@@ -36,11 +36,14 @@ TEST(NoAllocation, OperationalStepPaperArm) {
   EXPECT_GT(testing::AllocationCount() - before, 0u);
 }
 
-TEST(NoAllocation, OperationalStepSevenJointsThreePassive) {
+class NoAllocationBothAlgorithms : public ::testing::TestWithParam<OperationalAlgorithm> {};
+
+TEST_P(NoAllocationBothAlgorithms, OperationalStepSevenJointsThreePassive) {
   const Model model =
       Model::FromDescription(UniformChain({true, false, true, false, true, false, true}));
   OperationalController::Options o;
   o.controlled = {"x", "y", "q1", "q3"};
+  o.algorithm = GetParam();
   OperationalController law(model, OperationalCoordinates::Cartesian(model), o, StepReference(4));
   Vector q(7), qd(7);
   // A state well away from the dynamic singularity (normalised coupling measure 0.067 against
@@ -55,6 +58,9 @@ TEST(NoAllocation, OperationalStepSevenJointsThreePassive) {
   EXPECT_EQ(ok, 20);
   EXPECT_GT(law.Step(0.05, q, qd, 0).singularity.coupling_measure, 0.01);
 }
+INSTANTIATE_TEST_SUITE_P(DenseAndRecursive, NoAllocationBothAlgorithms,
+                         ::testing::Values(OperationalAlgorithm::kDense,
+                                           OperationalAlgorithm::kRecursive));
 
 TEST(NoAllocation, JointSpaceBrakeEngagedDynamicsRegressor) {
   const Model model = Model::FromDescription(PaperArm(0.5));

@@ -94,6 +94,26 @@ TEST(EndToEnd, Fig5aIdealConverges) {
   EXPECT_LT(std::abs(drift), 8e-3);
 }
 
+// The recursive eq. 14 in the loop: the Fig. 5a runs (ideal and with realistic sensors) and the
+// three-link run track as with the dense law, joint angles within 1e-9 rad over the whole run
+// (the two laws differ by rounding only), and the recorded measure is the recursion's.
+TEST(EndToEnd, TheRecursiveLawRunsTheShippedRunsAsTheDenseOne) {
+  for (const char* name : {"fig5a_ideal", "fig5a_realistic", "three_link_xy"}) {
+    LoopResult rd, rr;
+    const Recording dense = Simulate(Shipped(name), &rd);
+    LoadedConfig lc = Shipped(name);
+    lc.config.controller.algorithm = OperationalAlgorithm::kRecursive;
+    const Recording recursive = Simulate(lc, &rr);
+    ASSERT_EQ(rd.status, RunStatus::kOk) << name << ": " << rd.message;
+    ASSERT_EQ(rr.status, RunStatus::kOk) << name << ": " << rr.message;
+    ASSERT_EQ(dense.size, recursive.size);
+    EXPECT_LT((dense.state_q - recursive.state_q).cwiseAbs().maxCoeff(), 1e-9) << name;
+    EXPECT_LT((dense.tau - recursive.tau).cwiseAbs().maxCoeff(), 1e-6) << name;
+    EXPECT_NE(dense.singularity[10], recursive.singularity[10]) << name;
+    EXPECT_GT(recursive.singularity.minCoeff(), 1e-3) << name;
+  }
+}
+
 // With no threshold the law would divide all the way onto the singular curve; it still never
 // reports ok while the torque grows like 1/measure: the arm crosses det M2H1 = 0 between two
 // samples and the run stops there with the singularity status, at a few hundred N m.

@@ -36,6 +36,27 @@ def test_the_torque_realises_the_commanded_acceleration():
     assert checked >= 40
 
 
+def test_the_recursive_algorithm_gives_the_dense_torque():
+    arm = pa.Model.paper_arm(tip_mass=0.2)
+    dense = pa.OperationalController(arm, controlled=["y"], pole=10)
+    recursive = pa.OperationalController(arm, controlled=["y"], pole=10, algorithm="recursive")
+    checked = 0
+    for _ in range(30):
+        q = np.array([rng.uniform(-1, 1), rng.uniform(0.4, 2.6)])
+        qd = rng.normal(size=2)
+        dense.reset()
+        recursive.reset()
+        a = dense.compute(q, qd, [0.05], [0.0], [0.3], 0.0)
+        b = recursive.compute(q, qd, [0.05], [0.0], [0.3], 0.0)
+        if not (a.ok and b.ok):
+            continue
+        assert b.tau == pytest.approx(a.tau, rel=1e-10, abs=1e-12)
+        checked += 1
+    assert checked >= 20
+    with pytest.raises(ValueError, match="algorithm"):
+        pa.OperationalController(arm, algorithm="fast")
+
+
 def test_options_are_the_config_keys():
     arm = pa.Model.paper_arm()
     law = pa.OperationalController(arm, controlled=["x"], kp=[100.0], kv=[20.0], ki=[0.0],

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "passivearm/model/error.hpp"
+#include "passivearm/model/recursive_operational.hpp"
 
 namespace passivearm {
 void OperationalController::Options::Validate(const Model& model,
@@ -33,7 +34,61 @@ OperationalController::OperationalController(const Model& model,
   // Size the workspace once; Compute() only writes into it.
   coupling_ =
       CouplingData(model, CoordinateIndices(coordinates, options_.controlled, r, "controlled"));
+  if (options_.algorithm == OperationalAlgorithm::kRecursive) {
+    recursive_ = RecursiveOperationalData(model, coordinates, coupling_.controlled);
+    recursive_.measure = options_.singularity_threshold > 0.0;
+  }
   SetUpFeedback(model, options_, coupling_.controlled);
+}
+
+const ControlOutput& OperationalController::ComputeRecursive(const Vector& q, const Vector& qd,
+                                                             const Vector& y_desired,
+                                                             const Vector& yd_desired,
+                                                             const Vector& ydd_desired, double dt) {
+  const int n = model_.dof(), r = model_.num_active();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out_.singularity = SingularityReport{nan, nan, nan, nan};
+  if (!IsUsableState(q, qd, n)) {
+    return Refuse(ControlStatus::kInvalidMeasurement, "q or qd is not finite");
+  }
+  RecursiveOperationalData& d = recursive_;
+  // The counts match by construction (r controlled coordinates, no brakes held).
+  PASSIVEARM_CHECK(PrepareOperationalTorques(model_, q, qd, 0, &d) == RecursiveStatus::kOk);
+  Vector edot(r);
+  for (int k = 0; k < r; ++k) {
+    out_.error[k] = y_desired[k] - d.value[k];
+    edot[k] = yd_desired[k] - d.rate[k];
+  }
+  pid_.Command(out_.error, edot, ydd_desired, dt, out_.command);  // eq. 15
+  if (FinishOperationalTorques(model_, out_.command, &d) != RecursiveStatus::kOk) {
+    out_.singularity.det_coupling = 0.0;
+    out_.singularity.coupling_measure = 0.0;
+    return Refuse(ControlStatus::kDynamicSingularity,
+                  "the recursion's coupling gain G is singular");
+  }
+  out_.singularity.det_coupling = d.unknowns > 0 ? d.lu.determinant() : 1.0;
+  out_.singularity.coupling_measure = d.coupling_measure;
+  if (d.measure && !(d.coupling_measure > options_.singularity_threshold)) {
+    return Refuse(ControlStatus::kDynamicSingularity,
+                  "the coupling measure is not above singularity_threshold");
+  }
+  if (CheckCrossing(nan, out_.singularity.det_coupling) != ControlStatus::kOk) {
+    return Refuse(ControlStatus::kDynamicSingularity, "det G changed sign since the last sample");
+  }
+  for (int k = 0; k < r; ++k) {
+    const int i = model_.active_joints()[k];
+    out_.tau[i] = d.tau[i];
+  }
+  if (Diverges(d.qdd, out_.tau)) {
+    return Refuse(ControlStatus::kDynamicSingularity,
+                  "the law diverges: joint acceleration above max_joint_acceleration or "
+                  "torque above divergence_factor x torque_limit");
+  }
+  out_.saturated = ClipTorques(torque_limits_, out_.tau);
+  CommitFeedback();
+  out_.status = ControlStatus::kOk;
+  out_.refusal = "";
+  return out_;
 }
 
 const ControlOutput& OperationalController::Compute(const Vector& q, const Vector& qd,
@@ -44,6 +99,9 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
   out_.tau.setZero(n);
   out_.saturated = false;
   out_.SetReference(y_desired, yd_desired, ydd_desired);
+  if (options_.algorithm == OperationalAlgorithm::kRecursive) {
+    return ComputeRecursive(q, qd, y_desired, yd_desired, ydd_desired, dt);
+  }
   CouplingData& c = coupling_;
   out_.singularity =
       EvaluateCoupling(model_, coords_, q, qd, options_.kinematic_threshold, &coupling_);

@@ -91,6 +91,11 @@ SingularityGuard::SingularityGuard(const Model& model, const OperationalCoordina
       alternate_(AlternateLaw(model, coordinates, law, options)),
       primary_coupling_(model, primary_.controlled()),
       alternate_coupling_(model, alternate_.controlled()) {
+  Require(law.algorithm == OperationalAlgorithm::kDense || options_.policy == Policy::kStop,
+          "algorithm",
+          "dense with singularity_policy " + std::string(NameOf(options_.policy)) +
+              " (the guard's thresholds read the dense coupling measure)",
+          NameOf(law.algorithm));
   Require(
       options_.act_threshold > law.singularity_threshold || options_.policy == Policy::kStop,
       "act_threshold",

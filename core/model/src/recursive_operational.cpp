@@ -43,42 +43,52 @@ RecursiveOperationalData::RecursiveOperationalData(const Model& model,
   }
   qdd.setZero(n);
   tau.setZero(n);
+  value.setZero(controlled.size());
+  rate.setZero(controlled.size());
   rhs.setZero(n);
   solution.setZero(n);
 }
 
-RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<const Vector>& q,
-                                        const Eigen::Ref<const Vector>& qd,
-                                        const Eigen::Ref<const Vector>& a, JointMask held,
-                                        RecursiveOperationalData* data) {
+RecursiveStatus PrepareOperationalTorques(const Model& model, const Eigen::Ref<const Vector>& q,
+                                          const Eigen::Ref<const Vector>& qd, JointMask held,
+                                          RecursiveOperationalData* data) {
   RecursiveOperationalData& d = *data;
   const int n = model.dof();
   const auto& theta = model.theta();
   const double vs = model.coulomb_smoothing_velocity();
+  d.prepared = false;
 
   // Which joints are prescribed, which carry an unknown torque, which conditions remain.
   d.prescribed = held;
-  int unknowns = 0, conditions = d.num_tip;
-  int passive_conditions[kMaxJoints], num_passive_conditions = 0;
+  d.held = held;
+  int unknowns = 0;
+  d.num_passive_conditions = 0;
   for (int i = 0; i < n; ++i) {
     const JointMask bit = JointMask{1} << i;
     if (d.joint_target[i] >= 0) {
       if (held & bit) return d.status = RecursiveStatus::kOverconstrained;
       d.prescribed |= bit;
-      if (!model.is_active(i)) passive_conditions[num_passive_conditions++] = i;
+      if (!model.is_active(i)) d.passive_conditions[d.num_passive_conditions++] = i;
     } else if (model.is_active(i) && !(held & bit)) {
       d.free_unknown[unknowns++] = i;
     }
   }
-  conditions += num_passive_conditions;
-  if (conditions != unknowns) return d.status = RecursiveStatus::kOverconstrained;
+  d.conditions = d.num_tip + d.num_passive_conditions;
+  if (d.conditions != unknowns) return d.status = RecursiveStatus::kOverconstrained;
   d.unknowns = unknowns;
 
-  // Outward: link inertias, velocities and the velocity-product terms.
-  double angle = 0.0;
+  // Outward: link inertias, velocities and the velocity-product terms; the absolute angle's
+  // sine and cosine by angle addition, and with them the tip's position.
+  for (int i = 0; i < n; ++i) planar::SinCos(q[i], &d.s[i], &d.c[i]);
+  double abs_c = 1.0, abs_s = 0.0, angle = 0.0, rate = 0.0, tip_x = 0.0, tip_y = 0.0;
   for (int i = 0; i < n; ++i) {
-    planar::SinCos(q[i], &d.s[i], &d.c[i]);
+    const double ci = abs_c * d.c[i] - abs_s * d.s[i];
+    abs_s = abs_s * d.c[i] + abs_c * d.s[i];
+    abs_c = ci;
     angle += q[i];
+    rate += qd[i];
+    tip_x += model.length(i) * abs_c;
+    tip_y += model.length(i) * abs_s;
     const int o = StandardIndex(i, StandardParam::kMass);
     const double m = theta[o], hx = theta[o + 1], hy = theta[o + 2], I = theta[o + 3];
     d.inertia[i] = planar::LinkInertia(m, hx, hy, I);
@@ -92,7 +102,25 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
         theta[StandardIndex(i, StandardParam::kViscous)] * qd[i] +
         (coulomb != 0.0 ? coulomb * CoulombFactor(model.coulomb_shape(), qd[i] / vs) : 0.0);
   }
-  planar::SinCos(angle, &d.abs_s, &d.abs_c);
+  d.abs_c = abs_c;
+  d.abs_s = abs_s;
+  // The controlled coordinates and their rates: the tip's velocity is the last link's joint
+  // velocity plus ω × r to the tip, rotated into the base frame.
+  const Spatial& v = d.velocity[n - 1];
+  const double Ltip = model.length(n - 1);
+  const double vx = v.x, vy = v.y + v.w * Ltip;
+  const double tip_rate[3] = {abs_c * vx - abs_s * vy, abs_s * vx + abs_c * vy, rate};
+  const double tip_value[3] = {tip_x, tip_y, angle};
+  for (int r = 0; r < d.num_tip; ++r) {
+    d.value[d.tip_target[r]] = tip_value[d.tip_rows[r]];
+    d.rate[d.tip_target[r]] = tip_rate[d.tip_rows[r]];
+  }
+  for (int i = 0; i < n; ++i) {
+    if (d.joint_target[i] >= 0) {
+      d.value[d.joint_target[i]] = q[i];
+      d.rate[d.joint_target[i]] = qd[i];
+    }
+  }
 
   // Inward, inertia only (shared by every pass): articulated inertias IA, U = IA s,
   // D = sᵀ IA s + J_M, and the inertia a free joint passes on, IA − U Uᵀ / D.
@@ -107,6 +135,20 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
     }
     if (i > 0) AddInertiaToParent(d.c[i], d.s[i], model.length(i - 1), Ia, d.articulated[i - 1]);
   }
+  d.prepared = true;
+  return d.status = RecursiveStatus::kOk;
+}
+
+RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<const Vector>& a,
+                                         RecursiveOperationalData* data) {
+  RecursiveOperationalData& d = *data;
+  PASSIVEARM_CHECK(d.prepared);
+  const int n = model.dof();
+  const auto& theta = model.theta();
+  const int unknowns = d.unknowns, conditions = d.conditions;
+  const int num_passive_conditions = d.num_passive_conditions;
+  const int* passive_conditions = d.passive_conditions;
+  const JointMask held = d.held;
 
   // One pass per column: 0 with velocities, gravity, friction and the prescribed
   // accelerations; j + 1 with unit torque on unknown j and nothing else; and, for the coupling
@@ -247,6 +289,14 @@ RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<con
     d.tau[i] = model.is_active(i) || (held & (JointMask{1} << i)) ? tau : 0.0;
   }
   return d.status = RecursiveStatus::kOk;
+}
+
+RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<const Vector>& q,
+                                        const Eigen::Ref<const Vector>& qd,
+                                        const Eigen::Ref<const Vector>& a, JointMask held,
+                                        RecursiveOperationalData* data) {
+  const RecursiveStatus prepared = PrepareOperationalTorques(model, q, qd, held, data);
+  return prepared == RecursiveStatus::kOk ? FinishOperationalTorques(model, a, data) : prepared;
 }
 
 }  // namespace passivearm

@@ -63,6 +63,12 @@ class KwargsArchive {
     Visit(name, &text);
     if (kwargs_.contains(name)) *field = ParseSingularityPolicy(text, name);
   }
+  // The algorithm by its config name (dense, recursive).
+  void Visit(const char* name, OperationalAlgorithm* field) {
+    std::string text;
+    Visit(name, &text);
+    if (kwargs_.contains(name)) *field = ParseName<OperationalAlgorithm>(text, name);
+  }
   void RefuseUnknown() const {
     std::string names;
     for (const auto& k : known_) names += (names.empty() ? "" : ", ") + k;
@@ -251,8 +257,9 @@ What every bound law shares: step(t, q, qd, engaged=[]) on the law's reference (
   py::class_<OperationalLaw, BoundLaw> operational(m, "OperationalController", R"doc(
 The operational law (eq. 13-15): active-joint torques that make the controlled coordinates
 follow y_d through the coupling, with PID feedback. Keyword options are the config's
-(docs/config.md): pole, kp, kv, ki, integral_limit, torque_limit, max_joint_acceleration,
-divergence_factor, singularity_threshold, kinematic_threshold. coordinates: "cartesian" or
+(docs/config.md): algorithm ("dense" or "recursive"), pole, kp, kv, ki, integral_limit,
+torque_limit, max_joint_acceleration, divergence_factor, singularity_threshold,
+kinematic_threshold. coordinates: "cartesian" or
 "joint_angles"; reference: a Reference for step() (none: compute() only).
 )doc");
   operational.def(
@@ -263,6 +270,7 @@ divergence_factor, singularity_threshold, kinematic_threshold. coordinates: "car
         OperationalController::Options o;
         o.controlled = controlled;
         ReadKeywords(kwargs, o, [&](KwargsArchive& a) {
+          a.Visit("algorithm", &o.algorithm);
           a.Visit("singularity_threshold", &o.singularity_threshold);
           a.Visit("kinematic_threshold", &o.kinematic_threshold);
         });

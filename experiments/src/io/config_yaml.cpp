@@ -365,6 +365,7 @@ void ReadController(YamlMap& ctrl, const std::string& base_dir, ControllerConfig
     ctrl.Fail("integral_limit",
               "expected a bound > 0, got " + std::to_string(cc.feedback.integral_limit));
   }
+  YamlReadArchive(&ctrl).Visit("algorithm", &cc.algorithm);
   cc.singularity_threshold = ctrl.GetDouble("singularity_threshold", cc.singularity_threshold);
   cc.kinematic_threshold = ctrl.GetDouble("kinematic_threshold", cc.kinematic_threshold);
   cc.braked_controlled = ctrl.GetStrings("braked_controlled", cc.braked_controlled);
@@ -375,6 +376,18 @@ void ReadController(YamlMap& ctrl, const std::string& base_dir, ControllerConfig
     if (ptp) ctrl.Fail("adaptation", "expected no adaptation for point_to_point control");
     YamlMap a = ctrl.GetMap("adaptation");
     ReadAdaptation(a, cc.adaptation);
+  }
+  if (cc.algorithm != OperationalAlgorithm::kDense && cc.type != "operational") {
+    ctrl.Fail("algorithm", "expected dense for type " + cc.type +
+                               " (the recursive eq. 14 is the operational law's), got " +
+                               NameOf(cc.algorithm));
+  }
+  if (cc.algorithm != OperationalAlgorithm::kDense &&
+      cc.guard.policy != SingularityGuard::Policy::kStop) {
+    ctrl.Fail("algorithm", std::string("expected dense with singularity_policy ") +
+                               NameOf(cc.guard.policy) +
+                               " (the guard's thresholds read the dense coupling measure), got " +
+                               NameOf(cc.algorithm));
   }
   if (cc.guard.policy != SingularityGuard::Policy::kStop && cc.type != "operational") {
     ctrl.Fail("singularity_policy",
@@ -708,6 +721,7 @@ void EmitController(YAML::Emitter& e, const ControllerConfig& cc) {
   e << YAML::Key << "coordinates" << YAML::Value << YAML::Flow << cc.coordinates;
   e << YAML::Key << "controlled" << YAML::Value << YAML::Flow << cc.controlled;
   YamlWriteArchive(&e).Write(cc.feedback);
+  e << YAML::Key << "algorithm" << YAML::Value << NameOf(cc.algorithm);
   e << YAML::Key << "singularity_threshold" << YAML::Value << cc.singularity_threshold;
   e << YAML::Key << "kinematic_threshold" << YAML::Value << cc.kinematic_threshold;
   e << YAML::Key << "braked_controlled" << YAML::Value << YAML::Flow << cc.braked_controlled;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -182,6 +183,144 @@ TEST(OperationalController, ACrossingBetweenSamplesIsASingularity) {
     law.Reset();
     EXPECT_EQ(law.Compute(c.after, qd, yd, z, z, 0.002).status, ControlStatus::kOk);
   }
+}
+
+// The recursive algorithm against the dense one and against eq. 16 itself: on random chains
+// n = 2..8 (Cartesian coordinates, a random choice of the controlled ones) the torques equal the
+// dense law's wherever that one runs, and the model's forward dynamics under them gives ÿ = a.
+TEST(OperationalController, RecursiveAlgorithmEqualsTheDenseLawAndGivesTheCommand) {
+  Random rng(43);
+  int compared = 0, beyond_dense = 0;
+  for (int n = 2; n <= kMaxJoints; ++n) {
+    for (int trial = 0; trial < 40; ++trial) {
+      const Model model = Model::FromDescription(RandomChain(rng, n, trial % 2 == 0));
+      const int r = model.num_active();
+      const OperationalCoordinates oc = OperationalCoordinates::Cartesian(model);
+      std::vector<std::string> names = oc.Names();
+      for (int k = n - 1; k > 0; --k)
+        std::swap(names[k], names[static_cast<int>(rng.Uniform() * (k + 1))]);
+      OperationalController::Options opt;
+      opt.controlled.assign(names.begin(), names.begin() + r);
+      opt.max_joint_acceleration = std::numeric_limits<double>::infinity();
+      OperationalController dense(model, oc, opt, nullptr);
+      opt.algorithm = OperationalAlgorithm::kRecursive;
+      OperationalController recursive(model, oc, opt, nullptr);
+      const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 1.5);
+      const Vector yd = RandomVector(rng, r, 0.3), ydv = RandomVector(rng, r, 0.5),
+                   ydd = RandomVector(rng, r, 2.0);
+      const ControlOutput& d = dense.Compute(q, qd, yd, ydv, ydd, 0.002);
+      const ControlOutput& c = recursive.Compute(q, qd, yd, ydv, ydd, 0.002);
+      if (c.status != ControlStatus::kOk) continue;  // below the recursion's own threshold
+      EXPECT_GT(c.singularity.coupling_measure, 1e-3);
+      EXPECT_LE(c.singularity.coupling_measure, 1.0 + 1e-12);
+      for (int k = 0; k < model.num_passive(); ++k) {
+        EXPECT_EQ(c.tau[model.passive_joints()[k]], 0.0);
+      }
+      const double scale = std::max(1.0, c.command.cwiseAbs().maxCoeff());
+      const Vector achieved = AchievedAcceleration(model, oc, q, qd, c.tau, recursive.controlled());
+      EXPECT_LT((achieved - c.command).cwiseAbs().maxCoeff(), 1e-9 * scale) << "n " << n;
+      if (d.status == ControlStatus::kOk) {
+        const double tscale = std::max(1.0, d.tau.cwiseAbs().maxCoeff());
+        for (int i = 0; i < n; ++i) {
+          EXPECT_NEAR(c.tau[i], d.tau[i], 1e-10 * tscale) << "n " << n << " joint " << i;
+        }
+        for (int k = 0; k < r; ++k) EXPECT_NEAR(c.command[k], d.command[k], 1e-12 * scale);
+        ++compared;
+      } else {
+        ++beyond_dense;  // e.g. a singular J the recursion does not need to invert
+      }
+    }
+  }
+  EXPECT_GT(compared, 150);
+  std::printf("compared %d states; %d where only the recursion runs\n", compared, beyond_dense);
+}
+
+TEST(OperationalController, RecursiveAlgorithmRefusesAtTheAnalyticDynamicSingularity) {
+  const Model model = Model::FromDescription(PaperArm());
+  OperationalController::Options opt;
+  opt.algorithm = OperationalAlgorithm::kRecursive;
+  OperationalController law(model, OperationalCoordinates::Cartesian(model), opt, nullptr);
+  Vector yd(1), zero1(1);
+  yd << 0.1;
+  zero1 << 0.0;
+  for (double psi : {0.4, 1.0, 1.6, 2.4}) {
+    Vector q(2), qd(2);
+    q << SingularPhiYControlled(psi), psi;
+    qd << 0.3, -0.2;
+    law.Reset();
+    const ControlOutput& at = law.Compute(q, qd, yd, zero1, zero1, 0.002);
+    EXPECT_EQ(at.status, ControlStatus::kDynamicSingularity) << "psi " << psi;
+    EXPECT_LT(at.singularity.coupling_measure, 1e-9) << "psi " << psi;
+    EXPECT_TRUE(at.tau.allFinite());
+    EXPECT_EQ(at.tau.cwiseAbs().maxCoeff(), 0.0);
+    Vector qa = q, qb = q;
+    qa[0] -= 0.05;
+    qb[0] += 0.05;
+    law.Reset();
+    const double da = law.Compute(qa, qd, yd, zero1, zero1, 0.0).singularity.det_coupling;
+    law.Reset();
+    const double db = law.Compute(qb, qd, yd, zero1, zero1, 0.0).singularity.det_coupling;
+    EXPECT_LT(da * db, 0.0) << "psi " << psi;
+  }
+  // Across the curve between two samples, each side a good state alone: the second is refused.
+  const double phi = SingularPhiYControlled(1.0);
+  Vector a(2), b(2), qd = Vector::Zero(2);
+  a << phi - 0.3, 1.0;
+  b << phi + 0.3, 1.0;
+  for (const Vector* side : {&a, &b}) {
+    law.Reset();
+    ASSERT_EQ(law.Compute(*side, qd, yd, zero1, zero1, 0.002).status, ControlStatus::kOk);
+  }
+  law.Reset();
+  ASSERT_EQ(law.Compute(a, qd, yd, zero1, zero1, 0.002).status, ControlStatus::kOk);
+  const ControlOutput& crossed = law.Compute(b, qd, yd, zero1, zero1, 0.002);
+  EXPECT_EQ(crossed.status, ControlStatus::kDynamicSingularity);
+  EXPECT_NE(std::string(crossed.refusal).find("det G changed sign"), std::string::npos);
+}
+
+TEST(OperationalController, RecursiveAlgorithmNeedsNoInverseJacobian) {
+  // The stretched pose: det J = 0, so the dense law cannot form H = J⁻¹, but y still has
+  // authority through the coupling; the recursion gives the commanded ÿ there.
+  const Model model = Model::FromDescription(PaperArm());
+  const auto oc = OperationalCoordinates::Cartesian(model);
+  Vector q(2), qd(2), yd(1), ydv(1), ydd(1);
+  q << 0.3, 0.0;
+  qd << 0.2, 0.1;
+  yd << 0.1;
+  ydv << 0.0;
+  ydd << 0.5;
+  OperationalController dense(model, oc, {}, nullptr);
+  EXPECT_EQ(dense.Compute(q, qd, yd, ydv, ydd, 0.002).status, ControlStatus::kKinematicSingularity);
+  OperationalController::Options opt;
+  opt.algorithm = OperationalAlgorithm::kRecursive;
+  OperationalController recursive(model, oc, opt, nullptr);
+  const ControlOutput& out = recursive.Compute(q, qd, yd, ydv, ydd, 0.002);
+  ASSERT_EQ(out.status, ControlStatus::kOk) << out.refusal;
+  const Vector achieved = AchievedAcceleration(model, oc, q, qd, out.tau, recursive.controlled());
+  EXPECT_NEAR(achieved[0], out.command[0], 1e-9 * std::max(1.0, std::abs(out.command[0])));
+}
+
+TEST(OperationalController, RecursiveAlgorithmWithoutMeasureAtThresholdZero) {
+  // singularity_threshold 0 skips the measure's passes: no measure, the same torques.
+  const Model model = Model::FromDescription(PaperArm());
+  const auto oc = OperationalCoordinates::Cartesian(model);
+  OperationalController::Options opt;
+  opt.algorithm = OperationalAlgorithm::kRecursive;
+  OperationalController with(model, oc, opt, nullptr);
+  opt.singularity_threshold = 0.0;
+  OperationalController without(model, oc, opt, nullptr);
+  Vector q(2), qd(2), yd(1), z(1);
+  q << -0.5, 1.4;
+  qd << 0.1, -0.2;
+  yd << 0.05;
+  z << 0.0;
+  const ControlOutput& a = with.Compute(q, qd, yd, z, z, 0.002);
+  const ControlOutput& b = without.Compute(q, qd, yd, z, z, 0.002);
+  ASSERT_EQ(a.status, ControlStatus::kOk);
+  ASSERT_EQ(b.status, ControlStatus::kOk);
+  EXPECT_TRUE(std::isnan(b.singularity.coupling_measure));
+  EXPECT_GT(a.singularity.coupling_measure, 0.0);
+  EXPECT_EQ(a.tau[0], b.tau[0]);
 }
 
 // Far beyond the drive: the unclipped torque above divergence_factor × torque_limit, or a joint

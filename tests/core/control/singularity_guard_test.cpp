@@ -112,5 +112,24 @@ TEST(SingularityGuard, OptionsNameTheBadField) {
   }
 }
 
+TEST(SingularityGuard, TheRecursiveAlgorithmOnlyWithTheStopPolicy) {
+  // The guard switches on the dense coupling measure; the recursion's is a different number.
+  const Model model = Model::FromDescription(PaperArm());
+  const auto coords = OperationalCoordinates::Cartesian(model);
+  OperationalController::Options law;
+  law.algorithm = OperationalAlgorithm::kRecursive;
+  SingularityGuard::Options o;
+  o.policy = SingularityGuard::Policy::kSwitch;
+  try {
+    SingularityGuard guard(model, coords, law, YReference(), o);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "algorithm");
+    EXPECT_NE(std::string(e.what()).find("got recursive"), std::string::npos) << e.what();
+  }
+  o.policy = SingularityGuard::Policy::kStop;
+  EXPECT_NO_THROW(SingularityGuard(model, coords, law, YReference(), o));
+}
+
 }  // namespace
 }  // namespace passivearm

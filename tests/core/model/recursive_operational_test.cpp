@@ -142,6 +142,13 @@ void CompareOnRandomCases(bool braked) {
         LinkStates links;
         InertiaAndBias(model, q, qd, links, M, b);
         coords.Evaluate(links, q, &p, &J, &jdqd);
+        // The preparation's y and ẏ (by angle addition and the link-frame velocities) against
+        // the coordinates' own p and J q̇.
+        const Vector pdot = J * qd;
+        for (int k = 0; k < r; ++k) {
+          EXPECT_NEAR(data.value[k], p[controlled[k]], 1e-12 * (1.0 + std::abs(p[controlled[k]])));
+          EXPECT_NEAR(data.rate[k], pdot[controlled[k]], 1e-12 * (1.0 + pdot.norm()));
+        }
         std::vector<int> F, U, rows;
         std::vector<bool> prescribed(n, false);
         for (int k = 0; k < r; ++k) {

@@ -105,6 +105,8 @@ struct ControllerConfig {
   std::vector<std::string> coordinates;         // p; empty: x, y (, theta, q1, ...)
   std::vector<std::string> controlled = {"y"};  // y (operational) or ψ (joint_space)
   FeedbackOptions feedback;                     // pole, kp, kv, ki, integral_limit, torque_limit
+  // How the operational law computes eq. 14: dense (the paper's form) or recursive (O(n)).
+  OperationalAlgorithm algorithm = OperationalController::Options{}.algorithm;
   double singularity_threshold = OperationalController::Options{}.singularity_threshold;
   double kinematic_threshold = OperationalController::Options{}.kinematic_threshold;
   // The law while every brake is engaged: computed torque on these coordinates (default: the

@@ -9,6 +9,15 @@
 // The passive rows then hold by construction, and ÿ = a (eq. 16) when the model is exact.
 // Below `singularity_threshold` on the unit-free coupling measure the law does not divide and
 // returns kDynamicSingularity with zero torque.
+//
+// `algorithm` chooses how eq. 14 is computed. kDense is the paper's form above, the reference.
+// kRecursive solves the same n conditions on q̈ (ÿ = a, zero torque on the passive joints) by
+// articulated-body passes (recursive_operational.hpp): O(n) for Cartesian y, no J⁻¹, so the
+// compensating coordinates x and kinematic_threshold play no part, and a singular J with a
+// regular coupling does not stop it. Its coupling measure is the recursion's own, |det G| /
+// Π n_r (docs/equations.md): like the dense one unit-free, in [0, 1] and 0 at a singularity, but
+// a different number away from it, so the same singularity_threshold refuses at a different
+// distance; its crossing test is the sign of det G.
 #pragma once
 
 #include <memory>
@@ -20,17 +29,28 @@
 #include "passivearm/control/pid.hpp"
 #include "passivearm/control/trajectory.hpp"
 #include "passivearm/model/model.hpp"
+#include "passivearm/model/named_enum.hpp"
 #include "passivearm/model/operational_coordinates.hpp"
 #include "passivearm/model/operational_coupling.hpp"
+#include "passivearm/model/recursive_operational.hpp"
 
 namespace passivearm {
+
+enum class OperationalAlgorithm { kDense, kRecursive };
+constexpr std::array<NamedValue<OperationalAlgorithm>, 2> EnumNames(OperationalAlgorithm) {
+  return {
+      {{OperationalAlgorithm::kDense, "dense"}, {OperationalAlgorithm::kRecursive, "recursive"}}};
+}
 
 class OperationalController final : public TrackingController {
  public:
   struct Options : FeedbackOptions {
+    // How eq. 14 is computed (see above): dense (the paper's form) or recursive (O(n)).
+    OperationalAlgorithm algorithm = OperationalAlgorithm::kDense;
     // Names of the r controlled coordinates among the operational coordinates (e.g. {"y"}).
     std::vector<std::string> controlled = {"y"};
-    // Coupling measure (SingularityReport::coupling_measure) below which the law refuses.
+    // Coupling measure (SingularityReport::coupling_measure; the recursion's with kRecursive)
+    // below which the law refuses. With kRecursive, 0 also skips the measure's passes.
     double singularity_threshold = 1e-3;
     // Jacobian measure (Hadamard ratio of J) below which the law refuses.
     double kinematic_threshold = 1e-6;
@@ -56,10 +76,15 @@ class OperationalController final : public TrackingController {
   const Options& options() const { return options_; }
 
  private:
+  const ControlOutput& ComputeRecursive(const Vector& q, const Vector& qd, const Vector& y_desired,
+                                        const Vector& yd_desired, const Vector& ydd_desired,
+                                        double dt);
+
   OperationalCoordinates coords_;
   Options options_;
   // Workspace, sized once: the coupling of eq. 13, then the rest of the step.
   CouplingData coupling_;
+  RecursiveOperationalData recursive_;
   Vector w_, xdd_, qdd_, unit_;
 };
 

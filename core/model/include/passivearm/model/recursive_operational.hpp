@@ -45,6 +45,9 @@ struct RecursiveOperationalData {
   RecursiveOperationalData(const Model& model, const OperationalCoordinates& coordinates,
                            const IndexList& controlled);
 
+  // Outputs of the last preparation: the controlled coordinates' values y and rates ẏ (r
+  // entries, in the order of `controlled`).
+  Vector value, rate;
   // Outputs of the last solve.
   Vector qdd;   // n joint accelerations
   Vector tau;   // n joint torques: the active joints' law, 0 on free passive joints, the
@@ -76,8 +79,11 @@ struct RecursiveOperationalData {
   planar::Spatial velocity[kMaxJoints], coriolis[kMaxJoints], accel[kMaxJoints];
   planar::Spatial U[kMaxJoints];
   double D[kMaxJoints] = {}, u[kMaxJoints] = {}, friction[kMaxJoints] = {};
-  int free_unknown[kMaxJoints] = {};  // unknown-torque joints, in order
-  JointMask prescribed = 0;
+  int free_unknown[kMaxJoints] = {};        // unknown-torque joints, in order
+  int passive_conditions[kMaxJoints] = {};  // controlled passive joints, in order
+  int num_passive_conditions = 0, conditions = 0;
+  JointMask prescribed = 0, held = 0;
+  bool prepared = false;  // PrepareOperationalTorques succeeded since the last change
   // Responses: pass 0 the base (velocities, gravity), pass j + 1 unit torque on unknown j.
   // Then one pass per condition for the coupling measure.
   Eigen::Matrix<double, kMaxJoints, 2 * kMaxUnknowns + 1> pass_qdd, pass_tau;
@@ -88,10 +94,21 @@ struct RecursiveOperationalData {
 
 // Eq. 14 at (q, q̇) for commanded accelerations `a` (r entries, in the order of `controlled`)
 // with the passive joints in `held` braked (their q̇ must be given as 0). Writes data->qdd and
-// data->tau, and returns the status (also in data->status).
+// data->tau, and returns the status (also in data->status). The same as Prepare then Finish.
 RecursiveStatus SolveOperationalTorques(const Model& model, const Eigen::Ref<const Vector>& q,
                                         const Eigen::Ref<const Vector>& qd,
                                         const Eigen::Ref<const Vector>& a, JointMask held,
                                         RecursiveOperationalData* data);
+
+// The part that does not depend on a: link frames, velocities, articulated inertias, and the
+// controlled coordinates' y and ẏ (data->value, data->rate), which a feedback law needs to
+// form a. kOverconstrained if the counts do not match (nothing else is then valid).
+RecursiveStatus PrepareOperationalTorques(const Model& model, const Eigen::Ref<const Vector>& q,
+                                          const Eigen::Ref<const Vector>& qd, JointMask held,
+                                          RecursiveOperationalData* data);
+
+// The passes with a, from the last successful preparation (an always-on check).
+RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<const Vector>& a,
+                                         RecursiveOperationalData* data);
 
 }  // namespace passivearm
