@@ -8,6 +8,7 @@
 
 #include "passivearm/control/operational_controller.hpp"
 #include "passivearm/model/random.hpp"
+#include "passivearm/model/recursive_operational.hpp"
 #ifdef PASSIVEARM_WITH_MUJOCO
 #include <chrono>
 
@@ -96,6 +97,50 @@ std::vector<std::string> AlternatingControlled(int n) {
 }
 
 #ifdef PASSIVEARM_WITH_MUJOCO
+double MujocoAlternatingNanoseconds(int n, double* torque_difference) {
+  const Model model = AlternatingChain(n);
+  const OperationalCoordinates set = AlternatingCoordinates(model);
+  const std::vector<std::string> names = AlternatingControlled(n);
+  const int r = static_cast<int>(names.size());
+  RecursiveOperationalData data(model, set, CoordinateIndices(set, names, r, "controlled"));
+  std::vector<int> controlled;
+  for (const std::string& c : names)
+    controlled.push_back(c == "x" ? -1 : c == "y" ? -2 : JointNumber(c) - 1);
+  std::vector<bool> active(n);
+  for (int i = 0; i < n; ++i) active[i] = model.is_active(i);
+  bench::MujocoChain peer(active, controlled);
+  Random rng(3);
+  Vector q(n), qd(n), a(r);
+  a.setConstant(0.1);
+  do {
+    for (int i = 0; i < n; ++i) {
+      q[i] = rng.Uniform(-2.0, 2.0);
+      qd[i] = rng.Uniform(-0.5, 0.5);
+    }
+  } while (SolveOperationalTorques(model, q, qd, a, 0, &data) != RecursiveStatus::kOk);
+  peer.SetState(q.data(), qd.data());
+  double tau[kMaxJoints];
+  peer.Law(a.data(), tau);
+  double largest = 0.0, difference = 0.0;
+  for (int k = 0; k < r; ++k) {
+    const double ours = data.tau[model.active_joints()[k]];
+    largest = std::max(largest, std::abs(ours));
+    difference = std::max(difference, std::abs(ours - tau[k]));
+  }
+  *torque_difference = difference / largest;
+  double times[5];
+  for (double& t : times) {
+    constexpr int kCalls = 5000;
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < kCalls; ++k) peer.Law(a.data(), tau);
+    benchmark::DoNotOptimize(tau[0]);
+    t = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() /
+        kCalls;
+  }
+  std::sort(times, times + 5);
+  return times[2];
+}
+
 // Nanoseconds per call of the MuJoCo user's eq. 14 (mujoco_arm.hpp) at a fixed state, median
 // of 5 timed batches.
 double MujocoLawNanoseconds() {
@@ -115,6 +160,11 @@ double MujocoLawNanoseconds() {
   std::sort(best, best + 5);
   return best[2];
 }
+
+// The MuJoCo user's eq. 14 for the alternating chain of n joints (mujoco_arm.hpp) at the first
+// seeded state where the recursion solves: its nanoseconds per call (median of 5 batches), and
+// the largest difference of its torques from the recursion's, relative to the largest torque.
+double MujocoAlternatingNanoseconds(int n, double* torque_difference);
 
 void BM_MujocoLawPaperArm(benchmark::State& state) {
   bench::MujocoArm arm;
@@ -178,11 +228,30 @@ void BM_ControlStepRecursiveWithoutMeasurePaperArm(benchmark::State& state) {
   RunSteps(state, Model::FromDescription(PaperArm()), {"y"}, nullptr,
            OperationalAlgorithm::kRecursive, false);
 }
+// The recursive rows, with the MuJoCo user's law at the same chain timed first in the same
+// process: its ns per call, its time over ours (ours includes the state search before the
+// loop: a lower bound) and its torques' difference from the recursion's.
+void RunRecursiveAgainstPeer(benchmark::State& state, Alternating what) {
+#ifdef PASSIVEARM_WITH_MUJOCO
+  double difference = 0.0;
+  const double peer = MujocoAlternatingNanoseconds(static_cast<int>(state.range(0)), &difference);
+  const auto start = std::chrono::steady_clock::now();
+#endif
+  RunAlternating(state, what);
+#ifdef PASSIVEARM_WITH_MUJOCO
+  const double ours =
+      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() /
+      static_cast<double>(state.iterations());
+  state.counters["mujoco_ns"] = peer;
+  state.counters["mujoco_over_ours"] = peer / ours;
+  state.counters["peer_torque_difference"] = difference;
+#endif
+}
 void BM_ControlStepRecursiveAlternating(benchmark::State& state) {
-  RunAlternating(state, Alternating::kRecursive);
+  RunRecursiveAgainstPeer(state, Alternating::kRecursive);
 }
 void BM_ControlStepRecursiveWithoutMeasureAlternating(benchmark::State& state) {
-  RunAlternating(state, Alternating::kRecursiveWithoutMeasure);
+  RunRecursiveAgainstPeer(state, Alternating::kRecursiveWithoutMeasure);
 }
 
 BENCHMARK(BM_ControlStepPaperArm);

@@ -9,20 +9,32 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace passivearm::bench {
+
+// A MuJoCo model from MJCF text (written to a scratch file: MuJoCo 2.2 loads from paths).
+inline mjModel* LoadMujocoModel(const std::string& xml, const std::string& name) {
+  const std::string path = "/tmp/passivearm_bench_" + name + ".xml";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  std::fputs(xml.c_str(), f);
+  std::fclose(f);
+  char error[512] = "";
+  mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  if (!model) throw std::runtime_error(std::string("MuJoCo: ") + error);
+  return model;
+}
 
 class MujocoArm {
  public:
   MujocoArm() {
-    const std::string path = "/tmp/passivearm_bench_mujoco_arm.xml";
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + path);
-    std::fputs(R"(<mujoco>
+    model_ = LoadMujocoModel(R"(<mujoco>
   <option timestep="0.001" integrator="RK4" gravity="0 0 0"/>
   <worldbody>
     <body name="link1">
@@ -38,11 +50,7 @@ class MujocoArm {
   <actuator><motor joint="q1"/></actuator>
 </mujoco>
 )",
-               f);
-    std::fclose(f);
-    char error[512] = "";
-    model_ = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-    if (!model_) throw std::runtime_error(std::string("MuJoCo: ") + error);
+                             "arm");
     data_ = mj_makeData(model_);
     tip_ = mj_name2id(model_, mjOBJ_SITE, "tip");
   }
@@ -115,6 +123,97 @@ class MujocoArm {
   mjData* data_ = nullptr;
   int tip_ = -1;
   double M_[4] = {}, jacp_[6] = {};
+};
+
+// A horizontal chain of n uniform rods (1 kg, 0.3 m; UniformChain's) and eq. 14 as a MuJoCo
+// user writes it for any controlled set of tip x, y and joint angles: mj_forward, mj_fullM, the
+// tip Jacobian, the tip's drift from mj_objectAcceleration at q̈ = 0, the stacked n x n system
+// [J_y; E_ψ; M_P] q̈ = [a − (J̇q̇)_y; a_ψ; −b_P] solved by Eigen's partial-pivoting LU (MuJoCo has
+// no general solver), and τ_A = (M q̈ + b)_A.
+class MujocoChain {
+ public:
+  // `active[i]`: joint i is actuated. `controlled`: the coordinates, -1 for x, -2 for y, j >= 0
+  // for joint j's angle, as many as active joints.
+  MujocoChain(const std::vector<bool>& active, const std::vector<int>& controlled)
+      : n_(static_cast<int>(active.size())), active_(active), controlled_(controlled) {
+    std::string xml = "<mujoco>\n  <option timestep=\"0.001\" gravity=\"0 0 0\"/>\n  <worldbody>\n";
+    for (int i = 0; i < n_; ++i) {
+      xml += "<body pos=\"" + std::string(i == 0 ? "0" : "0.3") + " 0 0\">" +
+             "<joint type=\"hinge\" axis=\"0 0 1\"/>" +
+             "<inertial pos=\"0.15 0 0\" mass=\"1\" diaginertia=\"1e-6 0.0075 0.0075\"/>";
+    }
+    xml += "<site name=\"tip\" pos=\"0.3 0 0\"/>";
+    for (int i = 0; i < n_; ++i) xml += "</body>";
+    xml += "\n  </worldbody>\n</mujoco>\n";
+    model_ = LoadMujocoModel(xml, "chain" + std::to_string(n_));
+    data_ = mj_makeData(model_);
+    tip_ = mj_name2id(model_, mjOBJ_SITE, "tip");
+  }
+  ~MujocoChain() {
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+  }
+  MujocoChain(const MujocoChain&) = delete;
+  MujocoChain& operator=(const MujocoChain&) = delete;
+
+  void SetState(const double* q, const double* qd) {
+    for (int i = 0; i < n_; ++i) {
+      data_->qpos[i] = q[i];
+      data_->qvel[i] = qd[i];
+      data_->qacc[i] = 0.0;
+    }
+  }
+
+  // The active joints' torques (in joint order) for the commanded accelerations `a`.
+  void Law(const double* a, double* tau) {
+    const int n = n_;
+    mj_forward(model_, data_);
+    mj_fullM(model_, M_, data_->qM);
+    mj_jacSite(model_, data_, jacp_, nullptr, tip_);
+    for (int i = 0; i < n; ++i) qacc_[i] = data_->qacc[i], data_->qacc[i] = 0.0;
+    mj_rnePostConstraint(model_, data_);
+    double acc[6];
+    mj_objectAcceleration(model_, data_, mjOBJ_SITE, tip_, acc, 0);
+    for (int i = 0; i < n; ++i) data_->qacc[i] = qacc_[i];
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8> A(n, n);
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1> rhs(n), b(n);
+    A.setZero();
+    for (int i = 0; i < n; ++i) b[i] = data_->qfrc_bias[i] - data_->qfrc_passive[i];
+    int row = 0;
+    for (int k = 0; k < static_cast<int>(controlled_.size()); ++k, ++row) {
+      const int c = controlled_[k];
+      if (c >= 0) {
+        A(row, c) = 1.0;
+        rhs[row] = a[k];
+      } else {
+        const int axis = c == -1 ? 0 : 1;
+        for (int j = 0; j < n; ++j) A(row, j) = jacp_[axis * n + j];
+        rhs[row] = a[k] - acc[3 + axis];
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      if (active_[i]) continue;
+      for (int j = 0; j < n; ++j) A(row, j) = M_[i * n + j];
+      rhs[row++] = -b[i];
+    }
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1> qdd = A.partialPivLu().solve(rhs);
+    int k = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!active_[i]) continue;
+      double t = b[i];
+      for (int j = 0; j < n; ++j) t += M_[i * n + j] * qdd[j];
+      tau[k++] = t;
+    }
+  }
+
+ private:
+  int n_;
+  std::vector<bool> active_;
+  std::vector<int> controlled_;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  int tip_ = -1;
+  double M_[64] = {}, jacp_[24] = {}, qacc_[8] = {};
 };
 
 }  // namespace passivearm::bench
