@@ -97,6 +97,7 @@ RecursiveStatus PrepareOperationalTorques(const Model& model, const Eigen::Ref<c
     v.w += qd[i];
     d.velocity[i] = v;
     d.coriolis[i] = planar::CrossJointRate(v, qd[i]);
+    d.velocity_bias[i] = CrossForce(v, d.inertia[i] * v);
     const double coulomb = theta[StandardIndex(i, StandardParam::kCoulomb)];
     d.friction[i] =
         theta[StandardIndex(i, StandardParam::kViscous)] * qd[i] +
@@ -131,7 +132,8 @@ RecursiveStatus PrepareOperationalTorques(const Model& model, const Eigen::Ref<c
     if (!(d.prescribed & (JointMask{1} << i))) {
       d.U[i] = planar::Column0(Ia);
       d.D[i] = d.U[i].w + theta[StandardIndex(i, StandardParam::kRotor)];
-      Ia = planar::MinusOuter(Ia, d.U[i], 1.0 / d.D[i]);
+      d.inverse_D[i] = 1.0 / d.D[i];  // once: every pass divides by D
+      Ia = planar::MinusOuter(Ia, d.U[i], d.inverse_D[i]);
     }
     if (i > 0) AddInertiaToParent(d.c[i], d.s[i], model.length(i - 1), Ia, d.articulated[i - 1]);
   }
@@ -159,7 +161,7 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
   auto run_pass = [&](int column, int torque_joint, int accel_joint, const Spatial* tip_force) {
     const bool base = column == 0;
     for (int i = 0; i < n; ++i) {
-      d.bias[i] = base ? CrossForce(d.velocity[i], d.inertia[i] * d.velocity[i]) : Spatial{};
+      d.bias[i] = base ? d.velocity_bias[i] : Spatial{};
     }
     if (tip_force) d.bias[n - 1] = d.bias[n - 1] - *tip_force;
     // A unit torque or acceleration on joint j leaves every link beyond it without bias.
@@ -177,7 +179,7 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
         const double torque = i == torque_joint ? 1.0 : 0.0;
         d.u[i] = torque - (base ? d.friction[i] : 0.0) - pa.w;
         if (base) pa = pa + d.reduced[i] * d.coriolis[i];
-        pa = pa + (d.u[i] / d.D[i]) * d.U[i];
+        pa = pa + (d.u[i] * d.inverse_D[i]) * d.U[i];
       }
       if (i > 0)
         d.bias[i - 1] = d.bias[i - 1] + ForceToParent(d.c[i], d.s[i], model.length(i - 1), pa);
@@ -198,7 +200,7 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
         d.pass_tau(i, column) = f.w + theta[StandardIndex(i, StandardParam::kRotor)] * qdd +
                                 (base ? d.friction[i] : 0.0);
       } else {
-        qdd = (d.u[i] - planar::Dot(d.U[i], acc)) / d.D[i];
+        qdd = (d.u[i] - planar::Dot(d.U[i], acc)) * d.inverse_D[i];
         acc.w += qdd;
         d.pass_tau(i, column) = i == torque_joint ? 1.0 : 0.0;
       }

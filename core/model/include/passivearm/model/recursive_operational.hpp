@@ -77,8 +77,10 @@ struct RecursiveOperationalData {
   planar::Inertia reduced[kMaxJoints];            // what joint i passes on to its parent
   planar::Spatial bias[kMaxJoints];               // pA_i of the current pass
   planar::Spatial velocity[kMaxJoints], coriolis[kMaxJoints], accel[kMaxJoints];
+  planar::Spatial velocity_bias[kMaxJoints];  // v ×* I v, the base pass's link biases
   planar::Spatial U[kMaxJoints];
-  double D[kMaxJoints] = {}, u[kMaxJoints] = {}, friction[kMaxJoints] = {};
+  double D[kMaxJoints] = {}, inverse_D[kMaxJoints] = {}, u[kMaxJoints] = {};
+  double friction[kMaxJoints] = {};
   int free_unknown[kMaxJoints] = {};        // unknown-torque joints, in order
   int passive_conditions[kMaxJoints] = {};  // controlled passive joints, in order
   int num_passive_conditions = 0, conditions = 0;
