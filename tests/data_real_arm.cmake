@@ -1,7 +1,7 @@
 # data/double_pendulum_c0/README.md's walkthrough, end to end: import two sets of real
 # recordings (one segment per file), fit with the default --params base and validate on the
 # held-back set, with its figure (--plot); then the same fit again without --overwrite must be refused before any work,
-# leaving the first result untouched.
+# leaving the first result untouched; a fit with --weighting cv, and a bad --weighting refused.
 # Inputs: PA (passivearm), DATA (source data/double_pendulum_c0), WORK (a scratch folder).
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -39,3 +39,17 @@ if(NOT before STREQUAL after)
 endif()
 # The model file reloads as a robot section.
 step(${PA} fit ${WORK}/train.h5 --model ${WORK}/fit.yaml -o ${WORK}/refit)
+# The row weighting chosen by leaving each training recording out (docs/identification.md).
+step(${PA} fit ${WORK}/train.h5 --model ${DATA}/lab_model.yaml --validate ${WORK}/test.h5
+     --weighting cv -o ${WORK}/cv)
+string(FIND "${last_output}" "row weighting by cross-validation over 4 segments: unweighted" at)
+if(at LESS 0)
+  message(FATAL_ERROR "expected the cross-validated weighting in the report, got: ${last_output}")
+endif()
+execute_process(COMMAND ${PA} fit ${WORK}/train.h5 --model ${DATA}/lab_model.yaml
+                --weighting some -o ${WORK}/bad_weighting
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--weighting: expected residual, none or cv, got 'some'"
+   OR EXISTS ${WORK}/bad_weighting.h5)
+  message(FATAL_ERROR "expected exit 2 naming --weighting, got ${rc}: ${out}${err}")
+endif()

@@ -235,6 +235,11 @@ void AddFit(CLI::App& app, Commands& c) {
                     "Fit logs whose regression would take more than 4 GiB");
   fit_cmd->add_flag("--torque-offset", fit.torque_offset,
                     "Also fit a constant torque offset per active joint (tau0_1, ...)");
+  fit_cmd
+      ->add_option("--weighting", fit.weighting,
+                   "Row weights: residual (by each row kind's residual level), none, or cv "
+                   "(chosen by leaving each recording out)")
+      ->capture_default_str();
   fit_cmd->add_flag("--estimate-coulomb-smoothing", fit.estimate_coulomb_smoothing,
                     "Also fit the Coulomb smoothing velocity v_s (into the model file)");
   fit_cmd->add_flag("--estimate-delay", fit.estimate_delay,

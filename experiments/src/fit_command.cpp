@@ -120,6 +120,15 @@ void WriteFit(const std::string& path, const FitResult& r, const std::string& se
     h5::IntAttribute(root, "rows", r.rows);
     h5::IntAttribute(root, "samples", r.samples);
     h5::IntAttribute(root, "rows_rejected", r.rejected);
+    h5::StringAttribute(root, "weighting",
+                        r.cv_folds > 0 ? (r.weighted ? "cv: residual" : "cv: none")
+                        : r.weighted   ? "residual"
+                                       : "none");
+    if (r.cv_folds > 0) {
+      h5::IntAttribute(root, "cv_folds", r.cv_folds);
+      h5::NumberAttribute(root, "cv_score_residual", r.cv_weighted);
+      h5::NumberAttribute(root, "cv_score_none", r.cv_unweighted);
+    }
     h5::StringAttribute(root, "report", r.Report());
     h5::StringListAttribute(root, "logs", logs);
     h5::StringListAttribute(root, "names", r.names);
@@ -290,6 +299,9 @@ TorqueSource CheckFitCommand(const FitCommand& cmd) {
   if (cmd.rows != "parallel" && cmd.rows != "prefilter") {
     ThrowExpected("--rows", "parallel or prefilter", "'" + cmd.rows + "'");
   }
+  if (cmd.weighting != "residual" && cmd.weighting != "none" && cmd.weighting != "cv") {
+    ThrowExpected("--weighting", "residual, none or cv", "'" + cmd.weighting + "'");
+  }
   const TorqueSource torque = ParseTorqueSource(cmd.torque);
   for (const std::string& path : {cmd.output + ".h5", cmd.output + ".yaml", cmd.output + ".png"}) {
     if (path == cmd.output + ".png" && !cmd.plot) continue;
@@ -352,6 +364,8 @@ identification::EquationErrorOptions FitOptionsOf(const FitCommand& cmd, const M
   o.torque_offset = cmd.torque_offset;
   o.estimate_delay = cmd.estimate_delay;
   o.estimate_coulomb_smoothing = cmd.estimate_coulomb_smoothing;
+  o.weighted = cmd.weighting != "none";
+  o.cross_validate_weighting = cmd.weighting == "cv";
   for (const auto& name : Split(cmd.encoder_offset, ',')) {
     const int j = JointNumber(name) - 1;
     if (j < 0 || j >= model.dof()) {

@@ -563,11 +563,67 @@ void DescribeUncertainty(const std::vector<std::string>& names, const Eigen::Vec
 
 }  // namespace
 
+namespace {
+
+// options.cross_validate_weighting: leave one segment out, with and without the weights.
+FitResult FitWithCrossValidatedWeighting(const Model& model, const Parametrization& base_set,
+                                         const Eigen::VectorXd& values,
+                                         const std::vector<IdentificationLog>& logs,
+                                         const EquationErrorOptions& options) {
+  std::vector<std::pair<size_t, int>> folds;
+  for (size_t l = 0; l < logs.size(); ++l) {
+    for (int s : SegmentsOf(logs[l])) folds.push_back({l, s});
+  }
+  Require(folds.size() >= 2, "cross_validate_weighting",
+          "logs with at least 2 segments (recordings) in all", folds.size());
+  EquationErrorOptions inner = options;
+  inner.cross_validate_weighting = false;
+  double score[2] = {0.0, 0.0};  // [0] unweighted, [1] weighted
+  for (int w = 0; w < 2; ++w) {
+    inner.weighted = w == 1;
+    for (const auto& [l, s] : folds) {
+      std::vector<IdentificationLog> train;
+      IdentificationLog held;
+      for (size_t m = 0; m < logs.size(); ++m) {
+        if (m != l) {
+          train.push_back(logs[m]);
+          continue;
+        }
+        auto [rest, one] = SplitOffSegment(logs[m], s);
+        held = std::move(one);
+        if (rest.time.size() > 0) train.push_back(std::move(rest));
+      }
+      FitResult f = FitEquationError(model, base_set, values, train, inner);
+      if (f.status != FitStatus::kOk) {
+        f.message = "cross-validation, the fit without " + held.name + ": " + f.message;
+        return f;
+      }
+      const TorquePrediction p = PredictTorque(model, base_set, f.full, f.torque_offset, {held},
+                                               inner.filter, f.corrections);
+      for (Eigen::Index j = 0; j < p.nrms.size(); ++j) {
+        if (std::isfinite(p.nrms[j])) score[w] += p.nrms[j] * p.nrms[j];
+      }
+    }
+  }
+  EquationErrorOptions chosen = inner;
+  chosen.weighted = score[1] < score[0];
+  FitResult res = FitEquationError(model, base_set, values, logs, chosen);
+  res.cv_folds = static_cast<int>(folds.size());
+  res.cv_weighted = score[1] / folds.size();
+  res.cv_unweighted = score[0] / folds.size();
+  return res;
+}
+
+}  // namespace
+
 FitResult FitEquationError(const Model& model, const Parametrization& base_set,
                            const Eigen::VectorXd& values,
                            const std::vector<IdentificationLog>& logs,
                            const EquationErrorOptions& options) {
   options.Validate();
+  if (options.cross_validate_weighting) {
+    return FitWithCrossValidatedWeighting(model, base_set, values, logs, options);
+  }
   const int n = model.dof();
   for (int j : options.estimate_encoder_offset) {
     Require(j >= 0 && j < n, "estimate_encoder_offset", "joints 1.." + std::to_string(n), j + 1);
@@ -643,6 +699,7 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   std::map<int, double> ss;
   std::map<int, int> count;
   SumsByKind(A * x - b, kind, ss, count);
+  res.weighted = options.weighted;
   if (options.weighted) {
     for (int i = 0; i < N; ++i) {
       const double sd = std::sqrt(ss[kind[i]] / count[kind[i]]);
@@ -704,6 +761,15 @@ std::string FitResult::Report() const {
   if (samples > 0) os << " from " << samples << " samples";
   if (rejected > 0) os << " (" << rejected << " rows left out by the reversal guard)";
   os << ", status " << ToString(status) << "\n";
+  if (cv_folds > 0) {
+    std::snprintf(buf, sizeof(buf),
+                  "row weighting by cross-validation over %d segments: %s (mean summed NRMS^2 of "
+                  "the held-out segment: weighted %.4f, unweighted %.4f)\n",
+                  cv_folds, weighted ? "weighted" : "unweighted", cv_weighted, cv_unweighted);
+    os << buf;
+  } else if (!weighted) {
+    os << "rows unweighted\n";
+  }
   os << "identifiability: rank " << identifiability.rank << " of " << identifiability.num_params
      << ", condition number " << identifiability.condition_number << "\n";
   os << "identifiable combinations:\n";

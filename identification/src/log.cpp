@@ -68,6 +68,36 @@ std::pair<IdentificationLog, IdentificationLog> SplitAtTime(const Identification
   return {part(0, k, "before"), part(k, log.time.size() - k, "from")};
 }
 
+namespace {
+
+// The samples of `log` where keep[k] == which, in order, named `name`.
+IdentificationLog Rows(const IdentificationLog& log, const std::vector<char>& keep, bool which,
+                       const std::string& name) {
+  std::vector<Eigen::Index> idx;
+  for (Eigen::Index k = 0; k < log.time.size(); ++k) {
+    if ((keep[k] != 0) == which) idx.push_back(k);
+  }
+  const Eigen::Index M = static_cast<Eigen::Index>(idx.size());
+  IdentificationLog p;
+  p.name = name;
+  p.time.resize(M);
+  p.q.resize(M, log.q.cols());
+  p.tau.resize(M, log.tau.cols());
+  p.brake.resize(M, log.brake.cols());
+  if (log.segment.size()) p.segment.resize(M);
+  for (Eigen::Index j = 0; j < M; ++j) {
+    p.time[j] = log.time[idx[j]];
+    p.q.row(j) = log.q.row(idx[j]);
+    p.tau.row(j) = log.tau.row(idx[j]);
+    p.brake.row(j) = log.brake.row(idx[j]);
+    if (log.segment.size()) p.segment[j] = log.segment[idx[j]];
+  }
+  p.timing = log.timing;
+  return p;
+}
+
+}  // namespace
+
 std::pair<IdentificationLog, IdentificationLog> HoldOutFinalShare(const IdentificationLog& log,
                                                                   double share) {
   const Eigen::Index N = log.time.size();
@@ -79,30 +109,26 @@ std::pair<IdentificationLog, IdentificationLog> HoldOutFinalShare(const Identifi
     for (Eigen::Index k = first; k <= last; ++k) held[k] = log.time[k] >= t;
     first = last + 1;
   }
-  auto part = [&](bool which, const std::string& tag) {
-    std::vector<Eigen::Index> idx;
-    for (Eigen::Index k = 0; k < N; ++k) {
-      if ((held[k] != 0) == which) idx.push_back(k);
-    }
-    const Eigen::Index M = static_cast<Eigen::Index>(idx.size());
-    IdentificationLog p;
-    p.name = log.name + " [" + tag + " " + std::to_string(share) + "]";
-    p.time.resize(M);
-    p.q.resize(M, log.q.cols());
-    p.tau.resize(M, log.tau.cols());
-    p.brake.resize(M, log.brake.cols());
-    if (log.segment.size()) p.segment.resize(M);
-    for (Eigen::Index j = 0; j < M; ++j) {
-      p.time[j] = log.time[idx[j]];
-      p.q.row(j) = log.q.row(idx[j]);
-      p.tau.row(j) = log.tau.row(idx[j]);
-      p.brake.row(j) = log.brake.row(idx[j]);
-      if (log.segment.size()) p.segment[j] = log.segment[idx[j]];
-    }
-    p.timing = log.timing;
-    return p;
-  };
-  return {part(false, "before final"), part(true, "final")};
+  const std::string tag = " " + std::to_string(share) + "]";
+  return {Rows(log, held, false, log.name + " [before final" + tag),
+          Rows(log, held, true, log.name + " [final" + tag)};
+}
+
+std::vector<int> SegmentsOf(const IdentificationLog& log) {
+  std::vector<int> out;
+  for (Eigen::Index k = 0; k < log.time.size(); ++k) {
+    if (out.empty() || out.back() != log.SegmentOf(k)) out.push_back(log.SegmentOf(k));
+  }
+  return out;
+}
+
+std::pair<IdentificationLog, IdentificationLog> SplitOffSegment(const IdentificationLog& log,
+                                                                int segment) {
+  std::vector<char> in(log.time.size(), 0);
+  for (Eigen::Index k = 0; k < log.time.size(); ++k) in[k] = log.SegmentOf(k) == segment;
+  const std::string tag = " segment " + std::to_string(segment) + "]";
+  return {Rows(log, in, false, log.name + " [without" + tag),
+          Rows(log, in, true, log.name + " [" + tag.substr(1))};
 }
 
 }  // namespace passivearm::identification

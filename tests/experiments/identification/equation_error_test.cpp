@@ -118,6 +118,43 @@ TEST(EquationError, BadLogsAreRejectedWithAMessage) {
                InvalidInput);
 }
 
+// Splitting a log by its segments (recordings) for cross-validation: each sample lands in
+// exactly one part, in order; a weighting chosen by cross-validation needs two segments.
+TEST(EquationError, SegmentsSplitForCrossValidation) {
+  IdentificationLog log = Simulated("excite_ideal");
+  const Eigen::Index N = log.time.size();
+  log.segment.resize(N);
+  for (Eigen::Index k = 0; k < N; ++k) log.segment[k] = k < N / 3 ? 0 : k < 2 * N / 3 ? 2 : 5;
+  EXPECT_EQ(SegmentsOf(log), (std::vector<int>{0, 2, 5}));
+  const auto [rest, middle] = SplitOffSegment(log, 2);
+  EXPECT_EQ(rest.time.size() + middle.time.size(), N);
+  EXPECT_EQ(SegmentsOf(middle), (std::vector<int>{2}));
+  EXPECT_EQ(SegmentsOf(rest), (std::vector<int>{0, 5}));
+  EXPECT_EQ(middle.time[0], log.time[N / 3]);
+  EXPECT_EQ(middle.q.row(0), log.q.row(N / 3));
+  EXPECT_EQ(rest.tau.row(N / 3), log.tau.row(2 * N / 3));
+  EXPECT_NE(middle.name.find("[segment 2]"), std::string::npos) << middle.name;
+  const PaperSet s;
+  EquationErrorOptions o;
+  o.free = {"m2"};
+  o.cross_validate_weighting = true;
+  try {
+    FitEquationError(s.model, s.set, s.values, {Simulated("excite_ideal")}, o);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "cross_validate_weighting");
+  }
+  // Three segments of a noise-free log: either weighting recovers m2; the choice is reported.
+  const FitResult r = FitEquationError(s.model, s.set, s.values, {log}, o);
+  ASSERT_EQ(r.status, FitStatus::kOk) << r.message;
+  EXPECT_EQ(r.cv_folds, 3);
+  EXPECT_TRUE(std::isfinite(r.cv_weighted) && std::isfinite(r.cv_unweighted));
+  EXPECT_EQ(r.weighted, r.cv_weighted < r.cv_unweighted);
+  EXPECT_NEAR(r.estimate[0], 1.0, 1e-3);
+  EXPECT_NE(r.Report().find("row weighting by cross-validation over 3 segments"),
+            std::string::npos);
+}
+
 // The fit's memory is estimated from the samples before any row is made: 32 bytes per regressor
 // entry (raw, filtered, workspace) on n (p + 1) columns per sample, plus 2n state columns for
 // output error. Five real recordings (24 938 samples, 2 joints, 11 combinations) take 19 MB;

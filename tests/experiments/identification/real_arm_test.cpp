@@ -104,21 +104,47 @@ TEST(RealArm, FitOnFourRecordingsPredictsTheOtherThreeBetterThanTheLabModel) {
         plain.raw_nrms[j]);
     EXPECT_LE(ours.nrms[j], lab.nrms[j]) << "joint " << j + 1;
   }
-  // Against plain least squares the weighted fit wins on joint 2 and loses on joint 1 by 0.3%
-  // (0.4760 vs 0.4746 when measured): the issue's criterion "at most plain least squares on
-  // every joint" is NOT met on joint 1. Asserted as measured, so that a change shows either way.
+  // Against plain least squares the residual-weighted fit (the default) wins on joint 2 and
+  // loses on joint 1 by 0.3% (0.4760 vs 0.4746 when measured). Asserted as measured, so that a
+  // change shows either way.
   EXPECT_LE(ours.nrms[1], plain.nrms[1]);
   EXPECT_LT(std::abs(ours.nrms[0] - plain.nrms[0]), 0.005);
+
+  // `--weighting cv`: the weighting chosen on the training recordings alone, each predicted by
+  // the fit on the other three. It chooses no weights (measured: mean summed NRMS² 1.428 against
+  // 1.461 with them), and the fit then predicts the held-out recordings at least as well as the
+  // lab's model and as plain least squares on both joints (the bounds on masses and friction and
+  // the three entries kept from the lab model are what differ from plain least squares).
+  EquationErrorOptions cv = o;
+  cv.cross_validate_weighting = true;
+  const FitResult chosen = FitEquationError(model, set, start, {train}, cv);
+  ASSERT_EQ(chosen.status, FitStatus::kOk) << chosen.message;
+  EXPECT_EQ(chosen.cv_folds, 4);
+  EXPECT_FALSE(chosen.weighted);
+  EXPECT_LT(chosen.cv_unweighted, chosen.cv_weighted);
+  std::printf("cross-validation over 4 recordings, mean summed NRMS^2: weighted %.4f, none %.4f\n",
+              chosen.cv_weighted, chosen.cv_unweighted);
+  const TorquePrediction selected =
+      PredictTorque(model, set, chosen.full, {}, {test}, o.filter, {});
+  for (int j = 0; j < 2; ++j) {
+    std::printf(
+        "held-out NRMS joint %d, weighting by cross-validation: %.6f (lab %.6f, plain LS "
+        "%.6f)\n",
+        j + 1, selected.nrms[j], lab.nrms[j], plain.nrms[j]);
+    EXPECT_LE(selected.nrms[j], lab.nrms[j]) << "joint " << j + 1;
+    EXPECT_LE(selected.nrms[j], plain.nrms[j]) << "joint " << j + 1;
+  }
   // Per recording, for docs/identification.md.
   for (int r = 4; r <= 6; ++r) {
     const IdentificationLog one = Import({r});
     const TorquePrediction a = PredictTorque(model, set, fit.full, {}, {one}, o.filter, {});
     const TorquePrediction b = PredictTorque(model, set, start, {}, {one}, o.filter, {});
     const TorquePrediction c = PredictTorque(model, set, ols, {}, {one}, o.filter, {});
+    const TorquePrediction d = PredictTorque(model, set, chosen.full, {}, {one}, o.filter, {});
     std::printf(
-        "recording %02d NRMS joint 1 / 2: fit %.3f / %.3f, lab %.3f / %.3f, plain LS "
-        "%.3f / %.3f\n",
-        r, a.nrms[0], a.nrms[1], b.nrms[0], b.nrms[1], c.nrms[0], c.nrms[1]);
+        "recording %02d NRMS joint 1 / 2: fit %.3f / %.3f, cv-weighted fit %.3f / %.3f, lab "
+        "%.3f / %.3f, plain LS %.3f / %.3f\n",
+        r, a.nrms[0], a.nrms[1], d.nrms[0], d.nrms[1], b.nrms[0], b.nrms[1], c.nrms[0], c.nrms[1]);
   }
 }
 

@@ -31,7 +31,11 @@ struct FitCommand {
   bool torque_offset = false;       // fit a constant torque offset per active joint
   bool estimate_delay = false;      // estimate the torque-to-position delay
   bool estimate_coulomb_smoothing = false;  // also fit the Coulomb smoothing velocity v_s
-  std::string encoder_offset;               // joints whose encoder offset is estimated ("q1,q2")
+  // Row weights: residual (each row kind by its residual level), none, or cv (whichever of the
+  // two predicts each recording better from the others, identification's
+  // cross_validate_weighting).
+  std::string weighting = "residual";
+  std::string encoder_offset;         // joints whose encoder offset is estimated ("q1,q2")
   std::vector<double> gear_ratio;     // per joint: also report J_M / N² (motor-side rotor inertia)
   std::vector<std::string> validate;  // held-back logs: torque prediction on them
   double holdout = 0.0;               // hold back this final share of every fitted log

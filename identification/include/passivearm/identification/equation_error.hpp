@@ -21,6 +21,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -35,8 +36,13 @@ namespace passivearm::identification {
 struct EquationErrorOptions {
   std::vector<std::string> free;                            // entries of the parametrisation to fit
   std::map<std::string, std::pair<double, double>> priors;  // name -> (mean, std)
-  bool weighted = true;                                     // weighted least squares
-  bool passive_rows = true;                                 // use the zero-torque rows
+  bool weighted = true;  // weighted least squares (by each row kind's residual level)
+  // Choose `weighted` by cross-validation over the logs' segments (recordings): each segment's
+  // torque is predicted by the same fit on all the others, with and without the weights, and
+  // the choice whose filtered NRMS² summed over segments and joints is smaller is fitted on
+  // everything. Needs at least 2 segments; costs 2 fits per segment more.
+  bool cross_validate_weighting = false;
+  bool passive_rows = true;  // use the zero-torque rows
   // Standard set only: every link whose inertia I_i is fitted keeps I_i >= (mx_i² + my_i²) / m_i
   // (a non-negative inertia about its centre of mass), by fitting the slack
   // I_i - (mx_i² + my_i²) / m_i >= 0 instead of I_i. Masses, rotor inertias and friction are
@@ -102,7 +108,13 @@ struct FitResult {
   Eigen::VectorXd torque_offset;  // N m per joint (0 where not fitted)
   SignalCorrections corrections;  // as used by the final linear fit
   CorrectionEstimate estimated;   // the estimated corrections (empty if none)
-  std::string Report() const;     // human-readable
+  bool weighted = true;           // the weighting used
+  // With cross_validate_weighting: the folds and each choice's mean over folds of the summed
+  // squared NRMS (NaN otherwise).
+  int cv_folds = 0;
+  double cv_weighted = std::numeric_limits<double>::quiet_NaN();
+  double cv_unweighted = std::numeric_limits<double>::quiet_NaN();
+  std::string Report() const;  // human-readable
 };
 
 // `values`: the whole parametrisation vector with the values of every entry not fitted.

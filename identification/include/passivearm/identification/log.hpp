@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace passivearm::identification {
 
@@ -39,5 +40,13 @@ std::pair<IdentificationLog, IdentificationLog> SplitAtTime(const Identification
 // part), named "<name> [before final S]" and "<name> [final S]".
 std::pair<IdentificationLog, IdentificationLog> HoldOutFinalShare(const IdentificationLog& log,
                                                                   double share);
+
+// The segment indices that occur in the log, in order.
+std::vector<int> SegmentsOf(const IdentificationLog& log);
+
+// (the log without segment `segment`, that segment alone), named "<name> [without segment S]"
+// and "<name> [segment S]" (for cross-validation over recordings).
+std::pair<IdentificationLog, IdentificationLog> SplitOffSegment(const IdentificationLog& log,
+                                                                int segment);
 
 }  // namespace passivearm::identification
