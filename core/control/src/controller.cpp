@@ -75,6 +75,16 @@ bool TrackingController::Diverges(const Vector& qdd, const Vector& tau) const {
   return false;
 }
 
+const ControlOutput& TrackingController::FinishStep(const Vector& qdd, ControlStatus diverged,
+                                                    const char* why) {
+  if (Diverges(qdd, out_.tau)) return Refuse(diverged, why);
+  out_.saturated = ClipTorques(torque_limits_, out_.tau);
+  CommitFeedback();
+  out_.status = ControlStatus::kOk;
+  out_.refusal = "";
+  return out_;
+}
+
 void TrackingController::TakeOver(const ControlOutput& previous) {
   Reset();
   if (previous.integral.size() == pid_.size()) {

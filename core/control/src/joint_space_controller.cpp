@@ -158,16 +158,9 @@ const ControlOutput& JointSpaceController::Compute(const Vector& q, const Vector
     const int i = model_.active_joints()[k];
     out_.tau[i] = M_.row(i).dot(qdd_) + b_[i];
   }
-  if (Diverges(qdd_, out_.tau)) {
-    return Refuse(ControlStatus::kDynamicSingularity,
-                  "the law diverges: joint acceleration above max_joint_acceleration or "
-                  "torque above divergence_factor x torque_limit");
-  }
-  out_.saturated = ClipTorques(torque_limits_, out_.tau);
-  CommitFeedback();
-  out_.status = ControlStatus::kOk;
-  out_.refusal = "";
-  return out_;
+  return FinishStep(qdd_, ControlStatus::kDynamicSingularity,
+                    "the law diverges: joint acceleration above max_joint_acceleration or "
+                    "torque above divergence_factor x torque_limit");
 }
 
 }  // namespace passivearm

@@ -79,16 +79,9 @@ const ControlOutput& OperationalController::ComputeRecursive(const Vector& q, co
     const int i = model_.active_joints()[k];
     out_.tau[i] = d.tau[i];
   }
-  if (Diverges(d.qdd, out_.tau)) {
-    return Refuse(ControlStatus::kDynamicSingularity,
-                  "the law diverges: joint acceleration above max_joint_acceleration or "
-                  "torque above divergence_factor x torque_limit");
-  }
-  out_.saturated = ClipTorques(torque_limits_, out_.tau);
-  CommitFeedback();
-  out_.status = ControlStatus::kOk;
-  out_.refusal = "";
-  return out_;
+  return FinishStep(d.qdd, ControlStatus::kDynamicSingularity,
+                    "the law diverges: joint acceleration above max_joint_acceleration or "
+                    "torque above divergence_factor x torque_limit");
 }
 
 const ControlOutput& OperationalController::Compute(const Vector& q, const Vector& qd,
@@ -147,16 +140,9 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
     const int i = model_.active_joints()[k];
     out_.tau[i] = c.M.row(i).dot(qdd_) + c.b[i];
   }
-  if (Diverges(qdd_, out_.tau)) {
-    return Refuse(ControlStatus::kDynamicSingularity,
-                  "the law diverges: joint acceleration above max_joint_acceleration or "
-                  "torque above divergence_factor x torque_limit");
-  }
-  out_.saturated = ClipTorques(torque_limits_, out_.tau);
-  CommitFeedback();
-  out_.status = ControlStatus::kOk;
-  out_.refusal = "";
-  return out_;
+  return FinishStep(qdd_, ControlStatus::kDynamicSingularity,
+                    "the law diverges: joint acceleration above max_joint_acceleration or "
+                    "torque above divergence_factor x torque_limit");
 }
 
 }  // namespace passivearm

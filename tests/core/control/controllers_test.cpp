@@ -36,6 +36,18 @@ Vector AchievedAcceleration(const Model& model, const OperationalCoordinates& oc
   return out;
 }
 
+// Options controlling a random choice of r of the coordinates, eq. 14 at any acceleration.
+OperationalController::Options RandomControlled(Random& rng, const OperationalCoordinates& oc,
+                                                int r) {
+  std::vector<std::string> names = oc.Names();
+  for (int k = static_cast<int>(names.size()) - 1; k > 0; --k)
+    std::swap(names[k], names[static_cast<int>(rng.Uniform() * (k + 1))]);
+  OperationalController::Options opt;
+  opt.controlled.assign(names.begin(), names.begin() + r);
+  opt.max_joint_acceleration = std::numeric_limits<double>::infinity();
+  return opt;
+}
+
 TEST(OperationalController, Equation14GivesTheCommandedAcceleration) {
   Random rng(41);
   int checked = 0;
@@ -44,13 +56,7 @@ TEST(OperationalController, Equation14GivesTheCommandedAcceleration) {
       const Model model = Model::FromDescription(RandomChain(rng, n, trial % 2 == 0));
       const int r = model.num_active();
       const OperationalCoordinates oc = OperationalCoordinates::Cartesian(model);
-      // A random choice of r controlled coordinates.
-      std::vector<std::string> names = oc.Names();
-      for (int k = n - 1; k > 0; --k)
-        std::swap(names[k], names[static_cast<int>(rng.Uniform() * (k + 1))]);
-      OperationalController::Options opt;
-      opt.controlled.assign(names.begin(), names.begin() + r);
-      opt.max_joint_acceleration = std::numeric_limits<double>::infinity();  // eq. 14 everywhere
+      const OperationalController::Options opt = RandomControlled(rng, oc, r);
       OperationalController law(model, oc, opt, nullptr);
       const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 1.5);
       const Vector yd = RandomVector(rng, r, 0.3), ydv = RandomVector(rng, r, 0.5),
@@ -196,12 +202,7 @@ TEST(OperationalController, RecursiveAlgorithmEqualsTheDenseLawAndGivesTheComman
       const Model model = Model::FromDescription(RandomChain(rng, n, trial % 2 == 0));
       const int r = model.num_active();
       const OperationalCoordinates oc = OperationalCoordinates::Cartesian(model);
-      std::vector<std::string> names = oc.Names();
-      for (int k = n - 1; k > 0; --k)
-        std::swap(names[k], names[static_cast<int>(rng.Uniform() * (k + 1))]);
-      OperationalController::Options opt;
-      opt.controlled.assign(names.begin(), names.begin() + r);
-      opt.max_joint_acceleration = std::numeric_limits<double>::infinity();
+      OperationalController::Options opt = RandomControlled(rng, oc, r);
       OperationalController dense(model, oc, opt, nullptr);
       opt.algorithm = OperationalAlgorithm::kRecursive;
       OperationalController recursive(model, oc, opt, nullptr);

@@ -155,6 +155,10 @@ class TrackingController : public Controller, public ModelBasedLaw {
   // True if the joint accelerations `qdd` or the unclipped torques `tau` are beyond
   // FeedbackOptions::max_joint_acceleration or divergence_factor times the torque limits.
   bool Diverges(const Vector& qdd, const Vector& tau) const;
+  // The end of a step whose torques are in out_.tau, with joint accelerations `qdd`: a diverging
+  // step is refused with `diverged` (the law's name in the message: "the <law> diverges: ..."),
+  // any other is clipped to the limits, its feedback committed and reported ok.
+  const ControlOutput& FinishStep(const Vector& qdd, ControlStatus diverged, const char* why);
 
   Model model_;
   ControlOutput out_;
