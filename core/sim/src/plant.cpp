@@ -436,8 +436,7 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
     }
   }
   if (work_in_state_ >= 0) ydot[work_in_state_] = drive_power;
-  applied_ = slipping || dynamics ? &drive_ : &u_;
-  net_ = *applied_ - f_;
+  net_ = (slipping || dynamics ? drive_ : u_) - f_;  // the joint torques less friction
   if (!ArticulatedForwardDynamics(model_, q, qd, net_, held, rotor_off_, &articulated_)) return -1;
   const Vector& qdd = articulated_.qdd;
   double power_loss = brake_power + gear_power;

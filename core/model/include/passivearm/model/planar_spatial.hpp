@@ -1,6 +1,7 @@
 // Planar spatial algebra for the articulated-body recursions (articulated_dynamics,
-// recursive_operational), in plain scalars: small Eigen vectors held in memory between
-// recursion steps cost store-forwarding stalls that exceed the arithmetic.
+// recursive_operational), in plain scalars: with small Eigen vectors kept between recursion
+// steps the same forward dynamics took twice as long (stalls where SSE packets stored to memory
+// are read back as scalars).
 //
 // A spatial vector is (ω, v_x, v_y) in a link frame whose origin is the link's joint; X_i maps
 // the parent's motion to link i's: ω' = ω, v' = R(q_i)ᵀ (v + ω × r), r = (L, 0) the joint's

@@ -205,7 +205,6 @@ class Plant final : public OdeRhs {
   // Right-hand-side workspace.
   ArticulatedData articulated_;
   Vector f_, net_, drive_, qd_free_, hold_;  // f_: friction with stiction's force
-  const Vector* applied_ = &u_;  // the joint torques of the last Evaluate (u_ or drive_)
 };
 
 }  // namespace passivearm
