@@ -39,10 +39,13 @@ void WriteSingularityMap(const std::string& path, const SingularityMap& map,
       H5::Group g = file.MakeGroup("/joint_space/" + c.name);
       h5::StringListAttribute(g, "controlled", c.controlled);
       // Row-major copies: rows follow axis_a, columns axis_b.
-      const RowMatrix det = c.det_joint, measure = c.measure_joint, det_j = c.det_j_joint;
+      const RowMatrix det = c.det_joint, measure = c.measure_joint, det_j = c.det_j_joint,
+                      recursive = c.recursive_measure_joint;
       h5::WriteDoubles(g, "det_m2h1", det.data(), det.rows(), det.cols(),
                        "SI (kg m for the paper's arm)");
       h5::WriteDoubles(g, "measure", measure.data(), measure.rows(), measure.cols(), "1");
+      h5::WriteDoubles(g, "recursive_measure", recursive.data(), recursive.rows(), recursive.cols(),
+                       "1");
       h5::WriteDoubles(g, "det_j", det_j.data(), det_j.rows(), det_j.cols(),
                        "SI (m^2 for the paper's arm)");
     }
@@ -56,9 +59,12 @@ void WriteSingularityMap(const std::string& path, const SingularityMap& map,
         for (const auto& c : map.choices) {
           H5::Group g = file.MakeGroup(std::string("/workspace/") + elbows[e] + "/" + c.name);
           const RowMatrix det = c.det_workspace[e], measure = c.measure_workspace[e],
-                          det_j = c.det_j_workspace[e];
+                          det_j = c.det_j_workspace[e],
+                          recursive = c.recursive_measure_workspace[e];
           h5::WriteDoubles(g, "det_m2h1", det.data(), det.rows(), det.cols(), "SI");
           h5::WriteDoubles(g, "measure", measure.data(), measure.rows(), measure.cols(), "1");
+          h5::WriteDoubles(g, "recursive_measure", recursive.data(), recursive.rows(),
+                           recursive.cols(), "1");
           h5::WriteDoubles(g, "det_j", det_j.data(), det_j.rows(), det_j.cols(), "SI");
         }
       }

@@ -6,6 +6,7 @@
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/operational_coupling.hpp"
+#include "passivearm/model/recursive_operational.hpp"
 
 namespace passivearm {
 namespace {
@@ -60,22 +61,33 @@ SingularityMap ComputeSingularityMap(const Model& model, const OperationalCoordi
     CoordinateChoiceMap c;
     for (int k : subset) c.controlled.push_back(map.coordinates[k]);
     for (size_t k = 0; k < c.controlled.size(); ++k) c.name += (k ? "+" : "") + c.controlled[k];
-    CouplingData data(model, CoordinateIndices(coordinates, c.controlled, r, "controlled"));
-    auto eval = [&](const Vector& q, double& det, double& measure, double& det_j) {
+    const IndexList controlled = CoordinateIndices(coordinates, c.controlled, r, "controlled");
+    CouplingData data(model, controlled);
+    RecursiveOperationalData recursive(model, coordinates, controlled);
+    const Vector no_command = Vector::Zero(r);
+    auto eval = [&](const Vector& q, double& det, double& measure, double& det_j,
+                    double& recursive_measure) {
       const SingularityReport& s = EvaluateCoupling(model, coordinates, q, zero, 1e-9, &data);
       det_j = s.det_jacobian;
       det = s.det_coupling;  // NaN where J is singular
       measure = s.coupling_measure;
+      // The recursion's measure depends on q alone (G and the n_r are responses to unit torques).
+      recursive_measure =
+          SolveOperationalTorques(model, q, zero, no_command, 0, &recursive) == RecursiveStatus::kOk
+              ? recursive.coupling_measure
+              : 0.0;
     };
     c.det_joint.resize(o.joint_grid, o.joint_grid);
     c.measure_joint.resize(o.joint_grid, o.joint_grid);
     c.det_j_joint.resize(o.joint_grid, o.joint_grid);
+    c.recursive_measure_joint.resize(o.joint_grid, o.joint_grid);
     Vector q = rest;
     for (int i = 0; i < o.joint_grid; ++i) {
       for (int j = 0; j < o.joint_grid; ++j) {
         q[o.joint_a] = map.axis_a[i];
         q[o.joint_b] = map.axis_b[j];
-        eval(q, c.det_joint(i, j), c.measure_joint(i, j), c.det_j_joint(i, j));
+        eval(q, c.det_joint(i, j), c.measure_joint(i, j), c.det_j_joint(i, j),
+             c.recursive_measure_joint(i, j));
       }
     }
     if (two_link) {
@@ -84,6 +96,7 @@ SingularityMap ComputeSingularityMap(const Model& model, const OperationalCoordi
         c.det_workspace[e].setConstant(o.workspace_grid, o.workspace_grid, nan);
         c.measure_workspace[e].setConstant(o.workspace_grid, o.workspace_grid, nan);
         c.det_j_workspace[e].setConstant(o.workspace_grid, o.workspace_grid, nan);
+        c.recursive_measure_workspace[e].setConstant(o.workspace_grid, o.workspace_grid, nan);
         for (int i = 0; i < o.workspace_grid; ++i) {
           for (int j = 0; j < o.workspace_grid; ++j) {
             const double x = map.axis_x[i], y = map.axis_y[j];
@@ -91,7 +104,7 @@ SingularityMap ComputeSingularityMap(const Model& model, const OperationalCoordi
             if (!TwoLinkAngles(L1, L2, x, y, e == 0, angles)) continue;
             const Vector qq = angles;
             eval(qq, c.det_workspace[e](i, j), c.measure_workspace[e](i, j),
-                 c.det_j_workspace[e](i, j));
+                 c.det_j_workspace[e](i, j), c.recursive_measure_workspace[e](i, j));
           }
         }
       }

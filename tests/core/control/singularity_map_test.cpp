@@ -50,6 +50,44 @@ TEST(SingularityMap, ZeroCurvesMatchTheClosedForm) {
   EXPECT_GT(crossings, 300);
 }
 
+TEST(SingularityMap, TheRecursiveMeasureVanishesOnTheSameCurves) {
+  // The recursion's measure (controller.algorithm: recursive) is in [0, 1] everywhere, needs no
+  // J (it is defined at ψ = 0, where det J = 0), and along φ at fixed ψ is smallest where the
+  // closed form says the coupling is singular.
+  const Model model = Model::FromDescription(PaperArm());
+  SingularityMapOptions o;
+  o.joint_grid = 721;
+  o.workspace_grid = 21;
+  const SingularityMap map =
+      ComputeSingularityMap(model, OperationalCoordinates::Cartesian(model), Vector::Zero(2), o);
+  int checked = 0;
+  for (const CoordinateChoiceMap& c : map.choices) {
+    const bool y = c.name == "y";
+    ASSERT_EQ(c.recursive_measure_joint.rows(), o.joint_grid);
+    EXPECT_GE(c.recursive_measure_joint.minCoeff(), 0.0);
+    EXPECT_LE(c.recursive_measure_joint.maxCoeff(), 1.0 + 1e-12);
+    for (int j = 0; j < o.joint_grid; ++j) {
+      const double psi = map.axis_b[j];
+      if (std::abs(std::sin(psi)) < 0.2 || std::abs(std::cos(psi)) < 0.05) continue;
+      // The grid point nearest a closed-form singular φ has a measure of the grid's spacing.
+      const double phi0 = std::atan(ClosedFormTan(psi, y));
+      for (const double phi : {phi0, phi0 + M_PI, phi0 - M_PI}) {
+        if (phi < -M_PI || phi > M_PI) continue;
+        const int i = static_cast<int>(std::lround((phi + M_PI) / (2 * M_PI) * (o.joint_grid - 1)));
+        EXPECT_LT(c.recursive_measure_joint(i, j), 0.02) << c.name << " psi " << psi;
+        // Away from it (a quarter turn) the coupling is regular.
+        const int k = (i + (o.joint_grid - 1) / 4) % (o.joint_grid - 1);
+        EXPECT_GT(c.recursive_measure_joint(k, j), c.recursive_measure_joint(i, j));
+        ++checked;
+      }
+    }
+    const int stretched = (o.joint_grid - 1) / 2;  // ψ = 0
+    EXPECT_TRUE(c.recursive_measure_joint.col(stretched).allFinite());
+    EXPECT_TRUE(std::isnan(c.measure_joint(0, stretched)));
+  }
+  EXPECT_GT(checked, 500);
+}
+
 TEST(SingularityMap, TheTwoSetsAlternate) {
   // Along φ at fixed ψ, zeros of the y map and of the x map interleave (paper, Fig. 8).
   const Model model = Model::FromDescription(PaperArm());

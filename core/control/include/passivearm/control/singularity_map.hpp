@@ -24,10 +24,14 @@ struct CoordinateChoiceMap {
   std::string name;                     // e.g. "y" or "x+theta"
   // joint_grid x joint_grid (a rows, b columns). det_j is det J; det_m2h1 · det_j has the same
   // zeros as det_m2h1 but no pole at kinematic singularities (where det_m2h1 ~ 1/sin ψ).
-  Eigen::MatrixXd det_joint, measure_joint, det_j_joint;
+  // recursive_*: the measure of the recursive eq. 14 (controller.algorithm: recursive,
+  // recursive_operational.hpp), which needs no J: 0 where its gain G is singular, defined where
+  // J is singular too.
+  Eigen::MatrixXd det_joint, measure_joint, det_j_joint, recursive_measure_joint;
   // Workspace (2-link arms only): [elbow][x index, y index]; NaN outside reach or where J is
-  // singular. elbow 0: ψ > 0, elbow 1: ψ < 0.
+  // singular (the recursive measure: outside reach only). elbow 0: ψ > 0, elbow 1: ψ < 0.
   Eigen::MatrixXd det_workspace[2], measure_workspace[2], det_j_workspace[2];
+  Eigen::MatrixXd recursive_measure_workspace[2];
 };
 
 struct SingularityMap {
