@@ -1,7 +1,7 @@
 # data/double_pendulum_c0/README.md's walkthrough, end to end: import two sets of real
 # recordings (one segment per file), fit with the default --params base and validate on the
 # held-back set, with its figure (--plot); then the same fit again without --overwrite must be refused before any work,
-# leaving the first result untouched; a fit with --weighting cv, and a bad --weighting refused.
+# leaving the first result untouched; a fit with --weighting cv, and a bad --weighting and cv on one recording refused.
 # Inputs: PA (passivearm), DATA (source data/double_pendulum_c0), WORK (a scratch folder).
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -52,4 +52,12 @@ execute_process(COMMAND ${PA} fit ${WORK}/train.h5 --model ${DATA}/lab_model.yam
 if(NOT rc EQUAL 2 OR NOT err MATCHES "--weighting: expected residual, none or cv, got 'some'"
    OR EXISTS ${WORK}/bad_weighting.h5)
   message(FATAL_ERROR "expected exit 2 naming --weighting, got ${rc}: ${out}${err}")
+endif()
+execute_process(COMMAND ${PA} import ${DATA}/trajectory_04.csv --map ${DATA}/map.yaml
+                -o ${WORK}/one.h5 RESULT_VARIABLE rc OUTPUT_QUIET)
+execute_process(COMMAND ${PA} fit ${WORK}/one.h5 --model ${DATA}/lab_model.yaml --weighting cv
+                -o ${WORK}/one_cv RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--weighting: expected cv with at least 2 recordings"
+   OR EXISTS ${WORK}/one_cv.h5)
+  message(FATAL_ERROR "expected exit 2 for cv on one recording, got ${rc}: ${out}${err}")
 endif()

@@ -347,6 +347,14 @@ FitLogs LoadFitLogs(const FitCommand& cmd, const Model& model, TorqueSource torq
     out.held_back.back().Validate(model.dof());
     out.held_back_names.push_back(path);
   }
+  if (cmd.weighting == "cv") {
+    size_t segments = 0;
+    for (const auto& log : out.fit) segments += identification::SegmentsOf(log).size();
+    if (segments < 2) {
+      ThrowExpected("--weighting", "cv with at least 2 recordings (segments) in the logs fitted",
+                    std::to_string(segments));
+    }
+  }
   return out;
 }
 
