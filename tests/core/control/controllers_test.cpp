@@ -112,32 +112,6 @@ double SingularPhiYControlled(double psi) {
   return std::atan((3 * std::cos(psi) * std::cos(psi) - 2) / (3 * std::cos(psi) * std::sin(psi)));
 }
 
-TEST(OperationalController, RefusesAtTheDynamicSingularityWithoutNaN) {
-  const Model model = Model::FromDescription(PaperArm());
-  OperationalController::Options opt;
-  OperationalController law(model, OperationalCoordinates::Cartesian(model), opt, nullptr);
-  Vector yd(1), zero1(1);
-  yd << 0.1;
-  zero1 << 0.0;
-  for (double psi : {0.4, 1.0, 1.6, 2.4}) {
-    Vector q(2), qd(2);
-    q << SingularPhiYControlled(psi), psi;
-    qd << 0.3, -0.2;
-    const ControlOutput& at = law.Compute(q, qd, yd, zero1, zero1, 0.002);
-    EXPECT_EQ(at.status, ControlStatus::kDynamicSingularity) << "psi " << psi;
-    EXPECT_LT(std::abs(at.singularity.det_coupling), 1e-9);
-    EXPECT_TRUE(at.tau.allFinite());
-    EXPECT_EQ(at.tau.cwiseAbs().maxCoeff(), 0.0);
-    // det changes sign across the curve.
-    Vector qa = q, qb = q;
-    qa[0] -= 0.05;
-    qb[0] += 0.05;
-    const double da = law.Compute(qa, qd, yd, zero1, zero1, 0.0).singularity.det_coupling;
-    const double db = law.Compute(qb, qd, yd, zero1, zero1, 0.0).singularity.det_coupling;
-    EXPECT_LT(da * db, 0.0) << "psi " << psi;
-  }
-}
-
 TEST(OperationalController, RefusesAtTheKinematicSingularity) {
   const Model model = Model::FromDescription(PaperArm());
   OperationalController law(model, OperationalCoordinates::Cartesian(model), {}, nullptr);
@@ -236,10 +210,16 @@ TEST(OperationalController, RecursiveAlgorithmEqualsTheDenseLawAndGivesTheComman
   std::printf("compared %d states; %d where only the recursion runs\n", compared, beyond_dense);
 }
 
-TEST(OperationalController, RecursiveAlgorithmRefusesAtTheAnalyticDynamicSingularity) {
+// Both algorithms on the paper arm's analytic singular curve: a refusal with zero, finite torque
+// (the dense law's det M2H1 and the recursion's measure vanish there), a determinant that
+// changes sign across the curve, and a jump across it between two samples refused.
+class AtTheDynamicSingularity : public ::testing::TestWithParam<OperationalAlgorithm> {};
+
+TEST_P(AtTheDynamicSingularity, TheLawRefusesWithoutNaN) {
+  const bool dense = GetParam() == OperationalAlgorithm::kDense;
   const Model model = Model::FromDescription(PaperArm());
   OperationalController::Options opt;
-  opt.algorithm = OperationalAlgorithm::kRecursive;
+  opt.algorithm = GetParam();
   OperationalController law(model, OperationalCoordinates::Cartesian(model), opt, nullptr);
   Vector yd(1), zero1(1);
   yd << 0.1;
@@ -251,7 +231,8 @@ TEST(OperationalController, RecursiveAlgorithmRefusesAtTheAnalyticDynamicSingula
     law.Reset();
     const ControlOutput& at = law.Compute(q, qd, yd, zero1, zero1, 0.002);
     EXPECT_EQ(at.status, ControlStatus::kDynamicSingularity) << "psi " << psi;
-    EXPECT_LT(at.singularity.coupling_measure, 1e-9) << "psi " << psi;
+    EXPECT_LT(dense ? std::abs(at.singularity.det_coupling) : at.singularity.coupling_measure, 1e-9)
+        << "psi " << psi;
     EXPECT_TRUE(at.tau.allFinite());
     EXPECT_EQ(at.tau.cwiseAbs().maxCoeff(), 0.0);
     Vector qa = q, qb = q;
@@ -276,8 +257,14 @@ TEST(OperationalController, RecursiveAlgorithmRefusesAtTheAnalyticDynamicSingula
   ASSERT_EQ(law.Compute(a, qd, yd, zero1, zero1, 0.002).status, ControlStatus::kOk);
   const ControlOutput& crossed = law.Compute(b, qd, yd, zero1, zero1, 0.002);
   EXPECT_EQ(crossed.status, ControlStatus::kDynamicSingularity);
-  EXPECT_NE(std::string(crossed.refusal).find("det G changed sign"), std::string::npos);
+  EXPECT_NE(
+      std::string(crossed.refusal).find(dense ? "det M2H1 changed sign" : "det G changed sign"),
+      std::string::npos)
+      << crossed.refusal;
 }
+INSTANTIATE_TEST_SUITE_P(DenseAndRecursive, AtTheDynamicSingularity,
+                         ::testing::Values(OperationalAlgorithm::kDense,
+                                           OperationalAlgorithm::kRecursive));
 
 TEST(OperationalController, RecursiveAlgorithmNeedsNoInverseJacobian) {
   // The stretched pose: det J = 0, so the dense law cannot form H = J⁻¹, but y still has
