@@ -1,5 +1,6 @@
 #include "passivearm/model/recursive_operational.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -16,6 +17,155 @@ using planar::Inertia;
 using planar::MotionToChild;
 using planar::Spatial;
 constexpr double kSingularRatio = 1e-12;
+
+// The tip's classical acceleration in the base frame from the last link's spatial
+// acceleration `acc`: a_o + ω × v_o at the last joint, plus α × r − ω² r to the tip, rotated by
+// the last link's absolute angle. With `velocity` (the base pass) the velocity terms count;
+// without (unit passes) they do not.
+void TipAcceleration(const RecursiveOperationalData& d, double Ltip, const Spatial& acc,
+                     const Spatial* velocity, double* ax_out, double* ay_out) {
+  double ax = acc.x, ay = acc.y + acc.w * Ltip;
+  if (velocity) {
+    ax -= velocity->w * velocity->y + velocity->w * velocity->w * Ltip;
+    ay += velocity->w * velocity->x;
+  }
+  *ax_out = d.abs_c * ax - d.abs_s * ay;
+  *ay_out = d.abs_s * ax + d.abs_c * ay;
+}
+
+// Column `column` of the conditions from the tip's acceleration and the passes' torques.
+void WriteConditions(RecursiveOperationalData& d, int column, double ax, double ay, double spin) {
+  const double tip[3] = {ax, ay, spin};
+  for (int r = 0; r < d.num_tip; ++r) d.pass_condition(r, column) = tip[d.tip_rows[r]];
+  for (int r = 0; r < d.num_passive_conditions; ++r)
+    d.pass_condition(d.num_tip + r, column) = d.pass_tau(d.passive_conditions[r], column);
+}
+
+// Pass 0 of the hybrid articulated-body recursion: velocities, gravity, friction and the
+// prescribed accelerations `a`, no unknown torque.
+void RunBasePass(const Model& model, const Eigen::Ref<const Vector>& a,
+                 RecursiveOperationalData& d) {
+  const int n = model.dof();
+  // Inward: the bias force each link receives from its child, and what it passes on.
+  Spatial child{};
+  for (int i = n - 1; i >= 0; --i) {
+    Spatial pa = d.velocity_bias[i] + child;
+    d.bias[i] = pa;
+    if (d.prescribed & (JointMask{1} << i)) {
+      const int k = d.joint_target[i];
+      Spatial acc = d.coriolis[i];
+      acc.w += k >= 0 ? a[k] : 0.0;
+      pa = pa + d.articulated[i] * acc;
+    } else {
+      d.u[i] = -d.friction[i] - pa.w;
+      pa = pa + d.reduced[i] * d.coriolis[i] + (d.u[i] * d.inverse_D[i]) * d.U[i];
+    }
+    if (i > 0) child = ForceToParent(d.c[i], d.s[i], d.parent_length[i], pa);
+  }
+  // Outward: accelerations, free joints' q̈, prescribed joints' torques; the base accelerates
+  // by −g (gravity for free), so the tip's true acceleration is g more than the recursion's.
+  const Vector2& g = model.gravity();
+  Spatial acc{0.0, -g.x(), -g.y()};
+  double spin = 0.0;
+  for (int i = 0; i < n; ++i) {
+    acc = MotionToChild(d.c[i], d.s[i], d.parent_length[i], acc) + d.coriolis[i];
+    double qdd;
+    if (d.prescribed & (JointMask{1} << i)) {
+      const int k = d.joint_target[i];
+      qdd = k >= 0 ? a[k] : 0.0;
+      acc.w += qdd;
+      const Spatial f = d.articulated[i] * acc + d.bias[i];
+      d.pass_tau(i, 0) = f.w + d.rotor[i] * qdd + d.friction[i];
+    } else {
+      qdd = (d.u[i] - planar::Dot(d.U[i], acc)) * d.inverse_D[i];
+      acc.w += qdd;
+      d.pass_tau(i, 0) = 0.0;
+    }
+    d.pass_qdd(i, 0) = qdd;
+    spin += qdd;
+  }
+  double ax, ay;
+  TipAcceleration(d, model.length(n - 1), acc, &d.velocity[n - 1], &ax, &ay);
+  WriteConditions(d, 0, ax + g.x(), ay + g.y(), spin);
+}
+
+// The input of a pass without velocities or gravity: torques (n entries, nullptr for none), a
+// unit acceleration of `accel_joint` (−1 for none) or a force at the tip, and nothing else.
+// (No default member values: an array of them is then not zeroed per call.)
+struct UnitInput {
+  const double* torque;
+  int accel_joint;
+  Spatial tip_force;
+};
+
+// C such passes side by side, columns column .. column + C − 1: each is one long chain of
+// dependent operations, and interleaved the processor overlaps them. No input acts beyond joint
+// `last`, so the links past it carry no bias.
+template <int C>
+void RunUnitPasses(const Model& model, int column, int last, const UnitInput* in,
+                   RecursiveOperationalData& d) {
+  static_assert(C >= 1 && C <= RecursiveOperationalData::kMaxInterleaved);
+  const int n = model.dof();
+  for (int i = last + 1; i < n; ++i) {
+    for (int c = 0; c < C; ++c) {
+      d.unit_bias[i][c] = Spatial{};
+      d.unit_u[i][c] = 0.0;
+    }
+  }
+  Spatial carry[C];
+  for (int c = 0; c < C; ++c) carry[c] = Spatial{} - in[c].tip_force;
+  for (int i = last; i >= 0; --i) {
+    const bool prescribed = d.prescribed & (JointMask{1} << i);
+    for (int c = 0; c < C; ++c) {
+      Spatial pa = carry[c];
+      d.unit_bias[i][c] = pa;
+      if (prescribed) {
+        if (i == in[c].accel_joint) pa = pa + planar::Column0(d.articulated[i]);
+      } else {
+        const double u = (in[c].torque ? in[c].torque[i] : 0.0) - pa.w;
+        d.unit_u[i][c] = u;
+        pa = pa + (u * d.inverse_D[i]) * d.U[i];
+      }
+      if (i > 0) carry[c] = ForceToParent(d.c[i], d.s[i], d.parent_length[i], pa);
+    }
+  }
+  double spin[C];
+  for (int c = 0; c < C; ++c) {
+    carry[c] = Spatial{};  // now the parent's acceleration
+    spin[c] = 0.0;
+  }
+  for (int i = 0; i < n; ++i) {
+    const bool prescribed = d.prescribed & (JointMask{1} << i);
+    for (int c = 0; c < C; ++c) {
+      Spatial acc = MotionToChild(d.c[i], d.s[i], d.parent_length[i], carry[c]);
+      double qdd;
+      if (prescribed) {
+        qdd = i == in[c].accel_joint ? 1.0 : 0.0;
+        acc.w += qdd;
+        const Spatial f = d.articulated[i] * acc + d.unit_bias[i][c];
+        d.pass_tau(i, column + c) = f.w + d.rotor[i] * qdd;
+      } else {
+        qdd = (d.unit_u[i][c] - planar::Dot(d.U[i], acc)) * d.inverse_D[i];
+        acc.w += qdd;
+        d.pass_tau(i, column + c) = in[c].torque ? in[c].torque[i] : 0.0;
+      }
+      d.pass_qdd(i, column + c) = qdd;
+      spin[c] += qdd;
+      carry[c] = acc;
+    }
+  }
+  const double Ltip = model.length(n - 1);
+  for (int c = 0; c < C; ++c) {
+    double ax, ay;
+    TipAcceleration(d, Ltip, carry[c], nullptr, &ax, &ay);
+    WriteConditions(d, column + c, ax, ay, spin[c]);
+  }
+}
+
+void RunUnitPass(const Model& model, int column, int last, const UnitInput& in,
+                 RecursiveOperationalData& d) {
+  RunUnitPasses<1>(model, column, last, &in, d);
+}
 
 }  // namespace
 
@@ -89,11 +239,13 @@ RecursiveStatus PrepareOperationalTorques(const Model& model, const Eigen::Ref<c
     rate += qd[i];
     tip_x += model.length(i) * abs_c;
     tip_y += model.length(i) * abs_s;
+    d.parent_length[i] = i > 0 ? model.length(i - 1) : 0.0;
+    d.rotor[i] = theta[StandardIndex(i, StandardParam::kRotor)];
     const int o = StandardIndex(i, StandardParam::kMass);
     const double m = theta[o], hx = theta[o + 1], hy = theta[o + 2], I = theta[o + 3];
     d.inertia[i] = planar::LinkInertia(m, hx, hy, I);
-    const double L = i > 0 ? model.length(i - 1) : 0.0;
-    Spatial v = i > 0 ? MotionToChild(d.c[i], d.s[i], L, d.velocity[i - 1]) : Spatial{};
+    Spatial v =
+        i > 0 ? MotionToChild(d.c[i], d.s[i], d.parent_length[i], d.velocity[i - 1]) : Spatial{};
     v.w += qd[i];
     d.velocity[i] = v;
     d.coriolis[i] = planar::CrossJointRate(v, qd[i]);
@@ -131,11 +283,11 @@ RecursiveStatus PrepareOperationalTorques(const Model& model, const Eigen::Ref<c
     Ia = d.articulated[i];
     if (!(d.prescribed & (JointMask{1} << i))) {
       d.U[i] = planar::Column0(Ia);
-      d.D[i] = d.U[i].w + theta[StandardIndex(i, StandardParam::kRotor)];
+      d.D[i] = d.U[i].w + d.rotor[i];
       d.inverse_D[i] = 1.0 / d.D[i];  // once: every pass divides by D
       Ia = planar::MinusOuter(Ia, d.U[i], d.inverse_D[i]);
     }
-    if (i > 0) AddInertiaToParent(d.c[i], d.s[i], model.length(i - 1), Ia, d.articulated[i - 1]);
+    if (i > 0) AddInertiaToParent(d.c[i], d.s[i], d.parent_length[i], Ia, d.articulated[i - 1]);
   }
   d.prepared = true;
   return d.status = RecursiveStatus::kOk;
@@ -146,96 +298,68 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
   RecursiveOperationalData& d = *data;
   PASSIVEARM_CHECK(d.prepared);
   const int n = model.dof();
-  const auto& theta = model.theta();
   const int unknowns = d.unknowns, conditions = d.conditions;
-  const int num_passive_conditions = d.num_passive_conditions;
-  const int* passive_conditions = d.passive_conditions;
   const JointMask held = d.held;
 
-  // One pass per column: 0 with velocities, gravity, friction and the prescribed
-  // accelerations; j + 1 with unit torque on unknown j and nothing else; and, for the coupling
-  // measure, one per condition with a unit tip force (or moment) or a unit acceleration of a
-  // controlled passive joint, nothing else.
-  const double Ltip = model.length(n - 1);
-  const Vector2& g = model.gravity();
-  auto run_pass = [&](int column, int torque_joint, int accel_joint, const Spatial* tip_force) {
-    const bool base = column == 0;
-    for (int i = 0; i < n; ++i) {
-      d.bias[i] = base ? d.velocity_bias[i] : Spatial{};
-    }
-    if (tip_force) d.bias[n - 1] = d.bias[n - 1] - *tip_force;
-    // A unit torque or acceleration on joint j leaves every link beyond it without bias.
-    const int first = torque_joint >= 0 ? torque_joint : accel_joint >= 0 ? accel_joint : n - 1;
-    for (int i = first; i >= 0; --i) {
-      const JointMask bit = JointMask{1} << i;
-      Spatial pa = d.bias[i];
-      if (d.prescribed & bit) {
-        const int k = d.joint_target[i];
-        const double alpha = base && k >= 0 ? a[k] : (i == accel_joint ? 1.0 : 0.0);
-        Spatial acc = base ? d.coriolis[i] : Spatial{};
-        acc.w += alpha;
-        pa = pa + d.articulated[i] * acc;
+  // Pass 0 has the velocities, gravity and a; the response to the unknown torques u takes k
+  // more. With the coupling measure: one pass per condition r with a unit tip force (or moment)
+  // along it or a unit acceleration of its controlled passive joint, which gives G by
+  // reciprocity (below), then one pass with the solved u. Without: one pass per unknown with a
+  // unit torque on it, which gives G directly and the answer by superposition.
+  RunBasePass(model, a, d);
+  const int final_column = conditions + 1;
+  if (d.measure) {
+    UnitInput in[RecursiveOperationalData::kMaxUnknowns];
+    for (int r = 0; r < conditions; ++r) {
+      in[r] = UnitInput{nullptr, -1, {}};
+      if (r >= d.num_tip) {
+        in[r].accel_joint = d.passive_conditions[r - d.num_tip];
+      } else if (d.tip_rows[r] == 2) {
+        in[r].tip_force = Spatial{1.0, 0.0, 0.0};  // a unit moment
       } else {
-        const double torque = i == torque_joint ? 1.0 : 0.0;
-        d.u[i] = torque - (base ? d.friction[i] : 0.0) - pa.w;
-        if (base) pa = pa + d.reduced[i] * d.coriolis[i];
-        pa = pa + (d.u[i] * d.inverse_D[i]) * d.U[i];
+        // A unit base-frame force along x or y at the tip, in the last link's frame, about
+        // its joint: (L F'_y, F'_x, F'_y).
+        const int row = d.tip_rows[r];
+        const double fx = row == 0 ? d.abs_c : d.abs_s, fy = row == 0 ? -d.abs_s : d.abs_c;
+        in[r].tip_force = Spatial{model.length(n - 1) * fy, fx, fy};
       }
-      if (i > 0)
-        d.bias[i - 1] = d.bias[i - 1] + ForceToParent(d.c[i], d.s[i], model.length(i - 1), pa);
     }
-    for (int i = first + 1; i < n; ++i) d.u[i] = 0.0;
-    // Outward: accelerations, free joints' q̈, prescribed joints' torques.
-    Spatial parent = base ? Spatial{0.0, -g.x(), -g.y()} : Spatial{};
-    for (int i = 0; i < n; ++i) {
-      const JointMask bit = JointMask{1} << i;
-      Spatial acc = MotionToChild(d.c[i], d.s[i], i > 0 ? model.length(i - 1) : 0.0, parent);
-      if (base) acc = acc + d.coriolis[i];
-      double qdd;
-      if (d.prescribed & bit) {
-        const int k = d.joint_target[i];
-        qdd = base && k >= 0 ? a[k] : (i == accel_joint ? 1.0 : 0.0);
-        acc.w += qdd;
-        const Spatial f = d.articulated[i] * acc + d.bias[i];
-        d.pass_tau(i, column) = f.w + theta[StandardIndex(i, StandardParam::kRotor)] * qdd +
-                                (base ? d.friction[i] : 0.0);
+    for (int r = 0; r < conditions;) {
+      const int left = conditions - r;
+      if (left >= 3) {
+        RunUnitPasses<3>(model, r + 1, n - 1, in + r, d);
+        r += 3;
+      } else if (left == 2) {
+        RunUnitPasses<2>(model, r + 1, n - 1, in + r, d);
+        r += 2;
       } else {
-        qdd = (d.u[i] - planar::Dot(d.U[i], acc)) * d.inverse_D[i];
-        acc.w += qdd;
-        d.pass_tau(i, column) = i == torque_joint ? 1.0 : 0.0;
+        RunUnitPass(model, r + 1, n - 1, in[r], d);
+        r += 1;
       }
-      d.pass_qdd(i, column) = qdd;
-      d.accel[i] = acc;
-      parent = acc;
     }
-    // The tip's classical acceleration in the base frame: a_o + ω × v_o at the last joint,
-    // plus α × r − ω² r to the tip, rotated by the last link's absolute angle.
-    const Spatial& v = d.velocity[n - 1];
-    const Spatial& acc = d.accel[n - 1];
-    double ax = acc.x - (base ? v.w * v.y + v.w * v.w * Ltip : 0.0);
-    double ay = acc.y + acc.w * Ltip + (base ? v.w * v.x : 0.0);
-    // The base pass accelerates the base by −g (gravity for free): the tip's true
-    // acceleration is g more than the recursion's.
-    const double tip[3] = {d.abs_c * ax - d.abs_s * ay + (base ? g.x() : 0.0),
-                           d.abs_s * ax + d.abs_c * ay + (base ? g.y() : 0.0), 0.0};
-    double spin = 0.0;
-    for (int i = 0; i < n; ++i) spin += d.pass_qdd(i, column);
-    for (int r = 0; r < d.num_tip; ++r)
-      d.pass_condition(r, column) = d.tip_rows[r] == 2 ? spin : tip[d.tip_rows[r]];
-    for (int r = 0; r < num_passive_conditions; ++r)
-      d.pass_condition(d.num_tip + r, column) = d.pass_tau(passive_conditions[r], column);
-  };
-  for (int pass = 0; pass <= unknowns; ++pass) {
-    run_pass(pass, pass > 0 ? d.free_unknown[pass - 1] : -1, -1, nullptr);
+  } else {
+    for (int j = 0; j < unknowns; ++j) {
+      const int i = d.free_unknown[j];
+      d.unit_torque[i] = 1.0;
+      RunUnitPass(model, j + 1, i, UnitInput{d.unit_torque, -1, {}}, d);
+      d.unit_torque[i] = 0.0;
+    }
   }
 
-  // G u = target − base response.
+  // G u = target − base response. By reciprocity (M_ff⁻¹ is symmetric for the free joints f
+  // with the prescribed ones held), a tip coordinate's response to a unit torque on joint j is
+  // q̈_j under a unit tip force along it, and a controlled passive joint's torque response is
+  // ∂τ_p/∂τ_j = −∂q̈_j/∂α_p.
   d.gain.resize(unknowns, unknowns);
   d.rhs.resize(unknowns);
   for (int r = 0; r < conditions; ++r) {
     const double target = r < d.num_tip ? a[d.tip_target[r]] : 0.0;
     d.rhs[r] = target - d.pass_condition(r, 0);
-    for (int j = 0; j < unknowns; ++j) d.gain(r, j) = d.pass_condition(r, j + 1);
+    const double sign = r < d.num_tip ? 1.0 : -1.0;
+    for (int j = 0; j < unknowns; ++j) {
+      d.gain(r, j) =
+          d.measure ? sign * d.pass_qdd(d.free_unknown[j], r + 1) : d.pass_condition(r, j + 1);
+    }
   }
   d.solution.resize(unknowns);
   if (unknowns > 0) {
@@ -259,20 +383,7 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
   // measure is in [0, 1] (Hadamard), 0 exactly at a singularity, and independent of units.
   d.coupling_measure = unknowns == 0 ? 1.0 : std::abs(d.lu.determinant());
   for (int r = 0; r < conditions && d.measure; ++r) {
-    const int column = unknowns + 1 + r;
-    if (r < d.num_tip) {
-      const int row = d.tip_rows[r];
-      Spatial force{1.0, 0.0, 0.0};  // the tip angle: a unit moment
-      if (row < 2) {
-        // A unit base-frame force along x or y at the tip, in the last link's frame, about
-        // its joint: (L F'_y, F'_x, F'_y).
-        const double fx = row == 0 ? d.abs_c : d.abs_s, fy = row == 0 ? -d.abs_s : d.abs_c;
-        force = Spatial{Ltip * fy, fx, fy};
-      }
-      run_pass(column, -1, -1, &force);
-    } else {
-      run_pass(column, -1, passive_conditions[r - d.num_tip], nullptr);
-    }
+    const int column = r + 1;
     double length = 0.0;
     for (int i = 0; i < n; ++i) {
       if (!(d.prescribed & (JointMask{1} << i)))
@@ -281,11 +392,27 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
     d.coupling_measure /= std::sqrt(length);
   }
   if (!d.measure) d.coupling_measure = std::numeric_limits<double>::quiet_NaN();
+  if (d.measure && unknowns > 0) {
+    int last = 0;
+    for (int j = 0; j < unknowns; ++j) {
+      d.unit_torque[d.free_unknown[j]] = d.solution[j];
+      last = std::max(last, d.free_unknown[j]);
+    }
+    RunUnitPass(model, final_column, last, UnitInput{d.unit_torque, -1, {}}, d);
+    for (int j = 0; j < unknowns; ++j) d.unit_torque[d.free_unknown[j]] = 0.0;
+  }
   for (int i = 0; i < n; ++i) {
     double qdd = d.pass_qdd(i, 0), tau = d.pass_tau(i, 0);
-    for (int j = 0; j < unknowns; ++j) {
-      qdd += d.solution[j] * d.pass_qdd(i, j + 1);
-      tau += d.solution[j] * d.pass_tau(i, j + 1);
+    if (d.measure) {
+      if (unknowns > 0) {
+        qdd += d.pass_qdd(i, final_column);
+        tau += d.pass_tau(i, final_column);
+      }
+    } else {
+      for (int j = 0; j < unknowns; ++j) {
+        qdd += d.solution[j] * d.pass_qdd(i, j + 1);
+        tau += d.solution[j] * d.pass_tau(i, j + 1);
+      }
     }
     d.qdd[i] = qdd;
     d.tau[i] = model.is_active(i) || (held & (JointMask{1} << i)) ? tau : 0.0;

@@ -289,7 +289,9 @@ TEST(OperationalController, RecursiveAlgorithmNeedsNoInverseJacobian) {
 }
 
 TEST(OperationalController, RecursiveAlgorithmWithoutMeasureAtThresholdZero) {
-  // singularity_threshold 0 skips the measure's passes: no measure, the same torques.
+  // singularity_threshold 0 skips the measure's passes: no measure, the same torques (to
+  // rounding: with the measure G comes from its passes by reciprocity, without from unit
+  // torque passes).
   const Model model = Model::FromDescription(PaperArm());
   const auto oc = OperationalCoordinates::Cartesian(model);
   OperationalController::Options opt;
@@ -308,7 +310,7 @@ TEST(OperationalController, RecursiveAlgorithmWithoutMeasureAtThresholdZero) {
   ASSERT_EQ(b.status, ControlStatus::kOk);
   EXPECT_TRUE(std::isnan(b.singularity.coupling_measure));
   EXPECT_GT(a.singularity.coupling_measure, 0.0);
-  EXPECT_EQ(a.tau[0], b.tau[0]);
+  EXPECT_NEAR(a.tau[0], b.tau[0], 1e-12 * std::abs(b.tau[0]));
 }
 
 // Far beyond the drive: the unclipped torque above divergence_factor × torque_limit, or a joint

@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "passivearm/model/dynamics.hpp"
@@ -84,7 +85,9 @@ bool DenseTorques(const Case& c, const Vector& q, const Vector& qd, const Vector
   return true;
 }
 
-void CompareOnRandomCases(bool braked) {
+// With `measure` the recursion takes G by reciprocity from the measure's passes; without, from
+// unit torque passes: both against the dense law.
+void CompareOnRandomCases(bool braked, bool measure) {
   Random rng(braked ? 2027 : 1991);
   int compared = 0;
   for (int n = 2; n <= 8; ++n) {
@@ -119,6 +122,7 @@ void CompareOnRandomCases(bool braked) {
       Vector dense;
       if (!DenseTorques(c, q, qd, a, braked, dense)) continue;
       RecursiveOperationalData data(model, coords, controlled);
+      data.measure = measure;
       ASSERT_EQ(SolveOperationalTorques(model, q, qd, a, held, &data), RecursiveStatus::kOk)
           << "n " << n << " trial " << trial;
       const double scale = std::max(1.0, dense.cwiseAbs().maxCoeff());
@@ -136,7 +140,9 @@ void CompareOnRandomCases(bool braked) {
       // prescribed nor held) and U ⊂ F the unknown-torque ones, each condition's full response
       // row is J_r,F M_FF⁻¹ (a controlled tip coordinate) or M_p,F M_FF⁻¹ (a controlled passive
       // angle p); G is those rows on U, and the measure |det G| / Π ‖row‖.
-      {
+      if (!measure) {
+        EXPECT_TRUE(std::isnan(data.coupling_measure));
+      } else {
         Matrix M, J;
         Vector b, p, jdqd;
         LinkStates links;
@@ -201,11 +207,19 @@ void CompareOnRandomCases(bool braked) {
 }
 
 TEST(RecursiveOperational, EqualsTheDenseLawOnRandomChainsAndCoordinateSets) {
-  CompareOnRandomCases(false);
+  CompareOnRandomCases(false, true);
 }
 
 TEST(RecursiveOperational, EqualsTheDenseBrakedLawWithThePassiveJointsHeld) {
-  CompareOnRandomCases(true);
+  CompareOnRandomCases(true, true);
+}
+
+TEST(RecursiveOperational, WithoutTheMeasureEqualsTheDenseLaw) {
+  CompareOnRandomCases(false, false);
+}
+
+TEST(RecursiveOperational, WithoutTheMeasureEqualsTheDenseBrakedLaw) {
+  CompareOnRandomCases(true, false);
 }
 
 TEST(RecursiveOperational, ReportsTheDynamicSingularityOfThePapersArm) {

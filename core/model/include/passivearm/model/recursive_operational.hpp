@@ -39,6 +39,7 @@ enum class RecursiveStatus {
 // coordinates: sized once, nothing allocated per call.
 struct RecursiveOperationalData {
   static constexpr int kMaxUnknowns = kMaxJoints;
+  static constexpr int kMaxColumns = kMaxUnknowns + 2;  // base, k unit passes, solved torques
 
   RecursiveOperationalData() = default;
   // `controlled`: indices into `coordinates` (as CoordinateIndices returns them).
@@ -72,11 +73,17 @@ struct RecursiveOperationalData {
   // Per-link workspace (link frames, origin at each joint).
   double c[kMaxJoints] = {}, s[kMaxJoints] = {};  // cos, sin of q_i
   double abs_c = 1.0, abs_s = 0.0;                // of the last link's absolute angle
+  double parent_length[kMaxJoints] = {};          // L of link i − 1 (0 for the first link)
+  double rotor[kMaxJoints] = {};                  // J_M of joint i
   planar::Inertia inertia[kMaxJoints];            // the link's spatial inertia
   planar::Inertia articulated[kMaxJoints];        // IA_i
   planar::Inertia reduced[kMaxJoints];            // what joint i passes on to its parent
-  planar::Spatial bias[kMaxJoints];               // pA_i of the current pass
-  planar::Spatial velocity[kMaxJoints], coriolis[kMaxJoints], accel[kMaxJoints];
+  planar::Spatial bias[kMaxJoints];               // pA_i of the base pass
+  static constexpr int kMaxInterleaved = 3;       // unit passes run side by side
+  planar::Spatial unit_bias[kMaxJoints][kMaxInterleaved];  // pA_i of the current unit passes
+  double unit_u[kMaxJoints][kMaxInterleaved] = {};         // u_i of the current unit passes
+  double unit_torque[kMaxJoints] = {};                     // a pass's torques (0 between passes)
+  planar::Spatial velocity[kMaxJoints], coriolis[kMaxJoints];
   planar::Spatial velocity_bias[kMaxJoints];  // v ×* I v, the base pass's link biases
   planar::Spatial U[kMaxJoints];
   double D[kMaxJoints] = {}, inverse_D[kMaxJoints] = {}, u[kMaxJoints] = {};
@@ -86,10 +93,11 @@ struct RecursiveOperationalData {
   int num_passive_conditions = 0, conditions = 0;
   JointMask prescribed = 0, held = 0;
   bool prepared = false;  // PrepareOperationalTorques succeeded since the last change
-  // Responses: pass 0 the base (velocities, gravity), pass j + 1 unit torque on unknown j.
-  // Then one pass per condition for the coupling measure.
-  Eigen::Matrix<double, kMaxJoints, 2 * kMaxUnknowns + 1> pass_qdd, pass_tau;
-  Eigen::Matrix<double, kMaxJoints, 2 * kMaxUnknowns + 1> pass_condition;
+  // Responses: pass 0 the base (velocities, gravity); with the measure, pass r + 1 the unit
+  // input of condition r and pass k + 1 the solved torques; without, pass j + 1 a unit torque
+  // on unknown j.
+  Eigen::Matrix<double, kMaxJoints, kMaxColumns> pass_qdd, pass_tau;
+  Eigen::Matrix<double, kMaxJoints, kMaxColumns> pass_condition;
   Vector rhs, solution;
   SmallLu lu;
 };
