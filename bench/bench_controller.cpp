@@ -1,17 +1,18 @@
 // One full control step (model terms M and b, J and J̇q̇, eq. 13-15 with PID, torque limits)
 // for the paper's arm and for planar chains of 3, 4 and 7 joints; the same step with the
 // recursive eq. 14 (algorithm: recursive) for the paper's arm and alternating chains n = 4..8.
+// Ratios to peers (the dense law, the MuJoCo user's law) come from batches timed back to back.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
+#include <string>
 
 #include "passivearm/control/operational_controller.hpp"
 #include "passivearm/model/random.hpp"
 #include "passivearm/model/recursive_operational.hpp"
 #ifdef PASSIVEARM_WITH_MUJOCO
-#include <chrono>
-
 #include "mujoco_arm.hpp"
 #endif
 
@@ -24,10 +25,31 @@ std::shared_ptr<const Reference> StepReference(int r) {
   return std::make_shared<Reference>(p);
 }
 
-// With `algorithm` kRecursive and `measure` false, singularity_threshold 0 skips the measure.
-void RunSteps(benchmark::State& state, const Model& model, const std::vector<std::string>& ctrl,
-              const OperationalCoordinates* coordinates = nullptr,
-              OperationalAlgorithm algorithm = OperationalAlgorithm::kDense, bool measure = true) {
+// A law ready to step at a fixed, well-conditioned state: the first seeded draw that it
+// accepts at rest and for the first step of the reference (a large command near a singularity
+// trips the divergence check). With `algorithm` kRecursive and `measure` false,
+// singularity_threshold 0 skips the measure.
+struct SteppedLaw {
+  std::unique_ptr<OperationalController> law;
+  Vector q, qd;
+  double t = 0.0;
+  std::string refusal;  // empty when ready
+
+  // One control step; false (and `refusal` set) if the law refused it.
+  bool Step() {
+    t += 0.002;
+    const ControlOutput& out = law->Step(t, q, qd, 0);
+    benchmark::DoNotOptimize(out.tau.data());
+    if (out.status == ControlStatus::kOk) return true;
+    refusal = out.refusal;
+    return false;
+  }
+};
+
+SteppedLaw ReadyLaw(const Model& model, const std::vector<std::string>& ctrl,
+                    const OperationalCoordinates* coordinates = nullptr,
+                    OperationalAlgorithm algorithm = OperationalAlgorithm::kDense,
+                    bool measure = true) {
   OperationalController::Options o;
   o.controlled = ctrl;
   o.algorithm = algorithm;
@@ -36,43 +58,83 @@ void RunSteps(benchmark::State& state, const Model& model, const std::vector<std
   // The state stands still while the step reference waits: bound the integral term so that a
   // long run does not wind it up into the divergence check.
   o.integral_limit = 1.0;
-  OperationalController law(model,
-                            coordinates ? *coordinates : OperationalCoordinates::Cartesian(model),
-                            o, StepReference(static_cast<int>(ctrl.size())));
+  SteppedLaw s;
+  s.law = std::make_unique<OperationalController>(
+      model, coordinates ? *coordinates : OperationalCoordinates::Cartesian(model), o,
+      StepReference(static_cast<int>(ctrl.size())));
+  OperationalController& law = *s.law;
   const int n = model.dof();
-  // A fixed, well-conditioned state: the first seeded draw that the law accepts.
   Random rng(3);
-  Vector q(n), qd(n), zero = Vector::Zero(static_cast<int>(ctrl.size()));
+  s.q.resize(n);
+  s.qd.resize(n);
+  const Vector zero = Vector::Zero(static_cast<int>(ctrl.size()));
   int attempts = 0;
   ControlStatus status;
   do {
     for (int i = 0; i < n; ++i) {
-      q[i] = rng.Uniform(-2.0, 2.0);
-      qd[i] = rng.Uniform(-0.5, 0.5);
+      s.q[i] = rng.Uniform(-2.0, 2.0);
+      s.qd[i] = rng.Uniform(-0.5, 0.5);
     }
-    // Accepted at rest and for the first step of the reference (a large command near a
-    // singularity trips the divergence check).
-    status = law.Compute(q, qd, zero, zero, zero, 0.0).status;
+    status = law.Compute(s.q, s.qd, zero, zero, zero, 0.0).status;
     if (status == ControlStatus::kOk) {
       law.Reset();
-      status = law.Step(0.002, q, qd, 0).status;
+      status = law.Step(0.002, s.q, s.qd, 0).status;
     }
   } while (status != ControlStatus::kOk && ++attempts < 10000);
-  if (status != ControlStatus::kOk) {
-    state.SkipWithError(law.Compute(q, qd, zero, zero, zero, 0.0).refusal);
+  if (status != ControlStatus::kOk)
+    s.refusal = law.Compute(s.q, s.qd, zero, zero, zero, 0.0).refusal;
+  law.Reset();
+  return s;
+}
+
+void Loop(benchmark::State& state, SteppedLaw& s) {
+  if (!s.refusal.empty()) {
+    state.SkipWithError(s.refusal.c_str());
     return;
   }
-  law.Reset();
-  double t = 0.0;
   for (auto _ : state) {
-    t += 0.002;
-    const ControlOutput& out = law.Step(t, q, qd, 0);
-    benchmark::DoNotOptimize(out.tau.data());
-    if (out.status != ControlStatus::kOk) {
-      state.SkipWithError(out.refusal);
+    if (!s.Step()) {
+      state.SkipWithError(s.refusal.c_str());
       break;
     }
   }
+}
+
+void RunSteps(benchmark::State& state, const Model& model, const std::vector<std::string>& ctrl,
+              const OperationalCoordinates* coordinates = nullptr,
+              OperationalAlgorithm algorithm = OperationalAlgorithm::kDense, bool measure = true) {
+  SteppedLaw s = ReadyLaw(model, ctrl, coordinates, algorithm, measure);
+  Loop(state, s);
+}
+
+// Nanoseconds per call of `work`, one batch of `calls`.
+template <typename Work>
+double BatchNanoseconds(int calls, Work&& work) {
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < calls; ++k) work();
+  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start)
+             .count() /
+         calls;
+}
+
+// The time of `other` over the time of `ours` as the median of 9 ratios of batches timed back
+// to back: this machine's speed drifts by up to 1.5x between seconds, and a ratio of times
+// taken apart would carry the drift. Also the median ns per call of each, through the pointers.
+template <typename Ours, typename Other>
+double PairedRatio(int calls, Ours&& ours, Other&& other, double* ours_ns, double* other_ns) {
+  constexpr int kPairs = 9;
+  double ratio[kPairs], a[kPairs], b[kPairs];
+  for (int k = 0; k < kPairs; ++k) {
+    a[k] = BatchNanoseconds(calls, ours);
+    b[k] = BatchNanoseconds(calls, other);
+    ratio[k] = b[k] / a[k];
+  }
+  std::sort(ratio, ratio + kPairs);
+  std::sort(a, a + kPairs);
+  std::sort(b, b + kPairs);
+  *ours_ns = a[kPairs / 2];
+  *other_ns = b[kPairs / 2];
+  return ratio[kPairs / 2];
 }
 
 // Alternating chain of n joints (active, passive, active, ...) and its controlled set.
@@ -96,8 +158,13 @@ std::vector<std::string> AlternatingControlled(int n) {
   return c;
 }
 
+constexpr int kBatch = 2000;  // calls per timed batch of a paired ratio
+
 #ifdef PASSIVEARM_WITH_MUJOCO
-double MujocoAlternatingNanoseconds(int n, double* torque_difference) {
+// The MuJoCo user's eq. 14 for the alternating chain of n joints (mujoco_arm.hpp) at the first
+// seeded state where the recursion solves, with commanded accelerations `a`; and the largest
+// difference of its torques from the recursion's, relative to the largest torque.
+std::unique_ptr<bench::MujocoChain> MujocoAlternating(int n, Vector* a, double* torque_difference) {
   const Model model = AlternatingChain(n);
   const OperationalCoordinates set = AlternatingCoordinates(model);
   const std::vector<std::string> names = AlternatingControlled(n);
@@ -108,19 +175,20 @@ double MujocoAlternatingNanoseconds(int n, double* torque_difference) {
     controlled.push_back(c == "x" ? -1 : c == "y" ? -2 : JointNumber(c) - 1);
   std::vector<bool> active(n);
   for (int i = 0; i < n; ++i) active[i] = model.is_active(i);
-  bench::MujocoChain peer(active, controlled);
+  auto peer = std::make_unique<bench::MujocoChain>(active, controlled);
   Random rng(3);
-  Vector q(n), qd(n), a(r);
-  a.setConstant(0.1);
+  Vector q(n), qd(n);
+  a->resize(r);
+  a->setConstant(0.1);
   do {
     for (int i = 0; i < n; ++i) {
       q[i] = rng.Uniform(-2.0, 2.0);
       qd[i] = rng.Uniform(-0.5, 0.5);
     }
-  } while (SolveOperationalTorques(model, q, qd, a, 0, &data) != RecursiveStatus::kOk);
-  peer.SetState(q.data(), qd.data());
+  } while (SolveOperationalTorques(model, q, qd, *a, 0, &data) != RecursiveStatus::kOk);
+  peer->SetState(q.data(), qd.data());
   double tau[kMaxJoints];
-  peer.Law(a.data(), tau);
+  peer->Law(a->data(), tau);
   double largest = 0.0, difference = 0.0;
   for (int k = 0; k < r; ++k) {
     const double ours = data.tau[model.active_joints()[k]];
@@ -128,67 +196,55 @@ double MujocoAlternatingNanoseconds(int n, double* torque_difference) {
     difference = std::max(difference, std::abs(ours - tau[k]));
   }
   *torque_difference = difference / largest;
-  double times[5];
-  for (double& t : times) {
-    constexpr int kCalls = 5000;
-    const auto start = std::chrono::steady_clock::now();
-    for (int k = 0; k < kCalls; ++k) peer.Law(a.data(), tau);
-    benchmark::DoNotOptimize(tau[0]);
-    t = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() /
-        kCalls;
-  }
-  std::sort(times, times + 5);
-  return times[2];
+  return peer;
 }
-
-// Nanoseconds per call of the MuJoCo user's eq. 14 (mujoco_arm.hpp) at a fixed state, median
-// of 5 timed batches.
-double MujocoLawNanoseconds() {
-  bench::MujocoArm arm;
-  arm.Reset();
-  arm.data()->qvel[0] = 0.3;
-  arm.data()->qvel[1] = -0.2;
-  double best[5];
-  volatile double sink = 0.0;
-  for (double& b : best) {
-    constexpr int kCalls = 20000;
-    const auto start = std::chrono::steady_clock::now();
-    for (int k = 0; k < kCalls; ++k) sink = sink + arm.Law(0.1);
-    b = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() /
-        kCalls;
-  }
-  std::sort(best, best + 5);
-  return best[2];
-}
-
-// The MuJoCo user's eq. 14 for the alternating chain of n joints (mujoco_arm.hpp) at the first
-// seeded state where the recursion solves: its nanoseconds per call (median of 5 batches), and
-// the largest difference of its torques from the recursion's, relative to the largest torque.
-double MujocoAlternatingNanoseconds(int n, double* torque_difference);
 
 void BM_MujocoLawPaperArm(benchmark::State& state) {
   bench::MujocoArm arm;
   arm.Reset();
   arm.data()->qvel[0] = 0.3;
   arm.data()->qvel[1] = -0.2;
-  for (auto _ : state) benchmark::DoNotOptimize(arm.Law(0.1));
+  double sink = 0.0;
+  for (auto _ : state) {
+    sink += arm.Law(0.1);
+    benchmark::DoNotOptimize(sink);
+  }
 }
 BENCHMARK(BM_MujocoLawPaperArm);
 #endif
 
+// The paper's arm controlling y. The rows report against peers timed in the same process, in
+// batches back to back with ours (PairedRatio): the dense row against the MuJoCo user's law
+// (mujoco_over_ours), the recursive rows also against the dense law (dense_over_ours).
+void RunPaperArm(benchmark::State& state, OperationalAlgorithm algorithm, bool measure) {
+  const Model model = Model::FromDescription(PaperArm());
+  SteppedLaw s = ReadyLaw(model, {"y"}, nullptr, algorithm, measure);
+  Loop(state, s);
+  if (!s.refusal.empty()) return;
+  double ours = 0.0, other = 0.0;
+  if (algorithm == OperationalAlgorithm::kRecursive) {
+    SteppedLaw dense = ReadyLaw(model, {"y"});
+    state.counters["dense_over_ours"] = PairedRatio(
+        kBatch, [&] { s.Step(); }, [&] { dense.Step(); }, &ours, &other);
+    state.counters["dense_ns"] = other;
+    if (!dense.refusal.empty()) state.SkipWithError(dense.refusal.c_str());
+  }
+#ifdef PASSIVEARM_WITH_MUJOCO
+  bench::MujocoArm arm;
+  arm.Reset();
+  arm.data()->qvel[0] = 0.3;
+  arm.data()->qvel[1] = -0.2;
+  double sink = 0.0;
+  state.counters["mujoco_over_ours"] = PairedRatio(
+      kBatch, [&] { s.Step(); }, [&] { sink += arm.Law(0.1); }, &ours, &other);
+  benchmark::DoNotOptimize(sink);
+  state.counters["mujoco_ns"] = other;
+#endif
+  if (!s.refusal.empty()) state.SkipWithError(s.refusal.c_str());
+}
+
 void BM_ControlStepPaperArm(benchmark::State& state) {
-#ifdef PASSIVEARM_WITH_MUJOCO
-  const double peer = MujocoLawNanoseconds();
-  const auto start = std::chrono::steady_clock::now();
-#endif
-  RunSteps(state, Model::FromDescription(PaperArm()), {"y"});
-#ifdef PASSIVEARM_WITH_MUJOCO
-  // The peer's time over ours (ours includes the state search before the loop: a lower bound).
-  const double ours =
-      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() /
-      static_cast<double>(state.iterations());
-  state.counters["mujoco_over_ours"] = peer / ours;
-#endif
+  RunPaperArm(state, OperationalAlgorithm::kDense, true);
 }
 void BM_ControlStepChain3(benchmark::State& state) {  // 2 active, 1 passive
   RunSteps(state, Model::FromDescription(UniformChain({true, true, false})), {"x", "y"});
@@ -205,53 +261,48 @@ void BM_ControlStepChain7(benchmark::State& state) {  // 4 active, 3 passive
 // The alternating chain of state.range(0) joints (joint 1 active, r = ceil(n / 2), controlled
 // x, y and then the active joints' angles from the second one on; not theta: with the last
 // joint passive, x, y and theta together are structurally singular), with the dense law or the
-// recursion (with its coupling measure, or without).
+// recursion (with its coupling measure, or without). The recursive rows report against the
+// MuJoCo user's law at the same chain in the same process (PairedRatio): its ns per call, its
+// time over ours, and its torques' difference from the recursion's.
 enum class Alternating { kDenseStep, kRecursive, kRecursiveWithoutMeasure };
 void RunAlternating(benchmark::State& state, Alternating what) {
   const int n = static_cast<int>(state.range(0));
   const Model model = AlternatingChain(n);
   const OperationalCoordinates coordinates = AlternatingCoordinates(model);
-  RunSteps(state, model, AlternatingControlled(n), &coordinates,
-           what == Alternating::kDenseStep ? OperationalAlgorithm::kDense
-                                           : OperationalAlgorithm::kRecursive,
-           what != Alternating::kRecursiveWithoutMeasure);
+  SteppedLaw s = ReadyLaw(model, AlternatingControlled(n), &coordinates,
+                          what == Alternating::kDenseStep ? OperationalAlgorithm::kDense
+                                                          : OperationalAlgorithm::kRecursive,
+                          what != Alternating::kRecursiveWithoutMeasure);
+  Loop(state, s);
+  if (!s.refusal.empty() || what == Alternating::kDenseStep) return;
+#ifdef PASSIVEARM_WITH_MUJOCO
+  Vector a;
+  double difference = 0.0, ours = 0.0, other = 0.0;
+  std::unique_ptr<bench::MujocoChain> peer = MujocoAlternating(n, &a, &difference);
+  double tau[kMaxJoints];
+  state.counters["mujoco_over_ours"] = PairedRatio(
+      kBatch, [&] { s.Step(); }, [&] { peer->Law(a.data(), tau); }, &ours, &other);
+  benchmark::DoNotOptimize(tau[0]);
+  state.counters["mujoco_ns"] = other;
+  state.counters["peer_torque_difference"] = difference;
+  if (!s.refusal.empty()) state.SkipWithError(s.refusal.c_str());
+#endif
 }
 
 void BM_ControlStepAlternating(benchmark::State& state) {
   RunAlternating(state, Alternating::kDenseStep);
 }
 void BM_ControlStepRecursivePaperArm(benchmark::State& state) {
-  RunSteps(state, Model::FromDescription(PaperArm()), {"y"}, nullptr,
-           OperationalAlgorithm::kRecursive);
+  RunPaperArm(state, OperationalAlgorithm::kRecursive, true);
 }
 void BM_ControlStepRecursiveWithoutMeasurePaperArm(benchmark::State& state) {
-  RunSteps(state, Model::FromDescription(PaperArm()), {"y"}, nullptr,
-           OperationalAlgorithm::kRecursive, false);
-}
-// The recursive rows, with the MuJoCo user's law at the same chain timed first in the same
-// process: its ns per call, its time over ours (ours includes the state search before the
-// loop: a lower bound) and its torques' difference from the recursion's.
-void RunRecursiveAgainstPeer(benchmark::State& state, Alternating what) {
-#ifdef PASSIVEARM_WITH_MUJOCO
-  double difference = 0.0;
-  const double peer = MujocoAlternatingNanoseconds(static_cast<int>(state.range(0)), &difference);
-  const auto start = std::chrono::steady_clock::now();
-#endif
-  RunAlternating(state, what);
-#ifdef PASSIVEARM_WITH_MUJOCO
-  const double ours =
-      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() /
-      static_cast<double>(state.iterations());
-  state.counters["mujoco_ns"] = peer;
-  state.counters["mujoco_over_ours"] = peer / ours;
-  state.counters["peer_torque_difference"] = difference;
-#endif
+  RunPaperArm(state, OperationalAlgorithm::kRecursive, false);
 }
 void BM_ControlStepRecursiveAlternating(benchmark::State& state) {
-  RunRecursiveAgainstPeer(state, Alternating::kRecursive);
+  RunAlternating(state, Alternating::kRecursive);
 }
 void BM_ControlStepRecursiveWithoutMeasureAlternating(benchmark::State& state) {
-  RunRecursiveAgainstPeer(state, Alternating::kRecursiveWithoutMeasure);
+  RunAlternating(state, Alternating::kRecursiveWithoutMeasure);
 }
 
 BENCHMARK(BM_ControlStepPaperArm);
