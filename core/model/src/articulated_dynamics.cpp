@@ -38,9 +38,15 @@ bool ArticulatedForwardDynamics(const Model& model, const Eigen::Ref<const Vecto
 
   // Inward: articulated inertias and biases. A held joint is a weld: it passes its whole
   // articulated body on (its q̇ is 0, so it adds no velocity-product term).
+  // What link i + 1 passes on, in link i's frame, carried in registers.
+  Inertia child_inertia;
+  Spatial child_bias;
   for (int i = n - 1; i >= 0; --i) {
-    const Inertia& Ia = d.articulated[i];
-    Spatial pa = d.bias[i];
+    const bool last = i == n - 1;
+    const Inertia Ia = last ? d.articulated[i] : d.articulated[i] + child_inertia;
+    d.articulated[i] = Ia;
+    Spatial pa = last ? d.bias[i] : d.bias[i] + child_bias;
+    d.bias[i] = pa;
     Inertia passed = Ia;
     if (!(held & (JointMask{1} << i))) {
       d.U[i] = planar::Column0(Ia);
@@ -57,8 +63,8 @@ bool ArticulatedForwardDynamics(const Model& model, const Eigen::Ref<const Vecto
     }
     if (i > 0) {
       const double L = model.length(i - 1);
-      planar::AddInertiaToParent(d.c[i], d.s[i], L, passed, d.articulated[i - 1]);
-      d.bias[i - 1] = d.bias[i - 1] + planar::ForceToParent(d.c[i], d.s[i], L, pa);
+      child_inertia = planar::InertiaToParent(d.c[i], d.s[i], L, passed);
+      child_bias = planar::ForceToParent(d.c[i], d.s[i], L, pa);
     }
   }
 

@@ -10,7 +10,6 @@
 namespace passivearm {
 namespace {
 
-using planar::AddInertiaToParent;
 using planar::CrossForce;
 using planar::ForceToParent;
 using planar::Inertia;
@@ -277,17 +276,18 @@ RecursiveStatus PrepareOperationalTorques(const Model& model, const Eigen::Ref<c
 
   // Inward, inertia only (shared by every pass): articulated inertias IA, U = IA s,
   // D = sᵀ IA s + J_M, and the inertia a free joint passes on, IA − U Uᵀ / D.
-  for (int i = n - 1; i >= 0; --i) d.articulated[i] = d.inertia[i];
+  Inertia child;  // what link i + 1 passes on, in link i's frame
   for (int i = n - 1; i >= 0; --i) {
-    Inertia& Ia = d.reduced[i];
-    Ia = d.articulated[i];
+    Inertia Ia = i == n - 1 ? d.inertia[i] : d.inertia[i] + child;
+    d.articulated[i] = Ia;
     if (!(d.prescribed & (JointMask{1} << i))) {
       d.U[i] = planar::Column0(Ia);
       d.D[i] = d.U[i].w + d.rotor[i];
       d.inverse_D[i] = 1.0 / d.D[i];  // once: every pass divides by D
       Ia = planar::MinusOuter(Ia, d.U[i], d.inverse_D[i]);
     }
-    if (i > 0) AddInertiaToParent(d.c[i], d.s[i], d.parent_length[i], Ia, d.articulated[i - 1]);
+    d.reduced[i] = Ia;
+    if (i > 0) child = planar::InertiaToParent(d.c[i], d.s[i], d.parent_length[i], Ia);
   }
   d.prepared = true;
   return d.status = RecursiveStatus::kOk;

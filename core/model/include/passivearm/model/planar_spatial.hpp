@@ -72,21 +72,22 @@ inline Spatial ForceToParent(double c, double s, double L, const Spatial& f) {
   return {f.w + L * fy, fx, fy};
 }
 
-// parent += Xᵀ I X for the same transform: X = diag(1, Rᵀ) B with B = [1 0; r⊥ 1], r⊥ = (0, L),
-// so rotate the linear block and the coupling column by R, then shift by r⊥ (about 30 flops
-// instead of two 3 x 3 products).
-inline void AddInertiaToParent(double c, double s, double L, const Inertia& I, Inertia& parent) {
+inline Inertia operator+(const Inertia& a, const Inertia& b) {
+  return {a.a00 + b.a00, a.a01 + b.a01, a.a02 + b.a02, a.a11 + b.a11, a.a12 + b.a12, a.a22 + b.a22};
+}
+
+// Xᵀ I X, a child's inertia in its parent's frame, for the same transform: X = diag(1, Rᵀ) B
+// with B = [1 0; r⊥ 1], r⊥ = (0, L), so rotate the linear block and the coupling column by R,
+// then shift by r⊥ (about 30 flops instead of two 3 x 3 products). Returned rather than added
+// in place: the recursions carry it in registers to the parent, where a store and a reload
+// would sit on their longest chain of dependent operations.
+inline Inertia InertiaToParent(double c, double s, double L, const Inertia& I) {
   const double a01 = c * I.a01 - s * I.a02, a02 = s * I.a01 + c * I.a02;
   const double cc = c * c, ss = s * s, cs = c * s;
   const double a11 = cc * I.a11 - 2.0 * cs * I.a12 + ss * I.a22;
   const double a22 = ss * I.a11 + 2.0 * cs * I.a12 + cc * I.a22;
   const double a12 = cs * (I.a11 - I.a22) + (cc - ss) * I.a12;
-  parent.a00 += I.a00 + 2.0 * L * a02 + L * L * a22;
-  parent.a01 += a01 + L * a12;
-  parent.a02 += a02 + L * a22;
-  parent.a11 += a11;
-  parent.a12 += a12;
-  parent.a22 += a22;
+  return {I.a00 + 2.0 * L * a02 + L * L * a22, a01 + L * a12, a02 + L * a22, a11, a12, a22};
 }
 
 // v ×* f, the force cross product.
