@@ -32,8 +32,11 @@ passivearm_test(experiments_tests
   SOURCES experiments/io/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp
           experiments/io/csv_log_test.cpp experiments/sweep_test.cpp
           experiments/metrics_test.cpp experiments/adaptive_runs_test.cpp
-          experiments/io/atomic_write_test.cpp experiments/budget_test.cpp
-  LIBS passivearm::experiments)
+          experiments/io/atomic_write_test.cpp experiments/io/h5_writer_test.cpp
+          experiments/budget_test.cpp
+  LIBS passivearm::experiments hdf5::hdf5_cpp hdf5::hdf5)
+# h5_writer.hpp is private to experiments.
+target_include_directories(experiments_tests PRIVATE ${PROJECT_SOURCE_DIR}/experiments/src/io)
 target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
   PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

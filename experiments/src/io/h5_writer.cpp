@@ -1,5 +1,6 @@
 #include "h5_writer.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -11,7 +12,7 @@ namespace passivearm::experiments::h5 {
 
 namespace fs = std::filesystem;
 
-AtomicFile::AtomicFile(const std::string& path, bool overwrite)
+AtomicFile::AtomicFile(const std::string& path, bool overwrite, size_t expected_bytes)
     : path_(path), overwrite_(overwrite) {
   RequireNewOrOverwrite(path, overwrite);  // before any work
   H5::Exception::dontPrint();
@@ -21,8 +22,13 @@ AtomicFile::AtomicFile(const std::string& path, bool overwrite)
   // The file is built in memory (HDF5's core driver, no backing store) and written out in one
   // piece at Commit(): a full disk or a failing device is then an ordinary write error, never
   // an HDF5 flush that fails inside a close (HDF5 1.10 crashes closing such a file again).
+  // Blocks of the expected size and a quarter (the metadata and attributes on top of the
+  // payload), at least 64 kB; 16 MB when the size is not known.
+  constexpr size_t kMinimum = size_t{64} << 10, kUnknown = size_t{16} << 20;
+  const size_t block =
+      expected_bytes == 0 ? kUnknown : std::max(kMinimum, expected_bytes + expected_bytes / 4);
   H5::FileAccPropList fap;
-  fap.setCore(16 << 20, false);
+  fap.setCore(block, false);
   file_ = new H5::H5File(path, H5F_ACC_TRUNC, fcp, fap);
 }
 
@@ -122,7 +128,11 @@ H5::DataSet WriteStrings(H5::Group& loc, const std::string& name,
   H5::DataSet ds = loc.createDataSet(name, t, space, props);
   std::vector<const char*> ptrs;
   for (const auto& v : values) ptrs.push_back(v.c_str());
-  if (!ptrs.empty()) ds.write(ptrs.data(), t);
+  // A conversion buffer of this write's size: HDF5's default (1 MB, zeroed per write) cost more
+  // than the rest of a short run's file.
+  H5::DSetMemXferPropList xfer;
+  xfer.setBuffer(std::max<size_t>(1024, 32 * values.size()), nullptr, nullptr);
+  if (!ptrs.empty()) ds.write(ptrs.data(), t, H5::DataSpace::ALL, H5::DataSpace::ALL, xfer);
   StringAttribute(ds, "units", units);
   return ds;
 }

@@ -13,9 +13,12 @@ namespace passivearm::experiments::h5 {
 // A new HDF5 file for `path`, built in memory; Commit() writes it through an exclusive
 // temporary `<path>.tmp.<pid>.*` renamed to `path` (WriteFileAtomically). Destroyed without
 // Commit(), nothing is written. Throws InvalidInput if `path` exists and !overwrite.
+// `expected_bytes` (0: unknown) sizes the memory image's first block and its growth steps:
+// HDF5 zeroes every block it adds, and a 16 MB block zeroed for a 400 kB result was most of
+// a short run's cost.
 class AtomicFile {
  public:
-  AtomicFile(const std::string& path, bool overwrite);
+  AtomicFile(const std::string& path, bool overwrite, size_t expected_bytes = 0);
   ~AtomicFile();
   H5::H5File& file() { return *file_; }
   H5::Group Root() { return file_->openGroup("/"); }

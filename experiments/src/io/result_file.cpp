@@ -2,6 +2,7 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -128,11 +129,22 @@ void WriteMetrics(h5::AtomicFile& file, const Metrics& m) {
   }
 }
 
+// The bytes of the recorded samples, what a result file mostly holds.
+size_t PayloadBytes(const Recording& rec) {
+  const size_t N = static_cast<size_t>(std::max(0, rec.size));
+  const size_t n = rec.state_q.cols(), c = rec.p.cols(), r = rec.ref_p.cols();
+  // time, six joint series, two coordinate series, three reference series and eight scalar
+  // diagnostics in doubles; the brakes in bytes, the reference indices and statuses in ints.
+  size_t per_sample = 8 * (1 + 6 * n + 2 * c + 3 * r + 8) + n + 4 * (r + 1);
+  for (const RecordedSeries& series : rec.series) per_sample += 8 * series.values.cols();
+  return N * per_sample;
+}
+
 }  // namespace
 
 void WriteResult(const std::string& path, const Recording& rec, const Metrics& metrics,
                  const ResultAttributes& attr, bool overwrite) {
-  h5::AtomicFile file(path, overwrite);
+  h5::AtomicFile file(path, overwrite, PayloadBytes(rec));
   try {
     H5::Group root = file.Root();
     StringAttribute(root, "schema", kSchema);
