@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "passivearm/model/error.hpp"
+#include "passivearm/model/fast_sincos.hpp"
 #include "passivearm/model/parameters.hpp"
 
 namespace passivearm {
@@ -228,7 +229,7 @@ RecursiveStatus PrepareOperationalTorques(const Model& model, const Eigen::Ref<c
 
   // Outward: link inertias, velocities and the velocity-product terms; the absolute angle's
   // sine and cosine by angle addition, and with them the tip's position.
-  for (int i = 0; i < n; ++i) planar::SinCos(q[i], &d.s[i], &d.c[i]);
+  for (int i = 0; i < n; ++i) FastSinCos(q[i], &d.s[i], &d.c[i]);
   double abs_c = 1.0, abs_s = 0.0, angle = 0.0, rate = 0.0, tip_x = 0.0, tip_y = 0.0;
   for (int i = 0; i < n; ++i) {
     const double ci = abs_c * d.c[i] - abs_s * d.s[i];
