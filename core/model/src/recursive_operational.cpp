@@ -41,130 +41,169 @@ void WriteConditions(RecursiveOperationalData& d, int column, double ax, double 
     d.pass_condition(d.num_tip + r, column) = d.pass_tau(d.passive_conditions[r], column);
 }
 
-// Pass 0 of the hybrid articulated-body recursion: velocities, gravity, friction and the
-// prescribed accelerations `a`, no unknown torque.
-void RunBasePass(const Model& model, const Eigen::Ref<const Vector>& a,
-                 RecursiveOperationalData& d) {
-  const int n = model.dof();
-  // Inward: the bias force each link receives from its child, and what it passes on.
-  Spatial child{};
-  for (int i = n - 1; i >= 0; --i) {
-    Spatial pa = d.velocity_bias[i] + child;
-    d.bias[i] = pa;
-    if (d.prescribed & (JointMask{1} << i)) {
-      const int k = d.joint_target[i];
-      Spatial acc = d.coriolis[i];
-      acc.w += k >= 0 ? a[k] : 0.0;
-      pa = pa + d.articulated[i] * acc;
-    } else {
-      d.u[i] = -d.friction[i] - pa.w;
-      pa = pa + d.reduced[i] * d.coriolis[i] + (d.u[i] * d.inverse_D[i]) * d.U[i];
-    }
-    if (i > 0) child = ForceToParent(d.c[i], d.s[i], d.parent_length[i], pa);
-  }
-  // Outward: accelerations, free joints' q̈, prescribed joints' torques; the base accelerates
-  // by −g (gravity for free), so the tip's true acceleration is g more than the recursion's.
-  const Vector2& g = model.gravity();
-  Spatial acc{0.0, -g.x(), -g.y()};
-  double spin = 0.0;
-  for (int i = 0; i < n; ++i) {
-    acc = MotionToChild(d.c[i], d.s[i], d.parent_length[i], acc) + d.coriolis[i];
-    double qdd;
-    if (d.prescribed & (JointMask{1} << i)) {
-      const int k = d.joint_target[i];
-      qdd = k >= 0 ? a[k] : 0.0;
-      acc.w += qdd;
-      const Spatial f = d.articulated[i] * acc + d.bias[i];
-      d.pass_tau(i, 0) = f.w + d.rotor[i] * qdd + d.friction[i];
-    } else {
-      qdd = (d.u[i] - planar::Dot(d.U[i], acc)) * d.inverse_D[i];
-      acc.w += qdd;
-      d.pass_tau(i, 0) = 0.0;
-    }
-    d.pass_qdd(i, 0) = qdd;
-    spin += qdd;
-  }
-  double ax, ay;
-  TipAcceleration(d, model.length(n - 1), acc, &d.velocity[n - 1], &ax, &ay);
-  WriteConditions(d, 0, ax + g.x(), ay + g.y(), spin);
-}
-
-// The input of a pass without velocities or gravity: torques (n entries, nullptr for none), a
-// unit acceleration of `accel_joint` (−1 for none) or a force at the tip, and nothing else.
-// (No default member values: an array of them is then not zeroed per call.)
+// The input of a pass without velocities or gravity: torques (n entries, nullptr for none) or
+// a unit torque on `torque_joint`, a unit acceleration of `accel_joint` (−1 for none) or a
+// force at the tip, and nothing else. (No default member values: an array of them is then not
+// zeroed per call.)
 struct UnitInput {
   const double* torque;
-  int accel_joint;
+  int torque_joint, accel_joint;
   Spatial tip_force;
+
+  double TorqueOn(int i) const { return torque ? torque[i] : i == torque_joint ? 1.0 : 0.0; }
 };
 
-// C such passes side by side, columns column .. column + C − 1: each is one long chain of
-// dependent operations, and interleaved the processor overlaps them. No input acts beyond joint
-// `last`, so the links past it carry no bias.
-template <int C>
-void RunUnitPasses(const Model& model, int column, int last, const UnitInput* in,
-                   RecursiveOperationalData& d) {
-  static_assert(C >= 1 && C <= RecursiveOperationalData::kMaxInterleaved);
+// One link of each pass, inward (the force `carry` from the child in, the link's out) and
+// outward (the parent's acceleration `carry` in, the link's out). Pass 0, the base, has the
+// velocities, gravity (the base accelerating by −g), friction and the prescribed
+// accelerations `a`; the unit passes have only their input.
+inline void BaseInward(int i, const Eigen::Ref<const Vector>& a, Spatial& carry,
+                       RecursiveOperationalData& d) {
+  Spatial pa = d.velocity_bias[i] + carry;
+  d.bias[i] = pa;
+  if (d.prescribed & (JointMask{1} << i)) {
+    const int k = d.joint_target[i];
+    Spatial acc = d.coriolis[i];
+    acc.w += k >= 0 ? a[k] : 0.0;
+    pa = pa + d.articulated[i] * acc;
+  } else {
+    d.u[i] = -d.friction[i] - pa.w;
+    pa = pa + d.reduced[i] * d.coriolis[i] + (d.u[i] * d.inverse_D[i]) * d.U[i];
+  }
+  if (i > 0) carry = ForceToParent(d.c[i], d.s[i], d.parent_length[i], pa);
+}
+
+inline void BaseOutward(int i, const Eigen::Ref<const Vector>& a, Spatial& carry, double& spin,
+                        RecursiveOperationalData& d) {
+  Spatial acc = MotionToChild(d.c[i], d.s[i], d.parent_length[i], carry) + d.coriolis[i];
+  double qdd;
+  if (d.prescribed & (JointMask{1} << i)) {
+    const int k = d.joint_target[i];
+    qdd = k >= 0 ? a[k] : 0.0;
+    acc.w += qdd;
+    const Spatial f = d.articulated[i] * acc + d.bias[i];
+    d.pass_tau(i, 0) = f.w + d.rotor[i] * qdd + d.friction[i];
+  } else {
+    qdd = (d.u[i] - planar::Dot(d.U[i], acc)) * d.inverse_D[i];
+    acc.w += qdd;
+    d.pass_tau(i, 0) = 0.0;
+  }
+  d.pass_qdd(i, 0) = qdd;
+  spin += qdd;
+  carry = acc;
+}
+
+inline void UnitInward(int i, int slot, const UnitInput& in, Spatial& carry,
+                       RecursiveOperationalData& d) {
+  Spatial pa = carry;
+  d.unit_bias[i][slot] = pa;
+  if (d.prescribed & (JointMask{1} << i)) {
+    if (i == in.accel_joint) pa = pa + planar::Column0(d.articulated[i]);
+  } else {
+    const double u = in.TorqueOn(i) - pa.w;
+    d.unit_u[i][slot] = u;
+    pa = pa + (u * d.inverse_D[i]) * d.U[i];
+  }
+  if (i > 0) carry = ForceToParent(d.c[i], d.s[i], d.parent_length[i], pa);
+}
+
+inline void UnitOutward(int i, int slot, int column, const UnitInput& in, Spatial& carry,
+                        double& spin, RecursiveOperationalData& d) {
+  Spatial acc = MotionToChild(d.c[i], d.s[i], d.parent_length[i], carry);
+  double qdd;
+  if (d.prescribed & (JointMask{1} << i)) {
+    qdd = i == in.accel_joint ? 1.0 : 0.0;
+    acc.w += qdd;
+    const Spatial f = d.articulated[i] * acc + d.unit_bias[i][slot];
+    d.pass_tau(i, column) = f.w + d.rotor[i] * qdd;
+  } else {
+    qdd = (d.unit_u[i][slot] - planar::Dot(d.U[i], acc)) * d.inverse_D[i];
+    acc.w += qdd;
+    d.pass_tau(i, column) = in.TorqueOn(i);
+  }
+  d.pass_qdd(i, column) = qdd;
+  spin += qdd;
+  carry = acc;
+}
+
+// C unit passes, columns column .. column + C − 1, and with kBase the base pass (column 0), side
+// by side: each pass is one long chain of dependent operations, and interleaved the processor
+// overlaps them. Without the base, no input acts beyond joint `last`, so the links past it
+// carry no bias.
+template <int C, bool kBase>
+void RunPasses(const Model& model, const Eigen::Ref<const Vector>& a, int column, int last,
+               const UnitInput* in, RecursiveOperationalData& d) {
+  static_assert(C >= 0 && C <= RecursiveOperationalData::kMaxInterleaved);
   const int n = model.dof();
+  if (kBase) last = n - 1;
   for (int i = last + 1; i < n; ++i) {
     for (int c = 0; c < C; ++c) {
       d.unit_bias[i][c] = Spatial{};
       d.unit_u[i][c] = 0.0;
     }
   }
-  Spatial carry[C];
+  const Vector2& g = model.gravity();
+  Spatial base{};
+  Spatial carry[C > 0 ? C : 1];
+  double spin[C > 0 ? C : 1], base_spin = 0.0;
   for (int c = 0; c < C; ++c) carry[c] = Spatial{} - in[c].tip_force;
   for (int i = last; i >= 0; --i) {
-    const bool prescribed = d.prescribed & (JointMask{1} << i);
-    for (int c = 0; c < C; ++c) {
-      Spatial pa = carry[c];
-      d.unit_bias[i][c] = pa;
-      if (prescribed) {
-        if (i == in[c].accel_joint) pa = pa + planar::Column0(d.articulated[i]);
-      } else {
-        const double u = (in[c].torque ? in[c].torque[i] : 0.0) - pa.w;
-        d.unit_u[i][c] = u;
-        pa = pa + (u * d.inverse_D[i]) * d.U[i];
-      }
-      if (i > 0) carry[c] = ForceToParent(d.c[i], d.s[i], d.parent_length[i], pa);
-    }
+    if (kBase) BaseInward(i, a, base, d);
+    for (int c = 0; c < C; ++c) UnitInward(i, c, in[c], carry[c], d);
   }
-  double spin[C];
+  base = Spatial{0.0, -g.x(), -g.y()};
   for (int c = 0; c < C; ++c) {
-    carry[c] = Spatial{};  // now the parent's acceleration
+    carry[c] = Spatial{};
     spin[c] = 0.0;
   }
   for (int i = 0; i < n; ++i) {
-    const bool prescribed = d.prescribed & (JointMask{1} << i);
-    for (int c = 0; c < C; ++c) {
-      Spatial acc = MotionToChild(d.c[i], d.s[i], d.parent_length[i], carry[c]);
-      double qdd;
-      if (prescribed) {
-        qdd = i == in[c].accel_joint ? 1.0 : 0.0;
-        acc.w += qdd;
-        const Spatial f = d.articulated[i] * acc + d.unit_bias[i][c];
-        d.pass_tau(i, column + c) = f.w + d.rotor[i] * qdd;
-      } else {
-        qdd = (d.unit_u[i][c] - planar::Dot(d.U[i], acc)) * d.inverse_D[i];
-        acc.w += qdd;
-        d.pass_tau(i, column + c) = in[c].torque ? in[c].torque[i] : 0.0;
-      }
-      d.pass_qdd(i, column + c) = qdd;
-      spin[c] += qdd;
-      carry[c] = acc;
-    }
+    if (kBase) BaseOutward(i, a, base, base_spin, d);
+    for (int c = 0; c < C; ++c) UnitOutward(i, c, column + c, in[c], carry[c], spin[c], d);
   }
   const double Ltip = model.length(n - 1);
+  double ax, ay;
+  if (kBase) {
+    // The tip's true acceleration is g more than the recursion's.
+    TipAcceleration(d, Ltip, base, &d.velocity[n - 1], &ax, &ay);
+    WriteConditions(d, 0, ax + g.x(), ay + g.y(), base_spin);
+  }
   for (int c = 0; c < C; ++c) {
-    double ax, ay;
     TipAcceleration(d, Ltip, carry[c], nullptr, &ax, &ay);
     WriteConditions(d, column + c, ax, ay, spin[c]);
   }
 }
 
-void RunUnitPass(const Model& model, int column, int last, const UnitInput& in,
-                 RecursiveOperationalData& d) {
-  RunUnitPasses<1>(model, column, last, &in, d);
+// The base pass and `count` unit passes (columns 1 .. count), the base with the first ones.
+void RunAllPasses(const Model& model, const Eigen::Ref<const Vector>& a, int count,
+                  const UnitInput* in, RecursiveOperationalData& d) {
+  const int n = model.dof();
+  switch (std::min(count, 3)) {
+    case 0:
+      RunPasses<0, true>(model, a, 1, n - 1, in, d);
+      return;
+    case 1:
+      RunPasses<1, true>(model, a, 1, n - 1, in, d);
+      break;
+    case 2:
+      RunPasses<2, true>(model, a, 1, n - 1, in, d);
+      break;
+    default:
+      RunPasses<3, true>(model, a, 1, n - 1, in, d);
+      break;
+  }
+  for (int r = 3; r < count;) {
+    const int left = count - r;
+    if (left >= 3) {
+      RunPasses<3, false>(model, a, r + 1, n - 1, in + r, d);
+      r += 3;
+    } else if (left == 2) {
+      RunPasses<2, false>(model, a, r + 1, n - 1, in + r, d);
+      r += 2;
+    } else {
+      RunPasses<1, false>(model, a, r + 1, n - 1, in + r, d);
+      r += 1;
+    }
+  }
 }
 
 }  // namespace
@@ -307,12 +346,11 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
   // along it or a unit acceleration of its controlled passive joint, which gives G by
   // reciprocity (below), then one pass with the solved u. Without: one pass per unknown with a
   // unit torque on it, which gives G directly and the answer by superposition.
-  RunBasePass(model, a, d);
+  UnitInput in[RecursiveOperationalData::kMaxUnknowns];
   const int final_column = conditions + 1;
   if (d.measure) {
-    UnitInput in[RecursiveOperationalData::kMaxUnknowns];
     for (int r = 0; r < conditions; ++r) {
-      in[r] = UnitInput{nullptr, -1, {}};
+      in[r] = UnitInput{nullptr, -1, -1, {}};
       if (r >= d.num_tip) {
         in[r].accel_joint = d.passive_conditions[r - d.num_tip];
       } else if (d.tip_rows[r] == 2) {
@@ -325,26 +363,10 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
         in[r].tip_force = Spatial{model.length(n - 1) * fy, fx, fy};
       }
     }
-    for (int r = 0; r < conditions;) {
-      const int left = conditions - r;
-      if (left >= 3) {
-        RunUnitPasses<3>(model, r + 1, n - 1, in + r, d);
-        r += 3;
-      } else if (left == 2) {
-        RunUnitPasses<2>(model, r + 1, n - 1, in + r, d);
-        r += 2;
-      } else {
-        RunUnitPass(model, r + 1, n - 1, in[r], d);
-        r += 1;
-      }
-    }
+    RunAllPasses(model, a, conditions, in, d);
   } else {
-    for (int j = 0; j < unknowns; ++j) {
-      const int i = d.free_unknown[j];
-      d.unit_torque[i] = 1.0;
-      RunUnitPass(model, j + 1, i, UnitInput{d.unit_torque, -1, {}}, d);
-      d.unit_torque[i] = 0.0;
-    }
+    for (int j = 0; j < unknowns; ++j) in[j] = UnitInput{nullptr, d.free_unknown[j], -1, {}};
+    RunAllPasses(model, a, unknowns, in, d);
   }
 
   // G u = target − base response. By reciprocity (M_ff⁻¹ is symmetric for the free joints f
@@ -399,7 +421,8 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
       d.unit_torque[d.free_unknown[j]] = d.solution[j];
       last = std::max(last, d.free_unknown[j]);
     }
-    RunUnitPass(model, final_column, last, UnitInput{d.unit_torque, -1, {}}, d);
+    const UnitInput solved{d.unit_torque, -1, -1, {}};
+    RunPasses<1, false>(model, a, final_column, last, &solved, d);
     for (int j = 0; j < unknowns; ++j) d.unit_torque[d.free_unknown[j]] = 0.0;
   }
   for (int i = 0; i < n; ++i) {
