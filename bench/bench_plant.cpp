@@ -4,13 +4,13 @@
 // and the same with the switching stick/slip model.
 // Reports wall time per run; the real-time factor (simulated seconds per wall second) is a
 // counter, and so is each fig5a row's ratio to the hand-written closed-form loop of the same run
-// (closed_form_arm.hpp, timed in the same process just before: x_floor). One Recording is
-// reused across a benchmark's runs, as a sweep worker would: a fresh one per run adds the page
+// (closed_form_arm.hpp, x_floor: the median of 7 pairs of runs timed back to back). One Recording
+// is reused across a benchmark's runs, as a sweep worker would: a fresh one per run adds the page
 // faults of touching new memory to every run.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "closed_form_arm.hpp"
 #ifdef PASSIVEARM_WITH_MUJOCO
@@ -33,23 +33,27 @@ void RunConfig(benchmark::State& state, const char* name, double duration, const
   lc.config.plant.options.integrator.atol = atol;
   lc.config.plant.options.integrator.fixed_step = fixed_step;
   lc.config.plant.options.integrator.restart = ParseRestartMode(restart, "restart");
-  const double floor_seconds = floor ? bench::ClosedFormArm::FloorSeconds(duration) : 0.0;
   Recording rec;
-  double seconds = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     Experiment experiment(lc.config, lc.source);
     state.ResumeTiming();
-    const auto start = std::chrono::steady_clock::now();
     const LoopResult r = experiment.Run(rec);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!r.ok()) state.SkipWithError(r.message.c_str());
     benchmark::DoNotOptimize(rec.state_q.data());
   }
   state.counters["realtime_factor"] = benchmark::Counter(
       duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   if (floor) {
-    state.counters["x_floor"] = seconds / static_cast<double>(state.iterations()) / floor_seconds;
+    std::unique_ptr<Experiment> experiment;
+    bool ok = true;
+    state.counters["x_floor"] = bench::ClosedFormArm::PairedRatio(
+        duration, [&] { experiment = std::make_unique<Experiment>(lc.config, lc.source); },
+        [&] {
+          ok = experiment->Run(rec).ok() && ok;
+          benchmark::DoNotOptimize(rec.state_q.data());
+        });
+    if (!ok) state.SkipWithError("a paired run failed");
   }
 }
 
@@ -98,17 +102,16 @@ void BM_Fig5aSwitching3s_CvodeAdams(benchmark::State& s) {
 // The MuJoCo user's loop (mujoco_arm.hpp): its final y checked against the floor's, and its
 // ratio to the floor.
 void BM_Fig5a10s_MujocoRk4(benchmark::State& state) {
-  const double floor_seconds = bench::ClosedFormArm::FloorSeconds(10.0);
   const double floor_y = bench::ClosedFormArm::RunFig5a(10.0);
   bench::MujocoArm arm;
-  double seconds = 0.0;
   for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
     const double y = arm.RunFig5a(10.0);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!(std::abs(y - floor_y) < 1e-9)) state.SkipWithError("MuJoCo's loop left the floor's");
   }
-  state.counters["x_floor"] = seconds / static_cast<double>(state.iterations()) / floor_seconds;
+  double sink = 0.0;
+  state.counters["x_floor"] = bench::ClosedFormArm::PairedRatio(
+      10.0, [] {}, [&] { sink += arm.RunFig5a(10.0); });
+  benchmark::DoNotOptimize(sink);
 }
 BENCHMARK(BM_Fig5a10s_MujocoRk4)->Unit(benchmark::kMillisecond);
 #endif

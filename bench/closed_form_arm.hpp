@@ -5,11 +5,12 @@
 // with the integral over the current sample, and classical RK4 with 1 ms steps under a torque
 // held over each 2 ms sample. No allocation, no virtual call, nothing general: what a
 // researcher would write for this arm alone, so that bench_plant can print each path's ratio to
-// it, measured in the same run.
+// it, measured in the same run (PairedRatio).
 #pragma once
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 namespace passivearm::bench {
 
@@ -82,17 +83,28 @@ struct ClosedFormArm {
   }
 
   // Median wall time of `runs` closed-form runs of `duration` s, in seconds.
-  static double FloorSeconds(double duration, int runs = 7) {
-    double times[16];
-    volatile double sink = 0.0, length = duration;  // volatile: no run may be hoisted or elided
-    for (int r = 0; r < runs && r < 16; ++r) {
+  // The time of `run` (a callable: one run of the same length, after the untimed `prepare`)
+  // over the floor's, as the median of 7 ratios of the two timed back to back: this machine's
+  // speed drifts by up to 1.5x between seconds, and times taken apart would carry the drift
+  // into the ratio.
+  template <typename Prepare, typename Run>
+  static double PairedRatio(double duration, Prepare&& prepare, Run&& run) {
+    constexpr int kPairs = 7;
+    double ratio[kPairs];
+    volatile double sink = 0.0, length = duration;
+    for (double& q : ratio) {
+      prepare();
       const auto start = std::chrono::steady_clock::now();
+      run();
+      const auto middle = std::chrono::steady_clock::now();
       sink = sink + RunFig5a(length);
-      times[r] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const auto end = std::chrono::steady_clock::now();
+      q = std::chrono::duration<double>(middle - start).count() /
+          std::chrono::duration<double>(end - middle).count();
     }
-    for (int i = 1; i < runs; ++i)
-      for (int j = i; j > 0 && times[j - 1] > times[j]; --j) std::swap(times[j - 1], times[j]);
-    return times[runs / 2];
+    for (int i = 1; i < kPairs; ++i)
+      for (int j = i; j > 0 && ratio[j - 1] > ratio[j]; --j) std::swap(ratio[j - 1], ratio[j]);
+    return ratio[kPairs / 2];
   }
 };
 
