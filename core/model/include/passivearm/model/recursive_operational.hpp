@@ -15,7 +15,8 @@
 // which share the articulated inertias. The conditions left — the controlled tip coordinates
 // (at most 3) and zero torque on controlled passive joints — form a small system G u = d.
 // Cost O(n (1 + k)), k = the size of G: O(n) whenever few passive joint angles are controlled;
-// the coupling measure (no SVD) costs k more passes.
+// the coupling measure (no SVD) costs one more pass: its k passes give G by reciprocity, and a
+// last one applies the solved torques.
 #pragma once
 
 #include <Eigen/Core>
@@ -60,7 +61,7 @@ struct RecursiveOperationalData {
   // the active joints have. 1 with no conditions; NaN when `measure` is off, and not updated
   // when the solve stops at a singular G.
   double coupling_measure = 0.0;
-  bool measure = true;  // compute coupling_measure (one more pass per condition)
+  bool measure = true;  // compute coupling_measure (k + 2 passes instead of k + 1)
   int unknowns = 0;
   RecursiveStatus status = RecursiveStatus::kOk;
 
