@@ -29,7 +29,8 @@ TEST(AtomicFile, TheExpectedSizeChangesNoByteOfTheFile) {
   fs::create_directories(dir);
   std::vector<double> values(1 << 17);
   for (size_t k = 0; k < values.size(); ++k) values[k] = 0.5 * static_cast<double>(k) - 7.0;
-  // Unknown (16 MB blocks), far too small (64 kB blocks: the image grows block by block), and right.
+  // Unknown (16 MB blocks), far too small (64 kB blocks: the image grows block by block), and
+  // right.
   WriteSample(dir / "unknown.h5", 0, values);
   WriteSample(dir / "small.h5", 1, values);
   WriteSample(dir / "right.h5", values.size() * sizeof(double), values);
