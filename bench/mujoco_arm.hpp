@@ -31,10 +31,30 @@ inline mjModel* LoadMujocoModel(const std::string& xml, const std::string& name)
   return model;
 }
 
-class MujocoArm {
+// A loaded model with its data and the site "tip", owned and freed together.
+class MujocoModelWithTip {
  public:
-  MujocoArm() {
-    model_ = LoadMujocoModel(R"(<mujoco>
+  MujocoModelWithTip(const std::string& xml, const std::string& name)
+      : model_(LoadMujocoModel(xml, name)),
+        data_(mj_makeData(model_)),
+        tip_(mj_name2id(model_, mjOBJ_SITE, "tip")) {}
+  ~MujocoModelWithTip() {
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+  }
+  MujocoModelWithTip(const MujocoModelWithTip&) = delete;
+  MujocoModelWithTip& operator=(const MujocoModelWithTip&) = delete;
+
+ protected:
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  int tip_ = -1;
+};
+
+class MujocoArm : private MujocoModelWithTip {
+ public:
+  MujocoArm()
+      : MujocoModelWithTip(R"(<mujoco>
   <option timestep="0.001" integrator="RK4" gravity="0 0 0"/>
   <worldbody>
     <body name="link1">
@@ -50,16 +70,7 @@ class MujocoArm {
   <actuator><motor joint="q1"/></actuator>
 </mujoco>
 )",
-                             "arm");
-    data_ = mj_makeData(model_);
-    tip_ = mj_name2id(model_, mjOBJ_SITE, "tip");
-  }
-  ~MujocoArm() {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
-  }
-  MujocoArm(const MujocoArm&) = delete;
-  MujocoArm& operator=(const MujocoArm&) = delete;
+                           "arm") {}
 
   mjData* data() { return data_; }
 
@@ -119,9 +130,6 @@ class MujocoArm {
   }
 
  private:
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
-  int tip_ = -1;
   double M_[4] = {}, jacp_[6] = {};
 };
 
@@ -130,31 +138,30 @@ class MujocoArm {
 // tip Jacobian, the tip's drift from mj_objectAcceleration at q̈ = 0, the stacked n x n system
 // [J_y; E_ψ; M_P] q̈ = [a − (J̇q̇)_y; a_ψ; −b_P] solved by Eigen's partial-pivoting LU (MuJoCo has
 // no general solver), and τ_A = (M q̈ + b)_A.
-class MujocoChain {
+class MujocoChain : private MujocoModelWithTip {
  public:
   // `active[i]`: joint i is actuated. `controlled`: the coordinates, -1 for x, -2 for y, j >= 0
   // for joint j's angle, as many as active joints.
   MujocoChain(const std::vector<bool>& active, const std::vector<int>& controlled)
-      : n_(static_cast<int>(active.size())), active_(active), controlled_(controlled) {
+      : MujocoModelWithTip(ChainXml(static_cast<int>(active.size())),
+                           "chain" + std::to_string(active.size())),
+        n_(static_cast<int>(active.size())),
+        active_(active),
+        controlled_(controlled) {}
+
+  // n uniform rods in a row, each on a hinge, the tip site at the last one's end.
+  static std::string ChainXml(int n) {
     std::string xml = "<mujoco>\n  <option timestep=\"0.001\" gravity=\"0 0 0\"/>\n  <worldbody>\n";
-    for (int i = 0; i < n_; ++i) {
+    for (int i = 0; i < n; ++i) {
       xml += "<body pos=\"" + std::string(i == 0 ? "0" : "0.3") + " 0 0\">" +
              "<joint type=\"hinge\" axis=\"0 0 1\"/>" +
              "<inertial pos=\"0.15 0 0\" mass=\"1\" diaginertia=\"1e-6 0.0075 0.0075\"/>";
     }
     xml += "<site name=\"tip\" pos=\"0.3 0 0\"/>";
-    for (int i = 0; i < n_; ++i) xml += "</body>";
+    for (int i = 0; i < n; ++i) xml += "</body>";
     xml += "\n  </worldbody>\n</mujoco>\n";
-    model_ = LoadMujocoModel(xml, "chain" + std::to_string(n_));
-    data_ = mj_makeData(model_);
-    tip_ = mj_name2id(model_, mjOBJ_SITE, "tip");
+    return xml;
   }
-  ~MujocoChain() {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
-  }
-  MujocoChain(const MujocoChain&) = delete;
-  MujocoChain& operator=(const MujocoChain&) = delete;
 
   void SetState(const double* q, const double* qd) {
     for (int i = 0; i < n_; ++i) {
@@ -210,9 +217,6 @@ class MujocoChain {
   int n_;
   std::vector<bool> active_;
   std::vector<int> controlled_;
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
-  int tip_ = -1;
   double M_[64] = {}, jacp_[24] = {}, qacc_[8] = {};
 };
 
