@@ -18,13 +18,19 @@ double ClosedFormTan(double psi, bool y_controlled) {
   return y_controlled ? (3 * c * c - 2) / (3 * c * s) : 3 * c * s / (2 - 3 * c * c);
 }
 
+// The paper's arm's map over Cartesian coordinates at rest, on the given grids.
+SingularityMap PaperArmMap(const Model& model, int joint_grid, int workspace_grid,
+                           SingularityMapOptions* options) {
+  options->joint_grid = joint_grid;
+  options->workspace_grid = workspace_grid;
+  return ComputeSingularityMap(model, OperationalCoordinates::Cartesian(model), Vector::Zero(2),
+                               *options);
+}
+
 TEST(SingularityMap, ZeroCurvesMatchTheClosedForm) {
   const Model model = Model::FromDescription(PaperArm());
   SingularityMapOptions o;
-  o.joint_grid = 181;
-  o.workspace_grid = 41;
-  const SingularityMap map =
-      ComputeSingularityMap(model, OperationalCoordinates::Cartesian(model), Vector::Zero(2), o);
+  const SingularityMap map = PaperArmMap(model, 181, 41, &o);
   ASSERT_EQ(map.choices.size(), 2u);  // {x}, {y}
   int crossings = 0;
   for (const CoordinateChoiceMap& c : map.choices) {
@@ -56,10 +62,7 @@ TEST(SingularityMap, TheRecursiveMeasureVanishesOnTheSameCurves) {
   // closed form says the coupling is singular.
   const Model model = Model::FromDescription(PaperArm());
   SingularityMapOptions o;
-  o.joint_grid = 721;
-  o.workspace_grid = 21;
-  const SingularityMap map =
-      ComputeSingularityMap(model, OperationalCoordinates::Cartesian(model), Vector::Zero(2), o);
+  const SingularityMap map = PaperArmMap(model, 721, 21, &o);
   int checked = 0;
   for (const CoordinateChoiceMap& c : map.choices) {
     const bool y = c.name == "y";
