@@ -1,5 +1,6 @@
 #include "passivearm/model/articulated_dynamics.hpp"
 
+#include "passivearm/model/fast_sincos.hpp"
 #include "passivearm/model/parameters.hpp"
 
 namespace passivearm {
@@ -17,12 +18,12 @@ bool ArticulatedForwardDynamics(const Model& model, const Eigen::Ref<const Vecto
   d.qdd.resize(n);
   d.holding.resize(n);
 
-  // Link frames first, apart: a library call in the recursion would make every register spill.
-  // Link 1's frame matters only for gravity: without it the recursion is invariant to q_1, and
-  // its sine and cosine are not computed.
+  // Link frames first. Link 1's frame matters only for gravity: without it the recursion is
+  // invariant to q_1, and its sine and cosine are not computed. Inline (FastSinCos), not the
+  // library's sincos, which was the plant's costliest call after this function.
   d.c[0] = 1.0;
   d.s[0] = 0.0;
-  for (int i = gravity ? 0 : 1; i < n; ++i) planar::SinCos(q[i], &d.s[i], &d.c[i]);
+  for (int i = gravity ? 0 : 1; i < n; ++i) FastSinCos(q[i], &d.s[i], &d.c[i]);
 
   // Outward: velocities, velocity-product terms, the links' own inertias and bias forces.
   Spatial v;

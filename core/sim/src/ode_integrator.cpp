@@ -73,6 +73,9 @@ struct CvodeCallbackData {
   OdeRhs* events = nullptr;
   const DeviationRhs* deviation = nullptr;  // null on cold pieces
   double state[DeviationRhs::kMaxSize] = {};
+  // Continued pieces: the absolute tolerance of each deviation component (rtol |y| + atol at
+  // the state the piece last went on from), read by ContinuedErrorWeights.
+  const double* abstol = nullptr;
 };
 
 int CvodeRhsTrampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
@@ -88,6 +91,19 @@ int CvodeRootTrampoline(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
     state = d->state;
   }
   return d->events->EvaluateRoots(t, state, g);
+}
+
+// CVODE's error weights on continued pieces, 1 / abstol_i: what CVODE's own would compute at
+// rtol 0 (bit for bit), but from tolerances that may change between calls to CVode (calling
+// CVodeSVtolerances between steps leaves the solver without its weight function's data).
+int ContinuedErrorWeights(N_Vector /*z*/, N_Vector ewt, void* user) {
+  const auto* d = static_cast<const CvodeCallbackData*>(user);
+  double* w = NV_DATA_S(ewt);
+  for (sunindextype i = 0, n = NV_LENGTH_S(ewt); i < n; ++i) {
+    if (!(d->abstol[i] > 0.0)) return -1;
+    w[i] = 1.0 / d->abstol[i];
+  }
+  return 0;
 }
 
 // The dense difference-quotient Jacobian of CVODE's linear solver interface (cvLsDenseDQJac,
@@ -224,6 +240,21 @@ struct OdeIntegrator::Impl {
   }
 
   bool Continued() const { return cvode != nullptr && options.restart == RestartMode::kContinued; }
+
+  // Goes on with the current piece for one more Advance(): true when every |z_i| is within
+  // kMaxDeviation of the state's scale |y_i| + atol / rtol, after which the error weights are
+  // set from the state the last Advance() reached; false (re-anchor) otherwise.
+  bool ContinuePiece() {
+    constexpr double kMaxDeviation = 1e-2;
+    const double* z = N_VGetArrayPointer(y.get());
+    const double scale = options.atol / options.rtol;
+    for (int i = 0; i < size; ++i) {
+      if (!(std::abs(z[i]) <= kMaxDeviation * (std::abs(last_y[i]) + scale))) return false;
+    }
+    double* a = N_VGetArrayPointer(abstol.get());
+    for (int i = 0; i < size; ++i) a[i] = options.rtol * std::abs(last_y[i]) + options.atol;
+    return true;
+  }
 
   // Sets the polynomial for a continued restart at (t, y0) and CVODE's state to z = 0. When
   // y0 is the state the integrator reached, the polynomial continues the previous piece: its
@@ -394,7 +425,8 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
         if (f == 0) f = CVodeSetNoInactiveRootWarn(mem);
       }
       if (f == 0) {
-        f = continued ? CVodeSVtolerances(mem, 0.0, s.abstol.get())
+        s.callback.abstol = continued ? N_VGetArrayPointer(s.abstol.get()) : nullptr;
+        f = continued ? CVodeWFtolerances(mem, ContinuedErrorWeights)
                       : CVodeSStolerances(mem, o.rtol, o.atol);
       }
       if (f == 0) f = CVodeSetMaxNumSteps(mem, o.max_steps);
@@ -432,7 +464,6 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       f = ERKStepSetInitStep(s.erk.get(), o.initial_step);
   } else {
     f = CVodeReInit(s.cvode.get(), t, s.y.get());
-    if (f == 0 && continued) f = CVodeSVtolerances(s.cvode.get(), 0.0, s.abstol.get());
     if (f == 0 && !continued && o.initial_step > 0.0) {
       f = CVodeSetInitStep(s.cvode.get(), o.initial_step);
     }
@@ -475,10 +506,13 @@ bool OdeIntegrator::AdvanceToEvent(double t_out, double* y_out, double* t_stop) 
     f = ERKStepSetStopTime(s.erk.get(), t_out);
     if (f == 0) f = ERKStepEvolve(s.erk.get(), t_out, s.y.get(), &t_reached, ARK_NORMAL);
   } else {
-    // Continued mode re-anchors the polynomial at every Advance() that no Reset() preceded:
-    // extrapolated further, it drifts from the solution and the error weights, set from the
-    // state at the anchor, go stale.
-    if (s.Continued() && !s.first_step_pending && !Reset(s.t, s.last_y)) return false;
+    // An Advance() that no Reset() preceded has the same right-hand side as the last one, so
+    // CVODE goes on with its history (a re-initialisation would start again at order 1). The
+    // error weights follow the state, and the polynomial is re-anchored once the deviation is
+    // no longer small against the state: extrapolated further, P could run away from the
+    // solution and y = z + P lose digits.
+    if (s.Continued() && !s.first_step_pending && !s.ContinuePiece() && !Reset(s.t, s.last_y))
+      return false;
     f = CVodeSetStopTime(s.cvode.get(), t_out);
     if (f == 0 && s.Continued() && s.first_step_pending) {
       const double h0 =

@@ -436,7 +436,11 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
     }
   }
   if (work_in_state_ >= 0) ydot[work_in_state_] = drive_power;
-  net_ = (slipping || dynamics ? drive_ : u_) - f_;  // the joint torques less friction
+  // The joint torques less friction, element by element: f_ was just stored one element at a
+  // time, and a vector load of it would wait for both stores.
+  const Vector& drive = slipping || dynamics ? drive_ : u_;
+  net_.resize(n);
+  for (int i = 0; i < n; ++i) net_[i] = drive[i] - f_[i];
   if (!ArticulatedForwardDynamics(model_, q, qd, net_, held, rotor_off_, &articulated_)) return -1;
   const Vector& qdd = articulated_.qdd;
   double power_loss = brake_power + gear_power;

@@ -80,10 +80,37 @@ TEST(OdeIntegrator, BothRestartModesFollowTheClosedForm) {
     for (RestartMode r : {RestartMode::kContinued, RestartMode::kCold}) {
       const Outcome o = Drive(m, r);
       EXPECT_LT(o.max_error, 1e-8) << ToString(m) << " " << ToString(r);
-      // Continued mode also re-anchors at the Advance() in the middle of each piece.
-      EXPECT_EQ(o.stats.reinits, r == RestartMode::kCold ? 499 : 999);
+      // The Advance() in the middle of each piece goes on without a re-initialisation in
+      // either mode (the right-hand side did not change).
+      EXPECT_EQ(o.stats.reinits, 499);
     }
   }
+}
+
+// Advance() after Advance() with no Reset() between: a continued piece goes on through them
+// (each re-initialisation would start CVODE at order 1 again) and re-anchors its polynomial
+// only once the deviation from it is no longer small, so a long piece stays on the closed form.
+TEST(OdeIntegrator, ALongContinuedPieceReAnchorsOnlyAsItsPolynomialDrifts) {
+  IntegratorOptions o;
+  o.restart = RestartMode::kContinued;
+  o.rtol = 1e-11;
+  o.atol = 1e-11;
+  Oscillator rhs;
+  rhs.u = 3.0;
+  OdeIntegrator integrator(2, &rhs, o);
+  double y[2] = {0.2, -0.1}, exact[2] = {0.2, -0.1};
+  ASSERT_TRUE(integrator.Reset(0.0, y)) << integrator.error();
+  double max_error = 0.0;
+  const int samples = 1000;
+  for (int k = 0; k < samples; ++k) {
+    ASSERT_TRUE(integrator.Advance((k + 1) * kSample, y)) << integrator.error();
+    ExactStep(rhs.u, kSample, exact);
+    max_error = std::max({max_error, std::abs(y[0] - exact[0]), std::abs(y[1] - exact[1])});
+  }
+  EXPECT_LT(max_error, 1e-8);
+  const IntegratorStats s = integrator.stats();
+  EXPECT_GT(s.reinits, 0);             // the first polynomial (a line) drifts off the oscillation
+  EXPECT_LT(s.reinits, samples / 10);  // but most Advance() calls go straight on
 }
 
 TEST(OdeIntegrator, ContinuedRestartSeesAJumpOfTheState) {
