@@ -203,10 +203,10 @@ struct OdeIntegrator::Impl {
   double coefficients[(DeviationRhs::kMaxDegree + 1) * DeviationRhs::kMaxSize] = {};
   double last_y[DeviationRhs::kMaxSize] = {};  // the state Advance() last returned
   bool have_last = false;
-  int fresh_degree = 0;     // coefficients of the polynomial refreshed from CVODE's history
-  double fresh_step = 0.0;  // CVODE's step size when they were
-  double last_span = 0.0;   // length of the last Advance()
-  bool first_step_pending = false;
+  int fresh_degree = 0;             // coefficients of the polynomial refreshed from CVODE's history
+  double fresh_step = 0.0;          // CVODE's step size when they were
+  double last_span = 0.0;           // length of the last Advance()
+  bool piece_not_advanced = false;  // a continued piece began (Reset) and no Advance() ran yet
   long slope_rhs = 0;
   bool initialised = false;
   double t = 0.0;
@@ -269,6 +269,28 @@ struct OdeIntegrator::Impl {
   // extrapolated over the next interval S it grows like (S / h)^k. A coefficient is used only
   // while that factor stays below kMaxExtrapolationGain, so a piece that ended with tiny steps
   // (after an error-test failure) does not hand on a polynomial that runs away.
+  // The first step of a continued piece over `span`: the deviation's rate is 0 at the start
+  // (P's slope is the right-hand side's), so one evaluation of it a thousandth of the span in
+  // gives its second derivative z'', and the step is CVODE's own rule for order 1,
+  // h = ½ √(2 / ‖z''‖) in the weighted RMS norm (CVODE's estimate costs two to four
+  // evaluations), at most span / 20. A restart that changes little gets long first steps; a
+  // large torque jump, which excites the friction's fast modes, a short one instead of
+  // several failed error tests.
+  double FirstStep(double span) {
+    const double longest = span / 20.0, delta = 1e-3 * span;
+    double zero[DeviationRhs::kMaxSize] = {}, rate[DeviationRhs::kMaxSize];
+    ++slope_rhs;
+    if (deviation->Evaluate(t + delta, zero, rate) != 0) return longest;
+    const double* a = N_VGetArrayPointer(abstol.get());
+    double sum = 0.0;
+    for (int i = 0; i < size; ++i) {
+      const double w = rate[i] / (delta * a[i]);
+      sum += w * w;
+    }
+    const double norm = std::sqrt(sum / size);
+    return norm > 0.0 ? std::min(0.5 * std::sqrt(2.0 / norm), longest) : longest;
+  }
+
   bool BeginContinuedPiece(double t, const double* y0) {
     constexpr double kMaxExtrapolationGain = 100.0;
     const int n = size;
@@ -317,7 +339,7 @@ struct OdeIntegrator::Impl {
       z[i] = 0.0;
       a[i] = options.rtol * std::abs(y0[i]) + options.atol;
     }
-    first_step_pending = true;
+    piece_not_advanced = true;
     return true;
   }
 };
@@ -430,7 +452,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
                       : CVodeSStolerances(mem, o.rtol, o.atol);
       }
       if (f == 0) f = CVodeSetMaxNumSteps(mem, o.max_steps);
-      if (f == 0 && !continued && o.initial_step > 0.0) f = CVodeSetInitStep(mem, o.initial_step);
+      if (f == 0 && o.initial_step > 0.0) f = CVodeSetInitStep(mem, o.initial_step);
       if (f != 0) return s.Fail("CVode set-up", f);
       if (adams) {
         // Adams needs the fixed-point solver set explicitly.
@@ -464,7 +486,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       f = ERKStepSetInitStep(s.erk.get(), o.initial_step);
   } else {
     f = CVodeReInit(s.cvode.get(), t, s.y.get());
-    if (f == 0 && !continued && o.initial_step > 0.0) {
+    if (f == 0 && o.initial_step > 0.0) {
       f = CVodeSetInitStep(s.cvode.get(), o.initial_step);
     }
   }
@@ -511,15 +533,12 @@ bool OdeIntegrator::AdvanceToEvent(double t_out, double* y_out, double* t_stop) 
     // error weights follow the state, and the polynomial is re-anchored once the deviation is
     // no longer small against the state: extrapolated further, P could run away from the
     // solution and y = z + P lose digits.
-    if (s.Continued() && !s.first_step_pending && !s.ContinuePiece() && !Reset(s.t, s.last_y))
+    if (s.Continued() && !s.piece_not_advanced && !s.ContinuePiece() && !Reset(s.t, s.last_y))
       return false;
     f = CVodeSetStopTime(s.cvode.get(), t_out);
-    if (f == 0 && s.Continued() && s.first_step_pending) {
-      const double h0 =
-          s.options.initial_step > 0.0 ? s.options.initial_step : (t_out - s.t) / 20.0;
-      f = CVodeSetInitStep(s.cvode.get(), h0);
-    }
-    s.first_step_pending = false;
+    if (f == 0 && s.Continued() && s.piece_not_advanced && s.options.initial_step == 0.0)
+      f = CVodeSetInitStep(s.cvode.get(), s.FirstStep(t_out - s.t));
+    s.piece_not_advanced = false;
     if (f == 0) f = CVode(s.cvode.get(), t_out, s.y.get(), &t_reached, CV_NORMAL);
   }
   if (f < 0) return s.Fail(s.erk ? "ERKStepEvolve" : "CVode", f);

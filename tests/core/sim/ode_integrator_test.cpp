@@ -154,7 +154,7 @@ TEST(OdeIntegrator, ASolverFailureIsAMessageNotStderr) {
     EXPECT_FALSE(integrator.Advance(kSample, y));
     EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
     // The solver's own explanation, with the time it failed at.
-    EXPECT_NE(integrator.error().find("At t = 0"), std::string::npos) << integrator.error();
+    EXPECT_NE(integrator.error().find("At t = "), std::string::npos) << integrator.error();
   }
 }
 
