@@ -93,6 +93,15 @@ void BM_Fig5aStiction3s_CvodeBdf(benchmark::State& s) {
 void BM_Fig5aStiction3s_CvodeAdams(benchmark::State& s) {
   RunConfig(s, "fig5a_stiction", 3.0, "cvode_adams", 1e-12, 1e-12, 0.0);
 }
+// Realistic sensors and actuator (fig5a_realistic: quantised encoders and torque, unmodelled
+// friction) at the defaults: in steady state the quantised torque often stays the same over
+// samples, where a continued piece goes on without a restart.
+void BM_Fig5aRealistic10s_CvodeAdams(benchmark::State& s) {
+  RunConfig(s, "fig5a_realistic", 10.0, "cvode_adams", 1e-12, 1e-12, 0.0);
+}
+void BM_Fig5aRealistic10s_CvodeAdamsColdRestarts(benchmark::State& s) {
+  RunConfig(s, "fig5a_realistic", 10.0, "cvode_adams", 1e-12, 1e-12, 0.0, "cold");
+}
 // The same run with the stick/slip switching model (fig5a_switching), at the defaults.
 void BM_Fig5aSwitching3s_CvodeAdams(benchmark::State& s) {
   RunConfig(s, "fig5a_switching", 3.0, "cvode_adams", 1e-12, 1e-12, 0.0);
@@ -122,6 +131,8 @@ BENCHMARK(BM_Fig5a10s_CvodeBdf)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ArkodeErkFixed2ms)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ArkodeErkAdaptive)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_Rk4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5aRealistic10s_CvodeAdams)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5aRealistic10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aStiction3s_CvodeBdf)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aStiction3s_CvodeAdams)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aSwitching3s_CvodeAdams)->Unit(benchmark::kMillisecond);

@@ -28,24 +28,28 @@ void DeviationRhs::TaylorCoefficient(int k, double t, double* out) const {
   }
 }
 
+// Horner in s for every component at once: the components' chains of dependent
+// multiply-adds are independent, so with the degree in the outer loop they overlap.
 void DeviationRhs::ToState(double t, const double* z, double* y) const {
   const double s = t - t0_;
-  for (int i = 0; i < size_; ++i) {
-    double p = c_[degree_][i];
-    for (int j = degree_ - 1; j >= 0; --j) p = p * s + c_[j][i];
-    y[i] = z[i] + p;
+  double p[kMaxSize];
+  for (int i = 0; i < size_; ++i) p[i] = c_[degree_][i];
+  for (int j = degree_ - 1; j >= 0; --j) {
+    for (int i = 0; i < size_; ++i) p[i] = p[i] * s + c_[j][i];
   }
+  for (int i = 0; i < size_; ++i) y[i] = z[i] + p[i];
 }
 
 int DeviationRhs::Evaluate(double t, const double* z, double* zdot) noexcept {
   const double s = t - t0_;
   ToState(t, z, y_);
   const int f = inner_->Evaluate(t, y_, zdot);
-  for (int i = 0; i < size_; ++i) {
-    double dp = 0.0;  // P'(s) by Horner
-    for (int j = degree_; j >= 1; --j) dp = dp * s + j * c_[j][i];
-    zdot[i] -= dp;
+  double dp[kMaxSize];  // P'(s) by Horner
+  for (int i = 0; i < size_; ++i) dp[i] = 0.0;
+  for (int j = degree_; j >= 1; --j) {
+    for (int i = 0; i < size_; ++i) dp[i] = dp[i] * s + j * c_[j][i];
   }
+  for (int i = 0; i < size_; ++i) zdot[i] -= dp[i];
   return f;
 }
 

@@ -14,8 +14,9 @@
 // the polynomial's slope set to the new right-hand side (deviation_rhs.hpp). It is the same ODE
 // at the same tolerances; on the paper's arm with a 2 ms sample it needs about a sixth fewer
 // steps and a third fewer right-hand sides, because the first steps after the restart no
-// longer have to resolve the whole curve. The polynomial is re-anchored at every Advance()
-// (with or without a Reset() before it), so it is never extrapolated beyond one interval.
+// longer have to resolve the whole curve. An Advance() that no Reset() preceded (the
+// right-hand side did not change) goes on with CVODE's history; the polynomial is re-anchored
+// only once the deviation from it is no longer small against the state.
 // docs/architecture.md, "The plant's integrators", has the details and the numbers.
 //
 // The right-hand side is an OdeRhs; its Evaluate() is called from C and must not throw (it is
@@ -68,12 +69,11 @@ struct IntegratorOptions {
   double fixed_step = 0.0;
   long max_steps = 100000;  // per Advance()
   // CVODE paths: how a restart begins (see above). With kContinued the error weights are
-  // 1 / (rtol |y_i(t_restart)| + atol), held over the piece.
+  // 1 / (rtol |y_i| + atol) at the state where the piece began or last went on.
   RestartMode restart = RestartMode::kContinued;
   // First step after every restart, s. 0: CVODE's own estimate on cold restarts (a few extra
-  // right-hand-side calls); on continued ones a twentieth of the first interval, which CVODE's
-  // error test then accepts or shortens (its estimate is needlessly small there: the deviation
-  // starts at zero with zero slope).
+  // right-hand-side calls); on continued ones the order-1 step the deviation's second
+  // derivative allows (one extra call), at most a twentieth of the first interval.
   double initial_step = 0.0;
 
   // Config keys: `integrator` is the method.
