@@ -1,5 +1,7 @@
 #include "passivearm/sim/deviation_rhs.hpp"
 
+#include <limits>
+
 #include "passivearm/model/error.hpp"
 
 namespace passivearm {
@@ -12,6 +14,7 @@ void DeviationRhs::SetPolynomial(double t0, int degree, const double* coefficien
   PASSIVEARM_CHECK(degree >= 0 && degree <= kMaxDegree);
   t0_ = t0;
   degree_ = degree;
+  cached_t_ = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k <= degree; ++k) {
     for (int i = 0; i < size_; ++i) c_[k][i] = coefficients[k * size_ + i];
   }
@@ -41,15 +44,25 @@ void DeviationRhs::ToState(double t, const double* z, double* y) const {
 }
 
 int DeviationRhs::Evaluate(double t, const double* z, double* zdot) noexcept {
-  const double s = t - t0_;
-  ToState(t, z, y_);
-  const int f = inner_->Evaluate(t, y_, zdot);
-  double dp[kMaxSize];  // P'(s) by Horner
-  for (int i = 0; i < size_; ++i) dp[i] = 0.0;
-  for (int j = degree_; j >= 1; --j) {
-    for (int i = 0; i < size_; ++i) dp[i] = dp[i] * s + j * c_[j][i];
+  // P and P' at t, by Horner (see ToState), once per t: CVODE's fixed-point iterations
+  // evaluate the right-hand side at the same t over and over.
+  if (!(t == cached_t_)) {
+    const double s = t - t0_;
+    for (int i = 0; i < size_; ++i) {
+      p_[i] = c_[degree_][i];
+      dp_[i] = 0.0;
+    }
+    for (int j = degree_; j >= 1; --j) {
+      for (int i = 0; i < size_; ++i) {
+        dp_[i] = dp_[i] * s + j * c_[j][i];
+        p_[i] = p_[i] * s + c_[j - 1][i];
+      }
+    }
+    cached_t_ = t;
   }
-  for (int i = 0; i < size_; ++i) zdot[i] -= dp[i];
+  for (int i = 0; i < size_; ++i) y_[i] = z[i] + p_[i];
+  const int f = inner_->Evaluate(t, y_, zdot);
+  for (int i = 0; i < size_; ++i) zdot[i] -= dp_[i];
   return f;
 }
 

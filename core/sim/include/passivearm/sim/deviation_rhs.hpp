@@ -9,6 +9,8 @@
 // order 1 after a discontinuity can take long first steps at the same tolerance.
 #pragma once
 
+#include <limits>
+
 #include "passivearm/sim/ode_integrator.hpp"
 
 namespace passivearm {
@@ -40,6 +42,9 @@ class DeviationRhs final : public OdeRhs {
   double t0_ = 0.0;
   double c_[kMaxDegree + 1][kMaxSize] = {};
   double y_[kMaxSize] = {};
+  // P(t − t0) and P'(t − t0) at cached_t_ (NaN: none).
+  double cached_t_ = std::numeric_limits<double>::quiet_NaN();
+  double p_[kMaxSize] = {}, dp_[kMaxSize] = {};
 };
 
 }  // namespace passivearm
