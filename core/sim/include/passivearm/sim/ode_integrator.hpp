@@ -13,7 +13,7 @@
 // CVODE then integrates the deviation from the previous piece's interpolating polynomial, with
 // the polynomial's slope set to the new right-hand side (deviation_rhs.hpp). It is the same ODE
 // at the same tolerances; on the paper's arm with a 2 ms sample it needs about a sixth fewer
-// steps and a third fewer right-hand sides, because the first steps after the restart no
+// steps and a quarter fewer right-hand sides, because the first steps after the restart no
 // longer have to resolve the whole curve. An Advance() that no Reset() preceded (the
 // right-hand side did not change) goes on with CVODE's history; the polynomial is re-anchored
 // only once the deviation from it is no longer small against the state.
