@@ -82,7 +82,6 @@ struct ClosedFormArm {
     return y;
   }
 
-  // Median wall time of `runs` closed-form runs of `duration` s, in seconds.
   // The time of `run` (a callable: one run of the same length, after the untimed `prepare`)
   // over the floor's, as the median of 7 ratios of the two timed back to back: this machine's
   // speed drifts by up to 1.5x between seconds, and times taken apart would carry the drift
