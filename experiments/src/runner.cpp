@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/atomic_write.hpp"
@@ -20,8 +21,13 @@ namespace passivearm::experiments {
 const char* Version() { return PASSIVEARM_VERSION; }
 
 ResultAttributes ResultAttributesOf(const ExperimentConfig& config, const LoopResult& result) {
+  return ResultAttributesOf(config, EmitExperiment(config), result);
+}
+
+ResultAttributes ResultAttributesOf(const ExperimentConfig& config, std::string emitted_config,
+                                    const LoopResult& result) {
   ResultAttributes attr;
-  attr.config = EmitExperiment(config);
+  attr.config = std::move(emitted_config);
   attr.version = Version();
   attr.seed = config.seed;
   attr.status = ToString(result.status);

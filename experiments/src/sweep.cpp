@@ -32,13 +32,13 @@ int RunSweepCommand(const SweepCommand& cmd, std::ostream& report) {
   const SweepSpec spec = LoadSweepFile(cmd.file);
   CheckSweepSize(spec, cmd.allow_large);
   const std::vector<SweepRun> runs = ExpandSweep(spec);
-  CheckSweepRuns(spec, runs, cmd.allow_large);
   SweepOptions o;
   o.jobs = cmd.jobs;
   o.output_dir = cmd.output.empty() ? "out/" + spec.name : cmd.output;
   o.progress = cmd.progress;
   o.allow_large = cmd.allow_large;
   o.Validate();
+  CheckSweepRuns(spec, runs, cmd.allow_large, o.jobs);
   const SweepSummary s = cmd.mpi ? RunSweepMpi(spec, runs, o) : RunSweep(spec, runs, o);
   if (s.rows.empty() && cmd.mpi) return 0;  // a worker rank
   report << Format("sweep %s: %zu runs (%d resumed), %d failed, %.2f s -> %s/summary.csv\n",

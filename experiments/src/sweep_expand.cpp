@@ -1,8 +1,12 @@
 // Expansion of a sweep into runs: grid axes crossed, seeded draws per run, one config text each.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <exception>
+#include <thread>
+#include <vector>
 
 #include "io/h5_writer.hpp"
 #include "passivearm/experiments/experiment.hpp"
@@ -41,20 +45,47 @@ void CheckSweepSize(const SweepSpec& spec, bool allow_large) {
                                     (total == SIZE_MAX ? "more" : std::to_string(total)));
 }
 
-void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bool allow_large) {
-  double seconds = 0.0;
-  for (const SweepRun& run : runs) {
-    const LoadedConfig lc =
-        LoadExperimentText(run.config, spec.file + " (run " + run.name + ")", spec.base_dir);
-    Experiment e(lc.config, lc.source);
-    CheckRunSize(lc.config, e, lc.source, allow_large);
-    seconds += EstimateRunSeconds(lc.config, e);
+void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bool allow_large,
+                    int jobs) {
+  // Parsing a config and building its experiment costs a few million instructions a run: on
+  // `jobs` threads, as the runs themselves. The error reported is the first run's that fails,
+  // whichever thread finds it: every run before a failing one is still checked.
+  const size_t threads =
+      std::min<size_t>(runs.size(), jobs > 0 ? static_cast<size_t>(jobs)
+                                             : std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<double> seconds(runs.size(), 0.0);
+  std::vector<std::exception_ptr> errors(runs.size());
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  auto check = [&] {
+    for (size_t i = next++; i < runs.size() && !failed; i = next++) {
+      try {
+        const SweepRun& run = runs[i];
+        const LoadedConfig lc =
+            LoadExperimentText(run.config, spec.file + " (run " + run.name + ")", spec.base_dir);
+        Experiment e(lc.config, lc.source);
+        CheckRunSize(lc.config, e, lc.source, allow_large);
+        seconds[i] = EstimateRunSeconds(lc.config, e);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(check);
+  check();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
   }
-  if (!allow_large && seconds > kMaxSweepSeconds) {
+  double total = 0.0;
+  for (double s : seconds) total += s;
+  if (!allow_large && total > kMaxSweepSeconds) {
     throw InvalidInput("samples", spec.file + ": samples: expected a sweep of at most " +
                                       std::to_string(static_cast<long>(kMaxSweepSeconds)) +
                                       " s of runs estimated (--allow-large lifts it), got about " +
-                                      std::to_string(static_cast<long>(seconds)) + " s");
+                                      std::to_string(static_cast<long>(total)) + " s");
   }
 }
 

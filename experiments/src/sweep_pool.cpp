@@ -98,7 +98,7 @@ Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const
 void WriteFinished(Finished& f) {
   if (!f.write) return;
   try {
-    ResultAttributes attr = ResultAttributesOf(f.cfg, f.loop);
+    ResultAttributes attr = ResultAttributesOf(f.cfg, f.config, f.loop);
     attr.adaptation = f.adaptation;
     attr.extra["config_hash"] = f.hash;
     attr.extra["sweep_metrics"] = EncodeMetrics(f.row.metrics);

@@ -172,6 +172,40 @@ axes:
   EXPECT_TRUE(fs::exists(dir / "out" / "summary.h5"));
 }
 
+// The check before a sweep runs on threads; the error it throws is still the first bad run's,
+// whatever thread finds which: runs 3 and 7 are bad, with different fields.
+TEST(Sweep, TheCheckOnThreadsNamesTheFirstBadRun) {
+  const fs::path dir = Work("check");
+  const SweepSpec spec = LoadSweepFile(WriteSweep(dir, R"(name: check
+axes:
+  - {key: controller.pole, values: [10, 11, 12, -1, 13, 14, 15, 16, 17, 18]}
+  - {key: duration, values: [0.2]}
+)"));
+  std::vector<SweepRun> runs = ExpandSweep(spec);
+  ASSERT_EQ(runs.size(), 10u);
+  // Run 7's sample time is bad: a field other than run 3's.
+  runs[7].config += "\nsample_time: -0.002\n";
+  for (int jobs : {1, 2, 4}) {
+    try {
+      CheckSweepRuns(spec, runs, false, jobs);
+      FAIL() << "jobs " << jobs;
+    } catch (const InvalidInput& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("(run " + runs[3].name + ")"), std::string::npos) << jobs << ": " << what;
+      EXPECT_NE(what.find("controller.pole"), std::string::npos) << jobs << ": " << what;
+    }
+  }
+  runs[3] = ExpandSweep(spec)[0];
+  try {
+    CheckSweepRuns(spec, runs, false, 2);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("sample_time"), std::string::npos) << e.what();
+  }
+  runs[7] = ExpandSweep(spec)[0];
+  EXPECT_NO_THROW(CheckSweepRuns(spec, runs, false, 2));
+}
+
 TEST(Sweep, BadSweepFilesNameTheKey) {
   const fs::path dir = Work("bad");
   auto expect = [&](const std::string& body, const std::string& what) {

@@ -44,6 +44,10 @@ RunReport RunExperimentFile(const std::string& config_path, const RunOptions& op
 // The root attributes of a run's result file: its resolved config, version, seed, integrator
 // and the loop's status and message.
 ResultAttributes ResultAttributesOf(const ExperimentConfig& config, const LoopResult& result);
+// The same with the config already emitted (EmitExperiment(config)): a sweep emits it once per
+// run, for its hash, and yaml-cpp's emitter costs as much as writing the run's HDF5 datasets.
+ResultAttributes ResultAttributesOf(const ExperimentConfig& config, std::string emitted_config,
+                                    const LoopResult& result);
 
 // The run's wall time, estimated from its config before it starts: samples × the plant's cost
 // per sample, from bench_plant's rates on the paper's arm (fixed steps: 0.9 µs a step,

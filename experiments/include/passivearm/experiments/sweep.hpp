@@ -86,9 +86,12 @@ void CheckSweepSize(const SweepSpec& spec, bool allow_large);
 // Builds every run's experiment (config, models, laws, recording size and estimated time)
 // before any runs, so that a bad value on an axis is refused with exit 2 and nothing written;
 // throws InvalidInput naming the run, or at `samples` when the runs' estimated times add up
-// to more than kMaxSweepSeconds (one worker's time; `-j` divides it), unless allowed.
+// to more than kMaxSweepSeconds (one worker's time; `-j` divides it), unless allowed. Checks on
+// `jobs` threads (0: all cores, as SweepOptions::jobs); the error is the first failing
+// run's, in run order, however many threads.
 inline constexpr double kMaxSweepSeconds = 86400.0;
-void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bool allow_large);
+void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bool allow_large,
+                    int jobs = 1);
 
 // The summary's metric columns of a run: "steady_state_error_measured[y]",
 // "steady_state_error_true[y]", "rms_tracking_error[y]", "settling_time[y]",
