@@ -1,22 +1,24 @@
 #include "passivearm/model/articulated_dynamics.hpp"
 
+#include "passivearm/model/error.hpp"
 #include "passivearm/model/fast_sincos.hpp"
 #include "passivearm/model/parameters.hpp"
 
 namespace passivearm {
-bool ArticulatedForwardDynamics(const Model& model, const Eigen::Ref<const Vector>& q,
-                                const Eigen::Ref<const Vector>& qd,
-                                const Eigen::Ref<const Vector>& tau, JointMask held,
-                                JointMask rotor_off, ArticulatedData* data) {
+namespace {
+
+// The recursion for a chain of N joints: N known when compiling, so that its loops unroll and
+// the links' terms stay in registers (the dynamic-size loops took twice the instructions at n = 2).
+template <int N>
+bool Recursion(const Model& model, const double* q, const double* qd, const double* tau,
+               JointMask held, JointMask rotor_off, ArticulatedData* data) {
   using planar::Inertia;
   using planar::Spatial;
   ArticulatedData& d = *data;
-  const int n = model.dof();
-  const auto& theta = model.theta();
+  constexpr int n = N;
+  const double* theta = model.theta().data();
   const Vector2& g = model.gravity();
   const bool gravity = g.x() != 0.0 || g.y() != 0.0;
-  d.qdd.resize(n);
-  d.holding.resize(n);
 
   // Link frames first. Link 1's frame matters only for gravity: without it the recursion is
   // invariant to q_1, and its sine and cosine are not computed. Inline (FastSinCos), not the
@@ -54,7 +56,7 @@ bool ArticulatedForwardDynamics(const Model& model, const Eigen::Ref<const Vecto
       d.D[i] =
           Ia.a00 + ((rotor_off >> i) & 1 ? 0.0 : theta[StandardIndex(i, StandardParam::kRotor)]);
       if (!(d.D[i] > 0.0)) {
-        d.qdd.setZero(n);
+        for (int j = 0; j < n; ++j) d.qdd[j] = 0.0;
         return false;
       }
       d.inverse_D[i] = 1.0 / d.D[i];
@@ -87,6 +89,39 @@ bool ArticulatedForwardDynamics(const Model& model, const Eigen::Ref<const Vecto
     d.accel[i] = acc;
   }
   return true;
+}
+
+}  // namespace
+
+bool ArticulatedForwardDynamics(const Model& model, const Eigen::Ref<const Vector>& q,
+                                const Eigen::Ref<const Vector>& qd,
+                                const Eigen::Ref<const Vector>& tau, JointMask held,
+                                JointMask rotor_off, ArticulatedData* data) {
+  const int n = model.dof();
+  data->qdd.resize(n);
+  data->holding.resize(n);
+  const double *a = q.data(), *b = qd.data(), *t = tau.data();
+  switch (n) {
+    case 1:
+      return Recursion<1>(model, a, b, t, held, rotor_off, data);
+    case 2:
+      return Recursion<2>(model, a, b, t, held, rotor_off, data);
+    case 3:
+      return Recursion<3>(model, a, b, t, held, rotor_off, data);
+    case 4:
+      return Recursion<4>(model, a, b, t, held, rotor_off, data);
+    case 5:
+      return Recursion<5>(model, a, b, t, held, rotor_off, data);
+    case 6:
+      return Recursion<6>(model, a, b, t, held, rotor_off, data);
+    case 7:
+      return Recursion<7>(model, a, b, t, held, rotor_off, data);
+    case 8:
+      return Recursion<8>(model, a, b, t, held, rotor_off, data);
+  }
+  static_assert(kMaxJoints == 8, "one case per chain length");
+  PASSIVEARM_CHECK(n >= 1 && n <= kMaxJoints);
+  return false;
 }
 
 }  // namespace passivearm

@@ -2,8 +2,10 @@
 
 #include <cmath>
 
+#include "passivearm/model/fast_sincos.hpp"
 #include "passivearm/model/link_states.hpp"
 #include "passivearm/model/parameters.hpp"
+#include "passivearm/model/planar_spatial.hpp"
 #include "passivearm/model/small_lu.hpp"
 
 namespace passivearm {
@@ -191,9 +193,27 @@ void ForwardDynamics(const Model& model, const Eigen::Ref<const Vector>& q,
 
 double KineticEnergy(const Model& model, const Eigen::Ref<const Vector>& q,
                      const Eigen::Ref<const Vector>& qd) {
-  Matrix M;
-  InertiaMatrix(model, q, M);
-  return 0.5 * qd.dot(M * qd);
+  // One outward pass over the links' velocities in their own frames (those of
+  // articulated_dynamics): T = ½ Σ_i (v_iᵀ I_i v_i + J_M,i q̇_i²). O(n) and no M: the plant
+  // records T every sample, and forming M cost as much as a controller step's dynamics.
+  const int n = model.dof();
+  const double* theta = model.theta().data();
+  planar::Spatial v;
+  double twice = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (i > 0) {
+      double s, c;
+      FastSinCos(q[i], &s, &c);
+      v = planar::MotionToChild(c, s, model.length(i - 1), v);
+    }
+    v.w += qd[i];
+    const int o = StandardIndex(i, StandardParam::kMass);
+    const planar::Inertia link =
+        planar::LinkInertia(theta[o], theta[o + 1], theta[o + 2], theta[o + 3]);
+    const double rotor = theta[StandardIndex(i, StandardParam::kRotor)];
+    twice += planar::Dot(v, link * v) + rotor * qd[i] * qd[i];
+  }
+  return 0.5 * twice;
 }
 
 double PotentialEnergy(const Model& model, const Eigen::Ref<const Vector>& q) {

@@ -64,6 +64,22 @@ TEST(Dynamics, InertiaIsSymmetricPositiveDefinite) {
   }
 }
 
+// The O(n) kinetic energy against ½ q̇ᵀ M q̇ with the composite-inertia M (a different
+// algorithm: world-frame composite bodies, not link-frame velocities), rotors included.
+TEST(Dynamics, KineticEnergyIsHalfQdMQd) {
+  Random rng(16);
+  for (int n = 2; n <= kMaxJoints; ++n) {
+    for (int trial = 0; trial < 10; ++trial) {
+      const Model model = Model::FromDescription(RandomChain(rng, n, trial % 2));
+      const Vector q = RandomVector(rng, n, 4.0 * M_PI), qd = RandomVector(rng, n, 3.0);
+      Matrix M;
+      InertiaMatrix(model, q, M);
+      const double dense = 0.5 * qd.dot(M * qd);
+      EXPECT_NEAR(KineticEnergy(model, q, qd), dense, 1e-13 * dense) << "n " << n;
+    }
+  }
+}
+
 TEST(Dynamics, InverseDynamicsIsMqddPlusB) {
   Random rng(12);
   for (int n = 2; n <= 6; ++n) {

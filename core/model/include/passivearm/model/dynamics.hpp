@@ -53,7 +53,7 @@ void ForwardDynamics(const Model& model, const Eigen::Ref<const Vector>& q,
 bool SolveFreeAccelerations(const Matrix& M, const Vector& b, const Eigen::Ref<const Vector>& u,
                             JointMask locked, Vector& qdd);
 
-// ½ q̇ᵀ M(q) q̇.
+// ½ q̇ᵀ M(q) q̇, by one O(n) pass over the link velocities (M is not formed).
 double KineticEnergy(const Model& model, const Eigen::Ref<const Vector>& q,
                      const Eigen::Ref<const Vector>& qd);
 
