@@ -1,5 +1,8 @@
 #include "passivearm/model/articulated_dynamics.hpp"
 
+#include <array>
+#include <utility>
+
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/fast_sincos.hpp"
 #include "passivearm/model/parameters.hpp"
@@ -91,6 +94,16 @@ bool Recursion(const Model& model, const double* q, const double* qd, const doub
   return true;
 }
 
+// Recursion<1> … Recursion<kMaxJoints>, indexed by n − 1.
+using RecursionFunction = bool (*)(const Model&, const double*, const double*, const double*,
+                                   JointMask, JointMask, ArticulatedData*);
+template <int... I>
+constexpr std::array<RecursionFunction, sizeof...(I)> RecursionTable(
+    std::integer_sequence<int, I...>) {
+  return {&Recursion<I + 1>...};
+}
+constexpr auto kRecursions = RecursionTable(std::make_integer_sequence<int, kMaxJoints>());
+
 }  // namespace
 
 bool ArticulatedForwardDynamics(const Model& model, const Eigen::Ref<const Vector>& q,
@@ -98,30 +111,10 @@ bool ArticulatedForwardDynamics(const Model& model, const Eigen::Ref<const Vecto
                                 const Eigen::Ref<const Vector>& tau, JointMask held,
                                 JointMask rotor_off, ArticulatedData* data) {
   const int n = model.dof();
+  PASSIVEARM_CHECK(n >= 1 && n <= kMaxJoints);
   data->qdd.resize(n);
   data->holding.resize(n);
-  const double *a = q.data(), *b = qd.data(), *t = tau.data();
-  switch (n) {
-    case 1:
-      return Recursion<1>(model, a, b, t, held, rotor_off, data);
-    case 2:
-      return Recursion<2>(model, a, b, t, held, rotor_off, data);
-    case 3:
-      return Recursion<3>(model, a, b, t, held, rotor_off, data);
-    case 4:
-      return Recursion<4>(model, a, b, t, held, rotor_off, data);
-    case 5:
-      return Recursion<5>(model, a, b, t, held, rotor_off, data);
-    case 6:
-      return Recursion<6>(model, a, b, t, held, rotor_off, data);
-    case 7:
-      return Recursion<7>(model, a, b, t, held, rotor_off, data);
-    case 8:
-      return Recursion<8>(model, a, b, t, held, rotor_off, data);
-  }
-  static_assert(kMaxJoints == 8, "one case per chain length");
-  PASSIVEARM_CHECK(n >= 1 && n <= kMaxJoints);
-  return false;
+  return kRecursions[n - 1](model, q.data(), qd.data(), tau.data(), held, rotor_off, data);
 }
 
 }  // namespace passivearm
