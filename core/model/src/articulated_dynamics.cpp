@@ -10,8 +10,8 @@
 namespace passivearm {
 namespace {
 
-// The recursion for a chain of N joints: N known when compiling, so that its loops unroll and
-// the links' terms stay in registers (the dynamic-size loops took twice the instructions at n = 2).
+// The recursion for a chain of N joints: N known when compiling, so that its loops unroll
+// (at n = 2, 650 instructions a call with the dispatch, 707 with loops of run-time length).
 template <int N>
 bool Recursion(const Model& model, const double* q, const double* qd, const double* tau,
                JointMask held, JointMask rotor_off, ArticulatedData* data) {
