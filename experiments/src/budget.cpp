@@ -16,6 +16,7 @@
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/model/error.hpp"
 #include "text_format.hpp"
+#include "worker_threads.hpp"
 
 namespace fs = std::filesystem;
 
@@ -225,10 +226,7 @@ BudgetResult RunBudget(const ExperimentConfig& config, const SourceMap& source,
       }
     }
   };
-  const int workers = std::max(
-      1, std::min<int>(options.jobs > 0 ? options.jobs
-                                        : static_cast<int>(std::thread::hardware_concurrency()),
-                       static_cast<int>(jobs.size())));
+  const int workers = WorkerThreads(options.jobs, jobs.size());
   std::vector<std::thread> pool;
   for (int w = 1; w < workers; ++w) pool.emplace_back(work);
   work();

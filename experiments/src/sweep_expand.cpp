@@ -20,6 +20,7 @@
 #include "sha256.hpp"
 #include "sweep_internal.hpp"
 #include "text_format.hpp"
+#include "worker_threads.hpp"
 
 namespace passivearm::experiments {
 using namespace sweep_internal;
@@ -50,9 +51,7 @@ void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bo
   // Parsing a config and building its experiment costs a few million instructions a run: on
   // `jobs` threads, as the runs themselves. The error reported is the first run's that fails,
   // whichever thread finds it: every run before a failing one is still checked.
-  const size_t threads =
-      std::min<size_t>(runs.size(), jobs > 0 ? static_cast<size_t>(jobs)
-                                             : std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = WorkerThreads(jobs, runs.size());
   std::vector<double> seconds(runs.size(), 0.0);
   std::vector<std::exception_ptr> errors(runs.size());
   std::atomic<size_t> next{0};
@@ -73,7 +72,7 @@ void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bo
     }
   };
   std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(check);
+  for (int t = 1; t < threads; ++t) pool.emplace_back(check);
   check();
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors) {

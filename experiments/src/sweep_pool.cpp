@@ -23,6 +23,7 @@
 #include "sha256.hpp"
 #include "sweep_internal.hpp"
 #include "text_format.hpp"
+#include "worker_threads.hpp"
 
 namespace passivearm::experiments {
 namespace sweep_internal {
@@ -165,9 +166,7 @@ SweepSummary RunSweep(const SweepSpec& spec, const std::vector<SweepRun>& runs,
                       const SweepOptions& options) {
   options.Validate();
   RequireWritableFolderFor((fs::path(options.output_dir) / "summary.csv").string());
-  const int jobs = options.jobs > 0
-                       ? options.jobs
-                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = WorkerThreads(options.jobs, runs.size());
   SweepSummary summary = EmptySummary(spec, runs.size());
   const auto start = Clock::now();
   std::atomic<size_t> next{0};
