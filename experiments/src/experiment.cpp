@@ -180,9 +180,9 @@ Vector InitialJointAngles(const ExperimentConfig& c, const Model& model, const S
   Vector2 angles;
   if (!TwoLinkAngles(L1, L2, x, y, c.initial.elbow == "positive", angles)) {
     source.Fail("initial.tip", "expected a point within reach (|tip| between " +
-                                   std::to_string(std::abs(L1 - L2)) + " and " +
-                                   std::to_string(L1 + L2) + " m), got distance " +
-                                   std::to_string(std::hypot(x, y)));
+                                   NumberText(std::abs(L1 - L2), 6) + " and " +
+                                   NumberText(L1 + L2, 6) + " m), got distance " +
+                                   NumberText(std::hypot(x, y), 6));
   }
   q = angles;
   return q;
@@ -470,7 +470,7 @@ void Experiment::BuildPlant(const ExperimentConfig& c, const SourceMap& source, 
   for (const EventConfig& ev : events) {
     chain.tip_mass += ev.mass;
     parts.events.push_back({ev.time, Model::FromDescription(chain),
-                            "payload of " + std::to_string(ev.mass) + " kg attached"});
+                            "payload of " + NumberText(ev.mass) + " kg attached"});
   }
   if (adaptive_) {
     parts.on_sample = [this](int k, Recording& rec) {

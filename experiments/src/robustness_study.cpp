@@ -46,8 +46,8 @@ std::string IdentifiedModel(const std::string& configs_dir, double tip_mass, con
       {ToIdentificationLog(rec, "excite_realistic")}, o);
   std::ofstream(path) << ModelFileText(
       WithRodParameters(ex.config.robot, fit.full),
-      "# Identified by passivearm reproduce from excite_realistic with a " +
-          std::to_string(tip_mass) + " kg tip load (equation error: mt, m2, D1, JM1)\n");
+      "# Identified by passivearm reproduce from excite_realistic with a " + NumberText(tip_mass) +
+          " kg tip load (equation error: mt, m2, D1, JM1)\n");
   return path.string();
 }
 

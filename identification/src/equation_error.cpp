@@ -133,8 +133,7 @@ void EquationErrorOptions::Validate() const {
   Require(!free.empty(), "params", "at least one parameter to fit", "none");
   for (const auto& [name, prior] : priors) {
     Require(std::isfinite(prior.first) && prior.second > 0.0, "prior." + name,
-            "MEAN+-STD with STD > 0",
-            std::to_string(prior.first) + "+-" + std::to_string(prior.second));
+            "MEAN+-STD with STD > 0", NumberText(prior.first) + "+-" + NumberText(prior.second));
   }
   Require(max_lag >= 0, "max_lag", "a lag >= 0", max_lag);
   Require(std::isfinite(max_delay) && max_delay > 0.0, "max_delay", "a time > 0 s", max_delay);

@@ -37,15 +37,15 @@ void IdentificationLog::Validate(int n) const {
                                                 : nullptr;
     if (bad) {
       fail(std::string("expected finite samples, got NaN or Inf in the ") + bad + " at sample " +
-           std::to_string(k) + " (t = " + std::to_string(time[k]) + " s)");
+           std::to_string(k) + " (t = " + NumberText(time[k]) + " s)");
     }
     if (k > 0 && SegmentOf(k) < SegmentOf(k - 1)) {
       fail("expected non-decreasing segment indices, got " + std::to_string(SegmentOf(k)) +
            " after " + std::to_string(SegmentOf(k - 1)) + " at sample " + std::to_string(k));
     }
     if (k > 0 && SegmentOf(k) == SegmentOf(k - 1) && !(time[k] > time[k - 1])) {
-      fail("expected increasing time, got t = " + std::to_string(time[k]) + " s after " +
-           std::to_string(time[k - 1]) + " at sample " + std::to_string(k));
+      fail("expected increasing time, got t = " + NumberText(time[k]) + " s after " +
+           NumberText(time[k - 1]) + " at sample " + std::to_string(k));
     }
   }
 }
@@ -56,7 +56,7 @@ std::pair<IdentificationLog, IdentificationLog> SplitAtTime(const Identification
   while (k < log.time.size() && log.time[k] < t) ++k;
   auto part = [&](Eigen::Index from, Eigen::Index count, const std::string& tag) {
     IdentificationLog p;
-    p.name = log.name + " [" + tag + " " + std::to_string(t) + " s]";
+    p.name = log.name + " [" + tag + " " + NumberText(t) + " s]";
     p.time = log.time.segment(from, count);
     p.q = log.q.middleRows(from, count);
     p.tau = log.tau.middleRows(from, count);
@@ -109,7 +109,7 @@ std::pair<IdentificationLog, IdentificationLog> HoldOutFinalShare(const Identifi
     for (Eigen::Index k = first; k <= last; ++k) held[k] = log.time[k] >= t;
     first = last + 1;
   }
-  const std::string tag = " " + std::to_string(share) + "]";
+  const std::string tag = " " + NumberText(share) + "]";
   return {Rows(log, held, false, log.name + " [before final" + tag),
           Rows(log, held, true, log.name + " [final" + tag)};
 }

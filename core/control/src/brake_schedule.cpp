@@ -15,7 +15,7 @@ BrakeSchedule::BrakeSchedule(std::vector<BrakePhase> phases, JointMask passive)
             "a time >= 0 s", phases_[k].start);
     if (k > 0) {
       Require(phases_[k].start > phases_[k - 1].start, field + ".start",
-              "a time after the previous phase's " + std::to_string(phases_[k - 1].start),
+              "a time after the previous phase's " + NumberText(phases_[k - 1].start),
               phases_[k].start);
     }
     Require((phases_[k].engaged & ~passive) == 0, field + ".engaged", "passive joints only",

@@ -96,11 +96,10 @@ SingularityGuard::SingularityGuard(const Model& model, const OperationalCoordina
           "dense with singularity_policy " + std::string(NameOf(options_.policy)) +
               " (the guard's thresholds read the dense coupling measure)",
           NameOf(law.algorithm));
-  Require(
-      options_.act_threshold > law.singularity_threshold || options_.policy == Policy::kStop,
-      "act_threshold",
-      "a value above the law's singularity_threshold " + std::to_string(law.singularity_threshold),
-      options_.act_threshold);
+  Require(options_.act_threshold > law.singularity_threshold || options_.policy == Policy::kStop,
+          "act_threshold",
+          "a value above the law's singularity_threshold " + NumberText(law.singularity_threshold),
+          options_.act_threshold);
   const int r = model.num_active();
   BrakeEngagedController::Options h;
   static_cast<FeedbackOptions&>(h) = law;

@@ -27,7 +27,7 @@ PiecewiseLinearProfile::PiecewiseLinearProfile(std::vector<double> times,
             "points[" + std::to_string(k) + "]", "finite time and value", "a non-finite value");
     if (k > 0) {
       Require(times_[k] > times_[k - 1], "points[" + std::to_string(k) + "]",
-              "a time after " + std::to_string(times_[k - 1]), times_[k]);
+              "a time after " + NumberText(times_[k - 1]), times_[k]);
     }
   }
 }
@@ -76,7 +76,7 @@ ReferenceSample TrapezoidalProfile::Evaluate(double t) const {
 
 PolynomialProfile::PolynomialProfile(double start, double goal, double t_start, double t_end)
     : start_(start), goal_(goal), t_start_(t_start), t_end_(t_end) {
-  Require(t_end > t_start, "t_end", "a time after t_start = " + std::to_string(t_start), t_end);
+  Require(t_end > t_start, "t_end", "a time after t_start = " + NumberText(t_start), t_end);
 }
 
 ReferenceSample PolynomialProfile::Evaluate(double t) const {

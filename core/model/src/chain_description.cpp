@@ -13,7 +13,7 @@ void ValidateStiction(const StictionDescription& st, double coulomb,
           "a sliding level > 0 N m on a joint with stiction", coulomb);
   const std::string f = stiction_field + ".";
   Require(std::isfinite(st.static_torque) && st.static_torque >= coulomb, f + "static",
-          "a static level >= the sliding level (" + std::to_string(coulomb) + " N m)",
+          "a static level >= the sliding level (" + NumberText(coulomb) + " N m)",
           st.static_torque);
   Require(std::isfinite(st.stribeck_velocity) && st.stribeck_velocity > 0.0,
           f + "stribeck_velocity", "a velocity > 0 rad/s", st.stribeck_velocity);

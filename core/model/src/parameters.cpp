@@ -173,7 +173,7 @@ Eigen::VectorXd ParametersOfTheta(const Parametrization& set, const Eigen::Vecto
   const double residual = (set.to_standard * pi - target).norm();
   Require(residual <= 1e-9 * (1.0 + theta.norm()), "theta",
           "parameters the " + set.name + " set expresses",
-          "a residual of " + std::to_string(residual) + " (a link the set cannot describe)");
+          "a residual of " + NumberText(residual, 6) + " (a link the set cannot describe)");
   return pi;
 }
 

@@ -29,7 +29,7 @@ void LoopOptions::Validate() const {
   Require(std::isfinite(sample_time) && sample_time > 0.0, "sample_time", "a time > 0 s",
           sample_time);
   Require(std::isfinite(duration) && duration >= sample_time, "duration",
-          "a time >= sample_time (" + std::to_string(sample_time) + " s)", duration);
+          "a time >= sample_time (" + NumberText(sample_time) + " s)", duration);
   Require(std::isfinite(jitter) && jitter >= 0.0 && jitter < 0.5 * sample_time, "sample_jitter",
           "a time in [0, sample_time / 2) s", jitter);
   Require(duration / sample_time <= 1e8, "duration", "at most 1e8 samples (duration / sample_time)",
@@ -132,7 +132,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
     if (supervisor.brakes_just_requested()) {
       plant.SetBrakes(supervisor.brakes());
       result.message += std::string(result.message.empty() ? "" : "; ") +
-                        "every brake engaged at t = " + std::to_string(t) +
+                        "every brake engaged at t = " + NumberText(t, 6) +
                         " s by the law (singularity policy)";
     }
     const Vector& command = out.tau;
@@ -146,8 +146,8 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
       result.status = RunStatusOf(out.status);
       result.message += std::string(result.message.empty() ? "" : "; ") + "the " +
                         (all_braked ? "brake-engaged" : "released") +
-                        " law refused at t = " + std::to_string(t) + " s (" + ToString(out.status) +
-                        ", normalised measure " + std::to_string(out.singularity.coupling_measure) +
+                        " law refused at t = " + NumberText(t, 6) + " s (" + ToString(out.status) +
+                        ", normalised measure " + NumberText(out.singularity.coupling_measure, 6) +
                         ")";
       if (*out.refusal) result.message += std::string(": ") + out.refusal;
       break;

@@ -505,7 +505,7 @@ bool OdeIntegrator::AdvanceToEvent(double t_out, double* y_out, double* t_stop) 
   PASSIVEARM_CHECK(s.num_roots == 0 || t_stop != nullptr);
   for (int k = 0; k < s.num_roots; ++k) s.roots_found[k] = 0;
   if (!(t_out > s.t)) {
-    s.error = "Advance: t_out " + std::to_string(t_out) + " is not after t " + std::to_string(s.t);
+    s.error = "Advance: t_out " + NumberText(t_out) + " is not after t " + NumberText(s.t);
     return false;
   }
   double t_reached = s.t;
@@ -516,7 +516,7 @@ bool OdeIntegrator::AdvanceToEvent(double t_out, double* y_out, double* t_stop) 
     const double steps = s.options.fixed_step > 0.0 ? (t_out - s.t) / s.options.fixed_step : 1.0;
     if (steps > static_cast<double>(s.options.max_steps) + 0.5) {
       s.error = "rk4: " + std::to_string(steps) + " steps of fixed_step " +
-                std::to_string(s.options.fixed_step) + " s in one interval, more than max_steps " +
+                NumberText(s.options.fixed_step) + " s in one interval, more than max_steps " +
                 std::to_string(s.options.max_steps);
       return false;
     }

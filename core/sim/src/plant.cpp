@@ -50,7 +50,7 @@ void DriveDynamics::Validate(const Model& model) const {
     const double rotor = model.theta()[StandardIndex(i, StandardParam::kRotor)];
     Require(rotor > 0.0, "gear_stiffness" + at,
             "a joint whose rotor_inertia is > 0 (the rotor sits behind the spring)",
-            "rotor_inertia " + std::to_string(rotor));
+            "rotor_inertia " + NumberText(rotor));
   }
 }
 
@@ -307,7 +307,7 @@ bool Plant::Advance(double t_next) {
         // static level, else it reverses); a stuck one reached its static level: it slides.
         if (events >= kMaxEvents) {
           error_ = "more than " + std::to_string(kMaxEvents) +
-                   " stick/slip events in one interval, at t = " + std::to_string(t_);
+                   " stick/slip events in one interval, at t = " + NumberText(t_, 6);
           return false;
         }
         ++friction_events_;
@@ -338,7 +338,7 @@ bool Plant::TakeState(double t) {
   if (options_.track_energy) work_loss_ = state_[size_ - 1];
   t_ = t;
   if (!q_.allFinite() || !qd_.allFinite() || !z_.allFinite() || !thetad_.allFinite()) {
-    error_ = "the plant state became non-finite at t = " + std::to_string(t);
+    error_ = "the plant state became non-finite at t = " + NumberText(t, 6);
     return false;
   }
   return true;

@@ -215,7 +215,7 @@ advance(t_next) holds the torque over the interval; False (and .error) if integr
           "advance",
           [](Plant& p, double t_next) {
             Require(t_next >= p.time(), "t_next", "a time not before the plant's",
-                    std::to_string(t_next));
+                    NumberText(t_next));
             return p.Advance(t_next);
           },
           py::arg("t_next"));

@@ -15,13 +15,13 @@ namespace fs = std::filesystem;
 
 void RequirePositive(YamlMap& m, const std::string& key, double v) {
   if (!(v > 0.0) || !std::isfinite(v)) {
-    m.Fail(key, "expected a finite value > 0, got " + std::to_string(v));
+    m.Fail(key, "expected a finite value > 0, got " + NumberText(v));
   }
 }
 
 void RequireNonNegative(YamlMap& m, const std::string& key, double v) {
   if (!(v >= 0.0) || !std::isfinite(v)) {
-    m.Fail(key, "expected a finite value >= 0, got " + std::to_string(v));
+    m.Fail(key, "expected a finite value >= 0, got " + NumberText(v));
   }
 }
 
@@ -147,8 +147,8 @@ ProfileConfig ReadProfile(YamlMap& m) {
     p.time = m.GetDouble("time", p.time);
     p.end_time = m.GetDouble("end_time", p.time + 1.0);
     if (!(p.end_time > p.time)) {
-      m.Fail("end_time", "expected a time after time = " + std::to_string(p.time) + ", got " +
-                             std::to_string(p.end_time));
+      m.Fail("end_time", "expected a time after time = " + NumberText(p.time) + ", got " +
+                             NumberText(p.end_time));
     }
   } else {
     p.relative = m.GetBool("relative", p.relative);
@@ -164,8 +164,8 @@ ProfileConfig ReadProfile(YamlMap& m) {
       const double t = ScalarToDouble(pts[k][0], path + "[0]", *m.source());
       const double v = ScalarToDouble(pts[k][1], path + "[1]", *m.source());
       if (k > 0 && !(t > p.points.back().first)) {
-        m.source()->Fail(path, "expected a time after " + std::to_string(p.points.back().first) +
-                                   ", got " + std::to_string(t));
+        m.source()->Fail(path, "expected a time after " + NumberText(p.points.back().first) +
+                                   ", got " + NumberText(t));
       }
       p.points.emplace_back(t, v);
     }
@@ -281,7 +281,7 @@ void ReadPlant(YamlMap& plant, PlantConfig& pc) {
   pc.coulomb = plant.GetDoubles("coulomb", pc.coulomb);
   for (size_t i = 0; i < pc.coulomb.size(); ++i) {
     if (!(pc.coulomb[i] >= 0.0)) {
-      plant.Fail("coulomb", "expected friction >= 0 N m, got " + std::to_string(pc.coulomb[i]));
+      plant.Fail("coulomb", "expected friction >= 0 N m, got " + NumberText(pc.coulomb[i]));
     }
   }
   plant.Finish();
@@ -298,7 +298,7 @@ void ReadAdaptation(YamlMap& a, AdaptationConfig& ad) {
   ReadNonNegative(a, "settle", ad.settle);
   ad.forgetting = a.GetDouble("forgetting", ad.forgetting);
   if (!(ad.forgetting > 0.0 && ad.forgetting <= 1.0))
-    a.Fail("forgetting", "expected a factor in (0, 1], got " + std::to_string(ad.forgetting));
+    a.Fail("forgetting", "expected a factor in (0, 1], got " + NumberText(ad.forgetting));
   ReadPositive(a, "initial_covariance", ad.initial_covariance);
   ReadNonNegative(a, "max_trace", ad.max_trace);
   ReadNonNegative(a, "min_trace", ad.min_trace);
@@ -344,7 +344,7 @@ void ReadPointToPoint(YamlMap& ctrl, PointToPointConfig& p) {
   p.settle_fraction = ctrl.GetDouble("settle_fraction", p.settle_fraction);
   if (!(p.settle_fraction >= 0.0 && p.settle_fraction < 1.0)) {
     ctrl.Fail("settle_fraction",
-              "expected a share in [0, 1), got " + std::to_string(p.settle_fraction));
+              "expected a share in [0, 1), got " + NumberText(p.settle_fraction));
   }
 }
 
@@ -363,7 +363,7 @@ void ReadController(YamlMap& ctrl, const std::string& base_dir, ControllerConfig
   RequirePositive(ctrl, "pole", cc.feedback.pole);
   if (!(cc.feedback.integral_limit > 0.0)) {
     ctrl.Fail("integral_limit",
-              "expected a bound > 0, got " + std::to_string(cc.feedback.integral_limit));
+              "expected a bound > 0, got " + NumberText(cc.feedback.integral_limit));
   }
   YamlReadArchive(&ctrl).Visit("algorithm", &cc.algorithm);
   cc.singularity_threshold = ctrl.GetDouble("singularity_threshold", cc.singularity_threshold);
@@ -419,7 +419,7 @@ void ReadBrakesAndEvents(YamlMap& m, bool ptp, ExperimentConfig& c) {
     b.Finish();
     if (!c.brakes.empty() && !(p.time > c.brakes.back().time)) {
       b.Fail("time", "expected a time after the previous phase's " +
-                         std::to_string(c.brakes.back().time) + ", got " + std::to_string(p.time));
+                         NumberText(c.brakes.back().time) + ", got " + NumberText(p.time));
     }
     c.brakes.push_back(p);
   }
@@ -442,13 +442,13 @@ void ReadTiming(YamlMap& m, ExperimentConfig& c) {
   c.sample_jitter = m.GetDouble("sample_jitter", c.sample_jitter);
   if (!(c.sample_jitter >= 0.0 && c.sample_jitter < 0.5 * c.sample_time)) {
     m.Fail("sample_jitter",
-           "expected a time in [0, sample_time / 2) s, got " + std::to_string(c.sample_jitter));
+           "expected a time in [0, sample_time / 2) s, got " + NumberText(c.sample_jitter));
   }
   c.duration = m.GetDouble("duration", c.duration);
   RequirePositive(m, "duration", c.duration);
   if (c.duration < c.sample_time) {
-    m.Fail("duration", "expected at least sample_time = " + std::to_string(c.sample_time) +
-                           " s, got " + std::to_string(c.duration));
+    m.Fail("duration", "expected at least sample_time = " + NumberText(c.sample_time) + " s, got " +
+                           NumberText(c.duration));
   }
   c.seed = m.GetUint64("seed", c.seed);
 }
@@ -509,8 +509,8 @@ LoadedConfig LoadExperimentText(const std::string& text, const std::string& file
       c.sample_time / integrator.fixed_step > static_cast<double>(integrator.max_steps) + 0.5) {
     out.source.Fail("plant.fixed_step",
                     "expected at most max_steps = " + std::to_string(integrator.max_steps) +
-                        " steps per sample of " + std::to_string(c.sample_time) +
-                        " s, got a step of " + std::to_string(integrator.fixed_step) + " s");
+                        " steps per sample of " + NumberText(c.sample_time) + " s, got a step of " +
+                        NumberText(integrator.fixed_step) + " s");
   }
   YamlMap met = m.GetMap("metrics");
   YamlReadArchive(&met).Read(&c.metrics);

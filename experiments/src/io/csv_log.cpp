@@ -43,20 +43,19 @@ CsvColumn ReadColumn(YamlMap m, const std::string& kind, const std::string& defa
     const double kt = m.GetDouble("torque_constant", 0.0);
     if (c.unit == "A") {
       if (!(kt > 0.0) || !std::isfinite(kt))
-        m.Fail("torque_constant",
-               "expected N m/A > 0 for a current column, got " + std::to_string(kt));
+        m.Fail("torque_constant", "expected N m/A > 0 for a current column, got " + NumberText(kt));
       c.scale = kt;
     } else if (m.Has("torque_constant")) {
       m.Fail("torque_constant", "expected it only with unit A, got unit " + c.unit);
     }
     const double gear = m.GetDouble("gear_ratio", 1.0);
     if (!(gear > 0.0) || !std::isfinite(gear))
-      m.Fail("gear_ratio", "expected a ratio > 0, got " + std::to_string(gear));
+      m.Fail("gear_ratio", "expected a ratio > 0, got " + NumberText(gear));
     c.scale *= gear;
   }
   c.sign = m.GetDouble("sign", 1.0);
   if (c.sign != 1.0 && c.sign != -1.0)
-    m.Fail("sign", "expected 1 or -1, got " + std::to_string(c.sign));
+    m.Fail("sign", "expected 1 or -1, got " + NumberText(c.sign));
   c.offset = kind == "time" ? 0.0 : m.GetDouble("offset", 0.0);
   if (!std::isfinite(c.offset)) m.Fail("offset", "expected a finite value");
   m.Finish();
@@ -264,8 +263,8 @@ class CsvFileReader {
       v[w] = wanted_[w].column->ToSI(Number(fields, index_[w], wanted_[w].role));
     if (!(v[0] > last_time_)) {
       Fail(index_[0] + 1, "column '" + header_[index_[0]] +
-                              "' (time): expected increasing time, got " + std::to_string(v[0]) +
-                              " s after " + std::to_string(last_time_) + " s");
+                              "' (time): expected increasing time, got " + NumberText(v[0]) +
+                              " s after " + NumberText(last_time_) + " s");
     }
     last_time_ = v[0];
     cols.time.push_back(v[0]);

@@ -311,7 +311,7 @@ LogData ReadLog(const std::string& path, bool extras) {
         if (v != 0.0 && v != 1.0) {
           throw InvalidInput("/control/brake",
                              path + ": /control/brake: expected 0 (released) or 1 (engaged), got " +
-                                 std::to_string(v) + " at entry " + std::to_string(k));
+                                 NumberText(v) + " at entry " + std::to_string(k));
         }
         log.brake.data()[k] = static_cast<uint8_t>(v);
       }

@@ -136,14 +136,14 @@ double YamlMap::RequireDouble(const std::string& key) {
 int YamlMap::GetInt(const std::string& key, int fallback) {
   const double v = GetDouble(key, fallback);
   if (v != std::floor(v) || std::abs(v) > 2e9)
-    Fail(key, "expected an integer, got " + std::to_string(v));
+    Fail(key, "expected an integer, got " + NumberText(v));
   return static_cast<int>(v);
 }
 
 long YamlMap::GetLong(const std::string& key, long fallback) {
   const double v = GetDouble(key, static_cast<double>(fallback));
   if (v != std::floor(v) || std::abs(v) > 9e15)
-    Fail(key, "expected an integer, got " + std::to_string(v));
+    Fail(key, "expected an integer, got " + NumberText(v));
   return static_cast<long>(v);
 }
 

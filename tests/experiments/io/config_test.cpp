@@ -57,6 +57,30 @@ TEST(BadConfigs, EachIsRejectedWithKeyAndLineAndNoOutput) {
   EXPECT_GE(count, 20);
 }
 
+// The message is the whole story once: where, which key, what was expected and the value as
+// written (not std::to_string's six decimals), with the key not repeated in front of the file.
+TEST(BadConfigs, TheMessageSaysFileLineKeyAndValueOnce) {
+  const std::string file = std::string(PASSIVEARM_TEST_DATA) + "/bad_configs/11_negative_pole.yaml";
+  try {
+    LoadExperimentFile(file);
+    FAIL() << "accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file + ":7: controller.pole: expected a finite value > 0, got -1");
+    EXPECT_EQ(e.field(), "controller.pole");
+  }
+  try {
+    std::string text = ReadText(DefaultConfigsDir() + "/fig5a_ideal.yaml");
+    const std::string duration = "duration: 3.0";
+    ASSERT_NE(text.find(duration), std::string::npos);
+    text.replace(text.find(duration), duration.size(), "duration: 2.5e-7");
+    LoadExperimentText(text, "t.yaml", "");
+    FAIL() << "accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("got 2.5e-07"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Config, ResolvedConfigRoundTrips) {
   for (const auto& entry : fs::directory_iterator(DefaultConfigsDir())) {
     if (entry.path().extension() != ".yaml") continue;

@@ -9,10 +9,12 @@
 
 namespace passivearm::experiments {
 
-// A bad config: the message is "FILE:LINE: PATH: expected X, got Y".
+// A bad config: the message is "FILE:LINE: PATH: expected X, got Y", and so is what(): it
+// names the field already, so the field is not put in front of it a second time.
 class ConfigError : public InvalidInput {
  public:
-  ConfigError(const std::string& path, const std::string& message) : InvalidInput(path, message) {}
+  ConfigError(const std::string& path, const std::string& message)
+      : InvalidInput(path, message, message) {}
 };
 
 // Line numbers of every key read, by path, so that errors found later (when core objects are

@@ -22,6 +22,11 @@ class InvalidInput : public std::invalid_argument {
   const std::string& field() const { return field_; }
   const std::string& message() const { return message_; }  // what() without the field
 
+ protected:
+  // For messages that already say where the field is (a config's file:line: path).
+  InvalidInput(std::string field, const std::string& message, const std::string& what)
+      : std::invalid_argument(what), field_(std::move(field)), message_(message) {}
+
  private:
   std::string field_, message_;
 };
@@ -40,6 +45,12 @@ template <typename T>
 void Require(bool ok, const std::string& field, const std::string& expected, const T& got) {
   if (!ok) ThrowExpected(field, expected, got);
 }
+
+// A number as a message shows it. By default the shortest text that reads back as the same
+// double, for values a user wrote ("-3", "1e-07", "0.30000000000000004"), where std::to_string
+// gives six decimals ("0.000000"); with `significant_digits` > 0 rounded to that many, for
+// computed values (a time or a measure in a status message: "2.172", "0.0188108").
+std::string NumberText(double v, int significant_digits = 0);
 
 [[noreturn]] void InvariantFailed(const char* condition, const char* file, int line);
 
