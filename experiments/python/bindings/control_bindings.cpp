@@ -142,7 +142,7 @@ void DefineTracking(py::class_<Law, BoundLaw>& c) {
         l.y = SizedVector(y_d, l.r, "y_d", "one per controlled coordinate");
         l.yd = SizedVector(yd_d, l.r, "yd_d", "one per controlled coordinate");
         l.ydd = SizedVector(ydd_d, l.r, "ydd_d", "one per controlled coordinate");
-        Require(dt >= 0.0, "dt", "a step >= 0 s", NumberText(dt));
+        Require(dt >= 0.0, "dt", "a step >= 0 s", dt);
         return l.tracking->Compute(l.q, l.qd, l.y, l.yd, l.ydd, dt);
       },
       py::arg("q"), py::arg("qd"), py::arg("y_d"), py::arg("yd_d"), py::arg("ydd_d"), py::arg("dt"),

@@ -214,8 +214,7 @@ advance(t_next) holds the torque over the interval; False (and .error) if integr
       .def(
           "advance",
           [](Plant& p, double t_next) {
-            Require(t_next >= p.time(), "t_next", "a time not before the plant's",
-                    NumberText(t_next));
+            Require(t_next >= p.time(), "t_next", "a time not before the plant's", t_next);
             return p.Advance(t_next);
           },
           py::arg("t_next"));

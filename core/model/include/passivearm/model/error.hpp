@@ -31,12 +31,18 @@ class InvalidInput : public std::invalid_argument {
   std::string field_, message_;
 };
 
+// A number as a message shows it. By default the shortest text that reads back as the same
+// double, for values a user wrote ("-3", "1e-07", "0.30000000000000004"), where std::to_string
+// gives six decimals ("0.000000"); with `significant_digits` > 0 rounded to that many, for
+// computed values (a time or a measure in a status message: "2.172", "0.0188108").
+std::string NumberText(double v, int significant_digits = 0);
+
 // Throws InvalidInput("field: expected <expected>, got <got>").
 template <typename T>
 [[noreturn]] void ThrowExpected(const std::string& field, const std::string& expected,
                                 const T& got) {
   std::ostringstream os;
-  os.precision(12);
+  os.precision(12);  // a user's value as written, a computed one without its rounding noise
   os << "expected " << expected << ", got " << got;
   throw InvalidInput(field, os.str());
 }
@@ -45,12 +51,6 @@ template <typename T>
 void Require(bool ok, const std::string& field, const std::string& expected, const T& got) {
   if (!ok) ThrowExpected(field, expected, got);
 }
-
-// A number as a message shows it. By default the shortest text that reads back as the same
-// double, for values a user wrote ("-3", "1e-07", "0.30000000000000004"), where std::to_string
-// gives six decimals ("0.000000"); with `significant_digits` > 0 rounded to that many, for
-// computed values (a time or a measure in a status message: "2.172", "0.0188108").
-std::string NumberText(double v, int significant_digits = 0);
 
 [[noreturn]] void InvariantFailed(const char* condition, const char* file, int line);
 
