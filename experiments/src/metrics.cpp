@@ -213,4 +213,23 @@ std::string FormatMetrics(const Metrics& m) {
   return out;
 }
 
+SampleStatistics MeanAndSd(const std::vector<double>& values) {
+  SampleStatistics out;
+  const double n = static_cast<double>(values.size());
+  if (values.empty()) return out;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  out.mean = sum / n;
+  if (values.size() < 2) return out;
+  // Σd² less (Σd)²/n takes out the error the rounded mean leaves in every deviation d.
+  double sum_d = 0.0, sum_d2 = 0.0;
+  for (double v : values) {
+    const double d = v - out.mean;
+    sum_d += d;
+    sum_d2 += d * d;
+  }
+  out.sd = std::sqrt(std::max(0.0, (sum_d2 - sum_d * sum_d / n) / (n - 1.0)));
+  return out;
+}
+
 }  // namespace passivearm::experiments

@@ -15,6 +15,7 @@
 #include "passivearm/experiments/fit_command.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
+#include "passivearm/experiments/metrics.hpp"
 #include "passivearm/experiments/plot_command.hpp"
 #include "passivearm/experiments/robustness_study.hpp"
 #include "passivearm/experiments/runner.hpp"
@@ -113,14 +114,8 @@ Repeatability RunRepeatability(const LoadedConfig& ptp, int repetitions,
     std::snprintf(line, sizeof(line), "%d,%.10g,%.6g\n", seed, final_angle, out.errors.back());
     csv << line;
   }
-  double mean = 0.0, var = 0.0;
-  for (double e : out.errors) {
-    out.worst = std::max(out.worst, std::abs(e));
-    mean += e / out.errors.size();
-  }
-  for (double e : out.errors)
-    var += (e - mean) * (e - mean) / std::max<size_t>(1, out.errors.size() - 1);
-  out.stddev = std::sqrt(var);
+  for (double e : out.errors) out.worst = std::max(out.worst, std::abs(e));
+  out.stddev = MeanAndSd(out.errors).sd;
   return out;
 }
 
@@ -317,13 +312,9 @@ std::string HardwareSection(const std::string& dir, int* failures) {
     const LoadedConfig lc = LoadExperimentFile((fs::path(dir) / "hardware_fig2_ptp.yaml").string());
     e.push_back(r.recording.state_q(r.recording.size - 1, 1) - lc.config.controller.ptp.goal[1]);
   }
-  double mean = 0.0, ss = 0.0, worst = 0.0;
-  for (double x : e) mean += x / e.size();
-  for (double x : e) {
-    ss += (x - mean) * (x - mean);
-    worst = std::max(worst, std::abs(x));
-  }
-  const double std_dev = std::sqrt(ss / (e.size() - 1));
+  double worst = 0.0;
+  for (double x : e) worst = std::max(worst, std::abs(x));
+  const double std_dev = MeanAndSd(e).sd;
   std::snprintf(row, sizeof(row),
                 "| point-to-point scatter of the passive joint (std) | 1.7e-4 rad | %.2g rad | "
                 "%.2f |\n| point-to-point error of the passive joint (largest) | below 1.3e-3 "

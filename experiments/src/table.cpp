@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "passivearm/experiments/io/atomic_write.hpp"
+#include "passivearm/experiments/metrics.hpp"
 #include "passivearm/model/error.hpp"
 #include "text_format.hpp"
 
@@ -350,10 +351,8 @@ std::string RobustnessTable(const std::vector<SummaryCsv>& summaries, const Tabl
           continue;
         }
         const TableCells::Cell& c = it->second;
-        double mean = 0, var = 0;
-        for (double v : c.v) mean += v / c.v.size();
-        for (double v : c.v) var += (v - mean) * (v - mean) / std::max<size_t>(1, c.v.size() - 1);
-        std::string text = Format(mean, std::sqrt(var), static_cast<int>(c.v.size()), o.format);
+        const SampleStatistics st = MeanAndSd(c.v);
+        std::string text = Format(st.mean, st.sd, static_cast<int>(c.v.size()), o.format);
         if (c.failed) text += " (" + std::to_string(c.failed) + " failed)";
         out.push_back(text);
       }

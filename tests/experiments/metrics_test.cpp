@@ -133,5 +133,19 @@ TEST(Metrics, AdaptationTimeCountsFromThePlantsLastEvent) {
   EXPECT_NEAR(m.adaptation_final_error, 0.01, 1e-12);
 }
 
+TEST(MeanAndSd, KnownValuesAndNoNoiseOnEqualOnes) {
+  const SampleStatistics a = MeanAndSd({1.0, 2.0, 3.0, 4.0});
+  EXPECT_DOUBLE_EQ(a.mean, 2.5);
+  EXPECT_DOUBLE_EQ(a.sd, std::sqrt(5.0 / 3.0));  // Σ(x − 2.5)² = 5, over n − 1 = 3
+  // Twenty runs that all hit the torque limit: exactly 0, not rounding noise.
+  EXPECT_EQ(MeanAndSd(std::vector<double>(20, 25.03412796)).sd, 0.0);
+  EXPECT_EQ(MeanAndSd(std::vector<double>(7, 0.1)).sd, 0.0);
+  // A large offset: the spread of 1e9 + {1, 2, 3} is that of {1, 2, 3}.
+  EXPECT_NEAR(MeanAndSd({1e9 + 1.0, 1e9 + 2.0, 1e9 + 3.0}).sd, 1.0, 1e-6);
+  EXPECT_EQ(MeanAndSd({4.2}).sd, 0.0);
+  EXPECT_DOUBLE_EQ(MeanAndSd({4.2}).mean, 4.2);
+  EXPECT_TRUE(std::isnan(MeanAndSd({}).mean));
+}
+
 }  // namespace
 }  // namespace passivearm::experiments

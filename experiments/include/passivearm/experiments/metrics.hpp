@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,15 @@ inline constexpr const char* kAdaptationExcitation = "/adaptation/excitation";  
 Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
                        const IndexList& compensating, double final_window, double settling_band,
                        const AdaptationTruth& adaptation = {});
+
+// The mean and the sample standard deviation (n − 1; 0 for one value) of a metric over runs,
+// by the corrected two-pass formula: values that are all equal give exactly 0, where the plain
+// one left rounding noise ("25 ± 3.6e-15" for a torque at its limit in every run).
+struct SampleStatistics {
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  double sd = 0.0;
+};
+SampleStatistics MeanAndSd(const std::vector<double>& values);
 
 // A short human-readable summary, one line per coordinate.
 std::string FormatMetrics(const Metrics& m);
