@@ -805,9 +805,12 @@ std::string FitResult::Report() const {
   if (status == FitStatus::kOk) {
     os << "estimates (std, relative std):\n";
     for (size_t k = 0; k < names.size(); ++k) {
-      std::snprintf(buf, sizeof(buf), "  %-6s = %.6g +- %.3g (%.2f%%)\n", names[k].c_str(),
-                    estimate[k], stddev[k],
-                    estimate[k] != 0 ? 100.0 * stddev[k] / std::abs(estimate[k]) : NAN);
+      // Two significant digits below 1% (a well-excited parameter's 0.0024% is not "0.00%").
+      const double relative = estimate[k] != 0 ? 100.0 * stddev[k] / std::abs(estimate[k]) : NAN;
+      std::snprintf(
+          buf, sizeof(buf),
+          relative < 1.0 ? "  %-6s = %.6g +- %.3g (%.2g%%)\n" : "  %-6s = %.6g +- %.3g (%.1f%%)\n",
+          names[k].c_str(), estimate[k], stddev[k], relative);
       os << buf;
     }
     if (names.size() > 1) {

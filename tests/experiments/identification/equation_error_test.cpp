@@ -329,5 +329,18 @@ TEST(EquationError, StandardSetGivesTheBaseCombinations) {
   EXPECT_TRUE(found);
 }
 
+// The relative std keeps two significant digits when small, one decimal when large.
+TEST(FitReport, RelativeStdIsReadableAtEveryScale) {
+  FitResult r;
+  r.status = FitStatus::kOk;
+  r.names = {"mt", "D1"};
+  r.estimate = Eigen::Vector2d(0.5, 1.0);
+  r.stddev = Eigen::Vector2d(1.18e-5, 1.5);
+  r.correlation = Eigen::Matrix2d::Identity();
+  const std::string report = r.Report();
+  EXPECT_NE(report.find("mt     = 0.5 +- 1.18e-05 (0.0024%)"), std::string::npos) << report;
+  EXPECT_NE(report.find("D1     = 1 +- 1.5 (150.0%)"), std::string::npos) << report;
+}
+
 }  // namespace
 }  // namespace passivearm::identification
