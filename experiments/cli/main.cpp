@@ -185,8 +185,8 @@ void AddSingularity(CLI::App& app, Commands& c) {
 
 void AddFit(CLI::App& app, Commands& c) {
   FitCommand& fit = c.fit_command;
-  CLI::App* fit_cmd =
-      app.add_subcommand("fit", "Identify dynamic parameters from logs (equation error, Ceres)");
+  CLI::App* fit_cmd = app.add_subcommand(
+      "fit", "Identify dynamic parameters from logs (equation or output error, Ceres)");
   c.fit = fit_cmd;
   fit_cmd->add_option("LOG", fit.logs, "HDF5 logs (passivearm/1)")
       ->required()
