@@ -19,13 +19,13 @@ void FilterOptions::Validate(double sample_time) const {
   Require(std::isfinite(sample_time) && sample_time >= 1e-6, "sample interval",
           "a median sample interval of at least 1e-6 s", sample_time);
   Require(std::isfinite(cutoff) && cutoff > 0.0 && cutoff < 0.5 / sample_time, "cutoff",
-          "a frequency in (0, " + NumberText(0.5 / sample_time) + ") Hz", cutoff);
+          "a frequency in (0, " + NumberText(0.5 / sample_time, 6) + ") Hz", cutoff);
   Require(position_cutoff == -1.0 || position_cutoff == 0.0 ||
               (std::isfinite(position_cutoff) && position_cutoff >= cutoff &&
                position_cutoff < 0.5 / sample_time),
           "position_cutoff",
-          "0 (none), -1 (4 x cutoff) or a frequency in [cutoff, " + NumberText(0.5 / sample_time) +
-              ") Hz",
+          "0 (none), -1 (4 x cutoff) or a frequency in [cutoff, " +
+              NumberText(0.5 / sample_time, 6) + ") Hz",
           position_cutoff);
   Require(edge >= -1, "edge", "a sample count >= 0 (or -1 for the default)", edge);
   Require(decimate >= 1, "decimate", "a factor >= 1", decimate);

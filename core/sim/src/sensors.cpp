@@ -26,7 +26,7 @@ void SensorOptions::Validate(int n, double sample_time) const {
   Require(std::isfinite(velocity_cutoff) && velocity_cutoff > 0.0, "velocity_cutoff",
           "a frequency > 0 Hz", velocity_cutoff);
   Require(velocity_cutoff < 0.5 / sample_time, "velocity_cutoff",
-          "a frequency below the Nyquist frequency " + NumberText(0.5 / sample_time) + " Hz",
+          "a frequency below the Nyquist frequency " + NumberText(0.5 / sample_time, 6) + " Hz",
           velocity_cutoff);
 }
 
