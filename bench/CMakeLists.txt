@@ -14,6 +14,13 @@ add_executable(bench_plot bench_plot.cpp)
 target_link_libraries(bench_plot PRIVATE passivearm::experiments benchmark::benchmark ${PASSIVEARM_WARNINGS})
 # The MuJoCo peer (bench/mujoco_arm.hpp): optional, Debian's libmujoco-dev
 # (scripts/setup-debian.sh --peers installs it); without it those rows are left out.
+# The cache keeps a found path after the package is removed: look again when it is gone.
+if(MUJOCO_INCLUDE_DIR AND NOT EXISTS "${MUJOCO_INCLUDE_DIR}/mujoco/mujoco.h")
+  unset(MUJOCO_INCLUDE_DIR CACHE)
+endif()
+if(MUJOCO_LIBRARY AND NOT EXISTS "${MUJOCO_LIBRARY}")
+  unset(MUJOCO_LIBRARY CACHE)
+endif()
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(MUJOCO_LIBRARY mujoco)
 if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
