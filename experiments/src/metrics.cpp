@@ -217,10 +217,18 @@ SampleStatistics MeanAndSd(const std::vector<double>& values) {
   SampleStatistics out;
   const double n = static_cast<double>(values.size());
   if (values.empty()) return out;
-  double sum = 0.0;
-  for (double v : values) sum += v;
+  double sum = 0.0, low = values[0], high = values[0];
+  for (double v : values) {
+    sum += v;
+    low = std::min(low, v);
+    high = std::max(high, v);
+  }
+  if (std::isnan(sum)) return {sum, sum};  // a NaN among them (min and max would skip it)
+  if (low == high) {  // all equal: that value and no spread, whatever the rounding of the sum
+    out.mean = low;
+    return out;
+  }
   out.mean = sum / n;
-  if (values.size() < 2) return out;
   // Σd² less (Σd)²/n takes out the error the rounded mean leaves in every deviation d.
   double sum_d = 0.0, sum_d2 = 0.0;
   for (double v : values) {

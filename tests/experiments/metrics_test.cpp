@@ -140,11 +140,16 @@ TEST(MeanAndSd, KnownValuesAndNoNoiseOnEqualOnes) {
   // Twenty runs that all hit the torque limit: exactly 0, not rounding noise.
   EXPECT_EQ(MeanAndSd(std::vector<double>(20, 25.03412796)).sd, 0.0);
   EXPECT_EQ(MeanAndSd(std::vector<double>(7, 0.1)).sd, 0.0);
+  EXPECT_EQ(MeanAndSd(std::vector<double>(7, 0.1)).mean, 0.1);  // the sum of seven is not 0.7
+  // Nearly equal values keep their (tiny) spread: 0.1 and its neighbour.
+  EXPECT_GT(MeanAndSd({0.1, std::nextafter(0.1, 1.0)}).sd, 0.0);
   // A large offset: the spread of 1e9 + {1, 2, 3} is that of {1, 2, 3}.
   EXPECT_NEAR(MeanAndSd({1e9 + 1.0, 1e9 + 2.0, 1e9 + 3.0}).sd, 1.0, 1e-6);
   EXPECT_EQ(MeanAndSd({4.2}).sd, 0.0);
   EXPECT_DOUBLE_EQ(MeanAndSd({4.2}).mean, 4.2);
   EXPECT_TRUE(std::isnan(MeanAndSd({}).mean));
+  const SampleStatistics with_nan = MeanAndSd({2.0, std::nan(""), 2.0});
+  EXPECT_TRUE(std::isnan(with_nan.mean) && std::isnan(with_nan.sd));
 }
 
 }  // namespace

@@ -73,9 +73,10 @@ Metrics ComputeMetrics(const Recording& rec, const IndexList& controlled,
                        const IndexList& compensating, double final_window, double settling_band,
                        const AdaptationTruth& adaptation = {});
 
-// The mean and the sample standard deviation (n − 1; 0 for one value) of a metric over runs,
-// by the corrected two-pass formula: values that are all equal give exactly 0, where the plain
-// one left rounding noise ("25 ± 3.6e-15" for a torque at its limit in every run).
+// The mean and the sample standard deviation (n − 1; 0 for one value) of a metric over runs.
+// Values that are all equal give that value and exactly 0, where the plain formula left rounding
+// noise ("25 ± 3.6e-15" for a torque at its limit in every run); others the corrected two-pass
+// formula, which takes out the error of the rounded mean.
 struct SampleStatistics {
   double mean = std::numeric_limits<double>::quiet_NaN();
   double sd = 0.0;
