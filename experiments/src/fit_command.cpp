@@ -292,7 +292,7 @@ TorqueSource CheckFitCommand(const FitCommand& cmd) {
   if (cmd.logs.empty()) throw InvalidInput("LOG", "expected at least one log, got none");
   // Everything the user typed is checked, and the outputs are free, before any work.
   if (!(cmd.holdout >= 0.0 && cmd.holdout < 1.0))
-    ThrowExpected("--holdout", "a share in [0, 1)", NumberText(cmd.holdout));
+    ThrowExpected("--holdout", "a share in [0, 1)", cmd.holdout);
   if (cmd.method != "equation" && cmd.method != "output") {
     ThrowExpected("--method", "equation or output", "'" + cmd.method + "'");
   }
@@ -537,7 +537,7 @@ int RunFitCommand(const FitCommand& cmd, std::ostream& report, std::ostream& pro
                   std::to_string(cmd.gear_ratio.size()) + " values");
   }
   for (double g : cmd.gear_ratio) {
-    if (!(g > 0.0)) ThrowExpected("--gear-ratio", "ratios > 0", NumberText(g));
+    if (!(g > 0.0)) ThrowExpected("--gear-ratio", "ratios > 0", g);
   }
   const bool base = cmd.params == "base";
   const Parametrization set = base ? StandardSet(model.dof()) : RodStructuredSet(model);
