@@ -69,23 +69,53 @@ struct PhysicalResiduals {
   }
 };
 
+int RowRank(const Eigen::MatrixXd& rows) {
+  if (rows.rows() == 0 || rows.cols() == 0) return 0;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(rows);
+  qr.setThreshold(1e-9);
+  return static_cast<int>(qr.rank());
+}
+
+// The null space's rows of the entries with a prior: the unseen directions the priors pin.
+// Which entry of a dependent group the reduction names "dependent" is a pivoting choice that
+// rounding can flip, so a prior on any entry of the group must count.
+Eigen::MatrixXd PriorRows(const BaseParameterReport& report,
+                          const std::map<std::string, std::pair<double, double>>& priors) {
+  const Eigen::MatrixXd& N = report.null_space;
+  Eigen::MatrixXd rows(0, N.cols());
+  for (int k = 0; k < N.rows(); ++k) {
+    if (!priors.count(report.names[k])) continue;
+    rows.conservativeResize(rows.rows() + 1, Eigen::NoChange);
+    rows.row(rows.rows() - 1) = N.row(k);
+  }
+  return rows;
+}
+
 }  // namespace
+
+bool PriorsResolve(const BaseParameterReport& report,
+                   const std::map<std::string, std::pair<double, double>>& priors) {
+  return RowRank(PriorRows(report, priors)) == report.null_space.cols();
+}
 
 // The fewest entries whose values, kept from the starting model, remove every direction the data
 // cannot see: masses first (weighed more easily than anything else), then rotor inertias, link
 // inertias, first moments, friction. An entry is taken when it raises the rank of the null space
-// restricted to the entries taken; entries with a prior are never taken (the prior separates).
+// restricted to the entries taken, starting from the entries with a prior, which are never taken
+// (the prior separates).
 std::vector<std::string> EntriesToKeep(
     const BaseParameterReport& report,
     const std::map<std::string, std::pair<double, double>>& priors) {
   const Eigen::MatrixXd& N = report.null_space;
   const int d = static_cast<int>(N.cols());
   std::vector<std::string> taken;
-  if (d == 0) return taken;
+  Eigen::MatrixXd picked = PriorRows(report, priors);
+  int rank = RowRank(picked);
+  if (rank == d) return taken;
   auto order = [](const std::string& name) {
-    for (const auto& [prefix, rank] : std::vector<std::pair<std::string, int>>{
+    for (const auto& [prefix, priority] : std::vector<std::pair<std::string, int>>{
              {"mx", 3}, {"my", 3}, {"m", 0}, {"JM", 1}, {"I", 2}, {"D", 4}, {"C", 4}}) {
-      if (name.rfind(prefix, 0) == 0) return rank;
+      if (name.rfind(prefix, 0) == 0) return priority;
     }
     return 5;
   };
@@ -93,17 +123,14 @@ std::vector<std::string> EntriesToKeep(
   for (int k = 0; k < N.rows(); ++k) rows[k] = k;
   std::stable_sort(rows.begin(), rows.end(),
                    [&](int a, int b) { return order(report.names[a]) < order(report.names[b]); });
-  Eigen::MatrixXd picked(0, d);
-  int rank = 0;
   for (int k : rows) {
     if (priors.count(report.names[k])) continue;
     Eigen::MatrixXd trial(picked.rows() + 1, d);
     trial << picked, N.row(k);
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(trial);
-    qr.setThreshold(1e-9);
-    if (qr.rank() > rank) {
+    const int trial_rank = RowRank(trial);
+    if (trial_rank > rank) {
       picked = trial;
-      rank = static_cast<int>(qr.rank());
+      rank = trial_rank;
       taken.push_back(report.names[k]);
       if (rank == d) break;
     }
@@ -679,11 +706,7 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
 
   // Identifiability on this data (priors add information: only entries without one matter).
   res.identifiability = ReduceRegressor(A, names, set.name);
-  bool unresolved = false;
-  for (const std::string& d : res.identifiability.dependent)
-    unresolved = unresolved || !options.priors.count(d);
-  for (const std::string& d : res.identifiability.no_effect)
-    unresolved = unresolved || !options.priors.count(d);
+  const bool unresolved = !PriorsResolve(res.identifiability, options.priors);
 
   Eigen::VectorXd start = Eigen::VectorXd::Zero(p);
   for (int k = 0; k < ps; ++k) start[k] = values[base_set.IndexOf(set.names[k])];
@@ -743,8 +766,15 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   if (unresolved) {
     res.status = FitStatus::kNotIdentifiable;
     std::string which;
-    for (const auto& d : res.identifiability.dependent) which += (which.empty() ? "" : ", ") + d;
-    for (const auto& d : res.identifiability.no_effect) which += (which.empty() ? "" : ", ") + d;
+    const auto name = [&](const std::string& d) {
+      if (!options.priors.count(d)) which += (which.empty() ? "" : ", ") + d;
+    };
+    for (const auto& d : res.identifiability.dependent) name(d);
+    for (const auto& d : res.identifiability.no_effect) name(d);
+    // Every named entry has a prior, but the priors leave a direction: name what would pin it.
+    if (which.empty()) {
+      for (const auto& d : EntriesToKeep(res.identifiability, options.priors)) name(d);
+    }
     res.message =
         "not separately identifiable from this data: " + which +
         ". Only the combinations above are; give --fix NAME=VALUE or --prior NAME=MEAN+-STD "

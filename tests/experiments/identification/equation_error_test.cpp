@@ -76,11 +76,41 @@ TEST(EquationError, M1AndJMAreNotSeparatedWithoutAPrior) {
   EXPECT_TRUE(found);
   // The report never prints estimates of the split.
   EXPECT_EQ(r.Report().find("estimates"), std::string::npos);
-  // A prior on J_M resolves it.
+  // A prior on J_M resolves it, and so does one on m1, whichever of the two the reduction calls
+  // dependent.
   o.priors["JM1"] = {0.24, 0.001};
   const FitResult p = FitEquationError(s.model, s.set, s.values, logs, o);
   ASSERT_EQ(p.status, FitStatus::kOk) << p.message;
   EXPECT_NEAR(p.estimate[0], 2.0, 0.1);  // m1, through the combination
+  o.priors.clear();
+  o.priors["m1"] = {2.0, 0.01};
+  const FitResult pm = FitEquationError(s.model, s.set, s.values, logs, o);
+  ASSERT_EQ(pm.status, FitStatus::kOk) << pm.message;
+  EXPECT_NEAR(pm.estimate[3], 0.24, 0.01);  // JM1, through the combination
+}
+
+TEST(EquationError, APriorOnAnyEntryOfADependentGroupSeparatesIt) {
+  // Columns a, b = 2a and c: the data sees a + 2b and c, not a and b apart.
+  Random rng(3);
+  Eigen::MatrixXd W(20, 3);
+  for (int i = 0; i < 20; ++i) {
+    W(i, 0) = rng.Uniform(-1.0, 1.0);
+    W(i, 1) = 2.0 * W(i, 0);
+    W(i, 2) = rng.Uniform(-1.0, 1.0);
+  }
+  const BaseParameterReport report = ReduceRegressor(W, {"a", "b", "c"}, "test");
+  ASSERT_EQ(report.rank, 2);
+  const std::pair<double, double> prior{1.0, 0.1};
+  EXPECT_FALSE(PriorsResolve(report, {}));
+  EXPECT_FALSE(PriorsResolve(report, {{"c", prior}}));
+  EXPECT_TRUE(PriorsResolve(report, {{"a", prior}}));
+  EXPECT_TRUE(PriorsResolve(report, {{"b", prior}}));
+  // With a prior on either, nothing needs keeping; without, one of the pair does.
+  EXPECT_TRUE(EntriesToKeep(report, {{"a", prior}}).empty());
+  EXPECT_TRUE(EntriesToKeep(report, {{"b", prior}}).empty());
+  const std::vector<std::string> keep = EntriesToKeep(report, {});
+  ASSERT_EQ(keep.size(), 1u);
+  EXPECT_TRUE(keep[0] == "a" || keep[0] == "b") << keep[0];
 }
 
 TEST(EquationError, TipPayloadInTheRodSet) {

@@ -73,10 +73,17 @@ struct CorrectionEstimate {
 enum class FitStatus { kOk, kNotIdentifiable, kSolverFailure, kNoConvergence };
 const char* ToString(FitStatus status);
 
+// Whether the entries with a prior pin every direction the data cannot see (`report`'s null
+// space): a prior on any entry of a dependent group separates it, whichever entry the reduction
+// happened to call dependent.
+bool PriorsResolve(const BaseParameterReport& report,
+                   const std::map<std::string, std::pair<double, double>>& priors);
+
 // For a fit whose free entries the data cannot all separate: the fewest entries whose values,
-// kept from the starting model, remove every direction the data cannot see (masses first, then
-// rotor inertias, link inertias, first moments, friction; never an entry with a prior). Fixing
-// them and fitting the rest reproduces the identifiable combinations (`report` of the full fit).
+// kept from the starting model, remove every direction that neither the data nor the priors
+// pin (masses first, then rotor inertias, link inertias, first moments, friction; never an
+// entry with a prior). Fixing them and fitting the rest reproduces the identifiable
+// combinations (`report` of the full fit).
 std::vector<std::string> EntriesToKeep(
     const BaseParameterReport& report,
     const std::map<std::string, std::pair<double, double>>& priors);
