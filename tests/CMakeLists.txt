@@ -10,7 +10,7 @@ endfunction()
 passivearm_test(core_model_tests
   SOURCES core/model/dynamics_test.cpp core/model/model_test.cpp core/model/fast_sincos_test.cpp
           core/model/error_test.cpp
-          core/model/articulated_dynamics_test.cpp
+          core/model/articulated_dynamics_test.cpp core/model/two_link_dynamics_test.cpp
           core/model/momentum_regressor_test.cpp core/model/operational_coordinates_test.cpp
           core/model/operational_coupling_test.cpp core/model/regressor_test.cpp
           core/model/recursive_operational_test.cpp core/model/singularity_measure_test.cpp

@@ -6,12 +6,14 @@
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/fast_sincos.hpp"
 #include "passivearm/model/parameters.hpp"
+#include "passivearm/model/two_link_dynamics.hpp"
 
 namespace passivearm {
 namespace {
 
 // The recursion for a chain of N joints: N known when compiling, so that its loops unroll
-// (at n = 2, 650 instructions a call with the dispatch, 707 with loops of run-time length).
+// (at n = 2, 650 instructions a call with the dispatch, 707 with loops of run-time length;
+// two-joint chains now take the closed form, two_link_dynamics.hpp).
 template <int N>
 bool Recursion(const Model& model, const double* q, const double* qd, const double* tau,
                JointMask held, JointMask rotor_off, ArticulatedData* data) {
@@ -94,13 +96,27 @@ bool Recursion(const Model& model, const double* q, const double* qd, const doub
   return true;
 }
 
-// Recursion<1> … Recursion<kMaxJoints>, indexed by n − 1.
+bool TwoLinks(const Model& model, const double* q, const double* qd, const double* tau,
+              JointMask held, JointMask rotor_off, ArticulatedData* data) {
+  return TwoLinkForwardDynamics(model, q, qd, tau, held, rotor_off, data->qdd.data(),
+                                data->holding.data());
+}
+
+// Recursion<1> … Recursion<kMaxJoints>, indexed by n − 1, with the closed form at n = 2.
 using RecursionFunction = bool (*)(const Model&, const double*, const double*, const double*,
                                    JointMask, JointMask, ArticulatedData*);
+template <int N>
+constexpr RecursionFunction RecursionFor() {
+  if constexpr (N == 2) {
+    return &TwoLinks;
+  } else {
+    return &Recursion<N>;
+  }
+}
 template <int... I>
 constexpr std::array<RecursionFunction, sizeof...(I)> RecursionTable(
     std::integer_sequence<int, I...>) {
-  return {&Recursion<I + 1>...};
+  return {RecursionFor<I + 1>()...};
 }
 constexpr auto kRecursions = RecursionTable(std::make_integer_sequence<int, kMaxJoints>());
 

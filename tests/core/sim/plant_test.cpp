@@ -229,9 +229,15 @@ TEST(SwitchingStiction, ASlidingJointStopsWhereCoulombFrictionStopsItAndStays) {
     for (int k = 1; k <= 5000; ++k) {
       const double t = 0.002 * k;
       ASSERT_TRUE(plant.Advance(t)) << plant.error();
-      if (t < stop) {
+      // The stop falls on the sample at 1.2 s: there rounding decides whether the event came
+      // before the sample's end, and only the state is checked.
+      const bool at_stop = std::abs(t - stop) < 1e-9;
+      if (t < stop && !at_stop) {
         EXPECT_EQ(plant.stuck(), 0u) << t;
         EXPECT_NEAR(plant.qd()[0], v0 - C / I * t, 1e-9) << t;
+      } else if (at_stop) {
+        EXPECT_NEAR(plant.qd()[0], 0.0, 1e-9) << t;
+        EXPECT_NEAR(plant.q()[0], 0.4 + travel, 1e-9) << t;
       } else {
         EXPECT_EQ(plant.stuck(), 1u) << t;
         EXPECT_EQ(plant.qd()[0], 0.0) << t;

@@ -5,7 +5,8 @@
 // net joint torque (the caller has taken friction off). It also returns, on each held joint,
 // the torque the hold must supply, (M q̈ + h + g)_i − τ_i. Link frames follow relative angles,
 // so a chain needs sin and cos of q_2 .. q_n and, only under gravity, of q_1.
-// ForwardDynamics (dense, dynamics.hpp) is the reference it is tested against.
+// Two-joint chains take the recursion's closed form (two_link_dynamics.hpp). ForwardDynamics
+// (dense, dynamics.hpp) is the reference both are tested against.
 #pragma once
 
 #include <Eigen/Core>
