@@ -86,14 +86,8 @@ void CompositeInertia(const Model& model, const LinkStates& s, Matrix& M) {
 
 void FrictionTorques(const Model& model, const Eigen::Ref<const Vector>& qd, Vector& f) {
   const int n = model.dof();
-  const double vs = model.coulomb_smoothing_velocity();
   f.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const double c = model.theta()[StandardIndex(i, StandardParam::kCoulomb)];
-    f[i] = model.theta()[StandardIndex(i, StandardParam::kViscous)] * qd[i] +
-           (c != 0.0 ? c * CoulombFactor(model.coulomb_shape(), qd[i] / vs)
-                     : 0.0);  // tanh costs more than the rest
-  }
+  for (int i = 0; i < n; ++i) f[i] = JointFriction(model, i, qd[i]);
 }
 
 void InverseDynamics(const Model& model, const Eigen::Ref<const Vector>& q,

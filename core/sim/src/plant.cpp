@@ -161,6 +161,9 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
     if ((switching_ & bit) && !(locked_ & bit) && qd0[i] == 0.0) stuck_ |= bit;
   }
   hold_.setZero(n_);
+  f_.setZero(n_);
+  net_.setZero(n_);
+  qd_free_.setZero(n_);
 }
 
 void Plant::SetTorque(const Vector& u) {
@@ -397,14 +400,14 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
   const Eigen::Map<const Vector> q(y, n);
   // Held joints (braked or stuck) do not move, whatever the integrator's velocity state holds.
   const JointMask held = locked_ | stuck_;
+  const double* velocity = y + n;
   if (held) {
-    qd_free_ = Eigen::Map<const Vector>(y + n, n);
-    for (int i = 0; i < n; ++i) {
-      if (held & (JointMask{1} << i)) qd_free_[i] = 0.0;
-    }
+    for (int i = 0; i < n; ++i) qd_free_[i] = (held & (JointMask{1} << i)) ? 0.0 : y[n + i];
+    velocity = qd_free_.data();
   }
-  const Eigen::Map<const Vector> qd(held ? qd_free_.data() : y + n, n);
-  FrictionTorques(model_, qd, f_);
+  const Eigen::Map<const Vector> qd(velocity, n);
+  // f_, qd_free_ and net_ are sized n at construction.
+  for (int i = 0; i < n; ++i) f_[i] = JointFriction(model_, i, velocity[i]);
   if (nz_ > 0 || nsw_ > 0) Stiction(y, qd, ydot);
   double brake_power = 0.0, drive_power = 0.0, gear_power = 0.0;
   const JointMask slipping = engaged_ & ~locked_;
@@ -439,7 +442,6 @@ int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
   // The joint torques less friction, element by element: f_ was just stored one element at a
   // time, and a vector load of it would wait for both stores.
   const Vector& drive = slipping || dynamics ? drive_ : u_;
-  net_.resize(n);
   for (int i = 0; i < n; ++i) net_[i] = drive[i] - f_[i];
   if (!ArticulatedForwardDynamics(model_, q, qd, net_, held, rotor_off_, &articulated_)) return -1;
   const Vector& qdd = articulated_.qdd;

@@ -9,6 +9,7 @@
 
 #include "passivearm/model/link_states.hpp"
 #include "passivearm/model/model.hpp"
+#include "passivearm/model/parameters.hpp"
 #include "passivearm/model/types.hpp"
 
 namespace passivearm {
@@ -39,6 +40,19 @@ void GravityTorques(const Model& model, const Eigen::Ref<const Vector>& q, Vecto
 
 // Friction torques D q̇ + C tanh(q̇ / v_s).
 void FrictionTorques(const Model& model, const Eigen::Ref<const Vector>& qd, Vector& f);
+
+// One joint's D q̇ + C tanh(q̇ / v_s) (atan for that Coulomb shape), inline for the plant's
+// right-hand side.
+inline double JointFriction(const Model& model, int joint, double qd) {
+  const double* theta = model.theta().data();
+  const double viscous = theta[StandardIndex(joint, StandardParam::kViscous)];
+  const double coulomb = theta[StandardIndex(joint, StandardParam::kCoulomb)];
+  // tanh costs more than the rest: skipped without Coulomb friction.
+  return viscous * qd + (coulomb != 0.0
+                             ? coulomb * CoulombFactor(model.coulomb_shape(),
+                                                       qd / model.coulomb_smoothing_velocity())
+                             : 0.0);
+}
 
 // Forward dynamics with the joints in `locked` held by their brakes: solves
 // M_FF q̈_F = (u - b)_F for the free joints F and sets q̈ = 0 on locked joints. The caller
