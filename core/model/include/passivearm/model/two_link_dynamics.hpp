@@ -18,9 +18,50 @@
 #pragma once
 
 #include "passivearm/model/model.hpp"
+#include "passivearm/model/parameters.hpp"
 #include "passivearm/model/types.hpp"
 
 namespace passivearm {
+
+// M's entries, h and g above at one state; g is 0 without gravity.
+struct TwoLinkTerms {
+  double m11, m12, m22;
+  double h1, h2;
+  double g1 = 0.0, g2 = 0.0;
+};
+
+// The terms from the sines and cosines of q_1 (read only under gravity) and q_2, with J_M left
+// off the joints in `rotor_off`. Inline: the plant's and the control law's closed forms share it.
+inline TwoLinkTerms TwoLinkInertiaAndBias(const Model& model, double s1, double c1, double s2,
+                                          double c2, const double* qd, JointMask rotor_off) {
+  const double* theta = model.theta().data();
+  const auto at = [theta](int joint, StandardParam p) { return theta[StandardIndex(joint, p)]; };
+  const double L1 = model.length(0);
+  const double m2 = at(1, StandardParam::kMass), hx = at(1, StandardParam::kMomentX),
+               hy = at(1, StandardParam::kMomentY), I2 = at(1, StandardParam::kInertia);
+  const double ax = L1 * (c2 * hx - s2 * hy), ay = L1 * (s2 * hx + c2 * hy);
+  const double rotor1 = (rotor_off & 1u) ? 0.0 : at(0, StandardParam::kRotor);
+  const double rotor2 = (rotor_off & 2u) ? 0.0 : at(1, StandardParam::kRotor);
+  TwoLinkTerms t;
+  t.m12 = I2 + ax;
+  t.m11 = at(0, StandardParam::kInertia) + m2 * L1 * L1 + t.m12 + ax + rotor1;
+  t.m22 = I2 + rotor2;
+  t.h1 = -(ay * qd[1] * (2.0 * qd[0] + qd[1]));
+  t.h2 = ay * qd[0] * qd[0];
+  const Vector2& g = model.gravity();
+  if (g.x() != 0.0 || g.y() != 0.0) {
+    const double s12 = s1 * c2 + c1 * s2, c12 = c1 * c2 - s1 * s2;
+    // −gᵀ R(φ) (−b, a) = −(g_x (−a s − b c) + g_y (a c − b s)) for the moment (a, b).
+    const auto gravity_torque = [&g](double s, double c, double a, double b) {
+      return g.x() * (a * s + b * c) - g.y() * (a * c - b * s);
+    };
+    t.g2 = gravity_torque(s12, c12, hx, hy);
+    t.g1 = gravity_torque(s1, c1, at(0, StandardParam::kMomentX) + m2 * L1,
+                          at(0, StandardParam::kMomentY)) +
+           t.g2;
+  }
+  return t;
+}
 
 // q̈ (2) and the holds' torques (2, 0 on free joints) for the net torques `tau` (friction off)
 // of a two-joint `model`; the caller passes q̇ with zeros on held joints. Returns false, with
