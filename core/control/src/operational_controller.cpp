@@ -66,7 +66,7 @@ const ControlOutput& OperationalController::ComputeRecursive(const Vector& q, co
     return Refuse(ControlStatus::kDynamicSingularity,
                   "the recursion's coupling gain G is singular");
   }
-  out_.singularity.det_coupling = d.unknowns > 0 ? d.lu.determinant() : 1.0;
+  out_.singularity.det_coupling = d.gain_determinant;
   out_.singularity.coupling_measure = d.coupling_measure;
   if (d.measure && !(d.coupling_measure > options_.singularity_threshold)) {
     return Refuse(ControlStatus::kDynamicSingularity,

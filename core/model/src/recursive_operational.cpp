@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/fast_sincos.hpp"
 #include "passivearm/model/parameters.hpp"
+#include "passivearm/model/two_link_dynamics.hpp"
 
 namespace passivearm {
 namespace {
@@ -206,6 +208,153 @@ void RunAllPasses(const Model& model, const Eigen::Ref<const Vector>& a, int cou
   }
 }
 
+// The closed form at n = 2. Preparation: the tip's value, rate, Jacobian rows and J̇q̇ for
+// x = L1 c1 + L2 c12, y = L1 s1 + L2 s12 and the angle q1 + q2, and M and b = h + g + friction
+// (two_link_dynamics.hpp).
+void PrepareTwoLinks(const Model& model, const Eigen::Ref<const Vector>& q,
+                     const Eigen::Ref<const Vector>& qd, RecursiveOperationalData& d) {
+  FastSinCos(q[0], &d.s[0], &d.c[0]);
+  FastSinCos(q[1], &d.s[1], &d.c[1]);
+  const double s1 = d.s[0], c1 = d.c[0], s2 = d.s[1], c2 = d.c[1];
+  const double c12 = c1 * c2 - s1 * s2, s12 = s1 * c2 + c1 * s2;
+  d.abs_c = c12;
+  d.abs_s = s12;
+  const double L1 = model.length(0), L2 = model.length(1);
+  const double w1 = qd[0], w12 = qd[0] + qd[1];
+  double(&J)[3][2] = d.two_jacobian;
+  J[0][0] = -(L1 * s1 + L2 * s12);
+  J[0][1] = -L2 * s12;
+  J[1][0] = L1 * c1 + L2 * c12;
+  J[1][1] = L2 * c12;
+  J[2][0] = J[2][1] = 1.0;
+  d.two_drift[0] = -(L1 * c1 * w1 * w1 + L2 * c12 * w12 * w12);
+  d.two_drift[1] = -(L1 * s1 * w1 * w1 + L2 * s12 * w12 * w12);
+  d.two_drift[2] = 0.0;
+  const double tip_value[3] = {L1 * c1 + L2 * c12, L1 * s1 + L2 * s12, q[0] + q[1]};
+  for (int r = 0; r < d.num_tip; ++r) {
+    const int row = d.tip_rows[r];
+    d.value[d.tip_target[r]] = tip_value[row];
+    d.rate[d.tip_target[r]] = J[row][0] * qd[0] + J[row][1] * qd[1];
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (d.joint_target[i] >= 0) {
+      d.value[d.joint_target[i]] = q[i];
+      d.rate[d.joint_target[i]] = qd[i];
+    }
+  }
+  const TwoLinkTerms t = TwoLinkInertiaAndBias(model, s1, c1, s2, c2, qd.data(), 0);
+  d.two_m[0] = t.m11;
+  d.two_m[1] = t.m12;
+  d.two_m[2] = t.m22;
+  d.two_b[0] = t.h1 + t.g1 + JointFriction(model, 0, qd[0]);
+  d.two_b[1] = t.h2 + t.g2 + JointFriction(model, 1, qd[1]);
+}
+
+// The closed form's solve: the free joints F (neither held nor with a controlled angle) obey
+// M_FF q̈_F = τ_F − b_F − M_FP q̈_P; each condition r (a tip coordinate's row c_r = J_r, or a
+// controlled passive joint's torque, c_r = M_p) responds to torques on F by w_r = c_rF M_FF⁻¹,
+// so G = w at the unknown torques, and n_r = ‖w_r‖ (the recursion's measure, by reciprocity).
+RecursiveStatus FinishTwoLinks(const Model& model, const Eigen::Ref<const Vector>& a,
+                               RecursiveOperationalData& d) {
+  const double* M = d.two_m;
+  const auto m = [M](int i, int j) { return M[i + j]; };  // m11, m12 = m21, m22
+  double qdd[2] = {0.0, 0.0};
+  int free_joints[2], nf = 0, slot[2] = {-1, -1};  // slot: joint -> index in free_joints
+  for (int i = 0; i < 2; ++i) {
+    if (d.prescribed & (JointMask{1} << i)) {
+      const int k = d.joint_target[i];
+      qdd[i] = k >= 0 ? a[k] : 0.0;
+    } else {
+      slot[i] = nf;
+      free_joints[nf++] = i;
+    }
+  }
+  double inv[2][2] = {};  // M_FF⁻¹
+  if (nf == 1) {
+    inv[0][0] = 1.0 / m(free_joints[0], free_joints[0]);
+  } else if (nf == 2) {
+    const double det = M[0] * M[2] - M[1] * M[1];
+    inv[0][0] = M[2] / det;
+    inv[0][1] = inv[1][0] = -M[1] / det;
+    inv[1][1] = M[0] / det;
+  }
+  double force[2] = {};
+  for (int f = 0; f < nf; ++f) {
+    const int i = free_joints[f];
+    force[f] = -d.two_b[i];
+    for (int j = 0; j < 2; ++j) {
+      if (slot[j] < 0) force[f] -= m(i, j) * qdd[j];
+    }
+  }
+  for (int f = 0; f < nf; ++f) {
+    double x = 0.0;
+    for (int g = 0; g < nf; ++g) x += inv[f][g] * force[g];
+    qdd[free_joints[f]] = x;
+  }
+  const int k = d.conditions;
+  double w[2][2] = {};
+  d.gain.resize(k, k);
+  d.rhs.resize(k);
+  d.solution.resize(k);
+  for (int r = 0; r < k; ++r) {
+    double c[2], offset, target = 0.0;
+    if (r < d.num_tip) {
+      const int row = d.tip_rows[r];
+      c[0] = d.two_jacobian[row][0];
+      c[1] = d.two_jacobian[row][1];
+      offset = d.two_drift[row];
+      target = a[d.tip_target[r]];
+    } else {
+      const int p = d.passive_conditions[r - d.num_tip];
+      c[0] = m(p, 0);
+      c[1] = m(p, 1);
+      offset = d.two_b[p];
+    }
+    d.rhs[r] = target - (c[0] * qdd[0] + c[1] * qdd[1] + offset);
+    for (int g = 0; g < nf; ++g) {
+      for (int f = 0; f < nf; ++f) w[r][g] += c[free_joints[f]] * inv[f][g];
+    }
+    for (int j = 0; j < k; ++j) d.gain(r, j) = w[r][slot[d.free_unknown[j]]];
+  }
+  const double det = k == 0   ? 1.0
+                     : k == 1 ? d.gain(0, 0)
+                              : d.gain(0, 0) * d.gain(1, 1) - d.gain(0, 1) * d.gain(1, 0);
+  d.gain_determinant = det;
+  double u[2] = {};  // the unknown torques, by slot
+  if (k > 0) {
+    double rows = 1.0;
+    for (int r = 0; r < k; ++r) rows *= d.gain.row(r).norm();
+    if (!std::isfinite(det) || !(std::abs(det) > kSingularRatio * rows)) {
+      return d.status = RecursiveStatus::kSingular;
+    }
+    if (k == 1) {
+      d.solution[0] = d.rhs[0] / det;
+    } else {
+      d.solution[0] = (d.rhs[0] * d.gain(1, 1) - d.gain(0, 1) * d.rhs[1]) / det;
+      d.solution[1] = (d.gain(0, 0) * d.rhs[1] - d.gain(1, 0) * d.rhs[0]) / det;
+    }
+    for (int j = 0; j < k; ++j) u[slot[d.free_unknown[j]]] = d.solution[j];
+  }
+  if (d.measure) {
+    double measure = std::abs(det);
+    for (int r = 0; r < k; ++r) measure /= std::sqrt(w[r][0] * w[r][0] + w[r][1] * w[r][1]);
+    d.coupling_measure = measure;
+  } else {
+    d.coupling_measure = std::numeric_limits<double>::quiet_NaN();
+  }
+  for (int f = 0; f < nf; ++f) {
+    for (int g = 0; g < nf; ++g) qdd[free_joints[f]] += inv[f][g] * u[g];
+  }
+  for (int i = 0; i < 2; ++i) {
+    d.qdd[i] = qdd[i];
+    // A free joint's torque is its input (u, or 0 on a free passive one); a prescribed one's
+    // is what its motion takes, (M q̈ + b)_i: the law's, or the brake's holding torque.
+    const double tau = slot[i] >= 0 ? u[slot[i]] : m(i, 0) * qdd[0] + m(i, 1) * qdd[1] + d.two_b[i];
+    d.tau[i] = model.is_active(i) || (d.held & (JointMask{1} << i)) ? tau : 0.0;
+  }
+  return d.status = RecursiveStatus::kOk;
+}
+
 }  // namespace
 
 RecursiveOperationalData::RecursiveOperationalData(const Model& model,
@@ -265,6 +414,11 @@ RecursiveStatus PrepareOperationalTorques(const Model& model, const Eigen::Ref<c
   d.conditions = d.num_tip + d.num_passive_conditions;
   if (d.conditions != unknowns) return d.status = RecursiveStatus::kOverconstrained;
   d.unknowns = unknowns;
+  if (n == 2 && d.closed_form) {
+    PrepareTwoLinks(model, q, qd, d);
+    d.prepared = true;
+    return d.status = RecursiveStatus::kOk;
+  }
 
   // Outward: link inertias, velocities and the velocity-product terms; the absolute angle's
   // sine and cosine by angle addition, and with them the tip's position.
@@ -338,6 +492,7 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
   RecursiveOperationalData& d = *data;
   PASSIVEARM_CHECK(d.prepared);
   const int n = model.dof();
+  if (n == 2 && d.closed_form) return FinishTwoLinks(model, a, d);
   const int unknowns = d.unknowns, conditions = d.conditions;
   const JointMask held = d.held;
 
@@ -385,6 +540,7 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
     }
   }
   d.solution.resize(unknowns);
+  d.gain_determinant = 1.0;
   if (unknowns > 0) {
     d.lu.Compute(d.gain);
     // Singular to working precision where |det G| is that small against the product of its
@@ -393,6 +549,7 @@ RecursiveStatus FinishOperationalTorques(const Model& model, const Eigen::Ref<co
     double rows = 1.0;
     for (int r = 0; r < unknowns; ++r) rows *= d.gain.row(r).norm();
     const double det = d.lu.determinant();
+    d.gain_determinant = det;
     if (!std::isfinite(det) || !(std::abs(det) > kSingularRatio * rows)) {
       return d.status = RecursiveStatus::kSingular;
     }

@@ -222,6 +222,78 @@ TEST(RecursiveOperational, WithoutTheMeasureEqualsTheDenseBrakedLaw) {
   CompareOnRandomCases(true, false);
 }
 
+TEST(RecursiveOperational, TheTwoJointClosedFormEqualsTheRecursion) {
+  // Every choice of controlled coordinates from x, y, the tip angle, q1 and q2 that the law
+  // takes, on active/passive, passive/active and fully actuated chains, brakes on and off,
+  // measure on and off, with and without gravity: the closed form against the recursion
+  // (closed_form = false), output by output.
+  Random rng(2);
+  const std::vector<Coordinate> all = {Coordinate::TipX(), Coordinate::TipY(),
+                                       Coordinate::TipAngle(), Coordinate::Joint(0),
+                                       Coordinate::Joint(1)};
+  int compared = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    ChainDescription desc = RandomChain(rng, 2, trial % 2 == 0);
+    const int pattern = trial % 3;  // 0: active, passive; 1: passive, active; 2: both active
+    desc.joints[0].active = pattern != 1;
+    desc.joints[1].active = pattern != 0;
+    const Model model = Model::FromDescription(desc);
+    const int r = model.num_active();
+    // A complete coordinate set that contains the controlled ones: the controlled first.
+    std::vector<int> chosen;
+    while (static_cast<int>(chosen.size()) < r) {
+      const int k = static_cast<int>(rng.Uniform() * all.size());
+      if (std::find(chosen.begin(), chosen.end(), k) == chosen.end()) chosen.push_back(k);
+    }
+    std::vector<Coordinate> set;
+    for (int k : chosen) set.push_back(all[k]);
+    for (int k = 0; static_cast<int>(set.size()) < 2; ++k) {
+      if (std::find(chosen.begin(), chosen.end(), k) == chosen.end()) set.push_back(all[k]);
+    }
+    const OperationalCoordinates coords(model, set);
+    IndexList controlled(r);
+    for (int k = 0; k < r; ++k) controlled[k] = k;
+    const bool braked = pattern != 2 && trial % 4 >= 2;
+    Vector q = RandomVector(rng, 2, 2.5), qd = RandomVector(rng, 2, 1.5);
+    const Vector a = RandomVector(rng, r, 3.0);
+    JointMask held = 0;
+    if (braked) {
+      const int p = model.passive_joints()[0];
+      held = JointMask{1} << p;
+      qd[p] = 0.0;
+    }
+    for (const bool measure : {true, false}) {
+      RecursiveOperationalData closed(model, coords, controlled), general = closed;
+      general.closed_form = false;
+      closed.measure = general.measure = measure;
+      const RecursiveStatus sc = SolveOperationalTorques(model, q, qd, a, held, &closed);
+      const RecursiveStatus sg = SolveOperationalTorques(model, q, qd, a, held, &general);
+      ASSERT_EQ(sc, sg) << "trial " << trial;
+      if (sg != RecursiveStatus::kOk) continue;
+      const double scale = 1.0 + general.tau.cwiseAbs().maxCoeff();
+      for (int i = 0; i < 2; ++i) {
+        EXPECT_NEAR(closed.tau[i], general.tau[i], 1e-12 * scale) << "trial " << trial;
+        EXPECT_NEAR(closed.qdd[i], general.qdd[i], 1e-12 * (1.0 + general.qdd.norm()))
+            << "trial " << trial;
+      }
+      for (int k = 0; k < r; ++k) {
+        EXPECT_NEAR(closed.value[k], general.value[k], 1e-12 * (1.0 + std::abs(general.value[k])));
+        EXPECT_NEAR(closed.rate[k], general.rate[k], 1e-12 * (1.0 + general.rate.norm()));
+      }
+      EXPECT_NEAR(closed.gain_determinant, general.gain_determinant,
+                  1e-12 * (1.0 + std::abs(general.gain_determinant)))
+          << "trial " << trial;
+      if (measure) {
+        EXPECT_NEAR(closed.coupling_measure, general.coupling_measure, 1e-12) << "trial " << trial;
+      } else {
+        EXPECT_TRUE(std::isnan(closed.coupling_measure));
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 200);
+}
+
 TEST(RecursiveOperational, ReportsTheDynamicSingularityOfThePapersArm) {
   // The paper's arm controlling y: M2 H1 = 0 where the passive link's inertial coupling to
   // joint 1 cannot move y (docs/equations.md, eq. 17); the recursion's G is zero there too.

@@ -62,6 +62,11 @@ struct RecursiveOperationalData {
   // when the solve stops at a singular G.
   double coupling_measure = 0.0;
   bool measure = true;  // compute coupling_measure (k + 2 passes instead of k + 1)
+  // Two-joint chains take the recursion's closed form (M, b, the tip's Jacobian rows and a
+  // k x k solve, k <= 2: the same outputs to rounding); false forces the recursion, the closed
+  // form's reference in the tests.
+  bool closed_form = true;
+  double gain_determinant = 1.0;  // det G of the last solve (1 with no conditions)
   int unknowns = 0;
   RecursiveStatus status = RecursiveStatus::kOk;
 
@@ -101,6 +106,9 @@ struct RecursiveOperationalData {
   Eigen::Matrix<double, kMaxJoints, kMaxColumns> pass_condition;
   Vector rhs, solution;
   SmallLu lu;
+  // The closed form's state (n = 2): M (m11, m12, m22), b = h + g + friction, and the tip's
+  // Jacobian rows and J̇q̇ for x, y and the angle.
+  double two_m[3] = {}, two_b[2] = {}, two_jacobian[3][2] = {}, two_drift[3] = {};
 };
 
 // Eq. 14 at (q, q̇) for commanded accelerations `a` (r entries, in the order of `controlled`)
