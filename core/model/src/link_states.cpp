@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "passivearm/model/fast_sincos.hpp"
+
 namespace passivearm {
 
 void ComputeLinkStates(const Model& model, const Eigen::Ref<const Vector>& q,
@@ -22,7 +24,8 @@ void ComputeLinkStates(const Model& model, const Eigen::Ref<const Vector>& q,
     th += q[i];
     w += qd[i];
     al += qdd[i];
-    const double c = std::cos(th), sn = std::sin(th);
+    double c, sn;
+    FastSinCos(th, &sn, &c);  // inline, and half the library's cost (fast_sincos.hpp)
     s.angle[i] = th;
     s.rate[i] = w;
     s.accel[i] = al;

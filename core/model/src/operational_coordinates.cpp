@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "passivearm/model/error.hpp"
+#include "passivearm/model/fast_sincos.hpp"
 
 namespace passivearm {
 
@@ -129,8 +130,7 @@ void OperationalCoordinates::Evaluate(const Eigen::Ref<const Vector>& q,
     om += qd[i];
     s.angle[i] = th;
     s.rate[i] = om;
-    s.cos_angle[i] = std::cos(th);
-    s.sin_angle[i] = std::sin(th);
+    FastSinCos(th, &s.sin_angle[i], &s.cos_angle[i]);
   }
   Evaluate(s, q, p, J, jdot_qd);
 }

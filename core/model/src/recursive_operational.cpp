@@ -242,7 +242,9 @@ void PrepareTwoLinks(const Model& model, const Eigen::Ref<const Vector>& q,
       d.rate[d.joint_target[i]] = qd[i];
     }
   }
-  const TwoLinkTerms t = TwoLinkInertiaAndBias(model, s1, c1, s2, c2, qd.data(), 0);
+  const Vector2& g = model.gravity();
+  const TwoLinkTerms t =
+      TwoLinkInertiaAndBias(model, g.x() != 0.0 || g.y() != 0.0, s1, c1, s2, c2, qd.data(), 0);
   d.two_m[0] = t.m11;
   d.two_m[1] = t.m12;
   d.two_m[2] = t.m22;

@@ -8,10 +8,11 @@ bool TwoLinkForwardDynamics(const Model& model, const double* q, const double* q
                             const double* tau, JointMask held, JointMask rotor_off, double* qdd,
                             double* holding) {
   const Vector2& g = model.gravity();
+  const bool gravity = g.x() != 0.0 || g.y() != 0.0;
   double s1 = 0.0, c1 = 1.0, s2, c2;
-  if (g.x() != 0.0 || g.y() != 0.0) FastSinCos(q[0], &s1, &c1);
+  if (gravity) FastSinCos(q[0], &s1, &c1);
   FastSinCos(q[1], &s2, &c2);
-  const TwoLinkTerms t = TwoLinkInertiaAndBias(model, s1, c1, s2, c2, qd, rotor_off);
+  const TwoLinkTerms t = TwoLinkInertiaAndBias(model, gravity, s1, c1, s2, c2, qd, rotor_off);
   const double m11 = t.m11, m12 = t.m12, m22 = t.m22;
   // τ − h − g: what the accelerations must balance.
   const double r1 = (tau[0] - t.h1) - t.g1, r2 = (tau[1] - t.h2) - t.g2;

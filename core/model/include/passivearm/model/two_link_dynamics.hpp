@@ -30,10 +30,12 @@ struct TwoLinkTerms {
   double g1 = 0.0, g2 = 0.0;
 };
 
-// The terms from the sines and cosines of q_1 (read only under gravity) and q_2, with J_M left
-// off the joints in `rotor_off`. Inline: the plant's and the control law's closed forms share it.
-inline TwoLinkTerms TwoLinkInertiaAndBias(const Model& model, double s1, double c1, double s2,
-                                          double c2, const double* qd, JointMask rotor_off) {
+// The terms from the sines and cosines of q_1 (read only with `gravity`, the model's gravity
+// non-zero, which the caller has tested once) and q_2, with J_M left off the joints in
+// `rotor_off`. Inline: the plant's and the control law's closed forms share it.
+inline TwoLinkTerms TwoLinkInertiaAndBias(const Model& model, bool gravity, double s1, double c1,
+                                          double s2, double c2, const double* qd,
+                                          JointMask rotor_off) {
   const double* theta = model.theta().data();
   const auto at = [theta](int joint, StandardParam p) { return theta[StandardIndex(joint, p)]; };
   const double L1 = model.length(0);
@@ -48,8 +50,8 @@ inline TwoLinkTerms TwoLinkInertiaAndBias(const Model& model, double s1, double 
   t.m22 = I2 + rotor2;
   t.h1 = -(ay * qd[1] * (2.0 * qd[0] + qd[1]));
   t.h2 = ay * qd[0] * qd[0];
-  const Vector2& g = model.gravity();
-  if (g.x() != 0.0 || g.y() != 0.0) {
+  if (gravity) {
+    const Vector2& g = model.gravity();
     const double s12 = s1 * c2 + c1 * s2, c12 = c1 * c2 - s1 * s2;
     // −gᵀ R(φ) (−b, a) = −(g_x (−a s − b c) + g_y (a c − b s)) for the moment (a, b).
     const auto gravity_torque = [&g](double s, double c, double a, double b) {
