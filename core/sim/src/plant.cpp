@@ -8,6 +8,7 @@
 #include "passivearm/model/parameters.hpp"
 #include "passivearm/model/per_joint.hpp"
 #include "passivearm/model/small_lu.hpp"
+#include "passivearm/model/two_link_dynamics.hpp"
 
 namespace passivearm {
 
@@ -144,6 +145,7 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
   }
   if (nl_ > 0) work_in_state_ = 2 * n_ + nz_ + nl_ + 2 * nc_;
   drive_dynamics_ = nl_ > 0 || nc_ > 0 || ripple_.cwiseAbs().maxCoeff() > 0.0;
+  two_rigid_links_ = n_ == 2 && !drive_dynamics_ && nz_ == 0 && nsw_ == 0;
   theta_ = q0;
   thetad_ = qd0;
   engaged_ = engaged;
@@ -164,6 +166,8 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
   f_.setZero(n_);
   net_.setZero(n_);
   qd_free_.setZero(n_);
+  articulated_.qdd.setZero(n_);
+  articulated_.holding.setZero(n_);
 }
 
 void Plant::SetTorque(const Vector& u) {
@@ -395,7 +399,31 @@ int Plant::EvaluateRoots(double t, const double* y, double* g) noexcept {
   return 0;
 }
 
+int Plant::EvaluateTwoRigidLinks(const double* y, double* ydot) noexcept {
+  const JointMask held = locked_;  // nothing sticks without stiction
+  double qd[2], f[2], net[2];
+  for (int i = 0; i < 2; ++i) {
+    qd[i] = (held >> i) & 1u ? 0.0 : y[2 + i];
+    f[i] = JointFriction(model_, i, qd[i]);
+    f_[i] = f[i];
+    net[i] = u_[i] - f[i];
+  }
+  double* qdd = articulated_.qdd.data();
+  if (!TwoLinkForwardDynamics(model_, y, qd, net, held, 0, qdd, articulated_.holding.data()))
+    return -1;
+  ydot[0] = qd[0];
+  ydot[1] = qd[1];
+  ydot[2] = qdd[0];
+  ydot[3] = qdd[1];
+  if (options_.track_energy) ydot[size_ - 1] = (0.0 + qd[0] * f[0]) + qd[1] * f[1];
+  for (int i = 0; i < size_; ++i) {
+    if (!std::isfinite(ydot[i])) return 1;  // recoverable: the integrator retries smaller
+  }
+  return 0;
+}
+
 int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
+  if (two_rigid_links_ && !(engaged_ & ~locked_)) return EvaluateTwoRigidLinks(y, ydot);
   const int n = n_;
   const Eigen::Map<const Vector> q(y, n);
   // Held joints (braked or stuck) do not move, whatever the integrator's velocity state holds.

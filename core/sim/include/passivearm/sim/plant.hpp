@@ -162,6 +162,10 @@ class Plant final : public OdeRhs {
   // Stiction's bristle rates into ydot and its force into f_ (in place of the rigid model's
   // Coulomb term), at the state y.
   void Stiction(const double* y, const Eigen::Ref<const Vector>& qd, double* ydot);
+  // Evaluate for two joints without stiction, drive dynamics or a slipping brake (the paper's
+  // arm, the recorded double pendulum, most of the time): the same sums in the same order, with
+  // nothing sized at run time around the closed-form dynamics.
+  int EvaluateTwoRigidLinks(const double* y, double* ydot) noexcept;
   // The gear's torque τ_g of compliant joint i at x = θ − q, ẋ, and its damping power.
   double GearTorque(int i, double x, double xd, double* damping_power) const;
   // M without the rotor inertia of the compliant joints (their rotors sit behind a spring).
@@ -186,6 +190,7 @@ class Plant final : public OdeRhs {
   Vector ripple_, cycles_, phase_;     // per joint
   Vector stiffness_, gear_damping_, play_;  // per joint; play_ = δ, half the backlash
   bool drive_dynamics_ = false;             // a current loop or ripple on some joint
+  bool two_rigid_links_ = false;            // n = 2, no stiction, no drive dynamics
   JointMask passive_mask_ = 0;
   JointMask rotor_off_ = 0;  // compliant joints: J_M is the rotor state's, not on M_ii
   JointMask engaged_ = 0;    // brake commanded on
