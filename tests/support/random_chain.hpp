@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "passivearm/model/chain_description.hpp"
+#include "passivearm/model/model.hpp"
+#include "passivearm/model/parameters.hpp"
 #include "passivearm/model/random.hpp"
 #include "passivearm/model/types.hpp"
 
@@ -50,6 +52,20 @@ inline Vector RandomVector(Random& rng, int n, double bound) {
   Vector v(n);
   for (int i = 0; i < n; ++i) v[i] = rng.Uniform(-bound, bound);
   return v;
+}
+
+// A uniform chain of n active joints with no mass, inertia or rotor anywhere: every inertia
+// the forward dynamics pivots on is zero.
+inline Model MasslessChain(int n) {
+  const Model model = Model::FromDescription(UniformChain(std::vector<bool>(n, true)));
+  ParamVector theta = model.theta();
+  for (int i = 0; i < n; ++i) {
+    theta[StandardIndex(i, StandardParam::kInertia)] = 0.0;
+    theta[StandardIndex(i, StandardParam::kMass)] = 0.0;
+    theta[StandardIndex(i, StandardParam::kMomentX)] = 0.0;
+    theta[StandardIndex(i, StandardParam::kRotor)] = 0.0;
+  }
+  return model.WithTheta(theta);
 }
 
 }  // namespace passivearm::testing

@@ -105,19 +105,11 @@ TEST(ArticulatedDynamics, AllHeldGivesTheStaticHoldingTorques) {
 }
 
 TEST(ArticulatedDynamics, ANonPositiveArticulatedInertiaIsRefused) {
-  ChainDescription d = UniformChain({true, true});
-  Model model = Model::FromDescription(d);
-  ParamVector theta = model.theta();
-  for (int i = 0; i < 2; ++i) {
-    theta[StandardIndex(i, StandardParam::kInertia)] = 0.0;
-    theta[StandardIndex(i, StandardParam::kMass)] = 0.0;
-    theta[StandardIndex(i, StandardParam::kMomentX)] = 0.0;
-    theta[StandardIndex(i, StandardParam::kRotor)] = 0.0;
-  }
-  model = model.WithTheta(theta);
+  // Three joints: two-joint chains take the closed form (two_link_dynamics_test.cpp).
+  const Model model = testing::MasslessChain(3);
   ArticulatedData data;
-  const Vector zero = Vector::Zero(2);
-  EXPECT_FALSE(ArticulatedForwardDynamics(model, zero, zero, Vector::Ones(2), 0, 0, &data));
+  const Vector zero = Vector::Zero(3);
+  EXPECT_FALSE(ArticulatedForwardDynamics(model, zero, zero, Vector::Ones(3), 0, 0, &data));
   EXPECT_EQ(data.qdd.norm(), 0.0);
 }
 

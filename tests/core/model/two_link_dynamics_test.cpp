@@ -1,11 +1,14 @@
-// The two-joint closed form against two references nobody wrote for it: the dense dynamics
-// (composite-rigid-body M, Newton-Euler b, an LU of the free rows) on random chains with
-// gravity, every held and rotor-off pattern; and the energy balance, d(T + V)/dt = q̇ᵀτ, which
-// checks M, h and g together without either.
+// The two-joint closed form against three references: the dense dynamics (composite-rigid-body
+// M, Newton-Euler b, an LU of the free rows) on random chains with gravity, every held and
+// rotor-off pattern; eq. 17 written out for the paper's arm; and the energy balance,
+// d(T + V)/dt = q̇ᵀτ, which checks M, h and g together without either.
 #include "passivearm/model/two_link_dynamics.hpp"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
+#include "paper_arm_closed_form.hpp"
 #include "passivearm/model/articulated_dynamics.hpp"
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/parameters.hpp"
@@ -88,17 +91,33 @@ TEST(TwoLinkDynamics, PowerOfTheTorquesIsTheRateOfEnergy) {
   }
 }
 
-TEST(TwoLinkDynamics, ASingularFreeInertiaIsRefused) {
-  ChainDescription d = UniformChain({true, true});
-  Model model = Model::FromDescription(d);
-  ParamVector theta = model.theta();
-  for (int i = 0; i < 2; ++i) {
-    theta[StandardIndex(i, StandardParam::kInertia)] = 0.0;
-    theta[StandardIndex(i, StandardParam::kMass)] = 0.0;
-    theta[StandardIndex(i, StandardParam::kMomentX)] = 0.0;
-    theta[StandardIndex(i, StandardParam::kRotor)] = 0.0;
+TEST(TwoLinkDynamics, ThePapersArmFollowsEquation17) {
+  // The paper's arm (with and without a tip mass) against eq. 17 written out for it
+  // (tests/support/paper_arm_closed_form.hpp): q̈ = M⁻¹ (τ − b), friction included in b.
+  for (const double mt : {0.0, 0.5}) {
+    const Model model = Model::FromDescription(PaperArm(mt));
+    Random rng(37);
+    for (int trial = 0; trial < 30; ++trial) {
+      const Vector q = RandomVector(rng, 2, M_PI), qd = RandomVector(rng, 2, 3.0);
+      const Vector tau = RandomVector(rng, 2, 2.0);
+      Matrix M;
+      Vector b;
+      testing::PaperClosedForm(qd[0], q[1], qd[1], mt, M, b);
+      const Vector expected = M.inverse() * (tau - b);
+      Vector f;
+      FrictionTorques(model, qd, f);
+      const Vector net = tau - f;
+      double qdd[2], holding[2];
+      ASSERT_TRUE(
+          TwoLinkForwardDynamics(model, q.data(), qd.data(), net.data(), 0, 0, qdd, holding));
+      for (int i = 0; i < 2; ++i)
+        EXPECT_NEAR(qdd[i], expected[i], 1e-12 * (1.0 + expected.norm())) << "mt " << mt;
+    }
   }
-  model = model.WithTheta(theta);
+}
+
+TEST(TwoLinkDynamics, ASingularFreeInertiaIsRefused) {
+  const Model model = testing::MasslessChain(2);
   const double zero[2] = {0.0, 0.0}, tau[2] = {1.0, 1.0};
   double qdd[2] = {7.0, 7.0}, holding[2];
   for (JointMask held = 0; held < 3; ++held) {
