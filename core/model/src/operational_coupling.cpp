@@ -5,6 +5,8 @@
 
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/error.hpp"
+#include "passivearm/model/fast_sincos.hpp"
+#include "passivearm/model/two_link_dynamics.hpp"
 
 namespace passivearm {
 CouplingData::CouplingData(const Model& model, const IndexList& controlled_coordinates)
@@ -40,8 +42,23 @@ const SingularityReport& EvaluateCoupling(const Model& model,
   const double nan = std::numeric_limits<double>::quiet_NaN();
   d.report = SingularityReport{nan, nan, nan, nan};
   if (!IsUsableState(q, qd, n)) return d.report;
-  InertiaAndBias(model, q, qd, d.links, d.M, d.b);
-  coordinates.Evaluate(d.links, q, &d.p, &d.J, &d.jdqd);
+  if (n == 2) {
+    // Two joints: M and b in closed form (two_link_dynamics.hpp), the coordinates from q.
+    coordinates.Evaluate(q, qd, &d.p, &d.J, &d.jdqd);
+    const Vector2& g = model.gravity();
+    const bool gravity = g.x() != 0.0 || g.y() != 0.0;
+    double s1 = 0.0, c1 = 1.0, s2, c2, inertia[3], bias[2];
+    if (gravity) FastSinCos(q[0], &s1, &c1);
+    FastSinCos(q[1], &s2, &c2);
+    TwoLinkInertiaAndFullBias(model, gravity, s1, c1, s2, c2, qd.data(), inertia, bias);
+    d.M.resize(2, 2);
+    d.M << inertia[0], inertia[1], inertia[1], inertia[2];
+    d.b.resize(2);
+    d.b << bias[0], bias[1];
+  } else {
+    InertiaAndBias(model, q, qd, d.links, d.M, d.b);
+    coordinates.Evaluate(d.links, q, &d.p, &d.J, &d.jdqd);
+  }
 
   d.lu_j.Compute(d.J);
   const double det_j = d.lu_j.determinant();

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/fast_sincos.hpp"
 #include "passivearm/model/parameters.hpp"
@@ -243,13 +242,8 @@ void PrepareTwoLinks(const Model& model, const Eigen::Ref<const Vector>& q,
     }
   }
   const Vector2& g = model.gravity();
-  const TwoLinkTerms t =
-      TwoLinkInertiaAndBias(model, g.x() != 0.0 || g.y() != 0.0, s1, c1, s2, c2, qd.data(), 0);
-  d.two_m[0] = t.m11;
-  d.two_m[1] = t.m12;
-  d.two_m[2] = t.m22;
-  d.two_b[0] = t.h1 + t.g1 + JointFriction(model, 0, qd[0]);
-  d.two_b[1] = t.h2 + t.g2 + JointFriction(model, 1, qd[1]);
+  TwoLinkInertiaAndFullBias(model, g.x() != 0.0 || g.y() != 0.0, s1, c1, s2, c2, qd.data(), d.two_m,
+                            d.two_b);
 }
 
 // The closed form's solve: the free joints F (neither held nor with a controlled angle) obey

@@ -5,6 +5,7 @@
 
 #include "passivearm/model/articulated_dynamics.hpp"
 #include "passivearm/model/error.hpp"
+#include "passivearm/model/fast_sincos.hpp"
 #include "passivearm/model/parameters.hpp"
 #include "passivearm/model/per_joint.hpp"
 #include "passivearm/model/small_lu.hpp"
@@ -544,6 +545,15 @@ double Plant::GearEnergy() const {
 }
 
 double Plant::KineticEnergy() const {
+  if (two_rigid_links_) {
+    // ½ q̇ᵀ M q̇ from the closed-form M, recorded every sample (no rotor of its own here).
+    double s2, c2;
+    FastSinCos(q_[1], &s2, &c2);
+    const TwoLinkTerms t =
+        TwoLinkInertiaAndBias(model_, false, 0.0, 1.0, s2, c2, qd_.data(), JointMask{0});
+    return 0.5 *
+           (t.m11 * qd_[0] * qd_[0] + 2.0 * t.m12 * qd_[0] * qd_[1] + t.m22 * qd_[1] * qd_[1]);
+  }
   double e = passivearm::KineticEnergy(model_, q_, qd_);
   for (int i = 0; i < n_; ++i) {
     if (rotor_of_[i] < 0) continue;

@@ -65,6 +65,24 @@ TEST(OperationalCoordinates, JacobianAndDriftMatchFiniteDifferences) {
 
 // Joint names are user input: bounded, digits only, no leading zero (a name of 80 digits once
 // made std::stoi throw out of a config reader).
+TEST(OperationalCoordinates, PositionsAloneAreThoseOfTheFullEvaluation) {
+  // p without J and J̇q̇ takes a shorter path: the same sums, so the same bits.
+  Random rng(43);
+  for (int n = 2; n <= 6; ++n) {
+    const Model model = Model::FromDescription(testing::RandomChain(rng, n, false));
+    for (const OperationalCoordinates& coords :
+         {OperationalCoordinates::Cartesian(model), OperationalCoordinates::JointAngles(model)}) {
+      const Vector q = testing::RandomVector(rng, n, 3.0), qd = testing::RandomVector(rng, n, 2.0);
+      Vector p_alone, p_full, drift;
+      Matrix J;
+      coords.Evaluate(q, qd, &p_alone, nullptr, nullptr);
+      coords.Evaluate(q, qd, &p_full, &J, &drift);
+      ASSERT_EQ(p_alone.size(), n);
+      for (int k = 0; k < n; ++k) EXPECT_EQ(p_alone[k], p_full[k]) << "n " << n << " k " << k;
+    }
+  }
+}
+
 TEST(JointNumber, AcceptsQkOnly) {
   EXPECT_EQ(JointNumber("q1"), 1);
   EXPECT_EQ(JointNumber("q12"), 12);

@@ -8,6 +8,8 @@
 
 #include "paper_arm_closed_form.hpp"
 #include "passivearm/model/chain_description.hpp"
+#include "passivearm/model/dynamics.hpp"
+#include "random_chain.hpp"
 
 namespace passivearm {
 namespace {
@@ -46,6 +48,27 @@ TEST(OperationalCoupling, PaperArmMatchesTheClosedForm) {
       EXPECT_LT((data.M - M).cwiseAbs().maxCoeff(), 1e-12);
       EXPECT_LT((data.b - b).cwiseAbs().maxCoeff(), 1e-12);
     }
+  }
+}
+
+TEST(OperationalCoupling, TwoJointTermsEqualTheGeneralDynamics) {
+  // Two joints take M and b in closed form: against the composite-rigid-body M and the
+  // Newton-Euler b (with gravity, friction and rotors) on random chains.
+  Random rng(41);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Model model = Model::FromDescription(testing::RandomChain(rng, 2, trial % 2 == 0, 1));
+    const OperationalCoordinates coords = OperationalCoordinates::Cartesian(model);
+    IndexList y(1);
+    y << 1;
+    CouplingData data(model, y);
+    const Vector q = testing::RandomVector(rng, 2, 3.0), qd = testing::RandomVector(rng, 2, 3.0);
+    EvaluateCoupling(model, coords, q, qd, 0.0, &data);
+    Matrix M;
+    Vector b;
+    LinkStates links;
+    InertiaAndBias(model, q, qd, links, M, b);
+    EXPECT_LT((data.M - M).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff());
+    EXPECT_LT((data.b - b).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + b.cwiseAbs().maxCoeff()));
   }
 }
 

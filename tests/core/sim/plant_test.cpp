@@ -47,6 +47,20 @@ TEST(Plant, EnergyBalanceWithFrictionGravityAndBrakes) {
   }
 }
 
+TEST(Plant, TwoJointKineticEnergyIsTheGeneralOne) {
+  // A rigid two-joint plant records T from the closed-form M: against the O(n) pass.
+  const Model model = Model::FromDescription(PaperArm(0.5));
+  Vector q(2), qd(2);
+  q << 0.3, 1.1;
+  qd << 0.7, -1.3;
+  Plant plant(model, PlantOptions{}, 0.0, q, qd, 0);
+  const double expected = KineticEnergy(model, q, qd);
+  EXPECT_NEAR(plant.KineticEnergy(), expected, 1e-14 * expected);
+  Matrix M;
+  InertiaMatrix(model, q, M);
+  EXPECT_NEAR(expected, 0.5 * qd.dot(M * qd), 1e-14 * expected);
+}
+
 TEST(Plant, InstantLockKeepsTheMomentumOfTheFreeRows) {
   const Model model = Model::FromDescription(PaperArm());
   Vector q(2), qd(2);

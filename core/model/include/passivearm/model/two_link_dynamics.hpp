@@ -17,6 +17,7 @@
 // hold supplies (M q̈ + h + g)_i − τ_i. The derivation is in docs/equations.md.
 #pragma once
 
+#include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/model.hpp"
 #include "passivearm/model/parameters.hpp"
 #include "passivearm/model/types.hpp"
@@ -63,6 +64,19 @@ inline TwoLinkTerms TwoLinkInertiaAndBias(const Model& model, bool gravity, doub
            t.g2;
   }
   return t;
+}
+
+// M (m11, m12, m22 in `inertia`) and b = h + g + friction (in `bias`) with every rotor on: the
+// control laws' terms (dynamics.hpp's InertiaAndBias for two joints).
+inline void TwoLinkInertiaAndFullBias(const Model& model, bool gravity, double s1, double c1,
+                                      double s2, double c2, const double* qd, double* inertia,
+                                      double* bias) {
+  const TwoLinkTerms t = TwoLinkInertiaAndBias(model, gravity, s1, c1, s2, c2, qd, 0);
+  inertia[0] = t.m11;
+  inertia[1] = t.m12;
+  inertia[2] = t.m22;
+  bias[0] = t.h1 + t.g1 + JointFriction(model, 0, qd[0]);
+  bias[1] = t.h2 + t.g2 + JointFriction(model, 1, qd[1]);
 }
 
 // q̈ (2) and the holds' torques (2, 0 on free joints) for the net torques `tau` (friction off)
