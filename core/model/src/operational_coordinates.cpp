@@ -139,33 +139,35 @@ void OperationalCoordinates::Evaluate(const Eigen::Ref<const Vector>& q,
     return;
   }
   // Only angles and rates are needed; the model's lengths are copied in lengths_.
-  LinkStates s;
-  s.angle.resize(n);
-  s.rate.resize(n);
-  s.cos_angle.resize(n);
-  s.sin_angle.resize(n);
-  double th = 0.0, om = 0.0;
+  double cx[kMaxJoints], sy[kMaxJoints], w[kMaxJoints], th = 0.0, om = 0.0;
   for (int i = 0; i < n; ++i) {
     th += q[i];
     om += qd[i];
-    s.angle[i] = th;
-    s.rate[i] = om;
-    FastSinCos(th, &s.sin_angle[i], &s.cos_angle[i]);
+    w[i] = om;
+    double sn, c;
+    FastSinCos(th, &sn, &c);
+    cx[i] = lengths_[i] * c;
+    sy[i] = lengths_[i] * sn;
   }
-  Evaluate(s, q, p, J, jdot_qd);
+  Fill(cx, sy, w, th, q, p, J, jdot_qd);
 }
 
 void OperationalCoordinates::Evaluate(const LinkStates& s, const Eigen::Ref<const Vector>& q,
                                       Vector* p, Matrix* J, Vector* jdot_qd) const {
   const int n = size_;
   // Per link: L_i cos θ_i, L_i sin θ_i and ω_i; suffix sums give the tip Jacobian columns.
-  Vector cx(n), sy(n);
-  const Vector& w = s.rate;
+  double cx[kMaxJoints], sy[kMaxJoints];
   for (int i = 0; i < n; ++i) {
     cx[i] = lengths_[i] * s.cos_angle[i];
     sy[i] = lengths_[i] * s.sin_angle[i];
   }
-  const double th = s.angle[n - 1];
+  Fill(cx, sy, s.rate.data(), s.angle[n - 1], q, p, J, jdot_qd);
+}
+
+void OperationalCoordinates::Fill(const double* cx, const double* sy, const double* w, double th,
+                                  const Eigen::Ref<const Vector>& q, Vector* p, Matrix* J,
+                                  Vector* jdot_qd) const {
+  const int n = size_;
   double tip_x = 0.0, tip_y = 0.0, drift_x = 0.0, drift_y = 0.0;
   for (int i = 0; i < n; ++i) {
     tip_x += cx[i];

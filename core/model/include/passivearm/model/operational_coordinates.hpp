@@ -60,6 +60,11 @@ class OperationalCoordinates {
                 Vector* jdot_qd) const;
 
  private:
+  // p, J and J̇q̇ from L_i cos θ_i (cx), L_i sin θ_i (sy), the absolute rates ω_i and the last
+  // link's absolute angle θ_n: what both Evaluate overloads share.
+  void Fill(const double* cx, const double* sy, const double* w, double th,
+            const Eigen::Ref<const Vector>& q, Vector* p, Matrix* J, Vector* jdot_qd) const;
+
   int size_ = 0;
   Vector lengths_;
   Coordinate coords_[kMaxJoints];
