@@ -406,6 +406,7 @@ int Plant::EvaluateTwoRigidLinks(const double* y, double* ydot) noexcept {
   for (int i = 0; i < 2; ++i) {
     qd[i] = (held >> i) & 1u ? 0.0 : y[2 + i];
     f[i] = JointFriction(model_, i, qd[i]);
+    f_[i] = f[i];
     net[i] = u_[i] - f[i];
   }
   double* qdd = articulated_.qdd.data();
@@ -415,22 +416,15 @@ int Plant::EvaluateTwoRigidLinks(const double* y, double* ydot) noexcept {
   ydot[1] = qd[1];
   ydot[2] = qdd[0];
   ydot[3] = qdd[1];
-  bool finite = std::isfinite(qd[0]) && std::isfinite(qd[1]) && std::isfinite(qdd[0]) &&
-                std::isfinite(qdd[1]);
-  if (options_.track_energy) {
-    ydot[size_ - 1] = (0.0 + qd[0] * f[0]) + qd[1] * f[1];
-    finite = finite && std::isfinite(ydot[size_ - 1]);
+  if (options_.track_energy) ydot[size_ - 1] = (0.0 + qd[0] * f[0]) + qd[1] * f[1];
+  for (int i = 0; i < size_; ++i) {
+    if (!std::isfinite(ydot[i])) return 1;  // recoverable: the integrator retries smaller
   }
-  return finite ? 0 : 1;  // 1: recoverable, the integrator retries smaller
+  return 0;
 }
 
-int Plant::Evaluate(double t, const double* y, double* ydot) noexcept {
-  // A small function, so that the common case does not pay the general one's prologue.
+int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {
   if (two_rigid_links_ && !(engaged_ & ~locked_)) return EvaluateTwoRigidLinks(y, ydot);
-  return EvaluateGeneral(t, y, ydot);
-}
-
-int Plant::EvaluateGeneral(double /*t*/, const double* y, double* ydot) noexcept {
   const int n = n_;
   const Eigen::Map<const Vector> q(y, n);
   // Held joints (braked or stuck) do not move, whatever the integrator's velocity state holds.

@@ -166,8 +166,6 @@ class Plant final : public OdeRhs {
   // arm, the recorded double pendulum, most of the time): the same sums in the same order, with
   // nothing sized at run time around the closed-form dynamics.
   int EvaluateTwoRigidLinks(const double* y, double* ydot) noexcept;
-  // Evaluate's general case; not inlined into Evaluate (its prologue is long).
-  [[gnu::noinline]] int EvaluateGeneral(double t, const double* y, double* ydot) noexcept;
   // The gear's torque τ_g of compliant joint i at x = θ − q, ẋ, and its damping power.
   double GearTorque(int i, double x, double xd, double* damping_power) const;
   // M without the rotor inertia of the compliant joints (their rotors sit behind a spring).

@@ -1,0 +1,46 @@
+#include "passivearm/model/two_link_dynamics.hpp"
+
+#include "passivearm/model/fast_sincos.hpp"
+
+namespace passivearm {
+
+bool TwoLinkForwardDynamics(const Model& model, const double* q, const double* qd,
+                            const double* tau, JointMask held, JointMask rotor_off, double* qdd,
+                            double* holding) {
+  const Vector2& g = model.gravity();
+  const bool gravity = g.x() != 0.0 || g.y() != 0.0;
+  double s1 = 0.0, c1 = 1.0, s2, c2;
+  if (gravity) FastSinCos(q[0], &s1, &c1);
+  FastSinCos(q[1], &s2, &c2);
+  const TwoLinkTerms t = TwoLinkInertiaAndBias(model, gravity, s1, c1, s2, c2, qd, rotor_off);
+  const double m11 = t.m11, m12 = t.m12, m22 = t.m22;
+  // τ − h − g: what the accelerations must balance.
+  const double r1 = (tau[0] - t.h1) - t.g1, r2 = (tau[1] - t.h2) - t.g2;
+  holding[0] = holding[1] = 0.0;
+  qdd[0] = qdd[1] = 0.0;
+  switch (held & 3u) {
+    case 0: {  // both free: the recursion's pivots are M_22 and M_11 − M_12² / M_22
+      const double d1 = m11 - m12 * m12 / m22;
+      if (!(m22 > 0.0) || !(d1 > 0.0)) return false;
+      qdd[0] = (r1 - m12 / m22 * r2) / d1;
+      qdd[1] = (r2 - m12 * qdd[0]) / m22;
+      return true;
+    }
+    case 1:  // joint 1 held
+      if (!(m22 > 0.0)) return false;
+      qdd[1] = r2 / m22;
+      holding[0] = m12 * qdd[1] - r1;
+      return true;
+    case 2:  // joint 2 held
+      if (!(m11 > 0.0)) return false;
+      qdd[0] = r1 / m11;
+      holding[1] = m12 * qdd[0] - r2;
+      return true;
+    default:
+      holding[0] = -r1;
+      holding[1] = -r2;
+      return true;
+  }
+}
+
+}  // namespace passivearm
