@@ -118,26 +118,6 @@ void OperationalCoordinates::Evaluate(const Eigen::Ref<const Vector>& q,
                                       const Eigen::Ref<const Vector>& qd, Vector* p, Matrix* J,
                                       Vector* jdot_qd) const {
   const int n = size_;
-  if (p && !J && !jdot_qd) {
-    // p alone (what a recording needs): the tip by the same sums, no link states.
-    double th = 0.0, tip_x = 0.0, tip_y = 0.0;
-    for (int i = 0; i < n; ++i) {
-      th += q[i];
-      double sn, c;
-      FastSinCos(th, &sn, &c);
-      tip_x += lengths_[i] * c;
-      tip_y += lengths_[i] * sn;
-    }
-    p->resize(n);
-    for (int k = 0; k < n; ++k) {
-      const Coordinate& co = coords_[k];
-      (*p)[k] = co.kind == Coordinate::Kind::kTipX       ? tip_x
-                : co.kind == Coordinate::Kind::kTipY     ? tip_y
-                : co.kind == Coordinate::Kind::kTipAngle ? th
-                                                         : q[co.joint];
-    }
-    return;
-  }
   // Only angles and rates are needed; the model's lengths are copied in lengths_.
   double cx[kMaxJoints], sy[kMaxJoints], w[kMaxJoints], th = 0.0, om = 0.0;
   for (int i = 0; i < n; ++i) {

@@ -66,7 +66,7 @@ TEST(OperationalCoordinates, JacobianAndDriftMatchFiniteDifferences) {
 // Joint names are user input: bounded, digits only, no leading zero (a name of 80 digits once
 // made std::stoi throw out of a config reader).
 TEST(OperationalCoordinates, PositionsAloneAreThoseOfTheFullEvaluation) {
-  // p without J and J̇q̇ takes a shorter path: the same sums, so the same bits.
+  // A recording asks for p alone: the same bits as with J and J̇q̇ beside it.
   Random rng(43);
   for (int n = 2; n <= 6; ++n) {
     const Model model = Model::FromDescription(testing::RandomChain(rng, n, false));
