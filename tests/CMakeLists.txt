@@ -26,6 +26,7 @@ passivearm_test(core_sim_tests
   SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp core/sim/ode_integrator_test.cpp
           core/sim/deviation_rhs_test.cpp core/sim/serial_vector_ops_test.cpp
           core/sim/dense_solver_ops_test.cpp core/sim/digital_loop_test.cpp
+          core/sim/recording_test.cpp
   LIBS passivearm::sim SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 # serial_vector_ops.hpp and dense_solver_ops.hpp are private to sim.
 target_include_directories(core_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/sim/src)

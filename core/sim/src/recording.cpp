@@ -56,6 +56,7 @@ namespace {
 // in GCC 12 for row-major matrices.
 template <typename M>
 void KeepRows(M& m, int rows) {
+  if (m.rows() == rows) return;  // a whole run: nothing to cut, nor to copy
   M kept = m.topRows(rows);
   m.swap(kept);
 }
