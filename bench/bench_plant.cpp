@@ -25,8 +25,9 @@ namespace {
 
 void RunConfig(benchmark::State& state, const char* name, double duration, const char* integrator,
                double rtol, double atol, double fixed_step, const char* restart = "continued",
-               bool floor = false) {
+               bool floor = false, OperationalAlgorithm law = OperationalAlgorithm::kDense) {
   LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/" + name + ".yaml");
+  if (law != OperationalAlgorithm::kDense) lc.config.controller.algorithm = law;
   lc.config.duration = duration;
   lc.config.plant.options.integrator.method = ParseIntegratorMethod(integrator, "integrator");
   lc.config.plant.options.integrator.rtol = rtol;
@@ -58,8 +59,9 @@ void RunConfig(benchmark::State& state, const char* name, double duration, const
 }
 
 void RunFig5a(benchmark::State& state, const char* integrator, double rtol, double atol,
-              double fixed_step, const char* restart = "continued") {
-  RunConfig(state, "fig5a_ideal", 10.0, integrator, rtol, atol, fixed_step, restart, true);
+              double fixed_step, const char* restart = "continued",
+              OperationalAlgorithm law = OperationalAlgorithm::kDense) {
+  RunConfig(state, "fig5a_ideal", 10.0, integrator, rtol, atol, fixed_step, restart, true, law);
 }
 
 // The floor itself: the same 10 s run, hand-written for the paper's arm (its final y checked).
@@ -82,6 +84,11 @@ void BM_Fig5a10s_ArkodeErkFixed2ms(benchmark::State& s) {
   RunFig5a(s, "arkode_erk", 1e-6, 1e-8, 0.002);
 }
 void BM_Fig5a10s_Rk4(benchmark::State& s) { RunFig5a(s, "rk4", 1e-6, 1e-8, 0.001); }
+// The same with eq. 14 by the recursive law, for two joints its closed form (the same outputs
+// to rounding): like for like with the floor, whose law is written out for this arm.
+void BM_Fig5a10s_Rk4RecursiveLaw(benchmark::State& s) {
+  RunFig5a(s, "rk4", 1e-6, 1e-8, 0.001, "continued", OperationalAlgorithm::kRecursive);
+}
 void BM_Fig5a10s_ArkodeErkAdaptive(benchmark::State& s) {
   RunFig5a(s, "arkode_erk", 1e-9, 1e-11, 0.0);
 }
@@ -131,6 +138,7 @@ BENCHMARK(BM_Fig5a10s_CvodeBdf)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ArkodeErkFixed2ms)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ArkodeErkAdaptive)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_Rk4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5a10s_Rk4RecursiveLaw)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aRealistic10s_CvodeAdams)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aRealistic10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aStiction3s_CvodeBdf)->Unit(benchmark::kMillisecond);
