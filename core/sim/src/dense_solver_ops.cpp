@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "serial_vector_ops.hpp"
+
 namespace passivearm {
 namespace {
 
@@ -102,8 +104,8 @@ int Setup(SUNLinearSolver S, SUNMatrix A) {
 
 int Solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype /*tol*/) {
   const sunindextype n = SM_ROWS_D(A);
-  const double* rhs = N_VGetArrayPointer(b);
-  double* out = N_VGetArrayPointer(x);
+  const double* rhs = SerialData(b);
+  double* out = SerialData(x);
   if (out != rhs) {
     for (sunindextype i = 0; i < n; ++i) out[i] = rhs[i];
   }

@@ -59,7 +59,7 @@ using ErkPtr = std::unique_ptr<void, ErkDeleter>;
 // ARKODE's right-hand-side callback (user data: the OdeRhs, whose Evaluate is noexcept).
 int RhsTrampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* rhs = static_cast<OdeRhs*>(user);
-  return rhs->Evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return rhs->Evaluate(t, SerialData(y), SerialData(ydot));
 }
 
 // What CVODE's callbacks receive: the right-hand side it integrates and, for the Jacobian, the
@@ -80,12 +80,12 @@ struct CvodeCallbackData {
 
 int CvodeRhsTrampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* d = static_cast<CvodeCallbackData*>(user);
-  return d->rhs->Evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return d->rhs->Evaluate(t, SerialData(y), SerialData(ydot));
 }
 
 int CvodeRootTrampoline(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
   auto* d = static_cast<CvodeCallbackData*>(user);
-  const double* state = N_VGetArrayPointer(y);
+  const double* state = SerialData(y);
   if (d->deviation) {
     d->deviation->ToState(t, state, d->state);
     state = d->state;
@@ -246,12 +246,12 @@ struct OdeIntegrator::Impl {
   // set from the state the last Advance() reached; false (re-anchor) otherwise.
   bool ContinuePiece() {
     constexpr double kMaxDeviation = 1e-2;
-    const double* z = N_VGetArrayPointer(y.get());
+    const double* z = SerialData(y.get());
     const double scale = options.atol / options.rtol;
     for (int i = 0; i < size; ++i) {
       if (!(std::abs(z[i]) <= kMaxDeviation * (std::abs(last_y[i]) + scale))) return false;
     }
-    double* a = N_VGetArrayPointer(abstol.get());
+    double* a = SerialData(abstol.get());
     for (int i = 0; i < size; ++i) a[i] = options.rtol * std::abs(last_y[i]) + options.atol;
     return true;
   }
@@ -281,7 +281,7 @@ struct OdeIntegrator::Impl {
     double zero[DeviationRhs::kMaxSize] = {}, rate[DeviationRhs::kMaxSize];
     ++slope_rhs;
     if (deviation->Evaluate(t + delta, zero, rate) != 0) return longest;
-    const double* a = N_VGetArrayPointer(abstol.get());
+    const double* a = SerialData(abstol.get());
     double sum = 0.0;
     for (int i = 0; i < size; ++i) {
       const double w = rate[i] / (delta * a[i]);
@@ -304,7 +304,7 @@ struct OdeIntegrator::Impl {
       CVodeGetCurrentStep(cvode.get(), &last_step);  // not shortened to reach t
       fresh = std::max(1, std::min(order, DeviationRhs::kMaxDegree));
       degree = std::max(fresh, fresh_degree);
-      const double* d = N_VGetArrayPointer(derivative.get());
+      const double* d = SerialData(derivative.get());
       double factorial = 1.0, gain = 1.0, carried_gain = 1.0;
       for (int k = 2; k <= degree; ++k) {
         factorial *= k;
@@ -333,8 +333,8 @@ struct OdeIntegrator::Impl {
     ++slope_rhs;
     if (f != 0) return Fail("the right-hand side at the restart", f);
     deviation->SetPolynomial(t, degree, coefficients);
-    double* z = N_VGetArrayPointer(y.get());
-    double* a = N_VGetArrayPointer(abstol.get());
+    double* z = SerialData(y.get());
+    double* a = SerialData(abstol.get());
     for (int i = 0; i < n; ++i) {
       z[i] = 0.0;
       a[i] = options.rtol * std::abs(y0[i]) + options.atol;
@@ -398,7 +398,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
     }
     if (!s.BeginContinuedPiece(t, y0)) return false;
   } else {
-    double* y = N_VGetArrayPointer(s.y.get());
+    double* y = SerialData(s.y.get());
     for (int i = 0; i < s.size; ++i) y[i] = y0[i];
   }
   s.t = t;
@@ -447,7 +447,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
         if (f == 0) f = CVodeSetNoInactiveRootWarn(mem);
       }
       if (f == 0) {
-        s.callback.abstol = continued ? N_VGetArrayPointer(s.abstol.get()) : nullptr;
+        s.callback.abstol = continued ? SerialData(s.abstol.get()) : nullptr;
         f = continued ? CVodeWFtolerances(mem, ContinuedErrorWeights)
                       : CVodeSStolerances(mem, o.rtol, o.atol);
       }
@@ -520,7 +520,7 @@ bool OdeIntegrator::AdvanceToEvent(double t_out, double* y_out, double* t_stop) 
                 std::to_string(s.options.max_steps);
       return false;
     }
-    double* y = N_VGetArrayPointer(s.y.get());
+    double* y = SerialData(s.y.get());
     f = s.rk4->Integrate(s.t, t_out, s.options.fixed_step, y, s.rk_steps, s.rk_rhs);
     if (f != 0) return s.Fail("rk4 right-hand side", f);
   } else if (s.erk) {
@@ -549,7 +549,7 @@ bool OdeIntegrator::AdvanceToEvent(double t_out, double* y_out, double* t_stop) 
   if (t_stop) *t_stop = t_out;
   s.last_span = t_out - s.t;
   s.t = t_out;
-  const double* y = N_VGetArrayPointer(s.y.get());
+  const double* y = SerialData(s.y.get());
   if (s.Continued()) {
     s.deviation->ToState(t_out, y, y_out);
     for (int i = 0; i < s.size; ++i) s.last_y[i] = y_out[i];

@@ -7,13 +7,12 @@ namespace {
 
 using Real = sunrealtype;
 
-inline Real* Data(N_Vector v) { return NV_DATA_S(v); }
 inline sunindextype Length(N_Vector v) { return NV_LENGTH_S(v); }
 
 // y += a x, as the serial Vaxpy.
 void Axpy(Real a, N_Vector x, N_Vector y) {
-  const Real* xd = Data(x);
-  Real* yd = Data(y);
+  const Real* xd = SerialData(x);
+  Real* yd = SerialData(y);
   const sunindextype n = Length(x);
   if (a == 1.0) {
     for (sunindextype i = 0; i < n; ++i) yd[i] += xd[i];
@@ -26,9 +25,9 @@ void Axpy(Real a, N_Vector x, N_Vector y) {
 
 // z = c v1 + s v2 for s = +1 or -1 (the serial VLin1 and VLin2).
 void LinearSumUnit(Real c, N_Vector v1, Real s, N_Vector v2, N_Vector z) {
-  const Real* a = Data(v1);
-  const Real* b = Data(v2);
-  Real* zd = Data(z);
+  const Real* a = SerialData(v1);
+  const Real* b = SerialData(v2);
+  Real* zd = SerialData(z);
   const sunindextype n = Length(z);
   if (s > 0.0) {
     for (sunindextype i = 0; i < n; ++i) zd[i] = c * a[i] + b[i];
@@ -41,9 +40,9 @@ void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   // The serial implementation's case analysis, in its order.
   if (b == 1.0 && z == y) return Axpy(a, x, y);
   if (a == 1.0 && z == x) return Axpy(b, y, x);
-  const Real* xd = Data(x);
-  const Real* yd = Data(y);
-  Real* zd = Data(z);
+  const Real* xd = SerialData(x);
+  const Real* yd = SerialData(y);
+  Real* zd = SerialData(z);
   const sunindextype n = Length(z);
   if (a == 1.0 && b == 1.0) {
     for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
@@ -76,25 +75,25 @@ void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
 }
 
 void Const(Real c, N_Vector z) {
-  Real* zd = Data(z);
+  Real* zd = SerialData(z);
   for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = c;
 }
 
 void Prod(N_Vector x, N_Vector y, N_Vector z) {
-  const Real *xd = Data(x), *yd = Data(y);
-  Real* zd = Data(z);
+  const Real *xd = SerialData(x), *yd = SerialData(y);
+  Real* zd = SerialData(z);
   for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = xd[i] * yd[i];
 }
 
 void Div(N_Vector x, N_Vector y, N_Vector z) {
-  const Real *xd = Data(x), *yd = Data(y);
-  Real* zd = Data(z);
+  const Real *xd = SerialData(x), *yd = SerialData(y);
+  Real* zd = SerialData(z);
   for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = xd[i] / yd[i];
 }
 
 void Scale(Real c, N_Vector x, N_Vector z) {
-  const Real* xd = Data(x);
-  Real* zd = Data(z);
+  const Real* xd = SerialData(x);
+  Real* zd = SerialData(z);
   const sunindextype n = Length(z);
   if (z == x) {
     for (sunindextype i = 0; i < n; ++i) zd[i] *= c;
@@ -108,25 +107,25 @@ void Scale(Real c, N_Vector x, N_Vector z) {
 }
 
 void Abs(N_Vector x, N_Vector z) {
-  const Real* xd = Data(x);
-  Real* zd = Data(z);
+  const Real* xd = SerialData(x);
+  Real* zd = SerialData(z);
   for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = std::abs(xd[i]);
 }
 
 void Inv(N_Vector x, N_Vector z) {
-  const Real* xd = Data(x);
-  Real* zd = Data(z);
+  const Real* xd = SerialData(x);
+  Real* zd = SerialData(z);
   for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = 1.0 / xd[i];
 }
 
 void AddConst(N_Vector x, Real b, N_Vector z) {
-  const Real* xd = Data(x);
-  Real* zd = Data(z);
+  const Real* xd = SerialData(x);
+  Real* zd = SerialData(z);
   for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = xd[i] + b;
 }
 
 Real MaxNorm(N_Vector x) {
-  const Real* xd = Data(x);
+  const Real* xd = SerialData(x);
   Real max = 0.0;
   for (sunindextype i = 0, n = Length(x); i < n; ++i) {
     if (std::abs(xd[i]) > max) max = std::abs(xd[i]);
@@ -135,7 +134,7 @@ Real MaxNorm(N_Vector x) {
 }
 
 Real WSqrSumLocal(N_Vector x, N_Vector w) {
-  const Real *xd = Data(x), *wd = Data(w);
+  const Real *xd = SerialData(x), *wd = SerialData(w);
   Real sum = 0.0;
   for (sunindextype i = 0, n = Length(x); i < n; ++i) {
     const Real p = xd[i] * wd[i];
@@ -149,7 +148,7 @@ Real WrmsNorm(N_Vector x, N_Vector w) {
 }
 
 Real Min(N_Vector x) {
-  const Real* xd = Data(x);
+  const Real* xd = SerialData(x);
   Real min = xd[0];
   for (sunindextype i = 1, n = Length(x); i < n; ++i) {
     if (xd[i] < min) min = xd[i];
@@ -158,14 +157,14 @@ Real Min(N_Vector x) {
 }
 
 void Compare(Real c, N_Vector x, N_Vector z) {
-  const Real* xd = Data(x);
-  Real* zd = Data(z);
+  const Real* xd = SerialData(x);
+  Real* zd = SerialData(z);
   for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? 1.0 : 0.0;
 }
 
 sunbooleantype InvTest(N_Vector x, N_Vector z) {
-  const Real* xd = Data(x);
-  Real* zd = Data(z);
+  const Real* xd = SerialData(x);
+  Real* zd = SerialData(z);
   bool no_zero = true;
   for (sunindextype i = 0, n = Length(x); i < n; ++i) {
     if (xd[i] == 0.0) {
@@ -187,11 +186,11 @@ int LinearCombination(int count, Real* c, N_Vector* X, N_Vector z) {
     LinearSum(c[0], X[0], c[1], X[1], z);
     return 0;
   }
-  Real* zd = Data(z);
+  Real* zd = SerialData(z);
   const sunindextype n = Length(z);
   if (X[0] == z && c[0] == 1.0) {
     for (int k = 1; k < count; ++k) {
-      const Real* xd = Data(X[k]);
+      const Real* xd = SerialData(X[k]);
       for (sunindextype i = 0; i < n; ++i) zd[i] += c[k] * xd[i];
     }
     return 0;
@@ -199,11 +198,11 @@ int LinearCombination(int count, Real* c, N_Vector* X, N_Vector z) {
   if (X[0] == z) {
     for (sunindextype i = 0; i < n; ++i) zd[i] *= c[0];
   } else {
-    const Real* xd = Data(X[0]);
+    const Real* xd = SerialData(X[0]);
     for (sunindextype i = 0; i < n; ++i) zd[i] = c[0] * xd[i];
   }
   for (int k = 1; k < count; ++k) {
-    const Real* xd = Data(X[k]);
+    const Real* xd = SerialData(X[k]);
     for (sunindextype i = 0; i < n; ++i) zd[i] += c[k] * xd[i];
   }
   return 0;
@@ -215,11 +214,11 @@ int ScaleAddMulti(int count, Real* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
     LinearSum(a[0], x, 1.0, Y[0], Z[0]);
     return 0;
   }
-  const Real* xd = Data(x);
+  const Real* xd = SerialData(x);
   const sunindextype n = Length(x);
   for (int k = 0; k < count; ++k) {
-    const Real* yd = Data(Y[k]);
-    Real* zd = Data(Z[k]);
+    const Real* yd = SerialData(Y[k]);
+    Real* zd = SerialData(Z[k]);
     if (Y == Z) {
       for (sunindextype i = 0; i < n; ++i) zd[i] += a[k] * xd[i];
     } else {
@@ -237,8 +236,8 @@ int ScaleVectorArray(int count, Real* c, N_Vector* X, N_Vector* Z) {
   }
   const sunindextype n = Length(Z[0]);
   for (int k = 0; k < count; ++k) {
-    const Real* xd = Data(X[k]);
-    Real* zd = Data(Z[k]);
+    const Real* xd = SerialData(X[k]);
+    Real* zd = SerialData(Z[k]);
     if (X == Z) {
       for (sunindextype i = 0; i < n; ++i) zd[i] *= c[k];
     } else {

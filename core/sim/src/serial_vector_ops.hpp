@@ -16,4 +16,8 @@ namespace passivearm {
 // Replaces the operations of a serial vector `v` (before it is cloned).
 void InstallCompiledSerialOps(N_Vector v);
 
+// The data of a serial vector, read from its content: N_VGetArrayPointer is two calls through
+// the library (and its table) for the same pointer, on every right-hand-side evaluation.
+inline sunrealtype* SerialData(N_Vector v) { return NV_DATA_S(v); }
+
 }  // namespace passivearm
