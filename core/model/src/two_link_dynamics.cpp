@@ -18,24 +18,29 @@ bool TwoLinkForwardDynamics(const Model& model, const double* q, const double* q
   const double r1 = (tau[0] - t.h1) - t.g1, r2 = (tau[1] - t.h2) - t.g2;
   holding[0] = holding[1] = 0.0;
   qdd[0] = qdd[1] = 0.0;
+  // The reciprocals depend on q alone, the residuals r on q̇ too: multiplying by them keeps the
+  // divisions off the chain from one integrator stage's q̈ to the next's.
   switch (held & 3u) {
-    case 0: {  // both free: the recursion's pivots are M_22 and M_11 − M_12² / M_22
-      const double d1 = m11 - m12 * m12 / m22;
-      if (!(m22 > 0.0) || !(d1 > 0.0)) return false;
-      qdd[0] = (r1 - m12 / m22 * r2) / d1;
-      qdd[1] = (r2 - m12 * qdd[0]) / m22;
+    case 0: {  // both free: M⁻¹ by its adjugate; M > 0 iff M_22 > 0 and det M > 0
+      const double det = m11 * m22 - m12 * m12;
+      if (!(m22 > 0.0) || !(det > 0.0)) return false;
+      const double inverse = 1.0 / det;
+      qdd[0] = (m22 * r1 - m12 * r2) * inverse;
+      qdd[1] = (m11 * r2 - m12 * r1) * inverse;
       return true;
     }
-    case 1:  // joint 1 held
+    case 1: {  // joint 1 held
       if (!(m22 > 0.0)) return false;
-      qdd[1] = r2 / m22;
+      qdd[1] = r2 * (1.0 / m22);
       holding[0] = m12 * qdd[1] - r1;
       return true;
-    case 2:  // joint 2 held
+    }
+    case 2: {  // joint 2 held
       if (!(m11 > 0.0)) return false;
-      qdd[0] = r1 / m11;
+      qdd[0] = r1 * (1.0 / m11);
       holding[1] = m12 * qdd[0] - r2;
       return true;
+    }
     default:
       holding[0] = -r1;
       holding[1] = -r2;

@@ -13,8 +13,9 @@
 // and, for gravity g (an acceleration in the base frame) and R(φ) the rotation by φ,
 //   g_2 = −gᵀ R(q_1 + q_2) (−h_y, h_x),
 //   g_1 = −gᵀ R(q_1) (−h_y1, h_x1 + m_2 L_1) + g_2.
-// M q̈ + h + g = τ is then solved for the free joints (q̈ = 0 on held ones), and a held joint's
-// hold supplies (M q̈ + h + g)_i − τ_i. The derivation is in docs/equations.md.
+// M q̈ + h + g = τ is then solved for the free joints by the adjugate of M (q̈ = 0 on held
+// ones), and a held joint's hold supplies (M q̈ + h + g)_i − τ_i. The derivation is in
+// docs/equations.md.
 #pragma once
 
 #include "passivearm/model/dynamics.hpp"
