@@ -31,12 +31,16 @@ inline void FastSinCos(double x, double* s, double* c) {
   }
   const double k = (x * kTwoOverPi + kRound) - kRound;  // the nearest quadrant
   const double r = (x - k * kPiOver2High) - k * kPiOver2Low;
-  const double z = r * r;
-  const double sin_r = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+  // The polynomials in pairs of terms (Estrin): three levels of dependent multiply-adds rather
+  // than Horner's six. The angle's sine and cosine lie on the chain from one integrator stage's
+  // acceleration to the next, so their latency, more than their count, is the plant's time.
+  const double z = r * r, z2 = z * z, z4 = z2 * z2;
+  const double sin_poly = ((S1 + z * S2) + z2 * (S3 + z * S4)) + z4 * (S5 + z * S6);
+  const double cos_poly = ((C1 + z * C2) + z2 * (C3 + z * C4)) + z4 * (C5 + z * C6);
+  const double sin_r = r + r * z * sin_poly;
   // 1 − z/2 with its rounding error added back: the largest term, rounded once.
   const double half = 0.5 * z, w = 1.0 - half;
-  const double cos_r =
-      w + (((1.0 - w) - half) + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
+  const double cos_r = w + (((1.0 - w) - half) + z2 * cos_poly);
   switch (static_cast<long>(k) & 3) {
     case 0:
       *s = sin_r;
