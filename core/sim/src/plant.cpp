@@ -409,13 +409,15 @@ int Plant::EvaluateTwoRigidLinks(const double* y, double* ydot) noexcept {
     f_[i] = f[i];
     net[i] = u_[i] - f[i];
   }
-  double* qdd = articulated_.qdd.data();
-  if (!TwoLinkForwardDynamics(model_, y, qd, net, held, 0, qdd, articulated_.holding.data()))
-    return -1;
+  bool valid;
+  const TwoLinkAccelerations a =
+      TwoLinkFreeAccelerations(model_, y[0], y[1], qd[0], qd[1], net[0], net[1], held, 0,
+                               articulated_.holding.data(), &valid);
+  if (!valid) return -1;
   ydot[0] = qd[0];
   ydot[1] = qd[1];
-  ydot[2] = qdd[0];
-  ydot[3] = qdd[1];
+  ydot[2] = a.qdd1;
+  ydot[3] = a.qdd2;
   if (options_.track_energy) ydot[size_ - 1] = (0.0 + qd[0] * f[0]) + qd[1] * f[1];
   for (int i = 0; i < size_; ++i) {
     if (!std::isfinite(ydot[i])) return 1;  // recoverable: the integrator retries smaller

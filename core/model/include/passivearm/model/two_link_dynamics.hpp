@@ -80,12 +80,30 @@ inline void TwoLinkInertiaAndFullBias(const Model& model, bool gravity, double s
   bias[1] = t.h2 + t.g2 + JointFriction(model, 1, qd[1]);
 }
 
-// q̈ (2) and the holds' torques (2, 0 on free joints) for the net torques `tau` (friction off)
-// of a two-joint `model`; the caller passes q̇ with zeros on held joints. Returns false, with
-// q̈ = 0, where the free joints' inertia is not positive definite (an invalid model): the
-// recursion's test, a free joint's articulated inertia > 0.
-bool TwoLinkForwardDynamics(const Model& model, const double* q, const double* qd,
-                            const double* tau, JointMask held, JointMask rotor_off, double* qdd,
-                            double* holding);
+struct TwoLinkAccelerations {
+  double qdd1, qdd2;
+};
+
+// q̈ and the holds' torques (`holding`, 2, 0 on free joints) for the net torques τ (friction
+// off) of a two-joint `model`; the caller passes q̇ with zeros on held joints. `valid` is false,
+// with q̈ = 0, where the free joints' inertia is not positive definite (an invalid model): the
+// recursion's test, a free joint's articulated inertia > 0. Arguments and q̈ by value, so they
+// travel in registers: the plant's integrator stages wait on this call's inputs and outputs,
+// and a round trip through memory on each side lengthens that chain.
+TwoLinkAccelerations TwoLinkFreeAccelerations(const Model& model, double q1, double q2, double qd1,
+                                              double qd2, double tau1, double tau2, JointMask held,
+                                              JointMask rotor_off, double* holding, bool* valid);
+
+// The same through arrays: q̈ into `qdd` (2); returns `valid`.
+inline bool TwoLinkForwardDynamics(const Model& model, const double* q, const double* qd,
+                                   const double* tau, JointMask held, JointMask rotor_off,
+                                   double* qdd, double* holding) {
+  bool valid;
+  const TwoLinkAccelerations a = TwoLinkFreeAccelerations(model, q[0], q[1], qd[0], qd[1], tau[0],
+                                                          tau[1], held, rotor_off, holding, &valid);
+  qdd[0] = a.qdd1;
+  qdd[1] = a.qdd2;
+  return valid;
+}
 
 }  // namespace passivearm
