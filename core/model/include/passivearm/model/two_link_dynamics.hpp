@@ -43,12 +43,15 @@ inline TwoLinkTerms TwoLinkInertiaAndBias(const Model& model, bool gravity, doub
   const double L1 = model.length(0);
   const double m2 = at(1, StandardParam::kMass), hx = at(1, StandardParam::kMomentX),
                hy = at(1, StandardParam::kMomentY), I2 = at(1, StandardParam::kInertia);
-  const double ax = L1 * (c2 * hx - s2 * hy), ay = L1 * (s2 * hx + c2 * hy);
+  // L_1 a = R(q_2) L_1 (h_x, h_y) with the angle's sine and cosine multiplied in last, and
+  // M_11's constant part summed apart: the plant's integrator stages wait on these sums.
+  const double Lhx = L1 * hx, Lhy = L1 * hy;
+  const double ax = c2 * Lhx - s2 * Lhy, ay = s2 * Lhx + c2 * Lhy;
   const double rotor1 = (rotor_off & 1u) ? 0.0 : at(0, StandardParam::kRotor);
   const double rotor2 = (rotor_off & 2u) ? 0.0 : at(1, StandardParam::kRotor);
   TwoLinkTerms t;
   t.m12 = I2 + ax;
-  t.m11 = at(0, StandardParam::kInertia) + m2 * L1 * L1 + t.m12 + ax + rotor1;
+  t.m11 = ((at(0, StandardParam::kInertia) + m2 * L1 * L1) + (I2 + rotor1)) + 2.0 * ax;
   t.m22 = I2 + rotor2;
   t.h1 = -(ay * qd[1] * (2.0 * qd[0] + qd[1]));
   t.h2 = ay * qd[0] * qd[0];
