@@ -6,7 +6,7 @@
 // these on the template vector before CVodeInit / ERKStepCreate covers every vector the solvers
 // make. Each kernel does the serial implementation's arithmetic in the same order, special
 // cases included, so results are bit for bit those of N_V*_Serial (serial_vector_ops_test.cpp).
-// Private to core: only the integrator (and its test) includes it.
+// Private to core: only the integrator, the dense solver ops and their tests include it.
 #pragma once
 
 #include <nvector/nvector_serial.h>
