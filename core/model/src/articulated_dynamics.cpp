@@ -23,7 +23,7 @@ bool Recursion(const Model& model, const double* q, const double* qd, const doub
   constexpr int n = N;
   const double* theta = model.theta().data();
   const Vector2& g = model.gravity();
-  const bool gravity = g.x() != 0.0 || g.y() != 0.0;
+  const bool gravity = model.has_gravity();
 
   // Link frames first. Link 1's frame matters only for gravity: without it the recursion is
   // invariant to q_1, and its sine and cosine are not computed. Inline (FastSinCos), not the

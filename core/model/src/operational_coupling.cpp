@@ -45,8 +45,7 @@ const SingularityReport& EvaluateCoupling(const Model& model,
   if (n == 2) {
     // Two joints: M and b in closed form (two_link_dynamics.hpp), the coordinates from q.
     coordinates.Evaluate(q, qd, &d.p, &d.J, &d.jdqd);
-    const Vector2& g = model.gravity();
-    const bool gravity = g.x() != 0.0 || g.y() != 0.0;
+    const bool gravity = model.has_gravity();
     double s1 = 0.0, c1 = 1.0, s2, c2, inertia[3], bias[2];
     if (gravity) FastSinCos(q[0], &s1, &c1);
     FastSinCos(q[1], &s2, &c2);

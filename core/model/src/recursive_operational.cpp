@@ -241,8 +241,7 @@ void PrepareTwoLinks(const Model& model, const Eigen::Ref<const Vector>& q,
       d.rate[d.joint_target[i]] = qd[i];
     }
   }
-  const Vector2& g = model.gravity();
-  TwoLinkInertiaAndFullBias(model, g.x() != 0.0 || g.y() != 0.0, s1, c1, s2, c2, qd.data(), d.two_m,
+  TwoLinkInertiaAndFullBias(model, model.has_gravity(), s1, c1, s2, c2, qd.data(), d.two_m,
                             d.two_b);
 }
 

@@ -7,8 +7,7 @@ namespace passivearm {
 TwoLinkAccelerations TwoLinkFreeAccelerations(const Model& model, double q1, double q2, double qd1,
                                               double qd2, double tau1, double tau2, JointMask held,
                                               JointMask rotor_off, double* holding, bool* valid) {
-  const Vector2& g = model.gravity();
-  const bool gravity = g.x() != 0.0 || g.y() != 0.0;
+  const bool gravity = model.has_gravity();
   double s1 = 0.0, c1 = 1.0, s2, c2;
   if (gravity) FastSinCos(q1, &s1, &c1);
   FastSinCos(q2, &s2, &c2);

@@ -35,6 +35,8 @@ class Model {
   double length(int link) const { return lengths_[link]; }
   const Vector& lengths() const { return lengths_; }
   const Vector2& gravity() const { return gravity_; }
+  // Whether gravity acts (else link 1's angle drops out of the dynamics).
+  bool has_gravity() const { return gravity_.x() != 0.0 || gravity_.y() != 0.0; }
   double coulomb_smoothing_velocity() const { return coulomb_smoothing_velocity_; }
   CoulombShape coulomb_shape() const { return coulomb_shape_; }
 
