@@ -17,6 +17,7 @@
 #include <string>
 
 #include "dense_solver_ops.hpp"
+#include "fixed_point_solver_ops.hpp"
 #include "passivearm/model/error.hpp"
 #include "passivearm/sim/deviation_rhs.hpp"
 #include "passivearm/sim/runge_kutta.hpp"
@@ -457,6 +458,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       if (adams) {
         // Adams needs the fixed-point solver set explicitly.
         s.nonlinear_solver.reset(SUNNonlinSol_FixedPoint(s.y.get(), 0, ctx));
+        InstallCompiledFixedPointOps(s.nonlinear_solver.get());
         f = CVodeSetNonlinearSolver(mem, s.nonlinear_solver.get());
       } else {
         s.matrix.reset(SUNDenseMatrix(s.size, s.size, ctx));

@@ -1,0 +1,69 @@
+#include "fixed_point_solver_ops.hpp"
+
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "serial_vector_ops.hpp"
+
+namespace passivearm {
+namespace {
+
+SUNNonlinearSolverContent_FixedPoint Content(SUNNonlinearSolver S) {
+  return static_cast<SUNNonlinearSolverContent_FixedPoint>(S->content);
+}
+
+// Solves G(y) = y for the correction `ycor` (in: the initial guess) by plain iteration.
+int Solve(SUNNonlinearSolver S, N_Vector /*y0*/, N_Vector ycor, N_Vector w, sunrealtype tol,
+          booleantype /*call_setup*/, void* mem) {
+  if (S == nullptr || ycor == nullptr || w == nullptr || mem == nullptr) return SUN_NLS_MEM_NULL;
+  SUNNonlinearSolverContent_FixedPoint c = Content(S);
+  if (c->Sys == nullptr || c->CTest == nullptr) return SUN_NLS_MEM_NULL;
+  const sunindextype n = NV_LENGTH_S(ycor);
+  double* __restrict y = SerialData(ycor);
+  double* __restrict previous = SerialData(c->yprev);
+  const double* __restrict g = SerialData(c->gy);
+  double* __restrict delta = SerialData(c->delta);
+  c->niters = 0;
+  c->nconvfails = 0;
+  for (c->curiter = 0; c->curiter < c->maxiters; ++c->curiter) {
+    for (sunindextype i = 0; i < n; ++i) previous[i] = y[i];
+    if (c->Sys(ycor, c->gy, mem) != 0) break;  // 6.4.1: any failure is a recoverable one
+    for (sunindextype i = 0; i < n; ++i) y[i] = g[i];
+    ++c->niters;
+    for (sunindextype i = 0; i < n; ++i) delta[i] = y[i] - previous[i];
+    const int test = c->CTest(S, ycor, c->delta, tol, w, c->ctest_data);
+    if (test == SUN_NLS_SUCCESS) return SUN_NLS_SUCCESS;
+    if (test != SUN_NLS_CONTINUE) {
+      ++c->nconvfails;
+      return test;
+    }
+  }
+  ++c->nconvfails;
+  return SUN_NLS_CONV_RECVR;
+}
+
+int NumIterations(SUNNonlinearSolver S, long* iterations) {
+  *iterations = Content(S)->niters;
+  return SUN_NLS_SUCCESS;
+}
+
+int CurrentIteration(SUNNonlinearSolver S, int* iteration) {
+  *iteration = Content(S)->curiter;
+  return SUN_NLS_SUCCESS;
+}
+
+int NumConvergenceFailures(SUNNonlinearSolver S, long* failures) {
+  *failures = Content(S)->nconvfails;
+  return SUN_NLS_SUCCESS;
+}
+
+}  // namespace
+
+void InstallCompiledFixedPointOps(SUNNonlinearSolver S) {
+  if (SUNNonlinSolGetType(S) != SUNNONLINEARSOLVER_FIXEDPOINT || Content(S)->m != 0) return;
+  S->ops->solve = Solve;
+  S->ops->getnumiters = NumIterations;
+  S->ops->getcuriter = CurrentIteration;
+  S->ops->getnumconvfails = NumConvergenceFailures;
+}
+
+}  // namespace passivearm
