@@ -76,6 +76,10 @@ void BM_Fig5a10s_ClosedFormFloor(benchmark::State& state) {
 }
 
 void BM_Fig5a10s_CvodeAdams(benchmark::State& s) { RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0); }
+// Looser, at the accuracy the default had when issue 17 measured it (6.0e-9 rad; this 5.2e-9).
+void BM_Fig5a10s_CvodeAdamsIssueAccuracy(benchmark::State& s) {
+  RunFig5a(s, "cvode_adams", 1.5e-12, 1.5e-12, 0.0);
+}
 void BM_Fig5a10s_CvodeAdamsColdRestarts(benchmark::State& s) {
   RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0, "cold");
 }
@@ -133,6 +137,7 @@ BENCHMARK(BM_Fig5a10s_MujocoRk4)->Unit(benchmark::kMillisecond);
 #endif
 BENCHMARK(BM_Fig5a10s_ClosedFormFloor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdams)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5a10s_CvodeAdamsIssueAccuracy)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeBdf)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ArkodeErkFixed2ms)->Unit(benchmark::kMillisecond);
