@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -225,7 +226,14 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
   ordering->AddElementToGroup(pi.data(), 1);
   so.linear_solver_ordering = ordering;
   so.max_num_iterations = options.max_iterations;
-  so.function_tolerance = 1e-15;
+  // Converged when an iteration lowers the cost by less than a move of the estimate by 1/100
+  // of its standard deviation would raise it: ½ s² (1/100)², s² = 2C / (m − k) the residual
+  // variance (m residuals, k parameters), i.e. a relative change of 1e-4 / (m − k). On real
+  // logs the cost, mostly the model's error, creeps down for many iterations: Ceres' default
+  // 1e-6 stopped five recordings about 0.15 standard deviations short, and the fixed 1e-15 this
+  // replaces never stopped them at all. A noise-free log's cost falls by orders of magnitude per
+  // iteration down to rounding, where neither test stops early.
+  so.function_tolerance = 1e-4 / std::max(1, problem.NumResiduals() - problem.NumParameters());
   so.parameter_tolerance = 1e-14;
   so.gradient_tolerance = 1e-16;
   ceres::Solver::Summary summary;

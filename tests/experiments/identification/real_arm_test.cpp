@@ -16,6 +16,7 @@
 #include "passivearm/experiments/io/csv_log.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/identification/equation_error.hpp"
+#include "passivearm/identification/output_error.hpp"
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/random.hpp"
 
@@ -145,6 +146,33 @@ TEST(RealArm, FitOnFourRecordingsPredictsTheOtherThreeBetterThanTheLabModel) {
         "recording %02d NRMS joint 1 / 2: fit %.3f / %.3f, cv-weighted fit %.3f / %.3f, lab "
         "%.3f / %.3f, plain LS %.3f / %.3f\n",
         r, a.nrms[0], a.nrms[1], d.nrms[0], d.nrms[1], b.nrms[0], b.nrms[1], c.nrms[0], c.nrms[1]);
+  }
+}
+
+// Output error on real recordings, whose cost (the model's error, not noise) creeps down for
+// many iterations: the fit stops by its statistical test, not at the iteration limit, and what
+// it stops at is a fixed point: started again from its π (the windows' initial states taken
+// from the log again, so from a cost ten times higher), it ends within a small fraction of each
+// standard deviation (the test stops where an iteration moves the estimate by about 1/100 of one).
+TEST(RealArm, OutputErrorConvergesToAFixedPointOnRealRecordings) {
+  const Model model = LabModel();
+  const IdentificationLog log = Import({0, 1, 2, 3});
+  const Parametrization set = StandardSet(2);
+  EquationErrorOptions o;
+  o.free = set.names;
+  const FitResult full = FitEquationError(model, set, model.theta(), {log}, o);
+  for (const std::string& d : EntriesToKeep(full.identifiability, o.priors))
+    o.free.erase(std::remove(o.free.begin(), o.free.end(), d), o.free.end());
+  const FitResult ee = FitEquationError(model, set, model.theta(), {log}, o);
+  ASSERT_EQ(ee.status, FitStatus::kOk) << ee.message;
+  const FitResult oe = FitOutputError(model, set, ee.full, {log}, o, OutputErrorOptions{});
+  ASSERT_EQ(oe.status, FitStatus::kOk) << oe.message;
+  const FitResult again = FitOutputError(model, set, oe.full, {log}, o, OutputErrorOptions{});
+  ASSERT_EQ(again.status, FitStatus::kOk) << again.message;
+  ASSERT_EQ(again.estimate.size(), oe.estimate.size());
+  for (int k = 0; k < oe.estimate.size(); ++k) {
+    ASSERT_GT(oe.stddev[k], 0.0) << oe.names[k];
+    EXPECT_LT(std::abs(again.estimate[k] - oe.estimate[k]), 0.05 * oe.stddev[k]) << oe.names[k];
   }
 }
 
