@@ -4,29 +4,49 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
+#include "passivearm/model/articulated_dynamics.hpp"
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/error.hpp"
+#include "passivearm/model/two_link_dynamics.hpp"
 #include "passivearm/sim/runge_kutta.hpp"
 
 namespace passivearm::identification {
 namespace {
 
-// The arm under a held torque u with the joints in `locked` braked, as the ODE of y = (q, q̇).
+// The arm under a held torque u with the joints in `locked` braked, as the ODE of y = (q, q̇):
+// the articulated-body forward dynamics on the torque net of friction (two joints: its closed
+// form, by value), the plant's own right-hand side; the dense M and LU took four fifths of a fit.
+// A trial θ whose free joints' inertia is not positive definite (not a physical arm) gets
+// non-finite derivatives, which the caller's check turns into a failed evaluation.
 class HeldTorqueRhs final : public OdeRhs {
  public:
   HeldTorqueRhs(const Model& model, JointMask locked) : model_(model), locked_(locked) {
     u.setZero(model.dof());
+    net_.setZero(model.dof());
   }
   int Evaluate(double, const double* y, double* ydot) noexcept override {
     const int n = model_.dof();
-    q_ = Eigen::Map<const Eigen::VectorXd>(y, n);
-    qd_ = Eigen::Map<const Eigen::VectorXd>(y + n, n);
-    ForwardDynamics(model_, q_, qd_, u, locked_, qdd_);
+    constexpr double kInvalid = std::numeric_limits<double>::quiet_NaN();
+    if (n == 2) {
+      bool valid;
+      const TwoLinkAccelerations a = TwoLinkFreeAccelerations(
+          model_, y[0], y[1], y[2], y[3], u[0] - JointFriction(model_, 0, y[2]),
+          u[1] - JointFriction(model_, 1, y[3]), locked_, 0, holding_, &valid);
+      ydot[0] = y[2];
+      ydot[1] = y[3];
+      ydot[2] = valid ? a.qdd1 : kInvalid;
+      ydot[3] = valid ? a.qdd2 : kInvalid;
+      return 0;
+    }
+    for (int i = 0; i < n; ++i) net_[i] = u[i] - JointFriction(model_, i, y[n + i]);
+    const Eigen::Map<const Eigen::VectorXd> q(y, n), qd(y + n, n);
+    const bool valid = ArticulatedForwardDynamics(model_, q, qd, net_, locked_, 0, &data_);
     for (int i = 0; i < n; ++i) {
-      ydot[i] = qd_[i];
-      ydot[n + i] = qdd_[i];
+      ydot[i] = y[n + i];
+      ydot[n + i] = valid ? data_.qdd[i] : kInvalid;
     }
     return 0;  // non-finite states are caught per sample by the caller
   }
@@ -35,7 +55,9 @@ class HeldTorqueRhs final : public OdeRhs {
  private:
   const Model& model_;
   JointMask locked_;
-  Vector q_, qd_, qdd_;
+  Vector net_;
+  double holding_[2] = {};
+  ArticulatedData data_;
 };
 
 struct Window {
