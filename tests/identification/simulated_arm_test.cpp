@@ -11,19 +11,24 @@
 namespace passivearm::identification {
 namespace {
 
-// `phases`: the passive brake's schedule (joint 2 braked while the mask is 0b10).
-IdentificationLog ExcitationLog(const std::vector<BrakePhase>& phases, double duration) {
-  const Model arm = Model::FromDescription(PaperArm());
+// `phases`: the passive brakes' schedule (on the paper's arm joint 2 braked while the mask is
+// 0b10); `passive`: the mask of the arm's passive joints.
+IdentificationLog ExcitationLog(const std::vector<BrakePhase>& phases, double duration,
+                                const ChainDescription& description = PaperArm(),
+                                JointMask passive = 0b10,
+                                const std::vector<double>& amplitude = {1.5}) {
+  const Model arm = Model::FromDescription(description);
+  const int n = arm.dof();
   ExcitationController::Options eo;
-  eo.amplitude = {1.5};
+  eo.amplitude = amplitude;
   eo.frequencies = {0.2, 0.45, 0.8, 1.3, 2.1, 3.3};
   ExcitationController law(arm, eo);
-  BrakeSchedule brakes(phases, 0b10);
-  Vector q0(2);
-  q0 << 0.0, 1.0;
-  Plant plant(arm, PlantOptions{}, 0.0, q0, Vector::Zero(2), brakes.EngagedAt(0.0));
-  Sensors sensors(2, SensorOptions{}, 0.002);
-  Actuator actuator(2, ActuatorOptions{});
+  BrakeSchedule brakes(phases, passive);
+  Vector q0 = Vector::Zero(n);
+  for (int i = 1; i < n; ++i) q0[i] = 1.0 / i;
+  Plant plant(arm, PlantOptions{}, 0.0, q0, Vector::Zero(n), brakes.EngagedAt(0.0));
+  Sensors sensors(n, SensorOptions{}, 0.002);
+  Actuator actuator(n, ActuatorOptions{});
   const OperationalCoordinates coordinates = OperationalCoordinates::Cartesian(arm);
   LoopParts parts;
   parts.plant = &plant;
@@ -75,6 +80,34 @@ TEST(SimulatedArm, EquationThenOutputErrorRecoverTheArm) {
   const FitResult oe = FitOutputError(s.model, s.set, ee.full, logs, o, OutputErrorOptions{});
   ASSERT_EQ(oe.status, FitStatus::kOk) << oe.message;
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(oe.estimate[k] / truth[k], 1.0, 1e-6) << k;
+}
+
+// The same on a three-joint chain (joints 1 and 2 active, joint 3 passive and braked in
+// phases): the simulation's right-hand side takes the general articulated-body recursion there,
+// not the two-joint closed form.
+TEST(SimulatedArm, OutputErrorRecoversAThreeJointChain) {
+  ChainDescription chain = UniformChain({true, true, false}, 1.0, 0.3);
+  chain.joints[0].rotor_inertia = 0.2;
+  chain.joints[0].viscous = 1.5;
+  chain.joints[1].viscous = 0.4;
+  chain.links[2].mass = 0.6;
+  const Model model = Model::FromDescription(chain);
+  const Parametrization set = RodStructuredSet(model);
+  const Eigen::VectorXd truth = RodParametersOf(chain);
+  const std::vector<IdentificationLog> logs = {ExcitationLog(
+      {{0.0, 0b100}, {2.0, 0}, {4.0, 0b100}, {6.0, 0}}, 8.0, chain, 0b100, {1.2, 0.4})};
+  EquationErrorOptions o;
+  o.free = {"m3", "D1", "D2"};
+  Eigen::VectorXd start = truth;
+  for (const char* name : {"m3", "D1", "D2"}) start[set.IndexOf(name)] *= 1.3;
+  const FitResult ee = FitEquationError(model, set, start, logs, o);
+  ASSERT_EQ(ee.status, FitStatus::kOk) << ee.message;
+  const FitResult oe = FitOutputError(model, set, ee.full, logs, o, OutputErrorOptions{});
+  ASSERT_EQ(oe.status, FitStatus::kOk) << oe.message;
+  for (int k = 0; k < 3; ++k) {
+    const double value = truth[set.IndexOf(o.free[k])];
+    EXPECT_NEAR(oe.estimate[k] / value, 1.0, 1e-6) << o.free[k];
+  }
 }
 
 // With the passive joint braked throughout, link 2 only adds to the rotor's inertia about
