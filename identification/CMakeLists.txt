@@ -5,6 +5,7 @@ add_library(passivearm_identification
   src/log.cpp
   src/output_error.cpp
   src/regression_rows.cpp
+  src/residual_correlation.cpp
 )
 add_library(passivearm::identification ALIAS passivearm_identification)
 set_target_properties(passivearm_identification PROPERTIES EXPORT_NAME identification)

@@ -44,8 +44,10 @@ target_compile_definitions(experiments_tests PRIVATE
   PASSIVEARM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
   PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 passivearm_test(identification_tests
-  SOURCES identification/simulated_arm_test.cpp
+  SOURCES identification/simulated_arm_test.cpp identification/residual_correlation_test.cpp
   LIBS passivearm::identification passivearm::sim)
+# residual_correlation.hpp is private to identification.
+target_include_directories(identification_tests PRIVATE ${PROJECT_SOURCE_DIR}/identification/src)
 # Identification on logs the experiments layer makes (shipped configs) or imports (CSV).
 passivearm_test(experiments_identification_tests
   SOURCES experiments/identification/equation_error_test.cpp

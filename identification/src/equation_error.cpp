@@ -11,6 +11,7 @@
 
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/regressor.hpp"
+#include "residual_correlation.hpp"
 
 namespace passivearm::identification {
 namespace {
@@ -492,30 +493,6 @@ void SumsByKind(const Eigen::VectorXd& r, const std::vector<int>& kind, std::map
   }
 }
 
-// The integrated autocorrelation of the residuals of each kind (filtering and differentiation
-// correlate neighbouring rows), averaged over the kinds by their row counts.
-double CorrelationInflation(const Eigen::VectorXd& rw, const std::vector<int>& kind, int max_lag) {
-  std::map<int, std::vector<double>> series;
-  for (int i = 0; i < static_cast<int>(rw.size()); ++i) series[kind[i]].push_back(rw[i]);
-  double weighted = 0.0, total = 0.0;
-  for (const auto& [k, v] : series) {
-    const int m = static_cast<int>(v.size());
-    double c0 = 0.0;
-    for (double e : v) c0 += e * e;
-    double t = 1.0;
-    for (int lag = 1; lag <= std::min(max_lag, m - 1); ++lag) {
-      double c = 0.0;
-      for (int j = 0; j + lag < m; ++j) c += v[j] * v[j + lag];
-      const double rho = c0 > 0 ? c / c0 : 0.0;
-      if (rho < 0.05) break;
-      t += 2.0 * rho;
-    }
-    weighted += t * m;
-    total += m;
-  }
-  return total > 0 ? weighted / total : 1.0;
-}
-
 // 1 - R² of each column of Aw regressed on the others.
 Eigen::VectorXd ColumnExcitation(const Eigen::MatrixXd& Aw) {
   const int N = static_cast<int>(Aw.rows()), p = static_cast<int>(Aw.cols());
@@ -743,7 +720,7 @@ FitResult FitEquationError(const Model& model, const Parametrization& base_set,
   }
   // Variance: the weighted residual variance, inflated by the residuals' correlation.
   const double sigma2 = rw.squaredNorm() / std::max(1, N - p);
-  res.inflation = CorrelationInflation(rw, kind, options.max_lag);
+  res.inflation = CorrelationInflation(rw, kind, kind, options.max_lag);  // a series per kind
   res.excitation = ColumnExcitation(w.asDiagonal() * A);
   res.covariance = ParameterCovariance(A, w, sigma2 * res.inflation, priors);
   res.estimate = x;

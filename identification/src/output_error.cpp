@@ -12,6 +12,7 @@
 #include "passivearm/model/error.hpp"
 #include "passivearm/model/two_link_dynamics.hpp"
 #include "passivearm/sim/runge_kutta.hpp"
+#include "residual_correlation.hpp"
 
 namespace passivearm::identification {
 namespace {
@@ -102,8 +103,28 @@ class WindowResiduals final : public ceres::CostFunction {
     return true;
   }
 
+  // A factor on the residuals and their Jacobian (1 while solving): the covariance divides the
+  // data's information by the residuals' correlation inflation through it.
+  void set_weight(double weight) { weight_ = weight; }
+
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
+    if (!EvaluateUnweighted(parameters, residuals, jacobians)) return false;
+    if (weight_ != 1.0) {
+      const int R = num_residuals();
+      for (int r = 0; r < R; ++r) residuals[r] *= weight_;
+      for (int b = 0; b < 2; ++b) {
+        if (!jacobians || !jacobians[b]) continue;
+        const int size = b == 0 ? set_.size() : 2 * n_;
+        for (int k = 0; k < R * size; ++k) jacobians[b][k] *= weight_;
+      }
+    }
+    return true;
+  }
+
+ private:
+  bool EvaluateUnweighted(double const* const* parameters, double* residuals,
+                          double** jacobians) const {
     if (!Simulate(parameters[0], parameters[1], residuals)) return false;
     if (!jacobians) return true;
     // Forward differences, block by block (the residuals at x are already there).
@@ -127,12 +148,12 @@ class WindowResiduals final : public ceres::CostFunction {
     return true;
   }
 
- private:
   const Model& model_;
   const Parametrization& set_;
   Window w_;
   double substep_;
   int n_;
+  double weight_ = 1.0;
 };
 
 // Angle noise (rad) against which a prior is weighed in the output-error cost.
@@ -216,9 +237,12 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
     states.push_back(x);
   }
   ceres::Problem problem;
+  std::vector<WindowResiduals*> window_costs;  // owned by `problem`
+  std::vector<ceres::ResidualBlockId> window_blocks;
   for (size_t k = 0; k < windows.size(); ++k) {
-    problem.AddResidualBlock(new WindowResiduals(model, set, windows[k], options.substep), nullptr,
-                             pi.data(), states[k].data());
+    window_costs.push_back(new WindowResiduals(model, set, windows[k], options.substep));
+    window_blocks.push_back(
+        problem.AddResidualBlock(window_costs.back(), nullptr, pi.data(), states[k].data()));
     // A braked joint's velocity is zero, not a parameter: held constant, it leaves no empty
     // column in the Jacobian (which would make the covariance's sparse QR fail).
     std::vector<int> locked;
@@ -272,6 +296,31 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
     res.status = FitStatus::kSolverFailure;
     res.message = summary.message;
     return res;
+  }
+  // The windows' residuals are correlated in time (on real logs the model's error drifts
+  // smoothly over a window): as for equation error, the data's information is divided by their
+  // integrated autocorrelation, the priors' is not.
+  {
+    ceres::Problem::EvaluateOptions eo;
+    eo.residual_blocks = window_blocks;
+    std::vector<double> r;
+    problem.Evaluate(eo, nullptr, &r, nullptr, nullptr);
+    // A series per window and joint, pooled per joint.
+    std::vector<int> series, joint;
+    series.reserve(r.size());
+    joint.reserve(r.size());
+    for (size_t k = 0; k < windows.size(); ++k) {
+      for (int s = windows[k].begin; s < windows[k].end; ++s) {
+        for (int i = 0; i < n; ++i) {
+          series.push_back(static_cast<int>(k) * n + i);
+          joint.push_back(i);
+        }
+      }
+    }
+    PASSIVEARM_CHECK(series.size() == r.size());
+    res.inflation = CorrelationInflation(Eigen::Map<const Eigen::VectorXd>(r.data(), r.size()),
+                                         series, joint, ee.max_lag);
+    for (WindowResiduals* cost : window_costs) cost->set_weight(1.0 / std::sqrt(res.inflation));
   }
   // Covariance of π (states marginalised), scaled by the residual variance.
   // A sparse QR of the whole Jacobian keeps the covariance near linear in the log (its block

@@ -3,9 +3,12 @@
 // truth is the arm the log came from.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "passivearm/control/excitation.hpp"
 #include "passivearm/identification/equation_error.hpp"
 #include "passivearm/identification/output_error.hpp"
+#include "passivearm/model/random.hpp"
 #include "passivearm/sim/digital_loop.hpp"
 
 namespace passivearm::identification {
@@ -80,6 +83,54 @@ TEST(SimulatedArm, EquationThenOutputErrorRecoverTheArm) {
   const FitResult oe = FitOutputError(s.model, s.set, ee.full, logs, o, OutputErrorOptions{});
   ASSERT_EQ(oe.status, FitStatus::kOk) << oe.message;
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(oe.estimate[k] / truth[k], 1.0, 1e-6) << k;
+}
+
+// Angle noise of known correlation on a simulated log: white, where output error's variance
+// needs no inflation, and a first-order autoregression x_k = 0.8 x_(k−1) + e_k (the variance
+// factor of its mean is (1 + φ)/(1 − φ) = 9), where the estimates scatter about three times
+// wider than uncorrelated residuals would say. Over seeds, the inflated standard deviations
+// must cover the truth as a calibrated ±2σ does (95%), the uninflated ones far less often. The
+// inflation comes from the residuals, from which each window's fitted initial state has taken
+// the noise's slowest part, so it is biased low (about 6.6 against 9 here).
+TEST(SimulatedArm, OutputErrorStandardDeviationsAllowForCorrelatedNoise) {
+  const PaperSet s;
+  const IdentificationLog clean = ExcitationLog(kOnOff, 10.0);
+  EquationErrorOptions o;
+  o.free = {"m2", "D1", "JM1"};
+  const FitResult ee = FitEquationError(s.model, s.set, s.Start(), {clean}, o);
+  ASSERT_EQ(ee.status, FitStatus::kOk) << ee.message;
+  const double truth[3] = {1.0, 2.2, 0.24};
+  for (const double phi : {0.0, 0.8}) {
+    int covered = 0, covered_uninflated = 0, total = 0;
+    for (int seed = 1; seed <= 30; ++seed) {
+      IdentificationLog log = clean;
+      Random rng(seed);
+      for (int i = 0; i < 2; ++i) {
+        double previous = 0.0;
+        for (int k = 0; k < log.q.rows(); ++k)
+          log.q(k, i) += previous = phi * previous + 1e-5 * rng.Normal();
+      }
+      const FitResult oe = FitOutputError(s.model, s.set, ee.full, {log}, o, OutputErrorOptions{});
+      ASSERT_EQ(oe.status, FitStatus::kOk) << oe.message;
+      if (phi == 0.0) {
+        EXPECT_LT(oe.inflation, 1.1) << seed;
+      }
+      for (int k = 0; k < 3; ++k) {
+        const double error = std::abs(oe.estimate[k] - truth[k]);
+        covered += error < 2.0 * oe.stddev[k];
+        covered_uninflated += error < 2.0 * oe.stddev[k] / std::sqrt(oe.inflation);
+        ++total;
+      }
+    }
+    // 90 estimates: a calibrated ±2σ covers 95%, 80% is five of its binomial deviations below;
+    // σ three times too small covers about 56%.
+    EXPECT_GE(covered, 0.8 * total) << "phi " << phi;
+    if (phi > 0.0) {
+      EXPECT_LE(covered_uninflated, 0.7 * total);
+    }
+    std::printf("phi %g: %d of %d within 2 sigma (%d uninflated)\n", phi, covered, total,
+                covered_uninflated);
+  }
 }
 
 // The same on a three-joint chain (joints 1 and 2 active, joint 3 passive and braked in
