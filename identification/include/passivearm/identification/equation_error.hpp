@@ -103,7 +103,7 @@ struct FitResult {
   Eigen::VectorXd full;                        // the whole parametrisation vector after the fit
   Eigen::VectorXd residuals;                   // weighted, all rows
   std::map<std::string, double> residual_rms;  // per row kind ("tau1", "passive2", ...), N m
-  double inflation = 1.0;                      // variance factor for filter-correlated residuals
+  double inflation = 1.0;                      // variance factor for correlated residuals
   // How well the log excites each free entry: the share of its (weighted) regressor column that
   // the other columns do not explain, 1 / ((AᵀA)⁻¹_ii ‖a_i‖²), in (0, 1]: 1 = independent of the
   // others, near 0 = nearly collinear (poorly excited on its own).
