@@ -103,28 +103,8 @@ class WindowResiduals final : public ceres::CostFunction {
     return true;
   }
 
-  // A factor on the residuals and their Jacobian (1 while solving): the covariance divides the
-  // data's information by the residuals' correlation inflation through it.
-  void set_weight(double weight) { weight_ = weight; }
-
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    if (!EvaluateUnweighted(parameters, residuals, jacobians)) return false;
-    if (weight_ != 1.0) {
-      const int R = num_residuals();
-      for (int r = 0; r < R; ++r) residuals[r] *= weight_;
-      for (int b = 0; b < 2; ++b) {
-        if (!jacobians || !jacobians[b]) continue;
-        const int size = b == 0 ? set_.size() : 2 * n_;
-        for (int k = 0; k < R * size; ++k) jacobians[b][k] *= weight_;
-      }
-    }
-    return true;
-  }
-
- private:
-  bool EvaluateUnweighted(double const* const* parameters, double* residuals,
-                          double** jacobians) const {
     if (!Simulate(parameters[0], parameters[1], residuals)) return false;
     if (!jacobians) return true;
     // Forward differences, block by block (the residuals at x are already there).
@@ -148,17 +128,16 @@ class WindowResiduals final : public ceres::CostFunction {
     return true;
   }
 
+ private:
   const Model& model_;
   const Parametrization& set_;
   Window w_;
   double substep_;
   int n_;
-  double weight_ = 1.0;
 };
 
-// Angle noise (rad) against which a prior is weighed in the output-error cost.
-constexpr double kPriorScale = 1e-4;
-
+// A Gaussian prior on π_k, as the residual scale (π_k − mean) / std. `scale` weighs it against
+// the angle residuals (see FitOutputError).
 class PriorResidual final : public ceres::CostFunction {
  public:
   PriorResidual(int index, int size, double mean, double std)
@@ -166,19 +145,58 @@ class PriorResidual final : public ceres::CostFunction {
     set_num_residuals(1);
     mutable_parameter_block_sizes()->push_back(size);
   }
+  void set_scale(double scale) { scale_ = scale; }
   bool Evaluate(double const* const* x, double* r, double** jacobians) const override {
-    r[0] = kPriorScale * (x[0][index_] - mean_) / std_;
+    r[0] = scale_ * (x[0][index_] - mean_) / std_;
     if (jacobians && jacobians[0]) {
       for (int j = 0; j < parameter_block_sizes()[0]; ++j)
-        jacobians[0][j] = j == index_ ? kPriorScale / std_ : 0.0;
+        jacobians[0][j] = j == index_ ? scale_ / std_ : 0.0;
     }
     return true;
   }
 
  private:
   int index_;
-  double mean_, std_;
+  double mean_, std_, scale_ = 1.0;
 };
+
+// What the windows' residuals say at the current estimate: their variance s² (per degree of
+// freedom) and the variance factor f of their correlation in time.
+struct ResidualStatistics {
+  double sum_of_squares = 0.0, variance = 0.0, inflation = 1.0;
+  int count = 0;
+};
+
+ResidualStatistics WindowResidualStatistics(ceres::Problem& problem,
+                                            const std::vector<ceres::ResidualBlockId>& blocks,
+                                            const std::vector<Window>& windows, int n,
+                                            int effective_parameters, int max_lag) {
+  ceres::Problem::EvaluateOptions eo;
+  eo.residual_blocks = blocks;
+  std::vector<double> r;
+  problem.Evaluate(eo, nullptr, &r, nullptr, nullptr);
+  // The model's error drifts smoothly over a window (on real logs most of the residual): a
+  // series per window and joint, pooled per joint.
+  std::vector<int> series, joint;
+  series.reserve(r.size());
+  joint.reserve(r.size());
+  for (size_t k = 0; k < windows.size(); ++k) {
+    for (int s = windows[k].begin; s < windows[k].end; ++s) {
+      for (int i = 0; i < n; ++i) {
+        series.push_back(static_cast<int>(k) * n + i);
+        joint.push_back(i);
+      }
+    }
+  }
+  PASSIVEARM_CHECK(series.size() == r.size());
+  const Eigen::Map<const Eigen::VectorXd> residuals(r.data(), r.size());
+  ResidualStatistics st;
+  st.count = static_cast<int>(r.size());
+  st.sum_of_squares = residuals.squaredNorm();
+  st.variance = st.sum_of_squares / std::max(1, st.count - effective_parameters);
+  st.inflation = CorrelationInflation(residuals, series, joint, max_lag);
+  return st;
+}
 
 }  // namespace
 
@@ -237,12 +255,11 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
     states.push_back(x);
   }
   ceres::Problem problem;
-  std::vector<WindowResiduals*> window_costs;  // owned by `problem`
   std::vector<ceres::ResidualBlockId> window_blocks;
   for (size_t k = 0; k < windows.size(); ++k) {
-    window_costs.push_back(new WindowResiduals(model, set, windows[k], options.substep));
     window_blocks.push_back(
-        problem.AddResidualBlock(window_costs.back(), nullptr, pi.data(), states[k].data()));
+        problem.AddResidualBlock(new WindowResiduals(model, set, windows[k], options.substep),
+                                 nullptr, pi.data(), states[k].data()));
     // A braked joint's velocity is zero, not a parameter: held constant, it leaves no empty
     // column in the Jacobian (which would make the covariance's sparse QR fail).
     std::vector<int> locked;
@@ -255,12 +272,12 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
   for (int k = 0; k < p; ++k) {
     if (!SignFreeParameter(set.names[k])) problem.SetParameterLowerBound(pi.data(), k, 0.0);
   }
+  std::vector<PriorResidual*> priors;  // owned by `problem`
   for (const auto& [name, prior] : ee.priors) {
     const int k = set.IndexOf(name);
     Require(k >= 0, "prior." + name, "a prior on a fitted parameter", name);
-    // (π_k - mean) / std in units of the angle residuals, taking their noise as kPriorScale.
-    auto* cost = new PriorResidual(k, p, prior.first, prior.second);
-    problem.AddResidualBlock(cost, nullptr, pi.data());
+    priors.push_back(new PriorResidual(k, p, prior.first, prior.second));
+    problem.AddResidualBlock(priors.back(), nullptr, pi.data());
   }
   ceres::Solver::Options so;
   // Every window's residuals see π and that window's own state only (the structure of bundle
@@ -282,8 +299,24 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
   so.function_tolerance = 1e-4 / std::max(1, problem.NumResiduals() - problem.NumParameters());
   so.parameter_tolerance = 1e-14;
   so.gradient_tolerance = 1e-16;
+  // With priors: the angle residuals' noise is s² with the variance factor f of their
+  // correlation, so the cost consistent with ½ ((π_k − mean) / std)² for a prior is
+  // ½ Σ r² + ½ f s² ((π_k − mean) / std)²: the prior's scale is √(f s²). Both come from the
+  // fit's own residuals, so the solve repeats from its result until that scale settles (within
+  // 10%, at most five solves), starting from the residuals' level at the start.
+  ResidualStatistics st = WindowResidualStatistics(problem, window_blocks, windows, n, 0, 0);
+  double prior_scale = std::sqrt(st.sum_of_squares / std::max(1, st.count));
   ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  for (int solve = 0;; ++solve) {
+    for (PriorResidual* prior : priors) prior->set_scale(prior_scale);
+    ceres::Solve(so, &problem, &summary);
+    if (!summary.IsSolutionUsable()) break;
+    st = WindowResidualStatistics(problem, window_blocks, windows, n,
+                                  summary.num_effective_parameters, ee.max_lag);
+    const double settled = std::sqrt(st.inflation * st.variance);
+    if (priors.empty() || solve == 4 || std::abs(settled / prior_scale - 1.0) < 0.1) break;
+    prior_scale = settled;
+  }
   FitResult res;
   res.method = "output error";
   res.solver_message = summary.BriefReport();
@@ -297,31 +330,8 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
     res.message = summary.message;
     return res;
   }
-  // The windows' residuals are correlated in time (on real logs the model's error drifts
-  // smoothly over a window): as for equation error, the data's information is divided by their
-  // integrated autocorrelation, the priors' is not.
-  {
-    ceres::Problem::EvaluateOptions eo;
-    eo.residual_blocks = window_blocks;
-    std::vector<double> r;
-    problem.Evaluate(eo, nullptr, &r, nullptr, nullptr);
-    // A series per window and joint, pooled per joint.
-    std::vector<int> series, joint;
-    series.reserve(r.size());
-    joint.reserve(r.size());
-    for (size_t k = 0; k < windows.size(); ++k) {
-      for (int s = windows[k].begin; s < windows[k].end; ++s) {
-        for (int i = 0; i < n; ++i) {
-          series.push_back(static_cast<int>(k) * n + i);
-          joint.push_back(i);
-        }
-      }
-    }
-    PASSIVEARM_CHECK(series.size() == r.size());
-    res.inflation = CorrelationInflation(Eigen::Map<const Eigen::VectorXd>(r.data(), r.size()),
-                                         series, joint, ee.max_lag);
-    for (WindowResiduals* cost : window_costs) cost->set_weight(1.0 / std::sqrt(res.inflation));
-  }
+  res.inflation = st.inflation;
+  for (PriorResidual* prior : priors) prior->set_scale(std::sqrt(st.inflation * st.variance));
   // Covariance of π (states marginalised), scaled by the residual variance.
   // A sparse QR of the whole Jacobian keeps the covariance near linear in the log (its block
   // structure: each window's states touch only that window); a rank-deficient Jacobian, which
@@ -337,17 +347,16 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
         covariance.GetCovarianceBlock(pi.data(), pi.data(), res.covariance.data()))
       break;
   }
-  const double sigma2 = 2.0 * summary.final_cost /
-                        std::max(1, summary.num_residuals - summary.num_effective_parameters);
-  res.covariance *= sigma2;
+  // (Jᵀ J + f s² / std² on each prior's entry)⁻¹ f s² = (Jᵀ J / (f s²) + 1 / std²)⁻¹: the data's
+  // information divided by the correlation's factor, the priors' as given.
+  res.covariance *= st.inflation * st.variance;
   res.stddev = res.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   res.correlation = res.covariance;
   for (int i = 0; i < p; ++i) {
     for (int j = 0; j < p; ++j)
       res.correlation(i, j) = res.covariance(i, j) / (res.stddev[i] * res.stddev[j]);
   }
-  res.residual_rms["angle"] =
-      std::sqrt(2.0 * summary.final_cost / std::max(1, summary.num_residuals));
+  res.residual_rms["angle"] = std::sqrt(st.sum_of_squares / std::max(1, st.count));
   res.message = summary.BriefReport();
   if (summary.termination_type == ceres::NO_CONVERGENCE) {
     res.status = FitStatus::kNoConvergence;

@@ -133,6 +133,39 @@ TEST(SimulatedArm, OutputErrorStandardDeviationsAllowForCorrelatedNoise) {
   }
 }
 
+// A prior on m2 meets the data as two Gaussians do: with the data's estimate θ ± σ and a prior
+// μ ± τ, the posterior mean is (θ/σ² + μ/τ²) / (1/σ² + 1/τ²) and its variance 1 / (1/σ² + 1/τ²),
+// whatever the angle noise's level (here 1e-5 rad; the prior is weighed by the residuals' own).
+TEST(SimulatedArm, OutputErrorCombinesAPriorWithTheDataAsGaussiansDo) {
+  const PaperSet s;
+  IdentificationLog log = ExcitationLog(kOnOff, 10.0);
+  Random rng(21);
+  for (int k = 0; k < log.q.rows(); ++k) {
+    for (int i = 0; i < 2; ++i) log.q(k, i) += 1e-5 * rng.Normal();
+  }
+  EquationErrorOptions o;
+  o.free = {"m2", "D1", "JM1"};
+  const FitResult ee = FitEquationError(s.model, s.set, s.Start(), {log}, o);
+  ASSERT_EQ(ee.status, FitStatus::kOk) << ee.message;
+  const FitResult data = FitOutputError(s.model, s.set, ee.full, {log}, o, OutputErrorOptions{});
+  ASSERT_EQ(data.status, FitStatus::kOk) << data.message;
+  const double theta = data.estimate[0], sigma = data.stddev[0];
+  ASSERT_GT(sigma, 0.0);
+  for (const double tau_over_sigma : {0.01, 1.0, 100.0}) {
+    const double tau = tau_over_sigma * sigma, mu = theta + 3.0 * sigma;
+    EquationErrorOptions with_prior = o;
+    with_prior.priors["m2"] = {mu, tau};
+    const FitResult post =
+        FitOutputError(s.model, s.set, ee.full, {log}, with_prior, OutputErrorOptions{});
+    ASSERT_EQ(post.status, FitStatus::kOk) << post.message;
+    const double precision = 1.0 / (sigma * sigma) + 1.0 / (tau * tau);
+    const double mean = (theta / (sigma * sigma) + mu / (tau * tau)) / precision;
+    const double deviation = 1.0 / std::sqrt(precision);
+    EXPECT_NEAR(post.estimate[0], mean, 0.1 * deviation) << "tau/sigma " << tau_over_sigma;
+    EXPECT_NEAR(post.stddev[0] / deviation, 1.0, 0.1) << "tau/sigma " << tau_over_sigma;
+  }
+}
+
 // The same on a three-joint chain (joints 1 and 2 active, joint 3 passive and braked in
 // phases): the simulation's right-hand side takes the general articulated-body recursion there,
 // not the two-joint closed form.
