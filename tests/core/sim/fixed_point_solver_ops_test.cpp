@@ -91,7 +91,7 @@ class FixedPointSolverOps : public ::testing::Test {
     const double* delta =
         NV_DATA_S(static_cast<SUNNonlinearSolverContent_FixedPoint>(solver->content)->delta);
     out.y.assign(NV_DATA_S(y), NV_DATA_S(y) + kSize);
-    out.delta.assign(delta, delta + kSize);
+    if (out.iterations > 0) out.delta.assign(delta, delta + kSize);  // else never written
     out.script = script;
     SUNNonlinSolFree(solver);
     N_VDestroy(y);
@@ -114,10 +114,13 @@ class FixedPointSolverOps : public ::testing::Test {
       EXPECT_EQ(std::memcmp(ours.delta.data(), ref.delta.data(), kSize * sizeof(double)), 0)
           << what;
     }
-    EXPECT_EQ(std::memcmp(ours.script.norms.data(), ref.script.norms.data(),
-                          ref.script.norms.size() * sizeof(double)),
-              0)
-        << what;
+    EXPECT_EQ(ours.script.norms.size(), ref.script.norms.size()) << what;
+    if (!ref.script.norms.empty() && ours.script.norms.size() == ref.script.norms.size()) {
+      EXPECT_EQ(std::memcmp(ours.script.norms.data(), ref.script.norms.data(),
+                            ref.script.norms.size() * sizeof(double)),
+                0)
+          << what;
+    }
     return ref;
   }
 
