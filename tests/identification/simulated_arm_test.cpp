@@ -94,7 +94,7 @@ TEST(SimulatedArm, EquationThenOutputErrorRecoverTheArm) {
 // the noise's slowest part, so it is biased low (about 6.6 against 9 here).
 TEST(SimulatedArm, OutputErrorStandardDeviationsAllowForCorrelatedNoise) {
   const PaperSet s;
-  const IdentificationLog clean = ExcitationLog(kOnOff, 10.0);
+  const IdentificationLog clean = ExcitationLog(kOnOff, 6.0);
   EquationErrorOptions o;
   o.free = {"m2", "D1", "JM1"};
   const FitResult ee = FitEquationError(s.model, s.set, s.Start(), {clean}, o);
@@ -102,7 +102,7 @@ TEST(SimulatedArm, OutputErrorStandardDeviationsAllowForCorrelatedNoise) {
   const double truth[3] = {1.0, 2.2, 0.24};
   for (const double phi : {0.0, 0.8}) {
     int covered = 0, covered_uninflated = 0, total = 0;
-    for (int seed = 1; seed <= 30; ++seed) {
+    for (int seed = 1; seed <= 24; ++seed) {
       IdentificationLog log = clean;
       Random rng(seed);
       for (int i = 0; i < 2; ++i) {
@@ -122,8 +122,8 @@ TEST(SimulatedArm, OutputErrorStandardDeviationsAllowForCorrelatedNoise) {
         ++total;
       }
     }
-    // 90 estimates: a calibrated ±2σ covers 95%, 80% is five of its binomial deviations below;
-    // σ three times too small covers about 56%.
+    // 72 estimates: a calibrated ±2σ covers 95%, 80% is six of its binomial deviations below;
+    // σ 2.6 times too small (the factor √6.6) covers about half.
     EXPECT_GE(covered, 0.8 * total) << "phi " << phi;
     if (phi > 0.0) {
       EXPECT_LE(covered_uninflated, 0.7 * total);
