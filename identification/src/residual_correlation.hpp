@@ -15,7 +15,7 @@ namespace passivearm::identification {
 // pool's factor its integrated autocorrelation 1 + 2 Σ_k ρ_k, summed up to the first lag (at most
 // `max_lag`) where ρ_k < 0.05; the pools' factors are averaged by their sizes. 1 for residuals
 // without correlation. Pooling matters for short series: one 200-sample window's ρ_k alone
-// scatters by about 0.1, so its sum would stop early at random.
+// scatters by about 0.1, so the lag where its sum stops would move at random.
 double CorrelationInflation(const Eigen::VectorXd& r, const std::vector<int>& series,
                             const std::vector<int>& pool, int max_lag);
 
