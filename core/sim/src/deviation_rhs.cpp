@@ -43,27 +43,34 @@ void DeviationRhs::ToState(double t, const double* z, double* y) const {
   for (int i = 0; i < size_; ++i) y[i] = z[i] + p[i];
 }
 
-int DeviationRhs::Evaluate(double t, const double* z, double* zdot) noexcept {
+template <int N>
+int DeviationRhs::EvaluateSized(double t, const double* z, double* zdot) noexcept {
+  const int n = N > 0 ? N : size_;
   // P and P' at t, by Horner (see ToState), once per t: CVODE's fixed-point iterations
   // evaluate the right-hand side at the same t over and over.
   if (!(t == cached_t_)) {
     const double s = t - t0_;
-    for (int i = 0; i < size_; ++i) {
+    for (int i = 0; i < n; ++i) {
       p_[i] = c_[degree_][i];
       dp_[i] = 0.0;
     }
     for (int j = degree_; j >= 1; --j) {
-      for (int i = 0; i < size_; ++i) {
+      for (int i = 0; i < n; ++i) {
         dp_[i] = dp_[i] * s + j * c_[j][i];
         p_[i] = p_[i] * s + c_[j - 1][i];
       }
     }
     cached_t_ = t;
   }
-  for (int i = 0; i < size_; ++i) y_[i] = z[i] + p_[i];
+  for (int i = 0; i < n; ++i) y_[i] = z[i] + p_[i];
   const int f = inner_->Evaluate(t, y_, zdot);
-  for (int i = 0; i < size_; ++i) zdot[i] -= dp_[i];
+  for (int i = 0; i < n; ++i) zdot[i] -= dp_[i];
   return f;
+}
+
+// The plant's two-link arm has 4 states: its loops unrolled, the same arithmetic.
+int DeviationRhs::Evaluate(double t, const double* z, double* zdot) noexcept {
+  return size_ == 4 ? EvaluateSized<4>(t, z, zdot) : EvaluateSized<0>(t, z, zdot);
 }
 
 }  // namespace passivearm

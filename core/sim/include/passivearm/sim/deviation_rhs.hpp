@@ -36,6 +36,10 @@ class DeviationRhs final : public OdeRhs {
   int Evaluate(double t, const double* z, double* zdot) noexcept override;
 
  private:
+  // Evaluate with the size known at compile time (N > 0: the plant's 4 states) or not (N = 0).
+  template <int N>
+  int EvaluateSized(double t, const double* z, double* zdot) noexcept;
+
   int size_;
   OdeRhs* inner_;
   int degree_ = 0;
