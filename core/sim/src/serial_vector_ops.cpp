@@ -9,11 +9,19 @@ using Real = sunrealtype;
 
 inline sunindextype Length(N_Vector v) { return NV_LENGTH_S(v); }
 
+// A kernel's length: N > 0 known at compile time (the plant's 4 states: the loops unroll, the
+// arithmetic and its order stay the same), N = 0 the vector's own.
+template <int N>
+inline sunindextype Size(N_Vector v) {
+  return N > 0 ? N : Length(v);
+}
+
 // y += a x, as the serial Vaxpy.
+template <int N>
 void Axpy(Real a, N_Vector x, N_Vector y) {
   const Real* xd = SerialData(x);
   Real* yd = SerialData(y);
-  const sunindextype n = Length(x);
+  const sunindextype n = Size<N>(x);
   if (a == 1.0) {
     for (sunindextype i = 0; i < n; ++i) yd[i] += xd[i];
   } else if (a == -1.0) {
@@ -24,11 +32,12 @@ void Axpy(Real a, N_Vector x, N_Vector y) {
 }
 
 // z = c v1 + s v2 for s = +1 or -1 (the serial VLin1 and VLin2).
+template <int N>
 void LinearSumUnit(Real c, N_Vector v1, Real s, N_Vector v2, N_Vector z) {
   const Real* a = SerialData(v1);
   const Real* b = SerialData(v2);
   Real* zd = SerialData(z);
-  const sunindextype n = Length(z);
+  const sunindextype n = Size<N>(z);
   if (s > 0.0) {
     for (sunindextype i = 0; i < n; ++i) zd[i] = c * a[i] + b[i];
   } else {
@@ -36,14 +45,15 @@ void LinearSumUnit(Real c, N_Vector v1, Real s, N_Vector v2, N_Vector z) {
   }
 }
 
+template <int N>
 void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   // The serial implementation's case analysis, in its order.
-  if (b == 1.0 && z == y) return Axpy(a, x, y);
-  if (a == 1.0 && z == x) return Axpy(b, y, x);
+  if (b == 1.0 && z == y) return Axpy<N>(a, x, y);
+  if (a == 1.0 && z == x) return Axpy<N>(b, y, x);
   const Real* xd = SerialData(x);
   const Real* yd = SerialData(y);
   Real* zd = SerialData(z);
-  const sunindextype n = Length(z);
+  const sunindextype n = Size<N>(z);
   if (a == 1.0 && b == 1.0) {
     for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
     return;
@@ -57,11 +67,11 @@ void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   }
   if (a == 1.0 || b == 1.0) {
     const bool test = a == 1.0;
-    return LinearSumUnit(test ? b : a, test ? y : x, 1.0, test ? x : y, z);
+    return LinearSumUnit<N>(test ? b : a, test ? y : x, 1.0, test ? x : y, z);
   }
   if (a == -1.0 || b == -1.0) {
     const bool test = a == -1.0;
-    return LinearSumUnit(test ? b : a, test ? y : x, -1.0, test ? x : y, z);
+    return LinearSumUnit<N>(test ? b : a, test ? y : x, -1.0, test ? x : y, z);
   }
   if (a == b) {
     for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
@@ -74,27 +84,31 @@ void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
 }
 
+template <int N>
 void Const(Real c, N_Vector z) {
   Real* zd = SerialData(z);
-  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = c;
+  for (sunindextype i = 0, n = Size<N>(z); i < n; ++i) zd[i] = c;
 }
 
+template <int N>
 void Prod(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = SerialData(x), *yd = SerialData(y);
   Real* zd = SerialData(z);
-  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = xd[i] * yd[i];
+  for (sunindextype i = 0, n = Size<N>(z); i < n; ++i) zd[i] = xd[i] * yd[i];
 }
 
+template <int N>
 void Div(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = SerialData(x), *yd = SerialData(y);
   Real* zd = SerialData(z);
-  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = xd[i] / yd[i];
+  for (sunindextype i = 0, n = Size<N>(z); i < n; ++i) zd[i] = xd[i] / yd[i];
 }
 
+template <int N>
 void Scale(Real c, N_Vector x, N_Vector z) {
   const Real* xd = SerialData(x);
   Real* zd = SerialData(z);
-  const sunindextype n = Length(z);
+  const sunindextype n = Size<N>(z);
   if (z == x) {
     for (sunindextype i = 0; i < n; ++i) zd[i] *= c;
   } else if (c == 1.0) {
@@ -106,67 +120,76 @@ void Scale(Real c, N_Vector x, N_Vector z) {
   }
 }
 
+template <int N>
 void Abs(N_Vector x, N_Vector z) {
   const Real* xd = SerialData(x);
   Real* zd = SerialData(z);
-  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = std::abs(xd[i]);
+  for (sunindextype i = 0, n = Size<N>(z); i < n; ++i) zd[i] = std::abs(xd[i]);
 }
 
+template <int N>
 void Inv(N_Vector x, N_Vector z) {
   const Real* xd = SerialData(x);
   Real* zd = SerialData(z);
-  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = 1.0 / xd[i];
+  for (sunindextype i = 0, n = Size<N>(z); i < n; ++i) zd[i] = 1.0 / xd[i];
 }
 
+template <int N>
 void AddConst(N_Vector x, Real b, N_Vector z) {
   const Real* xd = SerialData(x);
   Real* zd = SerialData(z);
-  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = xd[i] + b;
+  for (sunindextype i = 0, n = Size<N>(z); i < n; ++i) zd[i] = xd[i] + b;
 }
 
+template <int N>
 Real MaxNorm(N_Vector x) {
   const Real* xd = SerialData(x);
   Real max = 0.0;
-  for (sunindextype i = 0, n = Length(x); i < n; ++i) {
+  for (sunindextype i = 0, n = Size<N>(x); i < n; ++i) {
     if (std::abs(xd[i]) > max) max = std::abs(xd[i]);
   }
   return max;
 }
 
+template <int N>
 Real WSqrSumLocal(N_Vector x, N_Vector w) {
   const Real *xd = SerialData(x), *wd = SerialData(w);
   Real sum = 0.0;
-  for (sunindextype i = 0, n = Length(x); i < n; ++i) {
+  for (sunindextype i = 0, n = Size<N>(x); i < n; ++i) {
     const Real p = xd[i] * wd[i];
     sum += p * p;
   }
   return sum;
 }
 
+template <int N>
 Real WrmsNorm(N_Vector x, N_Vector w) {
-  return std::sqrt(WSqrSumLocal(x, w) / static_cast<Real>(Length(x)));
+  return std::sqrt(WSqrSumLocal<N>(x, w) / static_cast<Real>(Size<N>(x)));
 }
 
+template <int N>
 Real Min(N_Vector x) {
   const Real* xd = SerialData(x);
   Real min = xd[0];
-  for (sunindextype i = 1, n = Length(x); i < n; ++i) {
+  for (sunindextype i = 1, n = Size<N>(x); i < n; ++i) {
     if (xd[i] < min) min = xd[i];
   }
   return min;
 }
 
+template <int N>
 void Compare(Real c, N_Vector x, N_Vector z) {
   const Real* xd = SerialData(x);
   Real* zd = SerialData(z);
-  for (sunindextype i = 0, n = Length(z); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? 1.0 : 0.0;
+  for (sunindextype i = 0, n = Size<N>(z); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? 1.0 : 0.0;
 }
 
+template <int N>
 sunbooleantype InvTest(N_Vector x, N_Vector z) {
   const Real* xd = SerialData(x);
   Real* zd = SerialData(z);
   bool no_zero = true;
-  for (sunindextype i = 0, n = Length(x); i < n; ++i) {
+  for (sunindextype i = 0, n = Size<N>(x); i < n; ++i) {
     if (xd[i] == 0.0) {
       no_zero = false;
     } else {
@@ -176,18 +199,19 @@ sunbooleantype InvTest(N_Vector x, N_Vector z) {
   return no_zero ? SUNTRUE : SUNFALSE;
 }
 
+template <int N>
 int LinearCombination(int count, Real* c, N_Vector* X, N_Vector z) {
   if (count < 1) return -1;
   if (count == 1) {
-    Scale(c[0], X[0], z);
+    Scale<N>(c[0], X[0], z);
     return 0;
   }
   if (count == 2) {
-    LinearSum(c[0], X[0], c[1], X[1], z);
+    LinearSum<N>(c[0], X[0], c[1], X[1], z);
     return 0;
   }
   Real* zd = SerialData(z);
-  const sunindextype n = Length(z);
+  const sunindextype n = Size<N>(z);
   if (X[0] == z && c[0] == 1.0) {
     for (int k = 1; k < count; ++k) {
       const Real* xd = SerialData(X[k]);
@@ -208,14 +232,15 @@ int LinearCombination(int count, Real* c, N_Vector* X, N_Vector z) {
   return 0;
 }
 
+template <int N>
 int ScaleAddMulti(int count, Real* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   if (count < 1) return -1;
   if (count == 1) {
-    LinearSum(a[0], x, 1.0, Y[0], Z[0]);
+    LinearSum<N>(a[0], x, 1.0, Y[0], Z[0]);
     return 0;
   }
   const Real* xd = SerialData(x);
-  const sunindextype n = Length(x);
+  const sunindextype n = Size<N>(x);
   for (int k = 0; k < count; ++k) {
     const Real* yd = SerialData(Y[k]);
     Real* zd = SerialData(Z[k]);
@@ -228,13 +253,14 @@ int ScaleAddMulti(int count, Real* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   return 0;
 }
 
+template <int N>
 int ScaleVectorArray(int count, Real* c, N_Vector* X, N_Vector* Z) {
   if (count < 1) return -1;
   if (count == 1) {
-    Scale(c[0], X[0], Z[0]);
+    Scale<N>(c[0], X[0], Z[0]);
     return 0;
   }
-  const sunindextype n = Length(Z[0]);
+  const sunindextype n = Size<N>(Z[0]);
   for (int k = 0; k < count; ++k) {
     const Real* xd = SerialData(X[k]);
     Real* zd = SerialData(Z[k]);
@@ -247,30 +273,39 @@ int ScaleVectorArray(int count, Real* c, N_Vector* X, N_Vector* Z) {
   return 0;
 }
 
+template <int N>
+void Install(N_Vector_Ops ops) {
+  ops->nvlinearsum = LinearSum<N>;
+  ops->nvconst = Const<N>;
+  ops->nvprod = Prod<N>;
+  ops->nvdiv = Div<N>;
+  ops->nvscale = Scale<N>;
+  ops->nvabs = Abs<N>;
+  ops->nvinv = Inv<N>;
+  ops->nvaddconst = AddConst<N>;
+  ops->nvmaxnorm = MaxNorm<N>;
+  ops->nvwrmsnorm = WrmsNorm<N>;
+  ops->nvmin = Min<N>;
+  ops->nvcompare = Compare<N>;
+  ops->nvinvtest = InvTest<N>;
+  ops->nvwsqrsumlocal = WSqrSumLocal<N>;
+  ops->nvmaxnormlocal = MaxNorm<N>;
+  ops->nvminlocal = Min<N>;
+  ops->nvinvtestlocal = InvTest<N>;
+  ops->nvlinearcombination = LinearCombination<N>;
+  ops->nvscaleaddmulti = ScaleAddMulti<N>;
+  ops->nvscalevectorarray = ScaleVectorArray<N>;
+}
+
 }  // namespace
 
 void InstallCompiledSerialOps(N_Vector v) {
-  N_Vector_Ops ops = v->ops;
-  ops->nvlinearsum = LinearSum;
-  ops->nvconst = Const;
-  ops->nvprod = Prod;
-  ops->nvdiv = Div;
-  ops->nvscale = Scale;
-  ops->nvabs = Abs;
-  ops->nvinv = Inv;
-  ops->nvaddconst = AddConst;
-  ops->nvmaxnorm = MaxNorm;
-  ops->nvwrmsnorm = WrmsNorm;
-  ops->nvmin = Min;
-  ops->nvcompare = Compare;
-  ops->nvinvtest = InvTest;
-  ops->nvwsqrsumlocal = WSqrSumLocal;
-  ops->nvmaxnormlocal = MaxNorm;
-  ops->nvminlocal = Min;
-  ops->nvinvtestlocal = InvTest;
-  ops->nvlinearcombination = LinearCombination;
-  ops->nvscaleaddmulti = ScaleAddMulti;
-  ops->nvscalevectorarray = ScaleVectorArray;
+  // Every clone has the template's length.
+  if (Length(v) == 4) {
+    Install<4>(v->ops);
+  } else {
+    Install<0>(v->ops);
+  }
 }
 
 }  // namespace passivearm

@@ -1,5 +1,6 @@
 // The compiled vector kernels against SUNDIALS' own serial ones: every operation, with the
-// special coefficients and the aliasing the serial code treats separately, bit for bit.
+// special coefficients and the aliasing the serial code treats separately, bit for bit, at the
+// plant's length 4 (the kernels with the length fixed at compile time) and at another (7).
 #include "serial_vector_ops.hpp"
 
 #include <gtest/gtest.h>
@@ -13,10 +14,11 @@
 namespace passivearm {
 namespace {
 
-constexpr int kLength = 7, kVectors = 6;
+constexpr int kVectors = 6;
 
-class SerialVectorOps : public ::testing::Test {
+class SerialVectorOps : public ::testing::TestWithParam<int> {
  protected:
+  const int kLength = GetParam();
   void SetUp() override {
     ASSERT_EQ(SUNContext_Create(nullptr, &ctx_), 0);
     N_Vector templ = N_VNew_Serial(kLength, ctx_);
@@ -58,17 +60,24 @@ class SerialVectorOps : public ::testing::Test {
   std::vector<N_Vector> ref_, ours_;
 };
 
-TEST_F(SerialVectorOps, ClonesCarryTheCompiledOperations) {
+TEST_P(SerialVectorOps, ClonesCarryTheCompiledOperations) {
   N_Vector templ = N_VNew_Serial(kLength, ctx_);
   const auto serial_linear_sum = templ->ops->nvlinearsum;
   InstallCompiledSerialOps(templ);
   EXPECT_NE(ours_[0]->ops->nvlinearsum, serial_linear_sum);
   EXPECT_EQ(ours_[0]->ops->nvlinearsum, templ->ops->nvlinearsum);
   EXPECT_EQ(ref_[0]->ops->nvlinearsum, serial_linear_sum);
+  // Length 4 gets kernels of its own (the other length the general ones), so the comparisons
+  // below run those.
+  N_Vector other = N_VNew_Serial(kLength == 4 ? 7 : 4, ctx_);
+  InstallCompiledSerialOps(other);
+  EXPECT_NE(other->ops->nvlinearsum, templ->ops->nvlinearsum);
+  EXPECT_NE(other->ops->nvwrmsnorm, templ->ops->nvwrmsnorm);
+  N_VDestroy(other);
   N_VDestroy(templ);
 }
 
-TEST_F(SerialVectorOps, LinearSumInEveryCase) {
+TEST_P(SerialVectorOps, LinearSumInEveryCase) {
   const double c = rng_.Uniform(0.5, 2.0), d = -rng_.Uniform(0.5, 2.0);
   const double pairs[][2] = {{1, 1},  {1, -1}, {-1, 1}, {1, c}, {c, 1}, {-1, c},
                              {c, -1}, {c, c},  {c, -c}, {c, d}, {0, c}, {-1, -1}};
@@ -83,7 +92,7 @@ TEST_F(SerialVectorOps, LinearSumInEveryCase) {
   }
 }
 
-TEST_F(SerialVectorOps, ElementwiseOperations) {
+TEST_P(SerialVectorOps, ElementwiseOperations) {
   for (double c : {1.0, -1.0, 0.37}) {
     N_VScale_Serial(c, ref_[0], ref_[1]);
     N_VScale(c, ours_[0], ours_[1]);
@@ -113,7 +122,7 @@ TEST_F(SerialVectorOps, ElementwiseOperations) {
   ExpectSame("InvTest");
 }
 
-TEST_F(SerialVectorOps, Reductions) {
+TEST_P(SerialVectorOps, Reductions) {
   ExpectBits(N_VWrmsNorm_Serial(ref_[0], ref_[1]), N_VWrmsNorm(ours_[0], ours_[1]), "WrmsNorm");
   ExpectBits(N_VWSqrSumLocal_Serial(ref_[0], ref_[1]), N_VWSqrSumLocal(ours_[0], ours_[1]),
              "WSqrSumLocal");
@@ -121,7 +130,7 @@ TEST_F(SerialVectorOps, Reductions) {
   ExpectBits(N_VMin_Serial(ref_[3]), N_VMin(ours_[3]), "Min");
 }
 
-TEST_F(SerialVectorOps, FusedAndArrayOperations) {
+TEST_P(SerialVectorOps, FusedAndArrayOperations) {
   double c[] = {1.0, 0.3, -1.7, 2.2, 0.9};
   for (int count = 1; count <= 5; ++count) {
     for (int mode = 0; mode < 3; ++mode) {  // z separate; z == X[0] with c0 = 1; z == X[0]
@@ -153,6 +162,8 @@ TEST_F(SerialVectorOps, FusedAndArrayOperations) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Lengths, SerialVectorOps, ::testing::Values(4, 7));
 
 }  // namespace
 }  // namespace passivearm
