@@ -16,72 +16,24 @@ inline sunindextype Size(N_Vector v) {
   return N > 0 ? N : Length(v);
 }
 
-// y += a x, as the serial Vaxpy.
-template <int N>
-void Axpy(Real a, N_Vector x, N_Vector y) {
-  const Real* xd = SerialData(x);
-  Real* yd = SerialData(y);
-  const sunindextype n = Size<N>(x);
-  if (a == 1.0) {
-    for (sunindextype i = 0; i < n; ++i) yd[i] += xd[i];
-  } else if (a == -1.0) {
-    for (sunindextype i = 0; i < n; ++i) yd[i] -= xd[i];
-  } else {
-    for (sunindextype i = 0; i < n; ++i) yd[i] += a * xd[i];
-  }
-}
-
-// z = c v1 + s v2 for s = +1 or -1 (the serial VLin1 and VLin2).
-template <int N>
-void LinearSumUnit(Real c, N_Vector v1, Real s, N_Vector v2, N_Vector z) {
-  const Real* a = SerialData(v1);
-  const Real* b = SerialData(v2);
-  Real* zd = SerialData(z);
-  const sunindextype n = Size<N>(z);
-  if (s > 0.0) {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = c * a[i] + b[i];
-  } else {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = c * a[i] - b[i];
-  }
-}
-
+// z = a x + b y with the serial implementation's results. Its case analysis (x + y, x − y,
+// y += a x, c v1 ± v2, ...) gives the bits of a x + b y in every case where a or b is ±1, since
+// multiplying by ±1 is exact and IEEE addition commutes; only a = b and a = −b, met after
+// those, compute differently (a (x + y), a (x − y)). So one formula and those two remain.
 template <int N>
 void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
-  // The serial implementation's case analysis, in its order.
-  if (b == 1.0 && z == y) return Axpy<N>(a, x, y);
-  if (a == 1.0 && z == x) return Axpy<N>(b, y, x);
   const Real* xd = SerialData(x);
   const Real* yd = SerialData(y);
   Real* zd = SerialData(z);
   const sunindextype n = Size<N>(z);
-  if (a == 1.0 && b == 1.0) {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
-    return;
-  }
-  if ((a == 1.0 && b == -1.0) || (a == -1.0 && b == 1.0)) {
-    const bool x_minus_y = a == 1.0;
-    const Real* v2 = x_minus_y ? xd : yd;
-    const Real* v1 = x_minus_y ? yd : xd;
-    for (sunindextype i = 0; i < n; ++i) zd[i] = v2[i] - v1[i];
-    return;
-  }
-  if (a == 1.0 || b == 1.0) {
-    const bool test = a == 1.0;
-    return LinearSumUnit<N>(test ? b : a, test ? y : x, 1.0, test ? x : y, z);
-  }
-  if (a == -1.0 || b == -1.0) {
-    const bool test = a == -1.0;
-    return LinearSumUnit<N>(test ? b : a, test ? y : x, -1.0, test ? x : y, z);
-  }
-  if (a == b) {
+  const bool unit = a == 1.0 || a == -1.0 || b == 1.0 || b == -1.0;
+  if (!unit && a == b) {
     for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
-    return;
-  }
-  if (a == -b) {
+  } else if (!unit && a == -b) {
     for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
-    return;
+  } else {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
   }
-  for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
 }
 
 template <int N>

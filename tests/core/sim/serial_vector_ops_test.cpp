@@ -79,8 +79,10 @@ TEST_P(SerialVectorOps, ClonesCarryTheCompiledOperations) {
 
 TEST_P(SerialVectorOps, LinearSumInEveryCase) {
   const double c = rng_.Uniform(0.5, 2.0), d = -rng_.Uniform(0.5, 2.0);
-  const double pairs[][2] = {{1, 1},  {1, -1}, {-1, 1}, {1, c}, {c, 1}, {-1, c},
-                             {c, -1}, {c, c},  {c, -c}, {c, d}, {0, c}, {-1, -1}};
+  // With signed zeros, where a formula that differs from the library's would show.
+  const double pairs[][2] = {{1, 1},    {1, -1},   {-1, 1}, {1, c}, {c, 1},  {-1, c},
+                             {c, -1},   {c, c},    {c, -c}, {c, d}, {0, c},  {-1, -1},
+                             {0, -0.0}, {-0.0, 0}, {0, 0},  {c, 0}, {-c, c}, {1, 0}};
   for (const auto& ab : pairs) {
     for (int alias = 0; alias < 3; ++alias) {  // z separate, z == x, z == y
       const int z = alias == 0 ? 2 : alias == 1 ? 0 : 1;
