@@ -11,13 +11,15 @@ SUNNonlinearSolverContent_FixedPoint Content(SUNNonlinearSolver S) {
   return static_cast<SUNNonlinearSolverContent_FixedPoint>(S->content);
 }
 
-// Solves G(y) = y for the correction `ycor` (in: the initial guess) by plain iteration.
+// Solves G(y) = y for the correction `ycor` (in: the initial guess) by plain iteration; N > 0:
+// the length known at compile time (the plant's 4 states), N = 0: the vector's own.
+template <int N>
 int Solve(SUNNonlinearSolver S, N_Vector /*y0*/, N_Vector ycor, N_Vector w, sunrealtype tol,
           booleantype /*call_setup*/, void* mem) {
   if (S == nullptr || ycor == nullptr || w == nullptr || mem == nullptr) return SUN_NLS_MEM_NULL;
   SUNNonlinearSolverContent_FixedPoint c = Content(S);
   if (c->Sys == nullptr || c->CTest == nullptr) return SUN_NLS_MEM_NULL;
-  const sunindextype n = NV_LENGTH_S(ycor);
+  const sunindextype n = N > 0 ? N : NV_LENGTH_S(ycor);
   double* __restrict y = SerialData(ycor);
   double* __restrict previous = SerialData(c->yprev);
   const double* __restrict g = SerialData(c->gy);
@@ -60,7 +62,7 @@ int NumConvergenceFailures(SUNNonlinearSolver S, long* failures) {
 
 void InstallCompiledFixedPointOps(SUNNonlinearSolver S) {
   if (SUNNonlinSolGetType(S) != SUNNONLINEARSOLVER_FIXEDPOINT || Content(S)->m != 0) return;
-  S->ops->solve = Solve;
+  S->ops->solve = NV_LENGTH_S(Content(S)->yprev) == 4 ? Solve<4> : Solve<0>;
   S->ops->getnumiters = NumIterations;
   S->ops->getcuriter = CurrentIteration;
   S->ops->getnumconvfails = NumConvergenceFailures;
