@@ -5,7 +5,9 @@
 // physics. SUNDIALS lets a vector carry its own operations table and clones copy it: installing
 // these on the template vector before CVodeInit / ERKStepCreate covers every vector the solvers
 // make. Each kernel does the serial implementation's arithmetic in the same order, special
-// cases included, so results are bit for bit those of N_V*_Serial (serial_vector_ops_test.cpp).
+// cases included (the linear sum by a formula with the same bits, see there), so results are
+// bit for bit those of N_V*_Serial (serial_vector_ops_test.cpp). A template vector of the
+// plant's length 4 gets kernels with that length fixed at compile time.
 // Private to core: only the integrator, the dense solver ops and their tests include it.
 #pragma once
 
