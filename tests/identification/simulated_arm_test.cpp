@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "passivearm/control/excitation.hpp"
 #include "passivearm/identification/equation_error.hpp"
