@@ -304,8 +304,12 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
   // ½ Σ r² + ½ f s² ((π_k − mean) / std)²: the prior's scale is √(f s²). Both come from the
   // fit's own residuals, so the solve repeats from its result until that scale settles (within
   // 10%, at most five solves), starting from the residuals' level at the start.
-  ResidualStatistics st = WindowResidualStatistics(problem, window_blocks, windows, n, 0, 0);
-  double prior_scale = std::sqrt(st.sum_of_squares / std::max(1, st.count));
+  ResidualStatistics st;
+  double prior_scale = 1.0;
+  if (!priors.empty()) {
+    st = WindowResidualStatistics(problem, window_blocks, windows, n, 0, 0);
+    prior_scale = std::sqrt(st.sum_of_squares / std::max(1, st.count));
+  }
   ceres::Solver::Summary summary;
   for (int solve = 0;; ++solve) {
     for (PriorResidual* prior : priors) prior->set_scale(prior_scale);
