@@ -76,9 +76,14 @@ void BM_Fig5a10s_ClosedFormFloor(benchmark::State& state) {
 }
 
 void BM_Fig5a10s_CvodeAdams(benchmark::State& s) { RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0); }
-// Looser, at the accuracy the default had when issue 17 measured it (6.0e-9 rad; this 5.2e-9).
+// Looser, at the accuracy the default had when issue 17 measured it (6.0e-9 rad from an exact
+// solution; this 5.8e-9 from RK4 at 50 µs).
 void BM_Fig5a10s_CvodeAdamsIssueAccuracy(benchmark::State& s) {
-  RunFig5a(s, "cvode_adams", 1.5e-12, 1.5e-12, 0.0);
+  RunFig5a(s, "cvode_adams", 1.2e-12, 1.2e-12, 0.0);
+}
+// Carried restarts at the default tolerances (1.6e-9 rad, more accurate than both above).
+void BM_Fig5a10s_CvodeAdamsCarried(benchmark::State& s) {
+  RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0, "carried");
 }
 void BM_Fig5a10s_CvodeAdamsColdRestarts(benchmark::State& s) {
   RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0, "cold");
@@ -110,6 +115,9 @@ void BM_Fig5aStiction3s_CvodeAdams(benchmark::State& s) {
 void BM_Fig5aRealistic10s_CvodeAdams(benchmark::State& s) {
   RunConfig(s, "fig5a_realistic", 10.0, "cvode_adams", 1e-12, 1e-12, 0.0);
 }
+void BM_Fig5aRealistic10s_CvodeAdamsCarried(benchmark::State& s) {
+  RunConfig(s, "fig5a_realistic", 10.0, "cvode_adams", 1e-12, 1e-12, 0.0, "carried");
+}
 void BM_Fig5aRealistic10s_CvodeAdamsColdRestarts(benchmark::State& s) {
   RunConfig(s, "fig5a_realistic", 10.0, "cvode_adams", 1e-12, 1e-12, 0.0, "cold");
 }
@@ -138,6 +146,7 @@ BENCHMARK(BM_Fig5a10s_MujocoRk4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ClosedFormFloor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdams)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdamsIssueAccuracy)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5a10s_CvodeAdamsCarried)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_CvodeBdf)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_ArkodeErkFixed2ms)->Unit(benchmark::kMillisecond);
@@ -145,6 +154,7 @@ BENCHMARK(BM_Fig5a10s_ArkodeErkAdaptive)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_Rk4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5a10s_Rk4RecursiveLaw)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aRealistic10s_CvodeAdams)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5aRealistic10s_CvodeAdamsCarried)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aRealistic10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aStiction3s_CvodeBdf)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aStiction3s_CvodeAdams)->Unit(benchmark::kMillisecond);

@@ -93,7 +93,7 @@ TEST(NoAllocation, PlantIntervalWithRestartOnEveryPath) {
   q << -0.6, 1.5;
   for (IntegratorMethod m : {IntegratorMethod::kCvodeAdams, IntegratorMethod::kCvodeBdf,
                              IntegratorMethod::kArkodeErk, IntegratorMethod::kRk4}) {
-    for (RestartMode r : {RestartMode::kContinued, RestartMode::kCold}) {
+    for (RestartMode r : {RestartMode::kContinued, RestartMode::kCold, RestartMode::kCarried}) {
       PlantOptions o;
       o.integrator.method = m;
       o.integrator.restart = r;

@@ -278,19 +278,27 @@ double StateError(const std::string& integrator, double rtol, double atol, doubl
 }
 
 TEST(PlantAccuracy, EveryPathWithin1e8RadOfTheTightReference) {
-  // The reference is CVODE in its classic set-up: cold restarts at every sample.
-  const RowMatrix reference = Fig5a10s("cvode_adams", 1e-12, 1e-14, 0.0, "cold").state_q;
+  // The reference is our RK4 at 50 µs: the torque is held over each sample, so within a
+  // sample it integrates a smooth ODE, with an error of order h⁴. Halving its step changes it
+  // by 9e-14 rad, so it is within about 1e-14 of the exact solution.
+  const RowMatrix reference = Fig5a10s("rk4", 1e-6, 1e-8, 5e-5).state_q;
+  EXPECT_LT(StateError("rk4", 1e-6, 1e-8, 1e-4, reference), 1e-12);
   const IntegratorOptions defaults;
   EXPECT_EQ(defaults.restart, RestartMode::kContinued);
   const char* method = NameOf(defaults.method);
   EXPECT_LT(StateError(method, defaults.rtol, defaults.atol, 0.0, reference), 1e-8);
   EXPECT_LT(StateError(method, defaults.rtol, defaults.atol, 0.0, reference, "cold"), 1e-8);
+  EXPECT_LT(StateError(method, defaults.rtol, defaults.atol, 0.0, reference, "carried"), 1e-8);
+  // CVODE in its classic set-up, cold restarts at rtol 1e-12, atol 1e-14 (the reference
+  // until 2026-12-24: 2.2e-9 rad off this one).
+  EXPECT_LT(StateError("cvode_adams", 1e-12, 1e-14, 0.0, reference, "cold"), 1e-8);
   // The other paths at the settings bench_plant times.
   EXPECT_LT(StateError("rk4", 1e-6, 1e-8, 0.001, reference), 1e-8);
   EXPECT_LT(StateError("arkode_erk", 1e-6, 1e-8, 0.002, reference), 1e-8);
   // BDF with continued restarts needs a tighter rtol for the same accuracy (1.7e-8 at 1e-12).
   EXPECT_LT(StateError("cvode_bdf", 5e-13, 1e-14, 0.0, reference), 1e-8);
   EXPECT_LT(StateError("cvode_bdf", 1e-12, 1e-14, 0.0, reference, "cold"), 1e-8);
+  EXPECT_LT(StateError("cvode_bdf", 5e-13, 1e-14, 0.0, reference, "carried"), 1e-8);
   // An independent integrator agrees with the reference too.
   EXPECT_LT(StateError("arkode_erk", 1e-12, 1e-14, 0.0, reference), 1e-8);
   EXPECT_GT(StateError("cvode_adams", 1e-6, 1e-8, 0.0, reference), 1e-8);
@@ -302,22 +310,27 @@ TEST(PlantAccuracy, EveryPathWithin1e8RadOfTheTightReference) {
 // of these runs.
 TEST(PlantAccuracy, ContinuedRestartsRunEveryRealisticFig5aVariant) {
   LoadedConfig lc = Shipped("fig5a_realistic");
-  for (int k = 0; k <= 40; ++k) {
-    lc.config.plant.scale = {{"mass2", 0.8 + 0.01 * k}};
-    LoopResult r;
-    Simulate(lc, &r);
-    EXPECT_EQ(r.status, RunStatus::kOk) << "mass2 x " << 0.8 + 0.01 * k << ": " << r.message;
+  for (RestartMode mode : {RestartMode::kContinued, RestartMode::kCarried}) {
+    lc.config.plant.options.integrator.restart = mode;
+    for (int k = 0; k <= 40; ++k) {
+      lc.config.plant.scale = {{"mass2", 0.8 + 0.01 * k}};
+      LoopResult r;
+      Simulate(lc, &r);
+      EXPECT_EQ(r.status, RunStatus::kOk)
+          << NameOf(mode) << ", mass2 x " << 0.8 + 0.01 * k << ": " << r.message;
+    }
   }
+  lc.config.plant.options.integrator.restart = RestartMode::kContinued;
   lc.config.plant.scale = {{"mass2", 1.0036360964989106}};  // a run that failed
   LoopResult r;
   Simulate(lc, &r);
   EXPECT_EQ(r.status, RunStatus::kOk) << r.message;
 }
 
-// Continued and cold restarts integrate the same ODE: on every shipped config with ideal
-// sensors (brakes locking moving joints, payload events, singular crossings, three links) the
-// two agree to the accuracy of the tolerances, and both runs end the same way.
-TEST(PlantAccuracy, ContinuedAndColdRestartsAgreeOnEveryIdealShippedConfig) {
+// Continued, carried and cold restarts integrate the same ODE: on every shipped config with
+// ideal sensors (brakes locking moving joints, payload events, singular crossings, three links)
+// they agree to the accuracy of the tolerances, and the runs end the same way.
+TEST(PlantAccuracy, ContinuedCarriedAndColdRestartsAgreeOnEveryIdealShippedConfig) {
   int compared = 0;
   for (const auto& entry : fs::directory_iterator(DefaultConfigsDir())) {
     if (entry.path().extension() != ".yaml") continue;
@@ -327,13 +340,19 @@ TEST(PlantAccuracy, ContinuedAndColdRestartsAgreeOnEveryIdealShippedConfig) {
         lc.config.sensors.velocity != ideal.velocity) {
       continue;  // quantised encoders turn tiny differences into whole counts
     }
-    LoopResult continued_result, cold_result;
+    LoopResult continued_result, cold_result, carried_result;
     const Recording continued = Simulate(lc, &continued_result);
     lc.config.plant.options.integrator.restart = RestartMode::kCold;
     const Recording cold = Simulate(lc, &cold_result);
+    lc.config.plant.options.integrator.restart = RestartMode::kCarried;
+    const Recording carried = Simulate(lc, &carried_result);
     EXPECT_EQ(continued_result.status, cold_result.status) << entry.path().filename();
+    EXPECT_EQ(carried_result.status, cold_result.status) << entry.path().filename();
     ASSERT_EQ(continued.state_q.rows(), cold.state_q.rows()) << entry.path().filename();
+    ASSERT_EQ(carried.state_q.rows(), cold.state_q.rows()) << entry.path().filename();
     EXPECT_LT((continued.state_q - cold.state_q).cwiseAbs().maxCoeff(), 1e-8)
+        << entry.path().filename();
+    EXPECT_LT((carried.state_q - cold.state_q).cwiseAbs().maxCoeff(), 1e-8)
         << entry.path().filename();
     ++compared;
   }
@@ -347,6 +366,13 @@ TEST(PlantAccuracy, ContinuedRestartsTakeFewerStepsThanColdOnes) {
   EXPECT_EQ(continued.reinits, cold.reinits);  // a restart at every sample either way
   EXPECT_LT(continued.steps, 0.9 * cold.steps);
   EXPECT_LT(continued.rhs_evals, 0.8 * cold.rhs_evals);
+  // Carried restarts go on through most samples (the closed loop's torque moves smoothly
+  // after the step): a quarter of the continued path's steps when this was written.
+  const IntegratorStats carried =
+      Fig5a10s(NameOf(d.method), d.rtol, d.atol, 0.0, "carried").integrator;
+  EXPECT_GT(carried.carried, 4000);
+  EXPECT_LT(carried.steps, 0.4 * continued.steps);
+  EXPECT_LT(carried.rhs_evals, 0.6 * continued.rhs_evals);
 }
 
 }  // namespace

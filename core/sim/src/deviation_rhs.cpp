@@ -31,6 +31,24 @@ void DeviationRhs::TaylorCoefficient(int k, double t, double* out) const {
   }
 }
 
+// P(s + u) in powers of u: after pass p of a_j += s a_{j+1} (j = d−1 down to p), a_p is the
+// p-th Taylor coefficient about s (Horner's scheme, repeated on the quotient).
+void DeviationRhs::TaylorCoefficients(double t, int degree, double* out) const {
+  PASSIVEARM_CHECK(degree >= degree_ && degree <= kMaxDegree);
+  const double s = t - t0_;
+  const int n = size_;
+  for (int k = 0; k <= degree; ++k) {
+    for (int i = 0; i < n; ++i) out[k * n + i] = k <= degree_ ? c_[k][i] : 0.0;
+  }
+  for (int pass = 0; pass < degree_; ++pass) {
+    for (int j = degree_ - 1; j >= pass; --j) {
+      double* a = out + j * n;
+      const double* above = a + n;
+      for (int i = 0; i < n; ++i) a[i] += s * above[i];
+    }
+  }
+}
+
 // Horner in s for every component at once: the components' chains of dependent
 // multiply-adds are independent, so with the degree in the outer loop they overlap.
 void DeviationRhs::ToState(double t, const double* z, double* y) const {

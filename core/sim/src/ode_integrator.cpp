@@ -240,7 +240,10 @@ struct OdeIntegrator::Impl {
     return s;
   }
 
-  bool Continued() const { return cvode != nullptr && options.restart == RestartMode::kContinued; }
+  bool Continued() const {
+    return cvode != nullptr &&
+           (options.restart == RestartMode::kContinued || options.restart == RestartMode::kCarried);
+  }
 
   // Goes on with the current piece for one more Advance(): true when every |z_i| is within
   // kMaxDeviation of the state's scale |y_i| + atol / rtol, after which the error weights are
@@ -290,6 +293,100 @@ struct OdeIntegrator::Impl {
     }
     const double norm = std::sqrt(sum / size);
     return norm > 0.0 ? std::min(0.5 * std::sqrt(2.0 / norm), longest) : longest;
+  }
+
+  // A carried restart at (t, y0), the state the last Advance() reached, under a changed
+  // right-hand side f: CVODE goes on with its history of z = y − P, and P takes on the jumps
+  // the change makes in y', y'' and y''' at t, so that z stays smooth to its third
+  // derivative (at CVODE's order 2, which holds no third derivative, to its second), as
+  // CVODE's Nordsieck history assumes. The old derivatives are P's plus the history's
+  // (CVodeGetDky, exact at t = t_n); the new ones are f(t, y0) and, along the curve
+  // Y(s) = y0 + s f + s²/2 y''_old, central differences of f(Y(±ε)):
+  //   y'' = (f₊ − f₋) / 2ε + O(ε²)  (Y's own y'' drops out), and
+  //   y''' = (f₊ + f₋ − 2f) / ε² − J (y''_old − y'') + O(ε²),
+  // the last term (the curve's displacement from the true one) by a difference over that
+  // same displacement, ε²/2 (y''_old − y''): four evaluations (three at order 2). The next
+  // derivative's jump is left, and with it an error CVODE's estimate does not see, so at
+  // order 3 and above a restart whose third derivative jumps by more than kMaxCarriedJump
+  // tolerances over one step of the next interval (h³/6 in the weighted RMS norm) begins a
+  // continued piece instead. So do restarts with event functions (CVODE's root search holds
+  // the old functions' values), at order 1 and where a probe fails. False: not carried,
+  // nothing changed but the weights.
+  bool CarryThrough(double t, const double* y0) {
+    constexpr double kProbeFraction = 1e-2;  // ε over the last interval
+    const int n = size;
+    bool history =
+        num_roots == 0 && have_last && !piece_not_advanced && t == this->t && last_span > 0.0;
+    for (int i = 0; history && i < n; ++i) history = y0[i] == last_y[i];
+    int order = 0;
+    double h = 0.0;
+    if (!history || CVodeGetLastOrder(cvode.get(), &order) != 0 || order < 2 ||
+        CVodeGetCurrentStep(cvode.get(), &h) != 0 || !ContinuePiece())
+      return false;
+    const int matched = std::min(order, 3);  // derivatives carried over
+    // Old derivatives y^(k) = k! c_k + z^(k), with c the Taylor coefficients of P about t.
+    const int degree = std::max(3, deviation->degree());
+    deviation->TaylorCoefficients(t, degree, coefficients);
+    double old_d[4][DeviationRhs::kMaxSize];
+    const double factorial[4] = {1.0, 1.0, 2.0, 6.0};
+    for (int k = 1; k <= matched; ++k) {
+      if (CVodeGetDky(cvode.get(), t, k, derivative.get()) != 0) return false;
+      const double* z = SerialData(derivative.get());
+      for (int i = 0; i < n; ++i) old_d[k][i] = factorial[k] * coefficients[k * n + i] + z[i];
+    }
+    double f[DeviationRhs::kMaxSize], f_plus[DeviationRhs::kMaxSize],
+        f_minus[DeviationRhs::kMaxSize], point[DeviationRhs::kMaxSize],
+        second[DeviationRhs::kMaxSize];
+    const double eps = kProbeFraction * last_span, half = 0.5 * eps * eps;
+    if (!Probe(t, y0, f)) return false;
+    for (int i = 0; i < n; ++i) point[i] = y0[i] + eps * f[i] + half * old_d[2][i];
+    if (!Probe(t + eps, point, f_plus)) return false;
+    for (int i = 0; i < n; ++i) point[i] = y0[i] - eps * f[i] + half * old_d[2][i];
+    if (!Probe(t - eps, point, f_minus)) return false;
+    for (int i = 0; i < n; ++i) {
+      second[i] = (f_plus[i] - f_minus[i]) / (2.0 * eps);
+      point[i] = y0[i] + half * (old_d[2][i] - second[i]);
+    }
+    double third[DeviationRhs::kMaxSize];
+    if (matched == 3 && !CheckedThird(t, eps, f, f_plus, f_minus, point, h, old_d[3], third))
+      return false;
+    const double* fresh[4] = {nullptr, f, second, third};
+    for (int k = 1; k <= matched; ++k) {
+      double* c = coefficients + k * n;
+      for (int i = 0; i < n; ++i) c[i] += (fresh[k][i] - old_d[k][i]) / factorial[k];
+    }
+    deviation->SetPolynomial(t, degree, coefficients);
+    have_last = false;
+    done.carried += 1;
+    return true;
+  }
+
+  // One evaluation of the right-hand side for a carried restart, counted with the others.
+  bool Probe(double t, const double* y, double* ydot) {
+    ++slope_rhs;
+    return rhs->Evaluate(t, y, ydot) == 0;
+  }
+
+  // CarryThrough's y''' at order >= 3 into `third`, from the probes and one more evaluation
+  // at `point` (y0 displaced by ε²/2 (y''_old − y'')); false where that evaluation fails or
+  // the jump from the history's y''' (old_third) is too large to carry.
+  bool CheckedThird(double t, double eps, const double* f, const double* f_plus,
+                    const double* f_minus, const double* point, double h, const double* old_third,
+                    double* third) {
+    constexpr double kMaxCarriedJump = 100.0;
+    const int n = size;
+    const double half = 0.5 * eps * eps;
+    double f_shift[DeviationRhs::kMaxSize];
+    if (!Probe(t, point, f_shift)) return false;
+    const double step = std::min(h, last_span), gain = step * step * step / 6.0;
+    const double* a = SerialData(abstol.get());
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      third[i] = (f_plus[i] + f_minus[i] - 2.0 * f[i]) / (eps * eps) - (f_shift[i] - f[i]) / half;
+      const double w = gain * (third[i] - old_third[i]) / a[i];
+      sum += w * w;
+    }
+    return std::sqrt(sum / n) <= kMaxCarriedJump;
   }
 
   bool BeginContinuedPiece(double t, const double* y0) {
@@ -388,7 +485,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
   Impl& s = *impl_;
   const IntegratorOptions& o = s.options;
   const bool continued =
-      o.restart == RestartMode::kContinued &&
+      (o.restart == RestartMode::kContinued || o.restart == RestartMode::kCarried) &&
       (o.method == IntegratorMethod::kCvodeAdams || o.method == IntegratorMethod::kCvodeBdf);
   if (continued) {
     if (!s.deviation) {
@@ -396,6 +493,10 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       s.abstol.reset(N_VClone(s.y.get()));
       s.derivative.reset(N_VClone(s.y.get()));
       PASSIVEARM_CHECK(s.abstol != nullptr && s.derivative != nullptr);
+    }
+    if (o.restart == RestartMode::kCarried && s.initialised && s.CarryThrough(t, y0)) {
+      s.t = t;
+      return true;
     }
     if (!s.BeginContinuedPiece(t, y0)) return false;
   } else {

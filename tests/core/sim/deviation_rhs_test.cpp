@@ -45,6 +45,44 @@ TEST(DeviationRhs, TaylorCoefficientsOfAKnownPolynomial) {
   EXPECT_NEAR(y[0], 0.25 + 1 + 2 * s + 3 * s * s + 4 * s * s * s, 1e-14);
 }
 
+// All coefficients at once: the same polynomial about t, and each equal to the one-at-a-time
+// sum with binomials on a polynomial of the highest degree, in either direction of t.
+TEST(DeviationRhs, AllTaylorCoefficientsAtOnce) {
+  Pendulum f;
+  DeviationRhs d(2, &f);
+  const double c[] = {1.0, -1.0, 2.0, 0.5, 3.0, 0.0, 4.0, 0.0};
+  d.SetPolynomial(2.0, 3, c);
+  const double s = 0.3;
+  double all[5 * 2];
+  d.TaylorCoefficients(2.0 + s, 4, all);
+  EXPECT_NEAR(all[0], 1 + 2 * s + 3 * s * s + 4 * s * s * s, 1e-14);
+  EXPECT_NEAR(all[1], -1 + 0.5 * s, 1e-14);
+  EXPECT_NEAR(all[2], 2 + 6 * s + 12 * s * s, 1e-14);
+  EXPECT_NEAR(all[3], 0.5, 1e-14);
+  EXPECT_NEAR(all[4], 3 + 12 * s, 1e-14);
+  EXPECT_EQ(all[5], 0.0);
+  EXPECT_EQ(all[6], 4.0);
+  EXPECT_EQ(all[8], 0.0);  // beyond the degree
+  EXPECT_EQ(all[9], 0.0);
+  double high[(DeviationRhs::kMaxDegree + 1) * 2];
+  for (int k = 0; k <= DeviationRhs::kMaxDegree; ++k) {
+    high[2 * k] = std::pow(-0.7, k) / (k + 1);
+    high[2 * k + 1] = 1.0 / (1.0 + k * k);
+  }
+  d.SetPolynomial(1.0, DeviationRhs::kMaxDegree, high);
+  for (double t : {1.013, 0.98}) {
+    double shifted[(DeviationRhs::kMaxDegree + 1) * 2], one[2];
+    d.TaylorCoefficients(t, DeviationRhs::kMaxDegree, shifted);
+    for (int k = 0; k <= DeviationRhs::kMaxDegree; ++k) {
+      d.TaylorCoefficient(k, t, one);
+      for (int i = 0; i < 2; ++i) {
+        EXPECT_NEAR(shifted[2 * k + i], one[i], 1e-14 * (1.0 + std::abs(one[i])))
+            << "k " << k << " at t " << t;
+      }
+    }
+  }
+}
+
 TEST(DeviationRhs, IsTheSameOdeInOtherCoordinates) {
   Pendulum f;
   DeviationRhs d(2, &f);

@@ -1,7 +1,8 @@
 // The integrator paths against a closed form: a damped oscillator driven by a torque held
-// constant over each sample, as the digital loop drives the plant. Cold and continued restarts
-// must both follow it, also across a jump of the state; continued ones take fewer steps when
-// little changes between samples; a solver failure comes back as a message.
+// constant over each sample, as the digital loop drives the plant. Cold, continued and carried
+// restarts must all follow it, also across a jump of the state; continued ones take fewer steps
+// when little changes between samples, carried ones fewer still when the torque moves smoothly
+// from sample to sample; a solver failure comes back as a message.
 #include "passivearm/sim/ode_integrator.hpp"
 
 #include <gtest/gtest.h>
@@ -42,10 +43,13 @@ struct Outcome {
   IntegratorStats stats;
 };
 
-// 1 s of random held torques (or one constant torque, restarted at every sample all the
-// same); at sample `jump_at` the velocity jumps by 0.3 (an impulse).
+enum class Torque { kRandom, kConstant, kSmooth };
+
+// 1 s of held torques: random ones, one constant torque (restarted at every sample all the
+// same) or a sampled sine (as a closed loop's torque moves); at sample `jump_at` the velocity
+// jumps by 0.3 (an impulse).
 Outcome Drive(IntegratorMethod method, RestartMode restart, int jump_at = -1,
-              bool constant_torque = false, bool split_pieces = true) {
+              Torque torque = Torque::kRandom, bool split_pieces = true) {
   IntegratorOptions o;
   o.method = method;
   o.restart = restart;
@@ -61,7 +65,9 @@ Outcome Drive(IntegratorMethod method, RestartMode restart, int jump_at = -1,
       y[1] += 0.3;
       exact[1] += 0.3;
     }
-    rhs.u = constant_torque ? 3.0 : rng.Uniform(-20.0, 20.0);
+    rhs.u = torque == Torque::kConstant ? 3.0
+            : torque == Torque::kSmooth ? 20.0 * std::sin(7.0 * k * kSample)
+                                        : rng.Uniform(-20.0, 20.0);
     EXPECT_TRUE(integrator.Reset(k * kSample, y)) << integrator.error();
     // Two Advance calls per piece: continuing without a restart must work too.
     if (split_pieces) {
@@ -75,16 +81,84 @@ Outcome Drive(IntegratorMethod method, RestartMode restart, int jump_at = -1,
   return out;
 }
 
-TEST(OdeIntegrator, BothRestartModesFollowTheClosedForm) {
+TEST(OdeIntegrator, EveryRestartModeFollowsTheClosedForm) {
   for (IntegratorMethod m : {IntegratorMethod::kCvodeAdams, IntegratorMethod::kCvodeBdf}) {
-    for (RestartMode r : {RestartMode::kContinued, RestartMode::kCold}) {
+    for (RestartMode r : {RestartMode::kContinued, RestartMode::kCold, RestartMode::kCarried}) {
       const Outcome o = Drive(m, r);
       EXPECT_LT(o.max_error, 1e-8) << ToString(m) << " " << ToString(r);
       // The Advance() in the middle of each piece goes on without a re-initialisation in
-      // either mode (the right-hand side did not change).
-      EXPECT_EQ(o.stats.reinits, 499);
+      // every mode (the right-hand side did not change), and a carried restart needs none.
+      if (r == RestartMode::kCarried) {
+        // Each restart carried or re-initialised, and the polynomial, carried on for longer,
+        // re-anchored now and then.
+        EXPECT_GE(o.stats.reinits + o.stats.carried, 499) << ToString(m);
+        EXPECT_LE(o.stats.reinits + o.stats.carried, 499 + 10) << ToString(m);
+      } else {
+        EXPECT_EQ(o.stats.reinits, 499) << ToString(m) << " " << ToString(r);
+        EXPECT_EQ(o.stats.carried, 0);
+      }
     }
   }
+}
+
+// A carried restart goes on with CVODE's history through the torque's change: where the torque
+// moves smoothly (a closed loop's), most restarts are carried and the path takes far fewer
+// steps than continued restarts at the same tolerance; random jumps of ±20 are mostly too
+// large to carry (the third derivative jumps) and begin continued pieces.
+TEST(OdeIntegrator, CarriedRestartsTakeFewerStepsWhereTheTorqueMovesSmoothly) {
+  for (IntegratorMethod m : {IntegratorMethod::kCvodeAdams, IntegratorMethod::kCvodeBdf}) {
+    const Outcome carried = Drive(m, RestartMode::kCarried, -1, Torque::kSmooth);
+    const Outcome continued = Drive(m, RestartMode::kContinued, -1, Torque::kSmooth);
+    EXPECT_LT(carried.max_error, 1e-8) << ToString(m);
+    EXPECT_GT(carried.stats.carried, 400) << ToString(m);
+    EXPECT_LT(carried.stats.steps, 0.6 * continued.stats.steps) << ToString(m);
+    EXPECT_LT(carried.stats.rhs_evals, continued.stats.rhs_evals) << ToString(m);
+  }
+  // Adams runs at orders 3 and above here, where the third derivative's jump is checked: the
+  // random jumps fail that check (BDF, mostly at order 2, carries them; their accuracy is in
+  // EveryRestartModeFollowsTheClosedForm).
+  const Outcome random = Drive(IntegratorMethod::kCvodeAdams, RestartMode::kCarried);
+  EXPECT_LT(random.stats.carried, 50);
+}
+
+TEST(OdeIntegrator, CarriedRestartSeesAJumpOfTheState) {
+  const Outcome o =
+      Drive(IntegratorMethod::kCvodeAdams, RestartMode::kCarried, 250, Torque::kSmooth);
+  EXPECT_LT(o.max_error, 1e-8);
+  EXPECT_GT(o.stats.carried, 400);
+}
+
+// With event functions a restart is never carried: CVODE's root search keeps the old
+// functions' values at the last step, which a changed right-hand side invalidates.
+TEST(OdeIntegrator, CarriedRestartsAreNotCarriedWithEventFunctions) {
+  class NoEvent final : public OdeRhs {
+   public:
+    Oscillator inner;
+    int Evaluate(double t, const double* y, double* ydot) noexcept override {
+      return inner.Evaluate(t, y, ydot);
+    }
+    int EvaluateRoots(double, const double*, double* g) noexcept override {
+      g[0] = 1.0;
+      return 0;
+    }
+  };
+  IntegratorOptions o;
+  o.restart = RestartMode::kCarried;
+  o.rtol = o.atol = 1e-11;
+  NoEvent rhs;
+  OdeIntegrator integrator(2, &rhs, o, 1);
+  double y[2] = {0.2, -0.1}, exact[2] = {0.2, -0.1}, t_reached = 0.0;
+  double max_error = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    rhs.inner.u = 20.0 * std::sin(7.0 * k * kSample);
+    ASSERT_TRUE(integrator.Reset(k * kSample, y)) << integrator.error();
+    ASSERT_TRUE(integrator.AdvanceToEvent((k + 1) * kSample, y, &t_reached)) << integrator.error();
+    ExactStep(rhs.inner.u, kSample, exact);
+    max_error = std::max({max_error, std::abs(y[0] - exact[0]), std::abs(y[1] - exact[1])});
+  }
+  EXPECT_LT(max_error, 1e-8);
+  EXPECT_EQ(integrator.stats().carried, 0);
+  EXPECT_EQ(integrator.stats().reinits, 199);
 }
 
 // Advance() after Advance() with no Reset() between: a continued piece goes on through them
@@ -125,8 +199,9 @@ TEST(OdeIntegrator, ContinuedRestartsAreCheapWhenLittleChanges) {
   // continued one starts from a polynomial that already fits. (With a large random torque jump
   // at every sample the two cost about the same; the Fig. 5a loop is in between.)
   const Outcome continued =
-      Drive(IntegratorMethod::kCvodeAdams, RestartMode::kContinued, -1, true, false);
-  const Outcome cold = Drive(IntegratorMethod::kCvodeAdams, RestartMode::kCold, -1, true, false);
+      Drive(IntegratorMethod::kCvodeAdams, RestartMode::kContinued, -1, Torque::kConstant, false);
+  const Outcome cold =
+      Drive(IntegratorMethod::kCvodeAdams, RestartMode::kCold, -1, Torque::kConstant, false);
   EXPECT_LT(continued.max_error, 1e-8);
   EXPECT_LT(continued.stats.steps, 0.8 * cold.stats.steps);
   EXPECT_LT(continued.stats.rhs_evals, 0.8 * cold.stats.rhs_evals);
@@ -181,6 +256,7 @@ TEST(OdeIntegrator, Rk4StopsAtMaxStepsPerInterval) {
 TEST(OdeIntegrator, RejectsAnUnknownRestartMode) {
   EXPECT_EQ(ParseRestartMode("cold", "plant.restart"), RestartMode::kCold);
   EXPECT_EQ(ParseRestartMode("continued", "plant.restart"), RestartMode::kContinued);
+  EXPECT_EQ(ParseRestartMode("carried", "plant.restart"), RestartMode::kCarried);
   try {
     ParseRestartMode("warm", "plant.restart");
     FAIL();

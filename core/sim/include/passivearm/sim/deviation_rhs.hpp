@@ -30,6 +30,10 @@ class DeviationRhs final : public OdeRhs {
 
   // out = P^(k)(t - t0) / k!, the k-th Taylor coefficient of P about t (0 beyond the degree).
   void TaylorCoefficient(int k, double t, double* out) const;
+  // All of them at once, out[k * size + i] for k = 0..degree (degree at least P's; 0 beyond
+  // P's), by repeated synthetic division in O(degree²) without the binomials: what
+  // TaylorCoefficient gives for each k, to rounding.
+  void TaylorCoefficients(double t, int degree, double* out) const;
   // y = z + P(t - t0).
   void ToState(double t, const double* z, double* y) const;
 

@@ -17,6 +17,12 @@
 // longer have to resolve the whole curve. An Advance() that no Reset() preceded (the
 // right-hand side did not change) goes on with CVODE's history; the polynomial is re-anchored
 // only once the deviation from it is no longer small against the state.
+// A carried restart (opt-in) does not re-initialise CVODE where the state did not jump (a new
+// torque at the state the last Advance() reached): the jumps of y', y'' and y''' that the new
+// right-hand side makes there (its slope, and central differences along its Taylor curve) are
+// added to the polynomial, so the deviation stays smooth and CVODE goes on at its order and
+// step size. Where that third-derivative jump is large, with event functions, after a jump of
+// the state or at order 1, it begins a continued piece instead.
 // docs/architecture.md, "The plant's integrators", has the details and the numbers.
 //
 // The right-hand side is an OdeRhs; its Evaluate() is called from C and must not throw (it is
@@ -41,7 +47,7 @@ class OdeRhs {
 };
 
 enum class IntegratorMethod { kCvodeAdams, kCvodeBdf, kArkodeErk, kRk4 };
-enum class RestartMode { kContinued, kCold };
+enum class RestartMode { kContinued, kCold, kCarried };
 
 constexpr std::array<NamedValue<IntegratorMethod>, 4> EnumNames(IntegratorMethod) {
   return {{{IntegratorMethod::kCvodeAdams, "cvode_adams"},
@@ -49,14 +55,16 @@ constexpr std::array<NamedValue<IntegratorMethod>, 4> EnumNames(IntegratorMethod
            {IntegratorMethod::kArkodeErk, "arkode_erk"},
            {IntegratorMethod::kRk4, "rk4"}}};
 }
-constexpr std::array<NamedValue<RestartMode>, 2> EnumNames(RestartMode) {
-  return {{{RestartMode::kContinued, "continued"}, {RestartMode::kCold, "cold"}}};
+constexpr std::array<NamedValue<RestartMode>, 3> EnumNames(RestartMode) {
+  return {{{RestartMode::kContinued, "continued"},
+           {RestartMode::kCold, "cold"},
+           {RestartMode::kCarried, "carried"}}};
 }
 const char* ToString(IntegratorMethod method);
 // "cvode_adams", "cvode_bdf", "arkode_erk", "rk4"; throws InvalidInput naming `field`.
 IntegratorMethod ParseIntegratorMethod(const std::string& name, const std::string& field);
 const char* ToString(RestartMode mode);
-// "continued", "cold"; throws InvalidInput naming `field`.
+// "continued", "cold", "carried"; throws InvalidInput naming `field`.
 RestartMode ParseRestartMode(const std::string& name, const std::string& field);
 
 struct IntegratorOptions {
@@ -68,8 +76,8 @@ struct IntegratorOptions {
   // into equal steps.
   double fixed_step = 0.0;
   long max_steps = 100000;  // per Advance()
-  // CVODE paths: how a restart begins (see above). With kContinued the error weights are
-  // 1 / (rtol |y_i| + atol) at the state where the piece began or last went on.
+  // CVODE paths: how a restart begins (see above). With kContinued and kCarried the error
+  // weights are 1 / (rtol |y_i| + atol) at the state where the piece began or last went on.
   RestartMode restart = RestartMode::kContinued;
   // First step after every restart, s. 0: CVODE's own estimate on cold restarts (a few extra
   // right-hand-side calls); on continued ones the order-1 step the deviation's second
@@ -94,6 +102,7 @@ struct IntegratorStats {
   long steps = 0;
   long rhs_evals = 0;  // including the slope at each continued restart
   long reinits = 0;
+  long carried = 0;  // restarts carried through without re-initialising (kCarried)
 };
 
 class OdeIntegrator {
