@@ -43,9 +43,9 @@ passivearm_layer(control
 
 if(PASSIVEARM_BUILD_SIM)
   passivearm_layer(sim
-    SOURCES actuator.cpp dense_solver_ops.cpp deviation_rhs.cpp digital_loop.cpp
-            fixed_point_solver_ops.cpp ode_integrator.cpp plant.cpp recording.cpp runge_kutta.cpp
-            sensors.cpp serial_vector_ops.cpp
+    SOURCES actuator.cpp continued_restarts.cpp dense_solver_ops.cpp deviation_rhs.cpp
+            digital_loop.cpp fixed_point_solver_ops.cpp ode_integrator.cpp plant.cpp recording.cpp
+            runge_kutta.cpp sensors.cpp serial_vector_ops.cpp
     COMPONENT sim
     PUBLIC passivearm::control
     PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense

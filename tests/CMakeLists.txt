@@ -26,10 +26,12 @@ passivearm_test(core_sim_tests
   SOURCES core/sim/plant_test.cpp core/sim/sensors_test.cpp core/sim/ode_integrator_test.cpp
           core/sim/deviation_rhs_test.cpp core/sim/serial_vector_ops_test.cpp
           core/sim/dense_solver_ops_test.cpp core/sim/fixed_point_solver_ops_test.cpp
-          core/sim/digital_loop_test.cpp core/sim/recording_test.cpp
+          core/sim/continued_restarts_test.cpp core/sim/digital_loop_test.cpp
+          core/sim/recording_test.cpp
   LIBS passivearm::sim SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
        SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint)
-# serial_vector_ops.hpp, dense_solver_ops.hpp and fixed_point_solver_ops.hpp are private to sim.
+# serial_vector_ops.hpp, dense_solver_ops.hpp, fixed_point_solver_ops.hpp and
+# continued_restarts.hpp are private to sim.
 target_include_directories(core_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/sim/src)
 passivearm_test(experiments_tests
   SOURCES experiments/io/config_test.cpp experiments/run_test.cpp experiments/ptp_singularity_test.cpp

@@ -16,6 +16,7 @@
 #include <limits>
 #include <string>
 
+#include "continued_restarts.hpp"
 #include "dense_solver_ops.hpp"
 #include "fixed_point_solver_ops.hpp"
 #include "passivearm/model/error.hpp"
@@ -198,17 +199,8 @@ struct OdeIntegrator::Impl {
   ErkPtr erk;
   std::unique_ptr<RungeKutta4> rk4;
   long rk_steps = 0, rk_rhs = 0;
-  // Continued restarts: CVODE's state is the deviation from `deviation`'s polynomial.
-  std::unique_ptr<DeviationRhs> deviation;
-  VectorPtr abstol, derivative;
-  double coefficients[(DeviationRhs::kMaxDegree + 1) * DeviationRhs::kMaxSize] = {};
-  double last_y[DeviationRhs::kMaxSize] = {};  // the state Advance() last returned
-  bool have_last = false;
-  int fresh_degree = 0;             // coefficients of the polynomial refreshed from CVODE's history
-  double fresh_step = 0.0;          // CVODE's step size when they were
-  double last_span = 0.0;           // length of the last Advance()
-  bool piece_not_advanced = false;  // a continued piece began (Reset) and no Advance() ran yet
-  long slope_rhs = 0;
+  // Continued and carried restarts: CVODE's state is the deviation from a polynomial.
+  std::unique_ptr<ContinuedRestarts> restarts;
   bool initialised = false;
   double t = 0.0;
   std::string error;
@@ -244,202 +236,6 @@ struct OdeIntegrator::Impl {
     return cvode != nullptr &&
            (options.restart == RestartMode::kContinued || options.restart == RestartMode::kCarried);
   }
-
-  // Goes on with the current piece for one more Advance(): true when every |z_i| is within
-  // kMaxDeviation of the state's scale |y_i| + atol / rtol, after which the error weights are
-  // set from the state the last Advance() reached; false (re-anchor) otherwise.
-  bool ContinuePiece() {
-    constexpr double kMaxDeviation = 1e-2;
-    const double* z = SerialData(y.get());
-    const double scale = options.atol / options.rtol;
-    for (int i = 0; i < size; ++i) {
-      if (!(std::abs(z[i]) <= kMaxDeviation * (std::abs(last_y[i]) + scale))) return false;
-    }
-    double* a = SerialData(abstol.get());
-    for (int i = 0; i < size; ++i) a[i] = options.rtol * std::abs(last_y[i]) + options.atol;
-    return true;
-  }
-
-  // Sets the polynomial for a continued restart at (t, y0) and CVODE's state to z = 0. When
-  // y0 is the state the integrator reached, the polynomial continues the previous piece: its
-  // Taylor coefficients at t are the old polynomial's plus CVODE's Nordsieck history of the
-  // deviation, up to the order CVODE last used. A piece that ended at a low order keeps the
-  // old polynomial's higher coefficients for one more piece (they were fresh one piece ago;
-  // without them every other piece starts badly). Else (a jump of the state) the polynomial
-  // starts afresh from y0. Either way its value is y0 and its slope f(t, y0), the new
-  // right-hand side's.
-  //
-  // The k-th Nordsieck entry carries an error of about the tolerance over CVODE's step h;
-  // extrapolated over the next interval S it grows like (S / h)^k. A coefficient is used only
-  // while that factor stays below kMaxExtrapolationGain, so a piece that ended with tiny steps
-  // (after an error-test failure) does not hand on a polynomial that runs away.
-  // The first step of a continued piece over `span`: the deviation's rate is 0 at the start
-  // (P's slope is the right-hand side's), so one evaluation of it a thousandth of the span in
-  // gives its second derivative z'', and the step is CVODE's own rule for order 1,
-  // h = ½ √(2 / ‖z''‖) in the weighted RMS norm (CVODE's estimate costs two to four
-  // evaluations), at most span / 20. A restart that changes little gets long first steps; a
-  // large torque jump, which excites the friction's fast modes, a short one instead of
-  // several failed error tests.
-  double FirstStep(double span) {
-    const double longest = span / 20.0, delta = 1e-3 * span;
-    double zero[DeviationRhs::kMaxSize] = {}, rate[DeviationRhs::kMaxSize];
-    ++slope_rhs;
-    if (deviation->Evaluate(t + delta, zero, rate) != 0) return longest;
-    const double* a = SerialData(abstol.get());
-    double sum = 0.0;
-    for (int i = 0; i < size; ++i) {
-      const double w = rate[i] / (delta * a[i]);
-      sum += w * w;
-    }
-    const double norm = std::sqrt(sum / size);
-    return norm > 0.0 ? std::min(0.5 * std::sqrt(2.0 / norm), longest) : longest;
-  }
-
-  // A carried restart at (t, y0), the state the last Advance() reached, under a changed
-  // right-hand side f: CVODE goes on with its history of z = y − P, and P takes on the jumps
-  // the change makes in y', y'' and y''' at t, so that z stays smooth to its third
-  // derivative (at CVODE's order 2, which holds no third derivative, to its second), as
-  // CVODE's Nordsieck history assumes. The old derivatives are P's plus the history's
-  // (CVodeGetDky, exact at t = t_n); the new ones are f(t, y0) and, along the curve
-  // Y(s) = y0 + s f + s²/2 y''_old, central differences of f(Y(±ε)):
-  //   y'' = (f₊ − f₋) / 2ε + O(ε²)  (Y's own y'' drops out), and
-  //   y''' = (f₊ + f₋ − 2f) / ε² − J (y''_old − y'') + O(ε²),
-  // the last term (the curve's displacement from the true one) by a difference over that
-  // same displacement, ε²/2 (y''_old − y''): four evaluations (three at order 2). The next
-  // derivative's jump is left, and with it an error CVODE's estimate does not see, so at
-  // order 3 and above a restart whose third derivative jumps by more than kMaxCarriedJump
-  // tolerances over one step of the next interval (h³/6 in the weighted RMS norm) begins a
-  // continued piece instead. So do restarts with event functions (CVODE's root search holds
-  // the old functions' values), at order 1 and where a probe fails. False: not carried,
-  // nothing changed but the weights.
-  bool CarryThrough(double t, const double* y0) {
-    constexpr double kProbeFraction = 1e-2;  // ε over the last interval
-    const int n = size;
-    bool history =
-        num_roots == 0 && have_last && !piece_not_advanced && t == this->t && last_span > 0.0;
-    for (int i = 0; history && i < n; ++i) history = y0[i] == last_y[i];
-    int order = 0;
-    double h = 0.0;
-    if (!history || CVodeGetLastOrder(cvode.get(), &order) != 0 || order < 2 ||
-        CVodeGetCurrentStep(cvode.get(), &h) != 0 || !ContinuePiece())
-      return false;
-    const int matched = std::min(order, 3);  // derivatives carried over
-    // Old derivatives y^(k) = k! c_k + z^(k), with c the Taylor coefficients of P about t.
-    const int degree = std::max(3, deviation->degree());
-    deviation->TaylorCoefficients(t, degree, coefficients);
-    double old_d[4][DeviationRhs::kMaxSize];
-    const double factorial[4] = {1.0, 1.0, 2.0, 6.0};
-    for (int k = 1; k <= matched; ++k) {
-      if (CVodeGetDky(cvode.get(), t, k, derivative.get()) != 0) return false;
-      const double* z = SerialData(derivative.get());
-      for (int i = 0; i < n; ++i) old_d[k][i] = factorial[k] * coefficients[k * n + i] + z[i];
-    }
-    double f[DeviationRhs::kMaxSize], f_plus[DeviationRhs::kMaxSize],
-        f_minus[DeviationRhs::kMaxSize], point[DeviationRhs::kMaxSize],
-        second[DeviationRhs::kMaxSize];
-    const double eps = kProbeFraction * last_span, half = 0.5 * eps * eps;
-    if (!Probe(t, y0, f)) return false;
-    for (int i = 0; i < n; ++i) point[i] = y0[i] + eps * f[i] + half * old_d[2][i];
-    if (!Probe(t + eps, point, f_plus)) return false;
-    for (int i = 0; i < n; ++i) point[i] = y0[i] - eps * f[i] + half * old_d[2][i];
-    if (!Probe(t - eps, point, f_minus)) return false;
-    for (int i = 0; i < n; ++i) {
-      second[i] = (f_plus[i] - f_minus[i]) / (2.0 * eps);
-      point[i] = y0[i] + half * (old_d[2][i] - second[i]);
-    }
-    double third[DeviationRhs::kMaxSize];
-    if (matched == 3 && !CheckedThird(t, eps, f, f_plus, f_minus, point, h, old_d[3], third))
-      return false;
-    const double* fresh[4] = {nullptr, f, second, third};
-    for (int k = 1; k <= matched; ++k) {
-      double* c = coefficients + k * n;
-      for (int i = 0; i < n; ++i) c[i] += (fresh[k][i] - old_d[k][i]) / factorial[k];
-    }
-    deviation->SetPolynomial(t, degree, coefficients);
-    have_last = false;
-    done.carried += 1;
-    return true;
-  }
-
-  // One evaluation of the right-hand side for a carried restart, counted with the others.
-  bool Probe(double t, const double* y, double* ydot) {
-    ++slope_rhs;
-    return rhs->Evaluate(t, y, ydot) == 0;
-  }
-
-  // CarryThrough's y''' at order >= 3 into `third`, from the probes and one more evaluation
-  // at `point` (y0 displaced by ε²/2 (y''_old − y'')); false where that evaluation fails or
-  // the jump from the history's y''' (old_third) is too large to carry.
-  bool CheckedThird(double t, double eps, const double* f, const double* f_plus,
-                    const double* f_minus, const double* point, double h, const double* old_third,
-                    double* third) {
-    constexpr double kMaxCarriedJump = 100.0;
-    const int n = size;
-    const double half = 0.5 * eps * eps;
-    double f_shift[DeviationRhs::kMaxSize];
-    if (!Probe(t, point, f_shift)) return false;
-    const double step = std::min(h, last_span), gain = step * step * step / 6.0;
-    const double* a = SerialData(abstol.get());
-    double sum = 0.0;
-    for (int i = 0; i < n; ++i) {
-      third[i] = (f_plus[i] + f_minus[i] - 2.0 * f[i]) / (eps * eps) - (f_shift[i] - f[i]) / half;
-      const double w = gain * (third[i] - old_third[i]) / a[i];
-      sum += w * w;
-    }
-    return std::sqrt(sum / n) <= kMaxCarriedJump;
-  }
-
-  bool BeginContinuedPiece(double t, const double* y0) {
-    constexpr double kMaxExtrapolationGain = 100.0;
-    const int n = size;
-    bool history = have_last && t == this->t && last_span > 0.0;
-    for (int i = 0; history && i < n; ++i) history = y0[i] == last_y[i];
-    int degree = 1, fresh = 1;
-    double last_step = 0.0;
-    if (history) {
-      int order = 0;
-      CVodeGetLastOrder(cvode.get(), &order);
-      CVodeGetCurrentStep(cvode.get(), &last_step);  // not shortened to reach t
-      fresh = std::max(1, std::min(order, DeviationRhs::kMaxDegree));
-      degree = std::max(fresh, fresh_degree);
-      const double* d = SerialData(derivative.get());
-      double factorial = 1.0, gain = 1.0, carried_gain = 1.0;
-      for (int k = 2; k <= degree; ++k) {
-        factorial *= k;
-        gain *= last_span / last_step;
-        carried_gain *= 2.0 * last_span / fresh_step;
-        if (k <= fresh ? gain > kMaxExtrapolationGain : carried_gain > kMaxExtrapolationGain) {
-          degree = k - 1;
-          fresh = std::min(fresh, degree);
-          break;
-        }
-        double* c = coefficients + k * n;
-        deviation->TaylorCoefficient(k, t, c);
-        if (k > fresh) continue;
-        if (CVodeGetDky(cvode.get(), t, k, derivative.get()) != 0) {
-          degree = fresh = k - 1;
-          break;
-        }
-        for (int i = 0; i < n; ++i) c[i] += d[i] / factorial;
-      }
-    }
-    fresh_degree = fresh;
-    fresh_step = last_step;
-    have_last = false;  // the history is used once: a second Reset before any Advance starts afresh
-    for (int i = 0; i < n; ++i) coefficients[i] = y0[i];
-    const int f = rhs->Evaluate(t, y0, coefficients + n);
-    ++slope_rhs;
-    if (f != 0) return Fail("the right-hand side at the restart", f);
-    deviation->SetPolynomial(t, degree, coefficients);
-    double* z = SerialData(y.get());
-    double* a = SerialData(abstol.get());
-    for (int i = 0; i < n; ++i) {
-      z[i] = 0.0;
-      a[i] = options.rtol * std::abs(y0[i]) + options.atol;
-    }
-    piece_not_advanced = true;
-    return true;
-  }
 };
 
 OdeIntegrator::OdeIntegrator(int size, OdeRhs* rhs, const IntegratorOptions& options, int num_roots)
@@ -471,8 +267,7 @@ OdeIntegrator::~OdeIntegrator() {
   if (impl_) {
     impl_->cvode.reset();
     impl_->erk.reset();
-    impl_->abstol.reset();
-    impl_->derivative.reset();
+    impl_->restarts.reset();
     impl_->nonlinear_solver.reset();
     impl_->linear_solver.reset();
     impl_->matrix.reset();
@@ -488,17 +283,15 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       (o.restart == RestartMode::kContinued || o.restart == RestartMode::kCarried) &&
       (o.method == IntegratorMethod::kCvodeAdams || o.method == IntegratorMethod::kCvodeBdf);
   if (continued) {
-    if (!s.deviation) {
-      s.deviation = std::make_unique<DeviationRhs>(s.size, s.rhs);
-      s.abstol.reset(N_VClone(s.y.get()));
-      s.derivative.reset(N_VClone(s.y.get()));
-      PASSIVEARM_CHECK(s.abstol != nullptr && s.derivative != nullptr);
-    }
-    if (o.restart == RestartMode::kCarried && s.initialised && s.CarryThrough(t, y0)) {
+    if (!s.restarts) s.restarts = std::make_unique<ContinuedRestarts>(s.size, s.rhs, s.y.get(), o);
+    double* z = SerialData(s.y.get());
+    if (o.restart == RestartMode::kCarried && s.initialised &&
+        s.restarts->Carry(s.cvode.get(), s.t, t, y0, s.num_roots > 0, z)) {
       s.t = t;
       return true;
     }
-    if (!s.BeginContinuedPiece(t, y0)) return false;
+    const int f = s.restarts->Begin(s.cvode.get(), s.t, t, y0, z);
+    if (f != 0) return s.Fail("the right-hand side at the restart", f);
   } else {
     double* y = SerialData(s.y.get());
     for (int i = 0; i < s.size; ++i) y[i] = y0[i];
@@ -535,10 +328,10 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
       void* mem = s.cvode.get();
       int f = CVodeSetErrHandlerFn(mem, KeepSolverMessage, &s.solver_message);
       if (f == 0) f = CVodeInit(mem, CvodeRhsTrampoline, t, s.y.get());
-      s.callback.rhs = continued ? static_cast<OdeRhs*>(s.deviation.get()) : s.rhs;
+      s.callback.rhs = continued ? static_cast<OdeRhs*>(s.restarts->deviation()) : s.rhs;
       s.callback.cvode = mem;
       s.callback.events = s.rhs;
-      s.callback.deviation = continued ? s.deviation.get() : nullptr;
+      s.callback.deviation = continued ? s.restarts->deviation() : nullptr;
       if (f == 0) f = CVodeSetUserData(mem, &s.callback);
       if (f == 0 && s.num_roots > 0) {
         // Only falls through zero are events (a function that starts at 0 and rises is not).
@@ -549,7 +342,7 @@ bool OdeIntegrator::Reset(double t, const double* y0) {
         if (f == 0) f = CVodeSetNoInactiveRootWarn(mem);
       }
       if (f == 0) {
-        s.callback.abstol = continued ? SerialData(s.abstol.get()) : nullptr;
+        s.callback.abstol = continued ? s.restarts->abstol() : nullptr;
         f = continued ? CVodeWFtolerances(mem, ContinuedErrorWeights)
                       : CVodeSStolerances(mem, o.rtol, o.atol);
       }
@@ -636,12 +429,14 @@ bool OdeIntegrator::AdvanceToEvent(double t_out, double* y_out, double* t_stop) 
     // error weights follow the state, and the polynomial is re-anchored once the deviation is
     // no longer small against the state: extrapolated further, P could run away from the
     // solution and y = z + P lose digits.
-    if (s.Continued() && !s.piece_not_advanced && !s.ContinuePiece() && !Reset(s.t, s.last_y))
+    ContinuedRestarts* r = s.Continued() ? s.restarts.get() : nullptr;
+    if (r && !r->first_step_pending() && !r->GoOn(SerialData(s.y.get())) &&
+        !Reset(s.t, r->last_state()))
       return false;
     f = CVodeSetStopTime(s.cvode.get(), t_out);
-    if (f == 0 && s.Continued() && s.piece_not_advanced && s.options.initial_step == 0.0)
-      f = CVodeSetInitStep(s.cvode.get(), s.FirstStep(t_out - s.t));
-    s.piece_not_advanced = false;
+    if (f == 0 && r && r->first_step_pending() && s.options.initial_step == 0.0)
+      f = CVodeSetInitStep(s.cvode.get(), r->FirstStep(s.t, t_out - s.t));
+    if (r) r->Advancing();
     if (f == 0) f = CVode(s.cvode.get(), t_out, s.y.get(), &t_reached, CV_NORMAL);
   }
   if (f < 0) return s.Fail(s.erk ? "ERKStepEvolve" : "CVode", f);
@@ -650,13 +445,11 @@ bool OdeIntegrator::AdvanceToEvent(double t_out, double* y_out, double* t_stop) 
     t_out = t_reached;  // the event, before (or at) the requested time
   }
   if (t_stop) *t_stop = t_out;
-  s.last_span = t_out - s.t;
+  const double span = t_out - s.t;
   s.t = t_out;
   const double* y = SerialData(s.y.get());
   if (s.Continued()) {
-    s.deviation->ToState(t_out, y, y_out);
-    for (int i = 0; i < s.size; ++i) s.last_y[i] = y_out[i];
-    s.have_last = true;
+    s.restarts->Reached(t_out, span, y, y_out);
   } else {
     for (int i = 0; i < s.size; ++i) y_out[i] = y[i];
   }
@@ -666,7 +459,11 @@ bool OdeIntegrator::AdvanceToEvent(double t_out, double* y_out, double* t_stop) 
 const std::string& OdeIntegrator::error() const { return impl_->error; }
 IntegratorStats OdeIntegrator::stats() const {
   IntegratorStats s = impl_->Current();
-  s.rhs_evals += impl_->slope_rhs + impl_->callback.jacobian_rhs;
+  s.rhs_evals += impl_->callback.jacobian_rhs;
+  if (impl_->restarts) {
+    s.rhs_evals += impl_->restarts->evaluations();
+    s.carried = impl_->restarts->carried();
+  }
   return s;
 }
 const IntegratorOptions& OdeIntegrator::options() const { return impl_->options; }

@@ -1,6 +1,7 @@
-// The ODE integrators of the plant, all from SUNDIALS 6.4 (this file pair and the kernels it
-// installs, core/sim/src/serial_vector_ops and dense_solver_ops, are the only places that touch
-// the SUNDIALS API; every handle is owned by an RAII type inside the .cpp).
+// The ODE integrators of the plant, all from SUNDIALS 6.4 (this file pair, the kernels it
+// installs, core/sim/src/serial_vector_ops, dense_solver_ops and fixed_point_solver_ops, and
+// core/sim/src/continued_restarts, which builds the continued and carried restarts, are the
+// only places that touch the SUNDIALS API; every handle is owned by an RAII type inside them).
 //
 // - kCvodeAdams: CVODE, Adams-Moulton with fixed-point iteration (the reference integrator).
 // - kCvodeBdf:   CVODE, BDF with Newton iteration and a dense linear solver (stiff plants).
