@@ -106,6 +106,9 @@ void BM_Fig5a10s_ArkodeErkAdaptive(benchmark::State& s) {
 void BM_Fig5aStiction3s_CvodeBdf(benchmark::State& s) {
   RunConfig(s, "fig5a_stiction", 3.0, "cvode_bdf", 1e-10, 1e-10, 0.0, "cold");
 }
+void BM_Fig5aStiction3s_CvodeBdfCarried(benchmark::State& s) {
+  RunConfig(s, "fig5a_stiction", 3.0, "cvode_bdf", 1e-10, 1e-10, 0.0, "carried");
+}
 void BM_Fig5aStiction3s_CvodeAdams(benchmark::State& s) {
   RunConfig(s, "fig5a_stiction", 3.0, "cvode_adams", 1e-12, 1e-12, 0.0);
 }
@@ -157,6 +160,7 @@ BENCHMARK(BM_Fig5aRealistic10s_CvodeAdams)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aRealistic10s_CvodeAdamsCarried)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aRealistic10s_CvodeAdamsColdRestarts)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aStiction3s_CvodeBdf)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fig5aStiction3s_CvodeBdfCarried)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aStiction3s_CvodeAdams)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fig5aSwitching3s_CvodeAdams)->Unit(benchmark::kMillisecond);
 
