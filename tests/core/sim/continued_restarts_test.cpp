@@ -159,8 +159,8 @@ TEST(ContinuedRestarts, ACarriedRestartTakesOnTheNewDerivatives) {
   r.deviation()->TaylorCoefficient(1, t, c1);
   r.deviation()->TaylorCoefficient(2, t, c2);
   r.deviation()->TaylorCoefficient(3, t, c3);
-  // P's derivative plus the deviation's (CVODE's history, unchanged by the carry) is the new
-  // solution's: P alone carries the jump, so compare the jumps.
+  // P's derivatives plus the deviation's (CVODE's history, which the carry leaves as it was)
+  // are those of the solution under the new torque.
   double z1[2], z2[2], z3[2];
   N_Vector dky = N_VClone(c.y);
   CVodeGetDky(c.mem, t, 1, dky);
