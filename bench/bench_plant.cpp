@@ -81,9 +81,10 @@ void BM_Fig5a10s_CvodeAdams(benchmark::State& s) { RunFig5a(s, "cvode_adams", 1e
 void BM_Fig5a10s_CvodeAdamsIssueAccuracy(benchmark::State& s) {
   RunFig5a(s, "cvode_adams", 1.2e-12, 1.2e-12, 0.0);
 }
-// Carried restarts at the default tolerances (1.6e-9 rad, more accurate than both above).
+// Carried restarts at rtol = atol = 5e-13, where their error stays below the default's (over
+// 16 starts perturbed by up to 1e-14 m: 2.3e-10 to 1.2e-9 rad; at 1e-12 it spread to 7.4e-9).
 void BM_Fig5a10s_CvodeAdamsCarried(benchmark::State& s) {
-  RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0, "carried");
+  RunFig5a(s, "cvode_adams", 5e-13, 5e-13, 0.0, "carried");
 }
 void BM_Fig5a10s_CvodeAdamsColdRestarts(benchmark::State& s) {
   RunFig5a(s, "cvode_adams", 1e-12, 1e-12, 0.0, "cold");

@@ -304,6 +304,30 @@ TEST(PlantAccuracy, EveryPathWithin1e8RadOfTheTightReference) {
   EXPECT_GT(StateError("cvode_adams", 1e-6, 1e-8, 0.0, reference), 1e-8);
 }
 
+// Carried restarts' error depends on where their checks happen to fall: over starts moved by
+// 1e-15 m it spread from 3.8e-10 to 7.4e-9 rad at the default tolerances, while the continued
+// path's stayed at 3.9e-9. At rtol = atol = 5e-13 (the setting docs/config.md recommends with
+// them) it stayed below 1.3e-9 over 16 such starts: below the continued default's on each.
+TEST(PlantAccuracy, CarriedRestartsAtTheirToleranceBeatTheDefaultFromPerturbedStarts) {
+  LoadedConfig lc = Shipped("fig5a_ideal");
+  lc.config.duration = 10.0;
+  lc.config.plant.options.integrator.rtol = lc.config.plant.options.integrator.atol = 5e-13;
+  lc.config.plant.options.integrator.restart = RestartMode::kCarried;
+  const RowMatrix exact = Fig5a10s("rk4", 1e-6, 1e-8, 5e-5).state_q;
+  const IntegratorOptions d;
+  const double continued =
+      (Fig5a10s(NameOf(d.method), d.rtol, d.atol, 0.0).state_q - exact).cwiseAbs().maxCoeff();
+  ASSERT_EQ(lc.config.initial.tip.size(), 2u);
+  const double y0 = lc.config.initial.tip[1];
+  for (int k = 1; k <= 4; ++k) {
+    lc.config.initial.tip[1] = y0 + 7e-16 * k;  // the exact solution moves by about as much
+    const Recording carried = Simulate(lc);
+    const double error = (carried.state_q - exact).cwiseAbs().maxCoeff();
+    EXPECT_LT(error, continued) << "start moved by " << 7e-16 * k << " m";
+    EXPECT_LT(error, 2e-9) << "start moved by " << 7e-16 * k << " m";
+  }
+}
+
 // Quantised torque that saturates leaves the torque unchanged over some samples, so the
 // integrator continues without a restart; and pieces that end in tiny steps hand on a noisy
 // history. Either once made continued restarts fail ("too much accuracy requested") on some
