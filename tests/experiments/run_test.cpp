@@ -305,7 +305,7 @@ TEST(PlantAccuracy, EveryPathWithin1e8RadOfTheTightReference) {
 }
 
 // Carried restarts' error depends on where their checks happen to fall: over starts moved by
-// 1e-15 m it spread from 3.8e-10 to 7.4e-9 rad at the default tolerances, while the continued
+// up to 1e-14 m it spread from 3.8e-10 to 7.4e-9 rad at the default tolerances, while the continued
 // path's stayed at 3.9e-9. At rtol = atol = 5e-13 (the setting docs/config.md recommends with
 // them) it stayed below 1.3e-9 over 16 such starts: below the continued default's on each.
 TEST(PlantAccuracy, CarriedRestartsAtTheirToleranceBeatTheDefaultFromPerturbedStarts) {
@@ -332,7 +332,7 @@ TEST(PlantAccuracy, CarriedRestartsAtTheirToleranceBeatTheDefaultFromPerturbedSt
 // integrator continues without a restart; and pieces that end in tiny steps hand on a noisy
 // history. Either once made continued restarts fail ("too much accuracy requested") on some
 // of these runs.
-TEST(PlantAccuracy, ContinuedRestartsRunEveryRealisticFig5aVariant) {
+TEST(PlantAccuracy, ContinuedAndCarriedRestartsRunEveryRealisticFig5aVariant) {
   LoadedConfig lc = Shipped("fig5a_realistic");
   for (RestartMode mode : {RestartMode::kContinued, RestartMode::kCarried}) {
     lc.config.plant.options.integrator.restart = mode;
