@@ -63,6 +63,12 @@ double ContinuedRestarts::FirstStep(double t, double span) {
   return norm > 0.0 ? std::min(0.5 * std::sqrt(2.0 / norm), longest) : longest;
 }
 
+bool ContinuedRestarts::AtLastState(double t_now, double t, const double* y0) const {
+  bool at = have_last_ && t == t_now && last_span_ > 0.0;
+  for (int i = 0; at && i < size_; ++i) at = y0[i] == last_y_[i];
+  return at;
+}
+
 void ContinuedRestarts::Reached(double t_out, double span, const double* z, double* y) {
   last_span_ = span;
   deviation_.ToState(t_out, z, y);
@@ -91,9 +97,7 @@ bool ContinuedRestarts::Carry(void* cvode, double t_now, double t, const double*
                               bool has_events, const double* z) {
   constexpr double kProbeFraction = 1e-2;  // ε over the last interval
   const int n = size_;
-  bool history =
-      !has_events && have_last_ && !first_step_pending_ && t == t_now && last_span_ > 0.0;
-  for (int i = 0; history && i < n; ++i) history = y0[i] == last_y_[i];
+  const bool history = !has_events && !first_step_pending_ && AtLastState(t_now, t, y0);
   int order = 0;
   double h = 0.0;
   if (!history || CVodeGetLastOrder(cvode, &order) != 0 || order < 2 ||
@@ -179,8 +183,7 @@ bool ContinuedRestarts::CheckedThird(double t, double eps, const double* f, cons
 int ContinuedRestarts::Begin(void* cvode, double t_now, double t, const double* y0, double* z) {
   constexpr double kMaxExtrapolationGain = 100.0;
   const int n = size_;
-  bool history = have_last_ && t == t_now && last_span_ > 0.0;
-  for (int i = 0; history && i < n; ++i) history = y0[i] == last_y_[i];
+  const bool history = AtLastState(t_now, t, y0);
   int degree = 1, fresh = 1;
   double last_step = 0.0;
   if (history) {

@@ -55,6 +55,9 @@ class ContinuedRestarts {
   long carried() const { return carried_; }          // restarts carried through
 
  private:
+  // A restart at (t, y0) goes on from the state the last Advance reached (at t_now, the
+  // integrator's time), not yet used by a restart: neither time nor state jumped.
+  bool AtLastState(double t_now, double t, const double* y0) const;
   bool Probe(double t, const double* y, double* ydot);
   bool CheckedThird(double t, double eps, const double* f, const double* f_plus,
                     const double* f_minus, const double* point, double h, const double* old_third,
