@@ -1,6 +1,7 @@
 """fit(): the files `passivearm fit` writes, dataset by dataset, and its estimates as objects."""
 import os
 import subprocess
+import tempfile
 
 import numpy as np
 import pytest
@@ -28,6 +29,11 @@ def test_fit_matches_the_cli(cli, configs, tmp_path):
     assert fit.validation is not None and np.all(fit.validation["nrms_fitted"] < 0.05)
 
 
-def test_a_fit_that_cannot_be_made_raises(configs, tmp_path, cli):
+def test_a_fit_that_cannot_be_made_raises(configs, tmp_path, cli, monkeypatch):
+    # Without an output the fit writes to a fresh temporary folder; a failed fit removes it.
+    temporary = tmp_path / "temporary"
+    temporary.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(temporary))
     with pytest.raises(ValueError):
         pa.fit(str(tmp_path / "missing.h5"), model=os.path.join(configs, "excite_ideal.yaml"))
+    assert os.listdir(temporary) == []

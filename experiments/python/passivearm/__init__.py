@@ -12,6 +12,7 @@
 The compiled part is `_passivearm` (pybind11); docs/python.md describes every name.
 """
 import os
+import shutil
 import tempfile
 
 from ._passivearm import (  # noqa: F401
@@ -132,13 +133,20 @@ def fit(logs, *, model, params="base", method="equation", holdout=0.0, validate=
     written; default a fresh temporary folder). fix: "NAME=VALUE" strings."""
     if isinstance(logs, (str, os.PathLike)):
         logs = [logs]
+    folder = None  # the temporary folder made here, removed again if the fit fails
     if output is None:
-        output = os.path.join(tempfile.mkdtemp(prefix="passivearm_fit_"), "fit")
-    status, report, problems = _passivearm._fit(
-        [os.fspath(l) for l in logs], os.fspath(model), params, os.fspath(output), method,
-        float(holdout), [os.fspath(v) for v in validate], list(fix), torque, overwrite)
-    if status != 0:
-        raise FitError(problems.strip() or report.strip(), report, status)
+        folder = tempfile.mkdtemp(prefix="passivearm_fit_")
+        output = os.path.join(folder, "fit")
+    try:
+        status, report, problems = _passivearm._fit(
+            [os.fspath(l) for l in logs], os.fspath(model), params, os.fspath(output), method,
+            float(holdout), [os.fspath(v) for v in validate], list(fix), torque, overwrite)
+        if status != 0:
+            raise FitError(problems.strip() or report.strip(), report, status)
+    except BaseException:
+        if folder is not None:
+            shutil.rmtree(folder, ignore_errors=True)
+        raise
     return FitResult(os.fspath(output) + ".h5", report)
 
 
