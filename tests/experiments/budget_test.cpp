@@ -11,6 +11,7 @@
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
+#include "scratch_directory.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -114,8 +115,7 @@ TEST(Budget, NoiseMakesTheSeedsDiffer) {
 }
 
 TEST(Budget, BadInputIsRefusedBeforeAnyRun) {
-  const fs::path dir = fs::temp_directory_path() / "passivearm_budget_test";
-  fs::remove_all(dir);
+  const fs::path dir = passivearm::testing::ScratchPath("budget");
   BudgetCommand cmd;
   cmd.config = ConfigPath("fig5a_realistic");
   cmd.output = dir.string();

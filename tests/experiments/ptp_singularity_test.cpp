@@ -11,6 +11,7 @@
 #include "passivearm/experiments/prediction.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
+#include "scratch_directory.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -84,8 +85,7 @@ TEST(ThreeLink, XAndYControlledWithTheOrientationCompensating) {
 
 TEST(SingularityPolicy, FixedChoiceStopsWithAStatusAndTheFileWritten) {
   const LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/singular_crossing_stop.yaml");
-  const fs::path dir = fs::temp_directory_path() / "passivearm_test_singular_stop";
-  fs::remove_all(dir);
+  const fs::path dir = passivearm::testing::ScratchPath("singular_stop");
   RunOptions o;
   o.output_dir = dir.string();
   const RunReport r = RunExperiment(lc.config, lc.source, o);

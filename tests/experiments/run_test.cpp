@@ -11,6 +11,7 @@
 #include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
+#include "scratch_directory.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -29,12 +30,7 @@ Recording Simulate(const LoadedConfig& lc, LoopResult* result = nullptr) {
   return rec;
 }
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("passivearm_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return passivearm::testing::ScratchDirectory(name); }
 
 // The run's time is estimated before it starts: fig5a_ideal (3 s at CVODE's 5.5 µs a sample)
 // is far below the hour; rk4 at a 20 ns fixed step for 3000 s (1.5e11 steps) is refused,

@@ -11,6 +11,7 @@
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/table.hpp"
 #include "passivearm/model/error.hpp"
+#include "scratch_directory.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -18,10 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Work(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / "passivearm_sweep_test" / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
+  return passivearm::testing::ScratchDirectory("sweep_" + name);
 }
 
 std::string WriteSweep(const fs::path& dir, const std::string& body) {

@@ -23,6 +23,7 @@ foreach(t config model_file sweep csv_import log)
                                            ${CMAKE_CURRENT_SOURCE_DIR}/findings/${t})
   endif()
   target_link_libraries(fuzz_${t} PRIVATE passivearm::experiments ${PASSIVEARM_WARNINGS})
+  target_include_directories(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(fuzz_${t} PRIVATE PASSIVEARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 target_link_libraries(fuzz_log PRIVATE hdf5::hdf5)  # writes the log it then reads

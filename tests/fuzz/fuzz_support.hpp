@@ -5,8 +5,6 @@
 // report does.
 #pragma once
 
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -17,25 +15,13 @@
 
 #include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/model/error.hpp"
+#include "scratch_directory.hpp"
 
 namespace passivearm::fuzz {
 
-// The process's own folder under the temporary directory, made on first use.
+// The process's own folder under the temporary directory (removed at exit), made on first use.
 inline const std::filesystem::path& WorkDir() {
-  static const std::filesystem::path dir = [] {
-    const std::filesystem::path d =
-        std::filesystem::temp_directory_path() / ("passivearm_fuzz_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  // Removed at exit (a replay in every test run would otherwise leave one folder per run);
-  // registered after `dir` is made, so it runs before `dir` is destroyed.
-  static const bool removed_at_exit = (std::atexit([] {
-                                         std::error_code ec;
-                                         std::filesystem::remove_all(WorkDir(), ec);
-                                       }),
-                                       true);
-  (void)removed_at_exit;
+  static const std::filesystem::path dir = testing::ScratchDirectory("fuzz");
   return dir;
 }
 

@@ -11,6 +11,7 @@
 #include "passivearm/experiments/runner.hpp"
 #include "passivearm/model/error.hpp"
 #include "read_text.hpp"
+#include "scratch_directory.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -18,10 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("passivearm_atomic_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return passivearm::testing::ScratchDirectory("atomic_" + name);
 }
 
 using passivearm::testing::ReadText;

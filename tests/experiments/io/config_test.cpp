@@ -12,6 +12,7 @@
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/experiments/runner.hpp"
 #include "read_text.hpp"
+#include "scratch_directory.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -34,9 +35,7 @@ TEST(BadConfigs, EachIsRejectedWithKeyAndLineAndNoOutput) {
       ++line;
       if (l.find("#<<") != std::string::npos) marked_line = line;
     }
-    const fs::path out =
-        fs::temp_directory_path() / ("passivearm_bad_" + entry.path().stem().string());
-    fs::remove_all(out);
+    const fs::path out = passivearm::testing::ScratchPath("bad_" + entry.path().stem().string());
     RunOptions o;
     o.output_dir = out.string();
     try {

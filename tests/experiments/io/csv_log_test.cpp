@@ -10,6 +10,7 @@
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
+#include "scratch_directory.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -19,9 +20,8 @@ namespace fs = std::filesystem;
 const std::string kData = std::string(PASSIVEARM_SOURCE_DIR) + "/data/lab_arm";
 
 fs::path Work(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / "passivearm_csv_test" / name;
-  fs::create_directories(p.parent_path());
-  return p;
+  static const fs::path dir = passivearm::testing::ScratchDirectory("csv");
+  return dir / name;
 }
 
 std::string Write(const std::string& name, const std::string& text) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "read_text.hpp"
+#include "scratch_directory.hpp"
 
 namespace passivearm::experiments::h5 {
 namespace {
@@ -24,9 +25,7 @@ void WriteSample(const fs::path& path, size_t expected_bytes, const std::vector<
 }
 
 TEST(AtomicFile, TheExpectedSizeChangesNoByteOfTheFile) {
-  const fs::path dir = fs::temp_directory_path() / "passivearm_h5_writer";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = passivearm::testing::ScratchDirectory("h5_writer");
   std::vector<double> values(1 << 17);
   for (size_t k = 0; k < values.size(); ++k) values[k] = 0.5 * static_cast<double>(k) - 7.0;
   // Unknown (16 MB blocks), far too small (64 kB blocks: the image grows block by block), and
