@@ -12,6 +12,9 @@ add_executable(bench_sweep bench_sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE passivearm::experiments benchmark::benchmark ${PASSIVEARM_WARNINGS})
 add_executable(bench_plot bench_plot.cpp)
 target_link_libraries(bench_plot PRIVATE passivearm::experiments benchmark::benchmark ${PASSIVEARM_WARNINGS})
+# The 10 s Fig. 5a run in a file that also builds in older trees (scripts/bench-against-commit.sh).
+add_executable(bench_against_commit against_commit.cpp)
+target_link_libraries(bench_against_commit PRIVATE passivearm::experiments benchmark::benchmark ${PASSIVEARM_WARNINGS})
 # The MuJoCo peer (bench/mujoco_arm.hpp): optional, Debian's libmujoco-dev
 # (scripts/setup-debian.sh --peers installs it); without it those rows are left out.
 # The cache keeps a found path after the package is removed: look again when it is gone.

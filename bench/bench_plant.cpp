@@ -5,8 +5,7 @@
 // Reports wall time per run; the real-time factor (simulated seconds per wall second) is a
 // counter, and so is each fig5a row's ratio to the hand-written closed-form loop of the same run
 // (closed_form_arm.hpp, x_floor: the median of 7 pairs of runs timed back to back). One Recording
-// is reused across a benchmark's runs, as a sweep worker would: a fresh one per run adds the page
-// faults of touching new memory to every run.
+// is reused across a benchmark's runs (timed_runs.hpp).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -19,6 +18,7 @@
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
+#include "timed_runs.hpp"
 
 namespace passivearm::experiments {
 namespace {
@@ -35,14 +35,7 @@ void RunConfig(benchmark::State& state, const char* name, double duration, const
   lc.config.plant.options.integrator.fixed_step = fixed_step;
   lc.config.plant.options.integrator.restart = ParseRestartMode(restart, "restart");
   Recording rec;
-  for (auto _ : state) {
-    state.PauseTiming();
-    Experiment experiment(lc.config, lc.source);
-    state.ResumeTiming();
-    const LoopResult r = experiment.Run(rec);
-    if (!r.ok()) state.SkipWithError(r.message.c_str());
-    benchmark::DoNotOptimize(rec.state_q.data());
-  }
+  TimeRuns(state, lc, rec);
   state.counters["realtime_factor"] = benchmark::Counter(
       duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   if (floor) {

@@ -79,6 +79,11 @@ add_test(NAME experiments.python_reader
           $<TARGET_FILE:passivearm> ${PROJECT_SOURCE_DIR}/experiments/configs/fig5a_ideal.yaml
           ${PROJECT_SOURCE_DIR}/experiments/python ${CMAKE_CURRENT_BINARY_DIR}/python_reader_work)
 
+# The summary of scripts/bench-against-commit.sh, on rounds whose medians are known.
+add_test(NAME bench.against_commit_summary
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/against_commit_summary_test.py
+          ${PROJECT_SOURCE_DIR}/bench)
+
 # Every shipped config's result, dataset by dataset, against digests written by the code before
 # the restructuring (issue: behaviour unchanged). Regenerate only for an intended change of numbers.
 add_test(NAME experiments.result_digests
