@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Times this checkout's 10 s Fig. 5a run against an older commit's in one harness
-# (bench/against_commit.cpp and timed_runs.hpp, compiled in both trees): ROUNDS rounds alternating which build runs
-# first, the two binaries at paths of equal length, each row's median of 5 repetitions per
-# round, then per round the ratio old / new (bench/against_commit_summary.py).
+# (bench/against_commit.cpp and timed_runs.hpp, compiled in both trees): ROUNDS rounds
+# alternating which build runs first, the two binaries at paths of equal length, each row's
+# median of 5 repetitions per round, then per round the ratio old / new
+# (bench/against_commit_summary.py).
 #   usage: scripts/bench-against-commit.sh COMMIT [ROUNDS] [ROW | OLDROW=NEWROW]...
 #   ROW: INTEGRATOR:TOL[:RESTART], rtol = atol = TOL (default cvode_adams:1e-12:continued), run
 #   by both builds; OLDROW=NEWROW compares two different rows (say the old default against a
@@ -42,9 +43,11 @@ if [ ! -f "$work/src/CMakeLists.txt" ]; then
   mkdir -p "$work/src"
   git archive "$commit" | tar -x -C "$work/src"
   if ! grep -q bench_against_commit "$work/src/bench/CMakeLists.txt"; then
-    printf '%s\n' 'add_executable(bench_against_commit against_commit.cpp)' \
-      'target_link_libraries(bench_against_commit PRIVATE passivearm::experiments benchmark::benchmark)' \
-      >> "$work/src/bench/CMakeLists.txt"
+    {
+      echo 'add_executable(bench_against_commit against_commit.cpp)'
+      echo 'target_link_libraries(bench_against_commit PRIVATE passivearm::experiments'
+      echo '                      benchmark::benchmark)'
+    } >> "$work/src/bench/CMakeLists.txt"
   fi
 fi
 # This checkout's harness in the old tree too (copied only when changed: no needless rebuild).
@@ -52,17 +55,21 @@ for f in against_commit.cpp timed_runs.hpp; do
   cmp -s "bench/$f" "$work/src/bench/$f" || cp "bench/$f" "$work/src/bench/$f"
 done
 if [ ! -f "$work/build/CMakeCache.txt" ] &&
-  ! cmake -S "$work/src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" 2>&1; then
+  ! cmake -S "$work/src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release \
+    > "$work/configure.log" 2>&1; then
   echo "configuring $short's tree failed: see $work/configure.log" >&2
   exit 1
 fi
-if ! cmake --build "$work/build" -j"$(nproc)" --target bench_against_commit > "$work/build.log" 2>&1; then
-  echo "building the harness in $short's tree failed (its API may predate the harness): see $work/build.log" >&2
+if ! cmake --build "$work/build" -j"$(nproc)" --target bench_against_commit \
+  > "$work/build.log" 2>&1; then
+  echo "building the harness in $short's tree failed (its API may predate the harness):" \
+    "see $work/build.log" >&2
   exit 1
 fi
 [ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
 grep -q '^CMAKE_BUILD_TYPE:STRING=Release$' build/CMakeCache.txt || {
-  echo "build/: expected a Release build (scripts/build.sh), got $(grep '^CMAKE_BUILD_TYPE' build/CMakeCache.txt)" >&2
+  echo "build/: expected a Release build (scripts/build.sh)," \
+    "got $(grep '^CMAKE_BUILD_TYPE' build/CMakeCache.txt)" >&2
   exit 2
 }
 cmake --build build -j"$(nproc)" --target bench_against_commit > /dev/null
