@@ -4,15 +4,29 @@
 # alternating which build runs first, the two binaries at paths of equal length, each row's
 # median of 5 repetitions per round, then per round the ratio old / new
 # (bench/against_commit_summary.py).
-#   usage: scripts/bench-against-commit.sh COMMIT [ROUNDS] [ROW | OLDROW=NEWROW]...
+#   usage: scripts/bench-against-commit.sh [--instructions] COMMIT [ROUNDS]
+#          [ROW | OLDROW=NEWROW]...
 #   ROW: INTEGRATOR:TOL[:RESTART], rtol = atol = TOL (default cvode_adams:1e-12:continued), run
 #   by both builds; OLDROW=NEWROW compares two different rows (say the old default against a
 #   looser tolerance of the same accuracy).
+# --instructions: instead of the timed rounds (ROUNDS is then ignored), one run of each row
+# under callgrind in each build, and the ratio of the instructions executed in Experiment::Run
+# (which do not drift with the machine as times do; nor are they times).
 # Builds (Release) the commit's tree under out/against/COMMIT and this checkout in build/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+instructions=0
+if [ "${1:-}" = --instructions ]; then
+  instructions=1
+  shift
+  command -v valgrind > /dev/null || {
+    echo "--instructions: expected valgrind installed (apt-get install valgrind), got none" >&2
+    exit 2
+  }
+fi
 if [ $# -lt 1 ]; then
-  echo "usage: scripts/bench-against-commit.sh COMMIT [ROUNDS] [ROW | OLDROW=NEWROW]..." >&2
+  echo "usage: scripts/bench-against-commit.sh [--instructions] COMMIT [ROUNDS]" \
+    "[ROW | OLDROW=NEWROW]..." >&2
   exit 2
 fi
 commit=$(git rev-parse --verify --quiet "$1^{commit}") || {
@@ -78,6 +92,28 @@ cmake --build build -j"$(nproc)" --target bench_against_commit > /dev/null
 mkdir -p "$work/A" "$work/B" "$work/rounds"
 cp "$work/build/bench/bench_against_commit" "$work/A/harness"
 cp build/bench/bench_against_commit "$work/B/harness"
+if [ "$instructions" = 1 ]; then
+  count() {  # the instructions of one run of row $2 by harness $1
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null \
+      --toggle-collect='passivearm::experiments::Experiment::Run*' "$1" --once "$2" 2>&1 |
+      sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+  }
+  echo "$short (old) against this checkout (new), fig5a_ideal 10 s, instructions in one run:"
+  for p in "${pairs[@]}"; do
+    a=${p%%=*} b=${p#*=}
+    label=$([ "$a" = "$b" ] && echo "$a" || echo "$a (old) against $b (new)")
+    old=$(count "$work/A/harness" "$a") new=$(count "$work/B/harness" "$b")
+    if ! "$work/A/harness" --once "$a" 2> /dev/null; then
+      echo "$label: skipped, the older commit cannot run it"
+    elif ! "$work/B/harness" --once "$b" 2> /dev/null; then
+      echo "$label: skipped, this checkout cannot run it"
+    else
+      awk -v l="$label" -v o="$old" -v n="$new" 'BEGIN {
+        printf "%s: old %.4g M, new %.4g M, old / new %.2f\n", l, o / 1e6, n / 1e6, o / n }'
+    fi
+  done
+  exit 0
+fi
 rm -f "$work"/rounds/*.json
 flags=(--benchmark_repetitions=5 --benchmark_report_aggregates_only=true --benchmark_format=json)
 for k in $(seq 1 "$rounds"); do
