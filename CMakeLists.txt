@@ -90,6 +90,7 @@ target_compile_options(passivearm_warnings INTERFACE -Wall -Wextra)
 set(PASSIVEARM_WARNINGS $<BUILD_INTERFACE:passivearm_warnings>)
 
 add_subdirectory(core)
+include(cmake/peer_libraries.cmake)
 if(PASSIVEARM_BUILD_IDENTIFICATION)
   add_subdirectory(identification)
 endif()

@@ -15,26 +15,12 @@ target_link_libraries(bench_plot PRIVATE passivearm::experiments benchmark::benc
 # The 10 s Fig. 5a run in a file that also builds in older trees (scripts/bench-against-commit.sh).
 add_executable(bench_against_commit against_commit.cpp)
 target_link_libraries(bench_against_commit PRIVATE passivearm::experiments benchmark::benchmark ${PASSIVEARM_WARNINGS})
-# The MuJoCo peer (bench/mujoco_arm.hpp): optional, Debian's libmujoco-dev
-# (scripts/setup-debian.sh --peers installs it); without it those rows are left out.
-# The cache keeps a found path after the package is removed: look again when it is gone.
-if(MUJOCO_INCLUDE_DIR AND NOT EXISTS "${MUJOCO_INCLUDE_DIR}/mujoco/mujoco.h")
-  unset(MUJOCO_INCLUDE_DIR CACHE)
-endif()
-if(MUJOCO_LIBRARY AND NOT EXISTS "${MUJOCO_LIBRARY}")
-  unset(MUJOCO_LIBRARY CACHE)
-endif()
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
-find_library(MUJOCO_LIBRARY mujoco)
-if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
-  message(STATUS "bench: MuJoCo peer rows on (${MUJOCO_LIBRARY})")
+# The MuJoCo peer (bench/mujoco_arm.hpp; cmake/peer_libraries.cmake): without it those rows
+# are left out.
+if(TARGET passivearm_peer_mujoco)
   foreach(target bench_controller bench_plant)
-    target_include_directories(${target} SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-    target_link_libraries(${target} PRIVATE ${MUJOCO_LIBRARY})
-    target_compile_definitions(${target} PRIVATE PASSIVEARM_WITH_MUJOCO)
+    target_link_libraries(${target} PRIVATE passivearm_peer_mujoco)
   endforeach()
-else()
-  message(STATUS "bench: MuJoCo not found, its peer rows are left out")
 endif()
 find_package(Python3 COMPONENTS Interpreter Development.Embed QUIET)
 if(PASSIVEARM_PYTHON AND Python3_Development.Embed_FOUND)

@@ -1,17 +1,14 @@
 #!/usr/bin/env bash
 # The one place that lists the Debian 12 packages passivearm needs. Installs only what is missing.
-# Usage (as root): scripts/setup-debian.sh [--peers]
-#   --peers  also the benchmarks' optional peer libraries (libmujoco-dev: bench_controller's and
-#            bench_plant's MuJoCo rows); neither the build nor the tests need them.
+# Usage (as root): scripts/setup-debian.sh
+# The peer libraries (libmujoco-dev, liborocos-kdl-dev) are for the tests that check the model
+# against them and the benchmarks' MuJoCo rows; the build leaves those parts out without them.
 set -euo pipefail
 
-peers=0
-for arg in "$@"; do
-  case "$arg" in
-    --peers) peers=1 ;;
-    *) echo "setup-debian: expected --peers or nothing, got '$arg'" >&2; exit 2 ;;
-  esac
-done
+if [ $# -gt 0 ]; then
+  echo "setup-debian: expected no argument, got '$1'" >&2
+  exit 2
+fi
 
 packages=(
   build-essential cmake git
@@ -20,8 +17,8 @@ packages=(
   python3 python3-dev python3-numpy python3-matplotlib python3-h5py python3-yaml python3-pil ffmpeg
   pybind11-dev python3-pybind11 python3-pytest
   clang libclang-rt-14-dev
+  libmujoco-dev liborocos-kdl-dev
 )
-if [ "$peers" -eq 1 ]; then packages+=(libmujoco-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

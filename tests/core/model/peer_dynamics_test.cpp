@@ -1,0 +1,383 @@
+// The model's kinematics and dynamics against two libraries nobody here wrote: Orocos KDL 1.5
+// (Newton-Euler, the joint-space inertia, Coriolis and gravity terms, forward kinematics, the
+// tip Jacobian and J̇q̇) and MuJoCo 2.2 (mj_fullM, the bias and passive forces, forward dynamics,
+// the site Jacobian and acceleration, the energies), on random planar chains of n = 2..8 links
+// with off-axis centres of mass, rotors, viscous friction, in-plane gravity and a tip payload.
+// Each peer is compiled in where Debian's package is installed (scripts/setup-debian.sh installs
+// both); a test whose peer is absent is reported as skipped.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "passivearm/model/articulated_dynamics.hpp"
+#include "passivearm/model/chain_description.hpp"
+#include "passivearm/model/dynamics.hpp"
+#include "passivearm/model/model.hpp"
+#include "passivearm/model/operational_coordinates.hpp"
+#include "random_chain.hpp"
+
+#ifdef PASSIVEARM_WITH_KDL
+#include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainjnttojacdotsolver.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#endif
+#ifdef PASSIVEARM_WITH_MUJOCO
+#include <mujoco/mujoco.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "scratch_directory.hpp"
+#endif
+
+namespace passivearm {
+namespace {
+
+using testing::RandomChain;
+using testing::RandomVector;
+
+// Both libraries work in double precision on the same rigid-body quantities, so they agree
+// with the model to rounding: 1e-12 of the largest entry compared (or of 1); measured, at most
+// 1.1e-14 (the dense forward dynamics), most quantities 1e-15.
+constexpr double kRelative = 1e-12;
+
+double Scale(const Eigen::Ref<const Eigen::MatrixXd>& reference) {
+  return std::max(1.0, reference.cwiseAbs().maxCoeff());
+}
+
+#define EXPECT_CLOSE(ours, peer, what)                                       \
+  EXPECT_LE(((ours) - (peer)).cwiseAbs().maxCoeff(), kRelative* Scale(peer)) \
+      << (what) << ", n = " << n << ", trial " << trial << "\nours\n"        \
+      << (ours) << "\npeer\n"                                                \
+      << (peer)
+
+// A random chain for the peers: RandomChain's, without Coulomb friction (neither peer has the
+// regularised C φ(q̇ / v_s); viscous D q̇ stays).
+ChainDescription PeerChain(Random& rng, int n, bool gravity) {
+  ChainDescription d = RandomChain(rng, n, gravity);
+  for (JointDescription& j : d.joints) j.coulomb = 0.0;
+  return d;
+}
+
+double ComAlong(const LinkDescription& l) { return l.com_along.value_or(0.5 * l.length); }
+double InertiaCom(const LinkDescription& l) {
+  return l.inertia_com.value_or(l.mass * l.length * l.length / 12.0);
+}
+
+constexpr int kTrials = 6;  // per n; gravity in every other one
+
+#ifdef PASSIVEARM_WITH_KDL
+
+// Each link as two segments: a revolute joint about z carrying the link's inertia in the
+// joint's own frame (identity tip, so there is no doubt which frame the inertia is in), then a
+// fixed segment out to the next joint. The payload is a point mass in one more fixed segment.
+// KDL's joints carry no rotor and no friction here: J_M q̈ and D q̇ are added to its results.
+KDL::Chain KdlChain(const ChainDescription& d) {
+  KDL::Chain chain;
+  for (const LinkDescription& l : d.links) {
+    const double I = InertiaCom(l);
+    chain.addSegment(
+        KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::Identity(),
+                     KDL::RigidBodyInertia(l.mass, KDL::Vector(ComAlong(l), l.com_across, 0.0),
+                                           KDL::RotationalInertia(I, I, I, 0.0, 0.0, 0.0))));
+    chain.addSegment(
+        KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame(KDL::Vector(l.length, 0, 0))));
+  }
+  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(),
+                                KDL::RigidBodyInertia(d.tip_mass)));
+  return chain;
+}
+
+KDL::JntArray Kdl(const Vector& v) {
+  KDL::JntArray a(static_cast<unsigned>(v.size()));
+  a.data = v;
+  return a;
+}
+
+Vector Rotors(const ChainDescription& d) {
+  Vector r(static_cast<int>(d.joints.size()));
+  for (int i = 0; i < r.size(); ++i) r[i] = d.joints[i].rotor_inertia;
+  return r;
+}
+Vector Viscous(const ChainDescription& d) {
+  Vector v(static_cast<int>(d.joints.size()));
+  for (int i = 0; i < v.size(); ++i) v[i] = d.joints[i].viscous;
+  return v;
+}
+
+TEST(PeerKdl, InverseDynamicsInertiaCoriolisAndGravity) {
+  Random rng(20261224);
+  for (int n = 2; n <= kMaxJoints; ++n) {
+    for (int trial = 0; trial < kTrials; ++trial) {
+      const ChainDescription d = PeerChain(rng, n, trial % 2 == 1);
+      const Model model = Model::FromDescription(d);
+      const KDL::Chain chain = KdlChain(d);
+      const KDL::Vector gravity(d.gravity.x(), d.gravity.y(), 0.0);
+      const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 3.0),
+                   qdd = RandomVector(rng, n, 10.0);
+
+      KDL::ChainIdSolver_RNE rne(chain, gravity);
+      KDL::JntArray tau_kdl(n);
+      KDL::Wrenches external(chain.getNrOfSegments(), KDL::Wrench::Zero());
+      ASSERT_GE(rne.CartToJnt(Kdl(q), Kdl(qd), Kdl(qdd), external, tau_kdl), 0);
+      Vector tau;
+      InverseDynamics(model, q, qd, qdd, tau);
+      const Vector tau_peer =
+          tau_kdl.data + Rotors(d).cwiseProduct(qdd) + Viscous(d).cwiseProduct(qd);
+      EXPECT_CLOSE(tau, tau_peer, "Newton-Euler");
+
+      KDL::ChainDynParam terms(chain, gravity);
+      KDL::JntSpaceInertiaMatrix M_kdl(n);
+      KDL::JntArray coriolis(n), gravity_torques(n);
+      ASSERT_GE(terms.JntToMass(Kdl(q), M_kdl), 0);
+      ASSERT_GE(terms.JntToCoriolis(Kdl(q), Kdl(qd), coriolis), 0);
+      ASSERT_GE(terms.JntToGravity(Kdl(q), gravity_torques), 0);
+      Matrix M;
+      Vector h, g;
+      InertiaMatrix(model, q, M);
+      CoriolisCentrifugal(model, q, qd, h);
+      GravityTorques(model, q, g);
+      const Matrix M_peer = M_kdl.data + Matrix(Rotors(d).asDiagonal());
+      const Vector h_peer = coriolis.data, g_peer = gravity_torques.data;
+      EXPECT_CLOSE(M, M_peer, "inertia matrix");
+      EXPECT_CLOSE(h, h_peer, "Coriolis and centrifugal");
+      EXPECT_CLOSE(g, g_peer, "gravity");
+    }
+  }
+}
+
+TEST(PeerKdl, TipPositionJacobianAndDrift) {
+  Random rng(1991);
+  for (int n = 2; n <= kMaxJoints; ++n) {
+    for (int trial = 0; trial < kTrials; ++trial) {
+      const ChainDescription d = PeerChain(rng, n, false);
+      const Model model = Model::FromDescription(d);
+      const KDL::Chain chain = KdlChain(d);
+      const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 3.0);
+
+      KDL::Frame tip;
+      ASSERT_GE(KDL::ChainFkSolverPos_recursive(chain).JntToCart(Kdl(q), tip), 0);
+      KDL::Jacobian jacobian(n);
+      ASSERT_GE(KDL::ChainJntToJacSolver(chain).JntToJac(Kdl(q), jacobian), 0);
+      KDL::Twist drift;  // hybrid: base frame, reference point the tip
+      KDL::ChainJntToJacDotSolver jdot(chain);
+      ASSERT_GE(jdot.JntToJacDot(KDL::JntArrayVel(Kdl(q), Kdl(qd)), drift), 0);
+
+      // The tip's x, y and angle, the first rows of the Cartesian set (n = 2: x and y only).
+      const OperationalCoordinates coordinates = OperationalCoordinates::Cartesian(model);
+      const int rows = n == 2 ? 2 : 3;
+      Vector p, jdot_qd;
+      Matrix J;
+      coordinates.Evaluate(q, qd, &p, &J, &jdot_qd);
+      Eigen::VectorXd p_peer(rows), drift_peer(rows);
+      Eigen::MatrixXd J_peer(rows, n);
+      for (int k = 0; k < rows; ++k) {
+        const int row = k < 2 ? k : 5;  // linear x, y; angular z
+        J_peer.row(k) = jacobian.data.row(row);
+        drift_peer[k] = k < 2 ? drift.vel(k) : drift.rot(2);
+      }
+      p_peer << tip.p.x(), tip.p.y();
+      if (rows == 3) {
+        double roll, pitch, yaw;
+        tip.M.GetRPY(roll, pitch, yaw);
+        // The tip angle is the sum of the joint angles, unwrapped; KDL's yaw is in (−π, π].
+        p_peer[2] = p[2] + std::remainder(yaw - p[2], 2.0 * M_PI);
+      }
+      const Eigen::VectorXd p_ours = p.head(rows), drift_ours = jdot_qd.head(rows);
+      const Eigen::MatrixXd J_ours = J.topRows(rows);
+      EXPECT_CLOSE(p_ours, p_peer, "tip position");
+      EXPECT_CLOSE(J_ours, J_peer, "tip Jacobian");
+      EXPECT_CLOSE(drift_ours, drift_peer, "J̇q̇");
+      if (rows == 3) {
+        EXPECT_NEAR(p[2], q.sum(), 1e-12);
+      }
+    }
+  }
+}
+
+#else
+TEST(PeerKdl, InverseDynamicsInertiaCoriolisAndGravity) {
+  GTEST_SKIP() << "Orocos KDL (liborocos-kdl-dev) not found at configure time";
+}
+TEST(PeerKdl, TipPositionJacobianAndDrift) {
+  GTEST_SKIP() << "Orocos KDL (liborocos-kdl-dev) not found at configure time";
+}
+#endif  // PASSIVEARM_WITH_KDL
+
+#ifdef PASSIVEARM_WITH_MUJOCO
+
+// The chain in MJCF: nested bodies on z hinges with the rotor as armature and D as damping,
+// each link's inertial at its centre of mass, the payload a point mass in a welded body at the
+// tip, where a site marks the tip.
+std::string ChainXml(const ChainDescription& d) {
+  auto num = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return std::string(text);
+  };
+  std::string xml = "<mujoco>\n  <option gravity=\"" + num(d.gravity.x()) + " " +
+                    num(d.gravity.y()) + " 0\"/>\n  <worldbody>\n";
+  double previous_length = 0.0;
+  for (size_t i = 0; i < d.links.size(); ++i) {
+    const LinkDescription& l = d.links[i];
+    const JointDescription& j = d.joints[i];
+    const std::string I = num(InertiaCom(l));
+    xml += "<body pos=\"" + num(previous_length) + " 0 0\"><joint type=\"hinge\" axis=\"0 0 1\" " +
+           "armature=\"" + num(j.rotor_inertia) + "\" damping=\"" + num(j.viscous) + "\"/>" +
+           "<inertial pos=\"" + num(ComAlong(l)) + " " + num(l.com_across) + " 0\" mass=\"" +
+           num(l.mass) + "\" diaginertia=\"" + I + " " + I + " " + I + "\"/>\n";
+    previous_length = l.length;
+  }
+  xml += "<body pos=\"" + num(previous_length) + " 0 0\"><inertial pos=\"0 0 0\" mass=\"" +
+         num(d.tip_mass) + "\" diaginertia=\"0 0 0\"/><site name=\"tip\"/></body>\n";
+  for (size_t i = 0; i < d.links.size(); ++i) xml += "</body>";
+  xml += "\n  </worldbody>\n</mujoco>\n";
+  return xml;
+}
+
+// A loaded MuJoCo model and its data, freed together.
+class MujocoChain {
+ public:
+  explicit MujocoChain(const ChainDescription& d) {
+    const std::string path = testing::ScratchPath("chain.xml").string();
+    std::ofstream(path) << ChainXml(d);
+    char error[1000] = "";
+    model_ = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+    if (!model_) throw std::runtime_error(std::string("MuJoCo: ") + error);
+    model_->opt.enableflags |= mjENBL_ENERGY;
+    data_ = mj_makeData(model_);
+    tip_ = mj_name2id(model_, mjOBJ_SITE, "tip");
+  }
+  ~MujocoChain() {
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+  }
+  MujocoChain(const MujocoChain&) = delete;
+  MujocoChain& operator=(const MujocoChain&) = delete;
+
+  const mjModel* model() const { return model_; }
+  mjData* data() { return data_; }
+  int tip() const { return tip_; }
+
+ private:
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  int tip_ = -1;
+};
+
+TEST(PeerMujoco, InertiaBiasForwardDynamicsAndEnergies) {
+  Random rng(2022);
+  for (int n = 2; n <= kMaxJoints; ++n) {
+    for (int trial = 0; trial < kTrials; ++trial) {
+      const ChainDescription d = PeerChain(rng, n, trial % 2 == 1);
+      const Model model = Model::FromDescription(d);
+      MujocoChain peer(d);
+      ASSERT_EQ(peer.model()->nv, n);
+      mjData* data = peer.data();
+      const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 3.0),
+                   tau = RandomVector(rng, n, 5.0);
+      for (int i = 0; i < n; ++i) {
+        data->qpos[i] = q[i];
+        data->qvel[i] = qd[i];
+        data->qfrc_applied[i] = tau[i];
+      }
+      mj_forward(peer.model(), data);
+
+      Eigen::MatrixXd M_peer(n, n);
+      mj_fullM(peer.model(), M_peer.data(), data->qM);  // symmetric: storage order is moot
+      Eigen::VectorXd b_peer(n), qdd_peer(n);
+      for (int i = 0; i < n; ++i) {
+        b_peer[i] = data->qfrc_bias[i] - data->qfrc_passive[i];  // passive: −D q̇
+        qdd_peer[i] = data->qacc[i];
+      }
+      Matrix M;
+      Vector b, qdd_dense;
+      InertiaMatrix(model, q, M);
+      BiasForces(model, q, qd, b);
+      ForwardDynamics(model, q, qd, tau, 0, qdd_dense);
+      Vector net(n);
+      for (int i = 0; i < n; ++i) net[i] = tau[i] - d.joints[i].viscous * qd[i];
+      ArticulatedData articulated;
+      ASSERT_TRUE(ArticulatedForwardDynamics(model, q, qd, net, 0, 0, &articulated));
+      const Eigen::MatrixXd M_ours = M;
+      const Eigen::VectorXd b_ours = b, dense_ours = qdd_dense, articulated_ours = articulated.qdd;
+      EXPECT_CLOSE(M_ours, M_peer, "inertia matrix");
+      EXPECT_CLOSE(b_ours, b_peer, "bias forces");
+      EXPECT_CLOSE(dense_ours, qdd_peer, "forward dynamics (dense)");
+      EXPECT_CLOSE(articulated_ours, qdd_peer, "forward dynamics (articulated body)");
+
+      Eigen::VectorXd energy_ours(2), energy_peer(2);
+      energy_ours << PotentialEnergy(model, q), KineticEnergy(model, q, qd);
+      energy_peer << data->energy[0], data->energy[1];
+      EXPECT_CLOSE(energy_ours, energy_peer, "potential and kinetic energy");
+    }
+  }
+}
+
+TEST(PeerMujoco, TipJacobianAndAcceleration) {
+  Random rng(1992);
+  for (int n = 2; n <= kMaxJoints; ++n) {
+    for (int trial = 0; trial < kTrials; ++trial) {
+      const ChainDescription d = PeerChain(rng, n, false);
+      const Model model = Model::FromDescription(d);
+      MujocoChain peer(d);
+      mjData* data = peer.data();
+      const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 3.0),
+                   qdd = RandomVector(rng, n, 10.0);
+      for (int i = 0; i < n; ++i) data->qpos[i] = q[i], data->qvel[i] = qd[i];
+      mj_forward(peer.model(), data);
+      Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp(3, n), jacr(3, n);
+      mj_jacSite(peer.model(), data, jacp.data(), jacr.data(), peer.tip());
+      // The tip's acceleration at the chosen q̈ (MuJoCo's is the point's classical one).
+      for (int i = 0; i < n; ++i) data->qacc[i] = qdd[i];
+      mj_rnePostConstraint(peer.model(), data);
+      double acc[6];  // (angular, linear), world frame
+      mj_objectAcceleration(peer.model(), data, mjOBJ_SITE, peer.tip(), acc, 0);
+
+      const OperationalCoordinates coordinates = OperationalCoordinates::Cartesian(model);
+      const int rows = n == 2 ? 2 : 3;
+      Vector p, jdot_qd;
+      Matrix J;
+      coordinates.Evaluate(q, qd, &p, &J, &jdot_qd);
+      Eigen::VectorXd p_peer(rows), acc_peer(rows);
+      Eigen::MatrixXd J_peer(rows, n);
+      p_peer[0] = data->site_xpos[3 * peer.tip()];
+      p_peer[1] = data->site_xpos[3 * peer.tip() + 1];
+      J_peer.row(0) = jacp.row(0);
+      J_peer.row(1) = jacp.row(1);
+      acc_peer[0] = acc[3];
+      acc_peer[1] = acc[4];
+      if (rows == 3) {
+        // The site's rotation, cos and sin of the tip angle in (−π, π]; ours is unwrapped.
+        const double* R = data->site_xmat + 9 * peer.tip();
+        p_peer[2] = p[2] + std::remainder(std::atan2(R[3], R[0]) - p[2], 2.0 * M_PI);
+        J_peer.row(2) = jacr.row(2);
+        acc_peer[2] = acc[2];
+      }
+      const Eigen::VectorXd p_ours = p.head(rows),
+                            acc_ours = J.topRows(rows) * qdd + jdot_qd.head(rows);
+      const Eigen::MatrixXd J_ours = J.topRows(rows);
+      EXPECT_CLOSE(p_ours, p_peer, "tip position");
+      EXPECT_CLOSE(J_ours, J_peer, "tip Jacobian");
+      EXPECT_CLOSE(acc_ours, acc_peer, "tip acceleration J q̈ + J̇q̇");
+    }
+  }
+}
+
+#else
+TEST(PeerMujoco, InertiaBiasForwardDynamicsAndEnergies) {
+  GTEST_SKIP() << "MuJoCo (libmujoco-dev) not found at configure time";
+}
+TEST(PeerMujoco, TipJacobianAndAcceleration) {
+  GTEST_SKIP() << "MuJoCo (libmujoco-dev) not found at configure time";
+}
+#endif  // PASSIVEARM_WITH_MUJOCO
+
+}  // namespace
+}  // namespace passivearm
