@@ -16,6 +16,7 @@
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/model.hpp"
 #include "passivearm/model/operational_coordinates.hpp"
+#include "peer_chain.hpp"
 #include "random_chain.hpp"
 
 #ifdef PASSIVEARM_WITH_KDL
@@ -27,19 +28,15 @@
 #include <kdl/chainjnttojacsolver.hpp>
 #endif
 #ifdef PASSIVEARM_WITH_MUJOCO
-#include <mujoco/mujoco.h>
-
-#include <cstdio>
-#include <fstream>
-#include <stdexcept>
-
-#include "scratch_directory.hpp"
+#include "mujoco_chain.hpp"
 #endif
 
 namespace passivearm {
 namespace {
 
-using testing::RandomChain;
+using testing::ComAlong;
+using testing::InertiaCom;
+using testing::PeerChain;
 using testing::RandomVector;
 
 // Both libraries work in double precision on the same rigid-body quantities, so they agree
@@ -56,19 +53,6 @@ double Scale(const Eigen::Ref<const Eigen::MatrixXd>& reference) {
       << (what) << ", n = " << n << ", trial " << trial << "\nours\n"        \
       << (ours) << "\npeer\n"                                                \
       << (peer)
-
-// A random chain for the peers: RandomChain's, without Coulomb friction (neither peer has the
-// regularised C φ(q̇ / v_s); viscous D q̇ stays).
-ChainDescription PeerChain(Random& rng, int n, bool gravity) {
-  ChainDescription d = RandomChain(rng, n, gravity);
-  for (JointDescription& j : d.joints) j.coulomb = 0.0;
-  return d;
-}
-
-double ComAlong(const LinkDescription& l) { return l.com_along.value_or(0.5 * l.length); }
-double InertiaCom(const LinkDescription& l) {
-  return l.inertia_com.value_or(l.mass * l.length * l.length / 12.0);
-}
 
 constexpr int kTrials = 6;  // per n; gravity in every other one
 
@@ -212,64 +196,8 @@ TEST(PeerKdl, TipPositionJacobianAndDrift) {
 
 #ifdef PASSIVEARM_WITH_MUJOCO
 
-// The chain in MJCF: nested bodies on z hinges with the rotor as armature and D as damping,
-// each link's inertial at its centre of mass, the payload a point mass in a welded body at the
-// tip, where a site marks the tip.
-std::string ChainXml(const ChainDescription& d) {
-  auto num = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return std::string(text);
-  };
-  std::string xml = "<mujoco>\n  <option gravity=\"" + num(d.gravity.x()) + " " +
-                    num(d.gravity.y()) + " 0\"/>\n  <worldbody>\n";
-  double previous_length = 0.0;
-  for (size_t i = 0; i < d.links.size(); ++i) {
-    const LinkDescription& l = d.links[i];
-    const JointDescription& j = d.joints[i];
-    const std::string I = num(InertiaCom(l));
-    xml += "<body pos=\"" + num(previous_length) + " 0 0\"><joint type=\"hinge\" axis=\"0 0 1\" " +
-           "armature=\"" + num(j.rotor_inertia) + "\" damping=\"" + num(j.viscous) + "\"/>" +
-           "<inertial pos=\"" + num(ComAlong(l)) + " " + num(l.com_across) + " 0\" mass=\"" +
-           num(l.mass) + "\" diaginertia=\"" + I + " " + I + " " + I + "\"/>\n";
-    previous_length = l.length;
-  }
-  xml += "<body pos=\"" + num(previous_length) + " 0 0\"><inertial pos=\"0 0 0\" mass=\"" +
-         num(d.tip_mass) + "\" diaginertia=\"0 0 0\"/><site name=\"tip\"/></body>\n";
-  for (size_t i = 0; i < d.links.size(); ++i) xml += "</body>";
-  xml += "\n  </worldbody>\n</mujoco>\n";
-  return xml;
-}
-
-// A loaded MuJoCo model and its data, freed together.
-class MujocoChain {
- public:
-  explicit MujocoChain(const ChainDescription& d) {
-    const std::string path = testing::ScratchPath("chain.xml").string();
-    std::ofstream(path) << ChainXml(d);
-    char error[1000] = "";
-    model_ = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-    if (!model_) throw std::runtime_error(std::string("MuJoCo: ") + error);
-    model_->opt.enableflags |= mjENBL_ENERGY;
-    data_ = mj_makeData(model_);
-    tip_ = mj_name2id(model_, mjOBJ_SITE, "tip");
-  }
-  ~MujocoChain() {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
-  }
-  MujocoChain(const MujocoChain&) = delete;
-  MujocoChain& operator=(const MujocoChain&) = delete;
-
-  const mjModel* model() const { return model_; }
-  mjData* data() { return data_; }
-  int tip() const { return tip_; }
-
- private:
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
-  int tip_ = -1;
-};
+using testing::ChainXml;
+using testing::MujocoChain;
 
 TEST(PeerMujoco, InertiaBiasForwardDynamicsAndEnergies) {
   Random rng(2022);
@@ -277,7 +205,8 @@ TEST(PeerMujoco, InertiaBiasForwardDynamicsAndEnergies) {
     for (int trial = 0; trial < kTrials; ++trial) {
       const ChainDescription d = PeerChain(rng, n, trial % 2 == 1);
       const Model model = Model::FromDescription(d);
-      MujocoChain peer(d);
+      MujocoChain peer(ChainXml(d));
+      peer.model()->opt.enableflags |= mjENBL_ENERGY;
       ASSERT_EQ(peer.model()->nv, n);
       mjData* data = peer.data();
       const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 3.0),
@@ -326,7 +255,7 @@ TEST(PeerMujoco, TipJacobianAndAcceleration) {
     for (int trial = 0; trial < kTrials; ++trial) {
       const ChainDescription d = PeerChain(rng, n, false);
       const Model model = Model::FromDescription(d);
-      MujocoChain peer(d);
+      MujocoChain peer(ChainXml(d));
       mjData* data = peer.data();
       const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 3.0),
                    qdd = RandomVector(rng, n, 10.0);
