@@ -56,6 +56,35 @@ double Scale(const Eigen::Ref<const Eigen::MatrixXd>& reference) {
 
 constexpr int kTrials = 6;  // per n; gravity in every other one
 
+// The tip as a peer reports it: position (x, y, angle in (−π, π]), the Jacobian's rows of x, y
+// and the angle, and the acceleration at q̈ = qdd.
+struct PeerTip {
+  Eigen::Vector3d position, acceleration;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian;
+};
+
+// Ours against the peer's: the first rows of the Cartesian set (n = 2: x and y only), the tip
+// angle unwrapped (ours is the sum of the joint angles).
+void ExpectTipAgrees(const Model& model, const Vector& q, const Vector& qd, const Vector& qdd,
+                     const PeerTip& peer, int n, int trial) {
+  const OperationalCoordinates coordinates = OperationalCoordinates::Cartesian(model);
+  const int rows = n == 2 ? 2 : 3;
+  Vector p, jdot_qd;
+  Matrix J;
+  coordinates.Evaluate(q, qd, &p, &J, &jdot_qd);
+  Eigen::VectorXd p_peer = peer.position.head(rows);
+  if (rows == 3) {
+    EXPECT_NEAR(p[2], q.sum(), 1e-12);
+    p_peer[2] = p[2] + std::remainder(peer.position[2] - p[2], 2.0 * M_PI);
+  }
+  const Eigen::VectorXd p_ours = p.head(rows), acc_peer = peer.acceleration.head(rows);
+  const Eigen::VectorXd acc_ours = J.topRows(rows) * qdd + jdot_qd.head(rows);
+  const Eigen::MatrixXd J_ours = J.topRows(rows), J_peer = peer.jacobian.topRows(rows);
+  EXPECT_CLOSE(p_ours, p_peer, "tip position");
+  EXPECT_CLOSE(J_ours, J_peer, "tip Jacobian");
+  EXPECT_CLOSE(acc_ours, acc_peer, "tip acceleration J q̈ + J̇q̇");
+}
+
 #ifdef PASSIVEARM_WITH_KDL
 
 // Each link as two segments: a revolute joint about z carrying the link's inertia in the
@@ -153,34 +182,13 @@ TEST(PeerKdl, TipPositionJacobianAndDrift) {
       KDL::ChainJntToJacDotSolver jdot(chain);
       ASSERT_GE(jdot.JntToJacDot(KDL::JntArrayVel(Kdl(q), Kdl(qd)), drift), 0);
 
-      // The tip's x, y and angle, the first rows of the Cartesian set (n = 2: x and y only).
-      const OperationalCoordinates coordinates = OperationalCoordinates::Cartesian(model);
-      const int rows = n == 2 ? 2 : 3;
-      Vector p, jdot_qd;
-      Matrix J;
-      coordinates.Evaluate(q, qd, &p, &J, &jdot_qd);
-      Eigen::VectorXd p_peer(rows), drift_peer(rows);
-      Eigen::MatrixXd J_peer(rows, n);
-      for (int k = 0; k < rows; ++k) {
-        const int row = k < 2 ? k : 5;  // linear x, y; angular z
-        J_peer.row(k) = jacobian.data.row(row);
-        drift_peer[k] = k < 2 ? drift.vel(k) : drift.rot(2);
-      }
-      p_peer << tip.p.x(), tip.p.y();
-      if (rows == 3) {
-        double roll, pitch, yaw;
-        tip.M.GetRPY(roll, pitch, yaw);
-        // The tip angle is the sum of the joint angles, unwrapped; KDL's yaw is in (−π, π].
-        p_peer[2] = p[2] + std::remainder(yaw - p[2], 2.0 * M_PI);
-      }
-      const Eigen::VectorXd p_ours = p.head(rows), drift_ours = jdot_qd.head(rows);
-      const Eigen::MatrixXd J_ours = J.topRows(rows);
-      EXPECT_CLOSE(p_ours, p_peer, "tip position");
-      EXPECT_CLOSE(J_ours, J_peer, "tip Jacobian");
-      EXPECT_CLOSE(drift_ours, drift_peer, "J̇q̇");
-      if (rows == 3) {
-        EXPECT_NEAR(p[2], q.sum(), 1e-12);
-      }
+      PeerTip peer{{tip.p.x(), tip.p.y(), 0.0},
+                   {drift.vel(0), drift.vel(1), drift.rot(2)},
+                   Eigen::Matrix<double, 3, Eigen::Dynamic>(3, n)};
+      double roll, pitch;
+      tip.M.GetRPY(roll, pitch, peer.position[2]);
+      peer.jacobian << jacobian.data.row(0), jacobian.data.row(1), jacobian.data.row(5);
+      ExpectTipAgrees(model, q, qd, Vector::Zero(n), peer, n, trial);  // at q̈ = 0: J̇q̇
     }
   }
 }
@@ -269,32 +277,13 @@ TEST(PeerMujoco, TipJacobianAndAcceleration) {
       double acc[6];  // (angular, linear), world frame
       mj_objectAcceleration(peer.model(), data, mjOBJ_SITE, peer.tip(), acc, 0);
 
-      const OperationalCoordinates coordinates = OperationalCoordinates::Cartesian(model);
-      const int rows = n == 2 ? 2 : 3;
-      Vector p, jdot_qd;
-      Matrix J;
-      coordinates.Evaluate(q, qd, &p, &J, &jdot_qd);
-      Eigen::VectorXd p_peer(rows), acc_peer(rows);
-      Eigen::MatrixXd J_peer(rows, n);
-      p_peer[0] = data->site_xpos[3 * peer.tip()];
-      p_peer[1] = data->site_xpos[3 * peer.tip() + 1];
-      J_peer.row(0) = jacp.row(0);
-      J_peer.row(1) = jacp.row(1);
-      acc_peer[0] = acc[3];
-      acc_peer[1] = acc[4];
-      if (rows == 3) {
-        // The site's rotation, cos and sin of the tip angle in (−π, π]; ours is unwrapped.
-        const double* R = data->site_xmat + 9 * peer.tip();
-        p_peer[2] = p[2] + std::remainder(std::atan2(R[3], R[0]) - p[2], 2.0 * M_PI);
-        J_peer.row(2) = jacr.row(2);
-        acc_peer[2] = acc[2];
-      }
-      const Eigen::VectorXd p_ours = p.head(rows),
-                            acc_ours = J.topRows(rows) * qdd + jdot_qd.head(rows);
-      const Eigen::MatrixXd J_ours = J.topRows(rows);
-      EXPECT_CLOSE(p_ours, p_peer, "tip position");
-      EXPECT_CLOSE(J_ours, J_peer, "tip Jacobian");
-      EXPECT_CLOSE(acc_ours, acc_peer, "tip acceleration J q̈ + J̇q̇");
+      const double* x = data->site_xpos + 3 * peer.tip();
+      const double* R = data->site_xmat + 9 * peer.tip();  // row-major rotation
+      PeerTip tip{{x[0], x[1], std::atan2(R[3], R[0])},
+                  {acc[3], acc[4], acc[2]},
+                  Eigen::Matrix<double, 3, Eigen::Dynamic>(3, n)};
+      tip.jacobian << jacp.row(0), jacp.row(1), jacr.row(2);
+      ExpectTipAgrees(model, q, qd, qdd, tip, n, trial);
     }
   }
 }
