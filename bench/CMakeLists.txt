@@ -15,12 +15,17 @@ target_link_libraries(bench_plot PRIVATE passivearm::experiments benchmark::benc
 # The 10 s Fig. 5a run in a file that also builds in older trees (scripts/bench-against-commit.sh).
 add_executable(bench_against_commit against_commit.cpp)
 target_link_libraries(bench_against_commit PRIVATE passivearm::experiments benchmark::benchmark ${PASSIVEARM_WARNINGS})
-# The MuJoCo peer (bench/mujoco_arm.hpp; cmake/peer_libraries.cmake): without it those rows
-# are left out.
+# The peers (cmake/peer_libraries.cmake): without one, its rows are left out. MuJoCo
+# (bench/mujoco_arm.hpp):
 if(TARGET passivearm_peer_mujoco)
   foreach(target bench_controller bench_plant)
     target_link_libraries(${target} PRIVATE passivearm_peer_mujoco)
   endforeach()
+endif()
+# The KDL peer (bench/kdl_arm.hpp, its chain from tests/support/kdl_chain.hpp).
+if(TARGET passivearm_peer_kdl)
+  target_link_libraries(bench_controller PRIVATE passivearm_peer_kdl)
+  target_include_directories(bench_controller PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endif()
 find_package(Python3 COMPONENTS Interpreter Development.Embed QUIET)
 if(PASSIVEARM_PYTHON AND Python3_Development.Embed_FOUND)

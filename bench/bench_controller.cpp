@@ -1,7 +1,8 @@
 // One full control step (model terms M and b, J and J̇q̇, eq. 13-15 with PID, torque limits)
 // for the paper's arm and for planar chains of 3, 4 and 7 joints; the same step with the
 // recursive eq. 14 (algorithm: recursive) for the paper's arm and alternating chains n = 4..8.
-// Ratios to peers (the dense law, the MuJoCo user's law) come from batches timed back to back.
+// Ratios to peers (the dense law, the MuJoCo and the KDL user's law) come from batches timed
+// back to back.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -14,6 +15,9 @@
 #include "passivearm/model/recursive_operational.hpp"
 #ifdef PASSIVEARM_WITH_MUJOCO
 #include "mujoco_arm.hpp"
+#endif
+#ifdef PASSIVEARM_WITH_KDL
+#include "kdl_arm.hpp"
 #endif
 
 namespace passivearm {
@@ -160,45 +164,59 @@ std::vector<std::string> AlternatingControlled(int n) {
 
 constexpr int kBatch = 2000;  // calls per timed batch of a paired ratio
 
-#ifdef PASSIVEARM_WITH_MUJOCO
-// The MuJoCo user's eq. 14 for the alternating chain of n joints (mujoco_arm.hpp) at the first
-// seeded state where the recursion solves, with commanded accelerations `a`; and the largest
-// difference of its torques from the recursion's, relative to the largest torque.
-std::unique_ptr<bench::MujocoChain> MujocoAlternating(int n, Vector* a, double* torque_difference) {
-  const Model model = AlternatingChain(n);
-  const OperationalCoordinates set = AlternatingCoordinates(model);
-  const std::vector<std::string> names = AlternatingControlled(n);
-  const int r = static_cast<int>(names.size());
-  RecursiveOperationalData data(model, set, CoordinateIndices(set, names, r, "controlled"));
+#if defined(PASSIVEARM_WITH_MUJOCO) || defined(PASSIVEARM_WITH_KDL)
+// The alternating chain of n joints at the first seeded state where the recursion solves, with
+// commanded accelerations a = 0.1, in the peers' terms (controlled: -1 x, -2 y, j joint j), and
+// the recursion's torques there.
+struct AlternatingCase {
+  std::vector<bool> active;
   std::vector<int> controlled;
-  for (const std::string& c : names)
-    controlled.push_back(c == "x" ? -1 : c == "y" ? -2 : JointNumber(c) - 1);
-  std::vector<bool> active(n);
-  for (int i = 0; i < n; ++i) active[i] = model.is_active(i);
-  auto peer = std::make_unique<bench::MujocoChain>(active, controlled);
-  Random rng(3);
-  Vector q(n), qd(n);
-  a->resize(r);
-  a->setConstant(0.1);
-  do {
-    for (int i = 0; i < n; ++i) {
-      q[i] = rng.Uniform(-2.0, 2.0);
-      qd[i] = rng.Uniform(-0.5, 0.5);
-    }
-  } while (SolveOperationalTorques(model, q, qd, *a, 0, &data) != RecursiveStatus::kOk);
-  peer->SetState(q.data(), qd.data());
-  double tau[kMaxJoints];
-  peer->Law(a->data(), tau);
-  double largest = 0.0, difference = 0.0;
-  for (int k = 0; k < r; ++k) {
-    const double ours = data.tau[model.active_joints()[k]];
-    largest = std::max(largest, std::abs(ours));
-    difference = std::max(difference, std::abs(ours - tau[k]));
-  }
-  *torque_difference = difference / largest;
-  return peer;
-}
+  Vector q, qd, a, tau;  // tau: the active joints', in joint order
 
+  explicit AlternatingCase(int n) : q(n), qd(n) {
+    const Model model = AlternatingChain(n);
+    const OperationalCoordinates set = AlternatingCoordinates(model);
+    const std::vector<std::string> names = AlternatingControlled(n);
+    const int r = static_cast<int>(names.size());
+    RecursiveOperationalData data(model, set, CoordinateIndices(set, names, r, "controlled"));
+    for (const std::string& c : names)
+      controlled.push_back(c == "x" ? -1 : c == "y" ? -2 : JointNumber(c) - 1);
+    for (int i = 0; i < n; ++i) active.push_back(model.is_active(i));
+    Random rng(3);
+    a.setConstant(r, 0.1);
+    do {
+      for (int i = 0; i < n; ++i) {
+        q[i] = rng.Uniform(-2.0, 2.0);
+        qd[i] = rng.Uniform(-0.5, 0.5);
+      }
+    } while (SolveOperationalTorques(model, q, qd, a, 0, &data) != RecursiveStatus::kOk);
+    tau.resize(r);
+    for (int k = 0; k < r; ++k) tau[k] = data.tau[model.active_joints()[k]];
+  }
+
+  // The largest difference of a peer's torques from the recursion's, relative to the largest.
+  double Difference(const double* peer) const {
+    double largest = 0.0, difference = 0.0;
+    for (int k = 0; k < tau.size(); ++k) {
+      largest = std::max(largest, std::abs(tau[k]));
+      difference = std::max(difference, std::abs(tau[k] - peer[k]));
+    }
+    return difference / largest;
+  }
+};
+
+// The paper's arm with the tip at (0.4, 0), ψ > 0, and q̇ = (0.3, −0.2): the peers' state for
+// the paper-arm rows.
+void PaperArmPeerState(double* q, double* qd) {
+  const double L = 0.3, x0 = 0.4;
+  q[1] = std::acos((x0 * x0 - 2 * L * L) / (2 * L * L));
+  q[0] = -std::atan2(L * std::sin(q[1]), L + L * std::cos(q[1]));
+  qd[0] = 0.3;
+  qd[1] = -0.2;
+}
+#endif
+
+#ifdef PASSIVEARM_WITH_MUJOCO
 void BM_MujocoLawPaperArm(benchmark::State& state) {
   bench::MujocoArm arm;
   arm.Reset();
@@ -240,6 +258,27 @@ void RunPaperArm(benchmark::State& state, OperationalAlgorithm algorithm, bool m
   benchmark::DoNotOptimize(sink);
   state.counters["mujoco_ns"] = other;
 #endif
+#ifdef PASSIVEARM_WITH_KDL
+  bench::KdlChain kdl(PaperArm(), {-2});
+  double q[2], qd[2], a = 0.1, tau = 0.0;
+  PaperArmPeerState(q, qd);
+  kdl.SetState(q, qd);
+  kdl.Law(&a, &tau);
+  {  // its torque against the recursion's at the same state
+    const OperationalCoordinates set = OperationalCoordinates::Cartesian(model);
+    RecursiveOperationalData data(model, set, CoordinateIndices(set, {"y"}, 1, "controlled"));
+    Vector qv(2), qdv(2), av(1);
+    qv << q[0], q[1];
+    qdv << qd[0], qd[1];
+    av << a;
+    if (SolveOperationalTorques(model, qv, qdv, av, 0, &data) == RecursiveStatus::kOk)
+      state.counters["kdl_torque_difference"] = std::abs(tau - data.tau[0]) / std::abs(data.tau[0]);
+  }
+  state.counters["kdl_over_ours"] = PairedRatio(
+      kBatch, [&] { s.Step(); }, [&] { kdl.Law(&a, &tau); }, &ours, &other);
+  benchmark::DoNotOptimize(tau);
+  state.counters["kdl_ns"] = other;
+#endif
   if (!s.refusal.empty()) state.SkipWithError(s.refusal.c_str());
 }
 
@@ -275,18 +314,31 @@ void RunAlternating(benchmark::State& state, Alternating what) {
                           what != Alternating::kRecursiveWithoutMeasure);
   Loop(state, s);
   if (!s.refusal.empty() || what == Alternating::kDenseStep) return;
+#if defined(PASSIVEARM_WITH_MUJOCO) || defined(PASSIVEARM_WITH_KDL)
+  const AlternatingCase c(n);
+  double tau[kMaxJoints], ours = 0.0, other = 0.0;
+#endif
 #ifdef PASSIVEARM_WITH_MUJOCO
-  Vector a;
-  double difference = 0.0, ours = 0.0, other = 0.0;
-  std::unique_ptr<bench::MujocoChain> peer = MujocoAlternating(n, &a, &difference);
-  double tau[kMaxJoints];
+  bench::MujocoChain peer(c.active, c.controlled);
+  peer.SetState(c.q.data(), c.qd.data());
+  peer.Law(c.a.data(), tau);
+  state.counters["peer_torque_difference"] = c.Difference(tau);
   state.counters["mujoco_over_ours"] = PairedRatio(
-      kBatch, [&] { s.Step(); }, [&] { peer->Law(a.data(), tau); }, &ours, &other);
+      kBatch, [&] { s.Step(); }, [&] { peer.Law(c.a.data(), tau); }, &ours, &other);
   benchmark::DoNotOptimize(tau[0]);
   state.counters["mujoco_ns"] = other;
-  state.counters["peer_torque_difference"] = difference;
-  if (!s.refusal.empty()) state.SkipWithError(s.refusal.c_str());
 #endif
+#ifdef PASSIVEARM_WITH_KDL
+  bench::KdlChain kdl(UniformChain(c.active), c.controlled);
+  kdl.SetState(c.q.data(), c.qd.data());
+  kdl.Law(c.a.data(), tau);
+  state.counters["kdl_torque_difference"] = c.Difference(tau);
+  state.counters["kdl_over_ours"] = PairedRatio(
+      kBatch, [&] { s.Step(); }, [&] { kdl.Law(c.a.data(), tau); }, &ours, &other);
+  benchmark::DoNotOptimize(tau[0]);
+  state.counters["kdl_ns"] = other;
+#endif
+  if (!s.refusal.empty()) state.SkipWithError(s.refusal.c_str());
 }
 
 void BM_ControlStepAlternating(benchmark::State& state) {

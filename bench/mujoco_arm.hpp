@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "peer_law.hpp"
+
 namespace passivearm::bench {
 
 // A MuJoCo model from MJCF text (written to a scratch file: MuJoCo 2.2 loads from paths).
@@ -135,9 +137,8 @@ class MujocoArm : private MujocoModelWithTip {
 
 // A horizontal chain of n uniform rods (1 kg, 0.3 m; UniformChain's) and eq. 14 as a MuJoCo
 // user writes it for any controlled set of tip x, y and joint angles: mj_forward, mj_fullM, the
-// tip Jacobian, the tip's drift from mj_objectAcceleration at q̈ = 0, the stacked n x n system
-// [J_y; E_ψ; M_P] q̈ = [a − (J̇q̇)_y; a_ψ; −b_P] solved by Eigen's partial-pivoting LU (MuJoCo has
-// no general solver), and τ_A = (M q̈ + b)_A.
+// tip Jacobian, the tip's drift from mj_objectAcceleration at q̈ = 0, then the stacked system of
+// peer_law.hpp.
 class MujocoChain : private MujocoModelWithTip {
  public:
   // `active[i]`: joint i is actuated. `controlled`: the coordinates, -1 for x, -2 for y, j >= 0
@@ -182,35 +183,9 @@ class MujocoChain : private MujocoModelWithTip {
     double acc[6];
     mj_objectAcceleration(model_, data_, mjOBJ_SITE, tip_, acc, 0);
     for (int i = 0; i < n; ++i) data_->qacc[i] = qacc_[i];
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8> A(n, n);
-    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1> rhs(n), b(n);
-    A.setZero();
+    double b[8];
     for (int i = 0; i < n; ++i) b[i] = data_->qfrc_bias[i] - data_->qfrc_passive[i];
-    int row = 0;
-    for (int k = 0; k < static_cast<int>(controlled_.size()); ++k, ++row) {
-      const int c = controlled_[k];
-      if (c >= 0) {
-        A(row, c) = 1.0;
-        rhs[row] = a[k];
-      } else {
-        const int axis = c == -1 ? 0 : 1;
-        for (int j = 0; j < n; ++j) A(row, j) = jacp_[axis * n + j];
-        rhs[row] = a[k] - acc[3 + axis];
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      if (active_[i]) continue;
-      for (int j = 0; j < n; ++j) A(row, j) = M_[i * n + j];
-      rhs[row++] = -b[i];
-    }
-    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1> qdd = A.partialPivLu().solve(rhs);
-    int k = 0;
-    for (int i = 0; i < n; ++i) {
-      if (!active_[i]) continue;
-      double t = b[i];
-      for (int j = 0; j < n; ++j) t += M_[i * n + j] * qdd[j];
-      tau[k++] = t;
-    }
+    StackedLawTorques(n, active_, controlled_, M_, b, jacp_, acc + 3, a, tau);
   }
 
  private:

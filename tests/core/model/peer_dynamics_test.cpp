@@ -20,12 +20,13 @@
 #include "random_chain.hpp"
 
 #ifdef PASSIVEARM_WITH_KDL
-#include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainjnttojacdotsolver.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
+
+#include "kdl_chain.hpp"
 #endif
 #ifdef PASSIVEARM_WITH_MUJOCO
 #include "mujoco_chain.hpp"
@@ -34,8 +35,6 @@
 namespace passivearm {
 namespace {
 
-using testing::ComAlong;
-using testing::InertiaCom;
 using testing::PeerChain;
 using testing::RandomVector;
 
@@ -87,26 +86,6 @@ void ExpectTipAgrees(const Model& model, const Vector& q, const Vector& qd, cons
 
 #ifdef PASSIVEARM_WITH_KDL
 
-// Each link as two segments: a revolute joint about z carrying the link's inertia in the
-// joint's own frame (identity tip, so there is no doubt which frame the inertia is in), then a
-// fixed segment out to the next joint. The payload is a point mass in one more fixed segment.
-// KDL's joints carry no rotor and no friction here: J_M q̈ and D q̇ are added to its results.
-KDL::Chain KdlChain(const ChainDescription& d) {
-  KDL::Chain chain;
-  for (const LinkDescription& l : d.links) {
-    const double I = InertiaCom(l);
-    chain.addSegment(
-        KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::Identity(),
-                     KDL::RigidBodyInertia(l.mass, KDL::Vector(ComAlong(l), l.com_across, 0.0),
-                                           KDL::RotationalInertia(I, I, I, 0.0, 0.0, 0.0))));
-    chain.addSegment(
-        KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame(KDL::Vector(l.length, 0, 0))));
-  }
-  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(),
-                                KDL::RigidBodyInertia(d.tip_mass)));
-  return chain;
-}
-
 KDL::JntArray Kdl(const Vector& v) {
   KDL::JntArray a(static_cast<unsigned>(v.size()));
   a.data = v;
@@ -130,7 +109,7 @@ TEST(PeerKdl, InverseDynamicsInertiaCoriolisAndGravity) {
     for (int trial = 0; trial < kTrials; ++trial) {
       const ChainDescription d = PeerChain(rng, n, trial % 2 == 1);
       const Model model = Model::FromDescription(d);
-      const KDL::Chain chain = KdlChain(d);
+      const KDL::Chain chain = testing::KdlChainOf(d);
       const KDL::Vector gravity(d.gravity.x(), d.gravity.y(), 0.0);
       const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 3.0),
                    qdd = RandomVector(rng, n, 10.0);
@@ -171,7 +150,7 @@ TEST(PeerKdl, TipPositionJacobianAndDrift) {
     for (int trial = 0; trial < kTrials; ++trial) {
       const ChainDescription d = PeerChain(rng, n, false);
       const Model model = Model::FromDescription(d);
-      const KDL::Chain chain = KdlChain(d);
+      const KDL::Chain chain = testing::KdlChainOf(d);
       const Vector q = RandomVector(rng, n, M_PI), qd = RandomVector(rng, n, 3.0);
 
       KDL::Frame tip;
