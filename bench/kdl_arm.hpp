@@ -1,9 +1,10 @@
 // A peer for bench_controller, built only where Debian's liborocos-kdl-dev is installed
 // (PASSIVEARM_WITH_KDL): eq. 14 as an Orocos KDL 1.5 user writes it for a planar chain — the
 // joint-space inertia, Coriolis and gravity terms from ChainDynParam (the rotor J_M and the
-// viscous D q̇ added by hand: KDL's dynamics have neither), the tip Jacobian from
-// ChainJntToJacSolver, the drift J̇q̇ from ChainJntToJacDotSolver, then the stacked system of
-// peer_law.hpp. Solvers and arrays are made once; a call allocates nothing of its own.
+// viscous D q̇ added by hand, the joints' own inertia and damping fields left at 0), the tip
+// Jacobian from ChainJntToJacSolver, the drift J̇q̇ from ChainJntToJacDotSolver, then the
+// stacked system of peer_law.hpp. Solvers and arrays are made once; a call allocates nothing of
+// its own.
 #pragma once
 
 #include <kdl/chaindynparam.hpp>

@@ -1,7 +1,8 @@
 # Peer libraries that nobody here wrote, each optional: Debian's libmujoco-dev (MuJoCo 2.2) and
 # liborocos-kdl-dev (Orocos KDL 1.5). scripts/setup-debian.sh installs both. The tests check
-# the model against them (tests/core/model/peer_dynamics_test.cpp) and the benchmarks time
-# MuJoCo beside us; where one is absent, its tests report as skipped and its rows are left out.
+# the model against both and the plant against MuJoCo (tests/core/model/peer_dynamics_test.cpp,
+# tests/core/sim/peer_plant_test.cpp), and the benchmarks time both users' law (and MuJoCo's
+# plant) beside ours; where one is absent, its tests report as skipped and its rows are left out.
 # Defines the interface targets passivearm_peer_mujoco and passivearm_peer_kdl (each adding
 # PASSIVEARM_WITH_MUJOCO or PASSIVEARM_WITH_KDL) for those found.
 

@@ -2,7 +2,8 @@
 # The one place that lists the Debian 12 packages passivearm needs. Installs only what is missing.
 # Usage (as root): scripts/setup-debian.sh
 # The peer libraries (libmujoco-dev, liborocos-kdl-dev) are for the tests that check the model
-# against them and the benchmarks' MuJoCo rows; the build leaves those parts out without them.
+# and the plant against them and the benchmarks' peer rows; a build without them leaves those
+# parts out.
 set -euo pipefail
 
 if [ $# -gt 0 ]; then
