@@ -17,6 +17,7 @@
 #include "mujoco_arm.hpp"
 #endif
 #ifdef PASSIVEARM_WITH_KDL
+#include "closed_form_arm.hpp"
 #include "kdl_arm.hpp"
 #endif
 
@@ -205,15 +206,6 @@ struct AlternatingCase {
   }
 };
 
-// The paper's arm with the tip at (0.4, 0), ψ > 0, and q̇ = (0.3, −0.2): the peers' state for
-// the paper-arm rows.
-void PaperArmPeerState(double* q, double* qd) {
-  const double L = 0.3, x0 = 0.4;
-  q[1] = std::acos((x0 * x0 - 2 * L * L) / (2 * L * L));
-  q[0] = -std::atan2(L * std::sin(q[1]), L + L * std::cos(q[1]));
-  qd[0] = 0.3;
-  qd[1] = -0.2;
-}
 #endif
 
 #ifdef PASSIVEARM_WITH_MUJOCO
@@ -260,8 +252,8 @@ void RunPaperArm(benchmark::State& state, OperationalAlgorithm algorithm, bool m
 #endif
 #ifdef PASSIVEARM_WITH_KDL
   bench::KdlChain kdl(PaperArm(), {-2});
-  double q[2], qd[2], a = 0.1, tau = 0.0;
-  PaperArmPeerState(q, qd);
+  double q[2], qd[2] = {0.3, -0.2}, a = 0.1, tau = 0.0;  // the MuJoCo row's state
+  bench::ClosedFormArm::StartAngles(q);
   kdl.SetState(q, qd);
   kdl.Law(&a, &tau);
   {  // its torque against the recursion's at the same state

@@ -31,14 +31,20 @@ struct ClosedFormArm {
     qdd[1] = (m11 * r2 - m12 * r1) / det;
   }
 
-  // The Fig. 5a run: from the tip at (0.4, 0) with ψ > 0, y stepped to 0.05 m at t = 0, for
-  // `duration` s at 2 ms. Returns the final tip y.
+  // The joint angles of the Fig. 5a start, the tip at (0.4, 0) with ψ > 0 (also the peers').
+  static void StartAngles(double* q) {
+    const double x0 = 0.4;
+    q[1] = std::acos((x0 * x0 - 2.0 * kL * kL) / (2.0 * kL * kL));
+    q[0] = -std::atan2(kL * std::sin(q[1]), kL + kL * std::cos(q[1]));
+  }
+
+  // The Fig. 5a run: from StartAngles at rest, y stepped to 0.05 m at t = 0, for `duration` s
+  // at 2 ms. Returns the final tip y.
   static double RunFig5a(double duration) {
-    const double x0 = 0.4, y_goal = 0.05, T = 0.002, h = 0.001;
+    const double y_goal = 0.05, T = 0.002, h = 0.001;
     const double kp = 300.0, kv = 30.0, ki = 1000.0;  // (s + 10)^3
     double st[4];
-    st[1] = std::acos((x0 * x0 - 2.0 * kL * kL) / (2.0 * kL * kL));
-    st[0] = -std::atan2(kL * std::sin(st[1]), kL + kL * std::cos(st[1]));
+    StartAngles(st);
     st[2] = st[3] = 0.0;
     double integral = 0.0, y = 0.0;
     const long samples = std::lround(duration / T);

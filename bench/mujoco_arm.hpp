@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "closed_form_arm.hpp"
 #include "peer_law.hpp"
 
 namespace passivearm::bench {
@@ -79,9 +80,7 @@ class MujocoArm : private MujocoModelWithTip {
   // The tip at (0.4, 0) with ψ > 0, at rest.
   void Reset() {
     mj_resetData(model_, data_);
-    const double L = 0.3, x0 = 0.4;
-    data_->qpos[1] = std::acos((x0 * x0 - 2 * L * L) / (2 * L * L));
-    data_->qpos[0] = -std::atan2(L * std::sin(data_->qpos[1]), L + L * std::cos(data_->qpos[1]));
+    ClosedFormArm::StartAngles(data_->qpos);
   }
 
   // Eq. 14 for y with the commanded ÿ = a at the current state: joint 1's torque.

@@ -38,6 +38,7 @@ namespace {
 using testing::PeerChain;
 using testing::RandomVector;
 
+#if defined(PASSIVEARM_WITH_KDL) || defined(PASSIVEARM_WITH_MUJOCO)
 // Both libraries work in double precision on the same rigid-body quantities, so they agree
 // with the model to rounding: 1e-12 of the largest entry compared (or of 1); measured, at most
 // 1.1e-14 (the dense forward dynamics), most quantities 1e-15.
@@ -83,6 +84,7 @@ void ExpectTipAgrees(const Model& model, const Vector& q, const Vector& qd, cons
   EXPECT_CLOSE(J_ours, J_peer, "tip Jacobian");
   EXPECT_CLOSE(acc_ours, acc_peer, "tip acceleration J q̈ + J̇q̇");
 }
+#endif
 
 #ifdef PASSIVEARM_WITH_KDL
 
