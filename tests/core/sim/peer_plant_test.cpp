@@ -6,7 +6,9 @@
 // where Debian's libmujoco-dev is (scripts/setup-debian.sh); elsewhere reported as skipped.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "passivearm/model/chain_description.hpp"
 #include "passivearm/model/model.hpp"
