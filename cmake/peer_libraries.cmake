@@ -4,7 +4,13 @@
 # tests/core/sim/peer_plant_test.cpp), and the benchmarks time both users' law (and MuJoCo's
 # plant) beside ours; where one is absent, its tests report as skipped and its rows are left out.
 # Defines the interface targets passivearm_peer_mujoco and passivearm_peer_kdl (each adding
-# PASSIVEARM_WITH_MUJOCO or PASSIVEARM_WITH_KDL) for those found.
+# PASSIVEARM_WITH_MUJOCO or PASSIVEARM_WITH_KDL) for those found; -DPASSIVEARM_PEERS=OFF looks
+# for neither.
+option(PASSIVEARM_PEERS "Look for the peer libraries (MuJoCo, KDL) of the tests and benchmarks" ON)
+if(NOT PASSIVEARM_PEERS)
+  message(STATUS "passivearm: peers off (PASSIVEARM_PEERS): their tests skip, their rows are out")
+  return()
+endif()
 
 # The cache keeps a found path after the package is removed: look again when it is gone.
 if(MUJOCO_INCLUDE_DIR AND NOT EXISTS "${MUJOCO_INCLUDE_DIR}/mujoco/mujoco.h")
