@@ -17,12 +17,15 @@ add_executable(bench_against_commit against_commit.cpp)
 target_link_libraries(bench_against_commit PRIVATE passivearm::experiments benchmark::benchmark ${PASSIVEARM_WARNINGS})
 # The peers (cmake/peer_libraries.cmake): without one, its rows are left out. MuJoCo
 # (bench/mujoco_arm.hpp):
+# The peers' laws and chains are shared with the tests (tests/support: peer_law.hpp,
+# kdl_law.hpp, kdl_chain.hpp).
 if(TARGET passivearm_peer_mujoco)
   foreach(target bench_controller bench_plant)
     target_link_libraries(${target} PRIVATE passivearm_peer_mujoco)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   endforeach()
 endif()
-# The KDL peer (bench/kdl_arm.hpp, its chain from tests/support/kdl_chain.hpp).
+# KDL (tests/support/kdl_law.hpp):
 if(TARGET passivearm_peer_kdl)
   target_link_libraries(bench_controller PRIVATE passivearm_peer_kdl)
   target_include_directories(bench_controller PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

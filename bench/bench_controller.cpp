@@ -18,7 +18,7 @@
 #endif
 #ifdef PASSIVEARM_WITH_KDL
 #include "closed_form_arm.hpp"
-#include "kdl_arm.hpp"
+#include "kdl_law.hpp"  // tests/support
 #endif
 
 namespace passivearm {
@@ -251,7 +251,7 @@ void RunPaperArm(benchmark::State& state, OperationalAlgorithm algorithm, bool m
   state.counters["mujoco_ns"] = other;
 #endif
 #ifdef PASSIVEARM_WITH_KDL
-  bench::KdlChain kdl(PaperArm(), {-2});
+  testing::KdlLaw kdl(PaperArm(), {-2});
   double q[2], qd[2] = {0.3, -0.2}, a = 0.1, tau = 0.0;  // the MuJoCo row's state
   bench::ClosedFormArm::StartAngles(q);
   kdl.SetState(q, qd);
@@ -321,7 +321,7 @@ void RunAlternating(benchmark::State& state, Alternating what) {
   state.counters["mujoco_ns"] = other;
 #endif
 #ifdef PASSIVEARM_WITH_KDL
-  bench::KdlChain kdl(UniformChain(c.active), c.controlled);
+  testing::KdlLaw kdl(UniformChain(c.active), c.controlled);
   kdl.SetState(c.q.data(), c.qd.data());
   kdl.Law(c.a.data(), tau);
   state.counters["kdl_torque_difference"] = c.Difference(tau);

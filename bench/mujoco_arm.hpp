@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "closed_form_arm.hpp"
-#include "peer_law.hpp"
+#include "peer_law.hpp"  // tests/support
 
 namespace passivearm::bench {
 
@@ -137,7 +137,7 @@ class MujocoArm : private MujocoModelWithTip {
 // A horizontal chain of n uniform rods (1 kg, 0.3 m; UniformChain's) and eq. 14 as a MuJoCo
 // user writes it for any controlled set of tip x, y and joint angles: mj_forward, mj_fullM, the
 // tip Jacobian, the tip's drift from mj_objectAcceleration at q̈ = 0, then the stacked system of
-// peer_law.hpp.
+// tests/support/peer_law.hpp.
 class MujocoChain : private MujocoModelWithTip {
  public:
   // `active[i]`: joint i is actuated. `controlled`: the coordinates, -1 for x, -2 for y, j >= 0
@@ -184,7 +184,7 @@ class MujocoChain : private MujocoModelWithTip {
     for (int i = 0; i < n; ++i) data_->qacc[i] = qacc_[i];
     double b[8];
     for (int i = 0; i < n; ++i) b[i] = data_->qfrc_bias[i] - data_->qfrc_passive[i];
-    StackedLawTorques(n, active_, controlled_, M_, b, jacp_, acc + 3, a, tau);
+    testing::StackedLawTorques(n, active_, controlled_, M_, b, jacp_, acc + 3, a, tau);
   }
 
  private:

@@ -16,10 +16,11 @@ passivearm_test(core_model_tests
           core/model/recursive_operational_test.cpp core/model/singularity_measure_test.cpp
           core/model/small_lu_test.cpp
   LIBS passivearm::model)
-# The model and the plant against Orocos KDL and MuJoCo (cmake/peer_libraries.cmake); a test
-# whose peer was not found reports as skipped.
+# The model, the law and the plant against Orocos KDL and MuJoCo (cmake/peer_libraries.cmake);
+# a test whose peer was not found reports as skipped.
 passivearm_test(core_peer_tests
-  SOURCES core/model/peer_dynamics_test.cpp core/sim/peer_plant_test.cpp
+  SOURCES core/model/peer_dynamics_test.cpp core/control/peer_law_test.cpp
+          core/sim/peer_plant_test.cpp
   LIBS passivearm::sim)
 foreach(peer passivearm_peer_kdl passivearm_peer_mujoco)
   if(TARGET ${peer})

@@ -1,10 +1,10 @@
-// A peer for bench_controller, built only where Debian's liborocos-kdl-dev is installed
-// (PASSIVEARM_WITH_KDL): eq. 14 as an Orocos KDL 1.5 user writes it for a planar chain — the
-// joint-space inertia, Coriolis and gravity terms from ChainDynParam (the rotor J_M and the
-// viscous D q̇ added by hand, the joints' own inertia and damping fields left at 0), the tip
-// Jacobian from ChainJntToJacSolver, the drift J̇q̇ from ChainJntToJacDotSolver, then the
-// stacked system of peer_law.hpp. Solvers and arrays are made once; a call allocates nothing of
-// its own.
+// The KDL peer of bench_controller and of tests/core/control/peer_law_test.cpp, built only
+// where Debian's liborocos-kdl-dev is installed (PASSIVEARM_WITH_KDL): eq. 14 as an Orocos KDL 1.5
+// user writes it for a planar chain — the joint-space inertia, Coriolis and gravity terms from
+// ChainDynParam (the rotor J_M and the viscous D q̇ added by hand, the joints' own inertia and
+// damping fields left at 0), the tip Jacobian from ChainJntToJacSolver, the drift J̇q̇ from
+// ChainJntToJacDotSolver, then the stacked system of peer_law.hpp. Solvers and arrays are made
+// once; a call allocates nothing of its own.
 #pragma once
 
 #include <kdl/chaindynparam.hpp>
@@ -12,18 +12,18 @@
 #include <kdl/chainjnttojacsolver.hpp>
 #include <vector>
 
-#include "kdl_chain.hpp"  // tests/support: the description as a KDL chain
+#include "kdl_chain.hpp"
 #include "passivearm/model/chain_description.hpp"
 #include "peer_law.hpp"
 
-namespace passivearm::bench {
+namespace passivearm::testing {
 
-class KdlChain {
+class KdlLaw {
  public:
   // `controlled`: -1 for x, -2 for y, j >= 0 for joint j's angle, one per active joint.
-  KdlChain(const ChainDescription& d, const std::vector<int>& controlled)
+  KdlLaw(const ChainDescription& d, const std::vector<int>& controlled)
       : n_(static_cast<int>(d.links.size())),
-        chain_(testing::KdlChainOf(d)),
+        chain_(KdlChainOf(d)),
         dynamics_(chain_, KDL::Vector(d.gravity.x(), d.gravity.y(), 0.0)),
         jacobian_solver_(chain_),
         drift_solver_(chain_),
@@ -79,4 +79,4 @@ class KdlChain {
   double M_[64] = {}, b_[8] = {}, jac_xy_[16] = {};
 };
 
-}  // namespace passivearm::bench
+}  // namespace passivearm::testing

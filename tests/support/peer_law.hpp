@@ -2,13 +2,14 @@
 // the tip's x and y Jacobian rows and the tip's drift (J̇q̇ for x and y): the stacked n x n
 // system [J_y; E_ψ; M_P] q̈ = [a − (J̇q̇)_y; a_ψ; −b_P], solved by Eigen's partial-pivoting LU
 // (neither MuJoCo nor KDL has a general solver for it), and τ_A = (M q̈ + b)_A. Shared by the
-// MuJoCo and the KDL peers of bench_controller (mujoco_arm.hpp, kdl_arm.hpp).
+// MuJoCo and the KDL peers of bench_controller (bench/mujoco_arm.hpp, kdl_law.hpp) and the
+// peer test of the law (tests/core/control/peer_law_test.cpp).
 #pragma once
 
 #include <Eigen/Dense>
 #include <vector>
 
-namespace passivearm::bench {
+namespace passivearm::testing {
 
 // M row-major n x n, b n, jac_xy row-major 2 x n (rows x and y), drift_xy 2. `controlled`:
 // -1 for x, -2 for y, j >= 0 for joint j's angle, one per active joint; `a` their commanded
@@ -47,4 +48,4 @@ inline void StackedLawTorques(int n, const std::vector<bool>& active,
   }
 }
 
-}  // namespace passivearm::bench
+}  // namespace passivearm::testing
