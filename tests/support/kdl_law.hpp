@@ -41,6 +41,10 @@ class KdlLaw {
     }
   }
 
+  // KDL's solvers keep a reference to chain_: no copies.
+  KdlLaw(const KdlLaw&) = delete;
+  KdlLaw& operator=(const KdlLaw&) = delete;
+
   void SetState(const double* q, const double* qd) {
     for (int i = 0; i < n_; ++i) q_(i) = q[i], qd_(i) = qd[i];
   }
