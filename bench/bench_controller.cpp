@@ -206,6 +206,21 @@ struct AlternatingCase {
   }
 };
 
+// A peer's law (SetState, Law) at the case: its torques' difference from the recursion's
+// (<name>_torque_difference), its ns per call and its time over our step's, paired.
+template <typename Peer>
+void ReportPeer(benchmark::State& state, SteppedLaw& s, const AlternatingCase& c,
+                const std::string& name, Peer& peer) {
+  double tau[kMaxJoints], ours = 0.0, other = 0.0;
+  peer.SetState(c.q.data(), c.qd.data());
+  peer.Law(c.a.data(), tau);
+  state.counters[name + "_torque_difference"] = c.Difference(tau);
+  state.counters[name + "_over_ours"] = PairedRatio(
+      kBatch, [&] { s.Step(); }, [&] { peer.Law(c.a.data(), tau); }, &ours, &other);
+  benchmark::DoNotOptimize(tau[0]);
+  state.counters[name + "_ns"] = other;
+}
+
 #endif
 
 #ifdef PASSIVEARM_WITH_MUJOCO
@@ -308,27 +323,14 @@ void RunAlternating(benchmark::State& state, Alternating what) {
   if (!s.refusal.empty() || what == Alternating::kDenseStep) return;
 #if defined(PASSIVEARM_WITH_MUJOCO) || defined(PASSIVEARM_WITH_KDL)
   const AlternatingCase c(n);
-  double tau[kMaxJoints], ours = 0.0, other = 0.0;
 #endif
 #ifdef PASSIVEARM_WITH_MUJOCO
-  bench::MujocoChain peer(c.active, c.controlled);
-  peer.SetState(c.q.data(), c.qd.data());
-  peer.Law(c.a.data(), tau);
-  state.counters["peer_torque_difference"] = c.Difference(tau);
-  state.counters["mujoco_over_ours"] = PairedRatio(
-      kBatch, [&] { s.Step(); }, [&] { peer.Law(c.a.data(), tau); }, &ours, &other);
-  benchmark::DoNotOptimize(tau[0]);
-  state.counters["mujoco_ns"] = other;
+  bench::MujocoChain mujoco(c.active, c.controlled);
+  ReportPeer(state, s, c, "mujoco", mujoco);
 #endif
 #ifdef PASSIVEARM_WITH_KDL
   testing::KdlLaw kdl(UniformChain(c.active), c.controlled);
-  kdl.SetState(c.q.data(), c.qd.data());
-  kdl.Law(c.a.data(), tau);
-  state.counters["kdl_torque_difference"] = c.Difference(tau);
-  state.counters["kdl_over_ours"] = PairedRatio(
-      kBatch, [&] { s.Step(); }, [&] { kdl.Law(c.a.data(), tau); }, &ours, &other);
-  benchmark::DoNotOptimize(tau[0]);
-  state.counters["kdl_ns"] = other;
+  ReportPeer(state, s, c, "kdl", kdl);
 #endif
   if (!s.refusal.empty()) state.SkipWithError(s.refusal.c_str());
 }
