@@ -10,7 +10,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <random>
+#include <vector>
 
 #include "passivearm/experiments/io/io_error.hpp"
 #include "passivearm/model/error.hpp"
@@ -27,19 +30,80 @@ std::string TemporaryPathFor(const std::string& path) {
   return path + suffix;
 }
 
+namespace {
+
+fs::path FolderOf(const fs::path& target) {
+  return target.parent_path().empty() ? fs::path(".") : target.parent_path();
+}
+
+// Whether `name` is a temporary `<prefix><pid>.<random>` whose process no longer runs.
+bool IsStaleTemporary(const std::string& name, const std::string& prefix) {
+  if (name.rfind(prefix, 0) != 0) return false;
+  char* rest = nullptr;
+  const long pid = std::strtol(name.c_str() + prefix.size(), &rest, 10);
+  if (rest == name.c_str() + prefix.size() || *rest != '.') return false;
+  if (pid > 0 && pid <= 0x7fffffffL && ::kill(static_cast<pid_t>(pid), 0) == 0) return false;
+  if (pid > 0 && pid <= 0x7fffffffL && errno == EPERM) return false;  // alive, another user's
+  return true;
+}
+
+// The temporaries' names in each folder this process has written to, listed at its first write
+// there and taken off as the writes of their files remove them: a scan of the folder at every
+// write made a sweep's writes quadratic in its runs (a 100 000-run folder read 10^10 entries).
+struct ListedTemporaries {
+  std::mutex mutex;
+  std::map<std::string, std::vector<std::string>> by_folder;
+};
+
+ListedTemporaries& Listed() {
+  static ListedTemporaries listed;
+  return listed;
+}
+
+// RemoveStaleTemporaries for a write of `path`, with the folder read at the first write only.
+void RemoveListedStaleTemporaries(const std::string& path) {
+  const fs::path target(path);
+  const fs::path dir = FolderOf(target);
+  const std::string prefix = target.filename().string() + ".tmp.";
+  std::error_code ec;
+  const std::string key = fs::absolute(dir, ec).lexically_normal().string();
+  if (ec) return;
+  std::vector<std::string> stale;
+  {
+    ListedTemporaries& listed = Listed();
+    const std::lock_guard<std::mutex> lock(listed.mutex);
+    const auto [folder, first] = listed.by_folder.try_emplace(key);
+    std::vector<std::string>& names = folder->second;
+    if (first) {
+      for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        std::string name = it->path().filename().string();
+        if (name.find(".tmp.") != std::string::npos) names.push_back(std::move(name));
+      }
+    }
+    for (auto it = names.begin(); it != names.end();) {
+      if (it->rfind(prefix, 0) != 0) {
+        ++it;
+        continue;
+      }
+      if (IsStaleTemporary(*it, prefix)) stale.push_back(*it);
+      it = names.erase(it);  // an entry of a live process is that process's to remove
+    }
+  }
+  for (const std::string& name : stale) {
+    std::error_code remove_error;
+    fs::remove(dir / name, remove_error);  // a link itself, not its target
+  }
+}
+
+}  // namespace
+
 void RemoveStaleTemporaries(const std::string& path) {
   const fs::path target(path);
-  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const fs::path dir = FolderOf(target);
   const std::string prefix = target.filename().string() + ".tmp.";
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    char* rest = nullptr;
-    const long pid = std::strtol(name.c_str() + prefix.size(), &rest, 10);
-    if (rest == name.c_str() + prefix.size() || *rest != '.') continue;
-    if (pid > 0 && pid <= 0x7fffffffL && ::kill(static_cast<pid_t>(pid), 0) == 0) continue;
-    if (pid > 0 && pid <= 0x7fffffffL && errno == EPERM) continue;  // alive, another user's
+    if (!IsStaleTemporary(it->path().filename().string(), prefix)) continue;
     std::error_code remove_error;
     fs::remove(it->path(), remove_error);  // a link itself, not its target
   }
@@ -103,7 +167,7 @@ void WriteFileAtomically(const std::string& path, const std::string& text, bool 
     std::error_code ec;
     fs::create_directories(target.parent_path(), ec);
   }
-  RemoveStaleTemporaries(path);
+  RemoveListedStaleTemporaries(path);
   const std::string tmp = TemporaryPathFor(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw IoError(path + ": cannot create a file there (" + std::strerror(errno) + ")");

@@ -48,6 +48,27 @@ TEST(AtomicWrite, ATemporaryOfARunningProcessIsKept) {
   EXPECT_TRUE(fs::exists(own));
 }
 
+// The folder is read once, at the first write; each later write still removes its own file's
+// stale temporaries from that listing, and only those.
+TEST(AtomicWrite, EachWriteRemovesOnlyItsOwnFilesStaleTemporaries) {
+  const fs::path dir = FreshDir("listing");
+  const std::string dead = ".tmp.2147483647.0123456789abcdef";  // no such pid
+  for (const char* name : {"a.txt", "b.txt", "c.txt"}) std::ofstream(dir / (name + dead)) << "x";
+  const fs::path own = dir / ("b.txt.tmp." + std::to_string(::getpid()) + ".00");
+  std::ofstream(own) << "in progress";
+  WriteFileAtomically((dir / "a.txt").string(), "a", false);
+  EXPECT_FALSE(fs::exists(dir / ("a.txt" + dead)));
+  EXPECT_TRUE(fs::exists(dir / ("b.txt" + dead)));
+  EXPECT_TRUE(fs::exists(dir / ("c.txt" + dead)));
+  WriteFileAtomically((dir / "b.txt").string(), "b", false);
+  EXPECT_FALSE(fs::exists(dir / ("b.txt" + dead)));
+  EXPECT_TRUE(fs::exists(own));
+  EXPECT_TRUE(fs::exists(dir / ("c.txt" + dead)));
+  WriteFileAtomically((dir / "c.txt").string(), "c", false);
+  EXPECT_FALSE(fs::exists(dir / ("c.txt" + dead)));
+  EXPECT_EQ(ReadText(dir / "b.txt"), "b");
+}
+
 TEST(AtomicWrite, AnExistingFileOrLinkNeedsOverwrite) {
   const fs::path dir = FreshDir("exists");
   std::ofstream(dir / "a.txt") << "old";

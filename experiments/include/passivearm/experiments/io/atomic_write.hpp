@@ -1,7 +1,9 @@
 // Files appear whole or not at all: written to a temporary in the same folder, then renamed.
 // The temporary's name is unpredictable (`<path>.tmp.<pid>.<random>`) and it is created
 // exclusively (O_CREAT | O_EXCL), so a link planted in the output folder is never followed;
-// temporaries of killed runs are removed by the next write of the same file.
+// temporaries of killed runs are removed by the next write of the same file. A process reads
+// a folder's entries once, at its first write there: a temporary left by a process killed
+// after that is removed by the next process that writes its file.
 #pragma once
 
 #include <cstddef>
@@ -32,8 +34,10 @@ std::string ReadTextFile(const std::string& path, const std::string& field, std:
 inline constexpr std::size_t kMaxConfigBytes = std::size_t{16} << 20;  // YAML: 16 MiB
 inline constexpr std::size_t kMaxCsvBytes = std::size_t{4} << 30;      // a CSV: 4 GiB
 
-// Writes `text` to `path` through an exclusive temporary; throws RequireNewOrOverwrite's error
-// or IoError naming the file (the temporary removed, `path` untouched).
+// Writes `text` to `path` through an exclusive temporary, after removing `path`'s temporaries
+// of processes that no longer run (as RemoveStaleTemporaries, from the folder's listing taken
+// at this process's first write there); throws RequireNewOrOverwrite's error or IoError naming
+// the file (the temporary removed, `path` untouched).
 void WriteFileAtomically(const std::string& path, const std::string& text, bool overwrite);
 
 }  // namespace passivearm::experiments
