@@ -1,8 +1,8 @@
 // One full control step (model terms M and b, J and J̇q̇, eq. 13-15 with PID, torque limits)
 // for the paper's arm and for planar chains of 3, 4 and 7 joints; the same step with the
 // recursive eq. 14 (algorithm: recursive) for the paper's arm and alternating chains n = 4..8.
-// Ratios to peers (the dense law, the MuJoCo and the KDL user's law) come from batches timed
-// back to back.
+// Every row reports its ratio to the MuJoCo and the KDL user's law (the recursive paper-arm
+// rows also to the dense law), from batches timed back to back.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -105,13 +105,6 @@ void Loop(benchmark::State& state, SteppedLaw& s) {
   }
 }
 
-void RunSteps(benchmark::State& state, const Model& model, const std::vector<std::string>& ctrl,
-              const OperationalCoordinates* coordinates = nullptr,
-              OperationalAlgorithm algorithm = OperationalAlgorithm::kDense, bool measure = true) {
-  SteppedLaw s = ReadyLaw(model, ctrl, coordinates, algorithm, measure);
-  Loop(state, s);
-}
-
 // Nanoseconds per call of `work`, one batch of `calls`.
 template <typename Work>
 double BatchNanoseconds(int calls, Work&& work) {
@@ -166,22 +159,22 @@ std::vector<std::string> AlternatingControlled(int n) {
 constexpr int kBatch = 2000;  // calls per timed batch of a paired ratio
 
 #if defined(PASSIVEARM_WITH_MUJOCO) || defined(PASSIVEARM_WITH_KDL)
-// The alternating chain of n joints at the first seeded state where the recursion solves, with
-// commanded accelerations a = 0.1, in the peers' terms (controlled: -1 x, -2 y, j joint j), and
-// the recursion's torques there.
-struct AlternatingCase {
+// A chain of uniform rods (UniformChain's, which the peers build too) with `names` controlled
+// among `set`, at the first seeded state where the recursion solves, with commanded
+// accelerations a = 0.1, in the peers' terms (controlled: -1 x, -2 y, -3 θ, j joint j), and the
+// recursion's torques there.
+struct PeerCase {
   std::vector<bool> active;
   std::vector<int> controlled;
   Vector q, qd, a, tau;  // tau: the active joints', in joint order
 
-  explicit AlternatingCase(int n) : q(n), qd(n) {
-    const Model model = AlternatingChain(n);
-    const OperationalCoordinates set = AlternatingCoordinates(model);
-    const std::vector<std::string> names = AlternatingControlled(n);
-    const int r = static_cast<int>(names.size());
+  PeerCase(const Model& model, const OperationalCoordinates& set,
+           const std::vector<std::string>& names)
+      : q(model.dof()), qd(model.dof()) {
+    const int n = model.dof(), r = static_cast<int>(names.size());
     RecursiveOperationalData data(model, set, CoordinateIndices(set, names, r, "controlled"));
     for (const std::string& c : names)
-      controlled.push_back(c == "x" ? -1 : c == "y" ? -2 : JointNumber(c) - 1);
+      controlled.push_back(c == "x" ? -1 : c == "y" ? -2 : c == "theta" ? -3 : JointNumber(c) - 1);
     for (int i = 0; i < n; ++i) active.push_back(model.is_active(i));
     Random rng(3);
     a.setConstant(r, 0.1);
@@ -209,8 +202,8 @@ struct AlternatingCase {
 // A peer's law (SetState, Law) at the case: its torques' difference from the recursion's
 // (<name>_torque_difference), its ns per call and its time over our step's, paired.
 template <typename Peer>
-void ReportPeer(benchmark::State& state, SteppedLaw& s, const AlternatingCase& c,
-                const std::string& name, Peer& peer) {
+void ReportPeer(benchmark::State& state, SteppedLaw& s, const PeerCase& c, const std::string& name,
+                Peer& peer) {
   double tau[kMaxJoints], ours = 0.0, other = 0.0;
   peer.SetState(c.q.data(), c.qd.data());
   peer.Law(c.a.data(), tau);
@@ -222,6 +215,25 @@ void ReportPeer(benchmark::State& state, SteppedLaw& s, const AlternatingCase& c
 }
 
 #endif
+
+// Our step `s` against the MuJoCo and the KDL user's law at the same uniform chain (`model`,
+// UniformChain's) and controlled set, each peer left out where its library is.
+void ReportPeers(benchmark::State& state, SteppedLaw& s, const Model& model,
+                 const OperationalCoordinates& set, const std::vector<std::string>& names) {
+#if defined(PASSIVEARM_WITH_MUJOCO) || defined(PASSIVEARM_WITH_KDL)
+  const PeerCase c(model, set, names);
+#else
+  (void)state, (void)s, (void)model, (void)set, (void)names;
+#endif
+#ifdef PASSIVEARM_WITH_MUJOCO
+  bench::MujocoChain mujoco(c.active, c.controlled);
+  ReportPeer(state, s, c, "mujoco", mujoco);
+#endif
+#ifdef PASSIVEARM_WITH_KDL
+  testing::KdlLaw kdl(UniformChain(c.active), c.controlled);
+  ReportPeer(state, s, c, "kdl", kdl);
+#endif
+}
 
 #ifdef PASSIVEARM_WITH_MUJOCO
 void BM_MujocoLawPaperArm(benchmark::State& state) {
@@ -292,24 +304,34 @@ void RunPaperArm(benchmark::State& state, OperationalAlgorithm algorithm, bool m
 void BM_ControlStepPaperArm(benchmark::State& state) {
   RunPaperArm(state, OperationalAlgorithm::kDense, true);
 }
+// A uniform chain with `active` joints controlling `ctrl` among the Cartesian set (dense law),
+// against both peers (ReportPeers).
+void RunChain(benchmark::State& state, const std::vector<bool>& active,
+              const std::vector<std::string>& ctrl) {
+  const Model model = Model::FromDescription(UniformChain(active));
+  const OperationalCoordinates set = OperationalCoordinates::Cartesian(model);
+  SteppedLaw s = ReadyLaw(model, ctrl, &set);
+  Loop(state, s);
+  if (!s.refusal.empty()) return;
+  ReportPeers(state, s, model, set, ctrl);
+  if (!s.refusal.empty()) state.SkipWithError(s.refusal.c_str());
+}
 void BM_ControlStepChain3(benchmark::State& state) {  // 2 active, 1 passive
-  RunSteps(state, Model::FromDescription(UniformChain({true, true, false})), {"x", "y"});
+  RunChain(state, {true, true, false}, {"x", "y"});
 }
 void BM_ControlStepChain4(benchmark::State& state) {  // 2 active, 2 passive
-  RunSteps(state, Model::FromDescription(UniformChain({true, false, true, false})), {"x", "y"});
+  RunChain(state, {true, false, true, false}, {"x", "y"});
 }
 void BM_ControlStepChain7(benchmark::State& state) {  // 4 active, 3 passive
-  RunSteps(state,
-           Model::FromDescription(UniformChain({true, false, true, false, true, false, true})),
-           {"x", "y", "theta", "q1"});
+  RunChain(state, {true, false, true, false, true, false, true}, {"x", "y", "theta", "q1"});
 }
 
 // The alternating chain of state.range(0) joints (joint 1 active, r = ceil(n / 2), controlled
 // x, y and then the active joints' angles from the second one on; not theta: with the last
 // joint passive, x, y and theta together are structurally singular), with the dense law or the
-// recursion (with its coupling measure, or without). The recursive rows report against the
-// MuJoCo user's law at the same chain in the same process (PairedRatio): its ns per call, its
-// time over ours, and its torques' difference from the recursion's.
+// recursion (with its coupling measure, or without). Every row reports against the MuJoCo and
+// the KDL user's law at the same chain in the same process (ReportPeers, PairedRatio): each
+// one's ns per call, its time over ours, and its torques' difference from the recursion's.
 enum class Alternating { kDenseStep, kRecursive, kRecursiveWithoutMeasure };
 void RunAlternating(benchmark::State& state, Alternating what) {
   const int n = static_cast<int>(state.range(0));
@@ -320,18 +342,8 @@ void RunAlternating(benchmark::State& state, Alternating what) {
                                                           : OperationalAlgorithm::kRecursive,
                           what != Alternating::kRecursiveWithoutMeasure);
   Loop(state, s);
-  if (!s.refusal.empty() || what == Alternating::kDenseStep) return;
-#if defined(PASSIVEARM_WITH_MUJOCO) || defined(PASSIVEARM_WITH_KDL)
-  const AlternatingCase c(n);
-#endif
-#ifdef PASSIVEARM_WITH_MUJOCO
-  bench::MujocoChain mujoco(c.active, c.controlled);
-  ReportPeer(state, s, c, "mujoco", mujoco);
-#endif
-#ifdef PASSIVEARM_WITH_KDL
-  testing::KdlLaw kdl(UniformChain(c.active), c.controlled);
-  ReportPeer(state, s, c, "kdl", kdl);
-#endif
+  if (!s.refusal.empty()) return;
+  ReportPeers(state, s, model, coordinates, AlternatingControlled(n));
   if (!s.refusal.empty()) state.SkipWithError(s.refusal.c_str());
 }
 

@@ -135,13 +135,13 @@ class MujocoArm : private MujocoModelWithTip {
 };
 
 // A horizontal chain of n uniform rods (1 kg, 0.3 m; UniformChain's) and eq. 14 as a MuJoCo
-// user writes it for any controlled set of tip x, y and joint angles: mj_forward, mj_fullM, the
+// user writes it for any controlled set of tip x, y, θ and joint angles: mj_forward, mj_fullM, the
 // tip Jacobian, the tip's drift from mj_objectAcceleration at q̈ = 0, then the stacked system of
 // tests/support/peer_law.hpp.
 class MujocoChain : private MujocoModelWithTip {
  public:
-  // `active[i]`: joint i is actuated. `controlled`: the coordinates, -1 for x, -2 for y, j >= 0
-  // for joint j's angle, as many as active joints.
+  // `active[i]`: joint i is actuated. `controlled`: the coordinates, -1 for x, -2 for y, -3
+  // for θ, j >= 0 for joint j's angle, as many as active joints (peer_law.hpp).
   MujocoChain(const std::vector<bool>& active, const std::vector<int>& controlled)
       : MujocoModelWithTip(ChainXml(static_cast<int>(active.size())),
                            "chain" + std::to_string(active.size())),

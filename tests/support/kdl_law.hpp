@@ -20,7 +20,8 @@ namespace passivearm::testing {
 
 class KdlLaw {
  public:
-  // `controlled`: -1 for x, -2 for y, j >= 0 for joint j's angle, one per active joint.
+  // `controlled`: -1 for x, -2 for y, -3 for θ, j >= 0 for joint j's angle, one per active
+  // joint (peer_law.hpp).
   KdlLaw(const ChainDescription& d, const std::vector<int>& controlled)
       : n_(static_cast<int>(d.links.size())),
         chain_(KdlChainOf(d)),

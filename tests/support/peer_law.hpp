@@ -12,8 +12,9 @@
 namespace passivearm::testing {
 
 // M row-major n x n, b n, jac_xy row-major 2 x n (rows x and y), drift_xy 2. `controlled`:
-// -1 for x, -2 for y, j >= 0 for joint j's angle, one per active joint; `a` their commanded
-// accelerations. Writes the active joints' torques, in joint order, to `tau`.
+// -1 for x, -2 for y, -3 for the tip's angle θ = Σ q_j (its row all ones, no drift), j >= 0
+// for joint j's angle, one per active joint; `a` their commanded accelerations. Writes the
+// active joints' torques, in joint order, to `tau`.
 inline void StackedLawTorques(int n, const std::vector<bool>& active,
                               const std::vector<int>& controlled, const double* M, const double* b,
                               const double* jac_xy, const double* drift_xy, const double* a,
@@ -26,6 +27,9 @@ inline void StackedLawTorques(int n, const std::vector<bool>& active,
     const int c = controlled[k];
     if (c >= 0) {
       A(row, c) = 1.0;
+      rhs[row] = a[k];
+    } else if (c == -3) {
+      A.row(row).setOnes();
       rhs[row] = a[k];
     } else {
       const int axis = c == -1 ? 0 : 1;
