@@ -3,9 +3,10 @@
 // fig5a_stiction run (realistic sensors, LuGre stiction on both joints) on both CVODE paths,
 // and the same with the switching stick/slip model.
 // Reports wall time per run; the real-time factor (simulated seconds per wall second) is a
-// counter, and so is each fig5a row's ratio to the hand-written closed-form loop of the same run
-// (closed_form_arm.hpp, x_floor: the median of 7 pairs of runs timed back to back). One Recording
-// is reused across a benchmark's runs (timed_runs.hpp).
+// counter, and so is every row's ratio to the hand-written closed-form loop of the ideal run of
+// the same length (closed_form_arm.hpp, x_floor: the median of 7 pairs of runs timed back to
+// back; also the MuJoCo user's loop's). One Recording is reused across a benchmark's runs
+// (timed_runs.hpp).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -23,9 +24,12 @@
 namespace passivearm::experiments {
 namespace {
 
+// Every row reports x_floor: for fig5a_ideal against its own loop hand-written, for the
+// realistic, stiction and switching runs against that ideal floor of the same length (no peer
+// has their sensors and friction: the ratio is what they cost over it).
 void RunConfig(benchmark::State& state, const char* name, double duration, const char* integrator,
                double rtol, double atol, double fixed_step, const char* restart = "continued",
-               bool floor = false, OperationalAlgorithm law = OperationalAlgorithm::kDense) {
+               OperationalAlgorithm law = OperationalAlgorithm::kDense) {
   LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/" + name + ".yaml");
   if (law != OperationalAlgorithm::kDense) lc.config.controller.algorithm = law;
   lc.config.duration = duration;
@@ -38,23 +42,21 @@ void RunConfig(benchmark::State& state, const char* name, double duration, const
   TimeRuns(state, lc, rec);
   state.counters["realtime_factor"] = benchmark::Counter(
       duration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  if (floor) {
-    std::unique_ptr<Experiment> experiment;
-    bool ok = true;
-    state.counters["x_floor"] = bench::ClosedFormArm::PairedRatio(
-        duration, [&] { experiment = std::make_unique<Experiment>(lc.config, lc.source); },
-        [&] {
-          ok = experiment->Run(rec).ok() && ok;
-          benchmark::DoNotOptimize(rec.state_q.data());
-        });
-    if (!ok) state.SkipWithError("a paired run failed");
-  }
+  std::unique_ptr<Experiment> experiment;
+  bool ok = true;
+  state.counters["x_floor"] = bench::ClosedFormArm::PairedRatio(
+      duration, [&] { experiment = std::make_unique<Experiment>(lc.config, lc.source); },
+      [&] {
+        ok = experiment->Run(rec).ok() && ok;
+        benchmark::DoNotOptimize(rec.state_q.data());
+      });
+  if (!ok) state.SkipWithError("a paired run failed");
 }
 
 void RunFig5a(benchmark::State& state, const char* integrator, double rtol, double atol,
               double fixed_step, const char* restart = "continued",
               OperationalAlgorithm law = OperationalAlgorithm::kDense) {
-  RunConfig(state, "fig5a_ideal", 10.0, integrator, rtol, atol, fixed_step, restart, true, law);
+  RunConfig(state, "fig5a_ideal", 10.0, integrator, rtol, atol, fixed_step, restart, law);
 }
 
 // The floor itself: the same 10 s run, hand-written for the paper's arm (its final y checked).
