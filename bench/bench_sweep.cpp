@@ -1,11 +1,16 @@
 // 1000 runs of the Fig. 5a length (3 s at 2 ms, realistic sensors, CVODE, one HDF5 file each
-// plus the summary), a Monte Carlo over the second link's mass, with 1 and 2 worker threads.
+// plus the summary), a Monte Carlo over the second link's mass, with 1 and 2 worker threads;
+// and the writer thread's part of one run, its file.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "passivearm/experiments/experiment.hpp"
+#include "passivearm/experiments/io/config_yaml.hpp"
+#include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/reproduce.hpp"
+#include "passivearm/experiments/runner.hpp"
 #include "passivearm/experiments/sweep.hpp"
 
 namespace passivearm::experiments {
@@ -35,6 +40,25 @@ void BM_Sweep1000RunsFig5a(benchmark::State& state) {
   state.counters["runs"] = static_cast<double>(runs.size());
 }
 
+// The writer thread's share of a run: one 3 s fig5a_realistic result (simulated once, outside
+// the timing) written as the sweep writes it, a new file each time.
+void BM_WriteResultFig5aRealistic(benchmark::State& state) {
+  const fs::path dir = fs::temp_directory_path() / "passivearm_bench_write";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const LoadedConfig lc = LoadExperimentFile(DefaultConfigsDir() + "/fig5a_realistic.yaml");
+  Experiment e(lc.config, lc.source);
+  Recording rec;
+  const LoopResult r = e.Run(rec);
+  const Metrics metrics = MetricsOf(e, rec);
+  const ResultAttributes attr = ResultAttributesOf(lc.config, r);
+  long k = 0;
+  for (auto _ : state)
+    WriteResult((dir / ("run_" + std::to_string(k++) + ".h5")).string(), rec, metrics, attr, true);
+  fs::remove_all(dir);  // after the timed loop
+}
+
+BENCHMARK(BM_WriteResultFig5aRealistic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Sweep1000RunsFig5a)
     ->Arg(1)
     ->Arg(2)
