@@ -49,7 +49,7 @@ bool IsStaleTemporary(const std::string& name, const std::string& prefix) {
 
 // The temporaries' names in each folder this process has written to, listed at its first write
 // there and taken off as the writes of their files remove them: a scan of the folder at every
-// write made a sweep's writes quadratic in its runs (a 100 000-run folder read 10^10 entries).
+// write made a sweep's writes quadratic in its runs (a 100 000-run sweep read 5·10⁹).
 struct ListedTemporaries {
   std::mutex mutex;
   std::map<std::string, std::vector<std::string>> by_folder;
