@@ -69,6 +69,20 @@ TEST(AtomicWrite, EachWriteRemovesOnlyItsOwnFilesStaleTemporaries) {
   EXPECT_EQ(ReadText(dir / "b.txt"), "b");
 }
 
+// What keeps a sweep's writes linear in its runs: the folder is not read again after the first
+// write, so a temporary that appears later is left for the next process (docs/results.md).
+TEST(AtomicWrite, AFolderIsReadOnceAtItsFirstWrite) {
+  const fs::path dir = FreshDir("once");
+  WriteFileAtomically((dir / "a.txt").string(), "a", false);
+  const fs::path later = dir / "b.txt.tmp.2147483647.0123456789abcdef";  // no such pid
+  std::ofstream(later) << "x";
+  WriteFileAtomically((dir / "b.txt").string(), "b", false);
+  EXPECT_EQ(ReadText(dir / "b.txt"), "b");
+  EXPECT_TRUE(fs::exists(later));
+  RemoveStaleTemporaries((dir / "b.txt").string());  // the explicit call reads the folder
+  EXPECT_FALSE(fs::exists(later));
+}
+
 TEST(AtomicWrite, AnExistingFileOrLinkNeedsOverwrite) {
   const fs::path dir = FreshDir("exists");
   std::ofstream(dir / "a.txt") << "old";
