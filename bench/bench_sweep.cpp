@@ -1,6 +1,6 @@
 // 1000 runs of the Fig. 5a length (3 s at 2 ms, realistic sensors, CVODE, one HDF5 file each
-// plus the summary), a Monte Carlo over the second link's mass, with 1 and 2 worker threads;
-// and the writer thread's part of one run, its file.
+// plus the summary), a Monte Carlo over the second link's mass, with 1 and 2 worker threads,
+// and by rk4 at 0.1 ms; and the writer thread's part of one run, its file.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -18,13 +18,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void BM_Sweep1000RunsFig5a(benchmark::State& state) {
+// The sweep with the base config as it is, or with `plant` set on every run (an axis of one
+// option: the runs keep their draws and seeds).
+void TimeSweep(benchmark::State& state, const std::string& plant = "") {
   const fs::path dir = fs::temp_directory_path() / "passivearm_bench_sweep";
   fs::create_directories(dir);
   const std::string file = (dir / "sweep.yaml").string();
   std::ofstream(file) << "name: bench\nbase: " << DefaultConfigsDir()
                       << "/fig5a_realistic.yaml\nsamples: 1000\naxes:\n"
-                         "  - {key: plant.scale.mass2, uniform: [0.8, 1.2]}\n";
+                         "  - {key: plant.scale.mass2, uniform: [0.8, 1.2]}\n"
+                      << (plant.empty()
+                              ? ""
+                              : "  - {name: plant, options: [{label: set, set: " + plant + "}]}\n");
   const SweepSpec spec = LoadSweepFile(file);
   const std::vector<SweepRun> runs = ExpandSweep(spec);
   SweepOptions o;
@@ -38,6 +43,13 @@ void BM_Sweep1000RunsFig5a(benchmark::State& state) {
     if (s.failures) state.SkipWithError("runs failed");
   }
   state.counters["runs"] = static_cast<double>(runs.size());
+}
+
+void BM_Sweep1000RunsFig5a(benchmark::State& state) { TimeSweep(state); }
+// The same runs by rk4 at 0.1 ms, whose table means stay within 3.4e-8 m of a fine reference
+// (docs/sweeps.md, "Speed against accuracy").
+void BM_Sweep1000RunsFig5aRk4(benchmark::State& state) {
+  TimeSweep(state, "{plant.integrator: rk4, plant.fixed_step: 0.0001}");
 }
 
 // The writer thread's share of a run: one 3 s fig5a_realistic result (simulated once, outside
@@ -65,6 +77,7 @@ BENCHMARK(BM_Sweep1000RunsFig5a)
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
+BENCHMARK(BM_Sweep1000RunsFig5aRk4)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 }  // namespace passivearm::experiments
