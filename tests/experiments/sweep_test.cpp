@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "passivearm/experiments/io/result_file.hpp"
 #include "passivearm/experiments/reproduce.hpp"
@@ -281,6 +282,38 @@ TEST(Sweep, SummaryFilesHaveTheDocumentedColumns) {
   for (const auto& e : fs::directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
   EXPECT_EQ(ReadRootAttribute((dir / "summary.h5").string(), "schema"), "passivearm-sweep/1");
+}
+
+// docs/sweeps.md's advice for fast realistic sweeps: with rk4 at 0.1 ms in place of the default
+// CVODE, 100 paired runs of the realistic Monte Carlo keep their mean steady-state and rms
+// errors within 1% of the default's (measured: 0.37% and 0.0002%; at 1 ms the first is 2.7% off).
+TEST(Sweep, Rk4AtATenthOfAMillisecondKeepsARealisticTablesMeans) {
+  const fs::path dir = Work("integrator");
+  const std::string axes = std::string("base: ") + DefaultConfigsDir() +
+                           "/fig5a_realistic.yaml\nsamples: 100\naxes:\n"
+                           "  - {key: plant.scale.mass2, uniform: [0.8, 1.2]}\n";
+  std::ofstream(dir / "cvode.yaml") << "name: cvode\n" << axes;
+  std::ofstream(dir / "rk4.yaml") << "name: rk4\n"
+                                  << axes
+                                  << "  - {name: plant, options: [{label: rk4, set: "
+                                     "{plant.integrator: rk4, plant.fixed_step: 0.0001}}]}\n";
+  auto means = [&](const std::string& name) {
+    const SweepSpec spec = LoadSweepFile((dir / (name + ".yaml")).string());
+    SweepOptions o;
+    o.output_dir = (dir / name).string();
+    const SweepSummary s = RunSweep(spec, ExpandSweep(spec), o);
+    EXPECT_EQ(s.failures, 0);
+    double sse = 0.0, rms = 0.0;
+    for (const SweepRowResult& row : s.rows) {
+      sse += row.metrics.at("steady_state_error_true[y]");
+      rms += row.metrics.at("rms_tracking_error[y]");
+    }
+    return std::make_pair(sse / s.rows.size(), rms / s.rows.size());
+  };
+  const auto [cvode_sse, cvode_rms] = means("cvode");
+  const auto [rk4_sse, rk4_rms] = means("rk4");
+  EXPECT_NEAR(rk4_sse, cvode_sse, 0.01 * cvode_sse);
+  EXPECT_NEAR(rk4_rms, cvode_rms, 0.01 * cvode_rms);
 }
 
 TEST(Table, AggregatesKnownInputs) {
