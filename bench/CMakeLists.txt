@@ -15,10 +15,9 @@ target_link_libraries(bench_plot PRIVATE passivearm::experiments benchmark::benc
 # The 10 s Fig. 5a run in a file that also builds in older trees (scripts/bench-against-commit.sh).
 add_executable(bench_against_commit against_commit.cpp)
 target_link_libraries(bench_against_commit PRIVATE passivearm::experiments benchmark::benchmark ${PASSIVEARM_WARNINGS})
-# The peers (cmake/peer_libraries.cmake): without one, its rows are left out. MuJoCo
-# (bench/mujoco_arm.hpp):
-# The peers' laws and chains are shared with the tests (tests/support: peer_law.hpp,
-# kdl_law.hpp, kdl_chain.hpp).
+# The peers (cmake/peer_libraries.cmake): without one, its rows are left out. Their laws and
+# chains are shared with the tests (tests/support: peer_law.hpp, kdl_law.hpp, kdl_chain.hpp).
+# MuJoCo (bench/mujoco_arm.hpp):
 if(TARGET passivearm_peer_mujoco)
   foreach(target bench_controller bench_plant)
     target_link_libraries(${target} PRIVATE passivearm_peer_mujoco)
