@@ -6,10 +6,10 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 #include <string>
 
+#include "paired_timing.hpp"
 #include "passivearm/control/operational_controller.hpp"
 #include "passivearm/model/random.hpp"
 #include "passivearm/model/recursive_operational.hpp"
@@ -105,34 +105,20 @@ void Loop(benchmark::State& state, SteppedLaw& s) {
   }
 }
 
-// Nanoseconds per call of `work`, one batch of `calls`.
-template <typename Work>
-double BatchNanoseconds(int calls, Work&& work) {
-  const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < calls; ++k) work();
-  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start)
-             .count() /
-         calls;
-}
-
-// The time of `other` over the time of `ours` as the median of 9 ratios of batches timed back
-// to back: this machine's speed drifts by up to 1.5x between seconds, and a ratio of times
-// taken apart would carry the drift. Also the median ns per call of each, through the pointers.
+// The time of `other` over the time of `ours`, batches of `calls` calls each, as the median of 9
+// pairs timed back to back (paired_timing.hpp); the median ns per call of each through the
+// pointers.
 template <typename Ours, typename Other>
 double PairedRatio(int calls, Ours&& ours, Other&& other, double* ours_ns, double* other_ns) {
-  constexpr int kPairs = 9;
-  double ratio[kPairs], a[kPairs], b[kPairs];
-  for (int k = 0; k < kPairs; ++k) {
-    a[k] = BatchNanoseconds(calls, ours);
-    b[k] = BatchNanoseconds(calls, other);
-    ratio[k] = b[k] / a[k];
-  }
-  std::sort(ratio, ratio + kPairs);
-  std::sort(a, a + kPairs);
-  std::sort(b, b + kPairs);
-  *ours_ns = a[kPairs / 2];
-  *other_ns = b[kPairs / 2];
-  return ratio[kPairs / 2];
+  const auto batch = [calls](auto& work) {
+    return [&work, calls] {
+      for (int k = 0; k < calls; ++k) work();
+    };
+  };
+  const bench::PairedTimes t = bench::TimePairs(9, batch(ours), batch(other));
+  *ours_ns = t.ours * 1e9 / calls;
+  *other_ns = t.peer * 1e9 / calls;
+  return t.ratio;
 }
 
 // Alternating chain of n joints (active, passive, active, ...) and its controlled set.

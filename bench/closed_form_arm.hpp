@@ -8,9 +8,9 @@
 // it, measured in the same run (PairedRatio).
 #pragma once
 
-#include <chrono>
 #include <cmath>
-#include <utility>
+
+#include "paired_timing.hpp"
 
 namespace passivearm::bench {
 
@@ -89,27 +89,13 @@ struct ClosedFormArm {
   }
 
   // The time of `run` (a callable: one run of the same length, after the untimed `prepare`)
-  // over the floor's, as the median of 7 ratios of the two timed back to back: this machine's
-  // speed drifts by up to 1.5x between seconds, and times taken apart would carry the drift
-  // into the ratio.
+  // over the floor's, the median of 7 pairs timed back to back (paired_timing.hpp).
   template <typename Prepare, typename Run>
   static double PairedRatio(double duration, Prepare&& prepare, Run&& run) {
-    constexpr int kPairs = 7;
-    double ratio[kPairs];
     volatile double sink = 0.0, length = duration;
-    for (double& q : ratio) {
-      prepare();
-      const auto start = std::chrono::steady_clock::now();
-      run();
-      const auto middle = std::chrono::steady_clock::now();
-      sink = sink + RunFig5a(length);
-      const auto end = std::chrono::steady_clock::now();
-      q = std::chrono::duration<double>(middle - start).count() /
-          std::chrono::duration<double>(end - middle).count();
-    }
-    for (int i = 1; i < kPairs; ++i)
-      for (int j = i; j > 0 && ratio[j - 1] > ratio[j]; --j) std::swap(ratio[j - 1], ratio[j]);
-    return ratio[kPairs / 2];
+    // The median of the floor's time over ours, inverted: over an odd count of pairs the median
+    // of the inverses is the inverse of the median.
+    return 1.0 / TimePairs(7, prepare, run, [&] { sink = sink + RunFig5a(length); }).ratio;
   }
 };
 
