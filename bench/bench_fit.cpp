@@ -2,18 +2,26 @@
 // recordings of the double pendulum in data/double_pendulum_c0 (as `passivearm fit --params
 // base` does it: the standard set, entries the data cannot separate kept at the lab model's
 // values): the equation-error fit (filtering, regressor rows, Ceres, covariance) and the
-// output-error fit (multiple shooting from the equation-error estimate).
+// output-error fit (multiple shooting from the equation-error estimate). Each equation-error row
+// reports its ratio to an ordinary least-squares solve of the same rows for the same entries, as
+// a user writes it with Eigen (plain_ls_over_ours); each output-error row on a log of up to 25 s
+// to Ceres' dense QR of the whole Jacobian on the same problem (dense_qr_over_ours), the solver
+// the issue found.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/QR>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "paired_timing.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/io/csv_log.hpp"
 #include "passivearm/experiments/log_conversion.hpp"
 #include "passivearm/experiments/reproduce.hpp"
 #include "passivearm/identification/output_error.hpp"
+#include "passivearm/identification/regression_rows.hpp"
 
 namespace passivearm::identification {
 namespace {
@@ -29,6 +37,50 @@ std::vector<IdentificationLog> Log(double duration = 0.0) {
   return {experiments::ToIdentificationLog(rec, "excite_ideal")};
 }
 
+// The peer: the rows as the fit builds them (filtered, the same kinds), the entries not in
+// `o.free` held at `values`, the free ones by a column-pivoting QR. The whole vector back.
+Eigen::VectorXd PlainLeastSquares(const Model& model, const Parametrization& set,
+                                  const Eigen::VectorXd& values,
+                                  const std::vector<IdentificationLog>& logs,
+                                  const EquationErrorOptions& o) {
+  const RegressionRows rows = BuildRegressionRows(model, set, logs, o.filter, {}, o.passive_rows);
+  Eigen::MatrixXd A(rows.rows(), static_cast<Eigen::Index>(o.free.size()));
+  Eigen::VectorXd b = rows.b, full = values;
+  std::vector<bool> is_free(set.names.size(), false);
+  for (size_t k = 0; k < o.free.size(); ++k) {
+    const int j = set.IndexOf(o.free[k]);
+    is_free[j] = true;
+    A.col(static_cast<Eigen::Index>(k)) = rows.A.col(j);
+  }
+  for (size_t j = 0; j < is_free.size(); ++j)
+    if (!is_free[j]) b -= rows.A.col(static_cast<Eigen::Index>(j)) * values[j];
+  const Eigen::VectorXd x = A.colPivHouseholderQr().solve(b);
+  for (size_t k = 0; k < o.free.size(); ++k) full[set.IndexOf(o.free[k])] = x[k];
+  return full;
+}
+
+// Our fit against the peer, 5 pairs timed back to back (paired_timing.hpp), and the largest
+// relative difference of their free entries (for the noise-free log near rounding, for real
+// recordings what the weighting, bounds and priors change).
+void ReportPlainLeastSquares(benchmark::State& state, const Model& model,
+                             const Parametrization& set, const Eigen::VectorXd& values,
+                             const std::vector<IdentificationLog>& logs,
+                             const EquationErrorOptions& o) {
+  FitResult ours;
+  Eigen::VectorXd peer;
+  const bench::PairedTimes t = bench::TimePairs(
+      5, [&] { ours = FitEquationError(model, set, values, logs, o); },
+      [&] { peer = PlainLeastSquares(model, set, values, logs, o); });
+  double difference = 0.0;
+  for (const std::string& name : o.free) {
+    const int j = set.IndexOf(name);
+    difference = std::max(difference, std::abs(ours.full[j] - peer[j]) / std::abs(peer[j]));
+  }
+  state.counters["plain_ls_over_ours"] = t.ratio;
+  state.counters["plain_ls_ms"] = t.peer * 1e3;
+  state.counters["plain_ls_difference"] = difference;
+}
+
 void BM_EquationError10s(benchmark::State& state) {
   const auto logs = Log();
   const Model model = Model::FromDescription(PaperArm());
@@ -41,6 +93,7 @@ void BM_EquationError10s(benchmark::State& state) {
     const FitResult r = FitEquationError(model, set, values, logs, o);
     benchmark::DoNotOptimize(r.estimate.data());
   }
+  ReportPlainLeastSquares(state, model, set, values, logs, o);
 }
 
 // Output error against the log's length: state.range(0) seconds (issue 17: growth <= L^1.2).
@@ -56,6 +109,25 @@ void BM_OutputError(benchmark::State& state) {
     const FitResult r = FitOutputError(model, set, ee.full, logs, o, OutputErrorOptions{});
     benchmark::DoNotOptimize(r.estimate.data());
   }
+  // The peer, Ceres' dense QR of the whole Jacobian (the covariance the same sparse QR): 3 pairs
+  // up to 10 s, one at 25 s (about 2 s), none at 125 s (986 s with the dense SVD's covariance
+  // when the issue measured it).
+  const int seconds = static_cast<int>(state.range(0));
+  if (seconds > 25) return;
+  OutputErrorOptions dense;
+  dense.linear_solver = OutputErrorSolver::kDenseQr;
+  FitResult ours, peer;
+  const bench::PairedTimes t = bench::TimePairs(
+      seconds <= 10 ? 3 : 1,
+      [&] { ours = FitOutputError(model, set, ee.full, logs, o, OutputErrorOptions{}); },
+      [&] { peer = FitOutputError(model, set, ee.full, logs, o, dense); });
+  double difference = 0.0;  // in standard deviations
+  for (int k = 0; k < ours.estimate.size(); ++k)
+    difference =
+        std::max(difference, std::abs(ours.estimate[k] - peer.estimate[k]) / ours.stddev[k]);
+  state.counters["dense_qr_over_ours"] = t.ratio;
+  state.counters["dense_qr_ms"] = t.peer * 1e3;
+  state.counters["dense_qr_difference_sd"] = difference;
 }
 
 const std::string kData = std::string(PASSIVEARM_SOURCE_DIR) + "/data/double_pendulum_c0/";
@@ -98,6 +170,7 @@ void BM_EquationErrorFiveRealRecordings(benchmark::State& state) {
     benchmark::DoNotOptimize(r.estimate.data());
   }
   state.counters["samples"] = static_cast<double>(a.logs[0].time.size());
+  ReportPlainLeastSquares(state, a.model, a.set, a.model.theta(), a.logs, a.options);
 }
 
 void BM_OutputErrorFiveRealRecordings(benchmark::State& state) {

@@ -204,6 +204,9 @@ void OutputErrorOptions::Validate() const {
   Require(std::isfinite(window) && window > 0.0, "window", "a time > 0 s", window);
   Require(std::isfinite(substep) && substep > 0.0, "substep", "a step > 0 s", substep);
   Require(max_iterations >= 1, "max_iterations", "at least 1", max_iterations);
+  Require(
+      linear_solver == OutputErrorSolver::kSchur || linear_solver == OutputErrorSolver::kDenseQr,
+      "linear_solver", "schur or dense QR", static_cast<int>(linear_solver));
 }
 
 FitResult FitOutputError(const Model& model, const Parametrization& base_set,
@@ -283,11 +286,15 @@ FitResult FitOutputError(const Model& model, const Parametrization& base_set,
   // Every window's residuals see π and that window's own state only (the structure of bundle
   // adjustment): the Schur complement eliminates the states, leaving a p x p system, where a
   // dense QR of the whole Jacobian (rows x (p + 2n windows)) took nearly all the time.
-  so.linear_solver_type = ceres::DENSE_SCHUR;
-  auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-  for (auto& x : states) ordering->AddElementToGroup(x.data(), 0);
-  ordering->AddElementToGroup(pi.data(), 1);
-  so.linear_solver_ordering = ordering;
+  if (options.linear_solver == OutputErrorSolver::kSchur) {
+    so.linear_solver_type = ceres::DENSE_SCHUR;
+    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+    for (auto& x : states) ordering->AddElementToGroup(x.data(), 0);
+    ordering->AddElementToGroup(pi.data(), 1);
+    so.linear_solver_ordering = ordering;
+  } else {
+    so.linear_solver_type = ceres::DENSE_QR;
+  }
   so.max_num_iterations = options.max_iterations;
   // Converged when an iteration lowers the cost by less than a move of the estimate by 1/100
   // of its standard deviation would raise it: ½ s² (1/100)², s² = 2C / (m − k) the residual

@@ -86,6 +86,44 @@ TEST(SimulatedArm, EquationThenOutputErrorRecoverTheArm) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(oe.estimate[k] / truth[k], 1.0, 1e-6) << k;
 }
 
+// The Schur complement against Ceres' dense QR of the whole Jacobian (the independent
+// reference): on a noisy 4 s log from a start well off the truth, so that the steps are large
+// and the minimum is not the truth, both solvers reach the same minimum. The Schur path solves
+// normal equations (the condition number squared) where QR works on the Jacobian itself, so
+// the last digits of each step differ: measured, 1e-5 of a standard deviation at most (5e-8
+// relative on m2), the same five iterations and final cost. Each window adds four columns to
+// the dense system, and its time grows as their cube (bench_fit, dense_qr_over_ours).
+TEST(SimulatedArm, OutputErrorsSchurComplementReachesTheDenseQrsMinimum) {
+  const PaperSet s;
+  IdentificationLog log = ExcitationLog(kOnOff, 4.0);
+  Random rng(5);
+  for (int k = 0; k < log.q.rows(); ++k) {
+    for (int i = 0; i < 2; ++i) log.q(k, i) += 1e-4 * rng.Normal();
+  }
+  EquationErrorOptions o;
+  o.free = {"m2", "D1", "JM1"};
+  const Eigen::VectorXd start = s.Start();  // from the start itself, not equation error's
+  OutputErrorOptions schur, dense;
+  dense.linear_solver = OutputErrorSolver::kDenseQr;
+  const FitResult a = FitOutputError(s.model, s.set, start, {log}, o, schur);
+  const FitResult b = FitOutputError(s.model, s.set, start, {log}, o, dense);
+  ASSERT_EQ(a.status, FitStatus::kOk) << a.message;
+  ASSERT_EQ(b.status, FitStatus::kOk) << b.message;
+  const double truth[3] = {1.0, 2.2, 0.24};
+  for (int k = 0; k < 3; ++k) {
+    const double fitted = start[s.set.IndexOf(o.free[k])];
+    EXPECT_GT(std::abs(a.estimate[k] / fitted - 1.0), 0.1) << k;  // a long way from the start
+    EXPECT_GT(std::abs(a.estimate[k] - truth[k]), 0.1 * a.stddev[k]) << k;  // not the truth
+    EXPECT_LT(std::abs(a.estimate[k] - b.estimate[k]), 1e-4 * a.stddev[k]) << k;
+    EXPECT_NEAR(a.stddev[k] / b.stddev[k], 1.0, 1e-4) << k;
+  }
+  EXPECT_NEAR(a.residual_rms.at("angle") / b.residual_rms.at("angle"), 1.0, 1e-9);
+  EXPECT_EQ(a.solver_message, b.solver_message);  // iterations, initial and final cost
+  OutputErrorOptions bad;
+  bad.linear_solver = static_cast<OutputErrorSolver>(7);
+  EXPECT_THROW(FitOutputError(s.model, s.set, start, {log}, o, bad), InvalidInput);
+}
+
 // Angle noise of known correlation on a simulated log: white, where output error's variance
 // needs no inflation, and a first-order autoregression x_k = 0.8 x_(k−1) + e_k (the variance
 // factor of its mean is (1 + φ)/(1 − φ) = 9), where the estimates scatter about three times

@@ -9,10 +9,22 @@
 
 namespace passivearm::identification {
 
+// The linear system of each Gauss-Newton (Levenberg-Marquardt) step.
+enum class OutputErrorSolver {
+  // The Schur complement: every window's residuals see the parameters and that window's own
+  // initial state only, so the states are eliminated window by window and a p x p system is
+  // left (time and memory linear in the log's length).
+  kSchur,
+  // A dense QR of the whole Jacobian, rows x (p + 2n per window): the reference, the same
+  // minimum, in time and memory growing much faster than the log (bench_fit's ratios).
+  kDenseQr,
+};
+
 struct OutputErrorOptions {
   double window = 0.4;     // s per shooting window
   double substep = 0.001;  // s, RK4 step of the simulation
   int max_iterations = 30;
+  OutputErrorSolver linear_solver = OutputErrorSolver::kSchur;
   void Validate() const;
 };
 
