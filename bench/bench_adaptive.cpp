@@ -1,13 +1,15 @@
 // One estimator update for the paper's arm: the filtered momentum rows (regressors Y_p, Y_w,
 // their projection onto π, the filters) plus the update of the estimate (RLS or gradient), for
 // π = (m2, J_M, D1); and, for reference, the whole adaptive control step (update + θ̂ into the
-// operational law + the law's step).
+// operational law + the law's step). Every row reports x_law: its time over the step of the same
+// operational law with a fixed model, from batches timed back to back (paired_timing.hpp).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <memory>
 #include <vector>
 
+#include "paired_timing.hpp"
 #include "passivearm/adaptive/adaptive_controller.hpp"
 #include "passivearm/adaptive/gradient_estimator.hpp"
 #include "passivearm/adaptive/recursive_least_squares.hpp"
@@ -42,6 +44,37 @@ struct Setup {
   }
 };
 
+std::shared_ptr<Reference> Sinusoid() {
+  return std::make_shared<Reference>(std::vector<std::shared_ptr<const ScalarProfile>>{
+      std::make_shared<SinusoidProfile>(0.0, 0.05, 0.5, 0.0)});
+}
+
+std::unique_ptr<OperationalController> Law(const Setup& s) {
+  return std::make_unique<OperationalController>(s.model,
+                                                 OperationalCoordinates::Cartesian(s.model),
+                                                 OperationalController::Options{}, Sinusoid());
+}
+
+// x_law of `step` (one call: one of the row's steps, over the Setup's samples): 9 pairs of
+// 1000 calls each against the fixed-model law stepped through the same samples.
+template <typename Step>
+void ReportLaw(benchmark::State& state, const Setup& s, Step&& step) {
+  std::unique_ptr<OperationalController> law = Law(s);
+  int k = 0;
+  double t = 0.0;
+  const auto ours = [&] {
+    for (int i = 0; i < 1000; ++i) step();
+  };
+  const auto peer = [&] {
+    for (int i = 0; i < 1000; ++i) {
+      t += 0.002;
+      benchmark::DoNotOptimize(law->Step(t, s.q[k], s.qd[k], 0).tau.data());
+      k = (k + 1) % 1000;
+    }
+  };
+  state.counters["x_law"] = 1.0 / bench::TimePairs(9, ours, peer).ratio;
+}
+
 template <typename Make>
 void EstimatorUpdate(benchmark::State& state, Make make) {
   const Setup s;
@@ -49,13 +82,15 @@ void EstimatorUpdate(benchmark::State& state, Make make) {
   std::unique_ptr<Estimator> est = make(s);
   int k = 0;
   double t = 0.0;
-  for (auto _ : state) {
+  const auto step = [&] {
     t += 0.002;
     if (rows.Update(t, s.q[k], s.qd[k], s.tau[k], est->estimate()))
       est->Update(rows.phi(), rows.y(), 0b11, 0.002);
     benchmark::DoNotOptimize(est->estimate().data());
     k = (k + 1) % 1000;
-  }
+  };
+  for (auto _ : state) step();
+  ReportLaw(state, s, step);
 }
 
 void BM_EstimatorUpdateRlsPaperArm(benchmark::State& state) {
@@ -73,23 +108,20 @@ void BM_EstimatorUpdateGradientPaperArm(benchmark::State& state) {
 
 void BM_AdaptiveControlStepPaperArm(benchmark::State& state) {
   const Setup s;
-  auto ref = std::make_shared<Reference>(std::vector<std::shared_ptr<const ScalarProfile>>{
-      std::make_shared<SinusoidProfile>(0.0, 0.05, 0.5, 0.0)});
-  auto law = std::make_unique<OperationalController>(
-      s.model, OperationalCoordinates::Cartesian(s.model), OperationalController::Options{}, ref);
   Eigen::VectorXd start = s.start;
   AdaptiveController c(
-      s.model, s.set, start, std::move(law),
+      s.model, s.set, start, Law(s),
       std::make_unique<RecursiveLeastSquares>(s.start, s.bounds, RecursiveLeastSquares::Options{}),
       FilteredRegression::Options{}, AdaptiveController::Options{});
   int k = 0;
   double t = 0.0;
-  for (auto _ : state) {
+  const auto step = [&] {
     t += 0.002;
-    const ControlOutput& out = c.Step(t, s.q[k], s.qd[k], 0);
-    benchmark::DoNotOptimize(out.tau.data());
+    benchmark::DoNotOptimize(c.Step(t, s.q[k], s.qd[k], 0).tau.data());
     k = (k + 1) % 1000;
-  }
+  };
+  for (auto _ : state) step();
+  ReportLaw(state, s, step);
 }
 
 BENCHMARK(BM_EstimatorUpdateRlsPaperArm);

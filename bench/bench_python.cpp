@@ -1,11 +1,13 @@
 // The cost of stepping a law from Python: the fig5a_ideal controller (the config's supervisor and
 // operational law) stepped from C++, and the same from a Python loop in an embedded interpreter
-// through the passivearm module (target: at most 2 µs more per step).
+// through the passivearm module (target: at most 2 µs more per step). The Python row reports
+// x_cpp, its time per step over the C++ step's, from batches timed back to back.
 #include <benchmark/benchmark.h>
 #include <pybind11/embed.h>
 
 #include <filesystem>
 
+#include "paired_timing.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/reproduce.hpp"
@@ -17,16 +19,30 @@ namespace {
 
 std::string Config() { return DefaultConfigsDir() + "/fig5a_ideal.yaml"; }
 
-void BM_ControllerStepFromCpp(benchmark::State& state) {
-  const LoadedConfig lc = LoadExperimentFile(Config());
-  Experiment e(lc.config, lc.source);
-  std::unique_ptr<Supervisor> law = e.MakeSupervisor();
-  const Vector q = e.plant().q(), qd = e.plant().qd();
-  double t = 0.0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(law->Step(t, q, qd, 0).tau.data());
-    t = t < 3.0 ? t + 0.002 : 0.0;
+// The config's law stepped from C++ at the plant's start, the time running over 3 s and back.
+class CppSteps {
+ public:
+  CppSteps() : lc_(LoadExperimentFile(Config())), e_(lc_.config, lc_.source) {
+    law_ = e_.MakeSupervisor();
+    q_ = e_.plant().q();
+    qd_ = e_.plant().qd();
   }
+  void Step() {
+    benchmark::DoNotOptimize(law_->Step(t_, q_, qd_, 0).tau.data());
+    t_ = t_ < 3.0 ? t_ + 0.002 : 0.0;
+  }
+
+ private:
+  LoadedConfig lc_;
+  Experiment e_;
+  std::unique_ptr<Supervisor> law_;
+  Vector q_, qd_;
+  double t_ = 0.0;
+};
+
+void BM_ControllerStepFromCpp(benchmark::State& state) {
+  CppSteps steps;
+  for (auto _ : state) steps.Step();
 }
 
 void BM_ControllerStepFromPython(benchmark::State& state) {
@@ -56,6 +72,13 @@ def steps(count):
   for (auto _ : state) state.SetIterationTime(steps(batch).cast<double>());
   state.counters["per_step"] = benchmark::Counter(
       batch, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  CppSteps cpp;
+  state.counters["x_cpp"] = 1.0 / bench::TimePairs(
+                                      9, [&] { steps(batch); },
+                                      [&] {
+                                        for (int k = 0; k < batch; ++k) cpp.Step();
+                                      })
+                                      .ratio;
 }
 
 BENCHMARK(BM_ControllerStepFromCpp)->Unit(benchmark::kNanosecond);

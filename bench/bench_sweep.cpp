@@ -1,11 +1,17 @@
 // 1000 runs of the Fig. 5a length (3 s at 2 ms, realistic sensors, CVODE, one HDF5 file each
 // plus the summary), a Monte Carlo over the second link's mass, with 1 and 2 worker threads,
-// and by rk4 at 0.1 ms; and the writer thread's part of one run, its file.
+// and by rk4 at 0.1 ms; and the writer thread's part of one run, its file. Each row reports
+// x_floor: its time per run and worker thread over the closed-form floor's 3 s run
+// (closed_form_arm.hpp) timed just before and just after it, so that a row from a slow phase of
+// the machine can be told from a slow sweep.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
+#include "closed_form_arm.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/io/result_file.hpp"
@@ -17,6 +23,24 @@ namespace passivearm::experiments {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The median time of the floor's 3 s run (the sweep's run length), over 51 runs.
+double FloorSeconds() {
+  std::vector<double> t(51);
+  volatile double sink = 0.0;
+  for (double& s : t)
+    s = bench::Seconds([&] { sink = sink + bench::ClosedFormArm::RunFig5a(3.0); });
+  std::nth_element(t.begin(), t.begin() + 25, t.end());
+  return t[25];
+}
+
+// x_floor of a row whose timed loop ran `per_run` s per run and worker, from the floor timed
+// before (`before`) and now.
+void ReportFloor(benchmark::State& state, double per_run, double before) {
+  const double floor = 0.5 * (before + FloorSeconds());
+  state.counters["x_floor"] = per_run / floor;
+  state.counters["floor_ms"] = floor * 1e3;
+}
 
 // The sweep with the base config as it is, or with `plant` set on every run (an axis of one
 // option: the runs keep their draws and seeds).
@@ -34,15 +58,20 @@ void TimeSweep(benchmark::State& state, const std::string& plant = "") {
   const std::vector<SweepRun> runs = ExpandSweep(spec);
   SweepOptions o;
   o.jobs = static_cast<int>(state.range(0));
+  const double before = FloorSeconds();
+  double seconds = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     fs::remove_all(dir / "out");  // no resume: every run is simulated and written
     o.output_dir = (dir / "out").string();
     state.ResumeTiming();
-    const SweepSummary s = RunSweep(spec, runs, o);
+    SweepSummary s;
+    seconds += bench::Seconds([&] { s = RunSweep(spec, runs, o); });
     if (s.failures) state.SkipWithError("runs failed");
   }
   state.counters["runs"] = static_cast<double>(runs.size());
+  ReportFloor(state, seconds / state.iterations() * o.jobs / static_cast<double>(runs.size()),
+              before);
 }
 
 void BM_Sweep1000RunsFig5a(benchmark::State& state) { TimeSweep(state); }
@@ -65,9 +94,14 @@ void BM_WriteResultFig5aRealistic(benchmark::State& state) {
   const Metrics metrics = MetricsOf(e, rec);
   const ResultAttributes attr = ResultAttributesOf(lc.config, r);
   long k = 0;
-  for (auto _ : state)
-    WriteResult((dir / ("run_" + std::to_string(k++) + ".h5")).string(), rec, metrics, attr, true);
+  const double before = FloorSeconds();
+  const double seconds = bench::Seconds([&] {
+    for (auto _ : state)
+      WriteResult((dir / ("run_" + std::to_string(k++) + ".h5")).string(), rec, metrics, attr,
+                  true);
+  });
   fs::remove_all(dir);  // after the timed loop
+  ReportFloor(state, seconds / static_cast<double>(state.iterations()), before);
 }
 
 BENCHMARK(BM_WriteResultFig5aRealistic)->Unit(benchmark::kMillisecond);
