@@ -160,7 +160,7 @@ void RequireWritableFolderFor(const std::string& path) {
   ::unlink(probe.c_str());
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& text, bool overwrite) {
+void WriteFileAtomically(const std::string& path, std::string_view text, bool overwrite) {
   RequireNewOrOverwrite(path, overwrite);
   const fs::path target(path);
   if (!target.parent_path().empty()) {

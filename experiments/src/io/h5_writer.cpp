@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
+#include <string_view>
 
 #include "passivearm/experiments/io/atomic_write.hpp"
 #include "passivearm/experiments/io/io_error.hpp"
@@ -53,13 +55,15 @@ H5::Group AtomicFile::OpenOrMakeGroup(const std::string& name) {
 }
 
 void AtomicFile::Commit() {
-  std::string image;
+  // Left uninitialised: HDF5 writes every byte (zeroing it first took 4% of a short run's file).
+  std::unique_ptr<char[]> image;
+  ssize_t size = 0;
   try {
     file_->flush(H5F_SCOPE_GLOBAL);
-    const ssize_t size = H5Fget_file_image(file_->getId(), nullptr, 0);
+    size = H5Fget_file_image(file_->getId(), nullptr, 0);
     if (size < 0) throw IoError(path_ + ": HDF5 could not give the file's image");
-    image.resize(static_cast<size_t>(size));
-    if (H5Fget_file_image(file_->getId(), image.data(), image.size()) != size)
+    image.reset(new char[static_cast<size_t>(size)]);
+    if (H5Fget_file_image(file_->getId(), image.get(), static_cast<size_t>(size)) != size)
       throw IoError(path_ + ": HDF5 could not give the file's image");
     file_->close();
   } catch (const H5::Exception& e) {
@@ -68,7 +72,7 @@ void AtomicFile::Commit() {
   delete file_;
   file_ = nullptr;
   // An exclusive temporary in the target folder (never through a planted link), then a rename.
-  WriteFileAtomically(path_, image, overwrite_);
+  WriteFileAtomically(path_, std::string_view(image.get(), static_cast<size_t>(size)), overwrite_);
 }
 
 H5::StrType Utf8String() {
@@ -77,15 +81,41 @@ H5::StrType Utf8String() {
   return t;
 }
 
+namespace {
+
+// Made once and shared by every file, never destroyed (HDF5 closes its identifiers at exit,
+// and a static destroyed after that would close one twice): each was a copy of a class's
+// properties or a type per dataset and attribute, a sixth of a short run's file.
+const H5::StrType& SharedUtf8String() {
+  static const H5::StrType* const t = new H5::StrType(Utf8String());
+  return *t;
+}
+
+const H5::DataSpace& Scalar() {
+  static const H5::DataSpace* const s = new H5::DataSpace(H5S_SCALAR);
+  return *s;
+}
+
+const H5::DSetCreatPropList& UntimedDataset() {
+  static const H5::DSetCreatPropList* const p = [] {
+    auto* props = new H5::DSetCreatPropList;
+    H5Pset_obj_track_times(props->getId(), false);
+    return props;
+  }();
+  return *p;
+}
+
+}  // namespace
+
 void StringAttribute(H5::H5Object& loc, const std::string& name, const std::string& value) {
-  H5::StrType t = Utf8String();
-  H5::Attribute a = loc.createAttribute(name, t, H5::DataSpace(H5S_SCALAR));
+  const H5::StrType& t = SharedUtf8String();
+  H5::Attribute a = loc.createAttribute(name, t, Scalar());
   a.write(t, value);
 }
 
 void StringListAttribute(H5::H5Object& loc, const std::string& name,
                          const std::vector<std::string>& values) {
-  H5::StrType t = Utf8String();
+  const H5::StrType& t = SharedUtf8String();
   hsize_t dims[1] = {values.size()};
   H5::Attribute a = loc.createAttribute(name, t, H5::DataSpace(1, dims));
   std::vector<const char*> ptrs;
@@ -94,14 +124,12 @@ void StringListAttribute(H5::H5Object& loc, const std::string& name,
 }
 
 void NumberAttribute(H5::H5Object& loc, const std::string& name, double value) {
-  H5::Attribute a =
-      loc.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+  H5::Attribute a = loc.createAttribute(name, H5::PredType::NATIVE_DOUBLE, Scalar());
   a.write(H5::PredType::NATIVE_DOUBLE, &value);
 }
 
 void IntAttribute(H5::H5Object& loc, const std::string& name, long long value) {
-  H5::Attribute a =
-      loc.createAttribute(name, H5::PredType::NATIVE_LLONG, H5::DataSpace(H5S_SCALAR));
+  H5::Attribute a = loc.createAttribute(name, H5::PredType::NATIVE_LLONG, Scalar());
   a.write(H5::PredType::NATIVE_LLONG, &value);
 }
 
@@ -110,9 +138,7 @@ H5::DataSet Write(H5::Group& loc, const std::string& name, const H5::PredType& m
                   const std::string& units) {
   hsize_t dims[2] = {rows, cols};
   H5::DataSpace space(cols == 0 ? 1 : 2, dims);
-  H5::DSetCreatPropList props;
-  H5Pset_obj_track_times(props.getId(), false);
-  H5::DataSet ds = loc.createDataSet(name, file_type, space, props);
+  H5::DataSet ds = loc.createDataSet(name, file_type, space, UntimedDataset());
   if (rows > 0 && (cols > 0 || space.getSimpleExtentNdims() == 1)) ds.write(data, memory);
   StringAttribute(ds, "units", units);
   return ds;
@@ -120,12 +146,10 @@ H5::DataSet Write(H5::Group& loc, const std::string& name, const H5::PredType& m
 
 H5::DataSet WriteStrings(H5::Group& loc, const std::string& name,
                          const std::vector<std::string>& values, const std::string& units) {
-  H5::StrType t = Utf8String();
+  const H5::StrType& t = SharedUtf8String();
   hsize_t dims[1] = {values.size()};
   H5::DataSpace space(1, dims);
-  H5::DSetCreatPropList props;
-  H5Pset_obj_track_times(props.getId(), false);
-  H5::DataSet ds = loc.createDataSet(name, t, space, props);
+  H5::DataSet ds = loc.createDataSet(name, t, space, UntimedDataset());
   std::vector<const char*> ptrs;
   for (const auto& v : values) ptrs.push_back(v.c_str());
   // A conversion buffer of this write's size: HDF5's default (1 MB, zeroed per write) cost more
@@ -141,9 +165,7 @@ H5::DataSet WriteMatrix(H5::Group& loc, const std::string& name, const double* d
                         hsize_t cols, const std::string& units) {
   hsize_t dims[2] = {rows, cols};
   H5::DataSpace space(2, dims);
-  H5::DSetCreatPropList props;
-  H5Pset_obj_track_times(props.getId(), false);
-  H5::DataSet ds = loc.createDataSet(name, H5::PredType::IEEE_F64LE, space, props);
+  H5::DataSet ds = loc.createDataSet(name, H5::PredType::IEEE_F64LE, space, UntimedDataset());
   if (rows * cols > 0) ds.write(data, H5::PredType::NATIVE_DOUBLE);
   StringAttribute(ds, "units", units);
   return ds;

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace passivearm::experiments {
 
@@ -38,6 +39,6 @@ inline constexpr std::size_t kMaxCsvBytes = std::size_t{4} << 30;      // a CSV:
 // of processes that no longer run (as RemoveStaleTemporaries, from the folder's listing taken
 // at this process's first write there); throws RequireNewOrOverwrite's error or IoError naming
 // the file (the temporary removed, `path` untouched).
-void WriteFileAtomically(const std::string& path, const std::string& text, bool overwrite);
+void WriteFileAtomically(const std::string& path, std::string_view text, bool overwrite);
 
 }  // namespace passivearm::experiments
