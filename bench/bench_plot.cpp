@@ -46,14 +46,15 @@ std::vector<std::string> Results() {
   return results;
 }
 
-// The floor: one figure's fixed cost. A fixed command line, so the shell sees no input.
-void Floor() {
+// The floor: one figure's fixed cost; false if it failed. A fixed command line, so the shell
+// sees no input.
+bool Floor() {
   const std::string png = (Work() / "floor.png").string();
   const std::string command =
       "/usr/bin/python3 -c \"import matplotlib; matplotlib.use('Agg'); "
       "import matplotlib.pyplot as plt, h5py; plt.figure().savefig('" +
       png + "')\" > /dev/null 2>&1";
-  if (std::system(command.c_str()) != 0) std::abort();
+  return std::system(command.c_str()) == 0;
 }
 
 // The row's one iteration, timed, then the floor.
@@ -61,8 +62,10 @@ template <typename Run>
 void TimeAgainstFloor(benchmark::State& state, Run&& run) {
   double seconds = 0.0;
   for (auto _ : state) seconds += bench::Seconds(run);
-  state.counters["x_floor"] =
-      seconds / static_cast<double>(state.iterations()) / bench::Seconds(Floor);
+  bool floor_ran = false;
+  const double floor = bench::Seconds([&] { floor_ran = Floor(); });
+  if (!floor_ran) state.SkipWithError("the floor's python3 -c failed");
+  state.counters["x_floor"] = seconds / static_cast<double>(state.iterations()) / floor;
 }
 
 void BM_PlotEveryShippedResult(benchmark::State& state) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "passivearm/control/excitation.hpp"
@@ -55,6 +56,15 @@ IdentificationLog ExcitationLog(const std::vector<BrakePhase>& phases, double du
   return log;
 }
 
+// White angle noise of standard deviation `sigma` on every joint, sample by sample (the order
+// fixes the draws of a seed).
+void AddAngleNoise(IdentificationLog& log, double sigma, std::uint64_t seed) {
+  Random rng(seed);
+  for (int k = 0; k < log.q.rows(); ++k) {
+    for (int i = 0; i < log.q.cols(); ++i) log.q(k, i) += sigma * rng.Normal();
+  }
+}
+
 const std::vector<BrakePhase> kOnOff = {{0.0, 0b10}, {2.0, 0}, {4.0, 0b10}, {6.0, 0}, {8.0, 0b10}};
 
 struct PaperSet {
@@ -96,10 +106,7 @@ TEST(SimulatedArm, EquationThenOutputErrorRecoverTheArm) {
 TEST(SimulatedArm, OutputErrorsSchurComplementReachesTheDenseQrsMinimum) {
   const PaperSet s;
   IdentificationLog log = ExcitationLog(kOnOff, 4.0);
-  Random rng(5);
-  for (int k = 0; k < log.q.rows(); ++k) {
-    for (int i = 0; i < 2; ++i) log.q(k, i) += 1e-4 * rng.Normal();
-  }
+  AddAngleNoise(log, 1e-4, 5);
   EquationErrorOptions o;
   o.free = {"m2", "D1", "JM1"};
   const Eigen::VectorXd start = s.Start();  // from the start itself, not equation error's
@@ -178,10 +185,7 @@ TEST(SimulatedArm, OutputErrorStandardDeviationsAllowForCorrelatedNoise) {
 TEST(SimulatedArm, OutputErrorCombinesAPriorWithTheDataAsGaussiansDo) {
   const PaperSet s;
   IdentificationLog log = ExcitationLog(kOnOff, 10.0);
-  Random rng(21);
-  for (int k = 0; k < log.q.rows(); ++k) {
-    for (int i = 0; i < 2; ++i) log.q(k, i) += 1e-5 * rng.Normal();
-  }
+  AddAngleNoise(log, 1e-5, 21);
   EquationErrorOptions o;
   o.free = {"m2", "D1", "JM1"};
   const FitResult ee = FitEquationError(s.model, s.set, s.Start(), {log}, o);
