@@ -84,6 +84,27 @@ const ControlOutput& OperationalController::ComputeRecursive(const Vector& q, co
                     "torque above divergence_factor x torque_limit");
 }
 
+// The rest of Compute for two joints and one passive joint (CouplingData::two_joints_one_passive):
+// SmallLu's 2 x 2 and 1 x 1 solves, the dot products and the lazy product written out with the
+// same operations in the same order, so the torque is the general path's bit for bit.
+const ControlOutput& OperationalController::FinishTwoJointsOnePassive() {
+  const CouplingData& c = coupling_;
+  const double det_j = out_.singularity.det_jacobian, det_c = out_.singularity.det_coupling;
+  const double u0 = unit_[0], u1 = unit_[1];
+  const double w0 = (c.J(1, 1) * u0 - c.J(0, 1) * u1) / det_j;
+  const double w1 = (c.J(0, 0) * u1 - c.J(1, 0) * u0) / det_j;
+  const int passive = model_.passive_joints()[0], active = model_.active_joints()[0];
+  const double rhs = -((c.M2(0, 0) * w0 + c.M2(0, 1) * w1) + c.b[passive]);
+  const double xdd = rhs / det_c;
+  qdd_.resize(2);
+  qdd_[0] = w0 + c.H1(0, 0) * xdd;
+  qdd_[1] = w1 + c.H1(1, 0) * xdd;
+  out_.tau[active] = (c.M(active, 0) * qdd_[0] + c.M(active, 1) * qdd_[1]) + c.b[active];
+  return FinishStep(qdd_, ControlStatus::kDynamicSingularity,
+                    "the law diverges: joint acceleration above max_joint_acceleration or "
+                    "torque above divergence_factor x torque_limit");
+}
+
 const ControlOutput& OperationalController::Compute(const Vector& q, const Vector& qd,
                                                     const Vector& y_desired,
                                                     const Vector& yd_desired,
@@ -128,6 +149,7 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
   // Eq. 13-14: w = H2 a - H J̇q̇ = J⁻¹ (E_y a - J̇q̇).
   unit_ = -c.jdqd;
   for (int k = 0; k < r; ++k) unit_[c.controlled[k]] += out_.command[k];
+  if (c.two_joints_one_passive) return FinishTwoJointsOnePassive();
   c.lu_j.Solve(unit_, w_);
   qdd_ = w_;
   if (m > 0) {

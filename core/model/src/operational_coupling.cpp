@@ -21,6 +21,7 @@ CouplingData::CouplingData(const Model& model, const IndexList& controlled_coord
     if (!is_controlled) compensating[m++] = k;
   }
   PASSIVEARM_CHECK(m == n - r);
+  two_joints_one_passive = n == 2 && r == 1;
   M.setZero(n, n);
   b.setZero(n);
   p.setZero(n);
@@ -32,6 +33,48 @@ CouplingData::CouplingData(const Model& model, const IndexList& controlled_coord
   unit.setZero(n);
   column.setZero(n);
 }
+
+namespace {
+
+// The rest of EvaluateCoupling for two joints and one passive joint, from J, M and b: SmallLu's
+// 2 x 2 and 1 x 1 closed forms, HadamardRatio, the unit solve for H1, the lazy product and
+// CouplingMeasure's one-by-one case with the same operations in the same order (no contraction
+// without -mfma), so every number is the general path's, without its sizes, copies and calls.
+void TwoJointsOnePassive(const Model& model, double kinematic_threshold, CouplingData& d) {
+  const double j00 = d.J(0, 0), j01 = d.J(0, 1), j10 = d.J(1, 0), j11 = d.J(1, 1);
+  const double det_j = j00 * j11 - j01 * j10;
+  d.report.det_jacobian = det_j;
+  // ‖row‖ = sqrt(a² + b²) as Eigen sums two entries; the product from 1.0 as HadamardRatio's.
+  const double rows = (1.0 * std::sqrt(j00 * j00 + j01 * j01)) * std::sqrt(j10 * j10 + j11 * j11);
+  double measure = 0.0;
+  if (rows > 0.0) {
+    measure = std::abs(det_j) / rows;
+    if (!std::isfinite(measure)) measure = 0.0;
+  }
+  d.report.jacobian_measure = measure;
+  if (!(measure > kinematic_threshold)) return;
+  // H1 = J⁻¹ e_x, the unit's zero entry multiplied as the solve does.
+  const double u0 = d.compensating[0] == 0 ? 1.0 : 0.0, u1 = d.compensating[0] == 0 ? 0.0 : 1.0;
+  const double h0 = (j11 * u0 - j01 * u1) / det_j, h1 = (j00 * u1 - j10 * u0) / det_j;
+  d.H1(0, 0) = h0;
+  d.H1(1, 0) = h1;
+  const int passive = model.passive_joints()[0];
+  const double a0 = d.M(passive, 0), a1 = d.M(passive, 1);
+  d.M2(0, 0) = a0;
+  d.M2(0, 1) = a1;
+  const double coupling = a0 * h0 + a1 * h1;
+  d.M2H1(0, 0) = coupling;
+  d.report.det_coupling = coupling;
+  const double s = std::sqrt(a0 * a0 + a1 * a1) * std::sqrt(h0 * h0 + h1 * h1);
+  double smin = 0.0;
+  if (s > 0.0 && std::isfinite(s)) {
+    smin = std::abs(coupling / s);
+    if (!std::isfinite(smin)) smin = 0.0;
+  }
+  d.report.coupling_measure = smin;
+}
+
+}  // namespace
 
 const SingularityReport& EvaluateCoupling(const Model& model,
                                           const OperationalCoordinates& coordinates,
@@ -54,6 +97,10 @@ const SingularityReport& EvaluateCoupling(const Model& model,
     d.M << inertia[0], inertia[1], inertia[1], inertia[2];
     d.b.resize(2);
     d.b << bias[0], bias[1];
+    if (d.two_joints_one_passive) {
+      TwoJointsOnePassive(model, kinematic_threshold, d);
+      return d.report;
+    }
   } else {
     InertiaAndBias(model, q, qd, d.links, d.M, d.b);
     coordinates.Evaluate(d.links, q, &d.p, &d.J, &d.jdqd);

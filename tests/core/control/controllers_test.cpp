@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -46,6 +47,45 @@ OperationalController::Options RandomControlled(Random& rng, const OperationalCo
   opt.controlled.assign(names.begin(), names.begin() + r);
   opt.max_joint_acceleration = std::numeric_limits<double>::infinity();
   return opt;
+}
+
+// Two joints with one passive take the coupling's and the law's closed form: against eq. 14
+// by the general path (the coupling with CouplingData::two_joints_one_passive cleared, the LU
+// solves and Eigen's products as Compute writes them for any chain), the same torque bit for
+// bit from the law's own command, over random two-joint chains, Cartesian and mixed coordinate
+// sets, either coordinate controlled.
+TEST(OperationalController, TwoJointsOnePassiveTorqueIsTheGeneralPathsBitForBit) {
+  Random rng(47);
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Model model = Model::FromDescription(RandomChain(rng, 2, trial % 2 == 0, 1));
+    const OperationalCoordinates oc =
+        trial % 3 == 0 ? OperationalCoordinates(model, {Coordinate::TipAngle(), Coordinate::TipY()})
+                       : OperationalCoordinates::Cartesian(model);
+    const OperationalController::Options opt = RandomControlled(rng, oc, 1);
+    OperationalController law(model, oc, opt, nullptr);
+    const Vector q = RandomVector(rng, 2, M_PI), qd = RandomVector(rng, 2, 1.5);
+    const Vector yd = RandomVector(rng, 1, 0.3), ydv = RandomVector(rng, 1, 0.5),
+                 ydd = RandomVector(rng, 1, 2.0);
+    const ControlOutput& out = law.Compute(q, qd, yd, ydv, ydd, 0.002);
+    if (out.status != ControlStatus::kOk) continue;
+    CouplingData c(model, law.controlled());
+    c.two_joints_one_passive = false;
+    EvaluateCoupling(model, oc, q, qd, opt.kinematic_threshold, &c);
+    Vector unit = -c.jdqd, w, xdd;
+    unit[c.controlled[0]] += out.command[0];
+    c.lu_j.Solve(unit, w);
+    Vector qdd = w, rhs(1);
+    rhs[0] = -(c.M2.row(0).dot(w) + c.b[model.passive_joints()[0]]);
+    c.lu_c.Solve(rhs, xdd);
+    qdd.noalias() += c.H1.lazyProduct(xdd);
+    const int active = model.active_joints()[0];
+    const double general = c.M.row(active).dot(qdd) + c.b[active], ours = out.tau[active];
+    EXPECT_EQ(std::memcmp(&general, &ours, sizeof general), 0)
+        << "trial " << trial << ": " << ours << " against " << general;
+    ++checked;
+  }
+  EXPECT_GT(checked, 150);
 }
 
 TEST(OperationalController, Equation14GivesTheCommandedAcceleration) {

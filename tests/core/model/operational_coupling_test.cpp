@@ -5,6 +5,8 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "paper_arm_closed_form.hpp"
 #include "passivearm/model/chain_description.hpp"
@@ -70,6 +72,61 @@ TEST(OperationalCoupling, TwoJointTermsEqualTheGeneralDynamics) {
     EXPECT_LT((data.M - M).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff());
     EXPECT_LT((data.b - b).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + b.cwiseAbs().maxCoeff()));
   }
+}
+
+// Every number of one evaluation, NaNs equal to NaNs.
+void ExpectSameBits(double a, double b, const char* what) {
+  EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0)
+      << what << ": " << a << " against " << b;
+}
+
+// Two joints with one passive (CouplingData::two_joints_one_passive) take a closed form: against
+// the general path on the same data with the flag cleared, every number the same bit for bit,
+// over random chains with either joint passive, gravity on and off, coordinate sets of x, y,
+// the tip angle and the joint angles with every choice of the controlled one, and states on
+// and near the kinematic singularity (ψ = 0, where the Cartesian J is singular).
+TEST(OperationalCoupling, TwoJointsOnePassiveClosedFormIsTheGeneralPathBitForBit) {
+  Random rng(43);
+  int coupled = 0, refused = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const Model model = Model::FromDescription(testing::RandomChain(rng, 2, trial % 2 == 0, 1));
+    ASSERT_EQ(model.num_passive(), 1);
+    using C = Coordinate;
+    const std::vector<std::vector<C>> sets = {{C::TipX(), C::TipY()},
+                                              {C::TipAngle(), C::TipY()},
+                                              {C::Joint(0), C::TipX()},
+                                              {C::Joint(1), C::Joint(0)}};
+    for (const std::vector<C>& set : sets) {
+      const OperationalCoordinates coords(model, set);
+      for (int controlled : {0, 1}) {
+        IndexList y(1);
+        y << controlled;
+        CouplingData closed(model, y), general(model, y);
+        ASSERT_TRUE(closed.two_joints_one_passive);
+        general.two_joints_one_passive = false;
+        Vector q = testing::RandomVector(rng, 2, M_PI), qd = testing::RandomVector(rng, 2, 3.0);
+        if (trial % 5 == 0) q[1] = trial % 10 == 0 ? 0.0 : 1e-9;  // on and near ψ = 0
+        const SingularityReport a = EvaluateCoupling(model, coords, q, qd, 1e-6, &closed);
+        const SingularityReport b = EvaluateCoupling(model, coords, q, qd, 1e-6, &general);
+        ExpectSameBits(a.det_jacobian, b.det_jacobian, "det J");
+        ExpectSameBits(a.jacobian_measure, b.jacobian_measure, "Jacobian measure");
+        ExpectSameBits(a.det_coupling, b.det_coupling, "det M2H1");
+        ExpectSameBits(a.coupling_measure, b.coupling_measure, "coupling measure");
+        if (std::isnan(b.det_coupling)) {
+          ++refused;
+          continue;
+        }
+        ++coupled;
+        for (int i = 0; i < 2; ++i) {
+          ExpectSameBits(closed.H1(i, 0), general.H1(i, 0), "H1");
+          ExpectSameBits(closed.M2(0, i), general.M2(0, i), "M2");
+        }
+        ExpectSameBits(closed.M2H1(0, 0), general.M2H1(0, 0), "M2H1");
+      }
+    }
+  }
+  EXPECT_GT(coupled, 600);
+  EXPECT_GT(refused, 20);  // the singular states took the measure's early return
 }
 
 TEST(OperationalCoupling, NoCouplingAtTheKinematicSingularity) {

@@ -79,6 +79,8 @@ class OperationalController final : public TrackingController {
   const ControlOutput& ComputeRecursive(const Vector& q, const Vector& qd, const Vector& y_desired,
                                         const Vector& yd_desired, const Vector& ydd_desired,
                                         double dt);
+  // Compute's end for two joints and one passive joint, from unit_ = E_y a − J̇q̇.
+  const ControlOutput& FinishTwoJointsOnePassive();
 
   OperationalCoordinates coords_;
   Options options_;

@@ -24,18 +24,22 @@ struct CouplingData {
   CouplingData(const Model& model, const IndexList& controlled);
 
   IndexList controlled, compensating;  // r and n - r coordinate indices
-  LinkStates links;                    // the forward pass at q, q̇
-  Matrix M;                            // n x n inertia (eq. 1)
-  Vector b;                            // n bias torques (Coriolis, gravity, friction)
-  Vector p, jdqd;                      // n coordinates and J̇ q̇
-  Matrix J;                            // n x n Jacobian
-  SmallLu lu_j;                        // of J
-  Matrix H1;                           // n x (n - r)
-  Matrix M2;                           // (n - r) x n
-  Matrix M2H1;                         // (n - r) x (n - r), eq. 13
-  SmallLu lu_c;                        // of M2 H1 (not computed when n = r)
-  SingularityReport report;            // of the last evaluation
-  Vector unit, column;                 // scratch
+  // Two joints, one of them passive (the paper's arm): J⁻¹, H1 and M2 H1 by EvaluateCoupling's
+  // closed form, bit for bit the general path's numbers; lu_j and lu_c are then not computed
+  // (the law solves with J, det J and det M2H1 written out the same way).
+  bool two_joints_one_passive = false;
+  LinkStates links;          // the forward pass at q, q̇
+  Matrix M;                  // n x n inertia (eq. 1)
+  Vector b;                  // n bias torques (Coriolis, gravity, friction)
+  Vector p, jdqd;            // n coordinates and J̇ q̇
+  Matrix J;                  // n x n Jacobian
+  SmallLu lu_j;              // of J
+  Matrix H1;                 // n x (n - r)
+  Matrix M2;                 // (n - r) x n
+  Matrix M2H1;               // (n - r) x (n - r), eq. 13
+  SmallLu lu_c;              // of M2 H1 (not computed when n = r)
+  SingularityReport report;  // of the last evaluation
+  Vector unit, column;       // scratch
 };
 
 // Fills `data` at (q, q̇) and returns its report. Where q or q̇ is not finite everything in the
