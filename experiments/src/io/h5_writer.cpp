@@ -85,7 +85,8 @@ namespace {
 
 // Made once and shared by every file, never destroyed (HDF5 closes its identifiers at exit,
 // and a static destroyed after that would close one twice): each was a copy of a class's
-// properties or a type per dataset and attribute, a sixth of a short run's file.
+// properties or a type per dataset and attribute, a ninth of the instructions of a short run's
+// file.
 const H5::StrType& SharedUtf8String() {
   static const H5::StrType* const t = new H5::StrType(Utf8String());
   return *t;
