@@ -114,40 +114,15 @@ int OperationalCoordinates::IndexOf(const Coordinate& c) const {
   return -1;
 }
 
-void OperationalCoordinates::Evaluate(const Eigen::Ref<const Vector>& q,
-                                      const Eigen::Ref<const Vector>& qd, Vector* p, Matrix* J,
-                                      Vector* jdot_qd) const {
-  const int n = size_;
-  // Only angles and rates are needed; the model's lengths are copied in lengths_.
-  double cx[kMaxJoints], sy[kMaxJoints], w[kMaxJoints], th = 0.0, om = 0.0;
-  for (int i = 0; i < n; ++i) {
-    th += q[i];
-    om += qd[i];
-    w[i] = om;
-    double sn, c;
-    FastSinCos(th, &sn, &c);
-    cx[i] = lengths_[i] * c;
-    sy[i] = lengths_[i] * sn;
-  }
-  Fill(cx, sy, w, th, q, p, J, jdot_qd);
-}
+namespace {
 
-void OperationalCoordinates::Evaluate(const LinkStates& s, const Eigen::Ref<const Vector>& q,
-                                      Vector* p, Matrix* J, Vector* jdot_qd) const {
-  const int n = size_;
-  // Per link: L_i cos θ_i, L_i sin θ_i and ω_i; suffix sums give the tip Jacobian columns.
-  double cx[kMaxJoints], sy[kMaxJoints];
-  for (int i = 0; i < n; ++i) {
-    cx[i] = lengths_[i] * s.cos_angle[i];
-    sy[i] = lengths_[i] * s.sin_angle[i];
-  }
-  Fill(cx, sy, s.rate.data(), s.angle[n - 1], q, p, J, jdot_qd);
-}
-
-void OperationalCoordinates::Fill(const double* cx, const double* sy, const double* w, double th,
-                                  const Eigen::Ref<const Vector>& q, Vector* p, Matrix* J,
-                                  Vector* jdot_qd) const {
-  const int n = size_;
+// Fill's work for chains of N links (N = 0: n at run time). The same expressions whatever N, so
+// a fixed length changes no result, only the loops' and sizes' overhead.
+template <int N>
+void FillCoordinates(int size, const Coordinate* coords, const double* cx, const double* sy,
+                     const double* w, double th, const Eigen::Ref<const Vector>& q, Vector* p,
+                     Matrix* J, Vector* jdot_qd) {
+  const int n = N > 0 ? N : size;
   double tip_x = 0.0, tip_y = 0.0, drift_x = 0.0, drift_y = 0.0;
   for (int i = 0; i < n; ++i) {
     tip_x += cx[i];
@@ -159,7 +134,7 @@ void OperationalCoordinates::Fill(const double* cx, const double* sy, const doub
   if (J) J->setZero(n, n);
   if (jdot_qd) jdot_qd->resize(n);
   for (int k = 0; k < n; ++k) {
-    const Coordinate& c = coords_[k];
+    const Coordinate& c = coords[k];
     switch (c.kind) {
       case Coordinate::Kind::kTipX: {
         if (p) (*p)[k] = tip_x;
@@ -191,6 +166,57 @@ void OperationalCoordinates::Fill(const double* cx, const double* sy, const doub
         break;
     }
   }
+}
+
+// The absolute angles' sines and cosines and rates from q, q̇, then FillCoordinates<N>.
+template <int N>
+void EvaluateCoordinates(int size, const Coordinate* coords, const Vector& lengths,
+                         const Eigen::Ref<const Vector>& q, const Eigen::Ref<const Vector>& qd,
+                         Vector* p, Matrix* J, Vector* jdot_qd) {
+  const int n = N > 0 ? N : size;
+  double cx[kMaxJoints], sy[kMaxJoints], w[kMaxJoints], th = 0.0, om = 0.0;
+  for (int i = 0; i < n; ++i) {
+    th += q[i];
+    om += qd[i];
+    w[i] = om;
+    double sn, c;
+    FastSinCos(th, &sn, &c);
+    cx[i] = lengths[i] * c;
+    sy[i] = lengths[i] * sn;
+  }
+  FillCoordinates<N>(size, coords, cx, sy, w, th, q, p, J, jdot_qd);
+}
+
+}  // namespace
+
+void OperationalCoordinates::Evaluate(const Eigen::Ref<const Vector>& q,
+                                      const Eigen::Ref<const Vector>& qd, Vector* p, Matrix* J,
+                                      Vector* jdot_qd) const {
+  // Only angles and rates are needed; the model's lengths are copied in lengths_. Two links
+  // (the paper's arm: every sample's law and record) at a fixed length.
+  if (size_ == 2) {
+    EvaluateCoordinates<2>(size_, coords_, lengths_, q, qd, p, J, jdot_qd);
+  } else {
+    EvaluateCoordinates<0>(size_, coords_, lengths_, q, qd, p, J, jdot_qd);
+  }
+}
+
+void OperationalCoordinates::Evaluate(const LinkStates& s, const Eigen::Ref<const Vector>& q,
+                                      Vector* p, Matrix* J, Vector* jdot_qd) const {
+  const int n = size_;
+  // Per link: L_i cos θ_i, L_i sin θ_i and ω_i; suffix sums give the tip Jacobian columns.
+  double cx[kMaxJoints], sy[kMaxJoints];
+  for (int i = 0; i < n; ++i) {
+    cx[i] = lengths_[i] * s.cos_angle[i];
+    sy[i] = lengths_[i] * s.sin_angle[i];
+  }
+  Fill(cx, sy, s.rate.data(), s.angle[n - 1], q, p, J, jdot_qd);
+}
+
+void OperationalCoordinates::Fill(const double* cx, const double* sy, const double* w, double th,
+                                  const Eigen::Ref<const Vector>& q, Vector* p, Matrix* J,
+                                  Vector* jdot_qd) const {
+  FillCoordinates<0>(size_, coords_, cx, sy, w, th, q, p, J, jdot_qd);
 }
 
 Vector2 TipPosition(const Model& model, const Eigen::Ref<const Vector>& q) {
