@@ -6,12 +6,12 @@
 // the machine can be told from a slow sweep.
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <vector>
 
 #include "closed_form_arm.hpp"
+#include "paired_timing.hpp"
 #include "passivearm/experiments/experiment.hpp"
 #include "passivearm/experiments/io/config_yaml.hpp"
 #include "passivearm/experiments/io/result_file.hpp"
@@ -30,8 +30,7 @@ double FloorSeconds() {
   volatile double sink = 0.0;
   for (double& s : t)
     s = bench::Seconds([&] { sink = sink + bench::ClosedFormArm::RunFig5a(3.0); });
-  std::nth_element(t.begin(), t.begin() + 25, t.end());
-  return t[25];
+  return bench::Median(t);
 }
 
 // x_floor of a row whose timed loop ran `per_run` s per run and worker, from the floor timed

@@ -17,6 +17,12 @@ double Seconds(Work&& work) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The median of `v` (its middle element for an odd count), reordering it.
+inline double Median(std::vector<double>& v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
 struct PairedTimes {
   double ratio = 0.0;  // median over the pairs of time(peer) / time(ours)
   double ours = 0.0;   // s, median
@@ -33,11 +39,7 @@ PairedTimes TimePairs(int pairs, Prepare&& prepare, Ours&& ours, Peer&& peer) {
     b[k] = Seconds(peer);
     ratio[k] = b[k] / a[k];
   }
-  const auto median = [pairs](std::vector<double>& v) {
-    std::nth_element(v.begin(), v.begin() + pairs / 2, v.end());
-    return v[pairs / 2];
-  };
-  return {median(ratio), median(a), median(b)};
+  return {Median(ratio), Median(a), Median(b)};
 }
 
 template <typename Ours, typename Peer>
