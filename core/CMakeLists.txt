@@ -29,7 +29,6 @@ passivearm_layer(model
           model.cpp momentum_regressor.cpp operational_coordinates.cpp parameters.cpp
           operational_coupling.cpp per_joint.cpp random.cpp regressor.cpp singularity_measure.cpp
           recursive_operational.cpp small_lu.cpp articulated_dynamics.cpp
-          two_link_dynamics.cpp
   COMPONENT core
   PUBLIC Eigen3::Eigen)
 

@@ -10,6 +10,7 @@
 #include "passivearm/model/per_joint.hpp"
 #include "passivearm/model/small_lu.hpp"
 #include "passivearm/model/two_link_dynamics.hpp"
+#include "passivearm/sim/runge_kutta.hpp"
 
 namespace passivearm {
 
@@ -400,7 +401,8 @@ int Plant::EvaluateRoots(double t, const double* y, double* g) noexcept {
   return 0;
 }
 
-int Plant::EvaluateTwoRigidLinks(const double* y, double* ydot) noexcept {
+[[gnu::always_inline]] inline int Plant::EvaluateTwoRigidLinks(const double* y,
+                                                               double* ydot) noexcept {
   const JointMask held = locked_;  // nothing sticks without stiction
   double qd[2], f[2], net[2];
   for (int i = 0; i < 2; ++i) {
@@ -418,11 +420,29 @@ int Plant::EvaluateTwoRigidLinks(const double* y, double* ydot) noexcept {
   ydot[1] = qd[1];
   ydot[2] = a.qdd1;
   ydot[3] = a.qdd2;
-  if (options_.track_energy) ydot[size_ - 1] = (0.0 + qd[0] * f[0]) + qd[1] * f[1];
-  for (int i = 0; i < size_; ++i) {
-    if (!std::isfinite(ydot[i])) return 1;  // recoverable: the integrator retries smaller
+  // Non-finite rates are recoverable (the integrator retries smaller): one test of all of them.
+  bool finite =
+      std::isfinite(qd[0]) & std::isfinite(qd[1]) & std::isfinite(a.qdd1) & std::isfinite(a.qdd2);
+  if (options_.track_energy) {
+    ydot[4] = (0.0 + qd[0] * f[0]) + qd[1] * f[1];
+    finite &= std::isfinite(ydot[4]);
   }
-  return 0;
+  return finite ? 0 : 1;
+}
+
+bool Plant::FusedRk4Step(double t0, double h, double* y, int* code) noexcept {
+  if (!two_rigid_links_ || (engaged_ & ~locked_)) return false;
+  // A functor whose call is always inline: GCC leaves a lambda's out of line in four stages.
+  struct TwoRigidLinks {
+    Plant* plant;
+    [[gnu::always_inline]] int operator()(double, const double* x, double* xdot) const {
+      return plant->EvaluateTwoRigidLinks(x, xdot);
+    }
+  } evaluate{this};
+  double k1[5], k2[5], k3[5], k4[5], tmp[5];  // q, q̇ and the tracked energy, if any
+  *code = size_ == 4 ? Rk4Step<4>(evaluate, 4, t0, h, y, k1, k2, k3, k4, tmp)
+                     : Rk4Step<5>(evaluate, 5, t0, h, y, k1, k2, k3, k4, tmp);
+  return true;
 }
 
 int Plant::Evaluate(double /*t*/, const double* y, double* ydot) noexcept {

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
 
 #include "passivearm/model/error.hpp"
+#include "passivearm/sim/runge_kutta.hpp"
 #include "random_chain.hpp"
 
 namespace passivearm {
@@ -59,6 +61,50 @@ TEST(Plant, TwoJointKineticEnergyIsTheGeneralOne) {
   Matrix M;
   InertiaMatrix(model, q, M);
   EXPECT_NEAR(expected, 0.5 * qd.dot(M * qd), 1e-14 * expected);
+}
+
+TEST(Plant, FusedRk4StepIsTheStageByStageStepBitForBit) {
+  // rk4 takes a two-link rigid plant's step with the right-hand side inlined: the same sums as
+  // the stage-by-stage step through Evaluate, with gravity, Coulomb friction, the tracked
+  // energy and either joint braked; and the same code where a stage is not finite.
+  Random rng(83);
+  JointMask held_seen = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const Model model = Model::FromDescription(RandomChain(rng, 2, trial % 2 == 0, 1));
+    PlantOptions options;
+    options.track_energy = trial % 3 != 0;
+    const int size = options.track_energy ? 5 : 4;
+    const JointMask brake = trial % 4 == 3 ? JointMask{1} << model.passive_joints()[0] : 0;
+    Plant plant(model, options, 0.0, RandomVector(rng, 2, 1.0), RandomVector(rng, 2, 2.0), 0);
+    plant.SetTorque(RandomVector(rng, 2, 3.0));
+    plant.SetBrakes(brake);
+    held_seen |= brake | (brake == 0 ? 4u : 0u);
+    const bool blow_up = trial % 8 == 5;
+    double y[5] = {plant.q()[0], plant.q()[1], plant.qd()[0], plant.qd()[1], 0.25};
+    if (blow_up) y[2] = 1e200;  // ȧ and q̈ overflow at the first stage
+    double fused[5], staged[5], k1[5], k2[5], k3[5], k4[5], tmp[5];
+    std::copy(y, y + 5, fused);
+    std::copy(y, y + 5, staged);
+    const double t0 = 0.125, h = 1e-3;
+    int fused_code = -7;
+    ASSERT_TRUE(plant.FusedRk4Step(t0, h, fused, &fused_code));
+    const auto evaluate = [&plant](double t, const double* x, double* xdot) {
+      return plant.Evaluate(t, x, xdot);
+    };
+    const int staged_code = Rk4Step<0>(evaluate, size, t0, h, staged, k1, k2, k3, k4, tmp);
+    EXPECT_EQ(fused_code, staged_code) << "trial " << trial;
+    EXPECT_EQ(fused_code, blow_up ? 1 : 0) << "trial " << trial;
+    for (int i = 0; i < size; ++i)
+      EXPECT_EQ(fused[i], staged[i]) << "trial " << trial << " i " << i;
+  }
+  EXPECT_EQ(held_seen, 7u);  // free, joint 1 braked and joint 2 braked all taken
+  // A plant the inlined step does not cover says so: three links.
+  const Model three = Model::FromDescription(RandomChain(rng, 3, false));
+  Plant plant3(three, PlantOptions{}, 0.0, Vector::Zero(3), Vector::Zero(3), 0);
+  double y3[6] = {};
+  int code = -7;
+  EXPECT_FALSE(plant3.FusedRk4Step(0.0, 1e-3, y3, &code));
+  EXPECT_EQ(code, -7);
 }
 
 TEST(Plant, InstantLockKeepsTheMomentumOfTheFreeRows) {

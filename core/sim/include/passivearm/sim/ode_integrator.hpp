@@ -45,6 +45,13 @@ class OdeRhs {
   // where one falls through zero (from > 0 to <= 0). Called from C: returns 0, or non-zero
   // to fail the step.
   virtual int EvaluateRoots(double /*t*/, const double* /*y*/, double* /*g*/) noexcept { return 0; }
+  // One classical RK4 step of length h from (t0, y), in place, with Evaluate inlined into the
+  // stages (runge_kutta.hpp's Rk4Step, the same sums as stage by stage): rk4 asks for it first,
+  // and a right-hand side that has none for the present state returns false. *code is
+  // Evaluate's first non-zero code, or 0.
+  virtual bool FusedRk4Step(double /*t0*/, double /*h*/, double* /*y*/, int* /*code*/) noexcept {
+    return false;
+  }
 };
 
 enum class IntegratorMethod { kCvodeAdams, kCvodeBdf, kArkodeErk, kRk4 };

@@ -148,6 +148,8 @@ class Plant final : public OdeRhs {
   // Per switching joint: its speed in the sliding direction while it slides, the margin
   // F_s − |holding torque| while it is stuck (1 while braked).
   int EvaluateRoots(double t, const double* y, double* g) noexcept override;
+  // rk4's step with EvaluateTwoRigidLinks inlined, where that is the right-hand side.
+  bool FusedRk4Step(double t0, double h, double* y, int* code) noexcept override;
 
  private:
   // Adds `joints` to *into (locked_ or stuck_). Those not yet held stop at once: the impulse

@@ -7,6 +7,33 @@
 
 namespace passivearm {
 
+// One classical RK4 step of length h from (t0, y), in place: `evaluate(t, y, ydot)` is the
+// right-hand side (0 ok), N the state's size when known when compiling (its loops unroll), else
+// 0 and `size` at run time; k1..k4 and tmp hold `size` each. Returns the first non-zero code.
+// A template so that a right-hand side known here inlines into its stages (OdeRhs::FusedRk4Step)
+// with the very sums of the stage-by-stage path.
+template <int N, typename Evaluate>
+inline int Rk4Step(Evaluate&& evaluate, int size, double t0, double h, double* y, double* k1,
+                   double* k2, double* k3, double* k4, double* tmp) {
+  const int n = N > 0 ? N : size;
+  int f = evaluate(t0, y, k1);
+  if (f == 0) {
+    for (int i = 0; i < n; ++i) tmp[i] = y[i] + 0.5 * h * k1[i];
+    f = evaluate(t0 + 0.5 * h, tmp, k2);
+  }
+  if (f == 0) {
+    for (int i = 0; i < n; ++i) tmp[i] = y[i] + 0.5 * h * k2[i];
+    f = evaluate(t0 + 0.5 * h, tmp, k3);
+  }
+  if (f == 0) {
+    for (int i = 0; i < n; ++i) tmp[i] = y[i] + h * k3[i];
+    f = evaluate(t0 + h, tmp, k4);
+  }
+  if (f != 0) return f;
+  for (int i = 0; i < n; ++i) y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  return 0;
+}
+
 class RungeKutta4 {
  public:
   RungeKutta4(int size, OdeRhs* rhs);
