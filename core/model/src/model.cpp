@@ -81,6 +81,7 @@ Model Model::FromDescription(const ChainDescription& d, bool sequential_release)
     m.lengths_[i] = d.links[i].length;
   }
   m.gravity_ = d.gravity;
+  m.has_gravity_ = d.gravity.x() != 0.0 || d.gravity.y() != 0.0;
   m.coulomb_smoothing_velocity_ = d.coulomb_smoothing_velocity;
   m.coulomb_shape_ = d.coulomb_shape;
   for (int i = 0; i < n; ++i) {

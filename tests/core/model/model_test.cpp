@@ -28,6 +28,19 @@ TEST(Model, ValidPaperArm) {
   EXPECT_EQ(m.num_params(), 14);
 }
 
+TEST(Model, HasGravityWhereEitherComponentIsNonZero) {
+  ChainDescription d = PaperArm();  // horizontal
+  EXPECT_FALSE(Model::FromDescription(d).has_gravity());
+  for (const Vector2& g : {Vector2(0.0, -9.81), Vector2(1e-300, 0.0), Vector2(-0.0, 2.0)}) {
+    d.gravity = g;
+    const Model m = Model::FromDescription(d);
+    EXPECT_TRUE(m.has_gravity()) << g.transpose();
+    EXPECT_TRUE(m.WithCoulombSmoothing(0.01).has_gravity());  // a derived model keeps it
+  }
+  d.gravity = Vector2(-0.0, 0.0);
+  EXPECT_FALSE(Model::FromDescription(d).has_gravity());
+}
+
 TEST(Model, RejectsInvalidDescriptions) {
   ChainDescription d = PaperArm();
   d.links[1].mass = -1.0;

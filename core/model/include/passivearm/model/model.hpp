@@ -36,7 +36,8 @@ class Model {
   const Vector& lengths() const { return lengths_; }
   const Vector2& gravity() const { return gravity_; }
   // Whether gravity acts (else link 1's angle drops out of the dynamics).
-  bool has_gravity() const { return gravity_.x() != 0.0 || gravity_.y() != 0.0; }
+  // Kept beside the vector: the two-joint closed forms ask at every stage.
+  bool has_gravity() const { return has_gravity_; }
   double coulomb_smoothing_velocity() const { return coulomb_smoothing_velocity_; }
   CoulombShape coulomb_shape() const { return coulomb_shape_; }
 
@@ -61,6 +62,7 @@ class Model {
   IndexList passive_joints_;
   Vector lengths_;
   Vector2 gravity_ = Vector2::Zero();
+  bool has_gravity_ = false;  // gravity_ != 0
   double coulomb_smoothing_velocity_ = 1e-3;
   CoulombShape coulomb_shape_ = CoulombShape::kTanh;
   JointMask stiction_joints_ = 0;
