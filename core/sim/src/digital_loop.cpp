@@ -42,6 +42,14 @@ int LoopOptions::num_samples() const {
 
 namespace {
 
+// Row k of `m` from `v`: a plain loop, which for the two-joint arm's rows costs a third of
+// Eigen's sized, aligned assignment.
+void SetRow(RowMatrix& m, int k, const Vector& v) {
+  PASSIVEARM_CHECK(v.size() == m.cols());
+  double* row = m.row(k).data();
+  for (int i = 0; i < v.size(); ++i) row[i] = v[i];
+}
+
 // Sample k of the record: the plant's and the measured state, the commanded and applied torque,
 // the brakes, the operational coordinates, the law's reference, diagnostics and energies.
 void RecordSample(int k, double t, const Plant& plant, const Vector& qm, const Vector& qdm,
@@ -51,18 +59,18 @@ void RecordSample(int k, double t, const Plant& plant, const Vector& qm, const V
   const int r = static_cast<int>(rec.ref_p.cols());
   Vector p;
   rec.time[k] = t;
-  rec.state_q.row(k) = plant.q().transpose();
-  rec.state_qd.row(k) = plant.qd().transpose();
-  rec.measured_q.row(k) = qm.transpose();
-  rec.measured_qd.row(k) = qdm.transpose();
-  rec.tau.row(k) = out.tau.transpose();
-  rec.tau_applied.row(k) = applied.transpose();
+  SetRow(rec.state_q, k, plant.q());
+  SetRow(rec.state_qd, k, plant.qd());
+  SetRow(rec.measured_q, k, qm);
+  SetRow(rec.measured_qd, k, qdm);
+  SetRow(rec.tau, k, out.tau);
+  SetRow(rec.tau_applied, k, applied);
   for (int i = 0; i < n; ++i) rec.brake(k, i) = (plant.engaged() >> i) & 1u;
   coordinates.Evaluate(plant.q(), plant.qd(), &p, nullptr, nullptr);
-  rec.p.row(k) = p.transpose();
+  SetRow(rec.p, k, p);
   // Ideal sensors measure the state itself: the same coordinates, without a second pass.
   if (qm != plant.q() || qdm != plant.qd()) coordinates.Evaluate(qm, qdm, &p, nullptr, nullptr);
-  rec.measured_p.row(k) = p.transpose();
+  SetRow(rec.measured_p, k, p);
   for (int c = 0; c < r && c < out.reference.size(); ++c) {
     rec.ref_p(k, c) = out.reference[c];
     rec.ref_pd(k, c) = out.reference_velocity[c];

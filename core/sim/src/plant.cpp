@@ -332,6 +332,7 @@ bool Plant::Advance(double t_next) {
 
 bool Plant::TakeState(double t) {
   const JointMask held = locked_ | stuck_;
+  bool finite = true;
   for (int i = 0; i < n_; ++i) {
     const int r = rotor_of_[i];
     // Without a current loop u is held, so ∫ θ̇ᵀu dt = uᵀ Δθ; with one it is a state.
@@ -342,11 +343,13 @@ bool Plant::TakeState(double t) {
     thetad_[i] = r >= 0 ? state_[r + 1] : qd_[i];
     if (bristle_of_[i] >= 0) z_[i] = state_[bristle_of_[i]];
     tau_[i] = torque_of_[i] >= 0 ? state_[torque_of_[i]] : u_[i];
+    finite &= std::isfinite(q_[i]) & std::isfinite(qd_[i]) & std::isfinite(z_[i]) &
+              std::isfinite(thetad_[i]);
   }
   if (work_in_state_ >= 0) work_in_ = state_[work_in_state_];
   if (options_.track_energy) work_loss_ = state_[size_ - 1];
   t_ = t;
-  if (!q_.allFinite() || !qd_.allFinite() || !z_.allFinite() || !thetad_.allFinite()) {
+  if (!finite) {
     error_ = "the plant state became non-finite at t = " + NumberText(t, 6);
     return false;
   }
