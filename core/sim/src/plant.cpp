@@ -148,6 +148,7 @@ Plant::Plant(const Model& model, const PlantOptions& options, double t0, const V
   if (nl_ > 0) work_in_state_ = 2 * n_ + nz_ + nl_ + 2 * nc_;
   drive_dynamics_ = nl_ > 0 || nc_ > 0 || ripple_.cwiseAbs().maxCoeff() > 0.0;
   two_rigid_links_ = n_ == 2 && !drive_dynamics_ && nz_ == 0 && nsw_ == 0;
+  PASSIVEARM_CHECK(!two_rigid_links_ || size_ == 4 + (options_.track_energy ? 1 : 0));
   theta_ = q0;
   thetad_ = qd0;
   engaged_ = engaged;
@@ -442,7 +443,8 @@ bool Plant::FusedRk4Step(double t0, double h, double* y, int* code) noexcept {
       return plant->EvaluateTwoRigidLinks(x, xdot);
     }
   } evaluate{this};
-  double k1[5], k2[5], k3[5], k4[5], tmp[5];  // q, q̇ and the tracked energy, if any
+  // q, q̇ and the tracked energy, if any (size_ is 4 or 5 here, checked at construction)
+  double k1[5], k2[5], k3[5], k4[5], tmp[5];
   *code = size_ == 4 ? Rk4Step<4>(evaluate, 4, t0, h, y, k1, k2, k3, k4, tmp)
                      : Rk4Step<5>(evaluate, 5, t0, h, y, k1, k2, k3, k4, tmp);
   return true;
