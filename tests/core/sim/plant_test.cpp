@@ -81,7 +81,7 @@ TEST(Plant, FusedRk4StepIsTheStageByStageStepBitForBit) {
     held_seen |= brake | (brake == 0 ? 4u : 0u);
     const bool blow_up = trial % 8 == 5;
     double y[5] = {plant.q()[0], plant.q()[1], plant.qd()[0], plant.qd()[1], 0.25};
-    if (blow_up) y[2] = 1e200;  // ȧ and q̈ overflow at the first stage
+    if (blow_up) y[2] = 1e200;  // h and q̈ overflow at the first stage
     double fused[5], staged[5], k1[5], k2[5], k3[5], k4[5], tmp[5];
     std::copy(y, y + 5, fused);
     std::copy(y, y + 5, staged);
@@ -98,12 +98,27 @@ TEST(Plant, FusedRk4StepIsTheStageByStageStepBitForBit) {
       EXPECT_EQ(fused[i], staged[i]) << "trial " << trial << " i " << i;
   }
   EXPECT_EQ(held_seen, 7u);  // free, joint 1 braked and joint 2 braked all taken
-  // A plant the inlined step does not cover says so: three links.
+  // Plants the inlined step does not cover say so: three links, and a brake slipping on a
+  // moving joint (the finite-torque brake, whose torque is in the general right-hand side).
   const Model three = Model::FromDescription(RandomChain(rng, 3, false));
   Plant plant3(three, PlantOptions{}, 0.0, Vector::Zero(3), Vector::Zero(3), 0);
   double y3[6] = {};
   int code = -7;
   EXPECT_FALSE(plant3.FusedRk4Step(0.0, 1e-3, y3, &code));
+  EXPECT_EQ(code, -7);
+  const Model arm = Model::FromDescription(PaperArm());
+  PlantOptions slipping;
+  slipping.engage = BrakeEngageMode::kFiniteTorque;
+  slipping.brake_torque = 0.5;
+  Vector q(2), qd(2);
+  q << 0.3, 1.1;
+  qd << 0.7, -1.5;
+  Plant braking(arm, slipping, 0.0, q, qd, 0);
+  double y2[4] = {q[0], q[1], qd[0], qd[1]};
+  EXPECT_TRUE(braking.FusedRk4Step(0.0, 1e-3, y2, &code));  // released: covered
+  braking.SetBrakes(JointMask{1} << arm.passive_joints()[0]);
+  code = -7;
+  EXPECT_FALSE(braking.FusedRk4Step(0.0, 1e-3, y2, &code));
   EXPECT_EQ(code, -7);
 }
 
