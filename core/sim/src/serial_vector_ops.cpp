@@ -20,13 +20,28 @@ inline sunindextype Size(N_Vector v) {
 // y += a x, c v1 ± v2, ...) gives the bits of a x + b y in every case where a or b is ±1, since
 // multiplying by ±1 is exact and IEEE addition commutes; only a = b and a = −b, met after
 // those, compute differently (a (x + y), a (x − y)). So one formula and those two remain.
+//
+// a = 1 is tested first: CVODE's prediction and its undoing after a failed step call
+// z = x ± y q(q + 1)/2 times a step, and 1 · x is x, so x + b y is the formula's value. At a
+// fixed length the result is computed whole before it is stored: z may be x, and the compiler
+// then needs no test for a partial overlap.
 template <int N>
 void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   const Real* xd = SerialData(x);
   const Real* yd = SerialData(y);
   Real* zd = SerialData(z);
   const sunindextype n = Size<N>(z);
-  const bool unit = a == 1.0 || a == -1.0 || b == 1.0 || b == -1.0;
+  if (a == 1.0) {
+    if constexpr (N > 0) {
+      Real sum[N];
+      for (int i = 0; i < N; ++i) sum[i] = xd[i] + b * yd[i];
+      for (int i = 0; i < N; ++i) zd[i] = sum[i];
+    } else {
+      for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + b * yd[i];
+    }
+    return;
+  }
+  const bool unit = a == -1.0 || b == 1.0 || b == -1.0;
   if (!unit && a == b) {
     for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
   } else if (!unit && a == -b) {
