@@ -14,7 +14,7 @@ passivearm_test(core_model_tests
           core/model/momentum_regressor_test.cpp core/model/operational_coordinates_test.cpp
           core/model/operational_coupling_test.cpp core/model/regressor_test.cpp
           core/model/recursive_operational_test.cpp core/model/singularity_measure_test.cpp
-          core/model/small_lu_test.cpp
+          core/model/small_lu_test.cpp core/model/types_test.cpp
   LIBS passivearm::model)
 # The model, the law and the plant against Orocos KDL and MuJoCo (cmake/peer_libraries.cmake);
 # a test whose peer was not found reports as skipped.

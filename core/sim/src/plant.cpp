@@ -333,7 +333,7 @@ bool Plant::Advance(double t_next) {
 
 bool Plant::TakeState(double t) {
   const JointMask held = locked_ | stuck_;
-  bool finite = true;
+  double zero = 0.0;  // FinitenessTerm summed: 0 while every value is finite
   for (int i = 0; i < n_; ++i) {
     const int r = rotor_of_[i];
     // Without a current loop u is held, so ∫ θ̇ᵀu dt = uᵀ Δθ; with one it is a state.
@@ -344,13 +344,13 @@ bool Plant::TakeState(double t) {
     thetad_[i] = r >= 0 ? state_[r + 1] : qd_[i];
     if (bristle_of_[i] >= 0) z_[i] = state_[bristle_of_[i]];
     tau_[i] = torque_of_[i] >= 0 ? state_[torque_of_[i]] : u_[i];
-    finite &= std::isfinite(q_[i]) & std::isfinite(qd_[i]) & std::isfinite(z_[i]) &
-              std::isfinite(thetad_[i]);
+    zero += (FinitenessTerm(q_[i]) + FinitenessTerm(qd_[i])) +
+            (FinitenessTerm(z_[i]) + FinitenessTerm(thetad_[i]));
   }
   if (work_in_state_ >= 0) work_in_ = state_[work_in_state_];
   if (options_.track_energy) work_loss_ = state_[size_ - 1];
   t_ = t;
-  if (!finite) {
+  if (zero != 0.0) {
     error_ = "the plant state became non-finite at t = " + NumberText(t, 6);
     return false;
   }
@@ -425,13 +425,13 @@ int Plant::EvaluateRoots(double t, const double* y, double* g) noexcept {
   ydot[2] = a.qdd1;
   ydot[3] = a.qdd2;
   // Non-finite rates are recoverable (the integrator retries smaller): one test of all of them.
-  bool finite =
-      std::isfinite(qd[0]) & std::isfinite(qd[1]) & std::isfinite(a.qdd1) & std::isfinite(a.qdd2);
+  double zero = (FinitenessTerm(qd[0]) + FinitenessTerm(qd[1])) +
+                (FinitenessTerm(a.qdd1) + FinitenessTerm(a.qdd2));
   if (options_.track_energy) {
     ydot[4] = (0.0 + qd[0] * f[0]) + qd[1] * f[1];
-    finite &= std::isfinite(ydot[4]);
+    zero += FinitenessTerm(ydot[4]);
   }
-  return finite ? 0 : 1;
+  return zero == 0.0 ? 0 : 1;
 }
 
 bool Plant::FusedRk4Step(double t0, double h, double* y, int* code) noexcept {

@@ -27,11 +27,17 @@ using RegressorMatrix =
 using IndexList = Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
 using Vector2 = Eigen::Vector2d;
 
+// x − x: +0 for a finite x, NaN for ±∞ and NaN. A sum of such terms is 0 exactly when every
+// value is finite, so one comparison tests them all (the hot loops' checks, fewer instructions
+// than a test per value).
+inline double FinitenessTerm(double x) { return x - x; }
+
 // A measured state a step can use: q and q̇ both of size n, every entry finite.
 inline bool IsUsableState(const Vector& q, const Vector& qd, int n) {
-  bool usable = q.size() == n && qd.size() == n;
-  for (int i = 0; usable && i < n; ++i) usable = std::isfinite(q[i]) && std::isfinite(qd[i]);
-  return usable;
+  if (q.size() != n || qd.size() != n) return false;
+  double zero = 0.0;
+  for (int i = 0; i < n; ++i) zero += FinitenessTerm(q[i]) + FinitenessTerm(qd[i]);
+  return zero == 0.0;
 }
 
 // The regularised Coulomb friction C φ(q̇ / v_s) of a joint: kTanh φ(x) = tanh(x), smooth for the
