@@ -91,7 +91,30 @@ Model Model::FromDescription(const ChainDescription& d, bool sequential_release)
     }
   }
   m.theta_ = StandardParametersOf(d);
+  m.FormTwoLinkSums();
   return m;
+}
+
+void Model::FormTwoLinkSums() {
+  two_link_sums_ = TwoLinkSums{};
+  if (dof_ != 2) return;
+  const auto at = [this](int joint, StandardParam p) { return theta_[StandardIndex(joint, p)]; };
+  const double L1 = lengths_[0];
+  const double m2 = at(1, StandardParam::kMass), I2 = at(1, StandardParam::kInertia);
+  TwoLinkSums& k = two_link_sums_;
+  k.hx = at(1, StandardParam::kMomentX);
+  k.hy = at(1, StandardParam::kMomentY);
+  k.l1_hx = L1 * k.hx;
+  k.l1_hy = L1 * k.hy;
+  k.i2 = I2;
+  const double rest1 = at(0, StandardParam::kInertia) + m2 * L1 * L1;
+  const double rotor1 = at(0, StandardParam::kRotor), rotor2 = at(1, StandardParam::kRotor);
+  k.m11_rest[0] = rest1 + (I2 + rotor1);
+  k.m11_rest[1] = rest1 + (I2 + 0.0);
+  k.m22[0] = I2 + rotor2;
+  k.m22[1] = I2 + 0.0;
+  k.g1_x = at(0, StandardParam::kMomentX) + m2 * L1;
+  k.g1_y = at(0, StandardParam::kMomentY);
 }
 
 Model Model::WithTheta(const Eigen::Ref<const Eigen::VectorXd>& theta) const {
@@ -103,6 +126,7 @@ Model Model::WithTheta(const Eigen::Ref<const Eigen::VectorXd>& theta) const {
   }
   Model copy = *this;
   copy.theta_ = theta;
+  copy.FormTwoLinkSums();
   return copy;
 }
 

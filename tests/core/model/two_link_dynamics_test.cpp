@@ -70,6 +70,32 @@ TEST(TwoLinkDynamics, EqualsTheDenseDynamicsForEveryHeldAndRotorPattern) {
   EXPECT_EQ(compared, 50 * 16);
 }
 
+TEST(TwoLinkDynamics, FollowsTheParametersOfAModelMadeWithTheta) {
+  // The closed form reads sums of θ that the model forms with θ (Model::TwoLinkSums): a model
+  // made by WithTheta from another's must give its own θ's dynamics, not the first one's.
+  Random rng(31);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Model first = Model::FromDescription(RandomChain(rng, 2, trial % 2 == 0));
+    const Model other = Model::FromDescription(RandomChain(rng, 2, trial % 2 == 0));
+    const Model model = first.WithTheta(Eigen::VectorXd(other.theta()));
+    const Vector q = RandomVector(rng, 2, 3.0), qd = RandomVector(rng, 2, 4.0);
+    const Vector tau = RandomVector(rng, 2, 5.0);
+    Matrix M;
+    Vector b, f, expected;
+    LinkStates links;
+    InertiaAndBias(model, q, qd, links, M, b);
+    FrictionTorques(model, qd, f);
+    b -= f;
+    ASSERT_TRUE(SolveFreeAccelerations(M, b, tau, 0, expected));
+    double qdd[2], holding[2];
+    ASSERT_TRUE(TwoLinkForwardDynamics(model, q.data(), qd.data(), tau.data(), 0, 0, qdd, holding));
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(qdd[i], expected[i], 1e-12 * (1.0 + expected.norm())) << "trial " << trial;
+  }
+  // Only two-joint models form them.
+  EXPECT_EQ(Model::FromDescription(RandomChain(rng, 3, true)).two_link_sums().m22[0], 0.0);
+}
+
 TEST(TwoLinkDynamics, PowerOfTheTorquesIsTheRateOfEnergy) {
   // Along q̇ and the computed q̈, d(T + V)/dt (central differences of the dense energies, rotor
   // included) equals q̇ᵀτ for the rigid-body torques τ.

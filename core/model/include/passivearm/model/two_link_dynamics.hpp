@@ -21,7 +21,6 @@
 #include "passivearm/model/dynamics.hpp"
 #include "passivearm/model/fast_sincos.hpp"
 #include "passivearm/model/model.hpp"
-#include "passivearm/model/parameters.hpp"
 #include "passivearm/model/types.hpp"
 
 namespace passivearm {
@@ -39,21 +38,15 @@ struct TwoLinkTerms {
 inline TwoLinkTerms TwoLinkInertiaAndBias(const Model& model, bool gravity, double s1, double c1,
                                           double s2, double c2, const double* qd,
                                           JointMask rotor_off) {
-  const double* theta = model.theta().data();
-  const auto at = [theta](int joint, StandardParam p) { return theta[StandardIndex(joint, p)]; };
-  const double L1 = model.length(0);
-  const double m2 = at(1, StandardParam::kMass), hx = at(1, StandardParam::kMomentX),
-               hy = at(1, StandardParam::kMomentY), I2 = at(1, StandardParam::kInertia);
-  // L_1 a = R(q_2) L_1 (h_x, h_y) with the angle's sine and cosine multiplied in last, and
-  // M_11's constant part summed apart: the plant's integrator stages wait on these sums.
-  const double Lhx = L1 * hx, Lhy = L1 * hy;
-  const double ax = c2 * Lhx - s2 * Lhy, ay = s2 * Lhx + c2 * Lhy;
-  const double rotor1 = (rotor_off & 1u) ? 0.0 : at(0, StandardParam::kRotor);
-  const double rotor2 = (rotor_off & 2u) ? 0.0 : at(1, StandardParam::kRotor);
+  // The parameters' sums (M_11's constant part among them) are the model's, formed with θ:
+  // only the angle's terms are left here. L_1 a = R(q_2) L_1 (h_x, h_y) with the angle's sine
+  // and cosine multiplied in last: the plant's integrator stages wait on these sums.
+  const Model::TwoLinkSums& k = model.two_link_sums();
+  const double ax = c2 * k.l1_hx - s2 * k.l1_hy, ay = s2 * k.l1_hx + c2 * k.l1_hy;
   TwoLinkTerms t;
-  t.m12 = I2 + ax;
-  t.m11 = ((at(0, StandardParam::kInertia) + m2 * L1 * L1) + (I2 + rotor1)) + 2.0 * ax;
-  t.m22 = I2 + rotor2;
+  t.m12 = k.i2 + ax;
+  t.m11 = k.m11_rest[(rotor_off & 1u) ? 1 : 0] + 2.0 * ax;
+  t.m22 = k.m22[(rotor_off & 2u) ? 1 : 0];
   t.h1 = -(ay * qd[1] * (2.0 * qd[0] + qd[1]));
   t.h2 = ay * qd[0] * qd[0];
   if (gravity) {
@@ -63,10 +56,8 @@ inline TwoLinkTerms TwoLinkInertiaAndBias(const Model& model, bool gravity, doub
     const auto gravity_torque = [&g](double s, double c, double a, double b) {
       return g.x() * (a * s + b * c) - g.y() * (a * c - b * s);
     };
-    t.g2 = gravity_torque(s12, c12, hx, hy);
-    t.g1 = gravity_torque(s1, c1, at(0, StandardParam::kMomentX) + m2 * L1,
-                          at(0, StandardParam::kMomentY)) +
-           t.g2;
+    t.g2 = gravity_torque(s12, c12, k.hx, k.hy);
+    t.g1 = gravity_torque(s1, c1, k.g1_x, k.g1_y) + t.g2;
   }
   return t;
 }
