@@ -43,10 +43,16 @@ int LoopOptions::num_samples() const {
 namespace {
 
 // Row k of `m` from `v`: a plain loop, without the size and alignment logic of Eigen's
-// assignment (for the two-joint arm's eight rows a sample, 25 instructions fewer in all).
+// assignment, and two entries written out: the loop's set-up cost the two-joint arm's eight
+// rows a sample about 115 instructions more than the copies.
 void SetRow(RowMatrix& m, int k, const Vector& v) {
   PASSIVEARM_CHECK(v.size() == m.cols());
   double* row = m.row(k).data();
+  if (v.size() == 2) {
+    row[0] = v[0];
+    row[1] = v[1];
+    return;
+  }
   for (int i = 0; i < v.size(); ++i) row[i] = v[i];
 }
 

@@ -55,12 +55,21 @@ Sensors::Sensors(int n, const SensorOptions& options, double sample_time)
   ExpandPerJoint(options.eccentricity_phase, n, 0.0, phase_);
   last_q_.setZero(n);
   velocity_.setZero(n);
+  ideal_ = options.ideal();
 }
 
 void Sensors::Measure(const Vector& q_true, const Vector& qd_true, Random& rng, Vector& q,
                       Vector& qd) {
   q.resize(n_);
   qd.resize(n_);
+  if (ideal_) {  // what the loops below give without error sources, 0.0 added as there
+    for (int i = 0; i < n_; ++i) {
+      q[i] = q_true[i];
+      qd[i] = qd_true[i] + 0.0;
+    }
+    started_ = true;
+    return;
+  }
   for (int i = 0; i < n_; ++i) {
     double v = q_true[i];
     if (eccentricity_[i] > 0.0) v += eccentricity_[i] * std::sin(q_true[i] + phase_[i]);

@@ -36,6 +36,23 @@ TEST(Random, NormalHasUnitVariance) {
   EXPECT_NEAR(sq / n, 1.0, 0.01);
 }
 
+TEST(Sensors, IdealSensorsReturnTheStateAndDrawNothing) {
+  Sensors s(3, SensorOptions{}, 0.002);
+  Random rng(5), untouched(5);
+  Vector q(3), qd(3), qm, qdm;
+  q << 0.25, -1e-300, 7.5;
+  qd << -0.0, 3.0, -2.5;
+  s.Measure(q, qd, rng, qm, qdm);
+  ASSERT_EQ(qm.size(), 3);
+  ASSERT_EQ(qdm.size(), 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(qm[i], q[i]);
+    EXPECT_EQ(qdm[i], qd[i]);
+  }
+  EXPECT_FALSE(std::signbit(qdm[0]));  // −0 + 0.0, as a noise-free velocity reads
+  EXPECT_EQ(rng.Normal(), untouched.Normal());
+}
+
 TEST(Sensors, EncoderQuantisesToTheNearestCount) {
   SensorOptions o;
   o.encoder_counts = {1000.0};

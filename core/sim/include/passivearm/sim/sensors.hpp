@@ -60,6 +60,7 @@ class Sensors {
   int n_;
   SensorOptions options_;
   double sample_time_, alpha_;
+  bool ideal_ = false;  // SensorOptions::ideal(): Measure copies the state
   Vector step_, noise_, vnoise_, eccentricity_, phase_, last_q_, velocity_;
   bool started_ = false;
 };
