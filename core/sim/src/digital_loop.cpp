@@ -42,18 +42,11 @@ int LoopOptions::num_samples() const {
 
 namespace {
 
-// Row k of `m` from `v`: a plain loop, without the size and alignment logic of Eigen's
-// assignment, and two entries written out: the loop's set-up cost the two-joint arm's eight
-// rows a sample about 115 instructions more than the copies.
+// Row k of `m` from `v` (CopyEntries: a vectorised loop's set-up cost the two-joint arm's
+// eight rows a sample about 115 instructions more than the copies).
 void SetRow(RowMatrix& m, int k, const Vector& v) {
   PASSIVEARM_CHECK(v.size() == m.cols());
-  double* row = m.row(k).data();
-  if (v.size() == 2) {
-    row[0] = v[0];
-    row[1] = v[1];
-    return;
-  }
-  for (int i = 0; i < v.size(); ++i) row[i] = v[i];
+  CopyEntries(v.data(), static_cast<int>(v.size()), m.row(k).data());
 }
 
 // Sample k of the record: the plant's and the measured state, the commanded and applied torque,
@@ -174,7 +167,7 @@ LoopResult DigitalLoop::Run(Recording& rec, const std::function<void(double)>& p
       result.message += std::string(result.message.empty() ? "" : "; ") + plant.error();
       break;
     }
-    previous = command;
+    CopyEntries(command, previous);
   }
   rec.integrator = plant.stats();
   rec.Truncate(result.samples);

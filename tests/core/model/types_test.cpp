@@ -1,9 +1,10 @@
-// The finiteness test of the hot loops and the usable-state check (types.hpp).
+// The finiteness test of the hot loops, the usable-state check and the small copies (types.hpp).
 #include "passivearm/model/types.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace passivearm {
@@ -42,6 +43,23 @@ TEST(Types, IsUsableStateNeedsTheSizeAndEveryEntryFinite) {
   both[0] = inf;
   both[1] = -inf;
   EXPECT_FALSE(IsUsableState(both, qd, 3));
+}
+
+TEST(Types, CopyEntriesCopiesEverySizeBitForBitAndNothingMore) {
+  for (int n = 0; n <= kMaxJoints; ++n) {
+    double src[kMaxJoints + 1], dst[kMaxJoints + 1];
+    for (int i = 0; i <= kMaxJoints; ++i) {
+      src[i] = i % 3 == 0 ? -0.0 : (i % 3 == 1 ? std::nan("") : 1.0 / (i + 1));
+      dst[i] = 42.0;
+    }
+    CopyEntries(src, n, dst);
+    EXPECT_EQ(std::memcmp(src, dst, n * sizeof(double)), 0) << n;
+    for (int i = n; i <= kMaxJoints; ++i) EXPECT_EQ(dst[i], 42.0) << n << " " << i;
+    Vector from = Vector::LinSpaced(n, 1.0, 2.0), to = Vector::Zero(kMaxJoints - n);
+    CopyEntries(from, to);
+    ASSERT_EQ(to.size(), n);
+    for (int i = 0; i < n; ++i) EXPECT_EQ(to[i], from[i]);
+  }
 }
 
 }  // namespace

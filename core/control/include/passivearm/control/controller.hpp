@@ -54,9 +54,9 @@ struct ControlOutput {
   void Resize(int n, int r);
   // Records the reference a step was computed for.
   void SetReference(const Vector& position, const Vector& velocity, const Vector& acceleration) {
-    reference = position;
-    reference_velocity = velocity;
-    reference_acceleration = acceleration;
+    CopyEntries(position, reference);
+    CopyEntries(velocity, reference_velocity);
+    CopyEntries(acceleration, reference_acceleration);
   }
 };
 
@@ -138,7 +138,7 @@ class TrackingController : public Controller, public ModelBasedLaw {
   // clipped the torque (anti-windup), and the output reports the integral.
   void CommitFeedback() {
     if (!out_.saturated) pid_.Commit();
-    out_.integral = pid_.integral();
+    CopyEntries(pid_.integral(), out_.integral);
   }
   // Ends a step without torque: zero torque, `status` and why.
   const ControlOutput& Refuse(ControlStatus status, const char* why) {

@@ -32,6 +32,27 @@ using Vector2 = Eigen::Vector2d;
 // than a test per value).
 inline double FinitenessTerm(double x) { return x - x; }
 
+// dst[0..n) = src[0..n) for the few entries of a joint or coordinate vector. An Eigen
+// assignment, or a loop the compiler vectorises, sets up packets, remainders and overlap tests
+// at every call, which for one or two entries (a two-joint arm's vectors, one controlled
+// coordinate's) cost more than the copy: those sizes are written out. The sample loop makes
+// about a dozen such copies a sample.
+inline void CopyEntries(const double* src, int n, double* dst) {
+  if (n == 2) {
+    const double a = src[0], b = src[1];
+    dst[0] = a;
+    dst[1] = b;
+  } else if (n == 1) {
+    dst[0] = src[0];
+  } else {
+    for (int i = 0; i < n; ++i) dst[i] = src[i];
+  }
+}
+inline void CopyEntries(const Vector& src, Vector& dst) {
+  dst.resize(src.size());
+  CopyEntries(src.data(), static_cast<int>(src.size()), dst.data());
+}
+
 // A measured state a step can use: q and q̇ both of size n, every entry finite.
 inline bool IsUsableState(const Vector& q, const Vector& qd, int n) {
   if (q.size() != n || qd.size() != n) return false;
