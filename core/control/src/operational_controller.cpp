@@ -110,7 +110,7 @@ const ControlOutput& OperationalController::Compute(const Vector& q, const Vecto
                                                     const Vector& yd_desired,
                                                     const Vector& ydd_desired, double dt) {
   const int n = model_.dof(), r = model_.num_active(), m = n - r;
-  out_.tau.setZero(n);
+  ZeroEntries(n, out_.tau);
   out_.saturated = false;
   out_.SetReference(y_desired, yd_desired, ydd_desired);
   if (options_.algorithm == OperationalAlgorithm::kRecursive) {

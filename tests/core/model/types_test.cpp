@@ -1,4 +1,4 @@
-// The finiteness test of the hot loops, the usable-state check and the small copies (types.hpp).
+// The finiteness test of the hot loops, the usable-state check, small copies and zeros (types.hpp).
 #include "passivearm/model/types.hpp"
 
 #include <gtest/gtest.h>
@@ -59,6 +59,18 @@ TEST(Types, CopyEntriesCopiesEverySizeBitForBitAndNothingMore) {
     CopyEntries(from, to);
     ASSERT_EQ(to.size(), n);
     for (int i = 0; i < n; ++i) EXPECT_EQ(to[i], from[i]);
+  }
+}
+
+TEST(Types, ZeroEntriesSizesAndZerosEverySize) {
+  for (int n = 0; n <= kMaxJoints; ++n) {
+    Vector v = Vector::Constant(kMaxJoints - n, std::nan(""));
+    ZeroEntries(n, v);
+    ASSERT_EQ(v.size(), n);
+    for (int i = 0; i < n; ++i) {
+      EXPECT_EQ(v[i], 0.0) << n;
+      EXPECT_FALSE(std::signbit(v[i])) << n;
+    }
   }
 }
 

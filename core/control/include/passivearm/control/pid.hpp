@@ -32,7 +32,7 @@ class PidLaw {
   void Command(const Vector& e, const Vector& edot, const Vector& feedforward, double dt,
                Vector& a);
   // Accept the pending integrator advance (call when the torque was not saturated).
-  void Commit() { integral_ = pending_; }
+  void Commit() { CopyEntries(pending_, integral_); }
   void Reset();
 
   const Vector& integral() const { return integral_; }

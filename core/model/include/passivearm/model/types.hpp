@@ -52,6 +52,18 @@ inline void CopyEntries(const Vector& src, Vector& dst) {
   dst.resize(src.size());
   CopyEntries(src.data(), static_cast<int>(src.size()), dst.data());
 }
+// v = 0 at size n, one and two entries written out as above (setZero calls memset).
+inline void ZeroEntries(int n, Vector& v) {
+  v.resize(n);
+  if (n == 2) {
+    v[0] = 0.0;
+    v[1] = 0.0;
+  } else if (n == 1) {
+    v[0] = 0.0;
+  } else {
+    v.setZero();
+  }
+}
 
 // A measured state a step can use: q and q̇ both of size n, every entry finite.
 inline bool IsUsableState(const Vector& q, const Vector& qd, int n) {
