@@ -47,10 +47,12 @@ class Model {
 
   // Standard inertial parameters, 7 per joint (parameters.hpp).
   const ParamVector& theta() const { return theta_; }
+  int num_params() const { return kParamsPerJoint * dof_; }
 
   // Sums of θ and the lengths that the two-joint closed forms (two_link_dynamics.hpp) use at
-  // every evaluation, formed once with θ, in the same order as there, so their results are the
-  // same bits. Index 0 with the joint's rotor inertia, 1 with it taken off. Zero unless dof is 2.
+  // every evaluation, formed once with θ in the order those forms summed them, so their results
+  // keep their bits. Index 0 with the joint's rotor inertia, 1 with it taken off. Zero unless
+  // dof is 2.
   struct TwoLinkSums {
     double hx = 0.0, hy = 0.0;        // link 2's first moment (h_x, h_y)
     double l1_hx = 0.0, l1_hy = 0.0;  // L_1 h_x, L_1 h_y
@@ -60,7 +62,6 @@ class Model {
     double g1_x = 0.0, g1_y = 0.0;    // (h_x1 + m_2 L_1, h_y1): link 1's moment, link 2's mass on
   };
   const TwoLinkSums& two_link_sums() const { return two_link_sums_; }
-  int num_params() const { return kParamsPerJoint * dof_; }
 
   // Copy with other parameters. Throws InvalidInput on a size mismatch or non-finite entries;
   // allocation-free (all storage is bounded).
