@@ -69,3 +69,28 @@ void InstallCompiledFixedPointOps(SUNNonlinearSolver S) {
 }
 
 }  // namespace passivearm
+
+// The nonlinear solver's generic entry points, for the reason given beside the vector ones
+// (serial_vector_ops.cpp): the same table entries and the same answers where one is missing.
+int SUNNonlinSolSolve(SUNNonlinearSolver S, N_Vector y0, N_Vector ycor, N_Vector w, sunrealtype tol,
+                      sunbooleantype call_setup, void* mem) {
+  return S->ops->solve(S, y0, ycor, w, tol, call_setup, mem);
+}
+
+int SUNNonlinSolGetNumIters(SUNNonlinearSolver S, long* iterations) {
+  if (S->ops->getnumiters != nullptr) return S->ops->getnumiters(S, iterations);
+  *iterations = 0;
+  return SUN_NLS_SUCCESS;
+}
+
+int SUNNonlinSolGetCurIter(SUNNonlinearSolver S, int* iteration) {
+  if (S->ops->getcuriter != nullptr) return S->ops->getcuriter(S, iteration);
+  *iteration = -1;
+  return SUN_NLS_SUCCESS;
+}
+
+int SUNNonlinSolGetNumConvFails(SUNNonlinearSolver S, long* failures) {
+  if (S->ops->getnumconvfails != nullptr) return S->ops->getnumconvfails(S, failures);
+  *failures = 0;
+  return SUN_NLS_SUCCESS;
+}

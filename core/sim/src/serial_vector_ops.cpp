@@ -26,7 +26,7 @@ inline sunindextype Size(N_Vector v) {
 // fixed length the result is computed whole before it is stored: z may be x, and the compiler
 // then needs no test for a partial overlap.
 template <int N>
-void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
+[[gnu::always_inline]] inline void LinearSum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   const Real* xd = SerialData(x);
   const Real* yd = SerialData(y);
   Real* zd = SerialData(z);
@@ -130,7 +130,7 @@ Real WSqrSumLocal(N_Vector x, N_Vector w) {
 }
 
 template <int N>
-Real WrmsNorm(N_Vector x, N_Vector w) {
+[[gnu::always_inline]] inline Real WrmsNorm(N_Vector x, N_Vector w) {
   return std::sqrt(WSqrSumLocal<N>(x, w) / static_cast<Real>(Size<N>(x)));
 }
 
@@ -276,3 +276,40 @@ void InstallCompiledSerialOps(N_Vector v) {
 }
 
 }  // namespace passivearm
+
+// SUNDIALS' generic entry points (N_VLinearSum(a, x, b, y, z) calls z->ops->nvlinearsum, and
+// so on) are compiled into each of its libraries without optimisation, and the libraries call them
+// through their procedure linkage tables. Defined here, in the program, the dynamic linker binds
+// those calls to these definitions first: each does what the library's does (the same table
+// entry, the same fallback where a fused operation is missing), without the unoptimised frame,
+// and the plant's own linear sum is inlined. Where a library binds its calls locally, its own
+// entry points run instead, with the same results.
+using passivearm::LinearSum;
+using passivearm::WrmsNorm;
+
+void N_VLinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  if (z->ops->nvlinearsum == LinearSum<4>) return LinearSum<4>(a, x, b, y, z);
+  z->ops->nvlinearsum(a, x, b, y, z);
+}
+
+void N_VConst(sunrealtype c, N_Vector z) { z->ops->nvconst(c, z); }
+
+void N_VScale(sunrealtype c, N_Vector x, N_Vector z) { z->ops->nvscale(c, x, z); }
+
+sunrealtype N_VWrmsNorm(N_Vector x, N_Vector w) {
+  if (x->ops->nvwrmsnorm == WrmsNorm<4>) return WrmsNorm<4>(x, w);
+  return x->ops->nvwrmsnorm(x, w);
+}
+
+int N_VScaleAddMulti(int count, sunrealtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+  if (x->ops->nvscaleaddmulti != nullptr) return x->ops->nvscaleaddmulti(count, a, x, Y, Z);
+  for (int i = 0; i < count; ++i) x->ops->nvlinearsum(a[i], x, 1.0, Y[i], Z[i]);
+  return 0;
+}
+
+int N_VScaleVectorArray(int count, sunrealtype* c, N_Vector* X, N_Vector* Z) {
+  if (Z[0]->ops->nvscalevectorarray != nullptr)
+    return Z[0]->ops->nvscalevectorarray(count, c, X, Z);
+  for (int i = 0; i < count; ++i) Z[0]->ops->nvscale(c[i], X[i], Z[i]);
+  return 0;
+}

@@ -4,6 +4,7 @@
 #include "fixed_point_solver_ops.hpp"
 
 #include <cvode/cvode.h>
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -235,6 +236,56 @@ TEST_F(FixedPointSolverOps, GiveCvodeTheLibrarysAdamsRunBitForBit) {
     failures_seen += ref.failures;
   }
   EXPECT_GT(failures_seen, 0);  // the failure path ran inside CVODE
+}
+
+// The solver's generic entry points the program defines (fixed_point_solver_ops.cpp): bound
+// first, and with the library's answers where the table lacks an entry.
+TEST_F(FixedPointSolverOps, EntryPointsAreBoundAndAnswerAsTheLibrarysDo) {
+  void* cvode = dlopen("libsundials_cvode.so.6", RTLD_NOW | RTLD_NOLOAD);
+  ASSERT_NE(cvode, nullptr);
+  const std::pair<const char*, void*> ours[] = {
+      {"SUNNonlinSolSolve", reinterpret_cast<void*>(&SUNNonlinSolSolve)},
+      {"SUNNonlinSolGetNumIters", reinterpret_cast<void*>(&SUNNonlinSolGetNumIters)},
+      {"SUNNonlinSolGetCurIter", reinterpret_cast<void*>(&SUNNonlinSolGetCurIter)},
+      {"SUNNonlinSolGetNumConvFails", reinterpret_cast<void*>(&SUNNonlinSolGetNumConvFails)}};
+  for (const auto& [name, address] : ours) {
+    EXPECT_EQ(dlsym(RTLD_DEFAULT, name), address) << name;
+    EXPECT_NE(dlsym(cvode, name), address) << name << ": the library's own is another";
+  }
+  using CountFn = int (*)(SUNNonlinearSolver, long*);
+  using IterFn = int (*)(SUNNonlinearSolver, int*);
+  const auto num_iters = reinterpret_cast<CountFn>(dlsym(cvode, "SUNNonlinSolGetNumIters"));
+  const auto fails = reinterpret_cast<CountFn>(dlsym(cvode, "SUNNonlinSolGetNumConvFails"));
+  const auto cur_iter = reinterpret_cast<IterFn>(dlsym(cvode, "SUNNonlinSolGetCurIter"));
+  ASSERT_TRUE(num_iters && fails && cur_iter);
+  N_Vector y = N_VNew_Serial(kSize, ctx_);
+  SUNNonlinearSolver solver = SUNNonlinSol_FixedPoint(y, 0, ctx_);
+  InstallCompiledFixedPointOps(solver);
+  auto* c = static_cast<SUNNonlinearSolverContent_FixedPoint>(solver->content);
+  c->niters = 7;
+  c->curiter = 3;
+  c->nconvfails = 2;
+  for (bool with_ops : {true, false}) {
+    if (!with_ops) {
+      solver->ops->getnumiters = nullptr;
+      solver->ops->getcuriter = nullptr;
+      solver->ops->getnumconvfails = nullptr;
+    }
+    long a = -5, b = -5, fa = -5, fb = -5;
+    int ia = -5, ib = -5;
+    EXPECT_EQ(SUNNonlinSolGetNumIters(solver, &a), num_iters(solver, &b));
+    EXPECT_EQ(SUNNonlinSolGetNumConvFails(solver, &fa), fails(solver, &fb));
+    EXPECT_EQ(SUNNonlinSolGetCurIter(solver, &ia), cur_iter(solver, &ib));
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(fa, fb);
+    EXPECT_EQ(ia, ib);
+    EXPECT_EQ(a, with_ops ? 7 : 0);
+    EXPECT_EQ(fa, with_ops ? 2 : 0);
+    EXPECT_EQ(ia, with_ops ? 3 : -1);
+  }
+  SUNNonlinSolFree(solver);
+  N_VDestroy(y);
+  dlclose(cvode);
 }
 
 }  // namespace

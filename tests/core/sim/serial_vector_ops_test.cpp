@@ -3,10 +3,12 @@
 // plant's length 4 (the kernels with the length fixed at compile time) and at another (7).
 #include "serial_vector_ops.hpp"
 
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <sundials/sundials_context.h>
 
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "passivearm/model/random.hpp"
@@ -163,6 +165,111 @@ TEST_P(SerialVectorOps, FusedAndArrayOperations) {
       Fill();
     }
   }
+}
+
+// The generic entry points the program defines (serial_vector_ops.cpp) are the ones the dynamic
+// linker binds first: the libraries' calls reach them. If a build makes them local (a shared
+// core, hidden visibility), this fails and the unoptimised library ones would run again.
+TEST(SundialsEntryPoints, TheProgramsDefinitionsAreTheOnesBound) {
+  const std::pair<const char*, void*> ours[] = {
+      {"N_VLinearSum", reinterpret_cast<void*>(&N_VLinearSum)},
+      {"N_VConst", reinterpret_cast<void*>(&N_VConst)},
+      {"N_VScale", reinterpret_cast<void*>(&N_VScale)},
+      {"N_VWrmsNorm", reinterpret_cast<void*>(&N_VWrmsNorm)},
+      {"N_VScaleAddMulti", reinterpret_cast<void*>(&N_VScaleAddMulti)},
+      {"N_VScaleVectorArray", reinterpret_cast<void*>(&N_VScaleVectorArray)}};
+  void* cvode = dlopen("libsundials_cvode.so.6", RTLD_NOW | RTLD_NOLOAD);
+  ASSERT_NE(cvode, nullptr) << "the test links CVODE";
+  for (const auto& [name, address] : ours) {
+    EXPECT_EQ(dlsym(RTLD_DEFAULT, name), address) << name;
+    void* own = dlsym(cvode, name);  // the library's own, searched from the library
+    ASSERT_NE(own, nullptr) << name;
+    EXPECT_NE(own, address) << name;
+    Dl_info info{};
+    ASSERT_NE(dladdr(own, &info), 0) << name;
+    EXPECT_NE(std::string(info.dli_fname).find("libsundials_cvode"), std::string::npos) << name;
+  }
+  dlclose(cvode);
+}
+
+// Ours against the library's own entry points on the serial implementation's vectors, whose
+// fused and array operations are missing from the table (the entry points' fallback loops).
+TEST_P(SerialVectorOps, EntryPointsDoWhatTheLibrarysDo) {
+  void* cvode = dlopen("libsundials_cvode.so.6", RTLD_NOW | RTLD_NOLOAD);
+  ASSERT_NE(cvode, nullptr);
+  using LinearSumFn = void (*)(double, N_Vector, double, N_Vector, N_Vector);
+  using ScaleFn = void (*)(double, N_Vector, N_Vector);
+  using ConstFn = void (*)(double, N_Vector);
+  using NormFn = double (*)(N_Vector, N_Vector);
+  using MultiFn = int (*)(int, double*, N_Vector, N_Vector*, N_Vector*);
+  using ArrayFn = int (*)(int, double*, N_Vector*, N_Vector*);
+  const auto linear_sum = reinterpret_cast<LinearSumFn>(dlsym(cvode, "N_VLinearSum"));
+  const auto scale = reinterpret_cast<ScaleFn>(dlsym(cvode, "N_VScale"));
+  const auto constant = reinterpret_cast<ConstFn>(dlsym(cvode, "N_VConst"));
+  const auto norm = reinterpret_cast<NormFn>(dlsym(cvode, "N_VWrmsNorm"));
+  const auto multi = reinterpret_cast<MultiFn>(dlsym(cvode, "N_VScaleAddMulti"));
+  const auto array = reinterpret_cast<ArrayFn>(dlsym(cvode, "N_VScaleVectorArray"));
+  ASSERT_TRUE(linear_sum && scale && constant && norm && multi && array);
+  ASSERT_EQ(ref_[0]->ops->nvscaleaddmulti, nullptr) << "the serial vectors' fused ops are off";
+  ASSERT_EQ(ref_[0]->ops->nvscalevectorarray, nullptr);
+  // The same calls on two copies of the serial vectors: ref_ by the library, a second set by
+  // the program's entry points.
+  std::vector<N_Vector> mine;
+  for (int k = 0; k < kVectors; ++k) mine.push_back(N_VClone(ref_[k]));
+  auto copy = [&] {
+    for (int k = 0; k < kVectors; ++k) N_VScale_Serial(1.0, ref_[k], mine[k]);
+  };
+  auto expect_same = [&](const char* what) {
+    for (int k = 0; k < kVectors; ++k)
+      EXPECT_EQ(std::memcmp(NV_DATA_S(ref_[k]), NV_DATA_S(mine[k]), kLength * sizeof(double)), 0)
+          << what << ", vector " << k;
+  };
+  copy();
+  linear_sum(0.3, ref_[0], -1.0, ref_[1], ref_[2]);
+  N_VLinearSum(0.3, mine[0], -1.0, mine[1], mine[2]);
+  linear_sum(1.0, ref_[3], 2.5, ref_[4], ref_[3]);
+  N_VLinearSum(1.0, mine[3], 2.5, mine[4], mine[3]);
+  scale(-0.7, ref_[0], ref_[5]);
+  N_VScale(-0.7, mine[0], mine[5]);
+  constant(0.125, ref_[4]);
+  N_VConst(0.125, mine[4]);
+  expect_same("LinearSum, Scale, Const");
+  ExpectBits(norm(ref_[0], ref_[1]), N_VWrmsNorm(mine[0], mine[1]), "WrmsNorm");
+  double a[] = {0.3, -1.7, 2.2};
+  for (int count = 1; count <= 3; ++count) {
+    for (bool in_place : {false, true}) {
+      N_Vector Yr[3] = {ref_[1], ref_[2], ref_[3]}, Ym[3] = {mine[1], mine[2], mine[3]};
+      N_Vector Zr[3] = {ref_[4], ref_[5], ref_[2]}, Zm[3] = {mine[4], mine[5], mine[2]};
+      EXPECT_EQ(multi(count, a, ref_[0], Yr, in_place ? Yr : Zr),
+                N_VScaleAddMulti(count, a, mine[0], Ym, in_place ? Ym : Zm));
+      expect_same("ScaleAddMulti");
+      EXPECT_EQ(array(count, a, Yr, in_place ? Yr : Zr),
+                N_VScaleVectorArray(count, a, Ym, in_place ? Ym : Zm));
+      expect_same("ScaleVectorArray");
+    }
+  }
+  // And on the compiled vectors, whose table has every entry (the plant's length inlined):
+  // the library's entry points on ours_, the program's on clones of them.
+  std::vector<N_Vector> compiled;
+  for (int k = 0; k < kVectors; ++k) {
+    compiled.push_back(N_VClone(ours_[k]));
+    N_VScale_Serial(1.0, ours_[k], compiled[k]);
+  }
+  N_Vector Y[2] = {ours_[1], ours_[2]}, Yc[2] = {compiled[1], compiled[2]};
+  linear_sum(0.3, ours_[0], -0.3, ours_[1], ours_[2]);
+  multi(2, a, ours_[0], Y, Y);
+  array(2, a, Y, Y);
+  N_VLinearSum(0.3, compiled[0], -0.3, compiled[1], compiled[2]);
+  N_VScaleAddMulti(2, a, compiled[0], Yc, Yc);
+  N_VScaleVectorArray(2, a, Yc, Yc);
+  for (int k = 0; k < kVectors; ++k) {
+    EXPECT_EQ(std::memcmp(NV_DATA_S(ours_[k]), NV_DATA_S(compiled[k]), kLength * sizeof(double)), 0)
+        << "compiled vectors, vector " << k;
+  }
+  ExpectBits(norm(ours_[0], ours_[1]), N_VWrmsNorm(compiled[0], compiled[1]), "compiled norm");
+  for (N_Vector v : compiled) N_VDestroy(v);
+  for (N_Vector v : mine) N_VDestroy(v);
+  dlclose(cvode);
 }
 
 INSTANTIATE_TEST_SUITE_P(Lengths, SerialVectorOps, ::testing::Values(4, 7));
