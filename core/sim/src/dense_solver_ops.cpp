@@ -21,6 +21,13 @@ int Copy(SUNMatrix A, SUNMatrix B) {
   return SUNMAT_SUCCESS;
 }
 
+// A = 0 (every entry, as the library's).
+int Zero(SUNMatrix A) {
+  double* a = SM_DATA_D(A);
+  for (sunindextype k = 0, size = SM_LDATA_D(A); k < size; ++k) a[k] = 0.0;
+  return SUNMAT_SUCCESS;
+}
+
 // A = c A + I.
 int ScaleAddIdentity(sunrealtype c, SUNMatrix A) {
   const sunindextype rows = SM_ROWS_D(A), columns = SM_COLUMNS_D(A);
@@ -125,6 +132,7 @@ SUNMatrix Clone(SUNMatrix A) {
 
 void InstallCompiledDenseMatrixOps(SUNMatrix A) {
   A->ops->clone = Clone;
+  A->ops->zero = Zero;
   A->ops->copy = Copy;
   A->ops->scaleaddi = ScaleAddIdentity;
 }
@@ -135,3 +143,28 @@ void InstallCompiledDenseSolverOps(SUNLinearSolver S) {
 }
 
 }  // namespace passivearm
+
+// The matrix and linear solver's generic entry points, for the reason given beside the vector
+// ones (serial_vector_ops.cpp): the same table entries, and the library's answer where an
+// optional one is missing.
+SUNMatrix_ID SUNMatGetID(SUNMatrix A) { return A->ops->getid(A); }
+
+int SUNMatZero(SUNMatrix A) { return A->ops->zero(A); }
+
+int SUNMatCopy(SUNMatrix A, SUNMatrix B) { return A->ops->copy(A, B); }
+
+int SUNMatScaleAddI(sunrealtype c, SUNMatrix A) { return A->ops->scaleaddi(c, A); }
+
+SUNLinearSolver_Type SUNLinSolGetType(SUNLinearSolver S) { return S->ops->gettype(S); }
+
+int SUNLinSolSetZeroGuess(SUNLinearSolver S, sunbooleantype on) {
+  return S->ops->setzeroguess != nullptr ? S->ops->setzeroguess(S, on) : SUNLS_SUCCESS;
+}
+
+int SUNLinSolSetup(SUNLinearSolver S, SUNMatrix A) {
+  return S->ops->setup != nullptr ? S->ops->setup(S, A) : SUNLS_SUCCESS;
+}
+
+int SUNLinSolSolve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol) {
+  return S->ops->solve(S, A, x, b, tol);
+}

@@ -296,9 +296,22 @@ void N_VConst(sunrealtype c, N_Vector z) { z->ops->nvconst(c, z); }
 
 void N_VScale(sunrealtype c, N_Vector x, N_Vector z) { z->ops->nvscale(c, x, z); }
 
+void N_VAbs(N_Vector x, N_Vector z) { z->ops->nvabs(x, z); }
+
+void N_VInv(N_Vector x, N_Vector z) { z->ops->nvinv(x, z); }
+
+void N_VAddConst(N_Vector x, sunrealtype b, N_Vector z) { z->ops->nvaddconst(x, b, z); }
+
 sunrealtype N_VWrmsNorm(N_Vector x, N_Vector w) {
   if (x->ops->nvwrmsnorm == WrmsNorm<4>) return WrmsNorm<4>(x, w);
   return x->ops->nvwrmsnorm(x, w);
+}
+
+int N_VLinearCombination(int count, sunrealtype* c, N_Vector* X, N_Vector z) {
+  if (z->ops->nvlinearcombination != nullptr) return z->ops->nvlinearcombination(count, c, X, z);
+  z->ops->nvscale(c[0], X[0], z);
+  for (int i = 1; i < count; ++i) z->ops->nvlinearsum(c[i], X[i], 1.0, z, z);
+  return 0;
 }
 
 int N_VScaleAddMulti(int count, sunrealtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {

@@ -12,6 +12,7 @@
 #include <cstring>
 
 #include "passivearm/model/random.hpp"
+#include "sundials_entry_points.hpp"
 
 namespace passivearm {
 namespace {
@@ -40,6 +41,14 @@ class DenseSolverOps : public ::testing::Test {
       }
     }
     SUNMatrix ref_copy = SUNMatClone(ref);
+    // Zero, on copies of the random entries (the clones' data is uninitialised).
+    ASSERT_EQ(SUNMatCopy(ref, ref_copy), 0);
+    ASSERT_EQ(SUNMatCopy(ours, ours_clone), 0);
+    ASSERT_EQ(SUNMatZero(ref_copy), 0);
+    ASSERT_EQ(SUNMatZero(ours_clone), 0);
+    EXPECT_TRUE(SameBits(ref_copy, ours_clone)) << "zero, n " << n;
+    EXPECT_EQ(SM_ELEMENT_D(ours_clone, n - 1, n - 1), 0.0);
+    EXPECT_NE(ours_clone->ops->zero, ref->ops->zero);
     ASSERT_EQ(SUNMatCopy(ref, ref_copy), 0);
     ASSERT_EQ(SUNMatCopy(ours, ours_clone), 0);
     EXPECT_TRUE(SameBits(ref_copy, ours_clone));
@@ -104,6 +113,50 @@ TEST_F(DenseSolverOps, MatchTheLibraryBitForBit) {
 
 TEST_F(DenseSolverOps, ReportASingularMatrixAsTheLibraryDoes) {
   for (int n = 2; n <= 8; ++n) Compare(n, true, false);
+}
+
+// The matrix and linear solver's generic entry points the program defines
+// (dense_solver_ops.cpp): bound first, and answering as the library's own where an optional
+// table entry is missing.
+TEST_F(DenseSolverOps, EntryPointsAreBoundAndAnswerAsTheLibrarysDo) {
+  testing::ExpectBoundToTheProgram(
+      {{"SUNMatGetID", reinterpret_cast<void*>(&SUNMatGetID)},
+       {"SUNMatZero", reinterpret_cast<void*>(&SUNMatZero)},
+       {"SUNMatCopy", reinterpret_cast<void*>(&SUNMatCopy)},
+       {"SUNMatScaleAddI", reinterpret_cast<void*>(&SUNMatScaleAddI)},
+       {"SUNLinSolGetType", reinterpret_cast<void*>(&SUNLinSolGetType)},
+       {"SUNLinSolSetZeroGuess", reinterpret_cast<void*>(&SUNLinSolSetZeroGuess)},
+       {"SUNLinSolSetup", reinterpret_cast<void*>(&SUNLinSolSetup)},
+       {"SUNLinSolSolve", reinterpret_cast<void*>(&SUNLinSolSolve)}});
+  using IdFn = SUNMatrix_ID (*)(SUNMatrix);
+  using TypeFn = SUNLinearSolver_Type (*)(SUNLinearSolver);
+  using GuessFn = int (*)(SUNLinearSolver, sunbooleantype);
+  using SetupFn = int (*)(SUNLinearSolver, SUNMatrix);
+  const auto id = testing::LibraryEntryPointAs<IdFn>("SUNMatGetID");
+  const auto type = testing::LibraryEntryPointAs<TypeFn>("SUNLinSolGetType");
+  const auto guess = testing::LibraryEntryPointAs<GuessFn>("SUNLinSolSetZeroGuess");
+  const auto setup = testing::LibraryEntryPointAs<SetupFn>("SUNLinSolSetup");
+  ASSERT_TRUE(id && type && guess && setup);
+  SUNMatrix A = SUNDenseMatrix(3, 3, ctx_);
+  N_Vector y = N_VNew_Serial(3, ctx_);
+  SUNLinearSolver S = SUNLinSol_Dense(y, A, ctx_);
+  EXPECT_EQ(SUNMatGetID(A), id(A));
+  EXPECT_EQ(SUNMatGetID(A), SUNMATRIX_DENSE);
+  EXPECT_EQ(SUNLinSolGetType(S), type(S));
+  EXPECT_EQ(SUNLinSolGetType(S), SUNLINEARSOLVER_DIRECT);
+  // The dense solver has no zero-guess entry: both answer success.
+  ASSERT_EQ(S->ops->setzeroguess, nullptr);
+  EXPECT_EQ(SUNLinSolSetZeroGuess(S, SUNTRUE), guess(S, SUNTRUE));
+  EXPECT_EQ(SUNLinSolSetZeroGuess(S, SUNTRUE), SUNLS_SUCCESS);
+  // Without a setup entry, the same: success, and nothing done to A.
+  for (int k = 0; k < 9; ++k) SM_DATA_D(A)[k] = k == 4 ? 0.0 : 1.0;  // singular
+  S->ops->setup = nullptr;
+  EXPECT_EQ(SUNLinSolSetup(S, A), setup(S, A));
+  EXPECT_EQ(SUNLinSolSetup(S, A), SUNLS_SUCCESS);
+  EXPECT_EQ(SM_DATA_D(A)[4], 0.0);
+  SUNLinSolFree(S);
+  N_VDestroy(y);
+  SUNMatDestroy(A);
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 #include "fixed_point_solver_ops.hpp"
 
 #include <cvode/cvode.h>
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -13,6 +12,8 @@
 #include <cmath>
 #include <cstring>
 #include <vector>
+
+#include "sundials_entry_points.hpp"
 
 namespace passivearm {
 namespace {
@@ -241,22 +242,16 @@ TEST_F(FixedPointSolverOps, GiveCvodeTheLibrarysAdamsRunBitForBit) {
 // The solver's generic entry points the program defines (fixed_point_solver_ops.cpp): bound
 // first, and with the library's answers where the table lacks an entry.
 TEST_F(FixedPointSolverOps, EntryPointsAreBoundAndAnswerAsTheLibrarysDo) {
-  void* cvode = dlopen("libsundials_cvode.so.6", RTLD_NOW | RTLD_NOLOAD);
-  ASSERT_NE(cvode, nullptr);
-  const std::pair<const char*, void*> ours[] = {
-      {"SUNNonlinSolSolve", reinterpret_cast<void*>(&SUNNonlinSolSolve)},
-      {"SUNNonlinSolGetNumIters", reinterpret_cast<void*>(&SUNNonlinSolGetNumIters)},
-      {"SUNNonlinSolGetCurIter", reinterpret_cast<void*>(&SUNNonlinSolGetCurIter)},
-      {"SUNNonlinSolGetNumConvFails", reinterpret_cast<void*>(&SUNNonlinSolGetNumConvFails)}};
-  for (const auto& [name, address] : ours) {
-    EXPECT_EQ(dlsym(RTLD_DEFAULT, name), address) << name;
-    EXPECT_NE(dlsym(cvode, name), address) << name << ": the library's own is another";
-  }
+  testing::ExpectBoundToTheProgram(
+      {{"SUNNonlinSolSolve", reinterpret_cast<void*>(&SUNNonlinSolSolve)},
+       {"SUNNonlinSolGetNumIters", reinterpret_cast<void*>(&SUNNonlinSolGetNumIters)},
+       {"SUNNonlinSolGetCurIter", reinterpret_cast<void*>(&SUNNonlinSolGetCurIter)},
+       {"SUNNonlinSolGetNumConvFails", reinterpret_cast<void*>(&SUNNonlinSolGetNumConvFails)}});
   using CountFn = int (*)(SUNNonlinearSolver, long*);
   using IterFn = int (*)(SUNNonlinearSolver, int*);
-  const auto num_iters = reinterpret_cast<CountFn>(dlsym(cvode, "SUNNonlinSolGetNumIters"));
-  const auto fails = reinterpret_cast<CountFn>(dlsym(cvode, "SUNNonlinSolGetNumConvFails"));
-  const auto cur_iter = reinterpret_cast<IterFn>(dlsym(cvode, "SUNNonlinSolGetCurIter"));
+  const auto num_iters = testing::LibraryEntryPointAs<CountFn>("SUNNonlinSolGetNumIters");
+  const auto fails = testing::LibraryEntryPointAs<CountFn>("SUNNonlinSolGetNumConvFails");
+  const auto cur_iter = testing::LibraryEntryPointAs<IterFn>("SUNNonlinSolGetCurIter");
   ASSERT_TRUE(num_iters && fails && cur_iter);
   N_Vector y = N_VNew_Serial(kSize, ctx_);
   SUNNonlinearSolver solver = SUNNonlinSol_FixedPoint(y, 0, ctx_);
@@ -285,7 +280,6 @@ TEST_F(FixedPointSolverOps, EntryPointsAreBoundAndAnswerAsTheLibrarysDo) {
   }
   SUNNonlinSolFree(solver);
   N_VDestroy(y);
-  dlclose(cvode);
 }
 
 }  // namespace

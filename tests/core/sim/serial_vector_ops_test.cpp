@@ -3,15 +3,14 @@
 // plant's length 4 (the kernels with the length fixed at compile time) and at another (7).
 #include "serial_vector_ops.hpp"
 
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <sundials/sundials_context.h>
 
 #include <cstring>
-#include <string>
 #include <vector>
 
 #include "passivearm/model/random.hpp"
+#include "sundials_entry_points.hpp"
 
 namespace passivearm {
 namespace {
@@ -167,51 +166,47 @@ TEST_P(SerialVectorOps, FusedAndArrayOperations) {
   }
 }
 
-// The generic entry points the program defines (serial_vector_ops.cpp) are the ones the dynamic
-// linker binds first: the libraries' calls reach them. If a build makes them local (a shared
-// core, hidden visibility), this fails and the unoptimised library ones would run again.
-TEST(SundialsEntryPoints, TheProgramsDefinitionsAreTheOnesBound) {
-  const std::pair<const char*, void*> ours[] = {
-      {"N_VLinearSum", reinterpret_cast<void*>(&N_VLinearSum)},
-      {"N_VConst", reinterpret_cast<void*>(&N_VConst)},
-      {"N_VScale", reinterpret_cast<void*>(&N_VScale)},
-      {"N_VWrmsNorm", reinterpret_cast<void*>(&N_VWrmsNorm)},
-      {"N_VScaleAddMulti", reinterpret_cast<void*>(&N_VScaleAddMulti)},
-      {"N_VScaleVectorArray", reinterpret_cast<void*>(&N_VScaleVectorArray)}};
-  void* cvode = dlopen("libsundials_cvode.so.6", RTLD_NOW | RTLD_NOLOAD);
-  ASSERT_NE(cvode, nullptr) << "the test links CVODE";
-  for (const auto& [name, address] : ours) {
-    EXPECT_EQ(dlsym(RTLD_DEFAULT, name), address) << name;
-    void* own = dlsym(cvode, name);  // the library's own, searched from the library
-    ASSERT_NE(own, nullptr) << name;
-    EXPECT_NE(own, address) << name;
-    Dl_info info{};
-    ASSERT_NE(dladdr(own, &info), 0) << name;
-    EXPECT_NE(std::string(info.dli_fname).find("libsundials_cvode"), std::string::npos) << name;
-  }
-  dlclose(cvode);
+TEST(SundialsEntryPoints, TheProgramsVectorOnesAreTheOnesBound) {
+  testing::ExpectBoundToTheProgram(
+      {{"N_VLinearSum", reinterpret_cast<void*>(&N_VLinearSum)},
+       {"N_VConst", reinterpret_cast<void*>(&N_VConst)},
+       {"N_VScale", reinterpret_cast<void*>(&N_VScale)},
+       {"N_VAbs", reinterpret_cast<void*>(&N_VAbs)},
+       {"N_VInv", reinterpret_cast<void*>(&N_VInv)},
+       {"N_VAddConst", reinterpret_cast<void*>(&N_VAddConst)},
+       {"N_VWrmsNorm", reinterpret_cast<void*>(&N_VWrmsNorm)},
+       {"N_VLinearCombination", reinterpret_cast<void*>(&N_VLinearCombination)},
+       {"N_VScaleAddMulti", reinterpret_cast<void*>(&N_VScaleAddMulti)},
+       {"N_VScaleVectorArray", reinterpret_cast<void*>(&N_VScaleVectorArray)}});
 }
 
 // Ours against the library's own entry points on the serial implementation's vectors, whose
 // fused and array operations are missing from the table (the entry points' fallback loops).
 TEST_P(SerialVectorOps, EntryPointsDoWhatTheLibrarysDo) {
-  void* cvode = dlopen("libsundials_cvode.so.6", RTLD_NOW | RTLD_NOLOAD);
-  ASSERT_NE(cvode, nullptr);
   using LinearSumFn = void (*)(double, N_Vector, double, N_Vector, N_Vector);
   using ScaleFn = void (*)(double, N_Vector, N_Vector);
   using ConstFn = void (*)(double, N_Vector);
+  using UnaryFn = void (*)(N_Vector, N_Vector);
+  using AddConstFn = void (*)(N_Vector, double, N_Vector);
   using NormFn = double (*)(N_Vector, N_Vector);
+  using CombinationFn = int (*)(int, double*, N_Vector*, N_Vector);
   using MultiFn = int (*)(int, double*, N_Vector, N_Vector*, N_Vector*);
   using ArrayFn = int (*)(int, double*, N_Vector*, N_Vector*);
-  const auto linear_sum = reinterpret_cast<LinearSumFn>(dlsym(cvode, "N_VLinearSum"));
-  const auto scale = reinterpret_cast<ScaleFn>(dlsym(cvode, "N_VScale"));
-  const auto constant = reinterpret_cast<ConstFn>(dlsym(cvode, "N_VConst"));
-  const auto norm = reinterpret_cast<NormFn>(dlsym(cvode, "N_VWrmsNorm"));
-  const auto multi = reinterpret_cast<MultiFn>(dlsym(cvode, "N_VScaleAddMulti"));
-  const auto array = reinterpret_cast<ArrayFn>(dlsym(cvode, "N_VScaleVectorArray"));
-  ASSERT_TRUE(linear_sum && scale && constant && norm && multi && array);
+  const auto linear_sum = testing::LibraryEntryPointAs<LinearSumFn>("N_VLinearSum");
+  const auto scale = testing::LibraryEntryPointAs<ScaleFn>("N_VScale");
+  const auto constant = testing::LibraryEntryPointAs<ConstFn>("N_VConst");
+  const auto abs = testing::LibraryEntryPointAs<UnaryFn>("N_VAbs");
+  const auto inv = testing::LibraryEntryPointAs<UnaryFn>("N_VInv");
+  const auto add_const = testing::LibraryEntryPointAs<AddConstFn>("N_VAddConst");
+  const auto norm = testing::LibraryEntryPointAs<NormFn>("N_VWrmsNorm");
+  const auto combination = testing::LibraryEntryPointAs<CombinationFn>("N_VLinearCombination");
+  const auto multi = testing::LibraryEntryPointAs<MultiFn>("N_VScaleAddMulti");
+  const auto array = testing::LibraryEntryPointAs<ArrayFn>("N_VScaleVectorArray");
+  ASSERT_TRUE(linear_sum && scale && constant && abs && inv && add_const && norm && combination &&
+              multi && array);
   ASSERT_EQ(ref_[0]->ops->nvscaleaddmulti, nullptr) << "the serial vectors' fused ops are off";
   ASSERT_EQ(ref_[0]->ops->nvscalevectorarray, nullptr);
+  ASSERT_EQ(ref_[0]->ops->nvlinearcombination, nullptr);
   // The same calls on two copies of the serial vectors: ref_ by the library, a second set by
   // the program's entry points.
   std::vector<N_Vector> mine;
@@ -234,8 +229,23 @@ TEST_P(SerialVectorOps, EntryPointsDoWhatTheLibrarysDo) {
   constant(0.125, ref_[4]);
   N_VConst(0.125, mine[4]);
   expect_same("LinearSum, Scale, Const");
+  abs(ref_[1], ref_[5]);
+  N_VAbs(mine[1], mine[5]);
+  inv(ref_[0], ref_[4]);
+  N_VInv(mine[0], mine[4]);
+  add_const(ref_[3], -0.25, ref_[3]);
+  N_VAddConst(mine[3], -0.25, mine[3]);
+  expect_same("Abs, Inv, AddConst");
   ExpectBits(norm(ref_[0], ref_[1]), N_VWrmsNorm(mine[0], mine[1]), "WrmsNorm");
   double a[] = {0.3, -1.7, 2.2};
+  for (int count = 1; count <= 3; ++count) {
+    N_Vector Xr[3] = {ref_[1], ref_[2], ref_[3]}, Xm[3] = {mine[1], mine[2], mine[3]};
+    for (bool into_first : {false, true}) {  // z separate, z == X[0]
+      EXPECT_EQ(combination(count, a, Xr, into_first ? Xr[0] : ref_[5]),
+                N_VLinearCombination(count, a, Xm, into_first ? Xm[0] : mine[5]));
+      expect_same("LinearCombination");
+    }
+  }
   for (int count = 1; count <= 3; ++count) {
     for (bool in_place : {false, true}) {
       N_Vector Yr[3] = {ref_[1], ref_[2], ref_[3]}, Ym[3] = {mine[1], mine[2], mine[3]};
@@ -269,7 +279,6 @@ TEST_P(SerialVectorOps, EntryPointsDoWhatTheLibrarysDo) {
   ExpectBits(norm(ours_[0], ours_[1]), N_VWrmsNorm(compiled[0], compiled[1]), "compiled norm");
   for (N_Vector v : compiled) N_VDestroy(v);
   for (N_Vector v : mine) N_VDestroy(v);
-  dlclose(cvode);
 }
 
 INSTANTIATE_TEST_SUITE_P(Lengths, SerialVectorOps, ::testing::Values(4, 7));
