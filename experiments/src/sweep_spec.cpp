@@ -127,8 +127,15 @@ SweepSpec LoadSweepFile(const std::string& path) {
   }
   const std::string base = m.RequireString("base");
   const fs::path base_path = fs::path(path).parent_path() / base;
-  if (!fs::exists(base_path))
-    m.Fail("base", "expected an experiment config, got no such file: " + base_path.string());
+  // Without throwing: a name the file system refuses (too long, found by fuzz_sweep) is the
+  // user's bad input, not a filesystem_error.
+  std::error_code error;
+  if (!fs::exists(base_path, error)) {
+    m.Fail("base", "expected an experiment config, got " +
+                       (error ? "a path the file system refuses (" + error.message() + ")"
+                              : std::string("no such file")) +
+                       ": " + base_path.string());
+  }
   spec.base = ToText(LoadYamlFile(base_path.string()));
   spec.base_dir = base_path.parent_path().string();
   LoadExperimentFile(base_path.string());  // the base itself must be valid

@@ -221,6 +221,19 @@ TEST(Sweep, BadSweepFilesNameTheKey) {
   expect("name: x\nsamples: 0\n", "samples");
   expect("name: 'a b'\n", "name");
   expect("name: x\naxes:\n  - {key: a, values: [1], extra: 2}\n", "extra");
+  // A base whose file name is longer than the file system allows (found by fuzz_sweep): refused
+  // by key, not a filesystem_error.
+  {
+    const std::string path = (dir / "long_base.yaml").string();
+    std::ofstream(path) << "name: x\nbase: " << std::string(300, 'b') << ".yaml\n";
+    try {
+      LoadSweepFile(path);
+      FAIL() << "a 300-character base";
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("base"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("refuses"), std::string::npos) << e.what();
+    }
+  }
   // A paper value's `where` text that is not YAML (found by fuzz_sweep: control characters;
   // "[1" the same) matches no run: refused by key, not a YAML parser exception.
   for (const std::string& wanted : {std::string("\"0.\\x0f0\""), std::string("'[1'")}) {
