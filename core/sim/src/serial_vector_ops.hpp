@@ -8,6 +8,8 @@
 // cases included (the linear sum by a formula with the same bits, see there), so results are
 // bit for bit those of N_V*_Serial (serial_vector_ops_test.cpp). A template vector of the
 // plant's length 4 gets kernels with that length fixed at compile time.
+// The .cpp also defines SUNDIALS' generic vector entry points (N_VLinearSum and the like), which
+// the libraries then call instead of their own unoptimised ones (see there).
 // Private to core: only the integrator, the dense solver ops and their tests include it.
 #pragma once
 
