@@ -5,6 +5,7 @@
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sundials/sundials_math.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
 
@@ -469,3 +471,20 @@ IntegratorStats OdeIntegrator::stats() const {
 const IntegratorOptions& OdeIntegrator::options() const { return impl_->options; }
 
 }  // namespace passivearm
+
+// SUNDIALS' two power functions, which CVODE and ARKODE call at every step-size and order choice:
+// defined in the program for the reason given beside the vector entry points
+// (serial_vector_ops.cpp), with the library's results: the same products in the same order for
+// an integer power, the same pow() for a real one (0 for a base that is not positive).
+sunrealtype SUNRpowerI(sunrealtype base, int exponent) {
+  // |INT_MIN| is not an int; the library's loop then runs no times, and so does this one.
+  const int count = exponent == std::numeric_limits<int>::min() ? exponent : std::abs(exponent);
+  sunrealtype product = 1.0;
+  for (int i = 1; i <= count; ++i) product *= base;
+  return exponent < 0 ? 1.0 / product : product;
+}
+
+sunrealtype SUNRpowerR(sunrealtype base, sunrealtype exponent) {
+  if (base <= 0.0) return 0.0;
+  return std::pow(base, exponent);
+}

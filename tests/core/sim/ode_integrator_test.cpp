@@ -6,12 +6,18 @@
 #include "passivearm/sim/ode_integrator.hpp"
 
 #include <gtest/gtest.h>
+#include <sundials/sundials_math.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "passivearm/model/random.hpp"
+#include "sundials_entry_points.hpp"
 
 namespace passivearm {
 namespace {
@@ -225,9 +231,9 @@ TEST(OdeIntegrator, ASolverFailureIsAMessageNotStderr) {
     OdeIntegrator integrator(2, &rhs, o);
     double y[2] = {0.2, -0.1};
     ASSERT_TRUE(integrator.Reset(0.0, y));
-    testing::internal::CaptureStderr();
+    ::testing::internal::CaptureStderr();
     EXPECT_FALSE(integrator.Advance(kSample, y));
-    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
     // The solver's own explanation, with the time it failed at.
     EXPECT_NE(integrator.error().find("At t = "), std::string::npos) << integrator.error();
   }
@@ -263,6 +269,35 @@ TEST(OdeIntegrator, RejectsAnUnknownRestartMode) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("plant.restart"), std::string::npos) << e.what();
   }
+}
+
+// SUNDIALS' power functions as the program defines them (ode_integrator.cpp): bound first, and
+// bit for bit the library's own on the step-size choice's arguments (a positive base, 1/k) and
+// on the edges (zero, negative, infinite and NaN bases, negative and extreme integer powers).
+TEST(SundialsEntryPoints, PowerFunctionsAreBoundAndGiveTheLibrarysBits) {
+  testing::ExpectBoundToTheProgram({{"SUNRpowerI", reinterpret_cast<void*>(&SUNRpowerI)},
+                                    {"SUNRpowerR", reinterpret_cast<void*>(&SUNRpowerR)}});
+  using PowerI = sunrealtype (*)(sunrealtype, int);
+  using PowerR = sunrealtype (*)(sunrealtype, sunrealtype);
+  const auto library_i = testing::LibraryEntryPointAs<PowerI>("SUNRpowerI");
+  const auto library_r = testing::LibraryEntryPointAs<PowerR>("SUNRpowerR");
+  ASSERT_TRUE(library_i && library_r);
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> bases = {0.0, -0.0, -1.5, 1.0, 2.0, 1e-300, 1e300, inf, -inf, nan};
+  Random rng(3);
+  for (int k = 0; k < 200; ++k) bases.push_back(std::exp(rng.Uniform(-30.0, 30.0)));
+  for (double base : bases) {
+    for (int e : {0, 1, 2, 3, 5, 12, -1, -3, 40, INT_MIN}) {
+      EXPECT_TRUE(same(SUNRpowerI(base, e), library_i(base, e))) << base << "^" << e;
+    }
+    for (double e : {1.0, 0.5, 1.0 / 3.0, 0.25, 1.0 / 6.0, 1.0 / 13.0, -0.5, 0.0, 2.5}) {
+      EXPECT_TRUE(same(SUNRpowerR(base, e), library_r(base, e))) << base << "^" << e;
+    }
+  }
+  EXPECT_EQ(SUNRpowerR(-2.0, 0.5), 0.0);  // not positive: 0, as documented
+  EXPECT_EQ(SUNRpowerI(2.0, -2), 0.25);
 }
 
 }  // namespace
