@@ -46,9 +46,12 @@ class SerialVectorOps : public ::testing::TestWithParam<int> {
       }
     }
   }
-  void ExpectSame(const char* what) {
+  // Two sets of vectors hold the same bits (by default the library's and the compiled ones).
+  void ExpectSame(const char* what) { ExpectSame(ref_, ours_, what); }
+  void ExpectSame(const std::vector<N_Vector>& a, const std::vector<N_Vector>& b,
+                  const char* what) {
     for (int k = 0; k < kVectors; ++k) {
-      EXPECT_EQ(std::memcmp(NV_DATA_S(ref_[k]), NV_DATA_S(ours_[k]), kLength * sizeof(double)), 0)
+      EXPECT_EQ(std::memcmp(NV_DATA_S(a[k]), NV_DATA_S(b[k]), kLength * sizeof(double)), 0)
           << what << ", vector " << k;
     }
   }
@@ -214,11 +217,7 @@ TEST_P(SerialVectorOps, EntryPointsDoWhatTheLibrarysDo) {
   auto copy = [&] {
     for (int k = 0; k < kVectors; ++k) N_VScale_Serial(1.0, ref_[k], mine[k]);
   };
-  auto expect_same = [&](const char* what) {
-    for (int k = 0; k < kVectors; ++k)
-      EXPECT_EQ(std::memcmp(NV_DATA_S(ref_[k]), NV_DATA_S(mine[k]), kLength * sizeof(double)), 0)
-          << what << ", vector " << k;
-  };
+  auto expect_same = [&](const char* what) { ExpectSame(ref_, mine, what); };
   copy();
   linear_sum(0.3, ref_[0], -1.0, ref_[1], ref_[2]);
   N_VLinearSum(0.3, mine[0], -1.0, mine[1], mine[2]);
@@ -272,10 +271,7 @@ TEST_P(SerialVectorOps, EntryPointsDoWhatTheLibrarysDo) {
   N_VLinearSum(0.3, compiled[0], -0.3, compiled[1], compiled[2]);
   N_VScaleAddMulti(2, a, compiled[0], Yc, Yc);
   N_VScaleVectorArray(2, a, Yc, Yc);
-  for (int k = 0; k < kVectors; ++k) {
-    EXPECT_EQ(std::memcmp(NV_DATA_S(ours_[k]), NV_DATA_S(compiled[k]), kLength * sizeof(double)), 0)
-        << "compiled vectors, vector " << k;
-  }
+  ExpectSame(ours_, compiled, "compiled vectors");
   ExpectBits(norm(ours_[0], ours_[1]), N_VWrmsNorm(compiled[0], compiled[1]), "compiled norm");
   for (N_Vector v : compiled) N_VDestroy(v);
   for (N_Vector v : mine) N_VDestroy(v);
