@@ -60,8 +60,8 @@ void CheckSweepRuns(const SweepSpec& spec, const std::vector<SweepRun>& runs, bo
     for (size_t i = next++; i < runs.size() && !failed; i = next++) {
       try {
         const SweepRun& run = runs[i];
-        const LoadedConfig lc =
-            LoadExperimentText(run.config, spec.file + " (run " + run.name + ")", spec.base_dir);
+        const LoadedConfig lc = LoadExperimentText(
+            run.config, spec.file + " (run " + run.name + ")", spec.base_dir, YamlOrigin::kEmitted);
         Experiment e(lc.config, lc.source);
         CheckRunSize(lc.config, e, lc.source, allow_large);
         seconds[i] = EstimateRunSeconds(lc.config, e);

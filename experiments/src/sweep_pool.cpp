@@ -60,8 +60,8 @@ Finished Simulate(const SweepSpec& spec, const SweepRun& run, size_t slot, const
   f.path = (fs::path(dir) / (run.name + ".h5")).string();
   const auto start = Clock::now();
   try {
-    const LoadedConfig lc =
-        LoadExperimentText(run.config, spec.file + " (run " + run.name + ")", spec.base_dir);
+    const LoadedConfig lc = LoadExperimentText(run.config, spec.file + " (run " + run.name + ")",
+                                               spec.base_dir, YamlOrigin::kEmitted);
     f.config = EmitExperiment(lc.config);
     f.hash = Sha256Hex(f.config);
     if (fs::exists(f.path) && ReadRootAttribute(f.path, "config_hash") == f.hash) {

@@ -456,9 +456,9 @@ void ReadTiming(YamlMap& m, ExperimentConfig& c) {
 }  // namespace
 
 LoadedConfig LoadExperimentText(const std::string& text, const std::string& file,
-                                const std::string& base_dir) {
+                                const std::string& base_dir, YamlOrigin origin) {
   LoadedConfig out{ExperimentConfig{}, SourceMap(file)};
-  const YAML::Node root = ParseYaml(text, file);
+  const YAML::Node root = ParseYaml(text, file, origin);
   if (!root.IsMap()) {
     throw ConfigError("config", file + ":1: config: expected a map of sections, got " +
                                     (root.IsNull() ? std::string("an empty file")

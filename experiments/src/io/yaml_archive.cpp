@@ -358,10 +358,10 @@ int CountDocuments(const std::string& text, const std::string& file) {
 
 }  // namespace
 
-YAML::Node ParseYaml(const std::string& text, const std::string& file) {
+YAML::Node ParseYaml(const std::string& text, const std::string& file, YamlOrigin origin) {
   YAML::Node root;
   try {
-    if (CountDocuments(text, file) == 1) root = YAML::Load(text);
+    if (origin == YamlOrigin::kEmitted || CountDocuments(text, file) == 1) root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError("yaml",
                       file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);

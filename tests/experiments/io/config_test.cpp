@@ -2,6 +2,7 @@
 // and the resolved config's round trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -89,6 +90,35 @@ TEST(Config, ResolvedConfigRoundTrips) {
     const LoadedConfig b = LoadExperimentText(emitted, name + " (resolved)", "");
     EXPECT_EQ(EmitExperiment(b.config), emitted) << name;
   }
+}
+
+// Emitted text (a sweep's runs) skips the scan for a second document and nothing else: every
+// shipped config's resolved text reads to the same config with the same key lines, and a
+// repeated key is still refused at its line. A user's text keeps the scan.
+TEST(Config, EmittedTextReadsAsUserText) {
+  for (const auto& entry : fs::directory_iterator(DefaultConfigsDir())) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().stem().string();
+    const std::string emitted = EmitExperiment(LoadExperimentFile(entry.path().string()).config);
+    const LoadedConfig user = LoadExperimentText(emitted, name, "");
+    const LoadedConfig ours = LoadExperimentText(emitted, name, "", YamlOrigin::kEmitted);
+    EXPECT_EQ(EmitExperiment(ours.config), emitted) << name;
+    for (const char* key : {"name", "duration", "controller.pole", "plant.rtol", "sensors"})
+      EXPECT_EQ(ours.source.LineOf(key), user.source.LineOf(key)) << name << " " << key;
+  }
+  const std::string text = ReadText(DefaultConfigsDir() + "/fig5a_ideal.yaml");
+  const std::string emitted = EmitExperiment(LoadExperimentText(text, "t.yaml", "").config);
+  const int lines = static_cast<int>(std::count(emitted.begin(), emitted.end(), '\n'));
+  try {
+    LoadExperimentText(emitted + "duration: 2\n", "run", "", YamlOrigin::kEmitted);
+    FAIL() << "a repeated key was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "run:" + std::to_string(lines + 1) +
+                                         ": duration: expected each key once, got it again");
+  }
+  EXPECT_THROW(LoadExperimentText(emitted + "---\nname: second\n", "run", ""), InvalidInput);
+  EXPECT_NO_THROW(
+      LoadExperimentText(emitted + "---\nname: second\n", "run", "", YamlOrigin::kEmitted));
 }
 
 // Sets every field a Serialize() visits to a value other than its default that still passes

@@ -69,7 +69,9 @@ struct SweepRun {
   std::vector<std::string> labels;  // per axis: the option's label or the drawn value
   std::vector<double> values;       // per axis: the numeric value (NaN if not a number)
   int sample = 0;
-  std::string config;                   // the run's config as YAML text (before validation)
+  // The run's config as YAML text (before validation), as ExpandSweep's emitter wrote it: read
+  // as one document (a second one after it is not looked for).
+  std::string config;
   std::map<std::string, double> paper;  // metric -> the paper's value, where one applies
 };
 

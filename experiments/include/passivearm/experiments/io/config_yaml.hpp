@@ -17,9 +17,9 @@ struct LoadedConfig {
 
 // From a file; relative model_file paths are resolved against the file's directory.
 LoadedConfig LoadExperimentFile(const std::string& path);
-// From text (`file` names it in errors; `base_dir` resolves model_file).
+// From text (`file` names it in errors; `base_dir` resolves model_file; `origin` as ParseYaml's).
 LoadedConfig LoadExperimentText(const std::string& text, const std::string& file,
-                                const std::string& base_dir);
+                                const std::string& base_dir, YamlOrigin origin = YamlOrigin::kUser);
 
 // A robot / model section on its own (a model file written by `passivearm fit`).
 RobotConfig LoadRobotFile(const std::string& path);

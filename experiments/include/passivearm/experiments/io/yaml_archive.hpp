@@ -139,9 +139,16 @@ double ScalarToDouble(const YAML::Node& node, const std::string& path, const Sou
 // refused before they are read.
 inline constexpr std::size_t kMaxListEntries = 1000;
 
+// Where a YAML text comes from. Text this program's emitter wrote from one node (a sweep's
+// runs) is one document by construction, so its parse skips the scan that counts documents (a
+// second pass over the text: about a million instructions for a config).
+enum class YamlOrigin { kUser, kEmitted };
+
 // Parses YAML text; syntax errors become ConfigError with the line. Refused too: a repeated key,
-// a second document, nesting deeper than 64, more than 10^6 values (aliases expanded).
-YAML::Node ParseYaml(const std::string& text, const std::string& file);
+// a second document (not looked for in emitted text), nesting deeper than 64, more than 10^6
+// values (aliases expanded).
+YAML::Node ParseYaml(const std::string& text, const std::string& file,
+                     YamlOrigin origin = YamlOrigin::kUser);
 YAML::Node LoadYamlFile(const std::string& file);
 
 }  // namespace passivearm::experiments
