@@ -546,19 +546,19 @@ AdaptationConfig LoadAdaptationText(const std::string& text, const std::string& 
 
 namespace {
 
-void EmitStiction(YAML::Emitter& e, const StictionDescription& st) {
+void EmitStiction(ConfigEmitter& e, const StictionDescription& st) {
   e << YAML::Flow << YAML::BeginMap;
   YamlWriteArchive(&e).Write(st);
   e << YAML::EndMap;
 }
 
-void EmitDoubles(YAML::Emitter& e, const std::vector<double>& v) {
+void EmitDoubles(ConfigEmitter& e, const std::vector<double>& v) {
   e << YAML::Flow << YAML::BeginSeq;
   for (double x : v) e << x;
   e << YAML::EndSeq;
 }
 
-void EmitRobotBody(YAML::Emitter& e, const RobotConfig& r) {
+void EmitRobotBody(ConfigEmitter& e, const RobotConfig& r) {
   e << YAML::BeginMap;
   if (!r.model_file.empty()) e << YAML::Comment("resolved from model_file " + r.model_file);
   e << YAML::Key << "preset" << YAML::Value << "custom";
@@ -598,7 +598,7 @@ void EmitRobotBody(YAML::Emitter& e, const RobotConfig& r) {
   e << YAML::EndMap;
 }
 
-void EmitProfile(YAML::Emitter& e, const ProfileConfig& p) {
+void EmitProfile(ConfigEmitter& e, const ProfileConfig& p) {
   e << YAML::BeginMap << YAML::Key << "type" << YAML::Value << p.type;
   auto start = [&](const char* key) {
     e << YAML::Key << key << YAML::Value;
@@ -639,7 +639,7 @@ void EmitProfile(YAML::Emitter& e, const ProfileConfig& p) {
 }  // namespace
 
 std::string EmitRobot(const RobotConfig& robot) {
-  YAML::Emitter e;
+  ConfigEmitter e;
   e.SetDoublePrecision(17);
   EmitRobotBody(e, robot);
   return e.c_str();
@@ -647,7 +647,7 @@ std::string EmitRobot(const RobotConfig& robot) {
 
 namespace {
 
-void EmitPlant(YAML::Emitter& e, const PlantConfig& pc) {
+void EmitPlant(ConfigEmitter& e, const PlantConfig& pc) {
   YamlWriteArchive(&e).Write(pc.options);
   e << YAML::Key << "tip_mass" << YAML::Value << pc.tip_mass;
   e << YAML::Key << "scale" << YAML::Value << YAML::BeginMap;
@@ -665,7 +665,7 @@ void EmitPlant(YAML::Emitter& e, const PlantConfig& pc) {
   }
 }
 
-void EmitAdaptation(YAML::Emitter& e, const AdaptationConfig& a) {
+void EmitAdaptation(ConfigEmitter& e, const AdaptationConfig& a) {
   e << YAML::Key << "adaptation" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "estimator" << YAML::Value << a.estimator;
   e << YAML::Key << "set" << YAML::Value << a.set;
@@ -689,7 +689,7 @@ void EmitAdaptation(YAML::Emitter& e, const AdaptationConfig& a) {
 }
 
 // ReadPose's inverse: the joint angles if given, else the tip and the elbow's side.
-void EmitPose(YAML::Emitter& e, const char* angles_key, const char* tip_key, const char* elbow_key,
+void EmitPose(ConfigEmitter& e, const char* angles_key, const char* tip_key, const char* elbow_key,
               const std::vector<double>& angles, const std::vector<double>& tip,
               const std::string& elbow) {
   if (!angles.empty()) {
@@ -702,7 +702,7 @@ void EmitPose(YAML::Emitter& e, const char* angles_key, const char* tip_key, con
   }
 }
 
-void EmitPointToPoint(YAML::Emitter& e, const PointToPointConfig& p) {
+void EmitPointToPoint(ConfigEmitter& e, const PointToPointConfig& p) {
   EmitPose(e, "goal", "goal_tip", "goal_elbow", p.goal, p.goal_tip, p.goal_elbow);
   e << YAML::Key << "accelerate_time" << YAML::Value << p.accelerate_time;
   e << YAML::Key << "start_velocity" << YAML::Value << p.start_velocity;
@@ -712,7 +712,7 @@ void EmitPointToPoint(YAML::Emitter& e, const PointToPointConfig& p) {
   e << YAML::Key << "settle_fraction" << YAML::Value << p.settle_fraction;
 }
 
-void EmitController(YAML::Emitter& e, const ControllerConfig& cc) {
+void EmitController(ConfigEmitter& e, const ControllerConfig& cc) {
   e << YAML::Key << "type" << YAML::Value << cc.type;
   if (cc.model) {
     e << YAML::Key << "model" << YAML::Value;
@@ -732,14 +732,14 @@ void EmitController(YAML::Emitter& e, const ControllerConfig& cc) {
   if (cc.type == "point_to_point") EmitPointToPoint(e, cc.ptp);
 }
 
-void EmitInitial(YAML::Emitter& e, const InitialConfig& ic) {
+void EmitInitial(ConfigEmitter& e, const InitialConfig& ic) {
   EmitPose(e, "q", "tip", "elbow", ic.q, ic.tip, ic.elbow);
   e << YAML::Key << "qd" << YAML::Value;
   EmitDoubles(e, ic.qd);
 }
 
 // brakes and events.
-void EmitTimeline(YAML::Emitter& e, const ExperimentConfig& c) {
+void EmitTimeline(ConfigEmitter& e, const ExperimentConfig& c) {
   e << YAML::Key << "brakes" << YAML::Value << YAML::BeginSeq;
   for (const auto& b : c.brakes) {
     e << YAML::Flow << YAML::BeginMap << YAML::Key << "time" << YAML::Value << b.time;
@@ -758,7 +758,7 @@ void EmitTimeline(YAML::Emitter& e, const ExperimentConfig& c) {
 }  // namespace
 
 std::string EmitExperiment(const ExperimentConfig& c) {
-  YAML::Emitter e;
+  ConfigEmitter e;
   e.SetDoublePrecision(17);
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << c.name;

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "passivearm/experiments/io/atomic_write.hpp"
 #include "yaml-cpp/eventhandler.h"
@@ -357,6 +359,52 @@ int CountDocuments(const std::string& text, const std::string& file) {
 }
 
 }  // namespace
+
+namespace {
+
+// yaml-cpp writes a name plain: its start and every character are allowed in a plain scalar
+// (block and flow context alike), and it is not a null ("~", "null", "Null", "NULL").
+bool IsPlainName(const char* text, std::size_t size) {
+  if (size == 0 || size > 1024) return false;  // yaml-cpp writes longer strings as long keys
+  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  if (!letter(text[0]) && text[0] != '_') return false;
+  for (std::size_t i = 1; i < size; ++i) {
+    const char c = text[i];
+    if (!letter(c) && !(c >= '0' && c <= '9') && c != '_') return false;
+  }
+  const std::string_view name(text, size);
+  return name != "null" && name != "Null" && name != "NULL";
+}
+
+// The text itself, streamed by yaml-cpp's scalar path for integers (no test of the characters,
+// the same placement as a plain string's).
+struct PlainText {
+  const char* text;
+  std::size_t size;
+};
+std::ostream& operator<<(std::ostream& os, PlainText t) { return os.write(t.text, t.size); }
+
+void WriteText(YAML::Emitter& e, const char* text, std::size_t size) {
+  if (IsPlainName(text, size)) {
+    e.WriteIntegralType(PlainText{text, size});
+  } else {
+    e << std::string(text, size);
+  }
+}
+
+}  // namespace
+
+void WriteText(YAML::Emitter& e, const std::string& text) {
+  WriteText(e, text.data(), text.size());
+}
+void WriteText(YAML::Emitter& e, const char* text) { WriteText(e, text, std::strlen(text)); }
+
+ConfigEmitter& operator<<(ConfigEmitter& e, const std::vector<std::string>& texts) {
+  e << YAML::BeginSeq;
+  for (const std::string& t : texts) WriteText(e, t);
+  e << YAML::EndSeq;
+  return e;
+}
 
 YAML::Node ParseYaml(const std::string& text, const std::string& file, YamlOrigin origin) {
   YAML::Node root;

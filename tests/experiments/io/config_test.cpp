@@ -145,6 +145,72 @@ class Perturb {
   }
 };
 
+// WriteText and ConfigEmitter against yaml-cpp's own `e << text`, for names written plain
+// without the test and strings that take it, as keys and values in block and flow maps and in
+// flow sequences. The resolved config differs from yaml-cpp's only in how strings are written,
+// so this is its text, string by string.
+TEST(Config, WriteTextWritesWhatYamlCppWrites) {
+  const std::vector<std::string> texts = {"a",
+                                          "_",
+                                          "q1",
+                                          "fig5a_ideal",
+                                          "Operational",
+                                          "y",
+                                          "n",
+                                          "yes",
+                                          "No",
+                                          "true",
+                                          "False",
+                                          "on",
+                                          "off",
+                                          "null",
+                                          "Null",
+                                          "NULL",
+                                          "nULL",
+                                          "inf",
+                                          "nan",
+                                          "1a",
+                                          "a b",
+                                          "a:b",
+                                          "a: b",
+                                          "-x",
+                                          "~",
+                                          "",
+                                          "x#y",
+                                          "'q'",
+                                          "[x]",
+                                          "a,b",
+                                          std::string(1024, 'k'),
+                                          std::string(1025, 'k'),
+                                          "caf\xc3\xa9",
+                                          "tab\tin",
+                                          "line\nbreak",
+                                          ".inf",
+                                          "../model.yaml"};
+  for (const std::string& t : texts) {
+    auto write = [&](auto e, auto&& put) {
+      e << YAML::BeginMap << YAML::Key;
+      put(e);
+      e << YAML::Value;
+      put(e);
+      e << YAML::Key << "flow" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key;
+      put(e);
+      e << YAML::Value;
+      put(e);
+      e << YAML::EndMap << YAML::Key << "seq" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      put(e);
+      put(e);
+      e << YAML::EndSeq << YAML::Key << "list" << YAML::Value << YAML::Flow
+        << std::vector<std::string>{t, t} << YAML::EndMap;
+      return std::string(e.c_str());
+    };
+    const std::string theirs = write(YAML::Emitter(), [&](YAML::Emitter& e) { e << t; });
+    EXPECT_EQ(write(YAML::Emitter(), [&](YAML::Emitter& e) { WriteText(e, t); }), theirs) << t;
+    EXPECT_EQ(write(ConfigEmitter(), [&](ConfigEmitter& e) { e << t; }), theirs) << t;
+    EXPECT_EQ(write(ConfigEmitter(), [&](ConfigEmitter& e) { e << t.c_str(); }), theirs) << t;
+  }
+}
+
 // Every visited field as text, by key, for comparing two configs field by field.
 class Collect {
  public:

@@ -96,14 +96,43 @@ class YamlReadArchive {
   YamlMap* map_;
 };
 
+// Writes a string as yaml-cpp's `e << text` does. yaml-cpp tests every string it writes, character
+// by character, against its rules for plain scalars (about 20 000 instructions a string; a
+// resolved config writes some 150). A name (letters, digits and '_', not starting with a digit,
+// at most 1024 characters, not one of YAML's nulls) passes them all, so it is written plain
+// directly: the same text without the test. Anything else goes through yaml-cpp's test.
+void WriteText(YAML::Emitter& e, const std::string& text);
+void WriteText(YAML::Emitter& e, const char* text);
+
+// YAML::Emitter with every string written by WriteText; all else as the base class writes it.
+class ConfigEmitter : public YAML::Emitter {};
+
+template <typename T>
+ConfigEmitter& operator<<(ConfigEmitter& e, const T& value) {
+  static_cast<YAML::Emitter&>(e) << value;
+  return e;
+}
+inline ConfigEmitter& operator<<(ConfigEmitter& e, const char* text) {
+  WriteText(e, text);
+  return e;
+}
+inline ConfigEmitter& operator<<(ConfigEmitter& e, const std::string& text) {
+  WriteText(e, text);
+  return e;
+}
+// A sequence of strings as yaml-cpp's STL emitter writes one.
+ConfigEmitter& operator<<(ConfigEmitter& e, const std::vector<std::string>& texts);
+
 // Writes what a Serialize() visits, every field, in its order; doubles to 17 digits (they read
-// back exactly), lists in flow style, enums by name.
+// back exactly), lists in flow style, enums by name; keys and strings by WriteText.
 class YamlWriteArchive {
  public:
   explicit YamlWriteArchive(YAML::Emitter* e) : e_(e) {}
   template <typename T>
   void Visit(const char* key, T* v) {
-    *e_ << YAML::Key << key << YAML::Value;
+    *e_ << YAML::Key;
+    WriteText(*e_, key);
+    *e_ << YAML::Value;
     Put(*v);
   }
   // Every field of `options` at the emitter's current map level.
@@ -118,16 +147,20 @@ class YamlWriteArchive {
   void Put(long v) { *e_ << v; }
   void Put(std::uint64_t v) { *e_ << v; }
   void Put(bool v) { *e_ << v; }
-  void Put(const std::string& v) { *e_ << v; }
+  void Put(const std::string& v) { WriteText(*e_, v); }
   void Put(const std::vector<double>& v) {
     *e_ << YAML::Flow << YAML::BeginSeq;
     for (double x : v) *e_ << x;
     *e_ << YAML::EndSeq;
   }
-  void Put(const std::vector<std::string>& v) { *e_ << YAML::Flow << v; }
+  void Put(const std::vector<std::string>& v) {
+    *e_ << YAML::Flow << YAML::BeginSeq;
+    for (const std::string& x : v) WriteText(*e_, x);
+    *e_ << YAML::EndSeq;
+  }
   template <typename E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
   void Put(E v) {
-    *e_ << NameOf(v);
+    WriteText(*e_, NameOf(v));
   }
   YAML::Emitter* e_;
 };
